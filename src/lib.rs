@@ -1,0 +1,80 @@
+//! Where does this ray first hit this sphere, plane or triangle?
+//!
+//! `isect` answers that in `f32` or `f64` on anything from a Cortex-M0 to a desktop CPU:
+//! `#![no_std]`, no allocation, no panics, no `unsafe`. Every kernel is written once, generic
+//! over [`Scalar`], and checked by the crate's tests against an independent high-precision
+//! [`reference`] on hundreds of thousands of ordinary and adversarial cases.
+//!
+//! ```
+//! use isect::{Interval, Plane, Ray, Shape, Sphere, Vec3};
+//! use isect::triangle::Triangle;
+//!
+//! let ray = Ray::new(Vec3::new(0.0f32, 1.0, 5.0), Vec3::new(0.0, 0.0, -1.0));
+//!
+//! let ball = Sphere::new(Vec3::new(0.0, 1.0, 0.0), 1.0);
+//! let hit = ball.closest_hit(&ray, Interval::FORWARD).unwrap();
+//! assert_eq!((hit.t, hit.point), (4.0, Vec3::new(0.0, 1.0, 1.0)));
+//!
+//! let wall = Plane::new(Vec3::new(0.0, 0.0, 1.0), 3.0); // z = -3
+//! assert_eq!(wall.closest_hit(&ray, Interval::FORWARD).unwrap().t, 8.0);
+//!
+//! let tri = Triangle::new(
+//!     Vec3::new(-1.0, 0.0, 0.0),
+//!     Vec3::new(1.0, 0.0, 0.0),
+//!     Vec3::new(0.0, 2.0, 0.0),
+//! );
+//! // A shadow ray only asks whether anything is in the way.
+//! assert!(tri.any_hit(&ray, Interval::new(0.0, 10.0)));
+//! ```
+//!
+//! # Conventions
+//!
+//! - A [`Ray`]'s direction need not be unit length; `t` is in units of it.
+//! - An [`Interval`] is closed: hits at its ends, tangent hits and hits on triangle edges count.
+//! - [`Shape::closest_hit`] returns the hit with the smallest `t` in the interval;
+//!   [`Shape::any_hit`] only says whether there is one, and always agrees with it.
+//! - Every field of a [`Hit`] is finite. Bad input (`NaN`, infinities, zero directions,
+//!   non-positive radii, degenerate triangles) never panics: it is a miss, as each kernel's
+//!   documentation states.
+//!
+//! # Accuracy
+//!
+//! Each kernel module states its method, its exit order and its measured [`ErrorBound`] per
+//! type (for example [`sphere::ERROR_BOUND_F32`]), measured by the differential tests against
+//! [`reference`] outside a narrow band around hit/miss boundaries.
+//!
+//! # Features
+//!
+//! - `libm` (default): square roots for `f32` and `f64` without `std`. Without it (or a later
+//!   square-root backend) neither float implements [`Scalar`].
+//! - `reference`: the `f64` test oracle, which uses `std`.
+#![no_std]
+#![forbid(unsafe_code)]
+#![deny(missing_docs)]
+
+#[cfg(feature = "reference")]
+extern crate std;
+
+mod bound;
+mod hit;
+mod interval;
+mod ray;
+mod shape;
+mod vec3;
+
+pub mod plane;
+#[cfg(feature = "reference")]
+pub mod reference;
+pub mod scalar;
+pub mod sphere;
+pub mod triangle;
+
+pub use bound::ErrorBound;
+pub use hit::Hit;
+pub use interval::Interval;
+pub use plane::Plane;
+pub use ray::Ray;
+pub use scalar::{Arithmetic, Scalar};
+pub use shape::Shape;
+pub use sphere::Sphere;
+pub use triangle::Triangle;

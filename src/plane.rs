@@ -1,0 +1,147 @@
+//! Ray–plane intersection.
+//!
+//! # Method
+//!
+//! The plane is the lecture's implicit form `n·X + d = 0`, `n = (a, b, c)`. Substituting
+//! `R(t) = O + tD` gives `t = −(n·O + d) / (n·D)`. The normal need not be unit length: the
+//! quotient does not depend on its scale.
+//!
+//! A ray parallel to the plane (`n·D = 0`) never meets it, even if it lies in it: that is a
+//! miss, decided before any division. So is `|n·D|` below
+//! [`MIN_POSITIVE`](crate::Arithmetic::MIN_POSITIVE), where the quotient would have lost its
+//! precision.
+//!
+//! # Exit order
+//!
+//! 1. `n` not finite: miss.
+//! 2. `|n·D|` below `MIN_POSITIVE` (parallel, zero direction, zero normal, `NaN`): miss.
+//! 3. With `s = sign(n·D)`: `s·num < |n·D|·t_min` or `s·num > |n·D|·t_max`, `num = −(n·O + d)`:
+//!    the hit is outside the interval, miss. Division-free.
+//! 4. One division gives `t`; `t` rounded outside the interval, or a point `O + tD` that
+//!    overflows: miss.
+//! 5. `closest_hit` only: the unit normal (a square root).
+//!
+//! `front_face` is `n·D < 0`: the ray comes from the side `n` points to.
+//!
+//! # Error bound
+//!
+//! Measured against [`reference::ray_plane`](crate::reference) by the differential tests; see
+//! [`ERROR_BOUND_F32`] and [`ERROR_BOUND_F64`].
+
+use crate::bound::ErrorBound;
+use crate::hit::Hit;
+use crate::interval::Interval;
+use crate::ray::Ray;
+use crate::scalar::{Arithmetic, Scalar};
+use crate::shape::Shape;
+use crate::vec3::Vec3;
+
+/// The plane `normal · X + offset = 0`, i.e. `ax + by + cz + d = 0`.
+///
+/// ```
+/// use isect::{Interval, Plane, Ray, Shape, Vec3};
+///
+/// // The floor y = -1, seen from above: 0x + 1y + 0z + 1 = 0.
+/// static FLOOR: Plane<f32> = Plane::new(Vec3::new(0.0, 1.0, 0.0), 1.0);
+///
+/// let ray = Ray::new(Vec3::new(0.0, 2.0, 0.0), Vec3::new(0.0, -0.5, 0.5));
+/// let hit = FLOOR.closest_hit(&ray, Interval::FORWARD).unwrap();
+/// assert_eq!(hit.t, 6.0);
+/// assert_eq!(hit.point, Vec3::new(0.0, -1.0, 3.0));
+/// assert!(hit.front_face);
+///
+/// // Parallel rays miss, with no division by zero.
+/// let level = Ray::new(Vec3::ZERO, Vec3::new(1.0, 0.0, 0.0));
+/// assert!(!FLOOR.any_hit(&level, Interval::FORWARD));
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Plane<S> {
+    /// `(a, b, c)`: the side it points to is the front. Any non-zero length.
+    pub normal: Vec3<S>,
+    /// `d`.
+    pub offset: S,
+}
+
+/// Measured error of the `f32` kernel, with the band it holds outside of.
+pub const ERROR_BOUND_F32: ErrorBound = ErrorBound {
+    band: 1.0 / 65536.0,
+    t: 3.0e-5,
+    normal: 1.0e-6,
+};
+
+/// Measured error of the `f64` kernel, with the band it holds outside of.
+pub const ERROR_BOUND_F64: ErrorBound = ErrorBound {
+    band: 1.0e-12,
+    t: 1.0e-10,
+    normal: 1.0e-14,
+};
+
+impl<S> Plane<S> {
+    /// The plane `normal · X + offset = 0`.
+    #[inline]
+    pub const fn new(normal: Vec3<S>, offset: S) -> Self {
+        Self { normal, offset }
+    }
+}
+
+impl<S: Scalar> Plane<S> {
+    /// The plane through `point` whose front side `normal` points to.
+    ///
+    /// ```
+    /// use isect::{Plane, Vec3};
+    ///
+    /// let p = Plane::from_point_normal(Vec3::new(0.0f32, 0.0, 5.0), Vec3::new(0.0, 0.0, -2.0));
+    /// assert_eq!(p, Plane::new(Vec3::new(0.0, 0.0, -2.0), 10.0));
+    /// ```
+    #[inline]
+    pub fn from_point_normal(point: Vec3<S>, normal: Vec3<S>) -> Self {
+        Self::new(normal, S::narrow(-normal.widen().dot(point.widen())))
+    }
+
+    /// `(t, point, front_face)` of the hit, if any.
+    #[inline]
+    fn solve(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<(S, Vec3<S>, bool)> {
+        if !self.normal.is_finite() {
+            return None;
+        }
+        let n = self.normal.widen();
+        let denom = n.dot(ray.direction.widen());
+        let num = -(n.dot(ray.origin.widen()) + self.offset.widen());
+        let front_face = denom < S::Wide::ZERO;
+        let (num, den) = if front_face {
+            (-num, -denom)
+        } else {
+            (num, denom)
+        };
+        if !(den >= S::Wide::MIN_POSITIVE) {
+            return None;
+        }
+        if !(num >= den * interval.min.widen() && num <= den * interval.max.widen()) {
+            return None;
+        }
+        let t = S::narrow(num / den);
+        let point = ray.at(t);
+        (interval.contains(t) && t.is_finite() && point.is_finite())
+            .then_some((t, point, front_face))
+    }
+}
+
+impl<S: Scalar> Shape<S> for Plane<S> {
+    #[inline]
+    fn closest_hit(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<Hit<S>> {
+        let (t, point, front_face) = self.solve(ray, interval)?;
+        Some(Hit {
+            t,
+            point,
+            // A finite normal with |n·D| > 0 is non-zero, so this always succeeds.
+            normal: self.normal.try_normalize()?,
+            front_face,
+            barycentric: None,
+        })
+    }
+
+    #[inline]
+    fn any_hit(&self, ray: &Ray<S>, interval: Interval<S>) -> bool {
+        self.solve(ray, interval).is_some()
+    }
+}

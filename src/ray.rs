@@ -1,0 +1,49 @@
+//! Rays `R(t) = origin + t·direction`.
+
+use crate::scalar::Arithmetic;
+use crate::vec3::Vec3;
+
+/// A ray `R(t) = origin + t·direction`.
+///
+/// The direction need not have unit length: `t` is measured in units of the direction, as in
+/// the parametric form `R(t) = E + t(P − E)` where `P` is a pixel and `E` the eye, so `t = 1` is
+/// the pixel itself. No query normalises it. A zero, non-finite or vanishingly short direction
+/// (one whose squared length underflows) hits nothing.
+///
+/// ```
+/// use isect::{Ray, Vec3};
+///
+/// let eye = Vec3::new(0.0f32, 0.0, 0.0);
+/// let pixel = Vec3::new(0.5, 0.25, -1.0);
+/// let ray = Ray::through(eye, pixel);
+/// assert_eq!(ray.at(1.0), pixel);
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Ray<T> {
+    /// Where the ray starts (`t = 0`).
+    pub origin: Vec3<T>,
+    /// How far the ray moves per unit of `t`.
+    pub direction: Vec3<T>,
+}
+
+impl<T> Ray<T> {
+    /// A ray from its origin and direction.
+    #[inline]
+    pub const fn new(origin: Vec3<T>, direction: Vec3<T>) -> Self {
+        Self { origin, direction }
+    }
+}
+
+impl<T: Arithmetic> Ray<T> {
+    /// The ray from `from` that reaches `to` at `t = 1`.
+    #[inline]
+    pub fn through(from: Vec3<T>, to: Vec3<T>) -> Self {
+        Self::new(from, to - from)
+    }
+
+    /// The point `origin + t·direction`.
+    #[inline]
+    pub fn at(&self, t: T) -> Vec3<T> {
+        self.origin + self.direction * t
+    }
+}

@@ -1,0 +1,420 @@
+//! The test oracle: every query written the plain textbook way, in high precision.
+//!
+//! These functions answer the same questions as the kernels, independently of them: plain
+//! `[f64; 3]` arrays instead of [`Vec3`](crate::Vec3), the textbook formulas instead of the
+//! kernels' robust ones (the full quadratic formula for the sphere, Gaussian elimination with
+//! partial pivoting of the lecture's 3×3 system for the triangle), and every intermediate in
+//! double-double arithmetic (about 106 bits), so that their own rounding is far below that of
+//! the `f64` kernels they check. Inputs and outputs are `f64`; an `f32` input converts exactly.
+//!
+//! Each answer comes with a [`margin`](Outcome::margin): how far, relative to the scene's
+//! length scale, the ray is from changing the answer (grazing a silhouette, crossing an edge, a
+//! root at an interval end, a parallel ray). A kernel in a type with relative precision `ε`
+//! cannot be expected to agree with the oracle when the margin is below a small multiple of
+//! `ε`: those cases are the boundary band of each kernel's [`ErrorBound`](crate::ErrorBound).
+//!
+//! Downstream crates can use the oracle to check their own intersection routines:
+//!
+//! ```
+//! use isect::reference::{Query, ray_sphere};
+//!
+//! let query = Query { origin: [0.0, 0.0, 0.0], direction: [0.0, 0.0, 2.0], t_min: 0.0, t_max: f64::INFINITY };
+//! let outcome = ray_sphere(&query, [0.0, 0.0, 10.0], 1.0);
+//! let hit = outcome.hit.unwrap();
+//! assert_eq!(hit.t, 4.5);
+//! assert_eq!(hit.normal, [0.0, 0.0, -1.0]);
+//! assert!(outcome.margin > 0.01); // far from any boundary
+//! // Compare your routine's t with hit.t here, whenever outcome.margin exceeds your band.
+//! ```
+//!
+//! Conventions match the kernels': closed intervals, any direction length, normals not flipped,
+//! `front_face` when `normal · direction < 0`. Invalid input (a non-finite value, a zero
+//! direction, a radius that is not positive, a zero plane normal) is a miss with margin `+∞`:
+//! every kernel must miss too. A degenerate triangle or a ray exactly parallel to a plane or
+//! triangle is a miss with margin `0`, since rounding in the kernel's type may make it a hit.
+//! The oracle is accurate while no intermediate overflows or underflows `f64` (coordinates
+//! between about `1e-70` and `1e70` in magnitude).
+
+mod dd;
+
+use dd::Dd;
+use std::vec::Vec;
+
+/// A ray and the interval of `t` it accepts.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Query {
+    /// Ray origin.
+    pub origin: [f64; 3],
+    /// Ray direction, any non-zero length.
+    pub direction: [f64; 3],
+    /// Smallest accepted `t` (inclusive).
+    pub t_min: f64,
+    /// Largest accepted `t` (inclusive).
+    pub t_max: f64,
+}
+
+/// The oracle's answer to one query.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Outcome {
+    /// The closest hit in the interval, rounded to `f64`.
+    pub hit: Option<RefHit>,
+    /// Relative distance to the nearest hit/miss boundary; `0` on a boundary, `+∞` for input
+    /// every routine must miss.
+    pub margin: f64,
+}
+
+/// A hit as the oracle reports it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RefHit {
+    /// Ray parameter.
+    pub t: f64,
+    /// `origin + t·direction`.
+    pub point: [f64; 3],
+    /// Unit geometric normal (outward, plane coefficients' side, counter-clockwise side).
+    pub normal: [f64; 3],
+    /// `normal · direction < 0`.
+    pub front_face: bool,
+    /// Triangle vertex weights `[w0, w1, w2]`; `None` for other shapes.
+    pub barycentric: Option<[f64; 3]>,
+}
+
+type V = [Dd; 3];
+
+fn v(a: [f64; 3]) -> V {
+    a.map(Dd::from)
+}
+
+fn sub(a: V, b: V) -> V {
+    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
+}
+
+fn add(a: V, b: V) -> V {
+    [a[0] + b[0], a[1] + b[1], a[2] + b[2]]
+}
+
+fn scale(a: V, s: Dd) -> V {
+    a.map(|x| x * s)
+}
+
+fn dot(a: V, b: V) -> Dd {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+
+fn cross(a: V, b: V) -> V {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
+
+fn norm(a: V) -> Dd {
+    dot(a, a).sqrt()
+}
+
+fn out(a: V) -> [f64; 3] {
+    a.map(Dd::to_f64)
+}
+
+fn finite(values: &[[f64; 3]], scalars: &[f64]) -> bool {
+    values
+        .iter()
+        .flatten()
+        .chain(scalars)
+        .all(|x| x.is_finite())
+}
+
+/// `min(|t − end|)·speed / length` over the finite interval ends: how close a root at `t`
+/// is to entering or leaving the interval.
+fn end_margin(q: &Query, roots: &[Dd], speed: Dd, length: Dd) -> f64 {
+    let mut m = f64::INFINITY;
+    for &t in roots {
+        for end in [q.t_min, q.t_max] {
+            if end.is_finite() {
+                m = m.min(((t - Dd::from(end)).abs() * speed / length).to_f64());
+            }
+        }
+    }
+    m
+}
+
+/// `t_min ≤ t ≤ t_max`. Infinite ends are compared in `f64`: double-double sums with an
+/// infinity are `NaN`.
+fn in_interval(q: &Query, t: Dd) -> bool {
+    let above_min = q.t_min == f64::NEG_INFINITY || Dd::from(q.t_min) <= t;
+    let below_max = q.t_max == f64::INFINITY || t <= Dd::from(q.t_max);
+    above_min && below_max
+}
+
+const INVALID: Outcome = Outcome {
+    hit: None,
+    margin: f64::INFINITY,
+};
+
+/// The first hit of `query` on the sphere with `center` and `radius`.
+///
+/// Solves `a t² + b t + c = 0`, `a = D·D`, `b = 2(O − C)·D`, `c = |O − C|² − r²`, with
+/// `t = (−b ± √(b² − 4ac)) / 2a`. Margin: the ray's perpendicular distance from the centre
+/// against `r`, and each root against the interval ends, relative to `|O − C| + r`.
+pub fn ray_sphere(query: &Query, center: [f64; 3], radius: f64) -> Outcome {
+    if !finite(&[query.origin, query.direction, center], &[radius]) || !(radius > 0.0) {
+        return INVALID;
+    }
+    let d = v(query.direction);
+    let a = dot(d, d);
+    if a.is_zero() {
+        return INVALID;
+    }
+    let r = Dd::from(radius);
+    let f = sub(v(query.origin), v(center));
+    let b = Dd::from(2.0) * dot(f, d);
+    let c = dot(f, f) - r * r;
+    let length = norm(f) + r;
+    let half_b = dot(f, d);
+    let perpendicular = (dot(f, f) - half_b * half_b / a).sqrt();
+    let silhouette = ((perpendicular - r).abs() / length).to_f64();
+
+    let disc = b * b - Dd::from(4.0) * a * c;
+    if disc < Dd::ZERO {
+        return Outcome {
+            hit: None,
+            margin: silhouette,
+        };
+    }
+    let root = disc.sqrt();
+    let two_a = Dd::from(2.0) * a;
+    let near = (-b - root) / two_a;
+    let far = (-b + root) / two_a;
+    let margin = silhouette.min(end_margin(query, &[near, far], a.sqrt(), length));
+    let pick = if in_interval(query, near) {
+        Some((near, true))
+    } else if in_interval(query, far) {
+        Some((far, false))
+    } else {
+        None
+    };
+    let hit = pick.map(|(t, front_face)| {
+        let radial = add(f, scale(d, t));
+        RefHit {
+            t: t.to_f64(),
+            point: out(add(v(query.origin), scale(d, t))),
+            normal: out(scale(radial, Dd::ONE / norm(radial))),
+            front_face,
+            barycentric: None,
+        }
+    });
+    Outcome { hit, margin }
+}
+
+/// The hit of `query` on the plane `normal · X + offset = 0`.
+///
+/// `t = −(n·O + d) / (n·D)`. Margin: the cosine between ray and plane (zero when parallel), and
+/// the root against the interval ends relative to `|O| + |d|/|n| + |tD|`, scaled by that cosine.
+pub fn ray_plane(query: &Query, normal: [f64; 3], offset: f64) -> Outcome {
+    if !finite(&[query.origin, query.direction, normal], &[offset]) {
+        return INVALID;
+    }
+    let n = v(normal);
+    let d = v(query.direction);
+    let (n_len, d_len) = (norm(n), norm(d));
+    if n_len.is_zero() || d_len.is_zero() {
+        return INVALID;
+    }
+    let o = v(query.origin);
+    let denom = dot(n, d);
+    if denom.is_zero() {
+        return Outcome {
+            hit: None,
+            margin: 0.0,
+        };
+    }
+    let t = -(dot(n, o) + Dd::from(offset)) / denom;
+    let cos = denom.abs() / (n_len * d_len);
+    let length = norm(o) + Dd::from(offset).abs() / n_len + t.abs() * d_len;
+    let margin = cos
+        .to_f64()
+        .min(end_margin(query, &[t], d_len * cos, length));
+    let hit = in_interval(query, t).then(|| RefHit {
+        t: t.to_f64(),
+        point: out(add(o, scale(d, t))),
+        normal: out(scale(n, Dd::ONE / n_len)),
+        front_face: denom < Dd::ZERO,
+        barycentric: None,
+    });
+    Outcome { hit, margin }
+}
+
+/// Solves the 3×3 system `columns · x = rhs` by Gaussian elimination with partial pivoting;
+/// `None` if it is singular.
+fn solve3(columns: [V; 3], rhs: V) -> Option<V> {
+    let mut m: Vec<[Dd; 4]> = (0..3)
+        .map(|row| [columns[0][row], columns[1][row], columns[2][row], rhs[row]])
+        .collect();
+    for col in 0..3 {
+        let pivot = (col..3)
+            .max_by(|&i, &j| m[i][col].abs().partial_cmp(&m[j][col].abs()).unwrap())
+            .unwrap();
+        m.swap(col, pivot);
+        if m[col][col].is_zero() {
+            return None;
+        }
+        for row in col + 1..3 {
+            let factor = m[row][col] / m[col][col];
+            for k in col..4 {
+                let delta = factor * m[col][k];
+                m[row][k] = m[row][k] - delta;
+            }
+        }
+    }
+    let mut x = [Dd::ZERO; 3];
+    for row in (0..3).rev() {
+        let mut acc = m[row][3];
+        for k in row + 1..3 {
+            acc = acc - m[row][k] * x[k];
+        }
+        x[row] = acc / m[row][row];
+    }
+    Some(x)
+}
+
+/// The hit of `query` on the triangle `vertices`, optionally culling its back face.
+///
+/// Solves the lecture's system `[v1 − v0, v2 − v0, −D]·(α, β, t) = O − v0` and accepts
+/// `α, β ≥ 0`, `α + β ≤ 1`, `t` in the interval. Margin: the distance of the plane hit from the
+/// triangle's boundary (inside: the nearest edge; outside: the farthest edge line it is beyond),
+/// and the root against the interval ends, both relative to `|O − v0| + |v1 − v0| + |v2 − v0|`
+/// and scaled by the cosine between ray and plane; with culling, also that cosine itself.
+pub fn ray_triangle(query: &Query, vertices: [[f64; 3]; 3], cull_back: bool) -> Outcome {
+    let [a, b, c] = vertices;
+    if !finite(&[query.origin, query.direction, a, b, c], &[]) {
+        return INVALID;
+    }
+    let d = v(query.direction);
+    let d_len = norm(d);
+    if d_len.is_zero() {
+        return INVALID;
+    }
+    let on_boundary = Outcome {
+        hit: None,
+        margin: 0.0,
+    };
+    let (v0, v1, v2) = (v(a), v(b), v(c));
+    let (e1, e2) = (sub(v1, v0), sub(v2, v0));
+    let s = sub(v(query.origin), v0);
+    let n = cross(e1, e2);
+    let n_len = norm(n);
+    let denom = dot(n, d);
+    if n_len.is_zero() || denom.is_zero() {
+        return on_boundary;
+    }
+    let Some([alpha, beta, t]) = solve3([e1, e2, d.map(|x| -x)], s) else {
+        return on_boundary;
+    };
+    let weights = [Dd::ONE - alpha - beta, alpha, beta];
+    let heights = [
+        n_len / norm(sub(v2, v1)),
+        n_len / norm(e2),
+        n_len / norm(e1),
+    ];
+    let inside = weights.iter().all(|&w| w >= Dd::ZERO);
+    let distances = weights
+        .iter()
+        .zip(heights)
+        .map(|(&w, h)| (w * h).abs().to_f64());
+    let edge = if inside {
+        distances.fold(f64::INFINITY, f64::min)
+    } else {
+        distances
+            .zip(weights)
+            .filter(|&(_, w)| w < Dd::ZERO)
+            .fold(0.0, |m: f64, (x, _)| m.max(x))
+    };
+    let cos = denom.abs() / (n_len * d_len);
+    let length = norm(s) + norm(e1) + norm(e2);
+    let mut margin =
+        (edge * (cos / length).to_f64()).min(end_margin(query, &[t], d_len * cos, length));
+    if cull_back {
+        margin = margin.min(cos.to_f64());
+    }
+    let culled = cull_back && denom > Dd::ZERO;
+    let hit = (inside && !culled && in_interval(query, t)).then(|| RefHit {
+        t: t.to_f64(),
+        point: out(add(v(query.origin), scale(d, t))),
+        normal: out(scale(n, Dd::ONE / n_len)),
+        front_face: denom < Dd::ZERO,
+        barycentric: Some(weights.map(Dd::to_f64)),
+    });
+    Outcome { hit, margin }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn query(origin: [f64; 3], direction: [f64; 3]) -> Query {
+        Query {
+            origin,
+            direction,
+            t_min: 0.0,
+            t_max: f64::INFINITY,
+        }
+    }
+
+    #[test]
+    fn sphere_roots_and_faces() {
+        let q = query([0.0, 0.0, -5.0], [0.0, 0.0, 0.5]);
+        let hit = ray_sphere(&q, [0.0; 3], 1.0).hit.unwrap();
+        assert_eq!((hit.t, hit.front_face), (8.0, true));
+        let inside = query([0.0; 3], [0.0, 2.0, 0.0]);
+        let hit = ray_sphere(&inside, [0.0; 3], 1.0).hit.unwrap();
+        assert_eq!(
+            (hit.t, hit.front_face, hit.normal),
+            (0.5, false, [0.0, 1.0, 0.0])
+        );
+        let tangent = ray_sphere(&query([1.0, 0.0, -5.0], [0.0, 0.0, 1.0]), [0.0; 3], 1.0);
+        assert_eq!(tangent.margin, 0.0);
+        assert_eq!(tangent.hit.unwrap().t, 5.0);
+        let miss = ray_sphere(&query([2.0, 0.0, -5.0], [0.0, 0.0, 1.0]), [0.0; 3], 1.0);
+        assert!(miss.hit.is_none() && (miss.margin - 1.0 / (29f64.sqrt() + 1.0)).abs() < 1e-15);
+    }
+
+    #[test]
+    fn plane_and_parallel() {
+        let q = query([0.0, 3.0, 0.0], [1.0, -1.0, 0.0]);
+        let hit = ray_plane(&q, [0.0, 2.0, 0.0], 2.0).hit.unwrap();
+        assert_eq!(
+            (hit.t, hit.point, hit.front_face),
+            (4.0, [4.0, -1.0, 0.0], true)
+        );
+        let level = ray_plane(&query([0.0; 3], [1.0, 0.0, 0.0]), [0.0, 1.0, 0.0], 1.0);
+        assert_eq!((level.hit, level.margin), (None, 0.0));
+        let zero = ray_plane(&q, [0.0; 3], 1.0);
+        assert_eq!(zero, INVALID);
+    }
+
+    #[test]
+    fn triangle_weights_and_margins() {
+        let tri = [[0.0, 0.0, 0.0], [4.0, 0.0, 0.0], [0.0, 4.0, 0.0]];
+        let q = query([1.0, 1.0, 2.0], [0.0, 0.0, -1.0]);
+        let outcome = ray_triangle(&q, tri, false);
+        let hit = outcome.hit.unwrap();
+        assert_eq!(hit.t, 2.0);
+        assert_eq!(hit.barycentric, Some([0.5, 0.25, 0.25]));
+        // Nearest edges are 1 away; scale |s| + |e1| + |e2| = √6 + 8.
+        assert!(
+            (outcome.margin - 1.0 / (6f64.sqrt() + 8.0)).abs() < 1e-15,
+            "{}",
+            outcome.margin
+        );
+        assert!(ray_triangle(&q, tri, true).hit.is_some());
+        let up = query([1.0, 1.0, -2.0], [0.0, 0.0, 1.0]);
+        assert!(ray_triangle(&up, tri, true).hit.is_none());
+        assert!(!ray_triangle(&up, tri, false).hit.unwrap().front_face);
+        let degenerate = [[0.0; 3], [1.0, 1.0, 0.0], [2.0, 2.0, 0.0]];
+        assert_eq!(ray_triangle(&q, degenerate, false).margin, 0.0);
+        assert_eq!(
+            ray_triangle(&query([f64::NAN; 3], [0.0, 0.0, 1.0]), tri, false),
+            INVALID
+        );
+    }
+}

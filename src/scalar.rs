@@ -1,0 +1,178 @@
+//! The numeric types the kernels run on.
+//!
+//! Every kernel is written once, generic over [`Scalar`], and runs in `f32` and `f64` (and,
+//! later, fixed point).
+//!
+//! # Design: a narrow type for data, a wide type for decisions
+//!
+//! A kernel takes its inputs in the *narrow* type `S` (vertices, centres, rays), forms the few
+//! differences it needs there (`v1 - v0`, `origin - center`), then converts them to
+//! [`Scalar::Wide`] and does every product, sum and comparison that decides hit or miss in the
+//! wide type. It comes back to `S` ([`Scalar::narrow`]) only for the values it reports: `t`, the
+//! point, the normal, the barycentric weights.
+//!
+//! For `f32` and `f64`, `Wide` is the type itself: `widen` and `narrow` are the identity and the
+//! generated code is exactly the plain float code. The split exists for types whose products do
+//! not fit in the type: a Q16.16 value times another is a Q32.32 value, and a triple product
+//! (a triangle determinant) needs 96 bits. Such a type sets `Wide` to a format that holds a
+//! product of three narrow values exactly (for Q16.16, a Q64.64 in an `i128`), so that its
+//! hit/miss decisions are exact and its range limits come from the narrow inputs alone, which a
+//! constructor can check. Division, the one operation that is neither exact nor cheap, happens
+//! in the wide type once, on a hit, and narrows its result.
+//!
+//! The alternative, a trait of fused kernel primitives (`dot3`, `cross`, ...), was rejected: it
+//! would put the algorithms' arithmetic into every numeric type instead of into one file per
+//! algorithm.
+
+use core::fmt::Debug;
+use core::ops::{Add, Div, Mul, Neg, Sub};
+
+/// Ring-and-order operations shared by the narrow and the wide type of a [`Scalar`].
+///
+/// `f32` and `f64` implement it when the `libm` feature (on by default) provides their square
+/// roots.
+pub trait Arithmetic:
+    Copy
+    + PartialOrd
+    + Debug
+    + Add<Output = Self>
+    + Sub<Output = Self>
+    + Mul<Output = Self>
+    + Div<Output = Self>
+    + Neg<Output = Self>
+{
+    /// Additive identity.
+    const ZERO: Self;
+    /// Multiplicative identity.
+    const ONE: Self;
+    /// The largest value: `+∞` for floats, the largest representable value otherwise.
+    const INFINITY: Self;
+    /// The smallest positive value at full precision: the smallest normal value for floats, one
+    /// unit in the last place for fixed point. A product below it has lost its precision, so the
+    /// kernels treat such a determinant or squared length as zero.
+    const MIN_POSITIVE: Self;
+
+    /// Square root; `NaN` (or an unspecified value for types without `NaN`) for negative input.
+    fn sqrt(self) -> Self;
+
+    /// `false` for `NaN` and the infinities; always `true` for types without them.
+    fn is_finite(self) -> bool;
+
+    /// Absolute value. `NaN` stays `NaN`.
+    #[inline]
+    fn abs(self) -> Self {
+        if self < Self::ZERO { -self } else { self }
+    }
+
+    /// The smaller of two values; if either is `NaN`, the other one.
+    #[inline]
+    fn min(self, other: Self) -> Self {
+        if other < self || self != self {
+            other
+        } else {
+            self
+        }
+    }
+
+    /// The larger of two values; if either is `NaN`, the other one.
+    #[inline]
+    fn max(self, other: Self) -> Self {
+        if other > self || self != self {
+            other
+        } else {
+            self
+        }
+    }
+}
+
+/// A numeric type the kernels accept: the narrow type of points, directions and results.
+///
+/// See the [module documentation](self) for why it carries a second, wide type.
+///
+/// ```
+/// use isect::{Arithmetic, Scalar};
+///
+/// // For floats the wide type is the type itself.
+/// let w: f32 = 1.5f32.widen();
+/// assert_eq!(f32::narrow(w * w), 2.25);
+/// assert_eq!(<f32 as Arithmetic>::sqrt(2.25), 1.5);
+/// ```
+pub trait Scalar: Arithmetic {
+    /// The type in which products, their sums and hit/miss comparisons are computed.
+    type Wide: Arithmetic;
+
+    /// Converts exactly to the wide type.
+    fn widen(self) -> Self::Wide;
+
+    /// Converts back from the wide type, rounding to nearest.
+    fn narrow(wide: Self::Wide) -> Self;
+}
+
+macro_rules! impl_float {
+    ($t:ty, $sqrt:path) => {
+        impl Arithmetic for $t {
+            const ZERO: Self = 0.0;
+            const ONE: Self = 1.0;
+            const INFINITY: Self = <$t>::INFINITY;
+            const MIN_POSITIVE: Self = <$t>::MIN_POSITIVE;
+
+            #[inline]
+            fn sqrt(self) -> Self {
+                $sqrt(self)
+            }
+
+            #[inline]
+            fn is_finite(self) -> bool {
+                <$t>::is_finite(self)
+            }
+        }
+
+        impl Scalar for $t {
+            type Wide = $t;
+
+            #[inline]
+            fn widen(self) -> Self {
+                self
+            }
+
+            #[inline]
+            fn narrow(wide: Self) -> Self {
+                wide
+            }
+        }
+    };
+}
+
+#[cfg(feature = "libm")]
+impl_float!(f32, libm::sqrtf);
+#[cfg(feature = "libm")]
+impl_float!(f64, libm::sqrt);
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn min_max_prefer_the_number_over_nan() {
+        assert_eq!(Arithmetic::min(f32::NAN, 1.0), 1.0);
+        assert_eq!(Arithmetic::min(1.0, f32::NAN), 1.0);
+        assert_eq!(Arithmetic::max(f32::NAN, -1.0), -1.0);
+        assert_eq!(Arithmetic::max(-1.0, f32::NAN), -1.0);
+        assert_eq!(Arithmetic::min(-2.0f64, 3.0), -2.0);
+        assert_eq!(Arithmetic::max(-2.0f64, 3.0), 3.0);
+    }
+
+    #[test]
+    fn abs_keeps_nan_and_clears_sign() {
+        assert!(Arithmetic::abs(f32::NAN).is_nan());
+        assert_eq!(Arithmetic::abs(-0.5f32), 0.5);
+        assert_eq!(Arithmetic::abs(f64::NEG_INFINITY), f64::INFINITY);
+    }
+
+    #[test]
+    fn sqrt_is_correctly_rounded() {
+        assert_eq!(<f32 as Arithmetic>::sqrt(2.0), core::f32::consts::SQRT_2);
+        assert_eq!(<f64 as Arithmetic>::sqrt(2.0), core::f64::consts::SQRT_2);
+        assert!(<f32 as Arithmetic>::sqrt(-1.0).is_nan());
+    }
+}

@@ -1,0 +1,31 @@
+//! The queries every shape answers.
+
+use crate::hit::Hit;
+use crate::interval::Interval;
+use crate::ray::Ray;
+use crate::scalar::Scalar;
+
+/// A surface a ray can hit.
+///
+/// The two queries agree exactly: `any_hit(r, i) == closest_hit(r, i).is_some()` for every
+/// input, including invalid ones, which both report as a miss. Neither panics or allocates.
+///
+/// ```
+/// use isect::{Interval, Ray, Shape, Sphere, Vec3};
+///
+/// let sphere = Sphere::new(Vec3::new(0.0f32, 0.0, -5.0), 1.0);
+/// let ray = Ray::new(Vec3::ZERO, Vec3::new(0.0, 0.0, -1.0));
+/// let hit = sphere.closest_hit(&ray, Interval::FORWARD).unwrap();
+/// assert_eq!(hit.t, 4.0);
+/// assert!(sphere.any_hit(&ray, Interval::new(0.0, 4.0)));
+/// assert!(!sphere.any_hit(&ray, Interval::new(0.0, 3.9)));
+/// ```
+pub trait Shape<S: Scalar> {
+    /// The hit with the smallest `t` in `interval`, with its point and normal.
+    fn closest_hit(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<Hit<S>>;
+
+    /// Whether any hit lies in `interval`: the occlusion test for shadow rays. It skips the
+    /// normal (a square root and a division) and the barycentric weights; like `closest_hit`,
+    /// it pays for no division or square root on a path that the kernel can reject without.
+    fn any_hit(&self, ray: &Ray<S>, interval: Interval<S>) -> bool;
+}

@@ -1,0 +1,175 @@
+//! Ray–sphere intersection.
+//!
+//! # Method
+//!
+//! Substituting `R(t) = O + tD` into `|X − C|² = r²` gives `a t² + 2b t + c = 0` with
+//! `f = O − C`, `a = D·D`, `b = f·D` and `c = f·f − r²`. The lecture this crate grew from writes
+//! the quadratic with `a = 1` (it assumes `|D| = 1`) and its discriminant as
+//! `4[(A−C)·D]² − 4(A−C)² + r²`, with the sign of `r²` and the factor 4 on it slipped; the
+//! correct quarter-discriminant is `b² − ac`.
+//!
+//! `b² − ac` cancels badly when the sphere is small next to its distance. This kernel uses
+//! Lagrange's identity, `b² − ac = a r² − |f × D|²`: the discriminant from the ray's
+//! perpendicular distance to the centre, as Haines, Günther and Akenine-Möller recommend
+//! ("Precision Improvements for Ray/Sphere Intersection", *Ray Tracing Gems*, 2019, ch. 7), here
+//! in a form that needs no division. The roots come from `q = −(b + sign(b)·√Δ)` as `c/q` and
+//! `q/a` (Press et al., *Numerical Recipes*, §5.6), which never subtracts nearly equal values;
+//! when `b = 0` the sign is taken as positive, and `q = 0` (a tangent ray starting on the
+//! sphere) gives the double root `t = 0`.
+//!
+//! # Exit order
+//!
+//! 1. Radius not positive (or `NaN`): miss.
+//! 2. Origin outside (`c > 0`) moving away (`b > 0`) with `interval.min ≥ 0`: both roots are
+//!    negative, miss. No square root, no division.
+//! 3. `a·r²` below [`MIN_POSITIVE`](crate::Arithmetic::MIN_POSITIVE) (zero or vanishing
+//!    direction, underflow), `Δ < 0` (the ray passes the sphere), or `Δ` or `c` not finite
+//!    (overflow, `NaN`): miss. No square root, no division.
+//! 4. One square root and two divisions give the roots. The near root, if in the interval, is
+//!    a front-face hit; otherwise the far root, if in the interval, is a back-face hit (the
+//!    ray leaves the sphere, e.g. from an origin inside it); otherwise a miss.
+//! 5. `closest_hit` only: the normal, `P − C` normalised (a second square root).
+//!
+//! # Error bound
+//!
+//! Measured against [`reference::ray_sphere`](crate::reference) by the differential tests over
+//! 500,000 cases per type; see [`ERROR_BOUND_F32`] and [`ERROR_BOUND_F64`].
+
+use crate::bound::ErrorBound;
+use crate::hit::Hit;
+use crate::interval::Interval;
+use crate::ray::Ray;
+use crate::scalar::{Arithmetic, Scalar};
+use crate::shape::Shape;
+use crate::vec3::Vec3;
+
+/// A sphere given by its centre and radius.
+///
+/// A sphere whose radius is not positive (zero, negative, `NaN`) is never hit.
+///
+/// ```
+/// use isect::{Interval, Ray, Shape, Sphere, Vec3};
+///
+/// static BALL: Sphere<f32> = Sphere::new(Vec3::new(0.0, 0.0, 0.0), 2.0);
+///
+/// // A direction of length 2: t is in units of it.
+/// let ray = Ray::new(Vec3::new(-10.0, 0.0, 0.0), Vec3::new(2.0, 0.0, 0.0));
+/// let hit = BALL.closest_hit(&ray, Interval::FORWARD).unwrap();
+/// assert_eq!(hit.t, 4.0);
+/// assert_eq!(hit.normal, Vec3::new(-1.0, 0.0, 0.0));
+/// assert!(hit.front_face);
+///
+/// // From inside, the ray hits the far side from behind.
+/// let inside = Ray::new(Vec3::ZERO, Vec3::new(0.0, 1.0, 0.0));
+/// let exit = BALL.closest_hit(&inside, Interval::FORWARD).unwrap();
+/// assert_eq!((exit.t, exit.front_face), (2.0, false));
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Sphere<S> {
+    /// Centre.
+    pub center: Vec3<S>,
+    /// Radius.
+    pub radius: S,
+}
+
+impl<S> Sphere<S> {
+    /// A sphere from its centre and radius.
+    #[inline]
+    pub const fn new(center: Vec3<S>, radius: S) -> Self {
+        Self { center, radius }
+    }
+}
+
+/// Measured error of the `f32` kernel, with the band it holds outside of.
+pub const ERROR_BOUND_F32: ErrorBound = ErrorBound {
+    band: 1.0 / 65536.0,
+    t: 3.0e-5,
+    normal: 1.0e-3,
+};
+
+/// Measured error of the `f64` kernel, with the band it holds outside of.
+pub const ERROR_BOUND_F64: ErrorBound = ErrorBound {
+    band: 1.0e-12,
+    t: 1.0e-10,
+    normal: 1.0e-10,
+};
+
+/// The accepted root: everything `any_hit` needs, and what `closest_hit` builds on.
+struct Root<S: Scalar> {
+    t: S,
+    point: Vec3<S>,
+    front_face: bool,
+    /// `O − C + tD`, the unnormalised outward normal.
+    radial: Vec3<S>,
+}
+
+impl<S: Scalar> Sphere<S> {
+    #[inline]
+    fn solve(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<Root<S>> {
+        let r = self.radius;
+        if !(r > S::ZERO) {
+            return None;
+        }
+        let zero = S::Wide::ZERO;
+        let f = (ray.origin - self.center).widen();
+        let d = ray.direction.widen();
+        let r = r.widen();
+        let r2 = r * r;
+        let b = f.dot(d);
+        let c = f.length_squared() - r2;
+        if c > zero && b > zero && interval.min >= S::ZERO {
+            return None;
+        }
+        let a = d.length_squared();
+        let ar2 = a * r2;
+        if !(ar2 >= S::Wide::MIN_POSITIVE) {
+            return None;
+        }
+        let perpendicular = f.cross(d);
+        let disc = ar2 - perpendicular.length_squared();
+        if !(disc >= zero && disc.is_finite() && c.is_finite()) {
+            return None;
+        }
+        let root = disc.sqrt();
+        let q = if b >= zero { -(b + root) } else { root - b };
+        let t_q = q / a;
+        let t_c = if q == zero { t_q } else { c / q };
+        let (near, far) = if t_c <= t_q { (t_c, t_q) } else { (t_q, t_c) };
+
+        let accept = |t: S::Wide, front_face: bool| {
+            let t = S::narrow(t);
+            let point = ray.at(t);
+            // Finite, since `c` is: |f| and so |tD| are bounded.
+            let radial = Vec3::narrow(f + d * t.widen());
+            let ok = interval.contains(t) && t.is_finite() && point.is_finite();
+            // A zero radial vector needs a sphere below the rounding of its own distance.
+            (ok && radial != Vec3::ZERO).then_some(Root {
+                t,
+                point,
+                front_face,
+                radial,
+            })
+        };
+        accept(near, true).or_else(|| accept(far, false))
+    }
+}
+
+impl<S: Scalar> Shape<S> for Sphere<S> {
+    #[inline]
+    fn closest_hit(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<Hit<S>> {
+        let root = self.solve(ray, interval)?;
+        Some(Hit {
+            t: root.t,
+            point: root.point,
+            // Normalised, not divided by r: unit length even where rounding moved the point.
+            normal: root.radial.try_normalize()?,
+            front_face: root.front_face,
+            barycentric: None,
+        })
+    }
+
+    #[inline]
+    fn any_hit(&self, ray: &Ray<S>, interval: Interval<S>) -> bool {
+        self.solve(ray, interval).is_some()
+    }
+}

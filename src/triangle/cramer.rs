@@ -1,0 +1,94 @@
+//! The lecture's barycentric solve by Cramer's rule, in its early-exit order.
+//!
+//! # Method
+//!
+//! Setting the ray `O + tD` equal to the triangle `v0 + α(v1 − v0) + β(v2 − v0)` gives the
+//! 3×3 system `[e1 e2 −D]·(α, β, t) = s` with `e1 = v1 − v0`, `e2 = v2 − v0`, `s = O − v0`.
+//! Cramer's rule solves it with scalar triple products (the lecture's "3 equations with 3
+//! unknowns"); see e.g. Shirley and Marschner, *Fundamentals of Computer Graphics*, 3rd ed.,
+//! §4.4.2. With `n = e1 × e2`: `det = −n·D`, `t = n·s / det`, `α = s·(D × e2) / det`,
+//! `β = D·(s × e1) / det`.
+//!
+//! The lecture's order computes `t` first, then `α`, then `β`, rejecting after each, so a ray
+//! whose plane hit is outside the interval costs only `n`, `det` and `t`. The lecture's tests
+//! `0 ≤ α ≤ 1` and `0 ≤ β ≤ 1 − α` become `0 ≤ α_num ≤ det` and `0 ≤ β_num ≤ det − α_num`,
+//! with the determinant's sign folded in, so no division happens before a hit. The normal `n`
+//! it needs first is the one the hit reports, so it is not computed twice.
+//!
+//! # Exit order
+//!
+//! 1. `det = −n·D`: back face under [`Culling::Back`](super::Culling::Back), or `|det|` below
+//!    `MIN_POSITIVE` (parallel ray, degenerate triangle, `NaN`): miss.
+//! 2. `t` outside `[det·t_min, det·t_max]`: miss.
+//! 3. `α` outside `[0, det]`: miss.
+//! 4. `β < 0` or `α + β > det`: miss.
+//! 5. Shared acceptance: zero-area or non-finite triangle, `t` rounded out of the interval, or a
+//!    non-finite point: miss. One division.
+//!
+//! Cost of a hit: 30 multiplications, one division; a miss on the interval costs 12.
+//!
+//! # Error bound
+//!
+//! Measured against [`reference::ray_triangle`](crate::reference) by the differential tests;
+//! see [`ERROR_BOUND_F32`] and [`ERROR_BOUND_F64`].
+
+use super::Triangle;
+use super::sealed::{Candidate, Numerators, Solve, accept, orient};
+use crate::bound::ErrorBound;
+use crate::interval::Interval;
+use crate::ray::Ray;
+use crate::scalar::{Arithmetic, Scalar};
+
+/// The lecture's Cramer solve: `t`, then `α`, then `β`, each rejected as soon as it is known.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Cramer;
+
+/// Measured error of the `f32` test, with the band it holds outside of.
+pub const ERROR_BOUND_F32: ErrorBound = ErrorBound {
+    band: 1.0 / 65536.0,
+    t: 3.0e-5,
+    normal: 1.0e-3,
+};
+
+/// Measured error of the `f64` test, with the band it holds outside of.
+pub const ERROR_BOUND_F64: ErrorBound = ErrorBound {
+    band: 1.0e-12,
+    t: 1.0e-10,
+    normal: 1.0e-10,
+};
+
+impl Solve for Cramer {
+    #[inline]
+    fn solve<S: Scalar>(
+        tri: &Triangle<S>,
+        ray: &Ray<S>,
+        interval: Interval<S>,
+    ) -> Option<Candidate<S>> {
+        let zero = S::Wide::ZERO;
+        let e1 = (tri.v1 - tri.v0).widen();
+        let e2 = (tri.v2 - tri.v0).widen();
+        let d = ray.direction.widen();
+        let n = e1.cross(e2);
+        let (det, sign, front_face) = orient(-n.dot(d), tri.culling)?;
+        let s = (ray.origin - tri.v0).widen();
+        let t = n.dot(s) * sign;
+        if !(t >= det * interval.min.widen() && t <= det * interval.max.widen()) {
+            return None;
+        }
+        let alpha = s.dot(d.cross(e2)) * sign;
+        if !(alpha >= zero && alpha <= det) {
+            return None;
+        }
+        let beta = d.dot(s.cross(e1)) * sign;
+        if !(beta >= zero && alpha + beta <= det) {
+            return None;
+        }
+        let numerators = Numerators {
+            det,
+            t,
+            u: alpha,
+            v: beta,
+        };
+        accept(ray, interval, front_face, numerators, n)
+    }
+}

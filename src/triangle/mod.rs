@@ -1,0 +1,400 @@
+//! Ray–triangle intersection: one triangle type, several tests.
+//!
+//! Every test ([`MollerTrumbore`], [`Cramer`]) answers the same question with the same
+//! conventions, so they can be swapped freely:
+//!
+//! - **Winding.** The front face is the one from which `v0, v1, v2` run counter-clockwise; the
+//!   geometric normal is `(v1 − v0) × (v2 − v0)`, normalised.
+//! - **Culling.** With [`Culling::Back`], a ray that reaches the back face misses.
+//! - **Edges.** A hit exactly on an edge or a vertex counts (the barycentric tests are `≥ 0`).
+//! - **Degenerate triangles.** A triangle whose edge cross product is zero (collinear or
+//!   coincident vertices) or not finite is never hit, whatever a test's determinant rounds to.
+//! - **No absolute epsilon.** Each test compares its numerators against its determinant, so a
+//!   triangle of size `1e-20` is hit like one of size `1`. A determinant below
+//!   [`MIN_POSITIVE`](crate::Arithmetic::MIN_POSITIVE), where a float has lost its precision, is
+//!   a miss: a ray parallel to the triangle, or a scene near the type's underflow limit.
+//! - **Division on hits only.** The tests reject on numerators compared with `det·t_min`,
+//!   `det·t_max` and `det`; the one division (`1/det`) is paid only by a hit.
+//!
+//! [`Triangle`] implements [`Shape`] with [`DefaultTest`]; `closest_hit_with` and
+//! `any_hit_with` pick a test by type.
+
+pub mod cramer;
+pub mod moller_trumbore;
+
+pub use cramer::Cramer;
+pub use moller_trumbore::MollerTrumbore;
+
+use crate::hit::Hit;
+use crate::interval::Interval;
+use crate::ray::Ray;
+use crate::scalar::{Arithmetic, Scalar};
+use crate::shape::Shape;
+use crate::vec3::Vec3;
+
+/// The test [`Triangle`]'s [`Shape`] implementation uses.
+pub type DefaultTest = MollerTrumbore;
+
+/// Which faces of a triangle a ray can hit.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Culling {
+    /// Both faces are hit.
+    #[default]
+    Off,
+    /// Rays reaching the back face (`normal · direction ≥ 0`) miss.
+    Back,
+}
+
+/// A triangle given by its three vertices.
+///
+/// ```
+/// use isect::triangle::{Cramer, Culling, Triangle};
+/// use isect::{Interval, Ray, Shape, Vec3};
+///
+/// static TRI: Triangle<f32> = Triangle::new(
+///     Vec3::new(0.0, 0.0, 0.0),
+///     Vec3::new(1.0, 0.0, 0.0),
+///     Vec3::new(0.0, 1.0, 0.0),
+/// );
+///
+/// let down = Ray::new(Vec3::new(0.25, 0.25, 1.0), Vec3::new(0.0, 0.0, -1.0));
+/// let hit = TRI.closest_hit(&down, Interval::FORWARD).unwrap();
+/// assert_eq!(hit.t, 1.0);
+/// assert_eq!(hit.barycentric, Some([0.5, 0.25, 0.25]));
+/// assert_eq!(hit.normal, Vec3::new(0.0, 0.0, 1.0));
+/// assert!(hit.front_face);
+///
+/// // The same query with the lecture's Cramer solve, and from behind with culling.
+/// assert_eq!(TRI.closest_hit_with::<Cramer>(&down, Interval::FORWARD), Some(hit));
+/// let up = Ray::new(Vec3::new(0.25, 0.25, -1.0), Vec3::new(0.0, 0.0, 1.0));
+/// assert!(TRI.any_hit(&up, Interval::FORWARD));
+/// assert!(!TRI.with_culling(Culling::Back).any_hit(&up, Interval::FORWARD));
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Triangle<S> {
+    /// First vertex; the barycentric weight `w0` belongs to it.
+    pub v0: Vec3<S>,
+    /// Second vertex.
+    pub v1: Vec3<S>,
+    /// Third vertex.
+    pub v2: Vec3<S>,
+    /// Which faces can be hit.
+    pub culling: Culling,
+}
+
+impl<S> Triangle<S> {
+    /// A triangle hit from both sides.
+    #[inline]
+    pub const fn new(v0: Vec3<S>, v1: Vec3<S>, v2: Vec3<S>) -> Self {
+        Self {
+            v0,
+            v1,
+            v2,
+            culling: Culling::Off,
+        }
+    }
+}
+
+impl<S: Copy> Triangle<S> {
+    /// The same triangle with another culling mode.
+    #[inline]
+    pub const fn with_culling(self, culling: Culling) -> Self {
+        Self { culling, ..self }
+    }
+}
+
+impl<S: Scalar> Triangle<S> {
+    /// The closest hit in `interval`, found with the test `M`.
+    #[inline]
+    pub fn closest_hit_with<M: TriangleTest>(
+        &self,
+        ray: &Ray<S>,
+        interval: Interval<S>,
+    ) -> Option<Hit<S>> {
+        M::solve(self, ray, interval)?.into_hit()
+    }
+
+    /// Whether any hit lies in `interval`, found with the test `M`.
+    #[inline]
+    pub fn any_hit_with<M: TriangleTest>(&self, ray: &Ray<S>, interval: Interval<S>) -> bool {
+        M::solve(self, ray, interval).is_some()
+    }
+}
+
+impl<S: Scalar> Shape<S> for Triangle<S> {
+    #[inline]
+    fn closest_hit(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<Hit<S>> {
+        self.closest_hit_with::<DefaultTest>(ray, interval)
+    }
+
+    #[inline]
+    fn any_hit(&self, ray: &Ray<S>, interval: Interval<S>) -> bool {
+        self.any_hit_with::<DefaultTest>(ray, interval)
+    }
+}
+
+/// A ray–triangle test: [`MollerTrumbore`] or [`Cramer`].
+///
+/// Sealed: the tests are the crate's, so each is covered by its differential tests.
+pub trait TriangleTest: sealed::Solve {}
+
+impl<M: sealed::Solve> TriangleTest for M {}
+
+pub(crate) mod sealed {
+    use super::*;
+
+    /// What a test computes before the shared acceptance step.
+    pub trait Solve {
+        fn solve<S: Scalar>(
+            tri: &Triangle<S>,
+            ray: &Ray<S>,
+            interval: Interval<S>,
+        ) -> Option<Candidate<S>>;
+    }
+
+    /// An accepted hit, before the work only `closest_hit` needs.
+    pub struct Candidate<S: Scalar> {
+        t: S,
+        point: Vec3<S>,
+        front_face: bool,
+        inv_det: S::Wide,
+        u: S::Wide,
+        v: S::Wide,
+        normal: Vec3<S::Wide>,
+    }
+
+    /// Numerators over a positive determinant, already within the edges and the interval.
+    pub struct Numerators<W> {
+        pub det: W,
+        pub t: W,
+        pub u: W,
+        pub v: W,
+    }
+
+    /// Folds the determinant's sign away: `(|det|, sign, front_face)`, to multiply each
+    /// numerator by `sign`. `None` for a back face under [`Culling::Back`] or a determinant
+    /// that has lost its precision (or is `NaN`).
+    #[inline]
+    pub fn orient<W: Arithmetic>(det: W, culling: Culling) -> Option<(W, W, bool)> {
+        let front_face = det > W::ZERO;
+        if culling == Culling::Back && !front_face {
+            return None;
+        }
+        let sign = if front_face { W::ONE } else { -W::ONE };
+        let det = det * sign;
+        (det >= W::MIN_POSITIVE).then_some((det, sign, front_face))
+    }
+
+    /// The checks every test shares once its numerators pass: the triangle is not degenerate,
+    /// `t` survives the division inside the interval, and the hit point is finite.
+    #[inline]
+    pub fn accept<S: Scalar>(
+        ray: &Ray<S>,
+        interval: Interval<S>,
+        front_face: bool,
+        n: Numerators<S::Wide>,
+        normal: Vec3<S::Wide>,
+    ) -> Option<Candidate<S>> {
+        if !(normal.is_finite() && normal != Vec3::ZERO) {
+            return None;
+        }
+        let inv_det = S::Wide::ONE / n.det;
+        let t = S::narrow(n.t * inv_det);
+        let point = ray.at(t);
+        (interval.contains(t) && t.is_finite() && point.is_finite()).then_some(Candidate {
+            t,
+            point,
+            front_face,
+            inv_det,
+            u: n.u,
+            v: n.v,
+            normal,
+        })
+    }
+
+    impl<S: Scalar> Candidate<S> {
+        /// The full hit. The weights are rounded into `[0, 1]`: the numerators were checked
+        /// exactly against the determinant, so only the last rounding can push them out.
+        #[inline]
+        pub fn into_hit(self) -> Option<Hit<S>> {
+            let unit = |w: S::Wide| S::narrow(w * self.inv_det).min(S::ONE);
+            let (w1, w2) = (unit(self.u), unit(self.v));
+            let w0 = (S::ONE - w1 - w2).max(S::ZERO);
+            Some(Hit {
+                t: self.t,
+                point: self.point,
+                normal: Vec3::narrow(self.normal.try_normalize()?),
+                front_face: self.front_face,
+                barycentric: Some([w0, w1, w2]),
+            })
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn unit_triangle() -> Triangle<f64> {
+        Triangle::new(
+            Vec3::new(0.0, 0.0, 0.0),
+            Vec3::new(1.0, 0.0, 0.0),
+            Vec3::new(0.0, 1.0, 0.0),
+        )
+    }
+
+    /// Both tests, closest and any hit, must give `expected` and agree with each other.
+    fn check(tri: &Triangle<f64>, ray: &Ray<f64>, interval: Interval<f64>, expected: bool) {
+        let mt = tri.closest_hit_with::<MollerTrumbore>(ray, interval);
+        let cr = tri.closest_hit_with::<Cramer>(ray, interval);
+        assert_eq!(mt.is_some(), expected, "{tri:?} {ray:?} {interval:?}");
+        assert_eq!(cr.is_some(), expected, "{tri:?} {ray:?} {interval:?}");
+        assert_eq!(tri.any_hit_with::<MollerTrumbore>(ray, interval), expected);
+        assert_eq!(tri.any_hit_with::<Cramer>(ray, interval), expected);
+        for hit in mt.iter().chain(cr.iter()) {
+            assert!(interval.contains(hit.t));
+            assert!(hit.point.is_finite() && hit.normal.is_finite() && hit.t.is_finite());
+            let w = hit.barycentric.unwrap();
+            assert!(w.iter().all(|w| (0.0..=1.0).contains(w)), "{w:?}");
+        }
+    }
+
+    fn down_at(x: f64, y: f64) -> Ray<f64> {
+        Ray::new(Vec3::new(x, y, 1.0), Vec3::new(0.0, 0.0, -1.0))
+    }
+
+    #[test]
+    fn edges_and_vertices_count() {
+        let tri = unit_triangle();
+        for (x, y) in [
+            (0.0, 0.0),
+            (1.0, 0.0),
+            (0.0, 1.0),
+            (0.5, 0.0),
+            (0.0, 0.5),
+            (0.5, 0.5),
+        ] {
+            check(&tri, &down_at(x, y), Interval::FORWARD, true);
+        }
+        for (x, y) in [(-1e-12, 0.5), (0.5, -1e-12), (0.5, 0.5 + 1e-12), (1.5, 0.0)] {
+            check(&tri, &down_at(x, y), Interval::FORWARD, false);
+        }
+    }
+
+    #[test]
+    fn interval_ends_are_inclusive() {
+        let tri = unit_triangle();
+        let ray = down_at(0.25, 0.25);
+        check(&tri, &ray, Interval::new(1.0, 1.0), true);
+        check(&tri, &ray, Interval::new(0.0, 1.0 - 1e-12), false);
+        check(&tri, &ray, Interval::new(1.0 + 1e-12, 5.0), false);
+        check(&tri, &ray, Interval::new(2.0, 0.0), false);
+        check(&tri, &ray, Interval::new(f64::NAN, 5.0), false);
+        check(&tri, &ray, Interval::new(0.0, f64::NAN), false);
+        // Behind the origin only with a negative t_min.
+        let away = Ray::new(Vec3::new(0.25, 0.25, 1.0), Vec3::new(0.0, 0.0, 1.0));
+        check(&tri, &away, Interval::FORWARD, false);
+        check(&tri, &away, Interval::new(-2.0, 0.0), true);
+    }
+
+    #[test]
+    fn parallel_and_in_plane_rays_miss() {
+        let tri = unit_triangle();
+        let along = Ray::new(Vec3::new(-1.0, 0.25, 0.0), Vec3::new(1.0, 0.0, 0.0));
+        check(&tri, &along, Interval::FORWARD, false);
+        let above = Ray::new(Vec3::new(-1.0, 0.25, 1.0), Vec3::new(1.0, 0.0, 0.0));
+        check(&tri, &above, Interval::FORWARD, false);
+    }
+
+    #[test]
+    fn degenerate_triangles_miss() {
+        let p = Vec3::new(0.25, 0.25, 0.0);
+        let ray = down_at(0.25, 0.25);
+        let collinear = Triangle::new(Vec3::ZERO, Vec3::new(1.0, 1.0, 0.0), p);
+        let coincident = Triangle::new(p, p, p);
+        let two_equal = Triangle::new(Vec3::ZERO, Vec3::new(1.0, 0.0, 0.0), Vec3::ZERO);
+        for tri in [collinear, coincident, two_equal] {
+            check(&tri, &ray, Interval::FORWARD, false);
+        }
+        // Exactly collinear in 3D (power-of-two multiples), with rounding in the determinant.
+        let a = Vec3::new(0.1, 0.2, 0.3);
+        let skew = Triangle::new(Vec3::ZERO, a, a * 4.0);
+        for d in [Vec3::new(0.3, -0.7, 0.11), Vec3::new(-1.0, 2.0, -3.5)] {
+            let ray = Ray::new(a * 2.0 - d, d);
+            check(&skew, &ray, Interval::FORWARD, false);
+        }
+    }
+
+    #[test]
+    fn tiny_and_huge_triangles_hit() {
+        // The determinant is cubic in the scale: f64 keeps it normal from 1e-102 to 1e102.
+        for scale in [1e-100, 1e-20, 1e-6, 1.0, 1e6, 1e20, 1e100] {
+            let s = |v: Vec3<f64>| v * scale;
+            let tri = Triangle::new(
+                s(Vec3::new(0.0, 0.0, 0.0)),
+                s(Vec3::new(1.0, 0.0, 0.0)),
+                s(Vec3::new(0.0, 1.0, 0.0)),
+            );
+            let ray = Ray::new(s(Vec3::new(0.25, 0.25, 1.0)), s(Vec3::new(0.0, 0.0, -1.0)));
+            check(&tri, &ray, Interval::FORWARD, true);
+            let hit = tri.closest_hit(&ray, Interval::FORWARD).unwrap();
+            assert!((hit.t - 1.0).abs() < 1e-15, "{scale}: {}", hit.t);
+        }
+    }
+
+    #[test]
+    fn culling_drops_only_back_faces() {
+        let tri = unit_triangle().with_culling(Culling::Back);
+        check(&tri, &down_at(0.25, 0.25), Interval::FORWARD, true);
+        let up = Ray::new(Vec3::new(0.25, 0.25, -1.0), Vec3::new(0.0, 0.0, 1.0));
+        check(&tri, &up, Interval::FORWARD, false);
+        let hit = unit_triangle().closest_hit(&up, Interval::FORWARD).unwrap();
+        assert!(!hit.front_face);
+        assert_eq!(hit.normal, Vec3::new(0.0, 0.0, 1.0));
+    }
+
+    #[test]
+    fn bad_input_misses() {
+        let tri = unit_triangle();
+        let good = down_at(0.25, 0.25);
+        let bad = [f64::NAN, f64::INFINITY, f64::NEG_INFINITY];
+        for b in bad {
+            for i in 0..3 {
+                let mut o: [f64; 3] = good.origin.into();
+                o[i] = b;
+                check(
+                    &tri,
+                    &Ray::new(o.into(), good.direction),
+                    Interval::FORWARD,
+                    false,
+                );
+                let mut d: [f64; 3] = good.direction.into();
+                d[i] = b;
+                check(
+                    &tri,
+                    &Ray::new(good.origin, d.into()),
+                    Interval::FORWARD,
+                    false,
+                );
+                for k in 0..3 {
+                    let mut vertices = [tri.v0, tri.v1, tri.v2].map(<[f64; 3]>::from);
+                    vertices[k][i] = b;
+                    let [v0, v1, v2] = vertices.map(Vec3::from);
+                    check(&Triangle::new(v0, v1, v2), &good, Interval::FORWARD, false);
+                }
+            }
+        }
+        check(
+            &tri,
+            &Ray::new(good.origin, Vec3::ZERO),
+            Interval::FORWARD,
+            false,
+        );
+        // A determinant below MIN_POSITIVE is a documented miss.
+        let tiny = Triangle::new(tri.v0 * 1e-110, tri.v1 * 1e-110, tri.v2 * 1e-110);
+        let ray = Ray::new(good.origin * 1e-110, good.direction * 1e-110);
+        check(&tiny, &ray, Interval::FORWARD, false);
+        let short = Ray::new(good.origin, Vec3::new(0.0, 0.0, -1e-310));
+        check(&tri, &short, Interval::FORWARD, false);
+    }
+}

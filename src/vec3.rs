@@ -1,0 +1,222 @@
+//! Three-component vectors: the crate's one home for vector arithmetic.
+
+use crate::scalar::{Arithmetic, Scalar};
+use core::ops::{Add, Div, Mul, Neg, Sub};
+
+/// A point or direction in 3D.
+///
+/// ```
+/// use isect::Vec3;
+///
+/// let x = Vec3::new(1.0f32, 0.0, 0.0);
+/// let y = Vec3::new(0.0, 1.0, 0.0);
+/// assert_eq!(x.cross(y), Vec3::new(0.0, 0.0, 1.0));
+/// assert_eq!((x + y).length_squared(), 2.0);
+/// ```
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Vec3<T> {
+    /// First component.
+    pub x: T,
+    /// Second component.
+    pub y: T,
+    /// Third component.
+    pub z: T,
+}
+
+impl<T> Vec3<T> {
+    /// A vector from its components.
+    #[inline]
+    pub const fn new(x: T, y: T, z: T) -> Self {
+        Self { x, y, z }
+    }
+}
+
+impl<T: Arithmetic> Vec3<T> {
+    /// All components zero.
+    pub const ZERO: Self = Self::new(T::ZERO, T::ZERO, T::ZERO);
+
+    /// All three components equal to `v`.
+    #[inline]
+    pub const fn splat(v: T) -> Self {
+        Self::new(v, v, v)
+    }
+
+    /// Dot product.
+    #[inline]
+    pub fn dot(self, rhs: Self) -> T {
+        self.x * rhs.x + self.y * rhs.y + self.z * rhs.z
+    }
+
+    /// Cross product (right-handed).
+    #[inline]
+    pub fn cross(self, rhs: Self) -> Self {
+        Self::new(
+            self.y * rhs.z - self.z * rhs.y,
+            self.z * rhs.x - self.x * rhs.z,
+            self.x * rhs.y - self.y * rhs.x,
+        )
+    }
+
+    /// Squared Euclidean length.
+    #[inline]
+    pub fn length_squared(self) -> T {
+        self.dot(self)
+    }
+
+    /// Euclidean length.
+    #[inline]
+    pub fn length(self) -> T {
+        self.length_squared().sqrt()
+    }
+
+    /// The largest absolute value of the components.
+    #[inline]
+    pub fn max_abs(self) -> T {
+        self.x.abs().max(self.y.abs()).max(self.z.abs())
+    }
+
+    /// `true` if every component is finite.
+    #[inline]
+    pub fn is_finite(self) -> bool {
+        self.x.is_finite() && self.y.is_finite() && self.z.is_finite()
+    }
+
+    /// The unit vector in this direction, or `None` for a zero or non-finite vector.
+    ///
+    /// Vectors whose squared length would underflow or overflow are rescaled first, so a
+    /// direction of length `1e-30` (f32) still normalises.
+    ///
+    /// ```
+    /// use isect::Vec3;
+    ///
+    /// let n = Vec3::new(0.0f32, 3e-30, 4e-30).try_normalize().unwrap();
+    /// assert!((n.y - 0.6).abs() < 1e-6 && (n.z - 0.8).abs() < 1e-6);
+    /// assert_eq!(Vec3::<f32>::ZERO.try_normalize(), None);
+    /// ```
+    #[inline]
+    pub fn try_normalize(self) -> Option<Self> {
+        let len2 = self.length_squared();
+        if len2 >= T::MIN_POSITIVE && len2.is_finite() {
+            return Some(self / len2.sqrt());
+        }
+        // Rare: rescale so the largest component is one, then normalise that.
+        let m = self.max_abs();
+        if !(m > T::ZERO && self.is_finite()) {
+            return None;
+        }
+        let v = self / m;
+        Some(v / v.length())
+    }
+}
+
+impl<S: Scalar> Vec3<S> {
+    /// Converts each component to the scalar's wide type (exactly).
+    #[inline]
+    pub fn widen(self) -> Vec3<S::Wide> {
+        Vec3::new(self.x.widen(), self.y.widen(), self.z.widen())
+    }
+
+    /// Converts each component back from the scalar's wide type.
+    #[inline]
+    pub fn narrow(wide: Vec3<S::Wide>) -> Self {
+        Self::new(S::narrow(wide.x), S::narrow(wide.y), S::narrow(wide.z))
+    }
+}
+
+impl<T> From<[T; 3]> for Vec3<T> {
+    #[inline]
+    fn from([x, y, z]: [T; 3]) -> Self {
+        Self::new(x, y, z)
+    }
+}
+
+impl<T> From<Vec3<T>> for [T; 3] {
+    #[inline]
+    fn from(v: Vec3<T>) -> Self {
+        [v.x, v.y, v.z]
+    }
+}
+
+impl<T: Arithmetic> Add for Vec3<T> {
+    type Output = Self;
+    #[inline]
+    fn add(self, rhs: Self) -> Self {
+        Self::new(self.x + rhs.x, self.y + rhs.y, self.z + rhs.z)
+    }
+}
+
+impl<T: Arithmetic> Sub for Vec3<T> {
+    type Output = Self;
+    #[inline]
+    fn sub(self, rhs: Self) -> Self {
+        Self::new(self.x - rhs.x, self.y - rhs.y, self.z - rhs.z)
+    }
+}
+
+impl<T: Arithmetic> Neg for Vec3<T> {
+    type Output = Self;
+    #[inline]
+    fn neg(self) -> Self {
+        Self::new(-self.x, -self.y, -self.z)
+    }
+}
+
+impl<T: Arithmetic> Mul<T> for Vec3<T> {
+    type Output = Self;
+    #[inline]
+    fn mul(self, s: T) -> Self {
+        Self::new(self.x * s, self.y * s, self.z * s)
+    }
+}
+
+impl<T: Arithmetic> Div<T> for Vec3<T> {
+    type Output = Self;
+    #[inline]
+    fn div(self, s: T) -> Self {
+        Self::new(self.x / s, self.y / s, self.z / s)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn normalize_handles_every_magnitude() {
+        for scale in [1e-44f32, 1e-30, 1e-3, 1.0, 1e17, 1e30, 8e37] {
+            let n = Vec3::new(0.0f32, 3.0 * scale, 4.0 * scale)
+                .try_normalize()
+                .unwrap_or_else(|| panic!("{scale}"));
+            assert!((n.length() - 1.0).abs() < 4.0 * f32::EPSILON, "{scale}");
+            assert!(n.y > 0.0 && n.z > n.y, "{scale}");
+        }
+    }
+
+    #[test]
+    fn normalize_rejects_zero_and_non_finite() {
+        assert_eq!(Vec3::<f64>::ZERO.try_normalize(), None);
+        assert_eq!(Vec3::new(f64::NAN, 0.0, 1.0).try_normalize(), None);
+        assert_eq!(Vec3::new(f32::INFINITY, 0.0, 1.0).try_normalize(), None);
+    }
+
+    #[test]
+    fn cross_is_right_handed_and_orthogonal() {
+        let a = Vec3::new(1.0f64, 2.0, 3.0);
+        let b = Vec3::new(-4.0, 0.5, 2.0);
+        let c = a.cross(b);
+        assert_eq!(c.dot(a), 0.0);
+        assert_eq!(c.dot(b), 0.0);
+        assert_eq!(
+            Vec3::new(1.0, 0.0, 0.0).cross(Vec3::new(0.0, 1.0, 0.0)),
+            Vec3::new(0.0, 0.0, 1.0)
+        );
+    }
+
+    #[test]
+    fn max_abs_and_arrays() {
+        let v = Vec3::from([-5.0f32, 2.0, 4.0]);
+        assert_eq!(v.max_abs(), 5.0);
+        assert_eq!(<[f32; 3]>::from(-v), [5.0, -2.0, -4.0]);
+        assert!(!Vec3::new(0.0, f32::NAN, 0.0).is_finite());
+    }
+}
