@@ -60,6 +60,8 @@ mod hit;
 mod interval;
 mod ray;
 mod shape;
+#[cfg(test)]
+mod testing;
 mod vec3;
 
 pub mod plane;

@@ -145,3 +145,137 @@ impl<S: Scalar> Shape<S> for Plane<S> {
         self.solve(ray, interval).is_some()
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::testing::{NON_FINITE, query};
+
+    /// z = 2, facing +z, with a deliberately non-unit normal.
+    const PLANE: Plane<f64> = Plane::new(Vec3::new(0.0, 0.0, 4.0), -8.0);
+
+    fn ray(o: [f64; 3], d: [f64; 3]) -> Ray<f64> {
+        Ray::new(o.into(), d.into())
+    }
+
+    #[test]
+    fn hits_from_both_sides_with_a_unit_normal() {
+        let down = query(
+            &PLANE,
+            &ray([1.0, 1.0, 5.0], [0.0, 0.0, -3.0]),
+            Interval::FORWARD,
+        )
+        .unwrap();
+        assert_eq!((down.t, down.front_face), (1.0, true));
+        assert_eq!(down.point, Vec3::new(1.0, 1.0, 2.0));
+        assert_eq!(down.normal, Vec3::new(0.0, 0.0, 1.0));
+        let up = query(
+            &PLANE,
+            &ray([0.0, 0.0, 0.0], [0.0, 1.0, 0.5]),
+            Interval::FORWARD,
+        )
+        .unwrap();
+        assert_eq!((up.t, up.front_face), (4.0, false));
+        assert_eq!(up.normal, Vec3::new(0.0, 0.0, 1.0));
+    }
+
+    #[test]
+    fn parallel_rays_miss_even_in_the_plane() {
+        for o in [[0.0, 0.0, 2.0], [0.0, 0.0, 0.0]] {
+            assert_eq!(
+                query(&PLANE, &ray(o, [1.0, 1.0, 0.0]), Interval::FORWARD),
+                None
+            );
+        }
+        let zero_normal = Plane::new(Vec3::ZERO, 1.0);
+        assert_eq!(
+            query(
+                &zero_normal,
+                &ray([0.0; 3], [0.0, 0.0, 1.0]),
+                Interval::FORWARD
+            ),
+            None
+        );
+        let zero_dir = ray([0.0; 3], [0.0; 3]);
+        assert_eq!(query(&PLANE, &zero_dir, Interval::new(-1.0, 1.0)), None);
+    }
+
+    #[test]
+    fn origin_on_the_plane_and_interval_ends() {
+        let on = ray([0.0, 0.0, 2.0], [0.0, 0.0, -1.0]);
+        assert_eq!(
+            query(&PLANE, &on, Interval::FORWARD).map(|h| h.t),
+            Some(0.0)
+        );
+        assert_eq!(query(&PLANE, &on, Interval::new(1e-9, 1.0)), None);
+        let r = ray([0.0, 0.0, 5.0], [0.0, 0.0, -1.0]);
+        assert_eq!(
+            query(&PLANE, &r, Interval::new(3.0, 3.0)).map(|h| h.t),
+            Some(3.0)
+        );
+        assert_eq!(query(&PLANE, &r, Interval::new(0.0, 2.999)), None);
+        assert_eq!(query(&PLANE, &r, Interval::new(3.001, 9.0)), None);
+        let behind = ray([0.0, 0.0, 5.0], [0.0, 0.0, 1.0]);
+        assert_eq!(query(&PLANE, &behind, Interval::FORWARD), None);
+        assert_eq!(
+            query(&PLANE, &behind, Interval::new(-5.0, 0.0)).map(|h| h.t),
+            Some(-3.0)
+        );
+    }
+
+    #[test]
+    fn far_hits_whose_point_overflows_miss() {
+        let floor = Plane::new(Vec3::new(0.0f32, 1.0, 0.0), 0.0);
+        // Meets the plane at t = 1e30, where t·D overflows f32.
+        let r = Ray::new(Vec3::new(0.0, 1.0, 0.0), Vec3::new(1e10, -1e-30, 0.0));
+        assert_eq!(query(&floor, &r, Interval::FORWARD), None);
+        // t itself overflows.
+        let r = Ray::new(Vec3::new(0.0, 1e30, 0.0), Vec3::new(1.0, -1e-30, 0.0));
+        assert_eq!(query(&floor, &r, Interval::FORWARD), None);
+    }
+
+    #[test]
+    fn from_point_normal_matches_the_implicit_form() {
+        let p = Plane::from_point_normal(Vec3::new(3.0, -1.0, 2.0), Vec3::new(0.0, 0.0, 4.0));
+        assert_eq!(p, PLANE);
+    }
+
+    #[test]
+    fn non_finite_fields_miss() {
+        let good = ray([1.0, 1.0, 5.0], [0.0, 0.0, -1.0]);
+        for b in NON_FINITE {
+            for i in 0..3 {
+                let mut o: [f64; 3] = good.origin.into();
+                o[i] = b;
+                assert_eq!(
+                    query(
+                        &PLANE,
+                        &Ray::new(o.into(), good.direction),
+                        Interval::FORWARD
+                    ),
+                    None
+                );
+                let mut d: [f64; 3] = good.direction.into();
+                d[i] = b;
+                let r = Ray::new(good.origin, d.into());
+                assert_eq!(query(&PLANE, &r, Interval::new(-1.0, 10.0)), None);
+                let mut n: [f64; 3] = PLANE.normal.into();
+                n[i] = b;
+                assert_eq!(
+                    query(&Plane::new(n.into(), -8.0), &good, Interval::FORWARD),
+                    None
+                );
+            }
+            let r = Interval::new(-f64::INFINITY, f64::INFINITY);
+            assert_eq!(query(&Plane::new(PLANE.normal, b), &good, r), None);
+            assert_eq!(
+                query(&PLANE, &good, Interval::new(b, 10.0)).is_some(),
+                b == f64::NEG_INFINITY
+            );
+            assert_eq!(
+                query(&PLANE, &good, Interval::new(0.0, b)).is_some(),
+                b == f64::INFINITY
+            );
+        }
+    }
+}

@@ -173,3 +173,188 @@ impl<S: Scalar> Shape<S> for Sphere<S> {
         self.solve(ray, interval).is_some()
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::testing::{NON_FINITE, query};
+
+    const UNIT: Sphere<f64> = Sphere::new(Vec3::new(0.0, 0.0, 0.0), 1.0);
+
+    fn ray(o: [f64; 3], d: [f64; 3]) -> Ray<f64> {
+        Ray::new(o.into(), d.into())
+    }
+
+    fn t_and_face(s: &Sphere<f64>, r: &Ray<f64>, i: Interval<f64>) -> Option<(f64, bool)> {
+        query(s, r, i).map(|h| (h.t, h.front_face))
+    }
+
+    #[test]
+    fn head_on_hit_for_any_direction_length() {
+        for len in [1e-100, 1e-3, 0.5, 1.0, 7.0, 1e100] {
+            let r = ray([0.0, 0.0, -5.0], [0.0, 0.0, len]);
+            let hit = query(&UNIT, &r, Interval::FORWARD).unwrap();
+            assert!((hit.t * len - 4.0).abs() < 1e-14, "{len}: {}", hit.t);
+            assert_eq!(hit.normal, Vec3::new(0.0, 0.0, -1.0));
+            assert!(hit.front_face && hit.barycentric.is_none());
+        }
+    }
+
+    #[test]
+    fn tangent_rays_touch_and_near_misses_do_not() {
+        let tangent = ray([1.0, 0.0, -5.0], [0.0, 0.0, 1.0]);
+        assert_eq!(
+            t_and_face(&UNIT, &tangent, Interval::FORWARD),
+            Some((5.0, true))
+        );
+        let hit = query(&UNIT, &tangent, Interval::FORWARD).unwrap();
+        assert_eq!(hit.normal, Vec3::new(1.0, 0.0, 0.0));
+        let past = ray([1.0 + 1e-15, 0.0, -5.0], [0.0, 0.0, 1.0]);
+        assert_eq!(query(&UNIT, &past, Interval::FORWARD), None);
+        // Tangent at its own origin: b = 0 and Δ = 0, the q = 0 case.
+        let grazing = ray([1.0, 0.0, 0.0], [0.0, 1.0, 0.0]);
+        assert_eq!(
+            t_and_face(&UNIT, &grazing, Interval::FORWARD),
+            Some((0.0, true))
+        );
+    }
+
+    #[test]
+    fn origin_on_the_surface() {
+        let inward = ray([0.0, 0.0, -1.0], [0.0, 0.0, 1.0]);
+        assert_eq!(
+            t_and_face(&UNIT, &inward, Interval::FORWARD),
+            Some((0.0, true))
+        );
+        let beyond = Interval::new(1e-9, f64::INFINITY);
+        assert_eq!(t_and_face(&UNIT, &inward, beyond), Some((2.0, false)));
+        let outward = ray([0.0, 0.0, -1.0], [0.0, 0.0, -1.0]);
+        assert_eq!(
+            t_and_face(&UNIT, &outward, Interval::FORWARD),
+            Some((0.0, false))
+        );
+        assert_eq!(query(&UNIT, &outward, beyond), None);
+    }
+
+    #[test]
+    fn origin_inside_hits_the_far_side_from_behind() {
+        let r = ray([0.0, 0.5, 0.0], [0.0, 2.0, 0.0]);
+        let hit = query(&UNIT, &r, Interval::FORWARD).unwrap();
+        assert_eq!((hit.t, hit.front_face), (0.25, false));
+        assert_eq!(hit.normal, Vec3::new(0.0, 1.0, 0.0));
+    }
+
+    #[test]
+    fn roots_behind_the_origin_only_with_negative_t_min() {
+        let away = ray([0.0, 0.0, 5.0], [0.0, 0.0, 1.0]);
+        assert_eq!(query(&UNIT, &away, Interval::FORWARD), None);
+        let back = Interval::new(-10.0, 0.0);
+        assert_eq!(t_and_face(&UNIT, &away, back), Some((-6.0, true)));
+        assert_eq!(
+            t_and_face(&UNIT, &away, Interval::new(-5.0, 0.0)),
+            Some((-4.0, false))
+        );
+    }
+
+    #[test]
+    fn interval_ends_are_inclusive() {
+        let r = ray([0.0, 0.0, -5.0], [0.0, 0.0, 1.0]);
+        assert_eq!(
+            t_and_face(&UNIT, &r, Interval::new(4.0, 4.0)),
+            Some((4.0, true))
+        );
+        assert_eq!(
+            t_and_face(&UNIT, &r, Interval::new(6.0, 9.0)),
+            Some((6.0, false))
+        );
+        assert_eq!(query(&UNIT, &r, Interval::new(0.0, 3.999)), None);
+        assert_eq!(query(&UNIT, &r, Interval::new(4.001, 5.999)), None);
+        assert_eq!(query(&UNIT, &r, Interval::new(6.001, 100.0)), None);
+        assert_eq!(query(&UNIT, &r, Interval::new(9.0, 0.0)), None);
+    }
+
+    #[test]
+    fn far_small_spheres_keep_their_precision() {
+        // 1e4 radii away: the naive discriminant b² − ac loses every digit of r² in f32.
+        let s = Sphere::new(Vec3::new(0.0f32, 0.0, 1e4), 1.0);
+        for x in [0.0f32, 0.5, 0.9, 0.99] {
+            let r = Ray::new(Vec3::new(x, 0.0, 0.0), Vec3::new(0.0, 0.0, 1.0));
+            let hit = query(&s, &r, Interval::FORWARD).unwrap();
+            let exact = 1e4 - (1.0 - f64::from(x) * f64::from(x)).sqrt();
+            assert!((f64::from(hit.t) - exact).abs() < 2e-3, "{x}: {}", hit.t);
+        }
+        let r = Ray::new(Vec3::new(1.01f32, 0.0, 0.0), Vec3::new(0.0, 0.0, 1.0));
+        assert_eq!(query(&s, &r, Interval::FORWARD), None);
+    }
+
+    #[test]
+    fn invalid_radius_or_direction_misses() {
+        let r = ray([0.0, 0.0, -5.0], [0.0, 0.0, 1.0]);
+        for radius in [0.0, -1.0, -0.0] {
+            assert_eq!(
+                query(&Sphere::new(Vec3::ZERO, radius), &r, Interval::FORWARD),
+                None
+            );
+        }
+        let zero = ray([0.0, 0.0, -5.0], [0.0; 3]);
+        assert_eq!(query(&UNIT, &zero, Interval::FORWARD), None);
+        let inside_zero = ray([0.0; 3], [0.0; 3]);
+        assert_eq!(query(&UNIT, &inside_zero, Interval::new(-1.0, 1.0)), None);
+        // |D|·r below the smallest normal: a documented miss.
+        let short = ray([0.0, 0.0, -5.0], [0.0, 0.0, 1e-160]);
+        assert_eq!(query(&UNIT, &short, Interval::FORWARD), None);
+    }
+
+    #[test]
+    fn non_finite_fields_miss() {
+        let good = ray([0.0, 0.0, -5.0], [0.0, 0.0, 1.0]);
+        for b in NON_FINITE {
+            for i in 0..3 {
+                let mut o: [f64; 3] = good.origin.into();
+                o[i] = b;
+                assert_eq!(
+                    query(
+                        &UNIT,
+                        &Ray::new(o.into(), good.direction),
+                        Interval::FORWARD
+                    ),
+                    None
+                );
+                let mut d: [f64; 3] = good.direction.into();
+                d[i] = b;
+                assert_eq!(
+                    query(&UNIT, &Ray::new(good.origin, d.into()), Interval::FORWARD),
+                    None
+                );
+                let mut c = [0.0; 3];
+                c[i] = b;
+                assert_eq!(
+                    query(&Sphere::new(c.into(), 1.0), &good, Interval::FORWARD),
+                    None
+                );
+            }
+            assert_eq!(
+                query(&Sphere::new(Vec3::ZERO, b), &good, Interval::FORWARD),
+                None
+            );
+            assert_eq!(
+                query(&UNIT, &good, Interval::new(b, 10.0)).is_some(),
+                b == f64::NEG_INFINITY
+            );
+            assert_eq!(
+                query(&UNIT, &good, Interval::new(0.0, b)).is_some(),
+                b == f64::INFINITY
+            );
+        }
+    }
+
+    #[test]
+    fn huge_coordinates_miss_rather_than_overflow() {
+        let s = Sphere::new(Vec3::new(0.0f32, 0.0, 3e38), 1e38);
+        let r = Ray::new(Vec3::new(0.0, 0.0, -3e38), Vec3::new(0.0, 0.0, 1.0));
+        assert_eq!(query(&s, &r, Interval::FORWARD), None);
+        let big = Sphere::new(Vec3::ZERO, 1e20f32);
+        let r = Ray::new(Vec3::new(0.0, 0.0, -2e20), Vec3::new(0.0, 0.0, 1.0));
+        assert_eq!(query(&big, &r, Interval::FORWARD), None);
+    }
+}

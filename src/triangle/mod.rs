@@ -234,6 +234,7 @@ pub(crate) mod sealed {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::testing::{NON_FINITE, consistent};
 
     fn unit_triangle() -> Triangle<f64> {
         Triangle::new(
@@ -243,20 +244,21 @@ mod tests {
         )
     }
 
-    /// Both tests, closest and any hit, must give `expected` and agree with each other.
+    /// Both tests must give `expected`, each consistently (see [`consistent`]).
     fn check(tri: &Triangle<f64>, ray: &Ray<f64>, interval: Interval<f64>, expected: bool) {
-        let mt = tri.closest_hit_with::<MollerTrumbore>(ray, interval);
-        let cr = tri.closest_hit_with::<Cramer>(ray, interval);
+        let mt = consistent(
+            tri.closest_hit_with::<MollerTrumbore>(ray, interval),
+            tri.any_hit_with::<MollerTrumbore>(ray, interval),
+            interval,
+        );
+        let cr = consistent(
+            tri.closest_hit_with::<Cramer>(ray, interval),
+            tri.any_hit_with::<Cramer>(ray, interval),
+            interval,
+        );
         assert_eq!(mt.is_some(), expected, "{tri:?} {ray:?} {interval:?}");
         assert_eq!(cr.is_some(), expected, "{tri:?} {ray:?} {interval:?}");
-        assert_eq!(tri.any_hit_with::<MollerTrumbore>(ray, interval), expected);
-        assert_eq!(tri.any_hit_with::<Cramer>(ray, interval), expected);
-        for hit in mt.iter().chain(cr.iter()) {
-            assert!(interval.contains(hit.t));
-            assert!(hit.point.is_finite() && hit.normal.is_finite() && hit.t.is_finite());
-            let w = hit.barycentric.unwrap();
-            assert!(w.iter().all(|w| (0.0..=1.0).contains(w)), "{w:?}");
-        }
+        assert!(mt.iter().all(|h| h.barycentric.is_some()));
     }
 
     fn down_at(x: f64, y: f64) -> Ray<f64> {
@@ -357,8 +359,7 @@ mod tests {
     fn bad_input_misses() {
         let tri = unit_triangle();
         let good = down_at(0.25, 0.25);
-        let bad = [f64::NAN, f64::INFINITY, f64::NEG_INFINITY];
-        for b in bad {
+        for b in NON_FINITE {
             for i in 0..3 {
                 let mut o: [f64; 3] = good.origin.into();
                 o[i] = b;
