@@ -9,17 +9,25 @@
 /// the other way round; outside it, hit or miss always agrees and the errors below hold.
 ///
 /// All three are relative, so they hold at any scene scale:
-/// - `band` and `t` are distances divided by the scene's length scale `L` (for a sphere
-///   `|O − C| + r`, for a plane the origin's distance from the coordinate origin plus the
-///   plane's, for a triangle `|O − v0| + |v1 − v0| + |v2 − v0|`): `t` bounds
-///   `|t − t_ref|·|D| / L`, the error of the hit's position along the ray;
-/// - `normal` bounds `|n − n_ref|`, the angle between the normals in radians (to first order).
+/// - `band` and `t` are distances divided by the query's length scale `L`, the oracle's
+///   [`scale`](crate::reference::Outcome::scale): `t` bounds `|t − t_ref|·|D|·cos θ / L`, the
+///   error of the hit's position along the ray projected on the normal (`θ` the angle between
+///   ray and reference normal). The projection removes the ill-conditioning of grazing hits,
+///   whose position along the ray no float type can pin down, and keeps what matters: how far
+///   the reported point is from the surface;
+/// - `normal` bounds `|n − n_ref| / κ`, the angle between the normals in radians (to first
+///   order) over the [`condition`](crate::reference::Outcome::condition) `κ` of the query;
+/// - `weights` bounds `|w_i − w_ref,i|·h_i·cos θ / L` for each barycentric weight, `h_i` the
+///   triangle's height over the edge opposite vertex `i`: the weight's error as a distance in
+///   the plane, like `t`; zero for shapes that report no weights.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ErrorBound {
     /// The boundary band: cases with a reference margin below it are not checked.
     pub band: f64,
-    /// Largest `|t − t_ref|·|D| / L` outside the band.
+    /// Largest `|t − t_ref|·|D|·cos θ / L` outside the band.
     pub t: f64,
-    /// Largest `|n − n_ref|` outside the band.
+    /// Largest `|n − n_ref| / κ` outside the band.
     pub normal: f64,
+    /// Largest barycentric weight error outside the band (triangles only).
+    pub weights: f64,
 }

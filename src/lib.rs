@@ -51,6 +51,8 @@
 #![no_std]
 #![forbid(unsafe_code)]
 #![deny(missing_docs)]
+// Every rejection is written `!(accept)`, so that a NaN anywhere rejects.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 #[cfg(feature = "reference")]
 extern crate std;
@@ -80,3 +82,4 @@ pub use scalar::{Arithmetic, Scalar};
 pub use shape::Shape;
 pub use sphere::Sphere;
 pub use triangle::Triangle;
+pub use vec3::Vec3;

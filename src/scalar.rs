@@ -66,6 +66,7 @@ pub trait Arithmetic:
 
     /// The smaller of two values; if either is `NaN`, the other one.
     #[inline]
+    #[allow(clippy::eq_op)] // `self != self` is the generic NaN test
     fn min(self, other: Self) -> Self {
         if other < self || self != self {
             other
@@ -76,6 +77,7 @@ pub trait Arithmetic:
 
     /// The larger of two values; if either is `NaN`, the other one.
     #[inline]
+    #[allow(clippy::eq_op)] // `self != self` is the generic NaN test
     fn max(self, other: Self) -> Self {
         if other > self || self != self {
             other

@@ -82,16 +82,18 @@ impl<S> Sphere<S> {
 
 /// Measured error of the `f32` kernel, with the band it holds outside of.
 pub const ERROR_BOUND_F32: ErrorBound = ErrorBound {
-    band: 1.0 / 65536.0,
-    t: 3.0e-5,
-    normal: 1.0e-3,
+    band: 16.0 * f32::EPSILON as f64,
+    t: 4.0 * f32::EPSILON as f64,
+    normal: 2.0 * f32::EPSILON as f64,
+    weights: 0.0,
 };
 
 /// Measured error of the `f64` kernel, with the band it holds outside of.
 pub const ERROR_BOUND_F64: ErrorBound = ErrorBound {
-    band: 1.0e-12,
-    t: 1.0e-10,
-    normal: 1.0e-10,
+    band: 16.0 * f64::EPSILON,
+    t: 4.0 * f64::EPSILON,
+    normal: 2.0 * f64::EPSILON,
+    weights: 0.0,
 };
 
 /// The accepted root: everything `any_hit` needs, and what `closest_hit` builds on.

@@ -61,6 +61,16 @@ pub struct Outcome {
     /// Relative distance to the nearest hit/miss boundary; `0` on a boundary, `+∞` for input
     /// every routine must miss.
     pub margin: f64,
+    /// The query's length scale `L`, which the margin and the error measures are relative to:
+    /// `|O − C| + r` for a sphere; `|O| + |d|/|n| + |t·D|` for a plane (`t = 0` on a miss);
+    /// `|O − v0| + κ(|v1 − v0| + |v2 − v0|)` for a triangle, `κ` its `condition`. `NaN` for
+    /// invalid input.
+    pub scale: f64,
+    /// How much the input's rounding is amplified in the normal: `L / (r·cos θ)` for a sphere
+    /// hit at incidence `θ` (`L / r` on a miss), since the hit point's error along a grazing ray
+    /// turns its normal; `1` for a plane; `|e1||e2| / |e1 × e2|` (one over the sine of the
+    /// angle at `v0`) for a triangle.
+    pub condition: f64,
 }
 
 /// A hit as the oracle reports it.
@@ -149,13 +159,16 @@ fn in_interval(q: &Query, t: Dd) -> bool {
 const INVALID: Outcome = Outcome {
     hit: None,
     margin: f64::INFINITY,
+    scale: f64::NAN,
+    condition: f64::NAN,
 };
 
 /// The first hit of `query` on the sphere with `center` and `radius`.
 ///
 /// Solves `a t² + b t + c = 0`, `a = D·D`, `b = 2(O − C)·D`, `c = |O − C|² − r²`, with
 /// `t = (−b ± √(b² − 4ac)) / 2a`. Margin: the ray's perpendicular distance from the centre
-/// against `r`, and each root against the interval ends, relative to `|O − C| + r`.
+/// against `r`, and each root against the interval ends times the cosine of incidence, both
+/// relative to `|O − C| + r`.
 pub fn ray_sphere(query: &Query, center: [f64; 3], radius: f64) -> Outcome {
     if !finite(&[query.origin, query.direction, center], &[radius]) || !(radius > 0.0) {
         return INVALID;
@@ -173,19 +186,25 @@ pub fn ray_sphere(query: &Query, center: [f64; 3], radius: f64) -> Outcome {
     let half_b = dot(f, d);
     let perpendicular = (dot(f, f) - half_b * half_b / a).sqrt();
     let silhouette = ((perpendicular - r).abs() / length).to_f64();
+    let miss = Outcome {
+        hit: None,
+        margin: silhouette,
+        scale: length.to_f64(),
+        condition: (length / r).to_f64(),
+    };
 
     let disc = b * b - Dd::from(4.0) * a * c;
     if disc < Dd::ZERO {
-        return Outcome {
-            hit: None,
-            margin: silhouette,
-        };
+        return miss;
     }
     let root = disc.sqrt();
     let two_a = Dd::from(2.0) * a;
     let near = (-b - root) / two_a;
     let far = (-b + root) / two_a;
-    let margin = silhouette.min(end_margin(query, &[near, far], a.sqrt(), length));
+    // The cosine of incidence: a root's error along the ray grows as it shrinks.
+    let cos = (r * r - perpendicular * perpendicular).sqrt() / r;
+    let ends = end_margin(query, &[near, far], a.sqrt() * cos, length);
+    let margin = silhouette.min(ends);
     let pick = if in_interval(query, near) {
         Some((near, true))
     } else if in_interval(query, far) {
@@ -193,6 +212,7 @@ pub fn ray_sphere(query: &Query, center: [f64; 3], radius: f64) -> Outcome {
     } else {
         None
     };
+    let condition = (length / (r * cos)).to_f64();
     let hit = pick.map(|(t, front_face)| {
         let radial = add(f, scale(d, t));
         RefHit {
@@ -203,7 +223,16 @@ pub fn ray_sphere(query: &Query, center: [f64; 3], radius: f64) -> Outcome {
             barycentric: None,
         }
     });
-    Outcome { hit, margin }
+    Outcome {
+        hit,
+        margin,
+        condition: if hit.is_some() {
+            condition
+        } else {
+            miss.condition
+        },
+        ..miss
+    }
 }
 
 /// The hit of `query` on the plane `normal · X + offset = 0`.
@@ -226,6 +255,8 @@ pub fn ray_plane(query: &Query, normal: [f64; 3], offset: f64) -> Outcome {
         return Outcome {
             hit: None,
             margin: 0.0,
+            scale: (norm(o) + Dd::from(offset).abs() / n_len).to_f64(),
+            condition: 1.0,
         };
     }
     let t = -(dot(n, o) + Dd::from(offset)) / denom;
@@ -241,7 +272,12 @@ pub fn ray_plane(query: &Query, normal: [f64; 3], offset: f64) -> Outcome {
         front_face: denom < Dd::ZERO,
         barycentric: None,
     });
-    Outcome { hit, margin }
+    Outcome {
+        hit,
+        margin,
+        scale: length.to_f64(),
+        condition: 1.0,
+    }
 }
 
 /// Solves the 3×3 system `columns · x = rhs` by Gaussian elimination with partial pivoting;
@@ -260,9 +296,9 @@ fn solve3(columns: [V; 3], rhs: V) -> Option<V> {
         }
         for row in col + 1..3 {
             let factor = m[row][col] / m[col][col];
-            for k in col..4 {
-                let delta = factor * m[col][k];
-                m[row][k] = m[row][k] - delta;
+            let pivot_row = m[col];
+            for (entry, &p) in m[row].iter_mut().zip(&pivot_row).skip(col) {
+                *entry = *entry - factor * p;
             }
         }
     }
@@ -282,8 +318,8 @@ fn solve3(columns: [V; 3], rhs: V) -> Option<V> {
 /// Solves the lecture's system `[v1 − v0, v2 − v0, −D]·(α, β, t) = O − v0` and accepts
 /// `α, β ≥ 0`, `α + β ≤ 1`, `t` in the interval. Margin: the distance of the plane hit from the
 /// triangle's boundary (inside: the nearest edge; outside: the farthest edge line it is beyond),
-/// and the root against the interval ends, both relative to `|O − v0| + |v1 − v0| + |v2 − v0|`
-/// and scaled by the cosine between ray and plane; with culling, also that cosine itself.
+/// and the root against the interval ends, both relative to the [`scale`](Outcome::scale) and
+/// multiplied by the cosine between ray and plane; with culling, also that cosine itself.
 pub fn ray_triangle(query: &Query, vertices: [[f64; 3]; 3], cull_back: bool) -> Outcome {
     let [a, b, c] = vertices;
     if !finite(&[query.origin, query.direction, a, b, c], &[]) {
@@ -294,16 +330,20 @@ pub fn ray_triangle(query: &Query, vertices: [[f64; 3]; 3], cull_back: bool) -> 
     if d_len.is_zero() {
         return INVALID;
     }
-    let on_boundary = Outcome {
-        hit: None,
-        margin: 0.0,
-    };
     let (v0, v1, v2) = (v(a), v(b), v(c));
     let (e1, e2) = (sub(v1, v0), sub(v2, v0));
     let s = sub(v(query.origin), v0);
     let n = cross(e1, e2);
     let n_len = norm(n);
     let denom = dot(n, d);
+    let condition = (norm(e1) * norm(e2) / n_len).to_f64();
+    let length = norm(s) + Dd::from(condition) * (norm(e1) + norm(e2));
+    let on_boundary = Outcome {
+        hit: None,
+        margin: 0.0,
+        scale: length.to_f64(),
+        condition,
+    };
     if n_len.is_zero() || denom.is_zero() {
         return on_boundary;
     }
@@ -330,7 +370,6 @@ pub fn ray_triangle(query: &Query, vertices: [[f64; 3]; 3], cull_back: bool) -> 
             .fold(0.0, |m: f64, (x, _)| m.max(x))
     };
     let cos = denom.abs() / (n_len * d_len);
-    let length = norm(s) + norm(e1) + norm(e2);
     let mut margin =
         (edge * (cos / length).to_f64()).min(end_margin(query, &[t], d_len * cos, length));
     if cull_back {
@@ -344,7 +383,11 @@ pub fn ray_triangle(query: &Query, vertices: [[f64; 3]; 3], cull_back: bool) -> 
         front_face: denom < Dd::ZERO,
         barycentric: Some(weights.map(Dd::to_f64)),
     });
-    Outcome { hit, margin }
+    Outcome {
+        hit,
+        margin,
+        ..on_boundary
+    }
 }
 
 #[cfg(test)]
@@ -389,7 +432,7 @@ mod tests {
         let level = ray_plane(&query([0.0; 3], [1.0, 0.0, 0.0]), [0.0, 1.0, 0.0], 1.0);
         assert_eq!((level.hit, level.margin), (None, 0.0));
         let zero = ray_plane(&q, [0.0; 3], 1.0);
-        assert_eq!(zero, INVALID);
+        assert!(zero.hit.is_none() && zero.margin == f64::INFINITY && zero.scale.is_nan());
     }
 
     #[test]
@@ -400,7 +443,7 @@ mod tests {
         let hit = outcome.hit.unwrap();
         assert_eq!(hit.t, 2.0);
         assert_eq!(hit.barycentric, Some([0.5, 0.25, 0.25]));
-        // Nearest edges are 1 away; scale |s| + |e1| + |e2| = √6 + 8.
+        // Nearest edges are 1 away; right angle at v0, so scale |s| + |e1| + |e2| = √6 + 8.
         assert!(
             (outcome.margin - 1.0 / (6f64.sqrt() + 8.0)).abs() < 1e-15,
             "{}",
@@ -412,9 +455,7 @@ mod tests {
         assert!(!ray_triangle(&up, tri, false).hit.unwrap().front_face);
         let degenerate = [[0.0; 3], [1.0, 1.0, 0.0], [2.0, 2.0, 0.0]];
         assert_eq!(ray_triangle(&q, degenerate, false).margin, 0.0);
-        assert_eq!(
-            ray_triangle(&query([f64::NAN; 3], [0.0, 0.0, 1.0]), tri, false),
-            INVALID
-        );
+        let nan = ray_triangle(&query([f64::NAN; 3], [0.0, 0.0, 1.0]), tri, false);
+        assert!(nan.hit.is_none() && nan.margin == f64::INFINITY);
     }
 }

@@ -1,0 +1,368 @@
+//! The differential-test harness: seeded case generators, and a tally that checks each
+//! kernel answer against the reference oracle and keeps the worst errors it saw.
+
+#![allow(dead_code)] // each test file uses a different part
+#![allow(clippy::neg_cmp_op_on_partial_ord)] // `!(x <= bound)` fails on NaN too
+
+use isect::reference::{Outcome, Query};
+use isect::{ErrorBound, Hit, Interval, Ray, Scalar, Vec3};
+use std::fmt::Debug;
+
+/// Cases per distribution, type and routine.
+pub const CASES: usize = 100_000;
+
+/// SplitMix64 (Steele, Lea and Flood 2014): tiny, seedable, good enough for test inputs.
+pub struct Rng(u64);
+
+impl Rng {
+    pub fn new(seed: u64) -> Self {
+        Self(seed)
+    }
+
+    pub fn next_u64(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+        z ^ (z >> 31)
+    }
+
+    /// Uniform in `[0, 1)`.
+    pub fn unit(&mut self) -> f64 {
+        (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64
+    }
+
+    pub fn range(&mut self, lo: f64, hi: f64) -> f64 {
+        lo + (hi - lo) * self.unit()
+    }
+
+    /// Log-uniform in `[lo, hi]`, both positive.
+    pub fn log_range(&mut self, lo: f64, hi: f64) -> f64 {
+        (self.range(lo.ln(), hi.ln())).exp()
+    }
+
+    pub fn chance(&mut self, p: f64) -> bool {
+        self.unit() < p
+    }
+
+    pub fn sign(&mut self) -> f64 {
+        if self.chance(0.5) { 1.0 } else { -1.0 }
+    }
+
+    pub fn unit_vector(&mut self) -> [f64; 3] {
+        loop {
+            let v = [
+                self.range(-1.0, 1.0),
+                self.range(-1.0, 1.0),
+                self.range(-1.0, 1.0),
+            ];
+            let len2 = dot(v, v);
+            if len2 > 1e-4 && len2 <= 1.0 {
+                return scale(v, 1.0 / len2.sqrt());
+            }
+        }
+    }
+
+    /// Uniform in the ball of radius `r`.
+    pub fn in_ball(&mut self, r: f64) -> [f64; 3] {
+        scale(self.unit_vector(), r * self.unit().cbrt())
+    }
+
+    pub fn in_cube(&mut self, half: f64) -> [f64; 3] {
+        [
+            self.range(-half, half),
+            self.range(-half, half),
+            self.range(-half, half),
+        ]
+    }
+}
+
+pub fn add(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [a[0] + b[0], a[1] + b[1], a[2] + b[2]]
+}
+
+pub fn sub(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
+}
+
+pub fn scale(a: [f64; 3], s: f64) -> [f64; 3] {
+    a.map(|x| x * s)
+}
+
+pub fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+
+pub fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
+
+pub fn norm(a: [f64; 3]) -> f64 {
+    dot(a, a).sqrt()
+}
+
+/// A unit vector perpendicular to the unit vector `u`.
+pub fn perpendicular(rng: &mut Rng, u: [f64; 3]) -> [f64; 3] {
+    loop {
+        let w = cross(u, rng.unit_vector());
+        let len = norm(w);
+        if len > 1e-3 {
+            return scale(w, 1.0 / len);
+        }
+    }
+}
+
+/// The float types under test.
+pub trait Float: Scalar + Into<f64> + Debug {
+    const NAME: &'static str;
+    const EPSILON: f64;
+    /// Largest decimal exponent a "scaled" case may use, so that no kernel product leaves the
+    /// type's normal range: the sphere's discriminant is quartic in the scale.
+    const SCALE_EXPONENT: f64;
+    fn round(x: f64) -> Self;
+
+    /// Decimal digits of precision: how close to a boundary an adversarial case should go.
+    fn digits() -> f64 {
+        -Self::EPSILON.log10()
+    }
+}
+
+impl Float for f32 {
+    const NAME: &'static str = "f32";
+    const EPSILON: f64 = f32::EPSILON as f64;
+    const SCALE_EXPONENT: f64 = 6.0;
+    fn round(x: f64) -> Self {
+        x as f32
+    }
+}
+
+impl Float for f64 {
+    const NAME: &'static str = "f64";
+    const EPSILON: f64 = f64::EPSILON;
+    const SCALE_EXPONENT: f64 = 60.0;
+    fn round(x: f64) -> Self {
+        x
+    }
+}
+
+/// Rounds an `f64` vector to the type under test.
+pub fn vec<S: Float>(a: [f64; 3]) -> Vec3<S> {
+    Vec3::new(S::round(a[0]), S::round(a[1]), S::round(a[2]))
+}
+
+/// The exact `f64` value of a vector of the type under test.
+pub fn exact<S: Float>(v: Vec3<S>) -> [f64; 3] {
+    [v.x.into(), v.y.into(), v.z.into()]
+}
+
+/// A ray and interval in the type under test, built from `f64` values.
+pub struct Case<S> {
+    pub ray: Ray<S>,
+    pub interval: Interval<S>,
+}
+
+impl<S: Float> Case<S> {
+    pub fn new(origin: [f64; 3], direction: [f64; 3], t_min: f64, t_max: f64) -> Self {
+        Self {
+            ray: Ray::new(vec(origin), vec(direction)),
+            interval: Interval::new(S::round(t_min), S::round(t_max)),
+        }
+    }
+
+    /// The same query for the oracle, converted exactly.
+    pub fn query(&self) -> Query {
+        Query {
+            origin: exact(self.ray.origin),
+            direction: exact(self.ray.direction),
+            t_min: self.interval.min.into(),
+            t_max: self.interval.max.into(),
+        }
+    }
+}
+
+/// A random interval for a ray whose interesting hits lie near `t = t_hit`: mostly the whole
+/// forward half-line, sometimes finite ends around the hit, sometimes a negative `t_min`.
+pub fn interval_near(rng: &mut Rng, t_hit: f64) -> (f64, f64) {
+    match rng.next_u64() % 10 {
+        0..=5 => (0.0, f64::INFINITY),
+        6 | 7 => (t_hit * rng.range(0.0, 1.2), t_hit * rng.range(0.8, 2.5)),
+        8 => (-t_hit * rng.range(0.0, 3.0), t_hit * rng.range(0.0, 3.0)),
+        _ => (t_hit * rng.range(0.0, 1e-3), f64::INFINITY),
+    }
+}
+
+/// Checks answers against the oracle and keeps the worst errors.
+pub struct Tally {
+    label: String,
+    bound: ErrorBound,
+    epsilon: f64,
+    pub cases: usize,
+    pub hits: usize,
+    pub band: usize,
+    pub max_t: f64,
+    pub max_normal: f64,
+    pub max_weight: f64,
+    /// The largest margin at which hit or miss disagreed (inside the band): how wide the band
+    /// needs to be.
+    pub widest_disagreement: f64,
+    /// The largest share of cases the distribution may put in the band.
+    max_band_share: f64,
+}
+
+impl Tally {
+    /// Lets a distribution aimed at boundaries put up to `share` of its cases in the band.
+    pub fn allow_band(mut self, share: f64) -> Self {
+        self.max_band_share = share;
+        self
+    }
+
+    pub fn new<S: Float>(routine: &str, distribution: &str, bound: ErrorBound) -> Self {
+        Self {
+            label: format!("{routine} {} {distribution}", S::NAME),
+            bound,
+            epsilon: S::EPSILON,
+            cases: 0,
+            hits: 0,
+            band: 0,
+            max_t: 0.0,
+            max_normal: 0.0,
+            max_weight: 0.0,
+            widest_disagreement: 0.0,
+            max_band_share: 0.05,
+        }
+    }
+
+    /// Checks one answer. `heights` are the triangle's heights over the edges opposite each
+    /// vertex (for the barycentric error), `None` for other shapes.
+    pub fn check<S: Float>(
+        &mut self,
+        case: &Case<S>,
+        closest: Option<Hit<S>>,
+        any: bool,
+        outcome: &Outcome,
+        heights: Option<[f64; 3]>,
+        describe: &dyn Fn() -> String,
+    ) {
+        self.cases += 1;
+        let fail = |what: String| -> ! {
+            panic!(
+                "{}: {what}\n  case: {}\n  got: {closest:?}\n  reference: {outcome:?}",
+                self.label,
+                describe()
+            )
+        };
+        if any != closest.is_some() {
+            fail(format!("any_hit = {any} disagrees with closest_hit"));
+        }
+        if let Some(hit) = &closest {
+            self.hits += 1;
+            self.check_hit_invariants(case, hit)
+                .unwrap_or_else(|e| fail(e));
+        }
+        if !(outcome.margin >= self.bound.band) {
+            self.band += 1;
+            if closest.is_some() != outcome.hit.is_some() {
+                self.widest_disagreement = self.widest_disagreement.max(outcome.margin);
+            }
+            return;
+        }
+        let (hit, reference) = match (&closest, &outcome.hit) {
+            (None, None) => return,
+            (Some(h), Some(r)) => (h, r),
+            _ => fail(format!("hit/miss disagrees at margin {:e}", outcome.margin)),
+        };
+        if hit.front_face != reference.front_face {
+            fail("front_face disagrees".into());
+        }
+        let d = exact(case.ray.direction);
+        let t: f64 = hit.t.into();
+        let cos = dot(reference.normal, d).abs() / norm(d);
+        let t_err = (t - reference.t).abs() * norm(d) * cos / outcome.scale;
+        let normal_err = norm(sub(exact(hit.normal), reference.normal)) / outcome.condition;
+        if !(t_err <= self.bound.t) {
+            fail(format!("t error {t_err:e} above bound {:e}", self.bound.t));
+        }
+        if !(normal_err <= self.bound.normal) {
+            fail(format!(
+                "normal error {normal_err:e} above bound {:e}",
+                self.bound.normal
+            ));
+        }
+        self.max_t = self.max_t.max(t_err);
+        self.max_normal = self.max_normal.max(normal_err);
+        if let (Some(h), Some(w), Some(w_ref)) = (heights, hit.barycentric, reference.barycentric) {
+            for i in 0..3 {
+                let w: f64 = w[i].into();
+                let err = (w - w_ref[i]).abs() * h[i] * cos / outcome.scale;
+                if !(err <= self.bound.weights) {
+                    fail(format!(
+                        "weight {i} error {err:e} above bound {:e}",
+                        self.bound.weights
+                    ));
+                }
+                self.max_weight = self.max_weight.max(err);
+            }
+        }
+    }
+
+    fn check_hit_invariants<S: Float>(&self, case: &Case<S>, hit: &Hit<S>) -> Result<(), String> {
+        if !(hit.t.is_finite() && hit.point.is_finite() && hit.normal.is_finite()) {
+            return Err("non-finite field".into());
+        }
+        if !case.interval.contains(hit.t) {
+            return Err("t outside the interval".into());
+        }
+        let n2: f64 = hit.normal.length_squared().into();
+        if !((n2 - 1.0).abs() <= 8.0 * self.epsilon) {
+            return Err(format!("normal length² {n2}"));
+        }
+        if let Some(w) = hit.barycentric {
+            let w: [f64; 3] = w.map(Into::into);
+            if !w.iter().all(|w| (0.0..=1.0).contains(w)) {
+                return Err("weight outside [0, 1]".into());
+            }
+            if !((w.iter().sum::<f64>() - 1.0).abs() <= 4.0 * self.epsilon) {
+                return Err("weights do not sum to 1".into());
+            }
+        }
+        Ok(())
+    }
+
+    /// Prints the figures and checks the distribution did its job: it must produce hits and
+    /// misses, and most of its cases must lie outside the band.
+    pub fn finish(&self) {
+        let eps = self.epsilon;
+        println!(
+            "{:<34} cases {:>6}  hits {:>6}  band {:>5} ({:.2}%, widest disagreement {:.1e})  t {:.2e} ({:.1} eps)  normal {:.2e} ({:.1} eps)  weights {:.2e} ({:.1} eps)",
+            self.label,
+            self.cases,
+            self.hits,
+            self.band,
+            100.0 * self.band as f64 / self.cases as f64,
+            self.widest_disagreement,
+            self.max_t,
+            self.max_t / eps,
+            self.max_normal,
+            self.max_normal / eps,
+            self.max_weight,
+            self.max_weight / eps,
+        );
+        assert!(self.hits >= self.cases / 20, "{}: too few hits", self.label);
+        assert!(
+            self.hits <= self.cases - self.cases / 20,
+            "{}: too few misses",
+            self.label
+        );
+        let share = self.band as f64 / self.cases as f64;
+        let limit = self.max_band_share;
+        assert!(
+            share <= limit,
+            "{}: band holds {share} > {limit} of the cases",
+            self.label
+        );
+    }
+}

@@ -1,0 +1,106 @@
+//! Differential tests: the plane kernel against the reference oracle.
+
+mod common;
+
+use common::*;
+use isect::reference::ray_plane;
+use isect::{ErrorBound, Plane, Shape, plane};
+
+#[derive(Clone, Copy, Debug)]
+enum Distribution {
+    /// Planes and rays spread over a box, non-unit normals.
+    Uniform,
+    /// Rays within 10⁻¹ radians of parallel, down to the type's precision.
+    Grazing,
+    /// Origins on the plane (as close as the type allows).
+    OnPlane,
+    /// Planes and origins 10 to 10⁴ units from the coordinate origin.
+    Far,
+    /// Uniform cases scaled by a random power of ten.
+    Scaled,
+}
+
+fn generate<S: Float>(rng: &mut Rng, dist: Distribution) -> (Plane<S>, Case<S>) {
+    use Distribution::*;
+    let unit = rng.unit_vector();
+    let normal = scale(unit, rng.log_range(0.1, 10.0));
+    let anchor = match dist {
+        Far => scale(rng.unit_vector(), rng.log_range(10.0, 1e4)),
+        _ => rng.in_cube(10.0),
+    };
+    let scale_by = match dist {
+        Scaled => 10f64.powf(rng.range(-S::SCALE_EXPONENT, S::SCALE_EXPONENT)),
+        _ => 1.0,
+    };
+    let target = add(
+        anchor,
+        scale(perpendicular(rng, unit), rng.range(0.0, 20.0)),
+    );
+    let (origin, aim) = match dist {
+        Grazing => {
+            // Leave the plane at a tiny angle from a point 1 to 100 units away along it.
+            let along = perpendicular(rng, unit);
+            let angle = 10f64.powf(-rng.range(1.0, S::digits() + 0.5));
+            let dir = add(along, scale(unit, angle * rng.sign()));
+            (sub(target, scale(dir, rng.range(1.0, 100.0))), target)
+        }
+        OnPlane => (target, add(target, rng.unit_vector())),
+        Far => (add(anchor, rng.in_cube(30.0)), target),
+        _ => {
+            let o = add(anchor, rng.in_cube(30.0));
+            let aim = if rng.chance(0.7) {
+                target
+            } else {
+                add(o, rng.unit_vector())
+            };
+            (o, aim)
+        }
+    };
+    let speed = rng.log_range(1e-2, 1e2);
+    let s = |a: [f64; 3]| scale(a, scale_by);
+    let direction = s(scale(sub(aim, origin), speed));
+    let (t_min, t_max) = interval_near(rng, 1.0 / speed);
+    let offset = -dot(normal, s(anchor));
+    let plane = Plane::new(vec(normal), S::round(offset));
+    (plane, Case::new(s(origin), direction, t_min, t_max))
+}
+
+fn run<S: Float>(dist: Distribution, seed: u64, bound: ErrorBound) {
+    let mut rng = Rng::new(seed);
+    let share = match dist {
+        Distribution::Grazing | Distribution::OnPlane => 0.75,
+        _ => 0.05,
+    };
+    let mut tally = Tally::new::<S>("plane", &format!("{dist:?}"), bound).allow_band(share);
+    for _ in 0..CASES {
+        let (plane, case) = generate::<S>(&mut rng, dist);
+        let outcome = ray_plane(&case.query(), exact(plane.normal), plane.offset.into());
+        let closest = plane.closest_hit(&case.ray, case.interval);
+        let any = plane.any_hit(&case.ray, case.interval);
+        let describe = || format!("{plane:?} {:?} {:?}", case.ray, case.interval);
+        tally.check(&case, closest, any, &outcome, None, &describe);
+    }
+    tally.finish();
+}
+
+macro_rules! differential {
+    ($($name:ident: $t:ty, $dist:ident, $seed:expr, $bound:expr;)*) => {$(
+        #[test]
+        fn $name() {
+            run::<$t>(Distribution::$dist, $seed, $bound);
+        }
+    )*};
+}
+
+differential! {
+    f32_uniform: f32, Uniform, 21, plane::ERROR_BOUND_F32;
+    f32_grazing: f32, Grazing, 22, plane::ERROR_BOUND_F32;
+    f32_on_plane: f32, OnPlane, 23, plane::ERROR_BOUND_F32;
+    f32_far: f32, Far, 24, plane::ERROR_BOUND_F32;
+    f32_scaled: f32, Scaled, 25, plane::ERROR_BOUND_F32;
+    f64_uniform: f64, Uniform, 31, plane::ERROR_BOUND_F64;
+    f64_grazing: f64, Grazing, 32, plane::ERROR_BOUND_F64;
+    f64_on_plane: f64, OnPlane, 33, plane::ERROR_BOUND_F64;
+    f64_far: f64, Far, 34, plane::ERROR_BOUND_F64;
+    f64_scaled: f64, Scaled, 35, plane::ERROR_BOUND_F64;
+}

@@ -1,0 +1,212 @@
+//! Differential tests: every triangle test against the reference oracle.
+
+mod common;
+
+use common::*;
+use isect::ErrorBound;
+use isect::reference::ray_triangle;
+use isect::triangle::{
+    Cramer, Culling, MollerTrumbore, Triangle, TriangleTest, cramer, moller_trumbore,
+};
+
+#[derive(Clone, Copy, Debug)]
+enum Distribution {
+    /// Triangles and rays spread over a box, aimed inside or near.
+    Uniform,
+    /// Slivers: the third vertex 10⁻¹ to 10⁻⁵ edge lengths off the opposite edge.
+    Thin,
+    /// Triangles of size 10⁻⁸ to 10⁻³ units with origins 1 to 10³ sizes away.
+    Tiny,
+    /// Rays aimed at points on edges and vertices, or 10⁻¹ edge lengths off them down to the
+    /// type's precision.
+    Edges,
+    /// Origins on or within 10⁻¹ sizes of the triangle's plane, down to the type's precision.
+    NearPlane,
+    /// Rays within 10⁻¹ radians of the plane, down to the type's precision.
+    Grazing,
+    /// Uniform cases scaled by a random power of ten.
+    Scaled,
+}
+
+/// The point with barycentric weights `(1 − a − b, a, b)`.
+fn at(v: [[f64; 3]; 3], a: f64, b: f64) -> [f64; 3] {
+    add(
+        v[0],
+        add(scale(sub(v[1], v[0]), a), scale(sub(v[2], v[0]), b)),
+    )
+}
+
+fn generate<S: Float>(rng: &mut Rng, dist: Distribution) -> (Triangle<S>, Case<S>) {
+    use Distribution::*;
+    let size = match dist {
+        Tiny => rng.log_range(1e-8, 1e-3),
+        _ => rng.log_range(0.1, 10.0),
+    };
+    let center = match dist {
+        Tiny => rng.in_cube(10.0 * size),
+        _ => rng.in_cube(10.0),
+    };
+    let mut v = [0; 3].map(|_| add(center, rng.in_ball(size)));
+    if matches!(dist, Thin) {
+        let lambda = rng.range(-0.2, 1.2);
+        let along = at(v, lambda, 0.0);
+        let e = norm(sub(v[1], v[0]));
+        let off = scale(rng.unit_vector(), e * 10f64.powf(-rng.range(1.0, 5.0)));
+        v[2] = add(along, off);
+    }
+    let (a, b) = match dist {
+        Edges => {
+            let off = if rng.chance(0.3) {
+                0.0
+            } else {
+                rng.sign() * 10f64.powf(-rng.range(1.0, S::digits() + 0.5))
+            };
+            let s = rng.unit();
+            match rng.next_u64() % 4 {
+                0 => (s, off),
+                1 => (off, s),
+                2 => (s + off, 1.0 - s),
+                _ => {
+                    [(off, off), (1.0 + off, 0.0), (0.0, 1.0 + off)][(rng.next_u64() % 3) as usize]
+                }
+            }
+        }
+        _ => (rng.range(-0.3, 1.3), rng.range(-0.3, 1.3)),
+    };
+    let target = at(v, a, b);
+    let n = cross(sub(v[1], v[0]), sub(v[2], v[0]));
+    let unit_n = scale(n, 1.0 / norm(n).max(f64::MIN_POSITIVE));
+    let reach = match dist {
+        Tiny => size * rng.log_range(1.0, 1e3),
+        _ => rng.range(1.0, 30.0),
+    };
+    let origin = match dist {
+        NearPlane => {
+            let lift = size * rng.sign() * 10f64.powf(-rng.range(1.0, S::digits() + 0.5));
+            let o = at(v, rng.range(-0.5, 1.5), rng.range(-0.5, 1.5));
+            add(o, scale(unit_n, if rng.chance(0.3) { 0.0 } else { lift }))
+        }
+        Grazing => {
+            let along = perpendicular(rng, unit_n);
+            let angle = 10f64.powf(-rng.range(1.0, S::digits() + 0.5));
+            let dir = add(along, scale(unit_n, angle * rng.sign()));
+            sub(target, scale(dir, reach))
+        }
+        _ => add(target, scale(rng.unit_vector(), reach)),
+    };
+    let aim = match dist {
+        NearPlane if rng.chance(0.5) => add(origin, rng.unit_vector()),
+        _ => target,
+    };
+    let scale_by = match dist {
+        Scaled => 10f64.powf(rng.range(-S::SCALE_EXPONENT, S::SCALE_EXPONENT)),
+        _ => 1.0,
+    };
+    let speed = rng.log_range(1e-2, 1e2);
+    let s = |p: [f64; 3]| scale(p, scale_by);
+    let direction = s(scale(sub(aim, origin), speed));
+    let (t_min, t_max) = interval_near(rng, 1.0 / speed);
+    let culling = if rng.chance(0.25) {
+        Culling::Back
+    } else {
+        Culling::Off
+    };
+    let tri = Triangle::new(vec(s(v[0])), vec(s(v[1])), vec(s(v[2]))).with_culling(culling);
+    (tri, Case::new(s(origin), direction, t_min, t_max))
+}
+
+/// Heights of the triangle over the edges opposite each vertex.
+fn heights<S: Float>(tri: &Triangle<S>) -> [f64; 3] {
+    let [a, b, c] = [tri.v0, tri.v1, tri.v2].map(exact);
+    let twice_area = norm(cross(sub(b, a), sub(c, a)));
+    [sub(c, b), sub(c, a), sub(b, a)].map(|e| twice_area / norm(e))
+}
+
+struct Method {
+    name: &'static str,
+    bound_f32: ErrorBound,
+    bound_f64: ErrorBound,
+}
+
+fn run<S: Float, M: TriangleTest>(method: Method, dist: Distribution, seed: u64) {
+    let mut rng = Rng::new(seed);
+    let bound = if S::NAME == "f32" {
+        method.bound_f32
+    } else {
+        method.bound_f64
+    };
+    let share = match dist {
+        Distribution::Uniform | Distribution::Scaled | Distribution::Tiny => 0.05,
+        _ => 0.75,
+    };
+    let mut tally = Tally::new::<S>(method.name, &format!("{dist:?}"), bound).allow_band(share);
+    for _ in 0..CASES {
+        let (tri, case) = generate::<S>(&mut rng, dist);
+        let vertices = [tri.v0, tri.v1, tri.v2].map(exact);
+        let outcome = ray_triangle(&case.query(), vertices, tri.culling == Culling::Back);
+        let closest = tri.closest_hit_with::<M>(&case.ray, case.interval);
+        let any = tri.any_hit_with::<M>(&case.ray, case.interval);
+        let describe = || format!("{tri:?} {:?} {:?}", case.ray, case.interval);
+        tally.check(
+            &case,
+            closest,
+            any,
+            &outcome,
+            Some(heights(&tri)),
+            &describe,
+        );
+    }
+    tally.finish();
+}
+
+const MOLLER_TRUMBORE: Method = Method {
+    name: "moller_trumbore",
+    bound_f32: moller_trumbore::ERROR_BOUND_F32,
+    bound_f64: moller_trumbore::ERROR_BOUND_F64,
+};
+
+const CRAMER: Method = Method {
+    name: "cramer",
+    bound_f32: cramer::ERROR_BOUND_F32,
+    bound_f64: cramer::ERROR_BOUND_F64,
+};
+
+macro_rules! differential {
+    ($($name:ident: $t:ty, $m:ident, $method:ident, $dist:ident, $seed:expr;)*) => {$(
+        #[test]
+        fn $name() {
+            run::<$t, $m>($method, Distribution::$dist, $seed);
+        }
+    )*};
+}
+
+differential! {
+    mt_f32_uniform: f32, MollerTrumbore, MOLLER_TRUMBORE, Uniform, 41;
+    mt_f32_thin: f32, MollerTrumbore, MOLLER_TRUMBORE, Thin, 42;
+    mt_f32_tiny: f32, MollerTrumbore, MOLLER_TRUMBORE, Tiny, 43;
+    mt_f32_edges: f32, MollerTrumbore, MOLLER_TRUMBORE, Edges, 44;
+    mt_f32_near_plane: f32, MollerTrumbore, MOLLER_TRUMBORE, NearPlane, 45;
+    mt_f32_grazing: f32, MollerTrumbore, MOLLER_TRUMBORE, Grazing, 46;
+    mt_f32_scaled: f32, MollerTrumbore, MOLLER_TRUMBORE, Scaled, 47;
+    mt_f64_uniform: f64, MollerTrumbore, MOLLER_TRUMBORE, Uniform, 51;
+    mt_f64_thin: f64, MollerTrumbore, MOLLER_TRUMBORE, Thin, 52;
+    mt_f64_tiny: f64, MollerTrumbore, MOLLER_TRUMBORE, Tiny, 53;
+    mt_f64_edges: f64, MollerTrumbore, MOLLER_TRUMBORE, Edges, 54;
+    mt_f64_near_plane: f64, MollerTrumbore, MOLLER_TRUMBORE, NearPlane, 55;
+    mt_f64_grazing: f64, MollerTrumbore, MOLLER_TRUMBORE, Grazing, 56;
+    mt_f64_scaled: f64, MollerTrumbore, MOLLER_TRUMBORE, Scaled, 57;
+    cramer_f32_uniform: f32, Cramer, CRAMER, Uniform, 41;
+    cramer_f32_thin: f32, Cramer, CRAMER, Thin, 42;
+    cramer_f32_tiny: f32, Cramer, CRAMER, Tiny, 43;
+    cramer_f32_edges: f32, Cramer, CRAMER, Edges, 44;
+    cramer_f32_near_plane: f32, Cramer, CRAMER, NearPlane, 45;
+    cramer_f32_grazing: f32, Cramer, CRAMER, Grazing, 46;
+    cramer_f32_scaled: f32, Cramer, CRAMER, Scaled, 47;
+    cramer_f64_uniform: f64, Cramer, CRAMER, Uniform, 51;
+    cramer_f64_thin: f64, Cramer, CRAMER, Thin, 52;
+    cramer_f64_tiny: f64, Cramer, CRAMER, Tiny, 53;
+    cramer_f64_edges: f64, Cramer, CRAMER, Edges, 54;
+    cramer_f64_near_plane: f64, Cramer, CRAMER, NearPlane, 55;
+    cramer_f64_grazing: f64, Cramer, CRAMER, Grazing, 56;
+    cramer_f64_scaled: f64, Cramer, CRAMER, Scaled, 57;
+}
