@@ -4,7 +4,7 @@ mod common;
 
 use common::*;
 use isect::reference::ray_sphere;
-use isect::{ErrorBound, Shape, Sphere, sphere};
+use isect::{ErrorBound, Hit, Interval, Shape, Sphere, Vec3, sphere};
 
 #[derive(Clone, Copy, Debug)]
 enum Distribution {
@@ -73,7 +73,17 @@ fn generate<S: Float>(rng: &mut Rng, dist: Distribution) -> (Sphere<S>, Case<S>)
     (sphere, Case::new(s(origin), direction, t_min, t_max))
 }
 
-fn run<S: Float>(dist: Distribution, seed: u64, bound: ErrorBound) {
+/// A sphere kernel under test: `(closest_hit, any_hit)` for one case.
+type Kernel<S> = fn(&Sphere<S>, &Case<S>) -> (Option<Hit<S>>, bool);
+
+fn crate_kernel<S: Float>(sphere: &Sphere<S>, case: &Case<S>) -> (Option<Hit<S>>, bool) {
+    (
+        sphere.closest_hit(&case.ray, case.interval),
+        sphere.any_hit(&case.ray, case.interval),
+    )
+}
+
+fn run<S: Float>(dist: Distribution, seed: u64, bound: ErrorBound, kernel: Kernel<S>) {
     let mut rng = Rng::new(seed);
     let share = match dist {
         Distribution::Grazing | Distribution::Inside => 0.75,
@@ -83,8 +93,7 @@ fn run<S: Float>(dist: Distribution, seed: u64, bound: ErrorBound) {
     for _ in 0..CASES {
         let (sphere, case) = generate::<S>(&mut rng, dist);
         let outcome = ray_sphere(&case.query(), exact(sphere.center), sphere.radius.into());
-        let closest = sphere.closest_hit(&case.ray, case.interval);
-        let any = sphere.any_hit(&case.ray, case.interval);
+        let (closest, any) = kernel(&sphere, &case);
         let describe = || format!("{sphere:?} {:?} {:?}", case.ray, case.interval);
         tally.check(&case, closest, any, &outcome, None, &describe);
     }
@@ -95,7 +104,7 @@ macro_rules! differential {
     ($($name:ident: $t:ty, $dist:ident, $seed:expr, $bound:expr;)*) => {$(
         #[test]
         fn $name() {
-            run::<$t>(Distribution::$dist, $seed, $bound);
+            run::<$t>(Distribution::$dist, $seed, $bound, crate_kernel);
         }
     )*};
 }
@@ -111,4 +120,79 @@ differential! {
     f64_grazing: f64, Grazing, 13, sphere::ERROR_BOUND_F64;
     f64_inside: f64, Inside, 14, sphere::ERROR_BOUND_F64;
     f64_scaled: f64, Scaled, 15, sphere::ERROR_BOUND_F64;
+}
+
+/// The first root in the interval of `a t² + 2b t + c = 0`, by the school formula, as an f32
+/// hit on `sphere`: the textbook kernel the negative controls below feed to the harness.
+fn school_formula(
+    sphere: &Sphere<f32>,
+    case: &Case<f32>,
+    a: f32,
+    b: f32,
+    disc: f32,
+) -> (Option<Hit<f32>>, bool) {
+    let i: Interval<f32> = case.interval;
+    let hit = (disc >= 0.0)
+        .then(|| [(-b - disc.sqrt()) / a, (-b + disc.sqrt()) / a])
+        .and_then(|roots| {
+            roots
+                .into_iter()
+                .zip([true, false])
+                .find(|&(t, _)| i.contains(t))
+        })
+        .and_then(|(t, front_face)| {
+            let point = case.ray.at(t);
+            Some(Hit {
+                t,
+                point,
+                normal: (point - sphere.center).try_normalize()?,
+                front_face,
+                barycentric: None,
+            })
+        });
+    (hit, hit.is_some())
+}
+
+/// The lecture's formula as printed: `|D| = 1` assumed and `Δ = 4[(A−C)·D]² − 4(A−C)² + r²`.
+fn lecture_kernel(sphere: &Sphere<f32>, case: &Case<f32>) -> (Option<Hit<f32>>, bool) {
+    let f: Vec3<f32> = case.ray.origin - sphere.center;
+    let b = f.dot(case.ray.direction);
+    let delta = 4.0 * b * b - 4.0 * f.length_squared() + sphere.radius * sphere.radius;
+    // Δ is the full discriminant: halve its root for the quarter form used above.
+    school_formula(sphere, case, 1.0, b, delta / 4.0)
+}
+
+/// The textbook form with the sign fixed and any direction length, but the naive `b² − ac`.
+fn naive_kernel(sphere: &Sphere<f32>, case: &Case<f32>) -> (Option<Hit<f32>>, bool) {
+    let d = case.ray.direction;
+    let f = case.ray.origin - sphere.center;
+    let (a, b) = (d.length_squared(), f.dot(d));
+    let c = f.length_squared() - sphere.radius * sphere.radius;
+    school_formula(sphere, case, a, b, b * b - a * c)
+}
+
+/// Runs the harness on `kernel` and returns its failure message, if it failed.
+fn failure(dist: Distribution, kernel: Kernel<f32>) -> Option<String> {
+    let result = std::panic::catch_unwind(|| run::<f32>(dist, 1, sphere::ERROR_BOUND_F32, kernel));
+    let payload = result.err()?;
+    payload.downcast_ref::<String>().cloned()
+}
+
+#[test]
+fn the_harness_rejects_the_lecture_formula_as_printed() {
+    let message =
+        failure(Distribution::Uniform, lecture_kernel).expect("the sign slip went unnoticed");
+    assert!(message.contains("disagrees"), "{message}");
+}
+
+#[test]
+fn the_harness_rejects_the_naive_discriminant_on_far_spheres() {
+    let message =
+        failure(Distribution::Far, naive_kernel).expect("the cancellation went unnoticed");
+    assert!(
+        message.contains("disagrees") || message.contains("above bound"),
+        "{message}"
+    );
+    // On nearby spheres its errors are larger than the crate's bound, not its hit/miss.
+    assert!(failure(Distribution::Uniform, naive_kernel).is_some());
 }

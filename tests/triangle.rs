@@ -3,11 +3,11 @@
 mod common;
 
 use common::*;
-use isect::ErrorBound;
 use isect::reference::ray_triangle;
 use isect::triangle::{
     Cramer, Culling, MollerTrumbore, Triangle, TriangleTest, cramer, moller_trumbore,
 };
+use isect::{ErrorBound, Hit, Vec3};
 
 #[derive(Clone, Copy, Debug)]
 enum Distribution {
@@ -128,7 +128,20 @@ struct Method {
     bound_f64: ErrorBound,
 }
 
-fn run<S: Float, M: TriangleTest>(method: Method, dist: Distribution, seed: u64) {
+/// A triangle kernel under test: `(closest_hit, any_hit)` for one case.
+type Kernel<S> = fn(&Triangle<S>, &Case<S>) -> (Option<Hit<S>>, bool);
+
+fn crate_kernel<S: Float, M: TriangleTest>(
+    tri: &Triangle<S>,
+    case: &Case<S>,
+) -> (Option<Hit<S>>, bool) {
+    (
+        tri.closest_hit_with::<M>(&case.ray, case.interval),
+        tri.any_hit_with::<M>(&case.ray, case.interval),
+    )
+}
+
+fn run<S: Float>(method: Method, dist: Distribution, seed: u64, kernel: Kernel<S>) {
     let mut rng = Rng::new(seed);
     let bound = if S::NAME == "f32" {
         method.bound_f32
@@ -144,8 +157,7 @@ fn run<S: Float, M: TriangleTest>(method: Method, dist: Distribution, seed: u64)
         let (tri, case) = generate::<S>(&mut rng, dist);
         let vertices = [tri.v0, tri.v1, tri.v2].map(exact);
         let outcome = ray_triangle(&case.query(), vertices, tri.culling == Culling::Back);
-        let closest = tri.closest_hit_with::<M>(&case.ray, case.interval);
-        let any = tri.any_hit_with::<M>(&case.ray, case.interval);
+        let (closest, any) = kernel(&tri, &case);
         let describe = || format!("{tri:?} {:?} {:?}", case.ray, case.interval);
         tally.check(
             &case,
@@ -175,7 +187,7 @@ macro_rules! differential {
     ($($name:ident: $t:ty, $m:ident, $method:ident, $dist:ident, $seed:expr;)*) => {$(
         #[test]
         fn $name() {
-            run::<$t, $m>($method, Distribution::$dist, $seed);
+            run::<$t>($method, Distribution::$dist, $seed, crate_kernel::<$t, $m>);
         }
     )*};
 }
@@ -209,4 +221,47 @@ differential! {
     cramer_f64_near_plane: f64, Cramer, CRAMER, NearPlane, 55;
     cramer_f64_grazing: f64, Cramer, CRAMER, Grazing, 56;
     cramer_f64_scaled: f64, Cramer, CRAMER, Scaled, 57;
+}
+
+/// Möller and Trumbore's published code: `|det| < 1e-6` is a miss, then divisions.
+fn published_moller_trumbore(tri: &Triangle<f32>, case: &Case<f32>) -> (Option<Hit<f32>>, bool) {
+    const EPSILON: f32 = 0.000001;
+    let (ray, interval) = (case.ray, case.interval);
+    let (e1, e2) = (tri.v1 - tri.v0, tri.v2 - tri.v0);
+    let p = ray.direction.cross(e2);
+    let det = e1.dot(p);
+    let culled = tri.culling == Culling::Back && det < 0.0;
+    if det.abs() < EPSILON || culled {
+        return (None, false);
+    }
+    let inv = 1.0 / det;
+    let s = ray.origin - tri.v0;
+    let u = s.dot(p) * inv;
+    let q = s.cross(e1);
+    let v = ray.direction.dot(q) * inv;
+    let t = e2.dot(q) * inv;
+    let inside = u >= 0.0 && v >= 0.0 && u + v <= 1.0 && interval.contains(t);
+    let hit = inside.then(|| Hit {
+        t,
+        point: ray.at(t),
+        normal: e1.cross(e2).try_normalize().unwrap_or(Vec3::ZERO),
+        front_face: det > 0.0,
+        barycentric: Some([1.0 - u - v, u, v]),
+    });
+    (hit, inside)
+}
+
+#[test]
+fn the_harness_rejects_an_absolute_determinant_epsilon_on_tiny_triangles() {
+    let result = std::panic::catch_unwind(|| {
+        run::<f32>(
+            MOLLER_TRUMBORE,
+            Distribution::Tiny,
+            43,
+            published_moller_trumbore,
+        )
+    });
+    let message = result.expect_err("the dropped triangles went unnoticed");
+    let message = message.downcast_ref::<String>().unwrap();
+    assert!(message.contains("hit/miss disagrees"), "{message}");
 }
