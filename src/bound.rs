@@ -1,6 +1,6 @@
 //! Measured error bounds, stated in the units the differential tests measure.
 
-/// A kernel's measured error against the [`reference`](crate::reference) oracle.
+/// A kernel's measured error against the [`reference`](mod@crate::reference) oracle.
 ///
 /// The figures hold for every test case whose reference
 /// [`margin`](crate::reference::Outcome::margin) is at least `band`: rays that pass no closer

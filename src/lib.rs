@@ -3,7 +3,7 @@
 //! `isect` answers that in `f32` or `f64` on anything from a Cortex-M0 to a desktop CPU:
 //! `#![no_std]`, no allocation, no panics, no `unsafe`. Every kernel is written once, generic
 //! over [`Scalar`], and checked by the crate's tests against an independent high-precision
-//! [`reference`] on hundreds of thousands of ordinary and adversarial cases.
+//! [`reference`](mod@reference) on hundreds of thousands of ordinary and adversarial cases.
 //!
 //! ```
 //! use isect::{Interval, Plane, Ray, Shape, Sphere, Vec3};
@@ -41,7 +41,7 @@
 //!
 //! Each kernel module states its method, its exit order and its measured [`ErrorBound`] per
 //! type (for example [`sphere::ERROR_BOUND_F32`]), measured by the differential tests against
-//! [`reference`] outside a narrow band around hit/miss boundaries.
+//! [`reference`](mod@reference) outside a narrow band around hit/miss boundaries.
 //!
 //! # Features
 //!

@@ -25,8 +25,19 @@
 //!
 //! # Error bound
 //!
-//! Measured against [`reference::ray_plane`](crate::reference) by the differential tests; see
-//! [`ERROR_BOUND_F32`] and [`ERROR_BOUND_F64`].
+//! Measured by `tests/plane.rs` against [`reference::ray_plane`](crate::reference::ray_plane) on 500,000
+//! cases per type (uniform, grazing: down to the type's precision from parallel, origins on the
+//! plane, far: 10 to 10⁴ units out, scaled), in the relative units of [`ErrorBound`]:
+//!
+//! | type | band | widest hit/miss disagreement | t: measured, bound | normal: measured, bound |
+//! |------|------|------------------------------|--------------------|-------------------------|
+//! | f32  | 16ε  | 0.38ε                        | 1.0ε, 2ε           | 1.2ε, 2ε                |
+//! | f64  | 16ε  | 0.44ε                        | 1.1ε, 2ε           | 1.4ε, 2ε                |
+//!
+//! # Domain
+//!
+//! `|n|·|D|` at least `MIN_POSITIVE` and `|n|·|O|`, `|d|` finite; a hit whose point `O + tD`
+//! overflows is a miss.
 
 use crate::bound::ErrorBound;
 use crate::hit::Hit;

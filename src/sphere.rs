@@ -32,8 +32,22 @@
 //!
 //! # Error bound
 //!
-//! Measured against [`reference::ray_sphere`](crate::reference) by the differential tests over
-//! 500,000 cases per type; see [`ERROR_BOUND_F32`] and [`ERROR_BOUND_F64`].
+//! Measured by `tests/sphere.rs` against [`reference::ray_sphere`](crate::reference::ray_sphere) on
+//! 500,000 cases per type (uniform, far: 10 to 10⁴ radii, grazing: down to the type's precision
+//! from the silhouette, origins on or inside the surface, scaled by 10^±6 (f32) or 10^±60
+//! (f64)), in the relative units of [`ErrorBound`]; ε is the type's machine epsilon.
+//!
+//! | type | band | widest hit/miss disagreement | t: measured, bound | normal: measured, bound |
+//! |------|------|------------------------------|--------------------|-------------------------|
+//! | f32  | 16ε  | 0.43ε                        | 2.5ε, 4ε           | 1.3ε, 2ε                |
+//! | f64  | 16ε  | 0.39ε                        | 2.4ε, 4ε           | 1.4ε, 2ε                |
+//!
+//! # Domain
+//!
+//! Results stay exact to these bounds while the squared quantities stay normal and finite:
+//! `|O − C|`, `|(O − C) × D|` and `|D|·r` below `√MAX` (f32: 1.8e19, f64: 1.3e154) and `|D|·r`
+//! at least `√MIN_POSITIVE` (f32: 1.1e-19, f64: 1.5e-154). Outside it the query is a miss, never
+//! a wrong or non-finite hit.
 
 use crate::bound::ErrorBound;
 use crate::hit::Hit;

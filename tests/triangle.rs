@@ -13,7 +13,8 @@ use isect::{ErrorBound, Hit, Vec3};
 enum Distribution {
     /// Triangles and rays spread over a box, aimed inside or near.
     Uniform,
-    /// Slivers: the third vertex 10⁻¹ to 10⁻⁵ edge lengths off the opposite edge.
+    /// Slivers: the third vertex 10⁻¹ edge lengths off the opposite edge, down to 10 times the
+    /// type's precision.
     Thin,
     /// Triangles of size 10⁻⁸ to 10⁻³ units with origins 1 to 10³ sizes away.
     Tiny,
@@ -51,7 +52,7 @@ fn generate<S: Float>(rng: &mut Rng, dist: Distribution) -> (Triangle<S>, Case<S
         let lambda = rng.range(-0.2, 1.2);
         let along = at(v, lambda, 0.0);
         let e = norm(sub(v[1], v[0]));
-        let off = scale(rng.unit_vector(), e * 10f64.powf(-rng.range(1.0, 5.0)));
+        let off = scale(rng.unit_vector(), e * 10f64.powf(-rng.range(1.0, S::digits() - 1.0)));
         v[2] = add(along, off);
     }
     let (a, b) = match dist {

@@ -25,12 +25,23 @@
 //! 5. Shared acceptance: zero-area or non-finite triangle, `t` rounded out of the interval, or a
 //!    non-finite point: miss. One division.
 //!
-//! Cost of a hit: 30 multiplications, one division; a miss on the interval costs 12.
+//! Cost: a miss on the interval costs 16 multiplications (`n` 6, `det` 3, `t` 3, sign 2, ends
+//! 2); the edge tests add 9 each for `α` and `β` plus a sign each. A hit then needs no further
+//! cross product (its `n` is already there), one division and 6 multiplications.
 //!
 //! # Error bound
 //!
-//! Measured against [`reference::ray_triangle`](crate::reference) by the differential tests;
-//! see [`ERROR_BOUND_F32`] and [`ERROR_BOUND_F64`].
+//! Measured by `tests/triangle.rs` on the same 700,000 cases per type as
+//! [`MollerTrumbore`](super::MollerTrumbore), in the relative units of [`ErrorBound`]:
+//!
+//! | type | band | widest disagreement | t: measured, bound | normal | weights |
+//! |------|------|---------------------|--------------------|--------|---------|
+//! | f32  | 16ε  | 6.3ε                | 1.9ε, 4ε           | 1.1ε, 2ε | 6.6ε, 12ε |
+//! | f64  | 16ε  | 1.0ε                | 1.9ε, 4ε           | 1.2ε, 2ε | 10.3ε, 16ε |
+//!
+//! # Domain
+//!
+//! As for Möller–Trumbore: `|e1|·|e2|·|D|` at least `MIN_POSITIVE`, triple products finite.
 
 use super::Triangle;
 use super::sealed::{Candidate, Numerators, Solve, accept, orient};
@@ -48,7 +59,7 @@ pub const ERROR_BOUND_F32: ErrorBound = ErrorBound {
     band: 16.0 * f32::EPSILON as f64,
     t: 4.0 * f32::EPSILON as f64,
     normal: 2.0 * f32::EPSILON as f64,
-    weights: 16.0 * f32::EPSILON as f64,
+    weights: 12.0 * f32::EPSILON as f64,
 };
 
 /// Measured error of the `f64` test, with the band it holds outside of.
@@ -56,7 +67,7 @@ pub const ERROR_BOUND_F64: ErrorBound = ErrorBound {
     band: 16.0 * f64::EPSILON,
     t: 4.0 * f64::EPSILON,
     normal: 2.0 * f64::EPSILON,
-    weights: 24.0 * f64::EPSILON,
+    weights: 16.0 * f64::EPSILON,
 };
 
 impl Solve for Cramer {

@@ -22,13 +22,31 @@
 //! 5. Shared acceptance: zero-area or non-finite triangle, `t` rounded out of the interval, or a
 //!    non-finite point: miss. One division.
 //!
-//! Cost of a hit: 27 multiplications for the tests, 6 more for the degeneracy check and
-//! normal, one division.
+//! Cost: the tests take 24 multiplications (`p` 6, `det` 3, `u` 3, `q` 6, `v` 3, `t` 3), plus
+//! 4 to fold in the determinant's sign and 2 for the interval ends; a hit adds 6 for the
+//! degeneracy check (and normal), one division and 6 multiplications for `t` and the point.
 //!
 //! # Error bound
 //!
-//! Measured against [`reference::ray_triangle`](crate::reference) by the differential tests;
-//! see [`ERROR_BOUND_F32`] and [`ERROR_BOUND_F64`].
+//! Measured by `tests/triangle.rs` against [`reference::ray_triangle`](crate::reference::ray_triangle) on
+//! 700,000 cases per type (uniform, slivers, tiny, on and near edges and vertices, origins near
+//! the plane, grazing, scaled; a quarter with back-face culling), in the relative units of
+//! [`ErrorBound`]:
+//!
+//! | type | band | widest disagreement | t: measured, bound | normal | weights |
+//! |------|------|---------------------|--------------------|--------|---------|
+//! | f32  | 16ε  | 6.3ε                | 25.4ε, 40ε         | 1.1ε, 2ε | 6.6ε, 12ε |
+//! | f64  | 16ε  | 1.0ε                | 250.6ε, 512ε       | 1.2ε, 2ε | 10.3ε, 16ε |
+//!
+//! Its `t` is markedly less accurate than [`Cramer`](super::Cramer)'s on slivers: `t = e2·(s ×
+//! e1) / e1·(D × e2)` takes numerator and determinant from different cross products, whose
+//! rounding does not cancel, where Cramer's `n·s / −n·D` shares `n`.
+//!
+//! # Domain
+//!
+//! The determinant is cubic in the lengths: `|e1|·|e2|·|D|` at least `MIN_POSITIVE` and the
+//! triple products finite (f32: lengths of about 1e-13 to 1e12 when all are alike). Outside it
+//! the query is a miss.
 
 use super::Triangle;
 use super::sealed::{Candidate, Numerators, Solve, accept, orient};
@@ -46,15 +64,15 @@ pub const ERROR_BOUND_F32: ErrorBound = ErrorBound {
     band: 16.0 * f32::EPSILON as f64,
     t: 40.0 * f32::EPSILON as f64,
     normal: 2.0 * f32::EPSILON as f64,
-    weights: 16.0 * f32::EPSILON as f64,
+    weights: 12.0 * f32::EPSILON as f64,
 };
 
 /// Measured error of the `f64` test, with the band it holds outside of.
 pub const ERROR_BOUND_F64: ErrorBound = ErrorBound {
     band: 16.0 * f64::EPSILON,
-    t: 256.0 * f64::EPSILON,
+    t: 512.0 * f64::EPSILON,
     normal: 2.0 * f64::EPSILON,
-    weights: 24.0 * f64::EPSILON,
+    weights: 16.0 * f64::EPSILON,
 };
 
 impl Solve for MollerTrumbore {
