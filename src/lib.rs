@@ -83,3 +83,8 @@ pub use shape::Shape;
 pub use sphere::Sphere;
 pub use triangle::Triangle;
 pub use vec3::Vec3;
+
+/// The README's examples, run as doctests.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+struct ReadmeDoctests;

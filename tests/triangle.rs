@@ -52,7 +52,10 @@ fn generate<S: Float>(rng: &mut Rng, dist: Distribution) -> (Triangle<S>, Case<S
         let lambda = rng.range(-0.2, 1.2);
         let along = at(v, lambda, 0.0);
         let e = norm(sub(v[1], v[0]));
-        let off = scale(rng.unit_vector(), e * 10f64.powf(-rng.range(1.0, S::digits() - 1.0)));
+        let off = scale(
+            rng.unit_vector(),
+            e * 10f64.powf(-rng.range(1.0, S::digits() - 1.0)),
+        );
         v[2] = add(along, off);
     }
     let (a, b) = match dist {
