@@ -44,13 +44,4 @@ impl<T: Arithmetic> Interval<T> {
     pub fn contains(&self, t: T) -> bool {
         self.min <= t && t <= self.max
     }
-
-    /// The same interval with its upper end lowered to `max` (never raised).
-    ///
-    /// A closest-hit search over many shapes narrows the interval to each hit it finds, so that
-    /// later shapes can reject farther hits early.
-    #[inline]
-    pub fn clip_max(self, max: T) -> Self {
-        Self::new(self.min, if max < self.max { max } else { self.max })
-    }
 }

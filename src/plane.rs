@@ -162,7 +162,7 @@ impl<S: Scalar> Shape<S> for Plane<S> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::testing::{NON_FINITE, query};
+    use crate::testing::{NON_FINITE, poisoned, query};
 
     /// z = 2, facing +z, with a deliberately non-unit normal.
     const PLANE: Plane<f64> = Plane::new(Vec3::new(0.0, 0.0, 4.0), -8.0);
@@ -256,39 +256,22 @@ mod tests {
     #[test]
     fn non_finite_fields_miss() {
         let good = ray([1.0, 1.0, 5.0], [0.0, 0.0, -1.0]);
+        let wide = Interval::new(-f64::INFINITY, f64::INFINITY);
+        for o in poisoned(good.origin) {
+            assert_eq!(query(&PLANE, &Ray::new(o, good.direction), wide), None);
+        }
+        for d in poisoned(good.direction) {
+            assert_eq!(query(&PLANE, &Ray::new(good.origin, d), wide), None);
+        }
+        for n in poisoned(PLANE.normal) {
+            assert_eq!(query(&Plane::new(n, -8.0), &good, wide), None);
+        }
         for b in NON_FINITE {
-            for i in 0..3 {
-                let mut o: [f64; 3] = good.origin.into();
-                o[i] = b;
-                assert_eq!(
-                    query(
-                        &PLANE,
-                        &Ray::new(o.into(), good.direction),
-                        Interval::FORWARD
-                    ),
-                    None
-                );
-                let mut d: [f64; 3] = good.direction.into();
-                d[i] = b;
-                let r = Ray::new(good.origin, d.into());
-                assert_eq!(query(&PLANE, &r, Interval::new(-1.0, 10.0)), None);
-                let mut n: [f64; 3] = PLANE.normal.into();
-                n[i] = b;
-                assert_eq!(
-                    query(&Plane::new(n.into(), -8.0), &good, Interval::FORWARD),
-                    None
-                );
-            }
-            let r = Interval::new(-f64::INFINITY, f64::INFINITY);
-            assert_eq!(query(&Plane::new(PLANE.normal, b), &good, r), None);
-            assert_eq!(
-                query(&PLANE, &good, Interval::new(b, 10.0)).is_some(),
-                b == f64::NEG_INFINITY
-            );
-            assert_eq!(
-                query(&PLANE, &good, Interval::new(0.0, b)).is_some(),
-                b == f64::INFINITY
-            );
+            assert_eq!(query(&Plane::new(PLANE.normal, b), &good, wide), None);
+            let from_b = query(&PLANE, &good, Interval::new(b, 10.0));
+            assert_eq!(from_b.is_some(), b == f64::NEG_INFINITY);
+            let to_b = query(&PLANE, &good, Interval::new(0.0, b));
+            assert_eq!(to_b.is_some(), b == f64::INFINITY);
         }
     }
 }

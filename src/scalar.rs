@@ -13,11 +13,11 @@
 //!
 //! For `f32` and `f64`, `Wide` is the type itself: `widen` and `narrow` are the identity and the
 //! generated code is exactly the plain float code. The split exists for types whose products do
-//! not fit in the type: a Q16.16 value times another is a Q32.32 value, and a triple product
-//! (a triangle determinant) needs 96 bits. Such a type sets `Wide` to a format that holds a
-//! product of three narrow values exactly (for Q16.16, a Q64.64 in an `i128`), so that its
-//! hit/miss decisions are exact and its range limits come from the narrow inputs alone, which a
-//! constructor can check. Division, the one operation that is neither exact nor cheap, happens
+//! not fit in the type: a Q16.16 value times another is a Q32.32 value, a triple product (a
+//! triangle determinant) needs 96 bits, and the sphere's discriminant multiplies four values.
+//! Such a type sets `Wide` to a format whose fractional bits hold a product of four narrow
+//! values exactly (for Q16.16, a Q64.64 in an `i128`), so that its hit/miss decisions are exact
+//! and its range limits come from the narrow inputs alone, which a constructor can check. Division, the one operation that is neither exact nor cheap, happens
 //! in the wide type once, on a hit, and narrows its result.
 //!
 //! The alternative, a trait of fused kernel primitives (`dot3`, `cross`, ...), was rejected: it

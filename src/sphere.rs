@@ -193,7 +193,7 @@ impl<S: Scalar> Shape<S> for Sphere<S> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::testing::{NON_FINITE, query};
+    use crate::testing::{NON_FINITE, poisoned, query};
 
     const UNIT: Sphere<f64> = Sphere::new(Vec3::new(0.0, 0.0, 0.0), 1.0);
 
@@ -324,43 +324,22 @@ mod tests {
     #[test]
     fn non_finite_fields_miss() {
         let good = ray([0.0, 0.0, -5.0], [0.0, 0.0, 1.0]);
+        let all = Interval::FORWARD;
+        for o in poisoned(good.origin) {
+            assert_eq!(query(&UNIT, &Ray::new(o, good.direction), all), None);
+        }
+        for d in poisoned(good.direction) {
+            assert_eq!(query(&UNIT, &Ray::new(good.origin, d), all), None);
+        }
+        for c in poisoned(Vec3::ZERO) {
+            assert_eq!(query(&Sphere::new(c, 1.0), &good, all), None);
+        }
         for b in NON_FINITE {
-            for i in 0..3 {
-                let mut o: [f64; 3] = good.origin.into();
-                o[i] = b;
-                assert_eq!(
-                    query(
-                        &UNIT,
-                        &Ray::new(o.into(), good.direction),
-                        Interval::FORWARD
-                    ),
-                    None
-                );
-                let mut d: [f64; 3] = good.direction.into();
-                d[i] = b;
-                assert_eq!(
-                    query(&UNIT, &Ray::new(good.origin, d.into()), Interval::FORWARD),
-                    None
-                );
-                let mut c = [0.0; 3];
-                c[i] = b;
-                assert_eq!(
-                    query(&Sphere::new(c.into(), 1.0), &good, Interval::FORWARD),
-                    None
-                );
-            }
-            assert_eq!(
-                query(&Sphere::new(Vec3::ZERO, b), &good, Interval::FORWARD),
-                None
-            );
-            assert_eq!(
-                query(&UNIT, &good, Interval::new(b, 10.0)).is_some(),
-                b == f64::NEG_INFINITY
-            );
-            assert_eq!(
-                query(&UNIT, &good, Interval::new(0.0, b)).is_some(),
-                b == f64::INFINITY
-            );
+            assert_eq!(query(&Sphere::new(Vec3::ZERO, b), &good, all), None);
+            let from_b = query(&UNIT, &good, Interval::new(b, 10.0));
+            assert_eq!(from_b.is_some(), b == f64::NEG_INFINITY);
+            let to_b = query(&UNIT, &good, Interval::new(0.0, b));
+            assert_eq!(to_b.is_some(), b == f64::INFINITY);
         }
     }
 

@@ -5,6 +5,7 @@ use crate::interval::Interval;
 use crate::ray::Ray;
 use crate::scalar::Scalar;
 use crate::shape::Shape;
+use crate::vec3::Vec3;
 
 /// The float types the unit tests run on, seen as `f64`.
 pub trait Float: Scalar + Into<f64> {
@@ -62,3 +63,14 @@ pub fn query<S: Float>(
 
 /// Every non-finite value a field can take.
 pub const NON_FINITE: [f64; 3] = [f64::NAN, f64::INFINITY, f64::NEG_INFINITY];
+
+/// The nine copies of `v` with one component replaced by a non-finite value.
+pub fn poisoned(v: Vec3<f64>) -> impl Iterator<Item = Vec3<f64>> {
+    NON_FINITE.into_iter().flat_map(move |bad| {
+        (0..3).map(move |i| {
+            let mut a: [f64; 3] = v.into();
+            a[i] = bad;
+            a.into()
+        })
+    })
+}

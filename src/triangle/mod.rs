@@ -234,7 +234,7 @@ pub(crate) mod sealed {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::testing::{NON_FINITE, consistent};
+    use crate::testing::{consistent, poisoned};
 
     fn unit_triangle() -> Triangle<f64> {
         Triangle::new(
@@ -359,31 +359,17 @@ mod tests {
     fn bad_input_misses() {
         let tri = unit_triangle();
         let good = down_at(0.25, 0.25);
-        for b in NON_FINITE {
-            for i in 0..3 {
-                let mut o: [f64; 3] = good.origin.into();
-                o[i] = b;
-                check(
-                    &tri,
-                    &Ray::new(o.into(), good.direction),
-                    Interval::FORWARD,
-                    false,
-                );
-                let mut d: [f64; 3] = good.direction.into();
-                d[i] = b;
-                check(
-                    &tri,
-                    &Ray::new(good.origin, d.into()),
-                    Interval::FORWARD,
-                    false,
-                );
-                for k in 0..3 {
-                    let mut vertices = [tri.v0, tri.v1, tri.v2].map(<[f64; 3]>::from);
-                    vertices[k][i] = b;
-                    let [v0, v1, v2] = vertices.map(Vec3::from);
-                    check(&Triangle::new(v0, v1, v2), &good, Interval::FORWARD, false);
-                }
-            }
+        let wide = Interval::new(-f64::INFINITY, f64::INFINITY);
+        for o in poisoned(good.origin) {
+            check(&tri, &Ray::new(o, good.direction), wide, false);
+        }
+        for d in poisoned(good.direction) {
+            check(&tri, &Ray::new(good.origin, d), wide, false);
+        }
+        for bad in poisoned(tri.v0) {
+            check(&Triangle::new(bad, tri.v1, tri.v2), &good, wide, false);
+            check(&Triangle::new(tri.v0, bad, tri.v2), &good, wide, false);
+            check(&Triangle::new(tri.v0, tri.v1, bad), &good, wide, false);
         }
         check(
             &tri,
