@@ -14,7 +14,8 @@
 //! # Exit order
 //!
 //! 1. `n` not finite: miss.
-//! 2. `|n·D|` below `MIN_POSITIVE` (parallel, zero direction, zero normal, `NaN`): miss.
+//! 2. `|n·D|` below `MIN_POSITIVE` (parallel, zero direction, zero normal, `NaN`) or
+//!    overflowed: miss.
 //! 3. With `s = sign(n·D)`: `s·num < |n·D|·t_min` or `s·num > |n·D|·t_max`, `num = −(n·O + d)`:
 //!    the hit is outside the interval, miss. Division-free.
 //! 4. One division gives `t`; `t` rounded outside the interval, or a point `O + tD` that
@@ -126,7 +127,7 @@ impl<S: Scalar> Plane<S> {
         } else {
             (num, denom)
         };
-        if !(den >= S::Wide::MIN_POSITIVE) {
+        if !(den >= S::Wide::MIN_POSITIVE && den.is_finite()) {
             return None;
         }
         if !(num >= den * interval.min.widen() && num <= den * interval.max.widen()) {
@@ -245,6 +246,14 @@ mod tests {
         // t itself overflows.
         let r = Ray::new(Vec3::new(0.0, 1e30, 0.0), Vec3::new(1.0, -1e-30, 0.0));
         assert_eq!(query(&floor, &r, Interval::FORWARD), None);
+    }
+
+    #[test]
+    fn overflowing_denominators_miss() {
+        // n·D = 1e400 overflows: without the check, t = num/∞ = 0 would be a false hit.
+        let p = Plane::new(Vec3::new(1e200, 0.0, 0.0), -1e200);
+        let r = ray([3.0, 0.0, 0.0], [-1e200, 0.0, 0.0]);
+        assert_eq!(query(&p, &r, Interval::new(-1.0, 1.0)), None);
     }
 
     #[test]

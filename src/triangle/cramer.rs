@@ -18,7 +18,7 @@
 //! # Exit order
 //!
 //! 1. `det = −n·D`: back face under [`Culling::Back`](super::Culling::Back), or `|det|` below
-//!    `MIN_POSITIVE` (parallel ray, degenerate triangle, `NaN`): miss.
+//!    `MIN_POSITIVE` (parallel ray, degenerate triangle, `NaN`) or not finite: miss.
 //! 2. `t` outside `[det·t_min, det·t_max]`: miss.
 //! 3. `α` outside `[0, det]`: miss.
 //! 4. `β < 0` or `α + β > det`: miss.

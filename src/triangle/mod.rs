@@ -172,8 +172,9 @@ pub(crate) mod sealed {
     }
 
     /// Folds the determinant's sign away: `(|det|, sign, front_face)`, to multiply each
-    /// numerator by `sign`. `None` for a back face under [`Culling::Back`] or a determinant
-    /// that has lost its precision (or is `NaN`).
+    /// numerator by `sign`. `None` for a back face under [`Culling::Back`], or a determinant
+    /// that has lost its precision or overflowed (or is `NaN`): with a finite determinant, the
+    /// numerators that pass the edge tests are finite too.
     #[inline]
     pub fn orient<W: Arithmetic>(det: W, culling: Culling) -> Option<(W, W, bool)> {
         let front_face = det > W::ZERO;
@@ -182,7 +183,7 @@ pub(crate) mod sealed {
         }
         let sign = if front_face { W::ONE } else { -W::ONE };
         let det = det * sign;
-        (det >= W::MIN_POSITIVE).then_some((det, sign, front_face))
+        (det >= W::MIN_POSITIVE && det.is_finite()).then_some((det, sign, front_face))
     }
 
     /// The checks every test shares once its numerators pass: the triangle is not degenerate,
@@ -377,6 +378,11 @@ mod tests {
             Interval::FORWARD,
             false,
         );
+        // A determinant that overflows is a documented miss. Without that rule this ray, with
+        // det = ∞ and u = ∞, passed the edge tests and came out at t = 0 with weights [0, 1, 0].
+        let double = Triangle::new(tri.v0, tri.v1 * 2.0, tri.v2 * 2.0);
+        let ray = Ray::new(Vec3::new(0.5, 0.5, 1.0), Vec3::new(0.0, 0.0, -f64::MAX));
+        check(&double, &ray, Interval::new(-1.0, 1.0), false);
         // A determinant below MIN_POSITIVE is a documented miss.
         let tiny = Triangle::new(tri.v0 * 1e-110, tri.v1 * 1e-110, tri.v2 * 1e-110);
         let ray = Ray::new(good.origin * 1e-110, good.direction * 1e-110);

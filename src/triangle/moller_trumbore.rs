@@ -15,7 +15,8 @@
 //! # Exit order
 //!
 //! 1. `det = e1·(D × e2)`: back face under [`Culling::Back`](super::Culling::Back), or
-//!    `|det|` below `MIN_POSITIVE` (parallel ray, degenerate triangle, `NaN`): miss.
+//!    `|det|` below `MIN_POSITIVE` (parallel ray, degenerate triangle, `NaN`) or not finite:
+//!    miss.
 //! 2. `u` outside `[0, det]`: miss.
 //! 3. `v < 0` or `u + v > det`: miss.
 //! 4. `t` outside `[det·t_min, det·t_max]`: miss.

@@ -260,8 +260,7 @@ impl Tally {
         }
         if let Some(hit) = &closest {
             self.hits += 1;
-            self.check_hit_invariants(case, hit)
-                .unwrap_or_else(|e| fail(e));
+            hit_invariants(case, hit).unwrap_or_else(|e| fail(e));
         }
         if !(outcome.margin >= self.bound.band) {
             self.band += 1;
@@ -309,29 +308,6 @@ impl Tally {
         }
     }
 
-    fn check_hit_invariants<S: Float>(&self, case: &Case<S>, hit: &Hit<S>) -> Result<(), String> {
-        if !(hit.t.is_finite() && hit.point.is_finite() && hit.normal.is_finite()) {
-            return Err("non-finite field".into());
-        }
-        if !case.interval.contains(hit.t) {
-            return Err("t outside the interval".into());
-        }
-        let n2: f64 = hit.normal.length_squared().into();
-        if !((n2 - 1.0).abs() <= 8.0 * self.epsilon) {
-            return Err(format!("normal length² {n2}"));
-        }
-        if let Some(w) = hit.barycentric {
-            let w: [f64; 3] = w.map(Into::into);
-            if !w.iter().all(|w| (0.0..=1.0).contains(w)) {
-                return Err("weight outside [0, 1]".into());
-            }
-            if !((w.iter().sum::<f64>() - 1.0).abs() <= 4.0 * self.epsilon) {
-                return Err("weights do not sum to 1".into());
-            }
-        }
-        Ok(())
-    }
-
     /// Prints the figures and checks the distribution did its job: it must produce hits and
     /// misses, and most of its cases must lie outside the band.
     pub fn finish(&self) {
@@ -365,4 +341,29 @@ impl Tally {
             self.label
         );
     }
+}
+
+/// What every hit must satisfy, whatever the input: finite fields, `t` in the interval, a unit
+/// normal, weights in `[0, 1]` summing to one.
+pub fn hit_invariants<S: Float>(case: &Case<S>, hit: &Hit<S>) -> Result<(), String> {
+    if !(hit.t.is_finite() && hit.point.is_finite() && hit.normal.is_finite()) {
+        return Err("non-finite field".into());
+    }
+    if !case.interval.contains(hit.t) {
+        return Err("t outside the interval".into());
+    }
+    let n2: f64 = hit.normal.length_squared().into();
+    if !((n2 - 1.0).abs() <= 8.0 * S::EPSILON) {
+        return Err(format!("normal length² {n2}"));
+    }
+    if let Some(w) = hit.barycentric {
+        let w: [f64; 3] = w.map(Into::into);
+        if !w.iter().all(|w| (0.0..=1.0).contains(w)) {
+            return Err("weight outside [0, 1]".into());
+        }
+        if !((w.iter().sum::<f64>() - 1.0).abs() <= 4.0 * S::EPSILON) {
+            return Err("weights do not sum to 1".into());
+        }
+    }
+    Ok(())
 }

@@ -1,0 +1,154 @@
+//! Hostile input for every kernel: random bit patterns, infinities, `NaN`, zeros, subnormals
+//! and extremes in every field. Whatever comes in, no query may panic, `any_hit` must agree
+//! with `closest_hit`, and every hit must satisfy the hit invariants.
+
+mod common;
+
+use common::*;
+use isect::triangle::{Cramer, Culling, MollerTrumbore, Triangle};
+use isect::{Hit, Interval, Plane, Ray, Shape, Sphere, Vec3};
+
+const ROUNDS: usize = 1_000_000;
+
+/// A value drawn to break things.
+trait Wild: Float {
+    const SPECIAL: [Self; 12];
+    fn from_random_bits(bits: u64) -> Self;
+
+    fn wild(rng: &mut Rng) -> Self {
+        match rng.next_u64() % 10 {
+            0..=2 => Self::SPECIAL[(rng.next_u64() % 12) as usize],
+            3..=5 => Self::from_random_bits(rng.next_u64()),
+            _ => Self::round(rng.sign() * rng.log_range(1e-3, 1e3)),
+        }
+    }
+}
+
+impl Wild for f32 {
+    const SPECIAL: [Self; 12] = [
+        0.0,
+        -0.0,
+        1.0,
+        -1.0,
+        f32::INFINITY,
+        f32::NEG_INFINITY,
+        f32::NAN,
+        f32::MAX,
+        f32::MIN,
+        f32::MIN_POSITIVE,
+        1e-45,
+        -1e-45,
+    ];
+    fn from_random_bits(bits: u64) -> Self {
+        f32::from_bits(bits as u32)
+    }
+}
+
+impl Wild for f64 {
+    const SPECIAL: [Self; 12] = [
+        0.0,
+        -0.0,
+        1.0,
+        -1.0,
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+        f64::NAN,
+        f64::MAX,
+        f64::MIN,
+        f64::MIN_POSITIVE,
+        5e-324,
+        -5e-324,
+    ];
+    fn from_random_bits(bits: u64) -> Self {
+        f64::from_bits(bits)
+    }
+}
+
+fn wild_vec<S: Wild>(rng: &mut Rng) -> Vec3<S> {
+    Vec3::new(S::wild(rng), S::wild(rng), S::wild(rng))
+}
+
+fn check<S: Wild>(what: &str, case: &Case<S>, closest: Option<Hit<S>>, any: bool) {
+    assert_eq!(
+        any,
+        closest.is_some(),
+        "{what}: any_hit disagrees: {:?} {:?}",
+        case.ray,
+        closest
+    );
+    if let Some(hit) = closest {
+        if let Err(e) = hit_invariants(case, &hit) {
+            panic!("{what}: {e}: {:?} {:?} {hit:?}", case.ray, case.interval);
+        }
+    }
+}
+
+fn hostile<S: Wild>(seed: u64) {
+    let mut rng = Rng::new(seed);
+    let mut hits = 0;
+    for _ in 0..ROUNDS {
+        let case = Case {
+            ray: Ray::new(wild_vec(&mut rng), wild_vec(&mut rng)),
+            interval: if rng.chance(0.5) {
+                Interval::FORWARD
+            } else {
+                Interval::new(S::wild(&mut rng), S::wild(&mut rng))
+            },
+        };
+        let (ray, interval) = (&case.ray, case.interval);
+        let sphere = Sphere::new(wild_vec(&mut rng), S::wild(&mut rng));
+        let plane = Plane::new(wild_vec(&mut rng), S::wild(&mut rng));
+        let culling = if rng.chance(0.5) {
+            Culling::Back
+        } else {
+            Culling::Off
+        };
+        let tri = Triangle::new(wild_vec(&mut rng), wild_vec(&mut rng), wild_vec(&mut rng))
+            .with_culling(culling);
+        let answers = [
+            (
+                "sphere",
+                sphere.closest_hit(ray, interval),
+                sphere.any_hit(ray, interval),
+            ),
+            (
+                "plane",
+                plane.closest_hit(ray, interval),
+                plane.any_hit(ray, interval),
+            ),
+            (
+                "moller_trumbore",
+                tri.closest_hit_with::<MollerTrumbore>(ray, interval),
+                tri.any_hit_with::<MollerTrumbore>(ray, interval),
+            ),
+            (
+                "cramer",
+                tri.closest_hit_with::<Cramer>(ray, interval),
+                tri.any_hit_with::<Cramer>(ray, interval),
+            ),
+        ];
+        for (what, closest, any) in answers {
+            hits += usize::from(any);
+            check(what, &case, closest, any);
+        }
+    }
+    println!(
+        "hostile {}: {} queries, {hits} hits, all consistent",
+        S::NAME,
+        4 * ROUNDS
+    );
+    assert!(
+        hits > ROUNDS / 100,
+        "the hostile inputs should still produce some hits"
+    );
+}
+
+#[test]
+fn hostile_f32() {
+    hostile::<f32>(61);
+}
+
+#[test]
+fn hostile_f64() {
+    hostile::<f64>(62);
+}
