@@ -44,7 +44,7 @@
 //! As for Möller–Trumbore: `|e1|·|e2|·|D|` at least `MIN_POSITIVE`, triple products finite.
 
 use super::Triangle;
-use super::sealed::{Candidate, Numerators, Solve, accept, orient};
+use super::sealed::{Candidate, Solve, accept, orient};
 use crate::bound::ErrorBound;
 use crate::interval::Interval;
 use crate::ray::Ray;
@@ -96,12 +96,14 @@ impl Solve for Cramer {
         if !(beta >= zero && alpha + beta <= det) {
             return None;
         }
-        let numerators = Numerators {
-            det,
-            t,
-            u: alpha,
-            v: beta,
-        };
-        accept(ray, interval, front_face, numerators, n)
+        let inv = S::Wide::ONE / det;
+        accept(
+            ray,
+            interval,
+            front_face,
+            t * inv,
+            [alpha * inv, beta * inv],
+            n,
+        )
     }
 }

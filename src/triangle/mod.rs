@@ -157,18 +157,9 @@ pub(crate) mod sealed {
         t: S,
         point: Vec3<S>,
         front_face: bool,
-        inv_det: S::Wide,
-        u: S::Wide,
-        v: S::Wide,
+        /// The weights of `v1` and `v2`.
+        weights: [S::Wide; 2],
         normal: Vec3<S::Wide>,
-    }
-
-    /// Numerators over a positive determinant, already within the edges and the interval.
-    pub struct Numerators<W> {
-        pub det: W,
-        pub t: W,
-        pub u: W,
-        pub v: W,
     }
 
     /// Folds the determinant's sign away: `(|det|, sign, front_face)`, to multiply each
@@ -186,40 +177,39 @@ pub(crate) mod sealed {
         (det >= W::MIN_POSITIVE && det.is_finite()).then_some((det, sign, front_face))
     }
 
-    /// The checks every test shares once its numerators pass: the triangle is not degenerate,
-    /// `t` survives the division inside the interval, and the hit point is finite.
+    /// The checks every test shares once its edge and interval tests pass: the triangle is
+    /// not degenerate (`normal`, its edge cross product, is finite and non-zero), `t` rounded
+    /// inside the interval, and the hit point is finite. `weights` are those of `v1` and `v2`.
     #[inline]
     pub fn accept<S: Scalar>(
         ray: &Ray<S>,
         interval: Interval<S>,
         front_face: bool,
-        n: Numerators<S::Wide>,
+        t: S::Wide,
+        weights: [S::Wide; 2],
         normal: Vec3<S::Wide>,
     ) -> Option<Candidate<S>> {
         if !(normal.is_finite() && normal != Vec3::ZERO) {
             return None;
         }
-        let inv_det = S::Wide::ONE / n.det;
-        let t = S::narrow(n.t * inv_det);
+        let t = S::narrow(t);
         let point = ray.at(t);
         (interval.contains(t) && t.is_finite() && point.is_finite()).then_some(Candidate {
             t,
             point,
             front_face,
-            inv_det,
-            u: n.u,
-            v: n.v,
+            weights,
             normal,
         })
     }
 
     impl<S: Scalar> Candidate<S> {
         /// The full hit. The weights are rounded into `[0, 1]`: the numerators were checked
-        /// exactly against the determinant, so only the last rounding can push them out.
+        /// exactly against their denominator, so only the last rounding can push them out.
         #[inline]
         pub fn into_hit(self) -> Option<Hit<S>> {
-            let unit = |w: S::Wide| S::narrow(w * self.inv_det).min(S::ONE);
-            let (w1, w2) = (unit(self.u), unit(self.v));
+            let unit = |w: S::Wide| S::narrow(w).min(S::ONE);
+            let [w1, w2] = self.weights.map(unit);
             let w0 = (S::ONE - w1 - w2).max(S::ZERO);
             Some(Hit {
                 t: self.t,

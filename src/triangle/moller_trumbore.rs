@@ -50,7 +50,7 @@
 //! the query is a miss.
 
 use super::Triangle;
-use super::sealed::{Candidate, Numerators, Solve, accept, orient};
+use super::sealed::{Candidate, Solve, accept, orient};
 use crate::bound::ErrorBound;
 use crate::interval::Interval;
 use crate::ray::Ray;
@@ -103,11 +103,13 @@ impl Solve for MollerTrumbore {
         if !(t >= det * interval.min.widen() && t <= det * interval.max.widen()) {
             return None;
         }
+        let inv = S::Wide::ONE / det;
         accept(
             ray,
             interval,
             front_face,
-            Numerators { det, t, u, v },
+            t * inv,
+            [u * inv, v * inv],
             e1.cross(e2),
         )
     }
