@@ -58,6 +58,10 @@ pub trait Arithmetic:
     /// `false` for `NaN` and the infinities; always `true` for types without them.
     fn is_finite(self) -> bool;
 
+    /// `a·b − c·d` with about one rounding instead of three, so that its sign is the sign of
+    /// the exact value unless it underflows: the tie-breaker of the watertight triangle test.
+    fn difference_of_products(a: Self, b: Self, c: Self, d: Self) -> Self;
+
     /// Absolute value. `NaN` stays `NaN`.
     #[inline]
     fn abs(self) -> Self {
@@ -110,8 +114,24 @@ pub trait Scalar: Arithmetic {
     fn narrow(wide: Self::Wide) -> Self;
 }
 
+/// `f32` products are exact in `f64`: one rounding for the difference, one back to `f32`.
+#[cfg(feature = "libm")]
+fn difference_of_products_f32(a: f32, b: f32, c: f32, d: f32) -> f32 {
+    (f64::from(a) * f64::from(b) - f64::from(c) * f64::from(d)) as f32
+}
+
+/// Kahan's algorithm with fused multiply-adds: within two units in the last place of the exact
+/// value (Jeannerod, Louvet and Muller, "Further analysis of Kahan's algorithm for the accurate
+/// computation of 2×2 determinants", *Mathematics of Computation*, 2013).
+#[cfg(feature = "libm")]
+fn difference_of_products_f64(a: f64, b: f64, c: f64, d: f64) -> f64 {
+    let cd = c * d;
+    let error = libm::fma(-c, d, cd);
+    libm::fma(a, b, -cd) + error
+}
+
 macro_rules! impl_float {
-    ($t:ty, $sqrt:path) => {
+    ($t:ty, $sqrt:path, $difference_of_products:path) => {
         impl Arithmetic for $t {
             const ZERO: Self = 0.0;
             const ONE: Self = 1.0;
@@ -126,6 +146,11 @@ macro_rules! impl_float {
             #[inline]
             fn is_finite(self) -> bool {
                 <$t>::is_finite(self)
+            }
+
+            #[inline]
+            fn difference_of_products(a: Self, b: Self, c: Self, d: Self) -> Self {
+                $difference_of_products(a, b, c, d)
             }
         }
 
@@ -146,9 +171,9 @@ macro_rules! impl_float {
 }
 
 #[cfg(feature = "libm")]
-impl_float!(f32, libm::sqrtf);
+impl_float!(f32, libm::sqrtf, difference_of_products_f32);
 #[cfg(feature = "libm")]
-impl_float!(f64, libm::sqrt);
+impl_float!(f64, libm::sqrt, difference_of_products_f64);
 
 #[cfg(test)]
 mod tests {
@@ -169,6 +194,19 @@ mod tests {
         assert!(Arithmetic::abs(f32::NAN).is_nan());
         assert_eq!(Arithmetic::abs(-0.5f32), 0.5);
         assert_eq!(Arithmetic::abs(f64::NEG_INFINITY), f64::INFINITY);
+    }
+
+    #[test]
+    fn difference_of_products_keeps_the_sign_the_plain_form_loses() {
+        // a·b and c·d differ by less than their rounding: the plain form says zero.
+        let (a, b) = (1.0 + f32::EPSILON, 1.0 - f32::EPSILON);
+        assert_eq!(a * b - 1.0, 0.0);
+        assert!(f32::difference_of_products(a, b, 1.0, 1.0) < 0.0);
+        let (a, b) = (1.0 + f64::EPSILON, 1.0 - f64::EPSILON);
+        assert_eq!(a * b - 1.0, 0.0);
+        let exact = -f64::EPSILON * f64::EPSILON;
+        assert_eq!(f64::difference_of_products(a, b, 1.0, 1.0), exact);
+        assert_eq!(f64::difference_of_products(3.0, 5.0, 5.0, 3.0), 0.0);
     }
 
     #[test]

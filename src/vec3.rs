@@ -109,6 +109,87 @@ impl<T: Arithmetic> Vec3<T> {
     }
 }
 
+/// A coordinate axis, for the tests that work in a projection of space.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Axis {
+    X,
+    Y,
+    Z,
+}
+
+impl Axis {
+    /// The next axis in the cyclic order x → y → z → x.
+    #[inline]
+    pub(crate) const fn next(self) -> Self {
+        match self {
+            Axis::X => Axis::Y,
+            Axis::Y => Axis::Z,
+            Axis::Z => Axis::X,
+        }
+    }
+}
+
+impl<T: Arithmetic> Vec3<T> {
+    /// The component along `axis`.
+    #[inline]
+    pub(crate) fn get(self, axis: Axis) -> T {
+        match axis {
+            Axis::X => self.x,
+            Axis::Y => self.y,
+            Axis::Z => self.z,
+        }
+    }
+
+    /// The axis of the largest absolute component (the first one on ties).
+    #[inline]
+    pub(crate) fn dominant_axis(self) -> Axis {
+        let (x, y, z) = (self.x.abs(), self.y.abs(), self.z.abs());
+        if x >= y && x >= z {
+            Axis::X
+        } else if y >= z {
+            Axis::Y
+        } else {
+            Axis::Z
+        }
+    }
+}
+
+/// The same operations as `const fn` for the float types, for constructors that must run at
+/// compile time (a prepared triangle in a `static`). Trait methods cannot be `const` on stable
+/// Rust, so these few are written again on the concrete types.
+macro_rules! impl_const_float {
+    ($t:ty) => {
+        impl Vec3<$t> {
+            pub(crate) const fn const_sub(self, rhs: Self) -> Self {
+                Self::new(self.x - rhs.x, self.y - rhs.y, self.z - rhs.z)
+            }
+
+            pub(crate) const fn const_scale(self, s: $t) -> Self {
+                Self::new(self.x * s, self.y * s, self.z * s)
+            }
+
+            pub(crate) const fn const_dot(self, rhs: Self) -> $t {
+                self.x * rhs.x + self.y * rhs.y + self.z * rhs.z
+            }
+
+            pub(crate) const fn const_max_abs(self) -> $t {
+                self.x.abs().max(self.y.abs()).max(self.z.abs())
+            }
+
+            pub(crate) const fn const_cross(self, rhs: Self) -> Self {
+                Self::new(
+                    self.y * rhs.z - self.z * rhs.y,
+                    self.z * rhs.x - self.x * rhs.z,
+                    self.x * rhs.y - self.y * rhs.x,
+                )
+            }
+        }
+    };
+}
+
+impl_const_float!(f32);
+impl_const_float!(f64);
+
 impl<S: Scalar> Vec3<S> {
     /// Converts each component to the scalar's wide type (exactly).
     #[inline]
@@ -210,6 +291,29 @@ mod tests {
             Vec3::new(1.0, 0.0, 0.0).cross(Vec3::new(0.0, 1.0, 0.0)),
             Vec3::new(0.0, 0.0, 1.0)
         );
+    }
+
+    #[test]
+    fn const_operations_match_the_generic_ones() {
+        let a = Vec3::new(0.1f32, -2.5, 3.0);
+        let b = Vec3::new(7.0f32, 0.3, -1.25);
+        assert_eq!(a.const_sub(b), a - b);
+        assert_eq!(a.const_scale(0.7), a * 0.7);
+        assert_eq!(a.const_dot(b), a.dot(b));
+        assert_eq!(a.const_cross(b), a.cross(b));
+        assert_eq!(a.const_max_abs(), a.max_abs());
+        const C: Vec3<f64> = Vec3::<f64>::new(1.0, 2.0, 3.0).const_cross(Vec3::new(4.0, 5.0, 6.0));
+        assert_eq!(C, Vec3::new(-3.0, 6.0, -3.0));
+    }
+
+    #[test]
+    fn axes_and_dominant_axis() {
+        let v = Vec3::new(1.0f64, -3.0, 2.0);
+        assert_eq!(v.dominant_axis(), Axis::Y);
+        assert_eq!(v.get(Axis::Y.next()), 2.0);
+        assert_eq!(Vec3::new(0.0f32, 0.0, -0.5).dominant_axis(), Axis::Z);
+        assert_eq!(Vec3::splat(1.0f32).dominant_axis(), Axis::X);
+        assert_eq!(Axis::Z.next(), Axis::X);
     }
 
     #[test]

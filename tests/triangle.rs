@@ -5,9 +5,10 @@ mod common;
 use common::*;
 use isect::reference::ray_triangle;
 use isect::triangle::{
-    Cramer, Culling, MollerTrumbore, Triangle, TriangleTest, cramer, moller_trumbore,
+    Cramer, Culling, MollerTrumbore, PreparedTriangle, Projection, Triangle, TriangleTest,
+    Watertight, cramer, edge_normal, moller_trumbore, projection, watertight,
 };
-use isect::{ErrorBound, Hit, Vec3};
+use isect::{ErrorBound, Hit, Shape, Vec3};
 
 #[derive(Clone, Copy, Debug)]
 enum Distribution {
@@ -145,6 +146,17 @@ fn crate_kernel<S: Float, M: TriangleTest>(
     )
 }
 
+fn prepared_kernel<S: Float>(tri: &Triangle<S>, case: &Case<S>) -> (Option<Hit<S>>, bool)
+where
+    PreparedTriangle<S>: From<Triangle<S>>,
+{
+    let prepared = PreparedTriangle::from(*tri);
+    (
+        prepared.closest_hit(&case.ray, case.interval),
+        prepared.any_hit(&case.ray, case.interval),
+    )
+}
+
 fn run<S: Float>(method: Method, dist: Distribution, seed: u64, kernel: Kernel<S>) {
     let mut rng = Rng::new(seed);
     let bound = if S::NAME == "f32" {
@@ -187,44 +199,104 @@ const CRAMER: Method = Method {
     bound_f64: cramer::ERROR_BOUND_F64,
 };
 
+const PROJECTION: Method = Method {
+    name: "projection",
+    bound_f32: projection::ERROR_BOUND_F32,
+    bound_f64: projection::ERROR_BOUND_F64,
+};
+
+const EDGE_NORMAL: Method = Method {
+    name: "edge_normal",
+    bound_f32: edge_normal::ERROR_BOUND_F32,
+    bound_f64: edge_normal::ERROR_BOUND_F64,
+};
+
+const WATERTIGHT: Method = Method {
+    name: "watertight",
+    bound_f32: watertight::ERROR_BOUND_F32,
+    bound_f64: watertight::ERROR_BOUND_F64,
+};
+
 macro_rules! differential {
-    ($($name:ident: $t:ty, $m:ident, $method:ident, $dist:ident, $seed:expr;)*) => {$(
+    ($($name:ident: $t:ty, $kernel:expr, $method:ident, $dist:ident, $seed:expr;)*) => {$(
         #[test]
         fn $name() {
-            run::<$t>($method, Distribution::$dist, $seed, crate_kernel::<$t, $m>);
+            run::<$t>($method, Distribution::$dist, $seed, $kernel);
         }
     )*};
 }
 
 differential! {
-    mt_f32_uniform: f32, MollerTrumbore, MOLLER_TRUMBORE, Uniform, 41;
-    mt_f32_thin: f32, MollerTrumbore, MOLLER_TRUMBORE, Thin, 42;
-    mt_f32_tiny: f32, MollerTrumbore, MOLLER_TRUMBORE, Tiny, 43;
-    mt_f32_edges: f32, MollerTrumbore, MOLLER_TRUMBORE, Edges, 44;
-    mt_f32_near_plane: f32, MollerTrumbore, MOLLER_TRUMBORE, NearPlane, 45;
-    mt_f32_grazing: f32, MollerTrumbore, MOLLER_TRUMBORE, Grazing, 46;
-    mt_f32_scaled: f32, MollerTrumbore, MOLLER_TRUMBORE, Scaled, 47;
-    mt_f64_uniform: f64, MollerTrumbore, MOLLER_TRUMBORE, Uniform, 51;
-    mt_f64_thin: f64, MollerTrumbore, MOLLER_TRUMBORE, Thin, 52;
-    mt_f64_tiny: f64, MollerTrumbore, MOLLER_TRUMBORE, Tiny, 53;
-    mt_f64_edges: f64, MollerTrumbore, MOLLER_TRUMBORE, Edges, 54;
-    mt_f64_near_plane: f64, MollerTrumbore, MOLLER_TRUMBORE, NearPlane, 55;
-    mt_f64_grazing: f64, MollerTrumbore, MOLLER_TRUMBORE, Grazing, 56;
-    mt_f64_scaled: f64, MollerTrumbore, MOLLER_TRUMBORE, Scaled, 57;
-    cramer_f32_uniform: f32, Cramer, CRAMER, Uniform, 41;
-    cramer_f32_thin: f32, Cramer, CRAMER, Thin, 42;
-    cramer_f32_tiny: f32, Cramer, CRAMER, Tiny, 43;
-    cramer_f32_edges: f32, Cramer, CRAMER, Edges, 44;
-    cramer_f32_near_plane: f32, Cramer, CRAMER, NearPlane, 45;
-    cramer_f32_grazing: f32, Cramer, CRAMER, Grazing, 46;
-    cramer_f32_scaled: f32, Cramer, CRAMER, Scaled, 47;
-    cramer_f64_uniform: f64, Cramer, CRAMER, Uniform, 51;
-    cramer_f64_thin: f64, Cramer, CRAMER, Thin, 52;
-    cramer_f64_tiny: f64, Cramer, CRAMER, Tiny, 53;
-    cramer_f64_edges: f64, Cramer, CRAMER, Edges, 54;
-    cramer_f64_near_plane: f64, Cramer, CRAMER, NearPlane, 55;
-    cramer_f64_grazing: f64, Cramer, CRAMER, Grazing, 56;
-    cramer_f64_scaled: f64, Cramer, CRAMER, Scaled, 57;
+    mt_f32_uniform: f32, crate_kernel::<f32, MollerTrumbore>, MOLLER_TRUMBORE, Uniform, 41;
+    mt_f32_thin: f32, crate_kernel::<f32, MollerTrumbore>, MOLLER_TRUMBORE, Thin, 42;
+    mt_f32_tiny: f32, crate_kernel::<f32, MollerTrumbore>, MOLLER_TRUMBORE, Tiny, 43;
+    mt_f32_edges: f32, crate_kernel::<f32, MollerTrumbore>, MOLLER_TRUMBORE, Edges, 44;
+    mt_f32_near_plane: f32, crate_kernel::<f32, MollerTrumbore>, MOLLER_TRUMBORE, NearPlane, 45;
+    mt_f32_grazing: f32, crate_kernel::<f32, MollerTrumbore>, MOLLER_TRUMBORE, Grazing, 46;
+    mt_f32_scaled: f32, crate_kernel::<f32, MollerTrumbore>, MOLLER_TRUMBORE, Scaled, 47;
+    mt_f64_uniform: f64, crate_kernel::<f64, MollerTrumbore>, MOLLER_TRUMBORE, Uniform, 51;
+    mt_f64_thin: f64, crate_kernel::<f64, MollerTrumbore>, MOLLER_TRUMBORE, Thin, 52;
+    mt_f64_tiny: f64, crate_kernel::<f64, MollerTrumbore>, MOLLER_TRUMBORE, Tiny, 53;
+    mt_f64_edges: f64, crate_kernel::<f64, MollerTrumbore>, MOLLER_TRUMBORE, Edges, 54;
+    mt_f64_near_plane: f64, crate_kernel::<f64, MollerTrumbore>, MOLLER_TRUMBORE, NearPlane, 55;
+    mt_f64_grazing: f64, crate_kernel::<f64, MollerTrumbore>, MOLLER_TRUMBORE, Grazing, 56;
+    mt_f64_scaled: f64, crate_kernel::<f64, MollerTrumbore>, MOLLER_TRUMBORE, Scaled, 57;
+    cramer_f32_uniform: f32, crate_kernel::<f32, Cramer>, CRAMER, Uniform, 41;
+    cramer_f32_thin: f32, crate_kernel::<f32, Cramer>, CRAMER, Thin, 42;
+    cramer_f32_tiny: f32, crate_kernel::<f32, Cramer>, CRAMER, Tiny, 43;
+    cramer_f32_edges: f32, crate_kernel::<f32, Cramer>, CRAMER, Edges, 44;
+    cramer_f32_near_plane: f32, crate_kernel::<f32, Cramer>, CRAMER, NearPlane, 45;
+    cramer_f32_grazing: f32, crate_kernel::<f32, Cramer>, CRAMER, Grazing, 46;
+    cramer_f32_scaled: f32, crate_kernel::<f32, Cramer>, CRAMER, Scaled, 47;
+    cramer_f64_uniform: f64, crate_kernel::<f64, Cramer>, CRAMER, Uniform, 51;
+    cramer_f64_thin: f64, crate_kernel::<f64, Cramer>, CRAMER, Thin, 52;
+    cramer_f64_tiny: f64, crate_kernel::<f64, Cramer>, CRAMER, Tiny, 53;
+    cramer_f64_edges: f64, crate_kernel::<f64, Cramer>, CRAMER, Edges, 54;
+    cramer_f64_near_plane: f64, crate_kernel::<f64, Cramer>, CRAMER, NearPlane, 55;
+    cramer_f64_grazing: f64, crate_kernel::<f64, Cramer>, CRAMER, Grazing, 56;
+    cramer_f64_scaled: f64, crate_kernel::<f64, Cramer>, CRAMER, Scaled, 57;
+    projection_f32_uniform: f32, crate_kernel::<f32, Projection>, PROJECTION, Uniform, 41;
+    projection_f32_thin: f32, crate_kernel::<f32, Projection>, PROJECTION, Thin, 42;
+    projection_f32_tiny: f32, crate_kernel::<f32, Projection>, PROJECTION, Tiny, 43;
+    projection_f32_edges: f32, crate_kernel::<f32, Projection>, PROJECTION, Edges, 44;
+    projection_f32_near_plane: f32, crate_kernel::<f32, Projection>, PROJECTION, NearPlane, 45;
+    projection_f32_grazing: f32, crate_kernel::<f32, Projection>, PROJECTION, Grazing, 46;
+    projection_f32_scaled: f32, crate_kernel::<f32, Projection>, PROJECTION, Scaled, 47;
+    projection_f64_uniform: f64, crate_kernel::<f64, Projection>, PROJECTION, Uniform, 51;
+    projection_f64_thin: f64, crate_kernel::<f64, Projection>, PROJECTION, Thin, 52;
+    projection_f64_tiny: f64, crate_kernel::<f64, Projection>, PROJECTION, Tiny, 53;
+    projection_f64_edges: f64, crate_kernel::<f64, Projection>, PROJECTION, Edges, 54;
+    projection_f64_near_plane: f64, crate_kernel::<f64, Projection>, PROJECTION, NearPlane, 55;
+    projection_f64_grazing: f64, crate_kernel::<f64, Projection>, PROJECTION, Grazing, 56;
+    projection_f64_scaled: f64, crate_kernel::<f64, Projection>, PROJECTION, Scaled, 57;
+    watertight_f32_uniform: f32, crate_kernel::<f32, Watertight>, WATERTIGHT, Uniform, 41;
+    watertight_f32_thin: f32, crate_kernel::<f32, Watertight>, WATERTIGHT, Thin, 42;
+    watertight_f32_tiny: f32, crate_kernel::<f32, Watertight>, WATERTIGHT, Tiny, 43;
+    watertight_f32_edges: f32, crate_kernel::<f32, Watertight>, WATERTIGHT, Edges, 44;
+    watertight_f32_near_plane: f32, crate_kernel::<f32, Watertight>, WATERTIGHT, NearPlane, 45;
+    watertight_f32_grazing: f32, crate_kernel::<f32, Watertight>, WATERTIGHT, Grazing, 46;
+    watertight_f32_scaled: f32, crate_kernel::<f32, Watertight>, WATERTIGHT, Scaled, 47;
+    watertight_f64_uniform: f64, crate_kernel::<f64, Watertight>, WATERTIGHT, Uniform, 51;
+    watertight_f64_thin: f64, crate_kernel::<f64, Watertight>, WATERTIGHT, Thin, 52;
+    watertight_f64_tiny: f64, crate_kernel::<f64, Watertight>, WATERTIGHT, Tiny, 53;
+    watertight_f64_edges: f64, crate_kernel::<f64, Watertight>, WATERTIGHT, Edges, 54;
+    watertight_f64_near_plane: f64, crate_kernel::<f64, Watertight>, WATERTIGHT, NearPlane, 55;
+    watertight_f64_grazing: f64, crate_kernel::<f64, Watertight>, WATERTIGHT, Grazing, 56;
+    watertight_f64_scaled: f64, crate_kernel::<f64, Watertight>, WATERTIGHT, Scaled, 57;
+    edge_normal_f32_uniform: f32, prepared_kernel::<f32>, EDGE_NORMAL, Uniform, 41;
+    edge_normal_f32_thin: f32, prepared_kernel::<f32>, EDGE_NORMAL, Thin, 42;
+    edge_normal_f32_tiny: f32, prepared_kernel::<f32>, EDGE_NORMAL, Tiny, 43;
+    edge_normal_f32_edges: f32, prepared_kernel::<f32>, EDGE_NORMAL, Edges, 44;
+    edge_normal_f32_near_plane: f32, prepared_kernel::<f32>, EDGE_NORMAL, NearPlane, 45;
+    edge_normal_f32_grazing: f32, prepared_kernel::<f32>, EDGE_NORMAL, Grazing, 46;
+    edge_normal_f32_scaled: f32, prepared_kernel::<f32>, EDGE_NORMAL, Scaled, 47;
+    edge_normal_f64_uniform: f64, prepared_kernel::<f64>, EDGE_NORMAL, Uniform, 51;
+    edge_normal_f64_thin: f64, prepared_kernel::<f64>, EDGE_NORMAL, Thin, 52;
+    edge_normal_f64_tiny: f64, prepared_kernel::<f64>, EDGE_NORMAL, Tiny, 53;
+    edge_normal_f64_edges: f64, prepared_kernel::<f64>, EDGE_NORMAL, Edges, 54;
+    edge_normal_f64_near_plane: f64, prepared_kernel::<f64>, EDGE_NORMAL, NearPlane, 55;
+    edge_normal_f64_grazing: f64, prepared_kernel::<f64>, EDGE_NORMAL, Grazing, 56;
+    edge_normal_f64_scaled: f64, prepared_kernel::<f64>, EDGE_NORMAL, Scaled, 57;
 }
 
 /// Möller and Trumbore's published code: `|det| < 1e-6` is a miss, then divisions.

@@ -1,7 +1,15 @@
-//! Ray–triangle intersection: one triangle type, several tests.
+//! Ray–triangle intersection: one triangle type, five tests.
 //!
-//! Every test ([`MollerTrumbore`], [`Cramer`]) answers the same question with the same
-//! conventions, so they can be swapped freely:
+//! | test | source | per-triangle data | notes |
+//! |------|--------|-------------------|-------|
+//! | [`MollerTrumbore`] | Möller and Trumbore 1997 | vertices | the default |
+//! | [`Cramer`] | the lecture's 3×3 solve | vertices | `t` first, then `α`, then `β` |
+//! | [`Projection`] | Badouel 1990, the lecture's first method | vertices | divides before its edge tests |
+//! | [`PreparedTriangle`] | the lecture's edge normals; Havel and Herout 2010 | 52 bytes (f32), `const` | no cross products per query |
+//! | [`Watertight`] | Woop, Benthin and Wald 2013 | vertices, plus a [`WatertightRay`] per ray | no ray slips between triangles that share an edge |
+//!
+//! Every test answers the same question with the same conventions, so they can be swapped
+//! freely:
 //!
 //! - **Winding.** The front face is the one from which `v0, v1, v2` run counter-clockwise; the
 //!   geometric normal is `(v1 − v0) × (v2 − v0)`, normalised.
@@ -17,13 +25,19 @@
 //!   `det·t_max` and `det`; the one division (`1/det`) is paid only by a hit.
 //!
 //! [`Triangle`] implements [`Shape`] with [`DefaultTest`]; `closest_hit_with` and
-//! `any_hit_with` pick a test by type.
+//! `any_hit_with` pick a test by type. [`PreparedTriangle`] is its own [`Shape`].
 
 pub mod cramer;
+pub mod edge_normal;
 pub mod moller_trumbore;
+pub mod projection;
+pub mod watertight;
 
 pub use cramer::Cramer;
+pub use edge_normal::PreparedTriangle;
 pub use moller_trumbore::MollerTrumbore;
+pub use projection::Projection;
+pub use watertight::{Watertight, WatertightRay};
 
 use crate::hit::Hit;
 use crate::interval::Interval;
@@ -133,7 +147,8 @@ impl<S: Scalar> Shape<S> for Triangle<S> {
     }
 }
 
-/// A ray–triangle test: [`MollerTrumbore`] or [`Cramer`].
+/// A ray–triangle test on a [`Triangle`]: [`MollerTrumbore`], [`Cramer`], [`Projection`] or
+/// [`Watertight`].
 ///
 /// Sealed: the tests are the crate's, so each is covered by its differential tests.
 pub trait TriangleTest: sealed::Solve {}
@@ -235,21 +250,67 @@ mod tests {
         )
     }
 
-    /// Both tests must give `expected`, each consistently (see [`consistent`]).
+    fn by<M: TriangleTest>(
+        tri: &Triangle<f64>,
+        ray: &Ray<f64>,
+        i: Interval<f64>,
+    ) -> Option<Hit<f64>> {
+        consistent(
+            tri.closest_hit_with::<M>(ray, i),
+            tri.any_hit_with::<M>(ray, i),
+            i,
+        )
+    }
+
+    /// Asserts that the tests with a cubic determinant miss where the watertight and the
+    /// prepared test, whose determinants are of lower degree, still hit and agree; returns the
+    /// watertight hit.
+    fn only_low_degree_tests_hit(
+        tri: &Triangle<f64>,
+        ray: &Ray<f64>,
+        i: Interval<f64>,
+    ) -> Hit<f64> {
+        assert_eq!(by::<MollerTrumbore>(tri, ray, i), None);
+        assert_eq!(by::<Cramer>(tri, ray, i), None);
+        assert_eq!(by::<Projection>(tri, ray, i), None);
+        let prepared = PreparedTriangle::from(*tri);
+        let p = consistent(prepared.closest_hit(ray, i), prepared.any_hit(ray, i), i);
+        let p = p.expect("the prepared test hits");
+        let w = by::<Watertight>(tri, ray, i).expect("the watertight test hits");
+        assert!((p.t - w.t).abs() <= 1e-15 * w.t.abs());
+        let (pw, ww) = (p.barycentric.unwrap(), w.barycentric.unwrap());
+        assert!(
+            pw.iter().zip(ww).all(|(a, b)| (a - b).abs() < 1e-15),
+            "{pw:?} {ww:?}"
+        );
+        w
+    }
+
+    /// Every test must give `expected`, each consistently (see [`consistent`]).
     fn check(tri: &Triangle<f64>, ray: &Ray<f64>, interval: Interval<f64>, expected: bool) {
-        let mt = consistent(
-            tri.closest_hit_with::<MollerTrumbore>(ray, interval),
-            tri.any_hit_with::<MollerTrumbore>(ray, interval),
-            interval,
-        );
-        let cr = consistent(
-            tri.closest_hit_with::<Cramer>(ray, interval),
-            tri.any_hit_with::<Cramer>(ray, interval),
-            interval,
-        );
-        assert_eq!(mt.is_some(), expected, "{tri:?} {ray:?} {interval:?}");
-        assert_eq!(cr.is_some(), expected, "{tri:?} {ray:?} {interval:?}");
-        assert!(mt.iter().all(|h| h.barycentric.is_some()));
+        let prepared = PreparedTriangle::from(*tri);
+        let answers = [
+            ("moller_trumbore", by::<MollerTrumbore>(tri, ray, interval)),
+            ("cramer", by::<Cramer>(tri, ray, interval)),
+            ("projection", by::<Projection>(tri, ray, interval)),
+            ("watertight", by::<Watertight>(tri, ray, interval)),
+            (
+                "edge_normal",
+                consistent(
+                    prepared.closest_hit(ray, interval),
+                    prepared.any_hit(ray, interval),
+                    interval,
+                ),
+            ),
+        ];
+        for (name, hit) in answers {
+            assert_eq!(
+                hit.is_some(),
+                expected,
+                "{name}: {tri:?} {ray:?} {interval:?}"
+            );
+            assert!(hit.iter().all(|h| h.barycentric.is_some()));
+        }
     }
 
     fn down_at(x: f64, y: f64) -> Ray<f64> {
@@ -370,13 +431,18 @@ mod tests {
         );
         // A determinant that overflows is a documented miss. Without that rule this ray, with
         // det = ∞ and u = ∞, passed the edge tests and came out at t = 0 with weights [0, 1, 0].
+        // The watertight and prepared tests form no such product and find the true hit.
         let double = Triangle::new(tri.v0, tri.v1 * 2.0, tri.v2 * 2.0);
         let ray = Ray::new(Vec3::new(0.5, 0.5, 1.0), Vec3::new(0.0, 0.0, -f64::MAX));
-        check(&double, &ray, Interval::new(-1.0, 1.0), false);
-        // A determinant below MIN_POSITIVE is a documented miss.
+        let hit = only_low_degree_tests_hit(&double, &ray, Interval::new(-1.0, 1.0));
+        assert_eq!(hit.barycentric, Some([0.5, 0.25, 0.25]));
+        assert!(hit.t > 0.0 && hit.t < 1e-307);
+        // A determinant below MIN_POSITIVE is a documented miss; the watertight and prepared
+        // tests' determinants are of lower degree and still normal.
         let tiny = Triangle::new(tri.v0 * 1e-110, tri.v1 * 1e-110, tri.v2 * 1e-110);
         let ray = Ray::new(good.origin * 1e-110, good.direction * 1e-110);
-        check(&tiny, &ray, Interval::FORWARD, false);
+        let hit = only_low_degree_tests_hit(&tiny, &ray, Interval::FORWARD);
+        assert_eq!((hit.t, hit.barycentric), (1.0, Some([0.5, 0.25, 0.25])));
         let short = Ray::new(good.origin, Vec3::new(0.0, 0.0, -1e-310));
         check(&tri, &short, Interval::FORWARD, false);
     }

@@ -1,0 +1,238 @@
+//! The lecture's second method: a prepared triangle whose edge normals give the barycentric
+//! weights as dot products.
+//!
+//! # Method
+//!
+//! For the edge `e2 = v2 − v0`, the lecture's in-plane normal `n = e1 − (e1·e2/|e2|²)·e2` is
+//! orthogonal to `e2` and points towards `v1`, so `(P − v0)·n ≥ 0` says that `P` lies on
+//! `v1`'s side of that edge. Scaled by `1/(n·e1)`, `(P − v0)·n` is the barycentric weight of
+//! `v1` itself; the same construction on `e1` gives the weight of `v2`. Havel and Herout
+//! ("Yet Faster Ray-Triangle Intersection (Using SSE4)", *IEEE TVCG* 16(3), 2010) publish the
+//! same precomputation, written as `(e2 × n)/|n|²`, the form used here (see *Error bound*).
+//!
+//! A [`PreparedTriangle`] stores `v0`, the plane normal `n = e1 × e2` (of the edges rescaled
+//! to a largest component of one) and the two scaled edge normals: 12 scalars and the culling
+//! flag, **52 bytes in `f32`, 104 in `f64`**, against 40
+//! (80) for a [`Triangle`]. Its constructors are `const fn`, so a firmware
+//! scene can keep prepared triangles in a `static` in flash.
+//!
+//! Per query, `t = n·s / −n·D` with `s = O − v0`, and with `P − v0 = s + tD` the weights are
+//! `α = n_α·s + t·(n_α·D)`. Multiplied through by the determinant `−n·D`, every test is a
+//! comparison of numerators, so no miss divides, and no cross product is computed at all.
+//! With `n` rescaled, the determinant is linear in `|D|` rather than cubic in the lengths, so
+//! this test, like the watertight one, keeps working where the others' determinants underflow
+//! or overflow.
+//!
+//! # Exit order
+//!
+//! 1. `det = −n·D`: back face under [`Culling::Back`], or `|det|` below
+//!    `MIN_POSITIVE` or not finite (parallel ray, degenerate triangle, `NaN`): miss.
+//! 2. `t` outside `[det·t_min, det·t_max]`: miss.
+//! 3. `α` outside `[0, det]`: miss.
+//! 4. `β < 0` or `α + β > det`: miss.
+//! 5. Shared acceptance, one division.
+//!
+//! Cost: 22 multiplications for the tests (6 dot products and 4 products), plus sign and
+//! interval products; a hit adds one division and the normal's normalisation.
+//!
+//! # Error bound
+//!
+//! Measured by `tests/triangle.rs` on the same 700,000 cases per type as the other tests, in
+//! the relative units of [`ErrorBound`]; the rounding of the precomputed edge normals is part
+//! of it:
+//!
+//! | type | band | widest disagreement | t: measured, bound | normal | weights |
+//! |------|------|---------------------|--------------------|--------|---------|
+//! | f32  | 16ε  | 1.0ε                | 1.9ε, 4ε           | 1.1ε, 2ε | 9.5ε, 16ε |
+//! | f64  | 16ε  | 0.99ε               | 2.1ε, 4ε           | 1.3ε, 2ε | 9.1ε, 16ε |
+//!
+//! The edge normals are the lecture's vectors, but computed as `(e2 × n)/|n|²` and
+//! `(n × e1)/|n|²`: on slivers the lecture's `e1 − (e1·e2/|e2|²)·e2` subtracts nearly equal
+//! vectors, and with it the widest hit/miss disagreement measured 40ε in both types, outside
+//! the 16ε band.
+//!
+//! # Domain
+//!
+//! The direction's component along the (rescaled, roughly unit) normal at least
+//! `MIN_POSITIVE`, and the products of the rescaled quantities finite: edges of any
+//! representable length work.
+
+use super::sealed::{Candidate, accept, orient};
+use super::{Culling, Triangle};
+use crate::bound::ErrorBound;
+use crate::hit::Hit;
+use crate::interval::Interval;
+use crate::ray::Ray;
+use crate::scalar::{Arithmetic, Scalar};
+use crate::shape::Shape;
+use crate::vec3::Vec3;
+
+/// Measured error of the `f32` test, with the band it holds outside of.
+pub const ERROR_BOUND_F32: ErrorBound = ErrorBound {
+    band: 16.0 * f32::EPSILON as f64,
+    t: 4.0 * f32::EPSILON as f64,
+    normal: 2.0 * f32::EPSILON as f64,
+    weights: 16.0 * f32::EPSILON as f64,
+};
+
+/// Measured error of the `f64` test, with the band it holds outside of.
+pub const ERROR_BOUND_F64: ErrorBound = ErrorBound {
+    band: 16.0 * f64::EPSILON,
+    t: 4.0 * f64::EPSILON,
+    normal: 2.0 * f64::EPSILON,
+    weights: 16.0 * f64::EPSILON,
+};
+
+/// A triangle prepared for the edge-normal test.
+///
+/// ```
+/// use isect::triangle::PreparedTriangle;
+/// use isect::{Interval, Ray, Shape, Vec3};
+///
+/// static TRI: PreparedTriangle<f32> = PreparedTriangle::<f32>::new(
+///     Vec3::new(0.0, 0.0, 0.0),
+///     Vec3::new(2.0, 0.0, 0.0),
+///     Vec3::new(0.0, 2.0, 0.0),
+/// );
+/// assert_eq!(core::mem::size_of::<PreparedTriangle<f32>>(), 52);
+///
+/// let ray = Ray::new(Vec3::new(0.5, 0.5, 1.0), Vec3::new(0.0, 0.0, -1.0));
+/// let hit = TRI.closest_hit(&ray, Interval::FORWARD).unwrap();
+/// assert_eq!((hit.t, hit.barycentric), (1.0, Some([0.5, 0.25, 0.25])));
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PreparedTriangle<S> {
+    v0: Vec3<S>,
+    /// `e1 × e2`, not normalised.
+    normal: Vec3<S>,
+    /// Dotted with `P − v0`, the weight of `v1`.
+    alpha: Vec3<S>,
+    /// Dotted with `P − v0`, the weight of `v2`.
+    beta: Vec3<S>,
+    culling: Culling,
+}
+
+macro_rules! impl_prepare {
+    ($t:ty) => {
+        impl PreparedTriangle<$t> {
+            /// Prepares the triangle `v0, v1, v2`, hit from both sides. A degenerate triangle
+            /// prepares to one that is never hit.
+            pub const fn new(v0: Vec3<$t>, v1: Vec3<$t>, v2: Vec3<$t>) -> Self {
+                // Edges scaled to a largest component of one, so that |n|², quartic in the
+                // lengths, neither underflows nor overflows.
+                let (e1, e2) = (v1.const_sub(v0), v2.const_sub(v0));
+                let k = 1.0 / e1.const_max_abs().max(e2.const_max_abs());
+                let (e1, e2) = (e1.const_scale(k), e2.const_scale(k));
+                let n = e1.const_cross(e2);
+                let inv = k / n.const_dot(n);
+                Self {
+                    v0,
+                    normal: n,
+                    alpha: e2.const_cross(n).const_scale(inv),
+                    beta: n.const_cross(e1).const_scale(inv),
+                    culling: Culling::Off,
+                }
+            }
+
+            /// The same triangle with another culling mode.
+            pub const fn with_culling(self, culling: Culling) -> Self {
+                Self { culling, ..self }
+            }
+        }
+
+        impl From<Triangle<$t>> for PreparedTriangle<$t> {
+            fn from(tri: Triangle<$t>) -> Self {
+                Self::new(tri.v0, tri.v1, tri.v2).with_culling(tri.culling)
+            }
+        }
+    };
+}
+
+impl_prepare!(f32);
+impl_prepare!(f64);
+
+impl<S: Scalar> PreparedTriangle<S> {
+    #[inline]
+    fn solve(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<Candidate<S>> {
+        let zero = S::Wide::ZERO;
+        let n = self.normal.widen();
+        let d = ray.direction.widen();
+        let (det, sign, front_face) = orient(-n.dot(d), self.culling)?;
+        let s = (ray.origin - self.v0).widen();
+        let t = n.dot(s) * sign;
+        if !(t >= det * interval.min.widen() && t <= det * interval.max.widen()) {
+            return None;
+        }
+        let (na, nb) = (self.alpha.widen(), self.beta.widen());
+        let alpha = det * na.dot(s) + t * na.dot(d);
+        if !(alpha >= zero && alpha <= det) {
+            return None;
+        }
+        let beta = det * nb.dot(s) + t * nb.dot(d);
+        if !(beta >= zero && alpha + beta <= det) {
+            return None;
+        }
+        let inv = S::Wide::ONE / det;
+        accept(
+            ray,
+            interval,
+            front_face,
+            t * inv,
+            [alpha * inv, beta * inv],
+            n,
+        )
+    }
+}
+
+impl<S: Scalar> Shape<S> for PreparedTriangle<S> {
+    #[inline]
+    fn closest_hit(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<Hit<S>> {
+        self.solve(ray, interval)?.into_hit()
+    }
+
+    #[inline]
+    fn any_hit(&self, ray: &Ray<S>, interval: Interval<S>) -> bool {
+        self.solve(ray, interval).is_some()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn prepared_size_is_as_documented() {
+        assert_eq!(core::mem::size_of::<PreparedTriangle<f32>>(), 52);
+        assert_eq!(core::mem::size_of::<PreparedTriangle<f64>>(), 104);
+        assert_eq!(core::mem::size_of::<Triangle<f32>>(), 40);
+        assert_eq!(core::mem::size_of::<Triangle<f64>>(), 80);
+    }
+
+    #[test]
+    fn edge_normals_are_the_barycentric_weights() {
+        let (v0, v1, v2) = (
+            Vec3::new(1.0, 1.0, 0.0),
+            Vec3::new(4.0, 2.0, 0.0),
+            Vec3::new(2.0, 5.0, 1.0),
+        );
+        let p = PreparedTriangle::<f64>::new(v0, v1, v2);
+        assert!((p.alpha.dot(v1 - v0) - 1.0).abs() < 1e-15);
+        assert!(p.alpha.dot(v2 - v0).abs() < 1e-15);
+        assert!((p.beta.dot(v2 - v0) - 1.0).abs() < 1e-15);
+        assert!(p.beta.dot(v1 - v0).abs() < 1e-15);
+    }
+
+    #[test]
+    fn degenerate_triangles_prepare_to_misses() {
+        let p = Vec3::new(1.0f32, 1.0, 1.0);
+        let ray = Ray::new(Vec3::new(1.0, 1.0, 3.0), Vec3::new(0.0, 0.0, -1.0));
+        for tri in [
+            PreparedTriangle::<f32>::new(p, p, p),
+            PreparedTriangle::<f32>::new(Vec3::ZERO, p, p * 2.0),
+            PreparedTriangle::<f32>::new(Vec3::ZERO, Vec3::ZERO, p),
+        ] {
+            assert_eq!(tri.closest_hit(&ray, Interval::FORWARD), None);
+            assert!(!tri.any_hit(&ray, Interval::FORWARD));
+        }
+    }
+}

@@ -1,0 +1,112 @@
+//! The lecture's first method: meet the plane, project to 2D, test the point there.
+//!
+//! # Method
+//!
+//! D. Badouel, "An Efficient Ray-Polygon Intersection", in *Graphics Gems*, ed. A. Glassner,
+//! 1990, pp. 390–393. The ray meets the triangle's plane at `t = n·s / −n·D` with
+//! `n = e1 × e2`, `e1 = v1 − v0`, `e2 = v2 − v0`, `s = O − v0`. The point `P − v0 = s + tD`
+//! and both edges are projected onto the coordinate plane that drops the dominant axis of `n`
+//! (the projection that shrinks the triangle least), where the 2×2 system
+//! `P − v0 = α·e1 + β·e2` is solved and `α, β ≥ 0`, `α + β ≤ 1` tested, as a rasteriser does.
+//! In the cyclic order `(i, j, k)` the 2D determinant `e1_i e2_j − e1_j e2_i` is `n_k` itself.
+//!
+//! The interval test compares `n·s` with `det·t_min` and `det·t_max`, so a ray that meets the
+//! plane outside the interval pays no division. The point needs `t`, so a ray that meets the
+//! plane inside the interval pays one division before its edge tests, and a hit a second one
+//! for the weights: the price of projecting a point rather than comparing numerators.
+//!
+//! # Exit order
+//!
+//! 1. `det = −n·D`: back face under [`Culling::Back`](super::Culling::Back), or `|det|` below
+//!    `MIN_POSITIVE` or not finite (parallel ray, degenerate triangle, `NaN`): miss.
+//! 2. `t` outside `[det·t_min, det·t_max]`: miss. Division-free.
+//! 3. One division for `t`; the projected `α` outside `[0, n_k]`: miss.
+//! 4. `β < 0` or `α + β > n_k`: miss.
+//! 5. Shared acceptance; one more division for the weights.
+//!
+//! # Error bound
+//!
+//! Measured by `tests/triangle.rs` on the same 700,000 cases per type as the other tests, in
+//! the relative units of [`ErrorBound`]:
+//!
+//! | type | band | widest disagreement | t: measured, bound | normal | weights |
+//! |------|------|---------------------|--------------------|--------|---------|
+//! | f32  | 16ε  | 1.0ε                | 1.7ε, 4ε           | 1.1ε, 2ε | 1.9ε, 4ε |
+//! | f64  | 16ε  | 0.81ε               | 1.8ε, 4ε           | 1.2ε, 2ε | 1.7ε, 4ε |
+//!
+//! # Domain
+//!
+//! As for the other numerator tests: `|e1|·|e2|·|D|` at least `MIN_POSITIVE`, triple products
+//! finite.
+
+use super::Triangle;
+use super::sealed::{Candidate, Solve, accept, orient};
+use crate::bound::ErrorBound;
+use crate::interval::Interval;
+use crate::ray::Ray;
+use crate::scalar::{Arithmetic, Scalar};
+
+/// Badouel's projection test (1990): plane hit, then a 2D point-in-triangle test.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Projection;
+
+/// Measured error of the `f32` test, with the band it holds outside of.
+pub const ERROR_BOUND_F32: ErrorBound = ErrorBound {
+    band: 16.0 * f32::EPSILON as f64,
+    t: 4.0 * f32::EPSILON as f64,
+    normal: 2.0 * f32::EPSILON as f64,
+    weights: 4.0 * f32::EPSILON as f64,
+};
+
+/// Measured error of the `f64` test, with the band it holds outside of.
+pub const ERROR_BOUND_F64: ErrorBound = ErrorBound {
+    band: 16.0 * f64::EPSILON,
+    t: 4.0 * f64::EPSILON,
+    normal: 2.0 * f64::EPSILON,
+    weights: 4.0 * f64::EPSILON,
+};
+
+impl Solve for Projection {
+    #[inline]
+    fn solve<S: Scalar>(
+        tri: &Triangle<S>,
+        ray: &Ray<S>,
+        interval: Interval<S>,
+    ) -> Option<Candidate<S>> {
+        let zero = S::Wide::ZERO;
+        let e1 = (tri.v1 - tri.v0).widen();
+        let e2 = (tri.v2 - tri.v0).widen();
+        let d = ray.direction.widen();
+        let n = e1.cross(e2);
+        let (det, sign, front_face) = orient(-n.dot(d), tri.culling)?;
+        let s = (ray.origin - tri.v0).widen();
+        let t_num = n.dot(s) * sign;
+        if !(t_num >= det * interval.min.widen() && t_num <= det * interval.max.widen()) {
+            return None;
+        }
+        let t = t_num / det;
+        let p = s + d * t;
+        let k = n.dominant_axis();
+        let (i, j) = (k.next(), k.next().next());
+        let m = n.get(k);
+        let (m, m_sign) = if m < zero {
+            (-m, -S::Wide::ONE)
+        } else {
+            (m, S::Wide::ONE)
+        };
+        // Only a normal tiny enough to be subnormal while `det` is not; keeps `1/m` finite.
+        if !(m >= S::Wide::MIN_POSITIVE) {
+            return None;
+        }
+        let alpha = (p.get(i) * e2.get(j) - p.get(j) * e2.get(i)) * m_sign;
+        if !(alpha >= zero && alpha <= m) {
+            return None;
+        }
+        let beta = (e1.get(i) * p.get(j) - e1.get(j) * p.get(i)) * m_sign;
+        if !(beta >= zero && alpha + beta <= m) {
+            return None;
+        }
+        let inv = S::Wide::ONE / m;
+        accept(ray, interval, front_face, t, [alpha * inv, beta * inv], n)
+    }
+}
