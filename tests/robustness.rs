@@ -5,7 +5,10 @@
 mod common;
 
 use common::*;
-use isect::triangle::{Cramer, Culling, MollerTrumbore, Triangle};
+use isect::triangle::{
+    Cramer, Culling, MollerTrumbore, PreparedTriangle, Projection, Triangle, TriangleTest,
+    Watertight,
+};
 use isect::{Hit, Interval, Plane, Ray, Shape, Sphere, Vec3};
 
 const ROUNDS: usize = 1_000_000;
@@ -83,7 +86,17 @@ fn check<S: Wild>(what: &str, case: &Case<S>, closest: Option<Hit<S>>, any: bool
     }
 }
 
-fn hostile<S: Wild>(seed: u64) {
+fn by<S: Wild, M: TriangleTest>(tri: &Triangle<S>, case: &Case<S>) -> (Option<Hit<S>>, bool) {
+    (
+        tri.closest_hit_with::<M>(&case.ray, case.interval),
+        tri.any_hit_with::<M>(&case.ray, case.interval),
+    )
+}
+
+fn hostile<S: Wild>(seed: u64)
+where
+    PreparedTriangle<S>: From<Triangle<S>>,
+{
     let mut rng = Rng::new(seed);
     let mut hits = 0;
     for _ in 0..ROUNDS {
@@ -135,7 +148,7 @@ fn hostile<S: Wild>(seed: u64) {
     println!(
         "hostile {}: {} queries, {hits} hits, all consistent",
         S::NAME,
-        4 * ROUNDS
+        7 * ROUNDS
     );
     assert!(
         hits > ROUNDS / 100,

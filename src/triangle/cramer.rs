@@ -44,7 +44,7 @@
 //! As for Möller–Trumbore: `|e1|·|e2|·|D|` at least `MIN_POSITIVE`, triple products finite.
 
 use super::Triangle;
-use super::sealed::{Candidate, Solve, accept, orient};
+use super::sealed::{Candidate, Crossing, Solve, accept, cross_plane};
 use crate::bound::ErrorBound;
 use crate::interval::Interval;
 use crate::ray::Ray;
@@ -80,14 +80,15 @@ impl Solve for Cramer {
         let zero = S::Wide::ZERO;
         let e1 = (tri.v1 - tri.v0).widen();
         let e2 = (tri.v2 - tri.v0).widen();
-        let d = ray.direction.widen();
         let n = e1.cross(e2);
-        let (det, sign, front_face) = orient(-n.dot(d), tri.culling)?;
-        let s = (ray.origin - tri.v0).widen();
-        let t = n.dot(s) * sign;
-        if !(t >= det * interval.min.widen() && t <= det * interval.max.widen()) {
-            return None;
-        }
+        let Crossing {
+            s,
+            d,
+            det,
+            sign,
+            t,
+            front_face,
+        } = cross_plane(n, tri.v0, tri.culling, ray, interval)?;
         let alpha = s.dot(d.cross(e2)) * sign;
         if !(alpha >= zero && alpha <= det) {
             return None;

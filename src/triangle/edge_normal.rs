@@ -57,7 +57,7 @@
 //! `MIN_POSITIVE`, and the products of the rescaled quantities finite: edges of any
 //! representable length work.
 
-use super::sealed::{Candidate, accept, orient};
+use super::sealed::{Candidate, Crossing, accept, cross_plane};
 use super::{Culling, Triangle};
 use crate::bound::ErrorBound;
 use crate::hit::Hit;
@@ -156,13 +156,15 @@ impl<S: Scalar> PreparedTriangle<S> {
     fn solve(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<Candidate<S>> {
         let zero = S::Wide::ZERO;
         let n = self.normal.widen();
-        let d = ray.direction.widen();
-        let (det, sign, front_face) = orient(-n.dot(d), self.culling)?;
-        let s = (ray.origin - self.v0).widen();
-        let t = n.dot(s) * sign;
-        if !(t >= det * interval.min.widen() && t <= det * interval.max.widen()) {
-            return None;
-        }
+        let crossing = cross_plane(n, self.v0, self.culling, ray, interval)?;
+        let Crossing {
+            s,
+            d,
+            det,
+            t,
+            front_face,
+            ..
+        } = crossing;
         let (na, nb) = (self.alpha.widen(), self.beta.widen());
         let alpha = det * na.dot(s) + t * na.dot(d);
         if !(alpha >= zero && alpha <= det) {

@@ -192,6 +192,53 @@ pub(crate) mod sealed {
         (det >= W::MIN_POSITIVE && det.is_finite()).then_some((det, sign, front_face))
     }
 
+    /// `det·t_min ≤ t ≤ det·t_max` for `t` over a positive `det`: the interval test without a
+    /// division.
+    #[inline]
+    pub fn within<S: Scalar>(t: S::Wide, det: S::Wide, interval: Interval<S>) -> bool {
+        t >= det * interval.min.widen() && t <= det * interval.max.widen()
+    }
+
+    /// Where a ray crosses a triangle's plane `n·(X − v0) = 0`, as numerators over `det`.
+    pub struct Crossing<W> {
+        /// `O − v0`.
+        pub s: Vec3<W>,
+        /// The ray direction.
+        pub d: Vec3<W>,
+        /// `|n·D|`.
+        pub det: W,
+        /// The sign folded into `det` and `t`.
+        pub sign: W,
+        /// `t·det`.
+        pub t: W,
+        pub front_face: bool,
+    }
+
+    /// The plane part shared by the tests that know the normal first ([`Cramer`],
+    /// [`Projection`], [`PreparedTriangle`]): `None` for a back face under culling, a
+    /// determinant without precision, or a crossing outside the interval. Division-free.
+    #[inline]
+    pub fn cross_plane<S: Scalar>(
+        n: Vec3<S::Wide>,
+        v0: Vec3<S>,
+        culling: Culling,
+        ray: &Ray<S>,
+        interval: Interval<S>,
+    ) -> Option<Crossing<S::Wide>> {
+        let d = ray.direction.widen();
+        let (det, sign, front_face) = orient(-n.dot(d), culling)?;
+        let s = (ray.origin - v0).widen();
+        let t = n.dot(s) * sign;
+        within(t, det, interval).then_some(Crossing {
+            s,
+            d,
+            det,
+            sign,
+            t,
+            front_face,
+        })
+    }
+
     /// The checks every test shares once its edge and interval tests pass: the triangle is
     /// not degenerate (`normal`, its edge cross product, is finite and non-zero), `t` rounded
     /// inside the interval, and the hit point is finite. `weights` are those of `v1` and `v2`.

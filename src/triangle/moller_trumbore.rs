@@ -50,7 +50,7 @@
 //! the query is a miss.
 
 use super::Triangle;
-use super::sealed::{Candidate, Solve, accept, orient};
+use super::sealed::{Candidate, Solve, accept, orient, within};
 use crate::bound::ErrorBound;
 use crate::interval::Interval;
 use crate::ray::Ray;
@@ -100,7 +100,7 @@ impl Solve for MollerTrumbore {
             return None;
         }
         let t = e2.dot(q) * sign;
-        if !(t >= det * interval.min.widen() && t <= det * interval.max.widen()) {
+        if !within(t, det, interval) {
             return None;
         }
         let inv = S::Wide::ONE / det;

@@ -40,7 +40,7 @@
 //! finite.
 
 use super::Triangle;
-use super::sealed::{Candidate, Solve, accept, orient};
+use super::sealed::{Candidate, Crossing, Solve, accept, cross_plane};
 use crate::bound::ErrorBound;
 use crate::interval::Interval;
 use crate::ray::Ray;
@@ -76,14 +76,16 @@ impl Solve for Projection {
         let zero = S::Wide::ZERO;
         let e1 = (tri.v1 - tri.v0).widen();
         let e2 = (tri.v2 - tri.v0).widen();
-        let d = ray.direction.widen();
         let n = e1.cross(e2);
-        let (det, sign, front_face) = orient(-n.dot(d), tri.culling)?;
-        let s = (ray.origin - tri.v0).widen();
-        let t_num = n.dot(s) * sign;
-        if !(t_num >= det * interval.min.widen() && t_num <= det * interval.max.widen()) {
-            return None;
-        }
+        let crossing = cross_plane(n, tri.v0, tri.culling, ray, interval)?;
+        let Crossing {
+            s,
+            d,
+            det,
+            t: t_num,
+            front_face,
+            ..
+        } = crossing;
         let t = t_num / det;
         let p = s + d * t;
         let k = n.dominant_axis();

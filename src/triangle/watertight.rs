@@ -54,7 +54,7 @@
 //! a direction is usable if its largest component is at least `MIN_POSITIVE`.
 
 use super::Triangle;
-use super::sealed::{Candidate, Solve, accept, orient};
+use super::sealed::{Candidate, Solve, accept, orient, within};
 use crate::bound::ErrorBound;
 use crate::hit::Hit;
 use crate::interval::Interval;
@@ -180,7 +180,7 @@ impl<S: Scalar> WatertightRay<S> {
         }
         let (det, sign, front_face) = orient(u + v + w, tri.culling)?;
         let t = (u * a.z + v * b.z + w * c.z) * sign;
-        if !(t >= det * interval.min.widen() && t <= det * interval.max.widen()) {
+        if !within(t, det, interval) {
             return None;
         }
         let inv = S::Wide::ONE / det;
