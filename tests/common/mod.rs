@@ -117,7 +117,7 @@ pub fn perpendicular(rng: &mut Rng, u: [f64; 3]) -> [f64; 3] {
 }
 
 /// The float types under test.
-pub trait Float: Scalar + Into<f64> + Debug {
+pub trait Float: Scalar + Into<f64> + Debug + 'static {
     const NAME: &'static str;
     const EPSILON: f64;
     /// Largest decimal exponent a "scaled" case may use, so that no kernel product leaves the
