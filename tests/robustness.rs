@@ -118,29 +118,35 @@ where
         };
         let tri = Triangle::new(wild_vec(&mut rng), wild_vec(&mut rng), wild_vec(&mut rng))
             .with_culling(culling);
+        let prepared = PreparedTriangle::from(tri);
         let answers = [
             (
                 "sphere",
-                sphere.closest_hit(ray, interval),
-                sphere.any_hit(ray, interval),
+                (
+                    sphere.closest_hit(ray, interval),
+                    sphere.any_hit(ray, interval),
+                ),
             ),
             (
                 "plane",
-                plane.closest_hit(ray, interval),
-                plane.any_hit(ray, interval),
+                (
+                    plane.closest_hit(ray, interval),
+                    plane.any_hit(ray, interval),
+                ),
             ),
+            ("moller_trumbore", by::<S, MollerTrumbore>(&tri, &case)),
+            ("cramer", by::<S, Cramer>(&tri, &case)),
+            ("projection", by::<S, Projection>(&tri, &case)),
+            ("watertight", by::<S, Watertight>(&tri, &case)),
             (
-                "moller_trumbore",
-                tri.closest_hit_with::<MollerTrumbore>(ray, interval),
-                tri.any_hit_with::<MollerTrumbore>(ray, interval),
-            ),
-            (
-                "cramer",
-                tri.closest_hit_with::<Cramer>(ray, interval),
-                tri.any_hit_with::<Cramer>(ray, interval),
+                "edge_normal",
+                (
+                    prepared.closest_hit(ray, interval),
+                    prepared.any_hit(ray, interval),
+                ),
             ),
         ];
-        for (what, closest, any) in answers {
+        for (what, (closest, any)) in answers {
             hits += usize::from(any);
             check(what, &case, closest, any);
         }
