@@ -2,11 +2,33 @@
 //!
 //! | test | source | per-triangle data | notes |
 //! |------|--------|-------------------|-------|
-//! | [`MollerTrumbore`] | Möller and Trumbore 1997 | vertices | the default |
-//! | [`Cramer`] | the lecture's 3×3 solve | vertices | `t` first, then `α`, then `β` |
+//! | [`Cramer`] | the lecture's 3×3 solve | vertices | `t` first, then `α`, then `β`; **the default** |
+//! | [`MollerTrumbore`] | Möller and Trumbore 1997 | vertices | `u`, then `v`, then `t` |
 //! | [`Projection`] | Badouel 1990, the lecture's first method | vertices | divides before its edge tests |
 //! | [`PreparedTriangle`] | the lecture's edge normals; Havel and Herout 2010 | 52 bytes (f32), `const` | no cross products per query |
 //! | [`Watertight`] | Woop, Benthin and Wald 2013 | vertices, plus a [`WatertightRay`] per ray | no ray slips between triangles that share an edge |
+//!
+//! # Choosing a test
+//!
+//! Measured on this crate's test machine (x86-64; `cargo test` for the errors and leaks,
+//! `cargo bench --bench triangles` for the times, f32, one query per (ray, triangle) pair):
+//!
+//! | test | `t` error | widest hit/miss disagreement | leaks in 1,050,000 rays | ns per miss | ns per hit |
+//! |------|-----------|------------------------------|-------------------------|-------------|------------|
+//! | Cramer | 1.9ε | 6.3ε | 98,972 (9.4 %) | 11.9 | 30.5 |
+//! | MollerTrumbore | 25.4ε | 6.3ε | 89,243 (8.5 %) | 10.0 | 32.2 |
+//! | Projection | 1.7ε | 1.0ε | 64,515 (6.1 %) | 36.2 | 35.3 |
+//! | PreparedTriangle | 1.9ε | 1.0ε | 108,228 (10.3 %) | 11.0 | 23.3 |
+//! | Watertight | 5.6ε | 0.39ε | 0 | 30.0 | 42.0 |
+//! | Watertight, ray prepared once | 5.6ε | 0.39ε | 0 | 24.9 | 35.3 |
+//!
+//! [`DefaultTest`] is [`Cramer`]: as fast as Möller–Trumbore within 2 ns, with the accurate
+//! `t` of the tests that share the plane normal between numerator and determinant (in f64 its
+//! worst `t` error is 1.9ε against Möller–Trumbore's 250ε), and no division on a miss. Leaks
+//! only matter where triangles share edges: a mesh wants [`Watertight`] with one
+//! [`WatertightRay`] per ray, which no other test matches for leaks or hit/miss accuracy but
+//! which costs two to three times as much per miss, and one division per ray. Firmware that can
+//! spend 52 bytes of flash per triangle gets the fastest test, [`PreparedTriangle`].
 //!
 //! Every test answers the same question with the same conventions, so they can be swapped
 //! freely:
@@ -46,8 +68,8 @@ use crate::scalar::{Arithmetic, Scalar};
 use crate::shape::Shape;
 use crate::vec3::Vec3;
 
-/// The test [`Triangle`]'s [`Shape`] implementation uses.
-pub type DefaultTest = MollerTrumbore;
+/// The test [`Triangle`]'s [`Shape`] implementation uses; see *Choosing a test* above.
+pub type DefaultTest = Cramer;
 
 /// Which faces of a triangle a ray can hit.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]

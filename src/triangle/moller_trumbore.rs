@@ -56,7 +56,7 @@ use crate::interval::Interval;
 use crate::ray::Ray;
 use crate::scalar::{Arithmetic, Scalar};
 
-/// Möller–Trumbore (1997), division-free until a hit. The default triangle test.
+/// Möller–Trumbore (1997), division-free until a hit.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct MollerTrumbore;
 

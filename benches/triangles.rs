@@ -1,0 +1,132 @@
+//! Speed of the five triangle tests: nanoseconds per ray–triangle test.
+//!
+//! ```text
+//! cargo bench --bench triangles
+//! ```
+//!
+//! Two workloads of 4,096 (ray, triangle) pairs each: *hits*, rays aimed inside their triangle
+//! (all hit), and *misses*, rays aimed anywhere in a box five times its size (2 % hit). Each figure is
+//! the best of 7 timed runs of at least 20 ms. The watertight test is timed twice: with its
+//! per-ray setup in every query (`Watertight`), and with the setup done once per ray outside the
+//! loop (`WatertightRay`), as a scene that tests one ray against many triangles would.
+
+#[path = "../tests/common/mod.rs"]
+mod common;
+
+use common::{Float, Rng, add, scale, sub, vec};
+use isect::triangle::{
+    Cramer, MollerTrumbore, PreparedTriangle, Projection, Triangle, TriangleTest, Watertight,
+    WatertightRay,
+};
+use isect::{Interval, Ray, Shape};
+use std::hint::black_box;
+use std::time::{Duration, Instant};
+
+const PAIRS: usize = 4096;
+
+fn workload<S: Float>(seed: u64, aim_inside: bool) -> (Vec<Triangle<S>>, Vec<Ray<S>>) {
+    let mut rng = Rng::new(seed);
+    let mut tris = Vec::with_capacity(PAIRS);
+    let mut rays = Vec::with_capacity(PAIRS);
+    for _ in 0..PAIRS {
+        let c = rng.in_cube(10.0);
+        let v = [0; 3].map(|_| add(c, rng.in_ball(2.0)));
+        let (a, b) = if aim_inside {
+            let (a, b) = (rng.unit(), rng.unit());
+            if a + b > 1.0 { (1.0 - a, 1.0 - b) } else { (a, b) }
+        } else {
+            (rng.range(-2.0, 3.0), rng.range(-2.0, 3.0))
+        };
+        let target = add(v[0], add(scale(sub(v[1], v[0]), a), scale(sub(v[2], v[0]), b)));
+        let origin = add(target, scale(rng.unit_vector(), rng.range(2.0, 20.0)));
+        tris.push(Triangle::new(vec(v[0]), vec(v[1]), vec(v[2])));
+        rays.push(Ray::new(vec(origin), vec(sub(target, origin))));
+    }
+    (tris, rays)
+}
+
+/// Nanoseconds per call of `f` over the workload: best of 7 runs of at least 20 ms.
+fn time(mut pass: impl FnMut() -> usize) -> (f64, usize) {
+    let mut best = f64::INFINITY;
+    let mut hits = 0;
+    for _ in 0..7 {
+        let start = Instant::now();
+        let mut calls = 0;
+        while start.elapsed() < Duration::from_millis(20) {
+            hits = black_box(pass());
+            calls += PAIRS;
+        }
+        best = best.min(start.elapsed().as_nanos() as f64 / calls as f64);
+    }
+    (best, hits)
+}
+
+fn by<S: Float, M: TriangleTest>(tris: &[Triangle<S>], rays: &[Ray<S>], full: bool) -> usize {
+    let i = Interval::FORWARD;
+    let hit = |(t, r): (&Triangle<S>, &Ray<S>)| {
+        if full {
+            black_box(t).closest_hit_with::<M>(black_box(r), i).is_some()
+        } else {
+            black_box(t).any_hit_with::<M>(black_box(r), i)
+        }
+    };
+    tris.iter().zip(rays).filter(|&p| hit(p)).count()
+}
+
+fn bench<S: Float>()
+where
+    PreparedTriangle<S>: From<Triangle<S>>,
+{
+    for (name, aim_inside) in [("hits", true), ("misses", false)] {
+        let (tris, rays) = workload::<S>(7, aim_inside);
+        let prepared: Vec<PreparedTriangle<S>> = tris.iter().map(|&t| t.into()).collect();
+        let shear: Vec<_> = rays.iter().map(|r| WatertightRay::new(r).unwrap()).collect();
+        let i = Interval::FORWARD;
+        for full in [true, false] {
+            let query = if full { "closest_hit" } else { "any_hit" };
+            let rows: [(&str, Box<dyn FnMut() -> usize>); 6] = [
+                ("MollerTrumbore", Box::new(|| by::<S, MollerTrumbore>(&tris, &rays, full))),
+                ("Cramer", Box::new(|| by::<S, Cramer>(&tris, &rays, full))),
+                ("Projection", Box::new(|| by::<S, Projection>(&tris, &rays, full))),
+                ("Watertight", Box::new(|| by::<S, Watertight>(&tris, &rays, full))),
+                (
+                    "WatertightRay",
+                    Box::new(|| {
+                        let hit = |(t, w): (&Triangle<S>, &WatertightRay<S>)| {
+                            let w = black_box(w);
+                            if full { w.closest_hit(t, i).is_some() } else { w.any_hit(t, i) }
+                        };
+                        tris.iter().zip(&shear).filter(|&p| hit(p)).count()
+                    }),
+                ),
+                (
+                    "PreparedTriangle",
+                    Box::new(|| {
+                        let hit = |(t, r): (&PreparedTriangle<S>, &Ray<S>)| {
+                            let t = black_box(t);
+                            if full { t.closest_hit(r, i).is_some() } else { t.any_hit(r, i) }
+                        };
+                        prepared.iter().zip(&rays).filter(|&p| hit(p)).count()
+                    }),
+                ),
+            ];
+            for (method, mut pass) in rows {
+                let (ns, hits) = time(&mut pass);
+                println!(
+                    "{:<4} {:<7} {:<12} {:<17} {:>6.2} ns/test  ({:.0} % hits)",
+                    S::NAME,
+                    name,
+                    query,
+                    method,
+                    ns,
+                    100.0 * hits as f64 / PAIRS as f64
+                );
+            }
+        }
+    }
+}
+
+fn main() {
+    bench::<f32>();
+    bench::<f64>();
+}
