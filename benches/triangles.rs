@@ -24,6 +24,9 @@ use std::time::{Duration, Instant};
 
 const PAIRS: usize = 4096;
 
+/// One timed pass over the workload, returning the number of hits.
+type Pass<'a> = Box<dyn FnMut() -> usize + 'a>;
+
 fn workload<S: Float>(seed: u64, aim_inside: bool) -> (Vec<Triangle<S>>, Vec<Ray<S>>) {
     let mut rng = Rng::new(seed);
     let mut tris = Vec::with_capacity(PAIRS);
@@ -33,11 +36,18 @@ fn workload<S: Float>(seed: u64, aim_inside: bool) -> (Vec<Triangle<S>>, Vec<Ray
         let v = [0; 3].map(|_| add(c, rng.in_ball(2.0)));
         let (a, b) = if aim_inside {
             let (a, b) = (rng.unit(), rng.unit());
-            if a + b > 1.0 { (1.0 - a, 1.0 - b) } else { (a, b) }
+            if a + b > 1.0 {
+                (1.0 - a, 1.0 - b)
+            } else {
+                (a, b)
+            }
         } else {
             (rng.range(-2.0, 3.0), rng.range(-2.0, 3.0))
         };
-        let target = add(v[0], add(scale(sub(v[1], v[0]), a), scale(sub(v[2], v[0]), b)));
+        let target = add(
+            v[0],
+            add(scale(sub(v[1], v[0]), a), scale(sub(v[2], v[0]), b)),
+        );
         let origin = add(target, scale(rng.unit_vector(), rng.range(2.0, 20.0)));
         tris.push(Triangle::new(vec(v[0]), vec(v[1]), vec(v[2])));
         rays.push(Ray::new(vec(origin), vec(sub(target, origin))));
@@ -65,7 +75,9 @@ fn by<S: Float, M: TriangleTest>(tris: &[Triangle<S>], rays: &[Ray<S>], full: bo
     let i = Interval::FORWARD;
     let hit = |(t, r): (&Triangle<S>, &Ray<S>)| {
         if full {
-            black_box(t).closest_hit_with::<M>(black_box(r), i).is_some()
+            black_box(t)
+                .closest_hit_with::<M>(black_box(r), i)
+                .is_some()
         } else {
             black_box(t).any_hit_with::<M>(black_box(r), i)
         }
@@ -80,21 +92,37 @@ where
     for (name, aim_inside) in [("hits", true), ("misses", false)] {
         let (tris, rays) = workload::<S>(7, aim_inside);
         let prepared: Vec<PreparedTriangle<S>> = tris.iter().map(|&t| t.into()).collect();
-        let shear: Vec<_> = rays.iter().map(|r| WatertightRay::new(r).unwrap()).collect();
+        let shear: Vec<_> = rays
+            .iter()
+            .map(|r| WatertightRay::new(r).unwrap())
+            .collect();
         let i = Interval::FORWARD;
         for full in [true, false] {
             let query = if full { "closest_hit" } else { "any_hit" };
-            let rows: [(&str, Box<dyn FnMut() -> usize>); 6] = [
-                ("MollerTrumbore", Box::new(|| by::<S, MollerTrumbore>(&tris, &rays, full))),
+            let rows: [(&str, Pass); 6] = [
+                (
+                    "MollerTrumbore",
+                    Box::new(|| by::<S, MollerTrumbore>(&tris, &rays, full)),
+                ),
                 ("Cramer", Box::new(|| by::<S, Cramer>(&tris, &rays, full))),
-                ("Projection", Box::new(|| by::<S, Projection>(&tris, &rays, full))),
-                ("Watertight", Box::new(|| by::<S, Watertight>(&tris, &rays, full))),
+                (
+                    "Projection",
+                    Box::new(|| by::<S, Projection>(&tris, &rays, full)),
+                ),
+                (
+                    "Watertight",
+                    Box::new(|| by::<S, Watertight>(&tris, &rays, full)),
+                ),
                 (
                     "WatertightRay",
                     Box::new(|| {
                         let hit = |(t, w): (&Triangle<S>, &WatertightRay<S>)| {
                             let w = black_box(w);
-                            if full { w.closest_hit(t, i).is_some() } else { w.any_hit(t, i) }
+                            if full {
+                                w.closest_hit(t, i).is_some()
+                            } else {
+                                w.any_hit(t, i)
+                            }
                         };
                         tris.iter().zip(&shear).filter(|&p| hit(p)).count()
                     }),
@@ -104,7 +132,11 @@ where
                     Box::new(|| {
                         let hit = |(t, r): (&PreparedTriangle<S>, &Ray<S>)| {
                             let t = black_box(t);
-                            if full { t.closest_hit(r, i).is_some() } else { t.any_hit(r, i) }
+                            if full {
+                                t.closest_hit(r, i).is_some()
+                            } else {
+                                t.any_hit(r, i)
+                            }
                         };
                         prepared.iter().zip(&rays).filter(|&p| hit(p)).count()
                     }),

@@ -83,7 +83,13 @@ fn crate_kernel<S: Float>(sphere: &Sphere<S>, case: &Case<S>) -> (Option<Hit<S>>
     )
 }
 
-fn run<S: Float>(dist: Distribution, seed: u64, bound: ErrorBound, kernel: Kernel<S>) {
+/// Checks `kernel` on one distribution: the first failure, if any.
+fn check<S: Float>(
+    dist: Distribution,
+    seed: u64,
+    bound: ErrorBound,
+    kernel: Kernel<S>,
+) -> Result<(), String> {
     let mut rng = Rng::new(seed);
     let share = match dist {
         Distribution::Grazing | Distribution::Inside => 0.75,
@@ -95,16 +101,19 @@ fn run<S: Float>(dist: Distribution, seed: u64, bound: ErrorBound, kernel: Kerne
         let outcome = ray_sphere(&case.query(), exact(sphere.center), sphere.radius.into());
         let (closest, any) = kernel(&sphere, &case);
         let describe = || format!("{sphere:?} {:?} {:?}", case.ray, case.interval);
-        tally.check(&case, closest, any, &outcome, None, &describe);
+        tally.check(&case, closest, any, &outcome, None, &describe)?;
     }
     tally.finish();
+    Ok(())
 }
 
 macro_rules! differential {
     ($($name:ident: $t:ty, $dist:ident, $seed:expr, $bound:expr;)*) => {$(
         #[test]
         fn $name() {
-            run::<$t>(Distribution::$dist, $seed, $bound, crate_kernel);
+            if let Err(e) = check::<$t>(Distribution::$dist, $seed, $bound, crate_kernel) {
+                panic!("{e}");
+            }
         }
     )*};
 }
@@ -173,9 +182,7 @@ fn naive_kernel(sphere: &Sphere<f32>, case: &Case<f32>) -> (Option<Hit<f32>>, bo
 
 /// Runs the harness on `kernel` and returns its failure message, if it failed.
 fn failure(dist: Distribution, kernel: Kernel<f32>) -> Option<String> {
-    let result = std::panic::catch_unwind(|| run::<f32>(dist, 1, sphere::ERROR_BOUND_F32, kernel));
-    let payload = result.err()?;
-    payload.downcast_ref::<String>().cloned()
+    check::<f32>(dist, 1, sphere::ERROR_BOUND_F32, kernel).err()
 }
 
 #[test]

@@ -157,7 +157,13 @@ where
     )
 }
 
-fn run<S: Float>(method: Method, dist: Distribution, seed: u64, kernel: Kernel<S>) {
+/// Checks `kernel` on one distribution: the first failure, if any.
+fn check<S: Float>(
+    method: Method,
+    dist: Distribution,
+    seed: u64,
+    kernel: Kernel<S>,
+) -> Result<(), String> {
     let mut rng = Rng::new(seed);
     let bound = if S::NAME == "f32" {
         method.bound_f32
@@ -182,9 +188,10 @@ fn run<S: Float>(method: Method, dist: Distribution, seed: u64, kernel: Kernel<S
             &outcome,
             Some(heights(&tri)),
             &describe,
-        );
+        )?;
     }
     tally.finish();
+    Ok(())
 }
 
 const MOLLER_TRUMBORE: Method = Method {
@@ -221,7 +228,9 @@ macro_rules! differential {
     ($($name:ident: $t:ty, $kernel:expr, $method:ident, $dist:ident, $seed:expr;)*) => {$(
         #[test]
         fn $name() {
-            run::<$t>($method, Distribution::$dist, $seed, $kernel);
+            if let Err(e) = check::<$t>($method, Distribution::$dist, $seed, $kernel) {
+                panic!("{e}");
+            }
         }
     )*};
 }
@@ -329,15 +338,12 @@ fn published_moller_trumbore(tri: &Triangle<f32>, case: &Case<f32>) -> (Option<H
 
 #[test]
 fn the_harness_rejects_an_absolute_determinant_epsilon_on_tiny_triangles() {
-    let result = std::panic::catch_unwind(|| {
-        run::<f32>(
-            MOLLER_TRUMBORE,
-            Distribution::Tiny,
-            43,
-            published_moller_trumbore,
-        )
-    });
+    let result = check::<f32>(
+        MOLLER_TRUMBORE,
+        Distribution::Tiny,
+        43,
+        published_moller_trumbore,
+    );
     let message = result.expect_err("the dropped triangles went unnoticed");
-    let message = message.downcast_ref::<String>().unwrap();
     assert!(message.contains("hit/miss disagrees"), "{message}");
 }

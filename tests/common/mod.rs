@@ -246,36 +246,38 @@ impl Tally {
         outcome: &Outcome,
         heights: Option<[f64; 3]>,
         describe: &dyn Fn() -> String,
-    ) {
+    ) -> Result<(), String> {
         self.cases += 1;
-        let fail = |what: String| -> ! {
-            panic!(
+        let fail = |what: String| -> Result<(), String> {
+            Err(format!(
                 "{}: {what}\n  case: {}\n  got: {closest:?}\n  reference: {outcome:?}",
                 self.label,
                 describe()
-            )
+            ))
         };
         if any != closest.is_some() {
-            fail(format!("any_hit = {any} disagrees with closest_hit"));
+            return fail(format!("any_hit = {any} disagrees with closest_hit"));
         }
         if let Some(hit) = &closest {
             self.hits += 1;
-            hit_invariants(case, hit).unwrap_or_else(|e| fail(e));
+            if let Err(e) = hit_invariants(case, hit) {
+                return fail(e);
+            }
         }
         if !(outcome.margin >= self.bound.band) {
             self.band += 1;
             if closest.is_some() != outcome.hit.is_some() {
                 self.widest_disagreement = self.widest_disagreement.max(outcome.margin);
             }
-            return;
+            return Ok(());
         }
         let (hit, reference) = match (&closest, &outcome.hit) {
-            (None, None) => return,
+            (None, None) => return Ok(()),
             (Some(h), Some(r)) => (h, r),
-            _ => fail(format!("hit/miss disagrees at margin {:e}", outcome.margin)),
+            _ => return fail(format!("hit/miss disagrees at margin {:e}", outcome.margin)),
         };
         if hit.front_face != reference.front_face {
-            fail("front_face disagrees".into());
+            return fail("front_face disagrees".into());
         }
         let d = exact(case.ray.direction);
         let t: f64 = hit.t.into();
@@ -283,10 +285,10 @@ impl Tally {
         let t_err = (t - reference.t).abs() * norm(d) * cos / outcome.scale;
         let normal_err = norm(sub(exact(hit.normal), reference.normal)) / outcome.condition;
         if !(t_err <= self.bound.t) {
-            fail(format!("t error {t_err:e} above bound {:e}", self.bound.t));
+            return fail(format!("t error {t_err:e} above bound {:e}", self.bound.t));
         }
         if !(normal_err <= self.bound.normal) {
-            fail(format!(
+            return fail(format!(
                 "normal error {normal_err:e} above bound {:e}",
                 self.bound.normal
             ));
@@ -298,7 +300,7 @@ impl Tally {
                 let w: f64 = w[i].into();
                 let err = (w - w_ref[i]).abs() * h[i] * cos / outcome.scale;
                 if !(err <= self.bound.weights) {
-                    fail(format!(
+                    return fail(format!(
                         "weight {i} error {err:e} above bound {:e}",
                         self.bound.weights
                     ));
@@ -306,6 +308,7 @@ impl Tally {
                 self.max_weight = self.max_weight.max(err);
             }
         }
+        Ok(())
     }
 
     /// Prints the figures and checks the distribution did its job: it must produce hits and
