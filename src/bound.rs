@@ -20,6 +20,13 @@
 /// - `weights` bounds `|w_i − w_ref,i|·h_i·cos θ / L` for each barycentric weight, `h_i` the
 ///   triangle's height over the edge opposite vertex `i`: the weight's error as a distance in
 ///   the plane, like `t`; zero for shapes that report no weights.
+///
+/// For the fixed-point types, whose step is absolute, so are the figures: `band` is a distance
+/// in scene units (`margin · L`), `t` bounds `|t − t_ref|`, `normal` bounds `|n − n_ref|` (times
+/// `r / (r + 1)` for a sphere, whose normal also carries its quantised point's error over `r`)
+/// and
+/// `weights` bounds `|w_i − w_ref,i|`, and directions of about unit length are assumed (`t` is
+/// quantised to the type's step, so a long direction magnifies it).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ErrorBound {
     /// The boundary band: cases with a reference margin below it are not checked.

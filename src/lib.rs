@@ -47,6 +47,8 @@
 //!
 //! - `libm` (default): square roots for `f32` and `f64` without `std`. Without it (or a later
 //!   square-root backend) neither float implements [`Scalar`].
+//! - `fixed`: the fixed-point scalars [`fixed_point::Q16`] (Q16.16) and [`fixed_point::Q24`]
+//!   (Q24.8), on the `fixed` crate.
 //! - `reference`: the `f64` test oracle, which uses `std`.
 #![no_std]
 #![forbid(unsafe_code)]
@@ -58,6 +60,8 @@
 extern crate std;
 
 mod bound;
+#[cfg(feature = "fixed")]
+pub mod fixed_point;
 mod hit;
 mod interval;
 mod ray;

@@ -90,6 +90,26 @@ pub const ERROR_BOUND_F64: ErrorBound = ErrorBound {
     weights: 0.0,
 };
 
+/// Measured error of the [`Q16`](crate::fixed_point::Q16) kernel, in absolute units (see
+/// [`ErrorBound`]), with the band it holds outside of.
+#[cfg(feature = "fixed")]
+pub const ERROR_BOUND_Q16: ErrorBound = ErrorBound {
+    band: 2.0 / 65536.0,
+    t: 1.0 / 65536.0,
+    normal: 2.0 / 65536.0,
+    weights: 0.0,
+};
+
+/// Measured error of the [`Q24`](crate::fixed_point::Q24) kernel, in absolute units (see
+/// [`ErrorBound`]), with the band it holds outside of.
+#[cfg(feature = "fixed")]
+pub const ERROR_BOUND_Q24: ErrorBound = ErrorBound {
+    band: 2.0 / 256.0,
+    t: 1.0 / 256.0,
+    normal: 2.0 / 256.0,
+    weights: 0.0,
+};
+
 impl<S> Plane<S> {
     /// The plane `normal · X + offset = 0`.
     #[inline]
@@ -147,8 +167,9 @@ impl<S: Scalar> Shape<S> for Plane<S> {
         Some(Hit {
             t,
             point,
-            // A finite normal with |n·D| > 0 is non-zero, so this always succeeds.
-            normal: self.normal.try_normalize()?,
+            // A finite normal with |n·D| > 0 is non-zero, so this always succeeds. Normalised
+            // in the wide type, so a fixed-point normal is rounded once.
+            normal: Vec3::narrow(self.normal.widen().try_normalize()?),
             front_face,
             barycentric: None,
         })

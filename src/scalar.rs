@@ -62,6 +62,15 @@ pub trait Arithmetic:
     /// the exact value unless it underflows: the tie-breaker of the watertight triangle test.
     fn difference_of_products(a: Self, b: Self, c: Self, d: Self) -> Self;
 
+    /// `[a/d, b/d, c/d]`: the one place a kernel divides, on a hit. Floats multiply by the
+    /// reciprocal (one division); fixed point divides each, since a reciprocal of a large
+    /// denominator would keep few significant bits.
+    #[inline]
+    fn quotients(numerators: [Self; 3], denominator: Self) -> [Self; 3] {
+        let inverse = Self::ONE / denominator;
+        numerators.map(|n| n * inverse)
+    }
+
     /// Absolute value. `NaN` stays `NaN`.
     #[inline]
     fn abs(self) -> Self {
@@ -106,6 +115,12 @@ pub trait Arithmetic:
 pub trait Scalar: Arithmetic {
     /// The type in which products, their sums and hit/miss comparisons are computed.
     type Wide: Arithmetic;
+
+    /// The largest magnitude of a coordinate, direction component or radius for which no
+    /// kernel's intermediate can overflow: the largest finite value for floats, whose
+    /// overflow becomes an infinity that the kernels reject; a derived bound for fixed point.
+    /// The shapes' and rays' `try_new` constructors check it.
+    const DOMAIN: Self;
 
     /// Converts exactly to the wide type.
     fn widen(self) -> Self::Wide;
@@ -156,6 +171,7 @@ macro_rules! impl_float {
 
         impl Scalar for $t {
             type Wide = $t;
+            const DOMAIN: Self = <$t>::MAX;
 
             #[inline]
             fn widen(self) -> Self {

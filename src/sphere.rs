@@ -110,13 +110,33 @@ pub const ERROR_BOUND_F64: ErrorBound = ErrorBound {
     weights: 0.0,
 };
 
+/// Measured error of the [`Q16`](crate::fixed_point::Q16) kernel, in absolute units (see
+/// [`ErrorBound`]), with the band it holds outside of.
+#[cfg(feature = "fixed")]
+pub const ERROR_BOUND_Q16: ErrorBound = ErrorBound {
+    band: 2.0 / 65536.0,
+    t: 1.0 / 65536.0,
+    normal: 2.0 / 65536.0,
+    weights: 0.0,
+};
+
+/// Measured error of the [`Q24`](crate::fixed_point::Q24) kernel, in absolute units (see
+/// [`ErrorBound`]), with the band it holds outside of.
+#[cfg(feature = "fixed")]
+pub const ERROR_BOUND_Q24: ErrorBound = ErrorBound {
+    band: 2.0 / 256.0,
+    t: 1.0 / 256.0,
+    normal: 2.0 / 256.0,
+    weights: 0.0,
+};
+
 /// The accepted root: everything `any_hit` needs, and what `closest_hit` builds on.
 struct Root<S: Scalar> {
     t: S,
     point: Vec3<S>,
     front_face: bool,
-    /// `O − C + tD`, the unnormalised outward normal.
-    radial: Vec3<S>,
+    /// `O − C + tD`, the unnormalised outward normal, in the wide type.
+    radial: Vec3<S::Wide>,
 }
 
 impl<S: Scalar> Sphere<S> {
@@ -156,10 +176,10 @@ impl<S: Scalar> Sphere<S> {
             let t = S::narrow(t);
             let point = ray.at(t);
             // Finite, since `c` is: |f| and so |tD| are bounded.
-            let radial = Vec3::narrow(f + d * t.widen());
+            let radial = f + d * t.widen();
             let ok = interval.contains(t) && t.is_finite() && point.is_finite();
             // A zero radial vector needs a sphere below the rounding of its own distance.
-            (ok && radial != Vec3::ZERO).then_some(Root {
+            (ok && radial.is_finite() && radial != Vec3::ZERO).then_some(Root {
                 t,
                 point,
                 front_face,
@@ -177,8 +197,9 @@ impl<S: Scalar> Shape<S> for Sphere<S> {
         Some(Hit {
             t: root.t,
             point: root.point,
-            // Normalised, not divided by r: unit length even where rounding moved the point.
-            normal: root.radial.try_normalize()?,
+            // Normalised, not divided by r: unit length even where rounding moved the point;
+            // in the wide type, so a fixed-point normal is rounded once.
+            normal: Vec3::narrow(root.radial.try_normalize()?),
             front_face: root.front_face,
             barycentric: None,
         })

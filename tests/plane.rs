@@ -3,6 +3,7 @@
 mod common;
 
 use common::*;
+use isect::fixed_point::{Q16, Q24};
 use isect::reference::ray_plane;
 use isect::{ErrorBound, Plane, Shape, plane};
 
@@ -25,12 +26,12 @@ fn generate<S: Float>(rng: &mut Rng, dist: Distribution) -> (Plane<S>, Case<S>) 
     let unit = rng.unit_vector();
     let normal = scale(unit, rng.log_range(0.1, 10.0));
     let anchor = match dist {
-        Far => scale(rng.unit_vector(), rng.log_range(10.0, 1e4)),
+        Far => scale(rng.unit_vector(), rng.log_range(10.0, 1e4).min(S::RANGE)),
         _ => rng.in_cube(10.0),
     };
     let scale_by = match dist {
-        Scaled => 10f64.powf(rng.range(-S::SCALE_EXPONENT, S::SCALE_EXPONENT)),
-        _ => 1.0,
+        Scaled => S::UNIT * 10f64.powf(rng.range(-S::SCALE_EXPONENT, S::SCALE_EXPONENT)),
+        _ => S::UNIT,
     };
     let target = add(
         anchor,
@@ -56,10 +57,9 @@ fn generate<S: Float>(rng: &mut Rng, dist: Distribution) -> (Plane<S>, Case<S>) 
             (o, aim)
         }
     };
-    let speed = rng.log_range(1e-2, 1e2);
     let s = |a: [f64; 3]| scale(a, scale_by);
-    let direction = s(scale(sub(aim, origin), speed));
-    let (t_min, t_max) = interval_near(rng, 1.0 / speed);
+    let (direction, t_aim) = S::aim(rng, sub(aim, origin), scale_by);
+    let (t_min, t_max) = interval_near(rng, t_aim);
     let offset = -dot(normal, s(anchor));
     let plane = Plane::new(vec(normal), S::round(offset));
     (plane, Case::new(s(origin), direction, t_min, t_max))
@@ -78,7 +78,7 @@ fn run<S: Float>(dist: Distribution, seed: u64, bound: ErrorBound) {
         let closest = plane.closest_hit(&case.ray, case.interval);
         let any = plane.any_hit(&case.ray, case.interval);
         let describe = || format!("{plane:?} {:?} {:?}", case.ray, case.interval);
-        if let Err(e) = tally.check(&case, closest, any, &outcome, None, &describe) {
+        if let Err(e) = tally.check(&case, closest, any, &outcome, None, None, &describe) {
             panic!("{e}");
         }
     }
@@ -105,4 +105,12 @@ differential! {
     f64_on_plane: f64, OnPlane, 33, plane::ERROR_BOUND_F64;
     f64_far: f64, Far, 34, plane::ERROR_BOUND_F64;
     f64_scaled: f64, Scaled, 35, plane::ERROR_BOUND_F64;
+    q16_uniform: Q16, Uniform, 36, plane::ERROR_BOUND_Q16;
+    q16_grazing: Q16, Grazing, 37, plane::ERROR_BOUND_Q16;
+    q16_on_plane: Q16, OnPlane, 38, plane::ERROR_BOUND_Q16;
+    q16_far: Q16, Far, 39, plane::ERROR_BOUND_Q16;
+    q24_uniform: Q24, Uniform, 46, plane::ERROR_BOUND_Q24;
+    q24_grazing: Q24, Grazing, 47, plane::ERROR_BOUND_Q24;
+    q24_on_plane: Q24, OnPlane, 48, plane::ERROR_BOUND_Q24;
+    q24_far: Q24, Far, 49, plane::ERROR_BOUND_Q24;
 }

@@ -3,6 +3,7 @@
 mod common;
 
 use common::*;
+use isect::fixed_point::{Q16, Q24};
 use isect::reference::ray_sphere;
 use isect::{ErrorBound, Hit, Interval, Shape, Sphere, Vec3, sphere};
 
@@ -22,7 +23,7 @@ enum Distribution {
 
 fn generate<S: Float>(rng: &mut Rng, dist: Distribution) -> (Sphere<S>, Case<S>) {
     use Distribution::*;
-    let mut scale_by = 1.0;
+    let mut scale_by = S::UNIT;
     let (center, radius, origin, aim) = match dist {
         Uniform | Scaled => {
             let c = rng.in_cube(10.0);
@@ -34,14 +35,20 @@ fn generate<S: Float>(rng: &mut Rng, dist: Distribution) -> (Sphere<S>, Case<S>)
                 rng.in_cube(30.0)
             };
             if matches!(dist, Scaled) {
-                scale_by = 10f64.powf(rng.range(-S::SCALE_EXPONENT, S::SCALE_EXPONENT));
+                scale_by *= 10f64.powf(rng.range(-S::SCALE_EXPONENT, S::SCALE_EXPONENT));
             }
             (c, r, o, aim)
         }
         Far => {
             let c = rng.in_cube(10.0);
             let r = rng.log_range(1e-3, 10.0);
-            let o = add(c, scale(rng.unit_vector(), r * rng.log_range(10.0, 1e4)));
+            let o = add(
+                c,
+                scale(
+                    rng.unit_vector(),
+                    (r * rng.log_range(10.0, 1e4)).min(S::RANGE),
+                ),
+            );
             (c, r, o, add(c, rng.in_ball(1.2 * r)))
         }
         Grazing => {
@@ -64,11 +71,9 @@ fn generate<S: Float>(rng: &mut Rng, dist: Distribution) -> (Sphere<S>, Case<S>)
             (c, r, o, add(o, rng.unit_vector()))
         }
     };
-    // Positions and direction share the scale, so t does not change with it.
-    let speed = rng.log_range(1e-2, 1e2);
     let s = |a: [f64; 3]| scale(a, scale_by);
-    let direction = s(scale(sub(aim, origin), speed));
-    let (t_min, t_max) = interval_near(rng, 1.0 / speed);
+    let (direction, t_aim) = S::aim(rng, sub(aim, origin), scale_by);
+    let (t_min, t_max) = interval_near(rng, t_aim);
     let sphere = Sphere::new(vec(s(center)), S::round(radius * scale_by));
     (sphere, Case::new(s(origin), direction, t_min, t_max))
 }
@@ -101,7 +106,8 @@ fn check<S: Float>(
         let outcome = ray_sphere(&case.query(), exact(sphere.center), sphere.radius.into());
         let (closest, any) = kernel(&sphere, &case);
         let describe = || format!("{sphere:?} {:?} {:?}", case.ray, case.interval);
-        tally.check(&case, closest, any, &outcome, None, &describe)?;
+        let radius = Some(sphere.radius.into());
+        tally.check(&case, closest, any, &outcome, None, radius, &describe)?;
     }
     tally.finish();
     Ok(())
@@ -129,6 +135,14 @@ differential! {
     f64_grazing: f64, Grazing, 13, sphere::ERROR_BOUND_F64;
     f64_inside: f64, Inside, 14, sphere::ERROR_BOUND_F64;
     f64_scaled: f64, Scaled, 15, sphere::ERROR_BOUND_F64;
+    q16_uniform: Q16, Uniform, 16, sphere::ERROR_BOUND_Q16;
+    q16_far: Q16, Far, 17, sphere::ERROR_BOUND_Q16;
+    q16_grazing: Q16, Grazing, 18, sphere::ERROR_BOUND_Q16;
+    q16_inside: Q16, Inside, 19, sphere::ERROR_BOUND_Q16;
+    q24_uniform: Q24, Uniform, 26, sphere::ERROR_BOUND_Q24;
+    q24_far: Q24, Far, 27, sphere::ERROR_BOUND_Q24;
+    q24_grazing: Q24, Grazing, 28, sphere::ERROR_BOUND_Q24;
+    q24_inside: Q24, Inside, 29, sphere::ERROR_BOUND_Q24;
 }
 
 /// The first root in the interval of `a t² + 2b t + c = 0`, by the school formula, as an f32

@@ -3,6 +3,7 @@
 mod common;
 
 use common::*;
+use isect::fixed_point::{Q16, Q24};
 use isect::reference::ray_triangle;
 use isect::triangle::{
     Cramer, Culling, MollerTrumbore, PreparedTriangle, Projection, Triangle, TriangleTest,
@@ -41,7 +42,7 @@ fn at(v: [[f64; 3]; 3], a: f64, b: f64) -> [f64; 3] {
 fn generate<S: Float>(rng: &mut Rng, dist: Distribution) -> (Triangle<S>, Case<S>) {
     use Distribution::*;
     let size = match dist {
-        Tiny => rng.log_range(1e-8, 1e-3),
+        Tiny => rng.log_range(S::TINY.0, S::TINY.1),
         _ => rng.log_range(0.1, 10.0),
     };
     let center = match dist {
@@ -104,13 +105,12 @@ fn generate<S: Float>(rng: &mut Rng, dist: Distribution) -> (Triangle<S>, Case<S
         _ => target,
     };
     let scale_by = match dist {
-        Scaled => 10f64.powf(rng.range(-S::SCALE_EXPONENT, S::SCALE_EXPONENT)),
-        _ => 1.0,
+        Scaled => S::UNIT * 10f64.powf(rng.range(-S::SCALE_EXPONENT, S::SCALE_EXPONENT)),
+        _ => S::UNIT,
     };
-    let speed = rng.log_range(1e-2, 1e2);
     let s = |p: [f64; 3]| scale(p, scale_by);
-    let direction = s(scale(sub(aim, origin), speed));
-    let (t_min, t_max) = interval_near(rng, 1.0 / speed);
+    let (direction, t_aim) = S::aim(rng, sub(aim, origin), scale_by);
+    let (t_min, t_max) = interval_near(rng, t_aim);
     let culling = if rng.chance(0.25) {
         Culling::Back
     } else {
@@ -131,6 +131,19 @@ struct Method {
     name: &'static str,
     bound_f32: ErrorBound,
     bound_f64: ErrorBound,
+    bound_q16: ErrorBound,
+    bound_q24: ErrorBound,
+}
+
+impl Method {
+    fn bound<S: Float>(&self) -> ErrorBound {
+        match S::NAME {
+            "f32" => self.bound_f32,
+            "f64" => self.bound_f64,
+            "q16" => self.bound_q16,
+            _ => self.bound_q24,
+        }
+    }
 }
 
 /// A triangle kernel under test: `(closest_hit, any_hit)` for one case.
@@ -165,12 +178,10 @@ fn check<S: Float>(
     kernel: Kernel<S>,
 ) -> Result<(), String> {
     let mut rng = Rng::new(seed);
-    let bound = if S::NAME == "f32" {
-        method.bound_f32
-    } else {
-        method.bound_f64
-    };
+    let bound = method.bound::<S>();
     let share = match dist {
+        // Fixed point's band is absolute: a tiny triangle is mostly band.
+        Distribution::Tiny if S::FIXED => 0.5,
         Distribution::Uniform | Distribution::Scaled | Distribution::Tiny => 0.05,
         _ => 0.75,
     };
@@ -187,6 +198,7 @@ fn check<S: Float>(
             any,
             &outcome,
             Some(heights(&tri)),
+            None,
             &describe,
         )?;
     }
@@ -198,30 +210,40 @@ const MOLLER_TRUMBORE: Method = Method {
     name: "moller_trumbore",
     bound_f32: moller_trumbore::ERROR_BOUND_F32,
     bound_f64: moller_trumbore::ERROR_BOUND_F64,
+    bound_q16: moller_trumbore::ERROR_BOUND_Q16,
+    bound_q24: moller_trumbore::ERROR_BOUND_Q24,
 };
 
 const CRAMER: Method = Method {
     name: "cramer",
     bound_f32: cramer::ERROR_BOUND_F32,
     bound_f64: cramer::ERROR_BOUND_F64,
+    bound_q16: cramer::ERROR_BOUND_Q16,
+    bound_q24: cramer::ERROR_BOUND_Q24,
 };
 
 const PROJECTION: Method = Method {
     name: "projection",
     bound_f32: projection::ERROR_BOUND_F32,
     bound_f64: projection::ERROR_BOUND_F64,
+    bound_q16: projection::ERROR_BOUND_Q16,
+    bound_q24: projection::ERROR_BOUND_Q24,
 };
 
 const EDGE_NORMAL: Method = Method {
     name: "edge_normal",
     bound_f32: edge_normal::ERROR_BOUND_F32,
     bound_f64: edge_normal::ERROR_BOUND_F64,
+    bound_q16: edge_normal::ERROR_BOUND_Q16,
+    bound_q24: edge_normal::ERROR_BOUND_Q24,
 };
 
 const WATERTIGHT: Method = Method {
     name: "watertight",
     bound_f32: watertight::ERROR_BOUND_F32,
     bound_f64: watertight::ERROR_BOUND_F64,
+    bound_q16: watertight::ERROR_BOUND_Q16,
+    bound_q24: watertight::ERROR_BOUND_Q24,
 };
 
 macro_rules! differential {
@@ -306,6 +328,66 @@ differential! {
     edge_normal_f64_near_plane: f64, prepared_kernel::<f64>, EDGE_NORMAL, NearPlane, 55;
     edge_normal_f64_grazing: f64, prepared_kernel::<f64>, EDGE_NORMAL, Grazing, 56;
     edge_normal_f64_scaled: f64, prepared_kernel::<f64>, EDGE_NORMAL, Scaled, 57;
+    mt_q16_uniform: Q16, crate_kernel::<Q16, MollerTrumbore>, MOLLER_TRUMBORE, Uniform, 141;
+    mt_q16_thin: Q16, crate_kernel::<Q16, MollerTrumbore>, MOLLER_TRUMBORE, Thin, 142;
+    mt_q16_tiny: Q16, crate_kernel::<Q16, MollerTrumbore>, MOLLER_TRUMBORE, Tiny, 143;
+    mt_q16_edges: Q16, crate_kernel::<Q16, MollerTrumbore>, MOLLER_TRUMBORE, Edges, 144;
+    mt_q16_near_plane: Q16, crate_kernel::<Q16, MollerTrumbore>, MOLLER_TRUMBORE, NearPlane, 145;
+    mt_q16_grazing: Q16, crate_kernel::<Q16, MollerTrumbore>, MOLLER_TRUMBORE, Grazing, 146;
+    mt_q24_uniform: Q24, crate_kernel::<Q24, MollerTrumbore>, MOLLER_TRUMBORE, Uniform, 151;
+    mt_q24_thin: Q24, crate_kernel::<Q24, MollerTrumbore>, MOLLER_TRUMBORE, Thin, 152;
+    mt_q24_tiny: Q24, crate_kernel::<Q24, MollerTrumbore>, MOLLER_TRUMBORE, Tiny, 153;
+    mt_q24_edges: Q24, crate_kernel::<Q24, MollerTrumbore>, MOLLER_TRUMBORE, Edges, 154;
+    mt_q24_near_plane: Q24, crate_kernel::<Q24, MollerTrumbore>, MOLLER_TRUMBORE, NearPlane, 155;
+    mt_q24_grazing: Q24, crate_kernel::<Q24, MollerTrumbore>, MOLLER_TRUMBORE, Grazing, 156;
+    cramer_q16_uniform: Q16, crate_kernel::<Q16, Cramer>, CRAMER, Uniform, 141;
+    cramer_q16_thin: Q16, crate_kernel::<Q16, Cramer>, CRAMER, Thin, 142;
+    cramer_q16_tiny: Q16, crate_kernel::<Q16, Cramer>, CRAMER, Tiny, 143;
+    cramer_q16_edges: Q16, crate_kernel::<Q16, Cramer>, CRAMER, Edges, 144;
+    cramer_q16_near_plane: Q16, crate_kernel::<Q16, Cramer>, CRAMER, NearPlane, 145;
+    cramer_q16_grazing: Q16, crate_kernel::<Q16, Cramer>, CRAMER, Grazing, 146;
+    cramer_q24_uniform: Q24, crate_kernel::<Q24, Cramer>, CRAMER, Uniform, 151;
+    cramer_q24_thin: Q24, crate_kernel::<Q24, Cramer>, CRAMER, Thin, 152;
+    cramer_q24_tiny: Q24, crate_kernel::<Q24, Cramer>, CRAMER, Tiny, 153;
+    cramer_q24_edges: Q24, crate_kernel::<Q24, Cramer>, CRAMER, Edges, 154;
+    cramer_q24_near_plane: Q24, crate_kernel::<Q24, Cramer>, CRAMER, NearPlane, 155;
+    cramer_q24_grazing: Q24, crate_kernel::<Q24, Cramer>, CRAMER, Grazing, 156;
+    projection_q16_uniform: Q16, crate_kernel::<Q16, Projection>, PROJECTION, Uniform, 141;
+    projection_q16_thin: Q16, crate_kernel::<Q16, Projection>, PROJECTION, Thin, 142;
+    projection_q16_tiny: Q16, crate_kernel::<Q16, Projection>, PROJECTION, Tiny, 143;
+    projection_q16_edges: Q16, crate_kernel::<Q16, Projection>, PROJECTION, Edges, 144;
+    projection_q16_near_plane: Q16, crate_kernel::<Q16, Projection>, PROJECTION, NearPlane, 145;
+    projection_q16_grazing: Q16, crate_kernel::<Q16, Projection>, PROJECTION, Grazing, 146;
+    projection_q24_uniform: Q24, crate_kernel::<Q24, Projection>, PROJECTION, Uniform, 151;
+    projection_q24_thin: Q24, crate_kernel::<Q24, Projection>, PROJECTION, Thin, 152;
+    projection_q24_tiny: Q24, crate_kernel::<Q24, Projection>, PROJECTION, Tiny, 153;
+    projection_q24_edges: Q24, crate_kernel::<Q24, Projection>, PROJECTION, Edges, 154;
+    projection_q24_near_plane: Q24, crate_kernel::<Q24, Projection>, PROJECTION, NearPlane, 155;
+    projection_q24_grazing: Q24, crate_kernel::<Q24, Projection>, PROJECTION, Grazing, 156;
+    watertight_q16_uniform: Q16, crate_kernel::<Q16, Watertight>, WATERTIGHT, Uniform, 141;
+    watertight_q16_thin: Q16, crate_kernel::<Q16, Watertight>, WATERTIGHT, Thin, 142;
+    watertight_q16_tiny: Q16, crate_kernel::<Q16, Watertight>, WATERTIGHT, Tiny, 143;
+    watertight_q16_edges: Q16, crate_kernel::<Q16, Watertight>, WATERTIGHT, Edges, 144;
+    watertight_q16_near_plane: Q16, crate_kernel::<Q16, Watertight>, WATERTIGHT, NearPlane, 145;
+    watertight_q16_grazing: Q16, crate_kernel::<Q16, Watertight>, WATERTIGHT, Grazing, 146;
+    watertight_q24_uniform: Q24, crate_kernel::<Q24, Watertight>, WATERTIGHT, Uniform, 151;
+    watertight_q24_thin: Q24, crate_kernel::<Q24, Watertight>, WATERTIGHT, Thin, 152;
+    watertight_q24_tiny: Q24, crate_kernel::<Q24, Watertight>, WATERTIGHT, Tiny, 153;
+    watertight_q24_edges: Q24, crate_kernel::<Q24, Watertight>, WATERTIGHT, Edges, 154;
+    watertight_q24_near_plane: Q24, crate_kernel::<Q24, Watertight>, WATERTIGHT, NearPlane, 155;
+    watertight_q24_grazing: Q24, crate_kernel::<Q24, Watertight>, WATERTIGHT, Grazing, 156;
+    edge_normal_q16_uniform: Q16, prepared_kernel::<Q16>, EDGE_NORMAL, Uniform, 141;
+    edge_normal_q16_thin: Q16, prepared_kernel::<Q16>, EDGE_NORMAL, Thin, 142;
+    edge_normal_q16_tiny: Q16, prepared_kernel::<Q16>, EDGE_NORMAL, Tiny, 143;
+    edge_normal_q16_edges: Q16, prepared_kernel::<Q16>, EDGE_NORMAL, Edges, 144;
+    edge_normal_q16_near_plane: Q16, prepared_kernel::<Q16>, EDGE_NORMAL, NearPlane, 145;
+    edge_normal_q16_grazing: Q16, prepared_kernel::<Q16>, EDGE_NORMAL, Grazing, 146;
+    edge_normal_q24_uniform: Q24, prepared_kernel::<Q24>, EDGE_NORMAL, Uniform, 151;
+    edge_normal_q24_thin: Q24, prepared_kernel::<Q24>, EDGE_NORMAL, Thin, 152;
+    edge_normal_q24_tiny: Q24, prepared_kernel::<Q24>, EDGE_NORMAL, Tiny, 153;
+    edge_normal_q24_edges: Q24, prepared_kernel::<Q24>, EDGE_NORMAL, Edges, 154;
+    edge_normal_q24_near_plane: Q24, prepared_kernel::<Q24>, EDGE_NORMAL, NearPlane, 155;
+    edge_normal_q24_grazing: Q24, prepared_kernel::<Q24>, EDGE_NORMAL, Grazing, 156;
 }
 
 /// Möller and Trumbore's published code: `|det| < 1e-6` is a miss, then divisions.

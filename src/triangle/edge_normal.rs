@@ -13,7 +13,8 @@
 //! A [`PreparedTriangle`] stores `v0`, the plane normal `n = e1 × e2` (of the edges rescaled
 //! to a largest component of one) and the two scaled edge normals: 12 scalars and the culling
 //! flag, **52 bytes in `f32`, 104 in `f64`**, against 40
-//! (80) for a [`Triangle`]. Its constructors are `const fn`, so a firmware
+//! (80) for a [`Triangle`]. The three vectors are kept in the scalar's wide type, which for
+//! floats is the type itself and for fixed point keeps the test exact: 160 bytes in Q16.16. Its constructors are `const fn`, so a firmware
 //! scene can keep prepared triangles in a `static` in flash.
 //!
 //! Per query, `t = n·s / −n·D` with `s = O − v0`, and with `P − v0 = s + tD` the weights are
@@ -83,6 +84,26 @@ pub const ERROR_BOUND_F64: ErrorBound = ErrorBound {
     weights: 16.0 * f64::EPSILON,
 };
 
+/// Measured error of the [`Q16`](crate::fixed_point::Q16) kernel, in absolute units (see
+/// [`ErrorBound`]), with the band it holds outside of.
+#[cfg(feature = "fixed")]
+pub const ERROR_BOUND_Q16: ErrorBound = ErrorBound {
+    band: 1.0 / 65536.0,
+    t: 1.0 / 65536.0,
+    normal: 2.0 / 65536.0,
+    weights: 2.0 / 65536.0,
+};
+
+/// Measured error of the [`Q24`](crate::fixed_point::Q24) kernel, in absolute units (see
+/// [`ErrorBound`]), with the band it holds outside of.
+#[cfg(feature = "fixed")]
+pub const ERROR_BOUND_Q24: ErrorBound = ErrorBound {
+    band: 1.0 / 256.0,
+    t: 1.0 / 256.0,
+    normal: 2.0 / 256.0,
+    weights: 2.0 / 256.0,
+};
+
 /// A triangle prepared for the edge-normal test.
 ///
 /// ```
@@ -101,14 +122,14 @@ pub const ERROR_BOUND_F64: ErrorBound = ErrorBound {
 /// assert_eq!((hit.t, hit.barycentric), (1.0, Some([0.5, 0.25, 0.25])));
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct PreparedTriangle<S> {
+pub struct PreparedTriangle<S: Scalar> {
     v0: Vec3<S>,
-    /// `e1 × e2`, not normalised.
-    normal: Vec3<S>,
+    /// `e1 × e2` (rescaled for floats, unit length for fixed point).
+    normal: Vec3<S::Wide>,
     /// Dotted with `P − v0`, the weight of `v1`.
-    alpha: Vec3<S>,
+    alpha: Vec3<S::Wide>,
     /// Dotted with `P − v0`, the weight of `v2`.
-    beta: Vec3<S>,
+    beta: Vec3<S::Wide>,
     culling: Culling,
 }
 
@@ -151,11 +172,42 @@ macro_rules! impl_prepare {
 impl_prepare!(f32);
 impl_prepare!(f64);
 
+/// Fixed-point arithmetic cannot run in a `const fn` (its operators are trait methods), so
+/// fixed-point triangles are prepared at run time. The wide type makes `n`, `e2 × n`, `n × e1`
+/// and `|n|²` exact, so no rescaling is needed, and the prepared vectors are kept in it: rounded
+/// to the narrow type, they cost the test its exactness (measured: hit/miss disagreements 72
+/// steps from the boundary in Q16.16).
+#[cfg(feature = "fixed")]
+macro_rules! impl_prepare_at_run_time {
+    ($t:ty) => {
+        impl From<Triangle<$t>> for PreparedTriangle<$t> {
+            fn from(tri: Triangle<$t>) -> Self {
+                let e1 = (tri.v1 - tri.v0).widen();
+                let e2 = (tri.v2 - tri.v0).widen();
+                let n = e1.cross(e2);
+                let n2 = n.length_squared();
+                Self {
+                    v0: tri.v0,
+                    normal: n,
+                    alpha: e2.cross(n) / n2,
+                    beta: n.cross(e1) / n2,
+                    culling: tri.culling,
+                }
+            }
+        }
+    };
+}
+
+#[cfg(feature = "fixed")]
+impl_prepare_at_run_time!(crate::fixed_point::Q16);
+#[cfg(feature = "fixed")]
+impl_prepare_at_run_time!(crate::fixed_point::Q24);
+
 impl<S: Scalar> PreparedTriangle<S> {
     #[inline]
     fn solve(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<Candidate<S>> {
         let zero = S::Wide::ZERO;
-        let n = self.normal.widen();
+        let n = self.normal;
         let crossing = cross_plane(n, self.v0, self.culling, ray, interval)?;
         let Crossing {
             s,
@@ -165,7 +217,7 @@ impl<S: Scalar> PreparedTriangle<S> {
             front_face,
             ..
         } = crossing;
-        let (na, nb) = (self.alpha.widen(), self.beta.widen());
+        let (na, nb) = (self.alpha, self.beta);
         let alpha = det * na.dot(s) + t * na.dot(d);
         if !(alpha >= zero && alpha <= det) {
             return None;
@@ -174,15 +226,8 @@ impl<S: Scalar> PreparedTriangle<S> {
         if !(beta >= zero && alpha + beta <= det) {
             return None;
         }
-        let inv = S::Wide::ONE / det;
-        accept(
-            ray,
-            interval,
-            front_face,
-            t * inv,
-            [alpha * inv, beta * inv],
-            n,
-        )
+        let [t, alpha, beta] = S::Wide::quotients([t, alpha, beta], det);
+        accept(ray, interval, front_face, t, [alpha, beta], n)
     }
 }
 
@@ -208,6 +253,11 @@ mod tests {
         assert_eq!(core::mem::size_of::<PreparedTriangle<f64>>(), 104);
         assert_eq!(core::mem::size_of::<Triangle<f32>>(), 40);
         assert_eq!(core::mem::size_of::<Triangle<f64>>(), 80);
+        #[cfg(feature = "fixed")]
+        assert_eq!(
+            core::mem::size_of::<PreparedTriangle<crate::fixed_point::Q16>>(),
+            160
+        );
     }
 
     #[test]

@@ -76,6 +76,26 @@ pub const ERROR_BOUND_F64: ErrorBound = ErrorBound {
     weights: 16.0 * f64::EPSILON,
 };
 
+/// Measured error of the [`Q16`](crate::fixed_point::Q16) kernel, in absolute units (see
+/// [`ErrorBound`]), with the band it holds outside of.
+#[cfg(feature = "fixed")]
+pub const ERROR_BOUND_Q16: ErrorBound = ErrorBound {
+    band: 1.0 / 65536.0,
+    t: 1.0 / 65536.0,
+    normal: 2.0 / 65536.0,
+    weights: 2.0 / 65536.0,
+};
+
+/// Measured error of the [`Q24`](crate::fixed_point::Q24) kernel, in absolute units (see
+/// [`ErrorBound`]), with the band it holds outside of.
+#[cfg(feature = "fixed")]
+pub const ERROR_BOUND_Q24: ErrorBound = ErrorBound {
+    band: 1.0 / 256.0,
+    t: 1.0 / 256.0,
+    normal: 2.0 / 256.0,
+    weights: 2.0 / 256.0,
+};
+
 impl Solve for MollerTrumbore {
     #[inline]
     fn solve<S: Scalar>(
@@ -103,14 +123,7 @@ impl Solve for MollerTrumbore {
         if !within(t, det, interval) {
             return None;
         }
-        let inv = S::Wide::ONE / det;
-        accept(
-            ray,
-            interval,
-            front_face,
-            t * inv,
-            [u * inv, v * inv],
-            e1.cross(e2),
-        )
+        let [t, u, v] = S::Wide::quotients([t, u, v], det);
+        accept(ray, interval, front_face, t, [u, v], e1.cross(e2))
     }
 }

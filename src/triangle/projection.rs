@@ -66,6 +66,26 @@ pub const ERROR_BOUND_F64: ErrorBound = ErrorBound {
     weights: 4.0 * f64::EPSILON,
 };
 
+/// Measured error of the [`Q16`](crate::fixed_point::Q16) kernel, in absolute units (see
+/// [`ErrorBound`]), with the band it holds outside of.
+#[cfg(feature = "fixed")]
+pub const ERROR_BOUND_Q16: ErrorBound = ErrorBound {
+    band: 1.0 / 65536.0,
+    t: 1.0 / 65536.0,
+    normal: 2.0 / 65536.0,
+    weights: 2.0 / 65536.0,
+};
+
+/// Measured error of the [`Q24`](crate::fixed_point::Q24) kernel, in absolute units (see
+/// [`ErrorBound`]), with the band it holds outside of.
+#[cfg(feature = "fixed")]
+pub const ERROR_BOUND_Q24: ErrorBound = ErrorBound {
+    band: 1.0 / 256.0,
+    t: 1.0 / 256.0,
+    normal: 2.0 / 256.0,
+    weights: 2.0 / 256.0,
+};
+
 impl Solve for Projection {
     #[inline]
     fn solve<S: Scalar>(
@@ -108,7 +128,7 @@ impl Solve for Projection {
         if !(beta >= zero && alpha + beta <= m) {
             return None;
         }
-        let inv = S::Wide::ONE / m;
-        accept(ray, interval, front_face, t, [alpha * inv, beta * inv], n)
+        let [alpha, beta, _] = S::Wide::quotients([alpha, beta, zero], m);
+        accept(ray, interval, front_face, t, [alpha, beta], n)
     }
 }

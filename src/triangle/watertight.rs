@@ -84,6 +84,26 @@ pub const ERROR_BOUND_F64: ErrorBound = ErrorBound {
     weights: 4.0 * f64::EPSILON,
 };
 
+/// Measured error of the [`Q16`](crate::fixed_point::Q16) kernel, in absolute units (see
+/// [`ErrorBound`]), with the band it holds outside of.
+#[cfg(feature = "fixed")]
+pub const ERROR_BOUND_Q16: ErrorBound = ErrorBound {
+    band: 1.0 / 65536.0,
+    t: 1.0 / 65536.0,
+    normal: 2.0 / 65536.0,
+    weights: 2.0 / 65536.0,
+};
+
+/// Measured error of the [`Q24`](crate::fixed_point::Q24) kernel, in absolute units (see
+/// [`ErrorBound`]), with the band it holds outside of.
+#[cfg(feature = "fixed")]
+pub const ERROR_BOUND_Q24: ErrorBound = ErrorBound {
+    band: 1.0 / 256.0,
+    t: 1.0 / 256.0,
+    normal: 2.0 / 256.0,
+    weights: 2.0 / 256.0,
+};
+
 /// A ray prepared for the watertight test: its axis permutation and shear.
 ///
 /// ```
@@ -183,10 +203,9 @@ impl<S: Scalar> WatertightRay<S> {
         if !within(t, det, interval) {
             return None;
         }
-        let inv = S::Wide::ONE / det;
-        let weights = [v * sign * inv, w * sign * inv];
+        let [t, v, w] = S::Wide::quotients([t, v * sign, w * sign], det);
         let normal = (tri.v1 - tri.v0).widen().cross((tri.v2 - tri.v0).widen());
-        accept(&self.ray, interval, front_face, t * inv, weights, normal)
+        accept(&self.ray, interval, front_face, t, [v, w], normal)
     }
 }
 

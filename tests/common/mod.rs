@@ -125,9 +125,31 @@ pub trait Float: Scalar + Into<f64> + Debug + 'static {
     const SCALE_EXPONENT: f64;
     fn round(x: f64) -> Self;
 
+    /// Fixed point: the band and the errors are absolute (in units), not relative to the
+    /// query's length scale, because the type's step is.
+    const FIXED: bool = false;
+    /// How far from the coordinate origin a generator may place anything.
+    const RANGE: f64 = 1e30;
+    /// The sizes of "tiny" triangles.
+    const TINY: (f64, f64) = (1e-8, 1e-3);
+
     /// Decimal digits of precision: how close to a boundary an adversarial case should go.
     fn digits() -> f64 {
         -Self::EPSILON.log10()
+    }
+
+    /// The scale of scene a generator builds for the type: its unit-scale scenes are
+    /// multiplied by it, so that a coarse fixed-point format sees scenes of as many steps as a
+    /// fine one.
+    const UNIT: f64 = 1.0;
+
+    /// A direction towards `offset` (in a scene scaled by `scene_scale`) and the `t` at which
+    /// it gets there. Floats take any length from 10⁻² to 10² of the offset; fixed point
+    /// quantises `t` to its step, so its directions stay near unit length, as its
+    /// documentation asks.
+    fn aim(rng: &mut Rng, offset: [f64; 3], scene_scale: f64) -> ([f64; 3], f64) {
+        let speed = rng.log_range(1e-2, 1e2);
+        (scale(offset, speed * scene_scale), 1.0 / speed)
     }
 }
 
@@ -148,6 +170,45 @@ impl Float for f64 {
         x
     }
 }
+
+macro_rules! fixed_float {
+    ($t:ty, $name:expr, $step:expr, $unit:expr, $range:expr) => {
+        impl Float for $t {
+            const NAME: &'static str = $name;
+            /// One step of the format.
+            const EPSILON: f64 = $step;
+            const SCALE_EXPONENT: f64 = 0.0;
+            const FIXED: bool = true;
+            const RANGE: f64 = $range;
+            const TINY: (f64, f64) = (2e-3, 5e-2);
+            const UNIT: f64 = $unit;
+
+            fn round(x: f64) -> Self {
+                use isect::Arithmetic;
+                match x {
+                    f64::INFINITY => Self::INFINITY,
+                    f64::NEG_INFINITY => -Self::INFINITY,
+                    _ => <$t>::from_f64(x).unwrap_or(<$t>::INVALID),
+                }
+            }
+
+            fn aim(rng: &mut Rng, offset: [f64; 3], scene_scale: f64) -> ([f64; 3], f64) {
+                let length = rng.range(0.5, 2.0);
+                let distance = norm(offset) * scene_scale;
+                (scale(offset, length / norm(offset)), distance / length)
+            }
+        }
+    };
+}
+
+fixed_float!(isect::fixed_point::Q16, "q16", 1.0 / 65536.0, 1.0, 4000.0);
+fixed_float!(
+    isect::fixed_point::Q24,
+    "q24",
+    1.0 / 256.0,
+    256.0,
+    500_000.0
+);
 
 /// Rounds an `f64` vector to the type under test.
 pub fn vec<S: Float>(a: [f64; 3]) -> Vec3<S> {
@@ -237,7 +298,9 @@ impl Tally {
     }
 
     /// Checks one answer. `heights` are the triangle's heights over the edges opposite each
-    /// vertex (for the barycentric error), `None` for other shapes.
+    /// vertex (for the barycentric error), `None` for other shapes; `radius` is the sphere's:
+    /// a fixed-point sphere normal errs by its own step plus the point's step over `r`, so its
+    /// error is weighed by `r / (r + 1)`. `None` for other shapes.
     pub fn check<S: Float>(
         &mut self,
         case: &Case<S>,
@@ -245,6 +308,7 @@ impl Tally {
         any: bool,
         outcome: &Outcome,
         heights: Option<[f64; 3]>,
+        radius: Option<f64>,
         describe: &dyn Fn() -> String,
     ) -> Result<(), String> {
         self.cases += 1;
@@ -264,10 +328,23 @@ impl Tally {
                 return fail(e);
             }
         }
-        if !(outcome.margin >= self.bound.band) {
+        let mut margin = if S::FIXED {
+            outcome.margin * outcome.scale
+        } else {
+            outcome.margin
+        };
+        // A hit the type cannot represent (fixed point far away) is a documented miss; so near
+        // the edge of the range, either answer is right.
+        if let Some(r) = &outcome.hit {
+            let fits = |x: f64| S::round(x * 1.01).is_finite();
+            if !(fits(r.t) && r.point.iter().all(|&x| fits(x))) {
+                margin = 0.0;
+            }
+        }
+        if !(margin >= self.bound.band) {
             self.band += 1;
             if closest.is_some() != outcome.hit.is_some() {
-                self.widest_disagreement = self.widest_disagreement.max(outcome.margin);
+                self.widest_disagreement = self.widest_disagreement.max(margin);
             }
             return Ok(());
         }
@@ -282,8 +359,16 @@ impl Tally {
         let d = exact(case.ray.direction);
         let t: f64 = hit.t.into();
         let cos = dot(reference.normal, d).abs() / norm(d);
-        let t_err = (t - reference.t).abs() * norm(d) * cos / outcome.scale;
-        let normal_err = norm(sub(exact(hit.normal), reference.normal)) / outcome.condition;
+        let (t_err, normal_err) = if S::FIXED {
+            // A sphere's normal also carries the point's quantisation, over its radius.
+            let weight = radius.map_or(1.0, |r| r / (r + 1.0));
+            let normal_err = norm(sub(exact(hit.normal), reference.normal)) * weight;
+            ((t - reference.t).abs(), normal_err)
+        } else {
+            let t_err = (t - reference.t).abs() * norm(d) * cos / outcome.scale;
+            let normal_err = norm(sub(exact(hit.normal), reference.normal)) / outcome.condition;
+            (t_err, normal_err)
+        };
         if !(t_err <= self.bound.t) {
             return fail(format!("t error {t_err:e} above bound {:e}", self.bound.t));
         }
@@ -298,7 +383,11 @@ impl Tally {
         if let (Some(h), Some(w), Some(w_ref)) = (heights, hit.barycentric, reference.barycentric) {
             for i in 0..3 {
                 let w: f64 = w[i].into();
-                let err = (w - w_ref[i]).abs() * h[i] * cos / outcome.scale;
+                let err = if S::FIXED {
+                    (w - w_ref[i]).abs()
+                } else {
+                    (w - w_ref[i]).abs() * h[i] * cos / outcome.scale
+                };
                 if !(err <= self.bound.weights) {
                     return fail(format!(
                         "weight {i} error {err:e} above bound {:e}",

@@ -1,0 +1,399 @@
+//! Fixed-point scalars whose overflow poisons instead of wrapping.
+//!
+//! [`Q16`] (Q16.16: range ±32768, step 2⁻¹⁶ ≈ 1.5e-5) serves firmware scenes of a few hundred
+//! units at sub-millimetre precision (if the unit is a metre); [`Q24`] (Q24.8: range ±8.4e6,
+//! step 2⁻⁸ ≈ 0.004) serves large worlds, kilometres across at millimetre-to-centimetre
+//! steps. Both store one `i32` and run on integer instructions only, so a Cortex-M0 without an
+//! FPU runs the same kernels as a desktop CPU.
+//!
+//! # Exact decisions
+//!
+//! Each type's [`Scalar::Wide`] (`Q16Wide`, Q64.64 in an `i128`; `Q24Wide`, Q96.32) has
+//! four times the narrow type's fractional bits, so every product of up to four narrow values,
+//! which is every product a kernel's hit/miss decision needs, is exact: the triangle tests
+//! decide on the exact signs of their edge functions and are watertight by construction.
+//! Division, square root and the conversion back to the narrow type ([`Scalar::narrow`],
+//! rounded to nearest, ties up) are the only inexact steps.
+//!
+//! # Overflow
+//!
+//! Every operation is checked. One that overflows (or divides by zero, or takes the square
+//! root of a negative number) returns the type's `INVALID` value, which, like a float's `NaN`,
+//! propagates through all arithmetic, compares false with everything and is not
+//! [`is_finite`](crate::Arithmetic::is_finite). So a query whose intermediates leave the
+//! representable range is a miss, never a wrapped result, in debug and release builds alike.
+//! Within [`Scalar::DOMAIN`] no intermediate overflows; the `try_new` constructors of the
+//! shapes and [`Ray`](crate::Ray) reject values outside it with an [`InputError`](crate::InputError).
+//!
+//! # Conversions
+//!
+//! `from_f32` and `from_f64` round to nearest (ties to even) and return `None` for `NaN`,
+//! infinities and values out of range; `to_f64` is exact and `to_f32` rounds to nearest.
+
+use crate::scalar::{Arithmetic, Scalar};
+use core::cmp::Ordering;
+use core::fmt;
+use core::ops::{Add, Div, Mul, Neg, Sub};
+use fixed::types::{I16F16, I24F8, I64F64, I96F32};
+
+macro_rules! poisoned_ops {
+    ($t:ident, $inner:ty) => {
+        impl $t {
+            /// The poisoned value: the result of every overflowing or undefined operation.
+            pub const INVALID: Self = Self(<$inner>::MIN);
+
+            /// `false` for [`Self::INVALID`].
+            #[inline]
+            pub const fn is_valid(self) -> bool {
+                self.0.to_bits() != <$inner>::MIN.to_bits()
+            }
+
+            #[inline]
+            fn lift(value: Option<$inner>) -> Self {
+                match value {
+                    Some(v) if v != <$inner>::MIN => Self(v),
+                    _ => Self::INVALID,
+                }
+            }
+
+            #[inline]
+            fn both(self, rhs: Self, op: impl FnOnce($inner, $inner) -> Option<$inner>) -> Self {
+                if self.is_valid() && rhs.is_valid() {
+                    Self::lift(op(self.0, rhs.0))
+                } else {
+                    Self::INVALID
+                }
+            }
+        }
+
+        impl Add for $t {
+            type Output = Self;
+            #[inline]
+            fn add(self, rhs: Self) -> Self {
+                self.both(rhs, <$inner>::checked_add)
+            }
+        }
+
+        impl Sub for $t {
+            type Output = Self;
+            #[inline]
+            fn sub(self, rhs: Self) -> Self {
+                self.both(rhs, <$inner>::checked_sub)
+            }
+        }
+
+        impl Neg for $t {
+            type Output = Self;
+            #[inline]
+            fn neg(self) -> Self {
+                // MIN is INVALID, so every valid value has a valid negation.
+                if self.is_valid() { Self(-self.0) } else { self }
+            }
+        }
+
+        impl PartialEq for $t {
+            #[inline]
+            fn eq(&self, other: &Self) -> bool {
+                self.is_valid() && other.is_valid() && self.0 == other.0
+            }
+        }
+
+        impl PartialOrd for $t {
+            #[inline]
+            fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
+                (self.is_valid() && other.is_valid()).then(|| self.0.cmp(&other.0))
+            }
+        }
+
+        impl fmt::Debug for $t {
+            fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+                if self.is_valid() {
+                    fmt::Display::fmt(&self.0, f)
+                } else {
+                    f.write_str("invalid")
+                }
+            }
+        }
+    };
+}
+
+macro_rules! fixed_scalar {
+    (
+        $(#[$doc:meta])*
+        $narrow:ident($n:ty),
+        $(#[$wide_doc:meta])*
+        $wide:ident($w:ty),
+        half_step_bits: $half:expr,
+        domain: $domain:expr,
+    ) => {
+        $(#[$doc])*
+        #[derive(Clone, Copy, Default)]
+        pub struct $narrow($n);
+
+        $(#[$wide_doc])*
+        #[derive(Clone, Copy, Default)]
+        pub struct $wide($w);
+
+        poisoned_ops!($narrow, $n);
+        poisoned_ops!($wide, $w);
+
+        impl $narrow {
+            /// The value whose two's-complement representation is `bits`.
+            #[inline]
+            pub const fn from_bits(bits: i32) -> Self {
+                Self(<$n>::from_bits(bits))
+            }
+
+            /// The two's-complement representation.
+            #[inline]
+            pub const fn to_bits(self) -> i32 {
+                self.0.to_bits()
+            }
+
+            /// The nearest value (ties to even); `None` if `x` is not finite or out of range.
+            #[inline]
+            pub fn from_f64(x: f64) -> Option<Self> {
+                let v = Self::lift(<$n>::checked_from_num(x));
+                v.is_valid().then_some(v)
+            }
+
+            /// The nearest value (ties to even); `None` if `x` is not finite or out of range.
+            #[inline]
+            pub fn from_f32(x: f32) -> Option<Self> {
+                let v = Self::lift(<$n>::checked_from_num(x));
+                v.is_valid().then_some(v)
+            }
+
+            /// The exact value; `NaN` for [`Self::INVALID`].
+            #[inline]
+            pub fn to_f64(self) -> f64 {
+                if self.is_valid() { self.0.to_num() } else { f64::NAN }
+            }
+
+            /// The nearest `f32`; `NaN` for [`Self::INVALID`].
+            #[inline]
+            pub fn to_f32(self) -> f32 {
+                if self.is_valid() { self.0.to_num() } else { f32::NAN }
+            }
+        }
+
+        impl From<$narrow> for f64 {
+            #[inline]
+            fn from(x: $narrow) -> f64 {
+                x.to_f64()
+            }
+        }
+
+        impl Mul for $narrow {
+            type Output = Self;
+            /// Exact in the wide type, then rounded to nearest.
+            #[inline]
+            fn mul(self, rhs: Self) -> Self {
+                Self::narrow(self.widen() * rhs.widen())
+            }
+        }
+
+        impl Div for $narrow {
+            type Output = Self;
+            #[inline]
+            fn div(self, rhs: Self) -> Self {
+                Self::narrow(self.widen() / rhs.widen())
+            }
+        }
+
+        impl Mul for $wide {
+            type Output = Self;
+            #[inline]
+            fn mul(self, rhs: Self) -> Self {
+                self.both(rhs, <$w>::checked_mul)
+            }
+        }
+
+        impl Div for $wide {
+            type Output = Self;
+            #[inline]
+            fn div(self, rhs: Self) -> Self {
+                self.both(rhs, <$w>::checked_div)
+            }
+        }
+
+        impl Arithmetic for $narrow {
+            const ZERO: Self = Self(<$n>::ZERO);
+            const ONE: Self = Self(<$n>::ONE);
+            const INFINITY: Self = Self(<$n>::MAX);
+            const MIN_POSITIVE: Self = Self(<$n>::DELTA);
+
+            #[inline]
+            fn sqrt(self) -> Self {
+                Self::narrow(self.widen().sqrt())
+            }
+
+            #[inline]
+            fn is_finite(self) -> bool {
+                self.is_valid()
+            }
+
+            #[inline]
+            fn difference_of_products(a: Self, b: Self, c: Self, d: Self) -> Self {
+                Self::narrow(a.widen() * b.widen() - c.widen() * d.widen())
+            }
+        }
+
+        impl Arithmetic for $wide {
+            const ZERO: Self = Self(<$w>::ZERO);
+            const ONE: Self = Self(<$w>::ONE);
+            const INFINITY: Self = Self(<$w>::MAX);
+            const MIN_POSITIVE: Self = Self(<$w>::DELTA);
+
+            #[inline]
+            fn sqrt(self) -> Self {
+                if self.is_valid() { Self::lift(self.0.checked_sqrt()) } else { self }
+            }
+
+            #[inline]
+            fn is_finite(self) -> bool {
+                self.is_valid()
+            }
+
+            /// Exact where the products are: fixed-point addition and subtraction never round.
+            #[inline]
+            fn difference_of_products(a: Self, b: Self, c: Self, d: Self) -> Self {
+                a * b - c * d
+            }
+
+            #[inline]
+            fn quotients(numerators: [Self; 3], denominator: Self) -> [Self; 3] {
+                numerators.map(|n| n / denominator)
+            }
+        }
+
+        impl Scalar for $narrow {
+            type Wide = $wide;
+            const DOMAIN: Self = Self(<$n>::from_bits($domain << <$n>::FRAC_NBITS));
+
+            #[inline]
+            fn widen(self) -> $wide {
+                if self.is_valid() { $wide(<$w>::from_num(self.0)) } else { $wide::INVALID }
+            }
+
+            #[inline]
+            fn narrow(wide: $wide) -> Self {
+                // Fixed-to-fixed conversion truncates towards −∞: add half a step first.
+                let half = $wide(<$w>::from_bits(1 << $half));
+                let rounded = wide + half;
+                if rounded.is_valid() {
+                    Self::lift(rounded.0.checked_to_num())
+                } else {
+                    Self::INVALID
+                }
+            }
+        }
+    };
+}
+
+fixed_scalar! {
+    /// Q16.16 fixed point: 16 integer and 16 fractional bits in an `i32`.
+    ///
+    /// Domain ([`Scalar::DOMAIN`]): coordinates, direction components and radii of magnitude up
+    /// to 8192.
+    ///
+    /// ```
+    /// use isect::fixed_point::Q16;
+    /// use isect::{Interval, Ray, Shape, Sphere, Vec3};
+    ///
+    /// let q = |x: f64| Q16::from_f64(x).unwrap();
+    /// let ball = Sphere::new(Vec3::new(q(0.0), q(0.0), q(-5.0)), q(1.0));
+    /// let ray = Ray::new(Vec3::splat(q(0.0)), Vec3::new(q(0.0), q(0.0), q(-0.5)));
+    /// let hit = ball.closest_hit(&ray, Interval::FORWARD).unwrap();
+    /// assert_eq!(hit.t.to_f64(), 8.0);
+    ///
+    /// // Overflow poisons instead of wrapping, and a poisoned query misses.
+    /// let big = q(30000.0);
+    /// assert!(!(big + big).is_valid());
+    /// ```
+    Q16(I16F16),
+    /// The wide type of [`Q16`]: Q64.64 in an `i128`, exact for products of up to four `Q16`.
+    Q16Wide(I64F64),
+    half_step_bits: 47,
+    domain: 8192,
+}
+
+fixed_scalar! {
+    /// Q24.8 fixed point: 24 integer and 8 fractional bits in an `i32`.
+    ///
+    /// Domain ([`Scalar::DOMAIN`]): coordinates, direction components and radii of magnitude up
+    /// to 2²⁰ = 1,048,576.
+    Q24(I24F8),
+    /// The wide type of [`Q24`]: Q96.32 in an `i128`, exact for products of up to four `Q24`.
+    Q24Wide(I96F32),
+    half_step_bits: 23,
+    domain: 1048576,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn q(x: f64) -> Q16 {
+        Q16::from_f64(x).unwrap()
+    }
+
+    #[test]
+    fn overflow_poisons_every_operation() {
+        let big = q(30000.0);
+        let bad = big + big;
+        assert!(!bad.is_valid() && !bad.is_finite());
+        assert!(!(bad - q(1.0)).is_valid());
+        assert!(!(bad * q(0.0)).is_valid());
+        assert!(!(q(1.0) / q(0.0)).is_valid());
+        assert!(!(-bad).is_valid());
+        assert!(!(big * big).is_valid());
+        assert!(!q(-1.0).sqrt().is_valid());
+        assert_eq!(bad.partial_cmp(&q(0.0)), None);
+        assert!(bad != bad);
+        assert!(!(bad < q(1.0)) && !(bad >= q(1.0)));
+    }
+
+    #[test]
+    fn products_of_four_are_exact_in_the_wide_type() {
+        let x = Q16::from_bits(0x7fff_ffff); // 32767.99998
+        let y = Q16::from_bits(1); // 2^-16
+        let four = x.widen() * y.widen() * y.widen() * y.widen();
+        assert_eq!(four.0.to_bits(), 0x7fff_ffff); // x · 2^-48 = (2^31 − 1) · 2^-64 exactly
+        let w = Q24::from_bits(1).widen();
+        assert_eq!((w * w * w * w).0.to_bits(), 1);
+    }
+
+    #[test]
+    fn narrowing_rounds_to_nearest_and_checks_the_range() {
+        let third = Q16::ONE.widen() / Q16::from_f64(3.0).unwrap().widen();
+        assert_eq!(Q16::narrow(third), Q16::from_bits(21845)); // 0.333328 (65536/3 = 21845.33)
+        let two_thirds = third + third;
+        assert_eq!(Q16::narrow(two_thirds), Q16::from_bits(43691)); // rounds up
+        let huge = Q16::from_f64(20000.0).unwrap().widen() * Q16::from_f64(2.0).unwrap().widen();
+        assert!(!Q16::narrow(huge).is_valid());
+        assert_eq!(Q16::from_f64(1e9), None);
+        assert_eq!(Q16::from_f64(f64::NAN), None);
+        assert_eq!(Q16::from_f64(-32768.0), None); // the INVALID bit pattern is not a value
+        assert_eq!(q(1.5).to_f64(), 1.5);
+        assert_eq!(Q24::from_f64(0.004).unwrap().to_f64(), 1.0 / 256.0);
+    }
+
+    #[test]
+    fn sqrt_and_difference_of_products() {
+        assert_eq!(q(2.25).sqrt(), q(1.5));
+        assert_eq!(
+            Q16::difference_of_products(q(3.0), q(5.0), q(5.0), q(3.0)),
+            q(0.0)
+        );
+        let eps = Q16::MIN_POSITIVE;
+        // (1 + ε)(1 − ε) − 1 = −ε², below the narrow step: exact in the wide type.
+        let w = |x: Q16| x.widen();
+        let exact = w(q(1.0) + eps) * w(q(1.0) - eps) - w(q(1.0)) * w(q(1.0));
+        assert!(exact < Q16Wide::ZERO);
+        assert!(
+            Q16Wide::difference_of_products(w(q(1.0) + eps), w(q(1.0) - eps), w(q(1.0)), w(q(1.0)))
+                < Q16Wide::ZERO
+        );
+    }
+}
