@@ -78,7 +78,7 @@ fn run<S: Float>(dist: Distribution, seed: u64, bound: ErrorBound) {
         let closest = plane.closest_hit(&case.ray, case.interval);
         let any = plane.any_hit(&case.ray, case.interval);
         let describe = || format!("{plane:?} {:?} {:?}", case.ray, case.interval);
-        if let Err(e) = tally.check(&case, closest, any, &outcome, None, None, &describe) {
+        if let Err(e) = tally.check(&case, closest, any, &outcome, Measures::Plane, &describe) {
             panic!("{e}");
         }
     }

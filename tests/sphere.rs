@@ -106,8 +106,10 @@ fn check<S: Float>(
         let outcome = ray_sphere(&case.query(), exact(sphere.center), sphere.radius.into());
         let (closest, any) = kernel(&sphere, &case);
         let describe = || format!("{sphere:?} {:?} {:?}", case.ray, case.interval);
-        let radius = Some(sphere.radius.into());
-        tally.check(&case, closest, any, &outcome, None, radius, &describe)?;
+        let shape = Measures::Sphere {
+            radius: sphere.radius.into(),
+        };
+        tally.check(&case, closest, any, &outcome, shape, &describe)?;
     }
     tally.finish();
     Ok(())

@@ -197,8 +197,9 @@ fn check<S: Float>(
             closest,
             any,
             &outcome,
-            Some(heights(&tri)),
-            None,
+            Measures::Triangle {
+                heights: heights(&tri),
+            },
             &describe,
         )?;
     }

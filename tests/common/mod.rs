@@ -256,6 +256,21 @@ pub fn interval_near(rng: &mut Rng, t_hit: f64) -> (f64, f64) {
     }
 }
 
+/// What the error measures need to know of the shape under test.
+#[derive(Clone, Copy)]
+pub enum Measures {
+    /// A fixed-point sphere normal errs by its own step plus its point's step over `r`, so its
+    /// error is weighed by `r / (r + 1)`.
+    Sphere {
+        radius: f64,
+    },
+    Plane,
+    /// The heights over the edges opposite each vertex, for the barycentric error.
+    Triangle {
+        heights: [f64; 3],
+    },
+}
+
 /// Checks answers against the oracle and keeps the worst errors.
 pub struct Tally {
     label: String,
@@ -297,18 +312,15 @@ impl Tally {
         }
     }
 
-    /// Checks one answer. `heights` are the triangle's heights over the edges opposite each
-    /// vertex (for the barycentric error), `None` for other shapes; `radius` is the sphere's:
-    /// a fixed-point sphere normal errs by its own step plus the point's step over `r`, so its
-    /// error is weighed by `r / (r + 1)`. `None` for other shapes.
+    /// Checks one answer against the oracle's `outcome`; `shape` tells what the error
+    /// measures need of the shape.
     pub fn check<S: Float>(
         &mut self,
         case: &Case<S>,
         closest: Option<Hit<S>>,
         any: bool,
         outcome: &Outcome,
-        heights: Option<[f64; 3]>,
-        radius: Option<f64>,
+        shape: Measures,
         describe: &dyn Fn() -> String,
     ) -> Result<(), String> {
         self.cases += 1;
@@ -361,7 +373,10 @@ impl Tally {
         let cos = dot(reference.normal, d).abs() / norm(d);
         let (t_err, normal_err) = if S::FIXED {
             // A sphere's normal also carries the point's quantisation, over its radius.
-            let weight = radius.map_or(1.0, |r| r / (r + 1.0));
+            let weight = match shape {
+                Measures::Sphere { radius: r } => r / (r + 1.0),
+                _ => 1.0,
+            };
             let normal_err = norm(sub(exact(hit.normal), reference.normal)) * weight;
             ((t - reference.t).abs(), normal_err)
         } else {
@@ -380,7 +395,9 @@ impl Tally {
         }
         self.max_t = self.max_t.max(t_err);
         self.max_normal = self.max_normal.max(normal_err);
-        if let (Some(h), Some(w), Some(w_ref)) = (heights, hit.barycentric, reference.barycentric) {
+        if let (Measures::Triangle { heights: h }, Some(w), Some(w_ref)) =
+            (shape, hit.barycentric, reference.barycentric)
+        {
             for i in 0..3 {
                 let w: f64 = w[i].into();
                 let err = if S::FIXED {
