@@ -10,7 +10,7 @@ use crate::vec3::Vec3;
 pub struct Hit<T> {
     /// Ray parameter of the hit, inside the query's interval.
     pub t: T,
-    /// The hit point, `ray.at(t)`.
+    /// The hit point, `ray.at(t)` (computed from `t` before its last rounding).
     pub point: Vec3<T>,
     /// Unit geometric normal on the outside (sphere), the side the plane's coefficients point to
     /// (plane), or the counter-clockwise side (triangle). Never flipped towards the ray.

@@ -60,6 +60,7 @@
 extern crate std;
 
 mod bound;
+mod error;
 #[cfg(feature = "fixed")]
 pub mod fixed_point;
 mod hit;
@@ -78,6 +79,7 @@ pub mod sphere;
 pub mod triangle;
 
 pub use bound::ErrorBound;
+pub use error::InputError;
 pub use hit::Hit;
 pub use interval::Interval;
 pub use plane::Plane;

@@ -41,6 +41,7 @@
 //! overflows is a miss.
 
 use crate::bound::ErrorBound;
+use crate::error::{InputError, in_domain, nonzero_in_domain};
 use crate::hit::Hit;
 use crate::interval::Interval;
 use crate::ray::Ray;
@@ -119,6 +120,12 @@ impl<S> Plane<S> {
 }
 
 impl<S: Scalar> Plane<S> {
+    /// The plane `normal · X + offset = 0`, checked: finite values within
+    /// [`Scalar::DOMAIN`] and a non-zero normal.
+    pub fn try_new(normal: Vec3<S>, offset: S) -> Result<Self, InputError> {
+        Ok(Self::new(nonzero_in_domain(normal)?, in_domain(offset)?))
+    }
+
     /// The plane through `point` whose front side `normal` points to.
     ///
     /// ```
@@ -153,8 +160,8 @@ impl<S: Scalar> Plane<S> {
         if !(num >= den * interval.min.widen() && num <= den * interval.max.widen()) {
             return None;
         }
-        let t = S::narrow(num / den);
-        let point = ray.at(t);
+        let t_wide = num / den;
+        let (t, point) = (S::narrow(t_wide), ray.at_wide(t_wide));
         (interval.contains(t) && t.is_finite() && point.is_finite())
             .then_some((t, point, front_face))
     }

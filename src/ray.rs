@@ -1,6 +1,7 @@
 //! Rays `R(t) = origin + t·direction`.
 
-use crate::scalar::Arithmetic;
+use crate::error::{InputError, nonzero_in_domain, vec_in_domain};
+use crate::scalar::{Arithmetic, Scalar};
 use crate::vec3::Vec3;
 
 /// A ray `R(t) = origin + t·direction`.
@@ -31,6 +32,24 @@ impl<T> Ray<T> {
     #[inline]
     pub const fn new(origin: Vec3<T>, direction: Vec3<T>) -> Self {
         Self { origin, direction }
+    }
+}
+
+impl<S: Scalar> Ray<S> {
+    /// The point at a parameter given in the scalar's wide type, rounded once: for fixed
+    /// point, more precise than [`Ray::at`] of the rounded parameter.
+    #[inline]
+    pub fn at_wide(&self, t: S::Wide) -> Vec3<S> {
+        Vec3::narrow(self.origin.widen() + self.direction.widen() * t)
+    }
+
+    /// The ray from `origin` along `direction`, checked: every component finite and within
+    /// [`Scalar::DOMAIN`], and the direction not zero.
+    pub fn try_new(origin: Vec3<S>, direction: Vec3<S>) -> Result<Self, InputError> {
+        Ok(Self::new(
+            vec_in_domain(origin)?,
+            nonzero_in_domain(direction)?,
+        ))
     }
 }
 

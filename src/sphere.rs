@@ -50,6 +50,7 @@
 //! a wrong or non-finite hit.
 
 use crate::bound::ErrorBound;
+use crate::error::{InputError, in_domain, vec_in_domain};
 use crate::hit::Hit;
 use crate::interval::Interval;
 use crate::ray::Ray;
@@ -140,6 +141,15 @@ struct Root<S: Scalar> {
 }
 
 impl<S: Scalar> Sphere<S> {
+    /// The sphere, checked: finite values within [`Scalar::DOMAIN`] and a positive radius.
+    pub fn try_new(center: Vec3<S>, radius: S) -> Result<Self, InputError> {
+        let radius = in_domain(radius)?;
+        if !(radius > S::ZERO) {
+            return Err(InputError::NonPositiveRadius);
+        }
+        Ok(Self::new(vec_in_domain(center)?, radius))
+    }
+
     #[inline]
     fn solve(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<Root<S>> {
         let r = self.radius;
@@ -172,12 +182,13 @@ impl<S: Scalar> Sphere<S> {
         let t_c = if q == zero { t_q } else { c / q };
         let (near, far) = if t_c <= t_q { (t_c, t_q) } else { (t_q, t_c) };
 
-        let accept = |t: S::Wide, front_face: bool| {
-            let t = S::narrow(t);
-            let point = ray.at(t);
+        let accept = |t_wide: S::Wide, front_face: bool| {
+            let (t, point) = (S::narrow(t_wide), ray.at_wide(t_wide));
             // Finite, since `c` is: |f| and so |tD| are bounded.
-            let radial = f + d * t.widen();
-            let ok = interval.contains(t) && t.is_finite() && point.is_finite();
+            let radial = f + d * t_wide;
+            // Before and after rounding: a fixed-point root just below `t_min` can round to it.
+            let unrounded = interval.min.widen() <= t_wide && t_wide <= interval.max.widen();
+            let ok = unrounded && interval.contains(t) && t.is_finite() && point.is_finite();
             // A zero radial vector needs a sphere below the rounding of its own distance.
             (ok && radial.is_finite() && radial != Vec3::ZERO).then_some(Root {
                 t,

@@ -54,6 +54,12 @@
 //!
 //! # Domain
 //!
+//! In fixed point the edge normals, of size `1/length`, keep the wide type's fractional bits
+//! (64 for Q16.16, 32 for Q24.8): in Q24.8 the test holds its bounds on triangles up to about
+//! 2¹² units, and at the corners of the full domain (edges of 2²¹) its hit/miss decisions were
+//! measured to err by up to 1,000 units. For large Q24.8 scenes, use [`Cramer`](super::Cramer)
+//! or [`Watertight`](super::Watertight), whose decisions are exact there.
+//!
 //! The direction's component along the (rescaled, roughly unit) normal at least
 //! `MIN_POSITIVE`, and the products of the rescaled quantities finite: edges of any
 //! representable length work.

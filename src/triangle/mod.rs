@@ -61,6 +61,7 @@ pub use moller_trumbore::MollerTrumbore;
 pub use projection::Projection;
 pub use watertight::{Watertight, WatertightRay};
 
+use crate::error::{InputError, vec_in_domain};
 use crate::hit::Hit;
 use crate::interval::Interval;
 use crate::ray::Ray;
@@ -140,6 +141,16 @@ impl<S: Copy> Triangle<S> {
 }
 
 impl<S: Scalar> Triangle<S> {
+    /// The triangle, checked: finite vertices within [`Scalar::DOMAIN`], not collinear.
+    pub fn try_new(v0: Vec3<S>, v1: Vec3<S>, v2: Vec3<S>) -> Result<Self, InputError> {
+        let (v0, v1, v2) = (vec_in_domain(v0)?, vec_in_domain(v1)?, vec_in_domain(v2)?);
+        let n = (v1 - v0).widen().cross((v2 - v0).widen());
+        if n == Vec3::ZERO || !n.is_finite() {
+            return Err(InputError::Degenerate);
+        }
+        Ok(Self::new(v0, v1, v2))
+    }
+
     /// The closest hit in `interval`, found with the test `M`.
     #[inline]
     pub fn closest_hit_with<M: TriangleTest>(
@@ -276,8 +287,8 @@ pub(crate) mod sealed {
         if !(normal.is_finite() && normal != Vec3::ZERO) {
             return None;
         }
+        let point = ray.at_wide(t);
         let t = S::narrow(t);
-        let point = ray.at(t);
         (interval.contains(t) && t.is_finite() && point.is_finite()).then_some(Candidate {
             t,
             point,

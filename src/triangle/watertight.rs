@@ -47,6 +47,11 @@
 //! The leak test in `tests/leaks.rs` finds no ray that passes between the triangles of a
 //! closed mesh.
 //!
+//! In fixed point the per-ray shear is a quotient rounded to the wide type (Q96.32 for
+//! Q24.8): with directions of the domain's size rather than about unit length, `t` errs by up
+//! to 9.4 steps in Q24.8 (measured at the domain's corners in `tests/domain.rs`), against half
+//! a step for the other tests.
+//!
 //! # Domain
 //!
 //! The edge functions are quadratic in lengths measured in the ray's sheared frame, so the
@@ -88,7 +93,7 @@ pub const ERROR_BOUND_F64: ErrorBound = ErrorBound {
 /// [`ErrorBound`]), with the band it holds outside of.
 #[cfg(feature = "fixed")]
 pub const ERROR_BOUND_Q16: ErrorBound = ErrorBound {
-    band: 1.0 / 65536.0,
+    band: 4.0 / 65536.0,
     t: 1.0 / 65536.0,
     normal: 2.0 / 65536.0,
     weights: 2.0 / 65536.0,
@@ -98,7 +103,7 @@ pub const ERROR_BOUND_Q16: ErrorBound = ErrorBound {
 /// [`ErrorBound`]), with the band it holds outside of.
 #[cfg(feature = "fixed")]
 pub const ERROR_BOUND_Q24: ErrorBound = ErrorBound {
-    band: 1.0 / 256.0,
+    band: 4.0 / 256.0,
     t: 1.0 / 256.0,
     normal: 2.0 / 256.0,
     weights: 2.0 / 256.0,
@@ -125,6 +130,7 @@ pub struct WatertightRay<S: Scalar> {
     kx: Axis,
     ky: Axis,
     kz: Axis,
+    /// `(Sx, Sy, Sz) = (D[kx], D[ky], 1) / D[kz]`.
     shear: Vec3<S::Wide>,
 }
 
@@ -146,8 +152,8 @@ impl<S: Scalar> WatertightRay<S> {
         if !(dz.abs() >= S::Wide::MIN_POSITIVE) {
             return None;
         }
-        let sz = S::Wide::ONE / dz;
-        let shear = Vec3::new(d.get(kx) * sz, d.get(ky) * sz, sz);
+        let [sx, sy, sz] = S::Wide::quotients([d.get(kx), d.get(ky), S::Wide::ONE], dz);
+        let shear = Vec3::new(sx, sy, sz);
         Some(Self {
             ray: *ray,
             kx,

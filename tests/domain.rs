@@ -1,0 +1,266 @@
+//! The fixed-point domains: at their corners no intermediate may overflow, so every query
+//! agrees with the oracle exactly as inside; beyond them the checked constructors refuse.
+//!
+//! CI runs this file in release builds too (`cargo test --release --test domain`), where an
+//! unchecked fixed-point overflow would wrap instead of panicking.
+
+mod common;
+
+use common::*;
+use isect::fixed_point::{Q16, Q24};
+use isect::reference::{ray_plane, ray_sphere, ray_triangle};
+use isect::triangle::{
+    Cramer, MollerTrumbore, PreparedTriangle, Projection, Triangle, TriangleTest, Watertight,
+};
+use isect::{
+    ErrorBound, InputError, Plane, Ray, Scalar, Shape, Sphere, Vec3, plane, sphere, triangle,
+};
+
+const CORNER_CASES: usize = 100_000;
+
+/// A value at or near a corner of `[−d, d]`: the ends, one step inside, zero, halves, or any.
+fn corner(rng: &mut Rng, d: f64) -> f64 {
+    match rng.next_u64() % 6 {
+        0 => d * rng.sign(),
+        1 => (d - 1.0) * rng.sign(),
+        2 => 0.0,
+        3 => d / 2.0 * rng.sign(),
+        _ => rng.range(-d, d),
+    }
+}
+
+fn corner_vec(rng: &mut Rng, d: f64) -> [f64; 3] {
+    [corner(rng, d), corner(rng, d), corner(rng, d)]
+}
+
+fn domain<S: Float>() -> f64 {
+    S::DOMAIN.into()
+}
+
+/// A ray from a corner towards a point on the shape, with a direction of up to the domain's
+/// magnitude per component; `aim` is that point.
+fn corner_ray<S: Float>(rng: &mut Rng, aim: [f64; 3], d: f64) -> Case<S> {
+    let origin = corner_vec(rng, d);
+    let offset = sub(aim, origin);
+    let largest = offset.iter().fold(0.0f64, |m, x| m.max(x.abs())).max(1.0);
+    // Scale the offset so its largest component is a corner value of the domain.
+    let reach = match rng.next_u64() % 3 {
+        0 => d,
+        1 => 1.0,
+        _ => rng.range(1.0, d),
+    };
+    Case::new(origin, scale(offset, reach / largest), 0.0, f64::INFINITY)
+}
+
+fn spheres<S: Float>(seed: u64, bound: ErrorBound) {
+    let d = domain::<S>();
+    let mut rng = Rng::new(seed);
+    let mut tally = Tally::new::<S>("sphere", "Corners", bound).allow_band(0.5);
+    for _ in 0..CORNER_CASES {
+        let radius = match rng.next_u64() % 3 {
+            0 => d,
+            1 => 1.0,
+            _ => rng.range(1.0, d),
+        };
+        let center = corner_vec(&mut rng, d);
+        let sphere = Sphere::try_new(vec(center), S::round(radius)).unwrap();
+        let aim = add(
+            exact(sphere.center),
+            scale(rng.unit_vector(), radius * rng.range(0.0, 1.2)),
+        );
+        let case = corner_ray::<S>(&mut rng, aim, d);
+        let outcome = ray_sphere(&case.query(), exact(sphere.center), sphere.radius.into());
+        let closest = sphere.closest_hit(&case.ray, case.interval);
+        let any = sphere.any_hit(&case.ray, case.interval);
+        let shape = Measures::Sphere {
+            radius: sphere.radius.into(),
+        };
+        let describe = || format!("{sphere:?} {:?}", case.ray);
+        tally
+            .check(&case, closest, any, &outcome, shape, &describe)
+            .unwrap_or_else(|e| panic!("{e}"));
+    }
+    tally.finish();
+}
+
+fn planes<S: Float>(seed: u64, bound: ErrorBound) {
+    let d = domain::<S>();
+    let mut rng = Rng::new(seed);
+    let mut tally = Tally::new::<S>("plane", "Corners", bound).allow_band(0.5);
+    for _ in 0..CORNER_CASES {
+        let normal = corner_vec(&mut rng, d);
+        let offset = corner(&mut rng, d);
+        let Ok(plane) = Plane::try_new(vec(normal), S::round(offset)) else {
+            continue;
+        };
+        let aim = corner_vec(&mut rng, d);
+        let case = corner_ray::<S>(&mut rng, aim, d);
+        let outcome = ray_plane(&case.query(), exact(plane.normal), plane.offset.into());
+        let closest = plane.closest_hit(&case.ray, case.interval);
+        let any = plane.any_hit(&case.ray, case.interval);
+        let describe = || format!("{plane:?} {:?}", case.ray);
+        tally
+            .check(&case, closest, any, &outcome, Measures::Plane, &describe)
+            .unwrap_or_else(|e| panic!("{e}"));
+    }
+    tally.finish();
+}
+
+fn triangles<S: Float, M: TriangleTest>(name: &str, seed: u64, bound: ErrorBound)
+where
+    PreparedTriangle<S>: From<Triangle<S>>,
+{
+    triangles_within::<S, M>(name, seed, bound, domain::<S>());
+}
+
+/// The triangle corners of `[−d, d]`, for a test whose precision holds on a smaller domain.
+fn triangles_within<S: Float, M: TriangleTest>(name: &str, seed: u64, bound: ErrorBound, d: f64)
+where
+    PreparedTriangle<S>: From<Triangle<S>>,
+{
+    let mut rng = Rng::new(seed);
+    let mut tally = Tally::new::<S>(name, "Corners", bound).allow_band(0.5);
+    for _ in 0..CORNER_CASES {
+        let [a, b, c] = [0; 3].map(|_| corner_vec(&mut rng, d));
+        let Ok(tri) = Triangle::try_new(vec(a), vec(b), vec(c)) else {
+            continue;
+        };
+        let [a, b, c] = [tri.v0, tri.v1, tri.v2].map(exact);
+        let (u, v) = (rng.range(-0.2, 1.2), rng.range(-0.2, 1.2));
+        let aim = add(a, add(scale(sub(b, a), u), scale(sub(c, a), v)));
+        let case = corner_ray::<S>(&mut rng, aim, d);
+        let outcome = ray_triangle(&case.query(), [a, b, c], false);
+        let (closest, any) = if name == "edge_normal" {
+            let p = PreparedTriangle::from(tri);
+            (
+                p.closest_hit(&case.ray, case.interval),
+                p.any_hit(&case.ray, case.interval),
+            )
+        } else {
+            (
+                tri.closest_hit_with::<M>(&case.ray, case.interval),
+                tri.any_hit_with::<M>(&case.ray, case.interval),
+            )
+        };
+        let twice_area = norm(cross(sub(b, a), sub(c, a)));
+        let heights = [sub(c, b), sub(c, a), sub(b, a)].map(|e| twice_area / norm(e));
+        let describe = || format!("{tri:?} {:?}", case.ray);
+        tally
+            .check(
+                &case,
+                closest,
+                any,
+                &outcome,
+                Measures::Triangle { heights },
+                &describe,
+            )
+            .unwrap_or_else(|e| panic!("{e}"));
+    }
+    tally.finish();
+}
+
+#[test]
+fn q16_corners() {
+    spheres::<Q16>(91, sphere::ERROR_BOUND_Q16);
+    planes::<Q16>(92, plane::ERROR_BOUND_Q16);
+    triangles::<Q16, MollerTrumbore>(
+        "moller_trumbore",
+        93,
+        triangle::moller_trumbore::ERROR_BOUND_Q16,
+    );
+    triangles::<Q16, Cramer>("cramer", 94, triangle::cramer::ERROR_BOUND_Q16);
+    triangles::<Q16, Projection>("projection", 95, triangle::projection::ERROR_BOUND_Q16);
+    triangles::<Q16, Watertight>("watertight", 96, triangle::watertight::ERROR_BOUND_Q16);
+    triangles::<Q16, Cramer>("edge_normal", 97, triangle::edge_normal::ERROR_BOUND_Q16);
+}
+
+#[test]
+fn q24_corners() {
+    spheres::<Q24>(101, sphere::ERROR_BOUND_Q24);
+    planes::<Q24>(102, plane::ERROR_BOUND_Q24);
+    triangles::<Q24, MollerTrumbore>(
+        "moller_trumbore",
+        103,
+        triangle::moller_trumbore::ERROR_BOUND_Q24,
+    );
+    triangles::<Q24, Cramer>("cramer", 104, triangle::cramer::ERROR_BOUND_Q24);
+    triangles::<Q24, Projection>("projection", 105, triangle::projection::ERROR_BOUND_Q24);
+    // The watertight test's per-ray shear is a quotient kept to Q96.32's 32 fractional bits:
+    // with directions of domain size (not the unit length the docs ask for) its t errs more.
+    let long_directions = ErrorBound {
+        t: 13.0 / 256.0,
+        ..triangle::watertight::ERROR_BOUND_Q24
+    };
+    triangles::<Q24, Watertight>("watertight", 106, long_directions);
+    // A prepared Q24 triangle keeps its edge normals, of size 1/length, to 32 fractional
+    // bits: its precision holds for triangles up to about 2¹² units (see edge_normal.rs).
+    let small = 4096.0;
+    triangles_within::<Q24, Cramer>(
+        "edge_normal",
+        107,
+        triangle::edge_normal::ERROR_BOUND_Q24,
+        small,
+    );
+}
+
+#[test]
+fn constructors_refuse_values_beyond_the_domain() {
+    fn check<S: Float>() {
+        let d = domain::<S>();
+        let step = S::EPSILON;
+        let inside = vec::<S>([d, -d, d]);
+        let outside = vec::<S>([d + step, 0.0, 0.0]);
+        let one = vec::<S>([1.0, 0.0, 0.0]);
+        assert!(Ray::try_new(inside, inside).is_ok());
+        assert_eq!(Ray::try_new(outside, one), Err(InputError::OutOfDomain));
+        assert_eq!(Ray::try_new(one, outside), Err(InputError::OutOfDomain));
+        assert_eq!(Ray::try_new(one, vec([0.0; 3])), Err(InputError::Zero));
+        assert!(Sphere::try_new(inside, S::round(d)).is_ok());
+        assert_eq!(
+            Sphere::try_new(inside, S::round(d + step)),
+            Err(InputError::OutOfDomain)
+        );
+        assert_eq!(
+            Sphere::try_new(outside, S::round(1.0)),
+            Err(InputError::OutOfDomain)
+        );
+        assert_eq!(
+            Sphere::try_new(inside, S::round(0.0)),
+            Err(InputError::NonPositiveRadius)
+        );
+        assert!(Plane::try_new(inside, S::round(-d)).is_ok());
+        assert_eq!(
+            Plane::try_new(outside, S::round(0.0)),
+            Err(InputError::OutOfDomain)
+        );
+        assert_eq!(
+            Plane::try_new(one, S::round(d + step)),
+            Err(InputError::OutOfDomain)
+        );
+        assert_eq!(
+            Plane::try_new(vec([0.0; 3]), S::round(1.0)),
+            Err(InputError::Zero)
+        );
+        let (a, b) = (vec::<S>([-d, -d, -d]), vec::<S>([d, -d, -d]));
+        assert!(Triangle::try_new(a, b, vec([-d, d, d])).is_ok());
+        assert_eq!(
+            Triangle::try_new(a, b, outside),
+            Err(InputError::OutOfDomain)
+        );
+        assert_eq!(
+            Triangle::try_new(a, b, vec([0.0, -d, -d])),
+            Err(InputError::Degenerate)
+        );
+        let invalid = S::round(f64::NAN);
+        assert_eq!(Sphere::try_new(inside, invalid), Err(InputError::NotFinite));
+    }
+    check::<Q16>();
+    check::<Q24>();
+}
+
+#[test]
+fn the_q16_domain_is_a_world_of_at_least_a_hundred_units() {
+    assert!(domain::<Q16>() >= 100.0 && domain::<Q24>() >= 100.0);
+    let d: f64 = Q16::DOMAIN.into();
+    assert_eq!(d, 8192.0);
+}
