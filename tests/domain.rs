@@ -12,9 +12,7 @@ use isect::reference::{ray_plane, ray_sphere, ray_triangle};
 use isect::triangle::{
     Cramer, MollerTrumbore, PreparedTriangle, Projection, Triangle, TriangleTest, Watertight,
 };
-use isect::{
-    ErrorBound, InputError, Plane, Ray, Scalar, Shape, Sphere, Vec3, plane, sphere, triangle,
-};
+use isect::{ErrorBound, InputError, Plane, Ray, Scalar, Shape, Sphere, plane, sphere, triangle};
 
 const CORNER_CASES: usize = 100_000;
 
