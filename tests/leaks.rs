@@ -195,9 +195,9 @@ fn double_cone(n: usize) -> Mesh {
     )
 }
 
-/// A tetrahedron with one face split around a triangle 10⁻³ its size, itself split around one
-/// 10⁻⁶ its size: triangles of size 1, 10⁻³ and 10⁻⁶ side by side.
-fn nested_tetrahedron() -> Mesh {
+/// A tetrahedron with one face split around a triangle `ratio` its size, itself split around
+/// one `ratio²` its size: triangles of size 1, `ratio` and `ratio²` side by side.
+fn nested_tetrahedron(ratio: f64) -> Mesh {
     let mut vertices = vec![
         [1.0, 1.0, 1.0],
         [1.0, -1.0, -1.0],
@@ -211,7 +211,7 @@ fn nested_tetrahedron() -> Mesh {
         let centre = scale(add(add(a, b), c), 1.0 / 3.0);
         let first = vertices.len();
         for v in [a, b, c] {
-            vertices.push(add(centre, scale(sub(v, centre), 1e-3)));
+            vertices.push(add(centre, scale(sub(v, centre), ratio)));
         }
         let inner = [first, first + 1, first + 2];
         for k in 0..3 {
@@ -323,7 +323,9 @@ fn shoot<S: Float>(mesh: &Mesh, seed: u64) -> Vec<Leaks>
 where
     PreparedTriangle<S>: From<Triangle<S>>,
 {
-    let vertices: Vec<Vec3<S>> = mesh.vertices.iter().map(|&v| vec(v)).collect();
+    // Meshes at the type's scene scale, so a coarse fixed-point format sees as many steps.
+    let unit = S::UNIT;
+    let vertices: Vec<Vec3<S>> = mesh.vertices.iter().map(|&v| vec(scale(v, unit))).collect();
     let triangles: Vec<Triangle<S>> = mesh
         .triangles
         .iter()
@@ -336,11 +338,11 @@ where
     let edges = mesh.edges();
     let rings = mesh.rings();
     let all: Vec<usize> = (0..triangles.len()).collect();
-    let centroid = mesh.centroid();
+    let centroid = scale(mesh.centroid(), S::UNIT);
     let mut rng = Rng::new(seed);
     let mut tallies: Vec<Leaks> = METHODS.iter().map(|_| Leaks::default()).collect();
     for _ in 0..RAYS {
-        let inside = vec::<S>(add(centroid, rng.in_ball(0.2)));
+        let inside = vec::<S>(add(centroid, rng.in_ball(0.2 * unit)));
         let on_edge = rng.chance(0.6);
         let (aim, candidates): (Vec3<S>, Vec<usize>) = if on_edge {
             let (a, b) = edges[(rng.next_u64() % edges.len() as u64) as usize];
@@ -391,7 +393,9 @@ where
         icosphere(3),
         cube(),
         double_cone(1000),
-        nested_tetrahedron(),
+        // Fixed point keeps the nested triangles a few hundred steps across: smaller ones
+        // would round to degenerate triangles, which no test reports as hit.
+        nested_tetrahedron(if S::FIXED { 0.05 } else { 1e-3 }),
     ];
     let mut totals: Vec<Leaks> = METHODS.iter().map(|_| Leaks::default()).collect();
     for (k, mesh) in meshes.iter().enumerate() {
@@ -431,11 +435,28 @@ where
         );
         assert!(t.rays >= 1_000_000);
     }
-    let watertight = &table.iter().find(|(m, _)| m == "watertight").unwrap().1;
-    assert_eq!(watertight.total_leaks(), 0, "the watertight test leaked");
-    // The test must be able to fail: the plain tests leak on these rays.
-    let leaky = table.iter().filter(|(_, t)| t.total_leaks() > 0).count();
-    assert!(leaky > 0, "no method leaked: the rays are too easy");
+    let leaks = |name: &str| {
+        table
+            .iter()
+            .find(|(m, _)| m == name)
+            .unwrap()
+            .1
+            .total_leaks()
+    };
+    assert_eq!(leaks("watertight"), 0, "the watertight test leaked");
+    if S::FIXED {
+        // Exact integer edge functions: the numerator tests are watertight by construction.
+        assert_eq!(leaks("cramer"), 0, "the fixed-point Cramer test leaked");
+        assert_eq!(
+            leaks("moller_trumbore"),
+            0,
+            "the fixed-point Möller–Trumbore test leaked"
+        );
+    } else {
+        // The test must be able to fail: the plain float tests leak on these rays.
+        let leaky = table.iter().filter(|(_, t)| t.total_leaks() > 0).count();
+        assert!(leaky > 0, "no method leaked: the rays are too easy");
+    }
 }
 
 #[test]
@@ -446,4 +467,14 @@ fn leaks_f32() {
 #[test]
 fn leaks_f64() {
     check_table::<f64>(81);
+}
+
+#[test]
+fn leaks_q16() {
+    check_table::<isect::fixed_point::Q16>(91);
+}
+
+#[test]
+fn leaks_q24() {
+    check_table::<isect::fixed_point::Q24>(101);
 }

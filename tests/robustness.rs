@@ -5,11 +5,12 @@
 mod common;
 
 use common::*;
+use isect::fixed_point::{Q16, Q24};
 use isect::triangle::{
     Cramer, Culling, MollerTrumbore, PreparedTriangle, Projection, Triangle, TriangleTest,
     Watertight,
 };
-use isect::{Hit, Interval, Plane, Ray, Shape, Sphere, Vec3};
+use isect::{Arithmetic, Hit, Interval, Plane, Ray, Scalar, Shape, Sphere, Vec3};
 
 const ROUNDS: usize = 1_000_000;
 
@@ -66,6 +67,33 @@ impl Wild for f64 {
         f64::from_bits(bits)
     }
 }
+
+macro_rules! wild_fixed {
+    ($t:ty) => {
+        impl Wild for $t {
+            const SPECIAL: [Self; 12] = [
+                <$t>::from_bits(0),
+                <$t>::from_bits(1),
+                <$t>::from_bits(-1),
+                <$t>::from_bits(i32::MAX),
+                <$t>::from_bits(-i32::MAX),
+                <$t>::INVALID,
+                <$t>::DOMAIN,
+                <$t>::from_bits(-<$t>::DOMAIN.to_bits()),
+                <$t>::from_bits(<$t>::DOMAIN.to_bits() + 1),
+                <$t>::ONE,
+                <$t>::from_bits(-<$t>::ONE.to_bits()),
+                <$t>::from_bits(i32::MAX / 2),
+            ];
+            fn from_random_bits(bits: u64) -> Self {
+                <$t>::from_bits(bits as i32)
+            }
+        }
+    };
+}
+
+wild_fixed!(Q16);
+wild_fixed!(Q24);
 
 fn wild_vec<S: Wild>(rng: &mut Rng) -> Vec3<S> {
     Vec3::new(S::wild(rng), S::wild(rng), S::wild(rng))
@@ -170,4 +198,14 @@ fn hostile_f32() {
 #[test]
 fn hostile_f64() {
     hostile::<f64>(62);
+}
+
+#[test]
+fn hostile_q16() {
+    hostile::<Q16>(63);
+}
+
+#[test]
+fn hostile_q24() {
+    hostile::<Q24>(64);
 }
