@@ -25,12 +25,34 @@
 //! Within [`Scalar::DOMAIN`] no intermediate overflows; the `try_new` constructors of the
 //! shapes and [`Ray`](crate::Ray) reject values outside it with an [`InputError`](crate::InputError).
 //!
+//! # Domains
+//!
+//! With every coordinate, direction component and radius of magnitude at most `M`, the
+//! largest intermediates are: a difference of two coordinates, `2M`, which must fit the narrow
+//! type; the sphere's discriminant terms, `a·r² + |f × D|² ≤ 51·M⁴`; and the triangle tests'
+//! `det·t_max ≤ 24·M³·MAX`. The wide type must hold the last two:
+//!
+//! | type | `M` (`DOMAIN`) | `2M` vs narrow range | `51·M⁴` vs wide range | `24·M³·MAX` vs wide range |
+//! |------|----------------|----------------------|-----------------------|---------------------------|
+//! | `Q16` | 8,192 (2¹³) | 16,384 < 32,768 | 2.3e17 < 9.2e18 (2⁶³) | 4.3e17 < 9.2e18 |
+//! | `Q24` | 1,048,576 (2²⁰) | 2.1e6 < 8.4e6 | 6.2e25 < 4.0e28 (2⁹⁵) | 2.3e26 < 4.0e28 |
+//!
+//! So edges may be up to `2M` long per component, and a Q16.16 scene may span ±8,192 units,
+//! far more than the ±100 a firmware scene needs. `tests/domain.rs` runs every kernel at the
+//! corners of both domains, in debug and release builds, against the oracle.
+//!
+//! `t` is quantised to the narrow step, so directions should be of about unit length: a long
+//! direction multiplies the step's error in the hit point (points are computed from the
+//! unrounded `t`, but `t` itself is reported rounded).
+//!
 //! # Conversions
 //!
-//! `from_f32` and `from_f64` round to nearest (ties to even) and return `None` for `NaN`,
-//! infinities and values out of range; `to_f64` is exact and `to_f32` rounds to nearest.
+//! `from_f32` and `from_f64` (on the scalars and on [`Vec3`]) round to nearest (ties to even)
+//! and return `None` for `NaN`, infinities and values out of range; `to_f64` is exact and
+//! `to_f32` rounds to nearest.
 
 use crate::scalar::{Arithmetic, Scalar};
+use crate::vec3::Vec3;
 use core::cmp::Ordering;
 use core::fmt;
 use core::ops::{Add, Div, Mul, Neg, Sub};
@@ -174,6 +196,30 @@ macro_rules! fixed_scalar {
             #[inline]
             pub fn to_f32(self) -> f32 {
                 if self.is_valid() { self.0.to_num() } else { f32::NAN }
+            }
+        }
+
+        impl Vec3<$narrow> {
+            /// Each component rounded to nearest (ties to even); `None` if one is not finite or
+            /// out of range.
+            pub fn from_f32(v: Vec3<f32>) -> Option<Self> {
+                Some(Self::new($narrow::from_f32(v.x)?, $narrow::from_f32(v.y)?, $narrow::from_f32(v.z)?))
+            }
+
+            /// Each component rounded to nearest (ties to even); `None` if one is not finite or
+            /// out of range.
+            pub fn from_f64(v: Vec3<f64>) -> Option<Self> {
+                Some(Self::new($narrow::from_f64(v.x)?, $narrow::from_f64(v.y)?, $narrow::from_f64(v.z)?))
+            }
+
+            /// Each component rounded to the nearest `f32`.
+            pub fn to_f32(self) -> Vec3<f32> {
+                Vec3::new(self.x.to_f32(), self.y.to_f32(), self.z.to_f32())
+            }
+
+            /// Each component exactly.
+            pub fn to_f64(self) -> Vec3<f64> {
+                Vec3::new(self.x.to_f64(), self.y.to_f64(), self.z.to_f64())
             }
         }
 
@@ -377,6 +423,21 @@ mod tests {
         assert_eq!(Q16::from_f64(-32768.0), None); // the INVALID bit pattern is not a value
         assert_eq!(q(1.5).to_f64(), 1.5);
         assert_eq!(Q24::from_f64(0.004).unwrap().to_f64(), 1.0 / 256.0);
+    }
+
+    #[test]
+    fn vector_conversions_round_once() {
+        let v = Vec3::new(0.1f32, -2.5, 1e-6);
+        let q = Vec3::<Q16>::from_f32(v).unwrap();
+        assert_eq!(q.to_f64(), Vec3::new(6554.0 / 65536.0, -2.5, 0.0));
+        assert_eq!(Vec3::<Q16>::from_f64(Vec3::new(0.0, 1e6, 0.0)), None);
+        assert_eq!(
+            Vec3::<Q24>::from_f64(Vec3::new(1.5, 0.0, 0.0))
+                .unwrap()
+                .to_f32()
+                .x,
+            1.5
+        );
     }
 
     #[test]

@@ -1,8 +1,8 @@
 //! Where does this ray first hit this sphere, plane or triangle?
 //!
-//! `isect` answers that in `f32` or `f64` on anything from a Cortex-M0 to a desktop CPU:
-//! `#![no_std]`, no allocation, no panics, no `unsafe`. Every kernel is written once, generic
-//! over [`Scalar`], and checked by the crate's tests against an independent high-precision
+//! `isect` answers that in `f32`, `f64` or fixed point on anything from a Cortex-M0 to a
+//! desktop CPU: `#![no_std]`, no allocation, no panics, no `unsafe`. Every kernel is written
+//! once, generic over [`Scalar`], and checked by the crate's tests against an independent high-precision
 //! [`reference`](mod@reference) on hundreds of thousands of ordinary and adversarial cases.
 //!
 //! ```
