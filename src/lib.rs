@@ -75,6 +75,7 @@ pub mod plane;
 #[cfg(feature = "reference")]
 pub mod reference;
 pub mod scalar;
+pub mod scene;
 pub mod sphere;
 pub mod triangle;
 

@@ -1,0 +1,141 @@
+//! Scenes: the first hit over many shapes, in one early-exiting pass.
+//!
+//! A [`Scene`] borrows a slice of [`Object`]s, so a firmware scene is a `static` in flash and a
+//! query needs no RAM beyond its stack frame. [`Scene::closest_hit`] tests each object against
+//! the interval shrunk to the closest hit so far, so that later objects reject farther hits
+//! early; [`Scene::any_hit`] stops at the first hit (a shadow ray needs no more).
+//!
+//! ```
+//! use isect::scene::{Object, Scene};
+//! use isect::triangle::Triangle;
+//! use isect::{Interval, Plane, Ray, Sphere, Vec3};
+//!
+//! static SCENE: Scene<'static, f32> = Scene::new(&[
+//!     Object::Plane(Plane::new(Vec3::new(0.0, 1.0, 0.0), 0.0)),
+//!     Object::Sphere(Sphere::new(Vec3::new(0.0, 1.0, -5.0), 1.0)),
+//!     Object::Triangle(Triangle::new(
+//!         Vec3::new(-1.0, 0.0, -3.0),
+//!         Vec3::new(1.0, 0.0, -3.0),
+//!         Vec3::new(0.0, 2.0, -3.0),
+//!     )),
+//! ]);
+//!
+//! let ray = Ray::new(Vec3::new(0.0, 1.0, 0.0), Vec3::new(0.0, 0.0, -1.0));
+//! let hit = SCENE.closest_hit(&ray, Interval::FORWARD).unwrap();
+//! assert_eq!((hit.object, hit.hit.t), (2, 3.0)); // the triangle is in front of the sphere
+//! assert!(SCENE.any_hit(&ray, Interval::new(0.0, 10.0)));
+//! ```
+
+#[cfg(feature = "heapless")]
+mod buffer;
+mod mesh;
+
+#[cfg(feature = "heapless")]
+pub use buffer::SceneBuffer;
+pub use mesh::{IndexOutOfRange, Mesh};
+
+use crate::hit::Hit;
+use crate::interval::Interval;
+use crate::plane::Plane;
+use crate::ray::Ray;
+use crate::scalar::Scalar;
+use crate::shape::Shape;
+use crate::sphere::Sphere;
+use crate::triangle::{PreparedTriangle, Triangle};
+
+/// One shape of a scene.
+#[derive(Clone, Copy, Debug)]
+pub enum Object<'a, S: Scalar> {
+    /// A sphere.
+    Sphere(Sphere<S>),
+    /// A plane.
+    Plane(Plane<S>),
+    /// A triangle, tested with [`DefaultTest`](crate::triangle::DefaultTest).
+    Triangle(Triangle<S>),
+    /// A prepared triangle (edge-normal test).
+    Prepared(PreparedTriangle<S>),
+    /// An indexed mesh (watertight test).
+    Mesh(Mesh<'a, S>),
+}
+
+impl<S: Scalar> Object<'_, S> {
+    /// The closest hit on this object, with the mesh triangle it is on.
+    #[inline]
+    fn closest_hit(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<(Hit<S>, Option<usize>)> {
+        let plain = |hit: Option<Hit<S>>| hit.map(|h| (h, None));
+        match self {
+            Object::Sphere(s) => plain(s.closest_hit(ray, interval)),
+            Object::Plane(p) => plain(p.closest_hit(ray, interval)),
+            Object::Triangle(t) => plain(t.closest_hit(ray, interval)),
+            Object::Prepared(t) => plain(t.closest_hit(ray, interval)),
+            Object::Mesh(m) => m
+                .closest_hit_indexed(ray, interval)
+                .map(|(h, i)| (h, Some(i))),
+        }
+    }
+
+    #[inline]
+    fn any_hit(&self, ray: &Ray<S>, interval: Interval<S>) -> bool {
+        match self {
+            Object::Sphere(s) => s.any_hit(ray, interval),
+            Object::Plane(p) => p.any_hit(ray, interval),
+            Object::Triangle(t) => t.any_hit(ray, interval),
+            Object::Prepared(t) => t.any_hit(ray, interval),
+            Object::Mesh(m) => m.any_hit(ray, interval),
+        }
+    }
+}
+
+/// A scene's closest hit: the hit, and which object (and which mesh triangle) it is on.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SceneHit<S> {
+    /// The hit itself.
+    pub hit: Hit<S>,
+    /// Index of the object in the scene's slice.
+    pub object: usize,
+    /// For a mesh, the index of the triangle; `None` for other objects.
+    pub triangle: Option<usize>,
+}
+
+/// A scene over a borrowed slice of objects.
+#[derive(Clone, Copy, Debug)]
+pub struct Scene<'a, S: Scalar> {
+    objects: &'a [Object<'a, S>],
+}
+
+impl<'a, S: Scalar> Scene<'a, S> {
+    /// The scene of `objects`.
+    pub const fn new(objects: &'a [Object<'a, S>]) -> Self {
+        Self { objects }
+    }
+
+    /// The objects, in the order their indices refer to.
+    pub const fn objects(&self) -> &'a [Object<'a, S>] {
+        self.objects
+    }
+
+    /// The closest hit in `interval` over every object. On equal `t`, the object that comes
+    /// first wins.
+    pub fn closest_hit(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<SceneHit<S>> {
+        let mut interval = interval;
+        let mut best: Option<SceneHit<S>> = None;
+        for (object, shape) in self.objects.iter().enumerate() {
+            if let Some((hit, triangle)) = shape.closest_hit(ray, interval) {
+                if best.is_none_or(|b| hit.t < b.hit.t) {
+                    interval.max = hit.t;
+                    best = Some(SceneHit {
+                        hit,
+                        object,
+                        triangle,
+                    });
+                }
+            }
+        }
+        best
+    }
+
+    /// Whether anything is hit in `interval`; stops at the first object hit.
+    pub fn any_hit(&self, ray: &Ray<S>, interval: Interval<S>) -> bool {
+        self.objects.iter().any(|o| o.any_hit(ray, interval))
+    }
+}

@@ -1,0 +1,337 @@
+//! Scenes: the scene's answer against a brute-force loop over its objects (with the crate's own
+//! kernels, exactly, and with the oracle, outside the boundary band), index correctness,
+//! interval semantics, and the degenerate scenes.
+
+mod common;
+
+use common::*;
+use isect::reference::{Query, ray_plane, ray_sphere, ray_triangle};
+use isect::scene::{Mesh, Object, Scene};
+use isect::triangle::{PreparedTriangle, Triangle};
+use isect::{Hit, Interval, Plane, Ray, Shape, Sphere, Vec3};
+
+const SCENES: usize = 400;
+const RAYS_PER_SCENE: usize = 250;
+
+/// A small closed mesh: an octahedron of radius `r` around `c`.
+fn octahedron(c: [f64; 3], r: f64) -> (Vec<[f64; 3]>, Vec<[u16; 3]>) {
+    let mut v = Vec::new();
+    for axis in 0..3 {
+        for sign in [1.0, -1.0] {
+            let mut p = c;
+            p[axis] += sign * r;
+            v.push(p);
+        }
+    }
+    let mut faces = Vec::new();
+    for x in [0u16, 1] {
+        for y in [2u16, 3] {
+            for z in [4u16, 5] {
+                let [a, b, d] = [x, y, z].map(|i| v[usize::from(i)]);
+                // Counter-clockwise seen from outside: the normal points away from the centre.
+                let outward = dot(cross(sub(b, a), sub(d, a)), sub(a, c)) > 0.0;
+                faces.push(if outward { [x, y, z] } else { [x, z, y] });
+            }
+        }
+    }
+    (v, faces)
+}
+
+/// The objects of one random scene, with the storage its meshes borrow.
+struct Built<S: Float> {
+    vertices: Vec<Vec<Vec3<S>>>,
+    indices: Vec<Vec<[u16; 3]>>,
+    kinds: Vec<u64>,
+    plain: Vec<Object<'static, S>>,
+    /// The triangle each prepared triangle was made from, for the oracle.
+    sources: Vec<Triangle<S>>,
+}
+
+fn random_scene<S: Float>(rng: &mut Rng) -> Built<S>
+where
+    PreparedTriangle<S>: From<Triangle<S>>,
+{
+    let n = 1 + (rng.next_u64() % 12) as usize;
+    let mut built = Built {
+        vertices: Vec::new(),
+        indices: Vec::new(),
+        kinds: Vec::new(),
+        plain: Vec::new(),
+        sources: Vec::new(),
+    };
+    for _ in 0..n {
+        let kind = rng.next_u64() % 5;
+        let c = rng.in_cube(10.0);
+        let object = match kind {
+            0 => Object::Sphere(Sphere::new(vec(c), S::round(rng.range(0.3, 3.0)))),
+            1 => {
+                let normal = rng.unit_vector();
+                Object::Plane(Plane::new(vec(normal), S::round(-dot(normal, c) - 12.0)))
+            }
+            2 | 3 => {
+                let [a, b, d] = [0; 3].map(|_| vec(add(c, rng.in_ball(3.0))));
+                let tri = Triangle::new(a, b, d);
+                if kind == 2 {
+                    Object::Triangle(tri)
+                } else {
+                    built.sources.push(tri);
+                    Object::Prepared(tri.into())
+                }
+            }
+            _ => {
+                let (v, f) = octahedron(c, rng.range(0.5, 3.0));
+                built.vertices.push(v.into_iter().map(vec).collect());
+                built.indices.push(f);
+                // A placeholder: meshes are made once the storage stops moving.
+                Object::Sphere(Sphere::new(vec(c), S::ZERO))
+            }
+        };
+        built.kinds.push(kind);
+        built.plain.push(object);
+    }
+    built
+}
+
+impl<S: Float> Built<S> {
+    /// The objects, meshes included, borrowing this storage.
+    fn objects(&self) -> Vec<Object<'_, S>> {
+        let mut meshes = self.vertices.iter().zip(&self.indices);
+        self.kinds
+            .iter()
+            .zip(&self.plain)
+            .map(|(&kind, &object)| {
+                if kind == 4 {
+                    let (v, f) = meshes.next().unwrap();
+                    Object::Mesh(Mesh::new(v, f).unwrap())
+                } else {
+                    object
+                }
+            })
+            .collect()
+    }
+}
+
+/// The crate's own answer per object: the closest hit and, for a mesh, its triangle.
+fn per_object<S: Float>(
+    o: &Object<'_, S>,
+    ray: &Ray<S>,
+    i: Interval<S>,
+) -> Option<(Hit<S>, Option<usize>)> {
+    match o {
+        Object::Sphere(s) => s.closest_hit(ray, i).map(|h| (h, None)),
+        Object::Plane(p) => p.closest_hit(ray, i).map(|h| (h, None)),
+        Object::Triangle(t) => t.closest_hit(ray, i).map(|h| (h, None)),
+        Object::Prepared(t) => t.closest_hit(ray, i).map(|h| (h, None)),
+        Object::Mesh(m) => m.closest_hit_indexed(ray, i).map(|(h, k)| (h, Some(k))),
+    }
+}
+
+/// The oracle's closest `t` on an object, with its margin; `source` is the triangle a
+/// prepared triangle was made from.
+fn reference<S: Float>(
+    o: &Object<'_, S>,
+    source: Option<Triangle<S>>,
+    q: &Query,
+) -> Vec<(Option<f64>, f64)> {
+    let tri = |t: Triangle<S>| {
+        let out = ray_triangle(q, [t.v0, t.v1, t.v2].map(exact), false);
+        (out.hit.map(|h| h.t), out.margin)
+    };
+    match o {
+        Object::Sphere(s) => {
+            let out = ray_sphere(q, exact(s.center), s.radius.into());
+            vec![(out.hit.map(|h| h.t), out.margin)]
+        }
+        Object::Plane(p) => {
+            let out = ray_plane(q, exact(p.normal), p.offset.into());
+            vec![(out.hit.map(|h| h.t), out.margin)]
+        }
+        Object::Triangle(t) => vec![tri(*t)],
+        Object::Prepared(_) => vec![tri(source.expect("a prepared triangle has a source"))],
+        Object::Mesh(m) => (0..m.len()).map(|k| tri(m.triangle(k).unwrap())).collect(),
+    }
+}
+
+fn random_scenes<S: Float>(seed: u64, band: f64)
+where
+    PreparedTriangle<S>: From<Triangle<S>>,
+{
+    let mut rng = Rng::new(seed);
+    let (mut checked, mut ambiguous, mut hits, mut tests_run, mut tests_cut) = (0, 0, 0, 0, 0);
+    for _ in 0..SCENES {
+        let built = random_scene::<S>(&mut rng);
+        let objects = built.objects();
+        let scene = Scene::new(&objects);
+        for _ in 0..RAYS_PER_SCENE {
+            let origin = rng.in_cube(20.0);
+            let target = rng.in_cube(10.0);
+            let ray = Ray::new(vec(origin), vec(sub(target, origin)));
+            let interval = if rng.chance(0.7) {
+                Interval::FORWARD
+            } else {
+                Interval::new(S::round(0.2), S::round(rng.range(0.3, 2.0)))
+            };
+            let got = scene.closest_hit(&ray, interval);
+            assert_eq!(scene.any_hit(&ray, interval), got.is_some());
+
+            // Exactly the brute-force minimum over the crate's own per-object answers, with
+            // the first object winning a tie.
+            let mut best: Option<(Hit<S>, usize, Option<usize>)> = None;
+            for (k, o) in objects.iter().enumerate() {
+                if let Some((h, tri)) = per_object(o, &ray, interval) {
+                    tests_cut += usize::from(best.is_some_and(|(b, _, _)| h.t >= b.t));
+                    if best.is_none_or(|(b, _, _)| h.t < b.t) {
+                        best = Some((h, k, tri));
+                    }
+                }
+            }
+            tests_run += objects.len();
+            let expected = best;
+            assert_eq!(got.map(|g| (g.hit, g.object, g.triangle)), expected);
+
+            // The same answer as the oracle, where the oracle is unambiguous.
+            let q = Case { ray, interval }.query();
+            let mut ts: Vec<(f64, usize)> = Vec::new();
+            let mut unclear = false;
+            let mut sources = built.sources.iter();
+            for (k, o) in objects.iter().enumerate() {
+                let source = matches!(o, Object::Prepared(_)).then(|| *sources.next().unwrap());
+                for (t, margin) in reference(o, source, &q) {
+                    unclear |= margin.is_nan() || margin < band;
+                    if let Some(t) = t {
+                        ts.push((t, k));
+                    }
+                }
+            }
+            ts.sort_by(|a, b| a.0.total_cmp(&b.0));
+            // Two objects closer in t than the type can tell apart: either may be reported.
+            let close = 1e4 * S::EPSILON * ts.first().map_or(1.0, |t| t.0.abs().max(1.0));
+            let tie = ts.len() > 1 && ts[1].0 - ts[0].0 <= close && ts[1].1 != ts[0].1;
+            if unclear || tie {
+                ambiguous += 1;
+                continue;
+            }
+            checked += 1;
+            match (got, ts.first()) {
+                (None, None) => {}
+                (Some(g), Some(&(t, k))) => {
+                    hits += 1;
+                    assert_eq!(g.object, k, "closest object");
+                    // The kernels' accuracy is measured by their own differential tests; here
+                    // t only has to name the same surface.
+                    let t_got: f64 = g.hit.t.into();
+                    assert!((t_got - t).abs() <= close, "t {t_got} against {t}");
+                }
+                (g, r) => panic!("scene says {g:?}, oracle says {r:?}"),
+            }
+        }
+    }
+    let rays = SCENES * RAYS_PER_SCENE;
+    println!(
+        "{}: {rays} rays over {SCENES} scenes; {checked} checked against the oracle ({hits} hits), {ambiguous} within a boundary band or a near tie; {tests_run} object tests, of which {tests_cut} hit something but were cut by the shrunk interval",
+        S::NAME
+    );
+    assert!(checked > rays / 2 && hits > rays / 20);
+}
+
+#[test]
+fn random_scenes_f32() {
+    random_scenes::<f32>(111, 16.0 * f32::EPSILON as f64);
+}
+
+#[test]
+fn random_scenes_f64() {
+    random_scenes::<f64>(112, 16.0 * f64::EPSILON);
+}
+
+fn ball(z: f32) -> Object<'static, f32> {
+    Object::Sphere(Sphere::new(Vec3::new(0.0, 0.0, z), 1.0))
+}
+
+#[test]
+fn every_shape_hit_picks_the_nearest_and_ties_go_to_the_first() {
+    static VERTICES: [Vec3<f32>; 3] = [
+        Vec3::new(-1.0, -1.0, -12.0),
+        Vec3::new(1.0, -1.0, -12.0),
+        Vec3::new(0.0, 1.0, -12.0),
+    ];
+    static FACES: [[u16; 3]; 1] = [[0, 1, 2]];
+    let mesh = Mesh::new(&VERTICES, &FACES).unwrap();
+    let tri = Triangle::new(
+        Vec3::new(-1.0, -1.0, -8.0),
+        Vec3::new(1.0, -1.0, -8.0),
+        Vec3::new(0.0, 1.0, -8.0),
+    );
+    let objects = [
+        Object::Mesh(mesh),
+        ball(-20.0),
+        Object::Triangle(tri),
+        Object::Prepared(PreparedTriangle::from(tri)),
+        Object::Plane(Plane::new(Vec3::new(0.0, 0.0, 1.0), 30.0)),
+        ball(-5.0),
+    ];
+    let scene = Scene::new(&objects);
+    let ray = Ray::new(Vec3::ZERO, Vec3::new(0.0, 0.0, -1.0));
+    let hit = scene.closest_hit(&ray, Interval::FORWARD).unwrap();
+    assert_eq!((hit.object, hit.hit.t, hit.triangle), (5, 4.0, None));
+    // Beyond the nearest ball: the triangle and the prepared triangle tie at t = 8, the first wins.
+    let hit = scene.closest_hit(&ray, Interval::new(6.1, 100.0)).unwrap();
+    assert_eq!((hit.object, hit.hit.t), (2, 8.0));
+    // The mesh's triangle index, and a hit exactly at the interval's end.
+    let hit = scene.closest_hit(&ray, Interval::new(9.0, 12.0)).unwrap();
+    assert_eq!((hit.object, hit.hit.t, hit.triangle), (0, 12.0, Some(0)));
+    assert!(scene.closest_hit(&ray, Interval::new(9.0, 11.9)).is_none());
+    assert!(scene.any_hit(&ray, Interval::new(25.0, 30.0)));
+    assert!(!scene.any_hit(&ray, Interval::new(30.5, 100.0)));
+}
+
+#[test]
+fn an_empty_scene_hits_nothing() {
+    let scene: Scene<'_, f32> = Scene::new(&[]);
+    let ray = Ray::new(Vec3::ZERO, Vec3::new(0.0, 0.0, -1.0));
+    assert!(scene.closest_hit(&ray, Interval::FORWARD).is_none());
+    assert!(!scene.any_hit(&ray, Interval::FORWARD));
+}
+
+#[test]
+fn mesh_triangle_indices_name_the_triangle_that_was_hit() {
+    let (v, f) = octahedron([0.0, 0.0, 0.0], 2.0);
+    let vertices: Vec<Vec3<f64>> = v.into_iter().map(vec).collect();
+    let mesh = Mesh::new(&vertices, &f).unwrap();
+    let mut rng = Rng::new(5);
+    let mut hits = 0;
+    for _ in 0..10_000 {
+        let origin = vec::<f64>(rng.in_ball(0.5));
+        let ray = Ray::new(origin, vec(rng.unit_vector()));
+        let (hit, k) = mesh
+            .closest_hit_indexed(&ray, Interval::FORWARD)
+            .expect("closed mesh, origin inside");
+        let alone = mesh.triangle(k).unwrap();
+        assert_eq!(
+            isect::triangle::WatertightRay::new(&ray)
+                .unwrap()
+                .closest_hit(&alone, Interval::FORWARD),
+            Some(hit)
+        );
+        assert!(!hit.front_face, "leaving the mesh from inside");
+        hits += 1;
+    }
+    assert_eq!(hits, 10_000);
+}
+
+#[test]
+fn sizes_per_object_kind() {
+    use std::mem::size_of;
+    println!(
+        "host sizes (bytes): Object<f32> {}, Sphere {}, Plane {}, Triangle {}, PreparedTriangle {}, Mesh {}; per mesh triangle 6 + 12 per vertex",
+        size_of::<Object<'_, f32>>(),
+        size_of::<Sphere<f32>>(),
+        size_of::<Plane<f32>>(),
+        size_of::<Triangle<f32>>(),
+        size_of::<PreparedTriangle<f32>>(),
+        size_of::<Mesh<'_, f32>>()
+    );
+    assert_eq!(size_of::<Sphere<f32>>(), 16);
+    assert_eq!(size_of::<Plane<f32>>(), 16);
+    assert!(size_of::<Object<'_, f32>>() <= 56);
+}
