@@ -64,6 +64,7 @@ mod error;
 #[cfg(feature = "fixed")]
 pub mod fixed_point;
 mod hit;
+pub mod implicit;
 mod interval;
 mod ray;
 mod shape;

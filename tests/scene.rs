@@ -123,6 +123,7 @@ fn per_object<S: Float>(
         Object::Triangle(t) => t.closest_hit(ray, i).map(|h| (h, None)),
         Object::Prepared(t) => t.closest_hit(ray, i).map(|h| (h, None)),
         Object::Mesh(m) => m.closest_hit_indexed(ray, i).map(|(h, k)| (h, Some(k))),
+        Object::Implicit(f) => f.closest_hit(ray, i).map(|h| (h, None)),
     }
 }
 
@@ -149,6 +150,7 @@ fn reference<S: Float>(
         Object::Triangle(t) => vec![tri(*t)],
         Object::Prepared(_) => vec![tri(source.expect("a prepared triangle has a source"))],
         Object::Mesh(m) => (0..m.len()).map(|k| tri(m.triangle(k).unwrap())).collect(),
+        Object::Implicit(_) => unreachable!("random scenes hold no implicit surfaces"),
     }
 }
 
@@ -158,6 +160,7 @@ where
 {
     let mut rng = Rng::new(seed);
     let (mut checked, mut ambiguous, mut hits, mut tests_run, mut tests_cut) = (0, 0, 0, 0, 0);
+    let (mut shadow_tests, mut objects_seen) = (0, 0);
     for _ in 0..SCENES {
         let built = random_scene::<S>(&mut rng);
         let objects = built.objects();
@@ -173,6 +176,12 @@ where
             };
             let got = scene.closest_hit(&ray, interval);
             assert_eq!(scene.any_hit(&ray, interval), got.is_some());
+            // any_hit stops at the first object hit: how many it tested.
+            let first = objects
+                .iter()
+                .position(|o| per_object(o, &ray, interval).is_some());
+            shadow_tests += first.map_or(objects.len(), |k| k + 1);
+            objects_seen += objects.len();
 
             // Exactly the brute-force minimum over the crate's own per-object answers, with
             // the first object winning a tie.
@@ -228,7 +237,7 @@ where
     }
     let rays = SCENES * RAYS_PER_SCENE;
     println!(
-        "{}: {rays} rays over {SCENES} scenes; {checked} checked against the oracle ({hits} hits), {ambiguous} within a boundary band or a near tie; {tests_run} object tests, of which {tests_cut} hit something but were cut by the shrunk interval",
+        "{}: {rays} rays over {SCENES} scenes; {checked} checked against the oracle ({hits} hits), {ambiguous} within a boundary band or a near tie; closest_hit: {tests_run} object tests, of which {tests_cut} hit something but were cut by the shrunk interval; any_hit: {shadow_tests} object tests of {objects_seen}",
         S::NAME
     );
     assert!(checked > rays / 2 && hits > rays / 20);

@@ -35,6 +35,7 @@ pub use buffer::SceneBuffer;
 pub use mesh::{IndexOutOfRange, Mesh};
 
 use crate::hit::Hit;
+use crate::implicit::Implicit;
 use crate::interval::Interval;
 use crate::plane::Plane;
 use crate::ray::Ray;
@@ -56,6 +57,8 @@ pub enum Object<'a, S: Scalar> {
     Prepared(PreparedTriangle<S>),
     /// An indexed mesh (watertight test).
     Mesh(Mesh<'a, S>),
+    /// An implicit surface.
+    Implicit(Implicit<S>),
 }
 
 impl<S: Scalar> Object<'_, S> {
@@ -71,6 +74,7 @@ impl<S: Scalar> Object<'_, S> {
             Object::Mesh(m) => m
                 .closest_hit_indexed(ray, interval)
                 .map(|(h, i)| (h, Some(i))),
+            Object::Implicit(f) => plain(f.closest_hit(ray, interval)),
         }
     }
 
@@ -82,6 +86,7 @@ impl<S: Scalar> Object<'_, S> {
             Object::Triangle(t) => t.any_hit(ray, interval),
             Object::Prepared(t) => t.any_hit(ray, interval),
             Object::Mesh(m) => m.any_hit(ray, interval),
+            Object::Implicit(f) => f.any_hit(ray, interval),
         }
     }
 }

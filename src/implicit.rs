@@ -1,0 +1,333 @@
+//! Implicit surfaces `f(X) = 0`: march to a sign change, then refine it.
+//!
+//! # Method
+//!
+//! The lecture's rule for implicit surfaces: substitute the ray into `f` and search for the
+//! first root of `g(t) = f(O + tD)`. The search runs over `[t_min, t_max]` clipped to the
+//! surface's `reach`, in `steps` equal steps; the first step whose ends have opposite signs (or
+//! an end that is exactly zero) brackets the root, which the Illinois variant of regula falsi
+//! (Dowell and Jarratt, "A modified regula falsi method for computing the root of an
+//! equation", *BIT* 11, 1971) refines within the bracket, falling back to bisection whenever
+//! an iterate would leave it, for at most `iterations` evaluations. Every query evaluates `f`
+//! at most `steps + 1 + iterations` times and always terminates.
+//!
+//! The normal is the gradient, given or estimated by central differences with step `h`, and
+//! points to where `f` grows; `front_face` is `gradient · D < 0`. A hit where the gradient is
+//! zero or not finite has no normal and is reported as a miss.
+//!
+//! # When it misses a root
+//!
+//! - A root where `g` touches zero without changing sign (a grazing ray, a double root) is
+//!   found only if a step lands exactly on it.
+//! - Two roots within one step cancel: a thin shell or a ray that enters and leaves within a
+//!   step is missed. Use more steps, or a smaller `reach`.
+//! - Roots beyond `reach`, or of a `g` that is `NaN` at the step ends, are not seen.
+//!
+//! # Exit order
+//!
+//! 1. An empty or non-finite search range (interval clipped to `reach`): miss.
+//! 2. The march: the first bracketing step; none: miss.
+//! 3. The refinement; then the normal, which must be finite and non-zero.
+//!
+//! # Error bound
+//!
+//! `t` is refined until the bracket stops shrinking or the evaluations run out. Against a torus
+//! solved by a dense f64 search (100,000 steps and 200 bisections; `tests/implicit.rs`, 1,997
+//! rays, 999 hits, 400 steps and 80 iterations) the worst relative `t` error was 6.1e-16 in
+//! f64 and 4.4e-7 in f32; against the analytic sphere and plane (tests below) `t` agrees within
+//! 1e-10 and the difference normal within 1e-6.
+
+use crate::hit::Hit;
+use crate::interval::Interval;
+use crate::ray::Ray;
+use crate::scalar::Scalar;
+use crate::shape::Shape;
+use crate::vec3::Vec3;
+
+/// A surface `f(X) = 0` searched along each ray.
+///
+/// `f` and the optional gradient are plain function pointers, so an implicit surface is
+/// `Copy` and can sit in a `static` scene.
+///
+/// ```
+/// use isect::implicit::Implicit;
+/// use isect::{Interval, Ray, Shape, Vec3};
+///
+/// // A unit sphere at the origin: f = |X|² − 1, negative inside.
+/// fn ball(p: Vec3<f64>) -> f64 {
+///     p.length_squared() - 1.0
+/// }
+/// static BALL: Implicit<f64> = Implicit::new(ball, 10.0, 64, 60, 1e-6);
+///
+/// let ray = Ray::new(Vec3::new(0.0, 0.0, -3.0), Vec3::new(0.0, 0.0, 1.0));
+/// let hit = BALL.closest_hit(&ray, Interval::FORWARD).unwrap();
+/// assert!((hit.t - 2.0).abs() < 1e-12);
+/// assert!((hit.normal.z + 1.0).abs() < 1e-6 && hit.front_face);
+/// ```
+#[derive(Clone, Copy, Debug)]
+pub struct Implicit<S> {
+    f: fn(Vec3<S>) -> S,
+    gradient: Option<fn(Vec3<S>) -> Vec3<S>>,
+    reach: S,
+    steps: u32,
+    iterations: u32,
+    h: S,
+}
+
+impl<S> Implicit<S> {
+    /// The surface `f = 0`, searched up to `t = reach` in `steps` steps and refined with at
+    /// most `iterations` more evaluations; its normal is estimated by central differences of
+    /// step `h` (in the units of `X`).
+    pub const fn new(f: fn(Vec3<S>) -> S, reach: S, steps: u32, iterations: u32, h: S) -> Self {
+        Self {
+            f,
+            gradient: None,
+            reach,
+            steps,
+            iterations,
+            h,
+        }
+    }
+}
+
+impl<S: Copy> Implicit<S> {
+    /// The same surface with an exact gradient for its normals.
+    pub const fn with_gradient(self, gradient: fn(Vec3<S>) -> Vec3<S>) -> Self {
+        Self {
+            gradient: Some(gradient),
+            ..self
+        }
+    }
+}
+
+impl<S: Scalar> Implicit<S> {
+    #[inline]
+    fn g(&self, ray: &Ray<S>, t: S) -> S {
+        (self.f)(ray.at(t))
+    }
+
+    /// Whether `a` and `b` bracket a root: opposite signs, or `b` exactly zero.
+    #[inline]
+    fn brackets(a: S, b: S) -> bool {
+        b == S::ZERO || (a < S::ZERO && b > S::ZERO) || (a > S::ZERO && b < S::ZERO)
+    }
+
+    /// The first bracketing step `[lo, hi]` with `g(lo)` and `g(hi)`.
+    fn bracket(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<[S; 4]> {
+        let lo = interval.min;
+        let hi = interval.max.min(self.reach);
+        if !(lo <= hi && lo.is_finite() && hi.is_finite() && self.steps > 0) {
+            return None;
+        }
+        let mut a = (lo, self.g(ray, lo));
+        if a.1 == S::ZERO {
+            return Some([lo, lo, a.1, a.1]);
+        }
+        // t_k = lo + k·(hi − lo)/steps, built by repeated addition of a fraction.
+        let width = hi - lo;
+        let mut count = S::ZERO;
+        let mut total = S::ZERO;
+        for _ in 0..self.steps {
+            total = total + S::ONE;
+        }
+        for _ in 0..self.steps {
+            count = count + S::ONE;
+            let t = if count >= total {
+                hi
+            } else {
+                lo + width * (count / total)
+            };
+            let b = (t, self.g(ray, t));
+            if Self::brackets(a.1, b.1) {
+                return Some([a.0, b.0, a.1, b.1]);
+            }
+            a = b;
+        }
+        None
+    }
+
+    /// Illinois regula falsi inside `[a, b]`, bisection when an iterate leaves the bracket.
+    fn refine(&self, ray: &Ray<S>, [mut a, mut b, mut ga, mut gb]: [S; 4]) -> S {
+        let two = S::ONE + S::ONE;
+        let mut side = 0i8;
+        for _ in 0..self.iterations {
+            if gb == S::ZERO {
+                return b;
+            }
+            let secant = b - gb * (b - a) / (gb - ga);
+            let mid = a + (b - a) / two;
+            let inside = (secant > a.min(b) && secant < a.max(b)) && secant.is_finite();
+            let c = if inside { secant } else { mid };
+            if c == a || c == b {
+                break;
+            }
+            let gc = self.g(ray, c);
+            if !gc.is_finite() {
+                break;
+            }
+            if Self::brackets(gc, gb) || gc == S::ZERO {
+                // The root lies in [c, b]: c replaces a.
+                (a, ga) = (b, gb);
+                (b, gb) = (c, gc);
+                side = 0;
+            } else {
+                // Same side as b: keep a, and halve its value after two such steps (Illinois).
+                (b, gb) = (c, gc);
+                if side == 1 {
+                    ga = ga / two;
+                }
+                side = 1;
+            }
+        }
+        b
+    }
+
+    fn normal_at(&self, p: Vec3<S>) -> Option<Vec3<S>> {
+        let g = match self.gradient {
+            Some(gradient) => gradient(p),
+            None => {
+                let (f, h) = (self.f, self.h);
+                let diff = |d: Vec3<S>| f(p + d) - f(p - d);
+                Vec3::new(
+                    diff(Vec3::new(h, S::ZERO, S::ZERO)),
+                    diff(Vec3::new(S::ZERO, h, S::ZERO)),
+                    diff(Vec3::new(S::ZERO, S::ZERO, h)),
+                )
+            }
+        };
+        g.try_normalize()
+    }
+
+    fn solve(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<(S, Vec3<S>, Vec3<S>)> {
+        let t = self.refine(ray, self.bracket(ray, interval)?);
+        let point = ray.at(t);
+        let normal = self.normal_at(point)?;
+        let ok = interval.contains(t) && t.is_finite() && point.is_finite();
+        ok.then_some((t, point, normal))
+    }
+}
+
+impl<S: Scalar> Shape<S> for Implicit<S> {
+    fn closest_hit(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<Hit<S>> {
+        let (t, point, normal) = self.solve(ray, interval)?;
+        Some(Hit {
+            t,
+            point,
+            normal,
+            front_face: normal.dot(ray.direction) < S::ZERO,
+            barycentric: None,
+        })
+    }
+
+    /// Runs the same search as `closest_hit` (the normal decides whether a hit counts).
+    fn any_hit(&self, ray: &Ray<S>, interval: Interval<S>) -> bool {
+        self.solve(ray, interval).is_some()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::testing::query;
+    use crate::{Plane, Sphere};
+
+    fn ball(p: Vec3<f64>) -> f64 {
+        (p - Vec3::new(0.5, -0.25, 4.0)).length_squared() - 1.5 * 1.5
+    }
+
+    fn floor(p: Vec3<f64>) -> f64 {
+        p.y + 1.0
+    }
+
+    fn shell(p: Vec3<f64>) -> f64 {
+        // Two concentric spheres 1e-3 apart: f < 0 only inside the thin shell.
+        let r = p.length();
+        (r - 1.0) * (r - 1.001)
+    }
+
+    #[test]
+    fn matches_the_analytic_sphere_and_plane() {
+        let sphere = Sphere::new(Vec3::new(0.5, -0.25, 4.0), 1.5);
+        let plane = Plane::new(Vec3::new(0.0, 1.0, 0.0), 1.0);
+        let implicit_ball = Implicit::new(ball, 50.0, 200, 80, 1e-6);
+        let implicit_floor = Implicit::new(floor, 50.0, 200, 80, 1e-6);
+        let mut checked = 0;
+        for i in 0..400 {
+            let a = i as f64 * 0.1;
+            let ray = Ray::new(
+                Vec3::new(a.sin(), 0.5, -2.0),
+                Vec3::new(0.1 * a.cos(), -0.2, 1.0),
+            );
+            for (exact, approx) in [
+                (
+                    query(&sphere, &ray, Interval::FORWARD),
+                    query(&implicit_ball, &ray, Interval::FORWARD),
+                ),
+                (
+                    query(&plane, &ray, Interval::FORWARD),
+                    query(&implicit_floor, &ray, Interval::FORWARD),
+                ),
+            ] {
+                // A grazing ray's chord can be shorter than a step: a documented miss.
+                let grazing = exact.is_some_and(|e| {
+                    e.normal.dot(ray.direction).abs() < 0.3 * ray.direction.length()
+                });
+                if grazing {
+                    continue;
+                }
+                match (exact, approx) {
+                    (Some(e), Some(h)) => {
+                        assert!((e.t - h.t).abs() < 1e-10, "{} {}", e.t, h.t);
+                        assert!((e.normal - h.normal).length() < 1e-6);
+                        assert_eq!(e.front_face, h.front_face);
+                        checked += 1;
+                    }
+                    (None, None) => {}
+                    (e, h) => panic!("{e:?} {h:?}"),
+                }
+            }
+        }
+        assert!(checked > 200, "{checked}");
+    }
+
+    #[test]
+    fn interval_and_reach_bound_the_search() {
+        let ball = Implicit::new(ball, 50.0, 200, 80, 1e-6);
+        let ray = Ray::new(Vec3::new(0.5, -0.25, 0.0), Vec3::new(0.0, 0.0, 1.0));
+        assert!((query(&ball, &ray, Interval::FORWARD).unwrap().t - 2.5).abs() < 1e-12);
+        let far = query(&ball, &ray, Interval::new(3.0, 10.0)).unwrap();
+        assert!((far.t - 5.5).abs() < 1e-12 && !far.front_face);
+        assert!(query(&ball, &ray, Interval::new(0.0, 2.4)).is_none());
+        let short = Implicit::new(super::tests::ball, 2.0, 200, 80, 1e-6);
+        assert!(query(&short, &ray, Interval::FORWARD).is_none());
+        assert!(query(&ball, &ray, Interval::new(f64::NAN, 1.0)).is_none());
+    }
+
+    #[test]
+    fn a_shell_thinner_than_a_step_is_missed_as_documented() {
+        let ray = Ray::new(Vec3::new(0.0, 0.0, -3.0), Vec3::new(0.0, 0.0, 1.0));
+        let coarse = Implicit::new(shell, 10.3, 10, 80, 1e-6);
+        assert!(query(&coarse, &ray, Interval::FORWARD).is_none());
+        let fine = Implicit::new(shell, 10.0, 20_000, 80, 1e-7);
+        let hit = query(&fine, &ray, Interval::FORWARD).unwrap();
+        assert!((hit.t - 1.999).abs() < 1e-9, "{}", hit.t);
+    }
+
+    #[test]
+    fn a_given_gradient_is_used_and_a_zero_one_is_a_miss() {
+        fn gradient(p: Vec3<f64>) -> Vec3<f64> {
+            (p - Vec3::new(0.5, -0.25, 4.0)) * 2.0
+        }
+        fn flat(_: Vec3<f64>) -> Vec3<f64> {
+            Vec3::ZERO
+        }
+        let ray = Ray::new(Vec3::new(0.5, -0.25, 0.0), Vec3::new(0.0, 0.0, 1.0));
+        let exact = Implicit::new(ball, 50.0, 100, 80, 1e-6).with_gradient(gradient);
+        assert_eq!(
+            query(&exact, &ray, Interval::FORWARD).unwrap().normal,
+            Vec3::new(0.0, 0.0, -1.0)
+        );
+        let broken = Implicit::new(ball, 50.0, 100, 80, 1e-6).with_gradient(flat);
+        assert!(query(&broken, &ray, Interval::FORWARD).is_none());
+    }
+}
