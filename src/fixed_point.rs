@@ -166,6 +166,16 @@ macro_rules! fixed_scalar {
                 Self(<$n>::from_bits(bits))
             }
 
+            /// The integer `n`, usable in a `const` (a `static` scene); [`Self::INVALID`] if
+            /// `n` is out of range.
+            #[inline]
+            pub const fn from_int(n: i32) -> Self {
+                match n.checked_mul(1 << <$n>::FRAC_NBITS) {
+                    Some(bits) if bits != i32::MIN => Self::from_bits(bits),
+                    _ => Self::INVALID,
+                }
+            }
+
             /// The two's-complement representation.
             #[inline]
             pub const fn to_bits(self) -> i32 {
@@ -423,6 +433,9 @@ mod tests {
         assert_eq!(Q16::from_f64(-32768.0), None); // the INVALID bit pattern is not a value
         assert_eq!(q(1.5).to_f64(), 1.5);
         assert_eq!(Q24::from_f64(0.004).unwrap().to_f64(), 1.0 / 256.0);
+        assert_eq!(Q16::from_int(-3).to_f64(), -3.0);
+        assert!(!Q16::from_int(32768).is_valid() && !Q16::from_int(-32768).is_valid());
+        assert_eq!(Q24::from_int(1 << 22).to_f64(), 4194304.0);
     }
 
     #[test]

@@ -37,6 +37,13 @@
 //!   non-positive radii, degenerate triangles) never panics: it is a miss, as each kernel's
 //!   documentation states.
 //!
+//! # Scenes and other surfaces
+//!
+//! [`scene::Scene`] answers the same two queries over a borrowed slice of objects (spheres,
+//! planes, triangles, prepared triangles, indexed [`scene::Mesh`]es, [`implicit::Implicit`]
+//! surfaces), so that a firmware scene is a `static`; [`scene::SceneBuffer`] (feature
+//! `heapless`) is filled at run time.
+//!
 //! # Accuracy
 //!
 //! Each kernel module states its method, its exit order and its measured [`ErrorBound`] per
@@ -49,6 +56,7 @@
 //!   square-root backend) neither float implements [`Scalar`].
 //! - `fixed`: the fixed-point scalars [`fixed_point::Q16`] (Q16.16) and [`fixed_point::Q24`]
 //!   (Q24.8), on the `fixed` crate.
+//! - `heapless`: [`scene::SceneBuffer`], a scene with its capacity in its type.
 //! - `reference`: the `f64` test oracle, which uses `std`.
 #![no_std]
 #![forbid(unsafe_code)]

@@ -25,6 +25,31 @@
 //! assert_eq!((hit.object, hit.hit.t), (2, 3.0)); // the triangle is in front of the sphere
 //! assert!(SCENE.any_hit(&ray, Interval::new(0.0, 10.0)));
 //! ```
+//!
+//! The same works in fixed point (feature `fixed`), with the `const` constructors of the
+//! fixed-point types:
+//!
+//! ```
+//! # #[cfg(feature = "fixed")] {
+//! use isect::fixed_point::Q16;
+//! use isect::scene::{Object, Scene};
+//! use isect::{Interval, Ray, Sphere, Vec3};
+//!
+//! const fn q(n: i32) -> Q16 {
+//!     Q16::from_int(n)
+//! }
+//! static SCENE: Scene<'static, Q16> = Scene::new(&[
+//!     Object::Sphere(Sphere::new(Vec3::new(q(0), q(0), q(-5)), q(1))),
+//!     Object::Sphere(Sphere::new(Vec3::new(q(0), q(0), q(-9)), q(2))),
+//! ]);
+//! let ray = Ray::new(Vec3::new(q(0), q(0), q(0)), Vec3::new(q(0), q(0), q(-1)));
+//! let hit = SCENE.closest_hit(&ray, Interval::FORWARD).unwrap();
+//! assert_eq!((hit.object, hit.hit.t.to_f64()), (0, 4.0));
+//! # }
+//! ```
+//!
+//! Prepared fixed-point triangles are built at run time (their arithmetic cannot be `const`),
+//! so they go into a [`SceneBuffer`] (feature `heapless`) or a slice made at start-up.
 
 #[cfg(feature = "heapless")]
 mod buffer;
