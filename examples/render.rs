@@ -1,168 +1,242 @@
-//! Traces the demo scene (two spheres, a floor plane, a triangle) and prints it as ASCII art,
-//! with diffuse shading and hard shadows from any-hit rays.
+//! Traces the demo scene (two spheres, a floor plane, a triangle-mesh pyramid) from its
+//! `static` scene, with Lambert shading and hard shadows from any-hit rays; writes a greyscale
+//! PNG and prints an ASCII preview, the rays traced, the time and the rays per second.
 //!
 //! ```text
-//! cargo run --release --example render -- [--type f32|f64] [--width N] [--height N]
+//! cargo run --release --example render -- [--type f32|f64|q16|q24] [--width N] [--height N]
+//!                                         [--output FILE.png] [--checksum]
 //! ```
+//!
+//! `--checksum` prints only the frame's FNV-1a checksum, which the firmware compares with its
+//! own frame of the same scene and type.
 
-use isect::triangle::Triangle;
-use isect::{Hit, Interval, Plane, Ray, Scalar, Shape, Sphere, Vec3};
+#[macro_use]
+#[path = "demo/scene.rs"]
+mod scene;
+#[path = "demo/shade.rs"]
+mod shade;
+
+use isect::fixed_point::{Q16, Q24};
+use shade::{Real, ascii, checksum, shade};
 use std::time::Instant;
 
-/// The scalar types the example can trace in, with the conversions it needs.
-trait Real: Scalar {
-    fn of(x: f64) -> Self;
-    fn get(self) -> f64;
-}
-
-impl Real for f32 {
+impl Real for Q16 {
     fn of(x: f64) -> Self {
-        x as f32
+        Q16::from_f64(x).unwrap_or(Q16::INVALID)
     }
     fn get(self) -> f64 {
-        self.into()
+        self.to_f64()
     }
 }
 
-impl Real for f64 {
+impl Real for Q24 {
     fn of(x: f64) -> Self {
-        x
+        Q24::from_f64(x).unwrap_or(Q24::INVALID)
     }
     fn get(self) -> f64 {
-        self
+        self.to_f64()
     }
 }
 
-fn v<S: Real>(x: f64, y: f64, z: f64) -> Vec3<S> {
-    Vec3::new(S::of(x), S::of(y), S::of(z))
+const fn c32(x: f64) -> f32 {
+    x as f32
+}
+const fn c64(x: f64) -> f64 {
+    x
+}
+const fn cq16(x: f64) -> Q16 {
+    Q16::from_bits((x * 65536.0 + if x < 0.0 { -0.5 } else { 0.5 }) as i32)
+}
+const fn cq24(x: f64) -> Q24 {
+    Q24::from_bits((x * 256.0 + if x < 0.0 { -0.5 } else { 0.5 }) as i32)
 }
 
-struct Scene<S> {
-    spheres: [Sphere<S>; 2],
-    floor: Plane<S>,
-    triangle: Triangle<S>,
-    light: Vec3<S>,
+demo_scene!(scene_f32, f32, c32, 1.0);
+demo_scene!(scene_f64, f64, c64, 1.0);
+demo_scene!(scene_q16, Q16, cq16, 1.0);
+demo_scene!(scene_q24, Q24, cq24, 64.0);
+
+struct Frame {
+    width: usize,
+    height: usize,
+    pixels: Vec<u8>,
+    shadow_rays: u32,
+    seconds: f64,
 }
 
-impl<S: Real> Scene<S> {
-    fn demo() -> Self {
-        Self {
-            spheres: [
-                Sphere::new(v(0.0, 1.0, -4.0), S::of(1.0)),
-                Sphere::new(v(1.7, 0.5, -3.0), S::of(0.5)),
-            ],
-            floor: Plane::new(v(0.0, 1.0, 0.0), S::ZERO),
-            triangle: Triangle::new(v(-3.2, 0.0, -4.6), v(-1.3, 0.0, -4.0), v(-2.4, 2.0, -4.5)),
-            light: v(-4.0, 6.0, 1.0),
-        }
-    }
-
-    fn shapes(&self) -> [&dyn Shape<S>; 4] {
-        [
-            &self.spheres[0],
-            &self.spheres[1],
-            &self.floor,
-            &self.triangle,
-        ]
-    }
-
-    /// The closest hit over all shapes, each searched only up to the best `t` so far.
-    fn closest_hit(&self, ray: &Ray<S>) -> Option<Hit<S>> {
-        let mut interval = Interval::new(S::of(1e-4), S::of(100.0));
-        let mut best = None;
-        for shape in self.shapes() {
-            if let Some(hit) = shape.closest_hit(ray, interval) {
-                interval.max = hit.t;
-                best = Some(hit);
-            }
-        }
-        best
-    }
-
-    /// Diffuse brightness in `[0, 1]` of the first surface `ray` meets; `None` for the sky.
-    fn shade(&self, ray: &Ray<S>, shadow_rays: &mut u64) -> Option<f64> {
-        let hit = self.closest_hit(ray)?;
-        let normal = if hit.front_face {
-            hit.normal
-        } else {
-            -hit.normal
-        };
-        // The shadow ray reaches the light at t = 1; start it just off the surface.
-        let to_light = Ray::through(hit.point, self.light);
-        *shadow_rays += 1;
-        let blocked = self
-            .shapes()
-            .iter()
-            .any(|s| s.any_hit(&to_light, Interval::new(S::of(1e-3), S::ONE)));
-        let lambert = normal.dot(to_light.direction).get() / to_light.direction.length().get();
-        let ambient = 0.08;
-        Some(if blocked {
-            ambient
-        } else {
-            ambient + 0.92 * lambert.max(0.0)
-        })
-    }
-}
-
-fn render<S: Real>(width: usize, height: usize) {
-    let scene = Scene::<S>::demo();
-    let eye = v::<S>(0.0, 1.8, 0.5);
-    let ramp = b".,:;=+*#%@";
+/// Renders one frame; `aspect` is the pixels' height over their width.
+fn render<S: Real>(
+    scene: &isect::scene::Scene<'_, S>,
+    light: isect::Vec3<S>,
+    primary: fn(usize, usize, usize, usize, f64) -> isect::Ray<S>,
+    width: usize,
+    height: usize,
+    aspect: f64,
+) -> Frame {
     let start = Instant::now();
     let mut shadow_rays = 0;
-    let mut rows = Vec::with_capacity(height);
+    let mut pixels = Vec::with_capacity(width * height);
     for j in 0..height {
-        let mut row = String::with_capacity(width);
         for i in 0..width {
-            // Pixels on the plane z = eye.z − 1; terminal cells are about twice as tall as wide.
-            let x = (i as f64 + 0.5) / width as f64 * 2.0 - 1.0;
-            let y = 1.0 - (j as f64 + 0.5) / height as f64 * 2.0;
-            let aspect = width as f64 / height as f64 / 2.0;
-            let pixel = eye + v(x * aspect * 0.7, y * 0.7 - 0.45, -1.0);
-            let ray = Ray::through(eye, pixel);
-            row.push(match scene.shade(&ray, &mut shadow_rays) {
-                None => ' ',
-                Some(b) => ramp[((b * ramp.len() as f64) as usize).min(ramp.len() - 1)] as char,
-            });
+            let ray = primary(i, j, width, height, aspect);
+            pixels.push(shade(scene, light, &ray, &mut shadow_rays));
         }
-        rows.push(row);
     }
-    let elapsed = start.elapsed();
-    for row in rows {
-        println!("{row}");
+    Frame {
+        width,
+        height,
+        pixels,
+        shadow_rays,
+        seconds: start.elapsed().as_secs_f64(),
     }
-    let rays = (width * height) as u64 + shadow_rays;
-    let seconds = elapsed.as_secs_f64();
-    println!(
-        "{} rays ({} primary, {shadow_rays} shadow) in {:.3} ms: {:.1} Mrays/s",
-        rays,
-        width * height,
-        seconds * 1e3,
-        rays as f64 / seconds / 1e6
+}
+
+/// A greyscale PNG with stored (uncompressed) deflate blocks: no encoder dependency.
+fn png(frame: &Frame) -> Vec<u8> {
+    fn crc(data: &[u8]) -> u32 {
+        let mut c = !0u32;
+        for &b in data {
+            c ^= u32::from(b);
+            for _ in 0..8 {
+                c = if c & 1 == 1 {
+                    0xedb8_8320 ^ (c >> 1)
+                } else {
+                    c >> 1
+                };
+            }
+        }
+        !c
+    }
+    fn chunk(out: &mut Vec<u8>, kind: &[u8; 4], data: &[u8]) {
+        out.extend((data.len() as u32).to_be_bytes());
+        let start = out.len();
+        out.extend(kind);
+        out.extend(data);
+        let c = crc(&out[start..]);
+        out.extend(c.to_be_bytes());
+    }
+    let mut raw = Vec::with_capacity((frame.width + 1) * frame.height);
+    for row in frame.pixels.chunks(frame.width) {
+        raw.push(0); // filter: none
+        raw.extend(row);
+    }
+    let mut zlib = vec![0x78, 0x01];
+    let blocks: Vec<&[u8]> = raw.chunks(65_535).collect();
+    for (k, block) in blocks.iter().enumerate() {
+        zlib.push(u8::from(k + 1 == blocks.len()));
+        let n = block.len() as u16;
+        zlib.extend(n.to_le_bytes());
+        zlib.extend((!n).to_le_bytes());
+        zlib.extend(*block);
+    }
+    let (mut a, mut b) = (1u32, 0u32);
+    for &x in &raw {
+        a = (a + u32::from(x)) % 65_521;
+        b = (b + a) % 65_521;
+    }
+    zlib.extend(((b << 16) | a).to_be_bytes());
+    let mut out = b"\x89PNG\r\n\x1a\n".to_vec();
+    let mut header = Vec::new();
+    header.extend((frame.width as u32).to_be_bytes());
+    header.extend((frame.height as u32).to_be_bytes());
+    header.extend([8, 0, 0, 0, 0]); // 8-bit greyscale
+    chunk(&mut out, b"IHDR", &header);
+    chunk(&mut out, b"IDAT", &zlib);
+    chunk(&mut out, b"IEND", &[]);
+    out
+}
+
+fn preview(frame: &Frame) {
+    let columns = frame.width.min(78);
+    let rows = (frame.height * columns / frame.width / 2).max(1);
+    for r in 0..rows {
+        let line: String = (0..columns)
+            .map(|c| {
+                let (i, j) = (c * frame.width / columns, r * frame.height / rows);
+                ascii(frame.pixels[j * frame.width + i])
+            })
+            .collect();
+        println!("{line}");
+    }
+}
+
+fn usage() -> ! {
+    eprintln!(
+        "usage: render [--type f32|f64|q16|q24] [--width N] [--height N] [--output FILE.png] [--checksum]"
     );
+    std::process::exit(2);
 }
 
 fn main() {
     let mut args = std::env::args().skip(1);
-    let (mut ty, mut width, mut height) = (String::from("f32"), 78, 32);
+    let (mut ty, mut width, mut height) = (String::from("f32"), 320, 240);
+    let (mut output, mut only_checksum) = (String::from("render.png"), false);
     while let Some(flag) = args.next() {
-        let value = args.next().unwrap_or_default();
+        let mut value = || args.next().unwrap_or_else(|| usage());
         match flag.as_str() {
-            "--type" => ty = value,
-            "--width" => width = value.parse().expect("--width takes a number"),
-            "--height" => height = value.parse().expect("--height takes a number"),
-            _ => {
-                eprintln!("usage: render [--type f32|f64] [--width N] [--height N]");
-                std::process::exit(2);
-            }
+            "--type" => ty = value(),
+            "--width" => width = value().parse().unwrap_or_else(|_| usage()),
+            "--height" => height = value().parse().unwrap_or_else(|_| usage()),
+            "--output" => output = value(),
+            "--checksum" => only_checksum = true,
+            _ => usage(),
         }
     }
-    match ty.as_str() {
-        "f32" => render::<f32>(width, height),
-        "f64" => render::<f64>(width, height),
-        other => {
-            eprintln!("unknown type {other}: use f32 or f64");
-            std::process::exit(2);
-        }
+    if width == 0 || height == 0 {
+        usage();
     }
+    // Square pixels for the picture; the checksum frame matches the firmware's 2:1 cells.
+    let aspect = if only_checksum { 2.0 } else { 1.0 };
+    let frame = match ty.as_str() {
+        "f32" => render(
+            &scene_f32::SCENE,
+            scene_f32::LIGHT,
+            scene_f32::primary,
+            width,
+            height,
+            aspect,
+        ),
+        "f64" => render(
+            &scene_f64::SCENE,
+            scene_f64::LIGHT,
+            scene_f64::primary,
+            width,
+            height,
+            aspect,
+        ),
+        "q16" => render(
+            &scene_q16::SCENE,
+            scene_q16::LIGHT,
+            scene_q16::primary,
+            width,
+            height,
+            aspect,
+        ),
+        "q24" => render(
+            &scene_q24::SCENE,
+            scene_q24::LIGHT,
+            scene_q24::primary,
+            width,
+            height,
+            aspect,
+        ),
+        _ => usage(),
+    };
+    if only_checksum {
+        println!("{:08x}", checksum(&frame.pixels));
+        return;
+    }
+    preview(&frame);
+    std::fs::write(&output, png(&frame)).unwrap_or_else(|e| {
+        eprintln!("cannot write {output}: {e}");
+        std::process::exit(1);
+    });
+    let primary = width * height;
+    let rays = primary as u64 + u64::from(frame.shadow_rays);
+    println!(
+        "{ty}: {rays} rays ({primary} primary, {} shadow) in {:.1} ms, {:.2} Mrays/s; wrote {output}",
+        frame.shadow_rays,
+        frame.seconds * 1e3,
+        rays as f64 / frame.seconds / 1e6
+    );
 }

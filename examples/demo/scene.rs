@@ -1,0 +1,72 @@
+//! The demo scene, shared by the host renderer and the firmware: two spheres, a floor, a
+//! triangle-mesh pyramid and a light, as `static`s in each numeric type.
+//!
+//! `demo_scene!(module, Type, convert, scale)` defines `module::SCENE`, `module::LIGHT` and
+//! `module::EYE`, where `convert` is a `const fn(f64) -> Type` and the scene is `scale` times its
+//! unit size (a coarse fixed-point format wants a larger scene; `t` does not change).
+
+macro_rules! demo_scene {
+    ($module:ident, $t:ty, $c:expr, $scale:expr) => {
+        pub mod $module {
+            #[allow(unused_imports)]
+            use super::*;
+            use isect::scene::{Mesh, Object, Scene};
+            use isect::{Plane, Sphere, Vec3};
+
+            const fn v(x: f64, y: f64, z: f64) -> Vec3<$t> {
+                let k = $scale;
+                Vec3::new($c(x * k), $c(y * k), $c(z * k))
+            }
+
+            /// A square pyramid standing on the floor, four sides and a base.
+            static PYRAMID_VERTICES: [Vec3<$t>; 5] = [
+                v(-2.9, 0.0, -4.1),
+                v(-1.5, 0.0, -4.1),
+                v(-1.5, 0.0, -5.5),
+                v(-2.9, 0.0, -5.5),
+                v(-2.2, 1.6, -4.8),
+            ];
+            static PYRAMID_FACES: [[u16; 3]; 6] = [
+                [0, 1, 4],
+                [1, 2, 4],
+                [2, 3, 4],
+                [3, 0, 4],
+                [0, 2, 1],
+                [0, 3, 2],
+            ];
+            static PYRAMID: Mesh<'static, $t> = match Mesh::new(&PYRAMID_VERTICES, &PYRAMID_FACES) {
+                Ok(mesh) => mesh,
+                Err(_) => panic!("bad pyramid index"),
+            };
+
+            /// The scene.
+            pub static SCENE: Scene<'static, $t> = Scene::new(&[
+                Object::Plane(Plane::new(v(0.0, 1.0, 0.0), $c(0.0))),
+                Object::Sphere(Sphere::new(v(0.0, 1.0, -4.0), $c(1.0 * $scale))),
+                Object::Sphere(Sphere::new(v(1.7, 0.5, -3.0), $c(0.5 * $scale))),
+                Object::Mesh(PYRAMID),
+            ]);
+
+            /// The point light.
+            pub static LIGHT: Vec3<$t> = v(-4.0, 6.0, 1.0);
+
+            /// The camera position.
+            pub static EYE: Vec3<$t> = v(0.0, 1.8, 0.5);
+
+            /// The ray through pixel `(i, j)` of a `width × height` frame whose pixels are
+            /// `aspect` times as tall as wide, at `t = 1` on the image plane.
+            pub fn primary(
+                i: usize,
+                j: usize,
+                width: usize,
+                height: usize,
+                aspect: f64,
+            ) -> isect::Ray<$t> {
+                let x = (i as f64 + 0.5) / width as f64 * 2.0 - 1.0;
+                let y = 1.0 - (j as f64 + 0.5) / height as f64 * 2.0;
+                let wide = width as f64 / height as f64 / aspect;
+                isect::Ray::new(EYE, v(x * wide * 0.7, y * 0.7 - 0.45, -1.0))
+            }
+        }
+    };
+}

@@ -1,0 +1,79 @@
+//! Shading shared by the host renderer and the firmware: the same code in every numeric type,
+//! so a frame's checksum is the same on every machine that runs it.
+
+use isect::scene::Scene;
+use isect::{Interval, Ray, Scalar, Vec3};
+
+/// A numeric type the demo renders in: conversions from and to `f64`.
+pub trait Real: Scalar {
+    fn of(x: f64) -> Self;
+    fn get(self) -> f64;
+}
+
+impl Real for f32 {
+    fn of(x: f64) -> Self {
+        x as f32
+    }
+    fn get(self) -> f64 {
+        self as f64
+    }
+}
+
+impl Real for f64 {
+    fn of(x: f64) -> Self {
+        x
+    }
+    fn get(self) -> f64 {
+        self
+    }
+}
+
+/// The brightness of the first surface `ray` meets, `1..=255`, or `0` for the sky: Lambert
+/// shading from a point light, with a hard shadow from an any-hit ray. Counts the shadow rays.
+pub fn shade<S: Real>(
+    scene: &Scene<'_, S>,
+    light: Vec3<S>,
+    ray: &Ray<S>,
+    shadow_rays: &mut u32,
+) -> u8 {
+    // Start secondary rays clear of the surface: 10⁻³, or four steps of a coarse fixed point.
+    let four_steps = S::MIN_POSITIVE + S::MIN_POSITIVE + S::MIN_POSITIVE + S::MIN_POSITIVE;
+    let near = S::of(1e-3).max(four_steps);
+    let Some(hit) = scene.closest_hit(ray, Interval::new(near, S::of(100.0))) else {
+        return 0;
+    };
+    let hit = hit.hit;
+    let normal = if hit.front_face {
+        hit.normal
+    } else {
+        -hit.normal
+    };
+    let to_light = Ray::through(hit.point, light);
+    *shadow_rays += 1;
+    let blocked = scene.any_hit(&to_light, Interval::new(near, S::ONE));
+    let distance = to_light.direction.length().get();
+    let lambert = if distance > 0.0 {
+        normal.dot(to_light.direction).get() / distance
+    } else {
+        0.0
+    };
+    let lit = if blocked { 0.0 } else { lambert.max(0.0) };
+    (1.0 + 254.0 * (0.08 + 0.92 * lit)) as u8
+}
+
+/// FNV-1a, 32 bits, over the frame's bytes.
+pub fn checksum(frame: &[u8]) -> u32 {
+    frame.iter().fold(0x811c_9dc5, |h, &b| {
+        (h ^ u32::from(b)).wrapping_mul(0x0100_0193)
+    })
+}
+
+/// One ASCII character per brightness level.
+pub fn ascii(level: u8) -> char {
+    const RAMP: &[u8] = b" .,:;=+*#%@";
+    if level == 0 {
+        ' '
+    } else {
+        RAMP[1 + (usize::from(level) * (RAMP.len() - 1) / 256).min(RAMP.len() - 2)] as char
+    }
+}
