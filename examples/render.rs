@@ -17,39 +17,8 @@ mod scene;
 mod shade;
 
 use isect::fixed_point::{Q16, Q24};
-use shade::{Real, ascii, checksum, shade};
+use shade::{Real, ascii, c32, c64, checksum, cq16, cq24, shade};
 use std::time::Instant;
-
-impl Real for Q16 {
-    fn of(x: f64) -> Self {
-        Q16::from_f64(x).unwrap_or(Q16::INVALID)
-    }
-    fn get(self) -> f64 {
-        self.to_f64()
-    }
-}
-
-impl Real for Q24 {
-    fn of(x: f64) -> Self {
-        Q24::from_f64(x).unwrap_or(Q24::INVALID)
-    }
-    fn get(self) -> f64 {
-        self.to_f64()
-    }
-}
-
-const fn c32(x: f64) -> f32 {
-    x as f32
-}
-const fn c64(x: f64) -> f64 {
-    x
-}
-const fn cq16(x: f64) -> Q16 {
-    Q16::from_bits((x * 65536.0 + if x < 0.0 { -0.5 } else { 0.5 }) as i32)
-}
-const fn cq24(x: f64) -> Q24 {
-    Q24::from_bits((x * 256.0 + if x < 0.0 { -0.5 } else { 0.5 }) as i32)
-}
 
 demo_scene!(scene_f32, f32, c32, 1.0);
 demo_scene!(scene_f64, f64, c64, 1.0);

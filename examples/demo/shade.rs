@@ -1,6 +1,7 @@
 //! Shading shared by the host renderer and the firmware: the same code in every numeric type,
 //! so a frame's checksum is the same on every machine that runs it.
 
+use isect::fixed_point::{Q16, Q24};
 use isect::scene::Scene;
 use isect::{Interval, Ray, Scalar, Vec3};
 
@@ -26,6 +27,44 @@ impl Real for f64 {
     fn get(self) -> f64 {
         self
     }
+}
+
+impl Real for Q16 {
+    fn of(x: f64) -> Self {
+        Q16::from_f64(x).unwrap_or(Q16::INVALID)
+    }
+    fn get(self) -> f64 {
+        self.to_f64()
+    }
+}
+
+impl Real for Q24 {
+    fn of(x: f64) -> Self {
+        Q24::from_f64(x).unwrap_or(Q24::INVALID)
+    }
+    fn get(self) -> f64 {
+        self.to_f64()
+    }
+}
+
+/// `const` conversions for the scene statics, rounding to nearest.
+pub const fn c32(x: f64) -> f32 {
+    x as f32
+}
+
+/// The identity, for `f64` scenes.
+pub const fn c64(x: f64) -> f64 {
+    x
+}
+
+/// To Q16.16, rounding to nearest.
+pub const fn cq16(x: f64) -> Q16 {
+    Q16::from_bits((x * 65536.0 + if x < 0.0 { -0.5 } else { 0.5 }) as i32)
+}
+
+/// To Q24.8, rounding to nearest.
+pub const fn cq24(x: f64) -> Q24 {
+    Q24::from_bits((x * 256.0 + if x < 0.0 { -0.5 } else { 0.5 }) as i32)
 }
 
 /// The brightness of the first surface `ray` meets, `1..=255`, or `0` for the sky: Lambert

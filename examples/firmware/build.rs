@@ -1,0 +1,17 @@
+//! Picks the memory map for the target: `memory.x` for cortex-m-rt.
+
+use std::{env, fs, path::PathBuf};
+
+fn main() {
+    let target = env::var("TARGET").unwrap_or_default();
+    let map = if target.starts_with("thumbv6m") {
+        "memory/microbit.x"
+    } else {
+        "memory/mps2-an386.x"
+    };
+    let out = PathBuf::from(env::var("OUT_DIR").unwrap());
+    fs::copy(map, out.join("memory.x")).unwrap();
+    println!("cargo:rustc-link-search={}", out.display());
+    println!("cargo:rerun-if-changed={map}");
+    println!("cargo:rerun-if-changed=build.rs");
+}

@@ -1,0 +1,123 @@
+//! The link-time no-panic proof: every public query of the crate, on inputs the compiler cannot
+//! see through, in `f32` and Q16.16, with a panic handler that calls a function no library
+//! defines. If any panic is reachable from these calls, the link fails.
+//!
+//! ```text
+//! cargo build --release --bin no_panic [--target thumbv6m-none-eabi]
+//! ```
+
+#![no_std]
+#![no_main]
+
+use core::hint::black_box;
+use cortex_m_rt::entry;
+use isect::fixed_point::Q16;
+use isect::implicit::Implicit;
+use isect::scene::{Mesh, Object, Scene};
+use isect::triangle::{
+    Cramer, MollerTrumbore, PreparedTriangle, Projection, Triangle, Watertight, WatertightRay,
+};
+use isect::{Arithmetic, Interval, Plane, Ray, Scalar, Shape, Sphere, Vec3};
+
+fn v<S: Scalar>(seed: S) -> Vec3<S> {
+    Vec3::new(black_box(seed), black_box(seed), black_box(seed))
+}
+
+/// A unit sphere, as an implicit surface, in each type.
+fn ball_f32(p: Vec3<f32>) -> f32 {
+    p.length_squared() - 1.0
+}
+fn ball_q16(p: Vec3<Q16>) -> Q16 {
+    p.length_squared() - Q16::ONE
+}
+
+fn exercise<S: Scalar>(
+    x: S,
+    f: fn(Vec3<S>) -> S,
+    vertices: &[Vec3<S>],
+    prepared: PreparedTriangle<S>,
+) -> usize {
+    let ray = Ray::new(v(x), v(x));
+    let interval = Interval::new(black_box(x), black_box(S::INFINITY));
+    let tri = Triangle::new(v(x), v(x), v(x));
+    let mut hits = 0;
+    let mut count = |hit: bool| hits += usize::from(black_box(hit));
+    let sphere = Sphere::new(v(x), x);
+    count(sphere.closest_hit(&ray, interval).is_some());
+    count(sphere.any_hit(&ray, interval));
+    let plane = Plane::new(v(x), x);
+    count(plane.closest_hit(&ray, interval).is_some());
+    count(plane.any_hit(&ray, interval));
+    count(tri.closest_hit(&ray, interval).is_some());
+    count(tri.any_hit(&ray, interval));
+    count(
+        tri.closest_hit_with::<MollerTrumbore>(&ray, interval)
+            .is_some(),
+    );
+    count(tri.any_hit_with::<MollerTrumbore>(&ray, interval));
+    count(tri.closest_hit_with::<Cramer>(&ray, interval).is_some());
+    count(tri.any_hit_with::<Cramer>(&ray, interval));
+    count(tri.closest_hit_with::<Projection>(&ray, interval).is_some());
+    count(tri.any_hit_with::<Projection>(&ray, interval));
+    count(tri.closest_hit_with::<Watertight>(&ray, interval).is_some());
+    count(tri.any_hit_with::<Watertight>(&ray, interval));
+    if let Some(w) = WatertightRay::new(&ray) {
+        count(w.closest_hit(&tri, interval).is_some());
+        count(w.any_hit(&tri, interval));
+    }
+    count(prepared.closest_hit(&ray, interval).is_some());
+    count(prepared.any_hit(&ray, interval));
+    let faces = [[0u16, 1, 2], [black_box(0), black_box(2), black_box(1)]];
+    if let Ok(mesh) = Mesh::new(vertices, &faces) {
+        count(mesh.closest_hit_indexed(&ray, interval).is_some());
+        count(mesh.any_hit(&ray, interval));
+        count(mesh.triangle(black_box(1)).is_some());
+        let implicit = Implicit::new(f, x, black_box(16), black_box(16), x);
+        count(implicit.closest_hit(&ray, interval).is_some());
+        count(implicit.any_hit(&ray, interval));
+        let objects = [
+            Object::Sphere(sphere),
+            Object::Plane(plane),
+            Object::Triangle(tri),
+            Object::Prepared(prepared),
+            Object::Mesh(mesh),
+            Object::Implicit(implicit),
+        ];
+        let scene = Scene::new(&objects);
+        count(scene.closest_hit(&ray, interval).is_some());
+        count(scene.any_hit(&ray, interval));
+    }
+    count(Ray::try_new(v(x), v(x)).is_ok());
+    count(Sphere::try_new(v(x), x).is_ok());
+    count(Plane::try_new(v(x), x).is_ok());
+    count(Triangle::try_new(v(x), v(x), v(x)).is_ok());
+    hits
+}
+
+#[entry]
+fn main() -> ! {
+    let f = black_box(0.5f32);
+    let vertices_f32 = [v(f), v(f), v(f)];
+    let prepared_f32 = PreparedTriangle::<f32>::new(v(f), v(f), v(f));
+    let q = Q16::from_bits(black_box(32768));
+    let vertices_q16 = [v(q), v(q), v(q)];
+    let prepared_q16 = PreparedTriangle::from(Triangle::new(v(q), v(q), v(q)));
+    let conversions = usize::from(Q16::from_f64(black_box(0.25)).is_some())
+        + usize::from(Q16::from_f32(black_box(0.5)).is_some());
+    black_box(exercise(f, ball_f32, &vertices_f32, prepared_f32));
+    black_box(exercise(q, ball_q16, &vertices_q16, prepared_q16));
+    black_box(conversions);
+    loop {
+        cortex_m::asm::wfi();
+    }
+}
+
+#[panic_handler]
+fn panic(_: &core::panic::PanicInfo) -> ! {
+    unsafe extern "C" {
+        /// Defined nowhere: a reachable panic fails the link.
+        fn isect_reachable_panic() -> !;
+    }
+    // SAFETY: never called in a linked binary; if a panic were reachable, the link would fail.
+    unsafe { isect_reachable_panic() }
+}

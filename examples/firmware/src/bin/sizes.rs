@@ -1,0 +1,101 @@
+//! One kernel, chosen by a `kernel-*` and a `type-*` feature, called on inputs the compiler
+//! cannot see through. `.ci/size-report` builds it for every kernel and type and reports the
+//! growth of `.text` over the build with no kernel: the flash each kernel costs.
+
+#![no_std]
+#![no_main]
+
+use core::hint::black_box;
+use cortex_m_rt::entry;
+#[allow(unused_imports)]
+use isect::{Interval, Plane, Ray, Scalar, Shape, Sphere, Vec3};
+
+#[cfg(feature = "type-f32")]
+type S = f32;
+#[cfg(feature = "type-q16")]
+type S = isect::fixed_point::Q16;
+#[cfg(not(any(feature = "type-f32", feature = "type-q16")))]
+type S = f32;
+
+#[allow(dead_code)]
+fn v(x: S) -> Vec3<S> {
+    Vec3::new(black_box(x), black_box(x), black_box(x))
+}
+
+#[allow(unused_variables, unused_mut)]
+fn query(x: S) -> bool {
+    let ray = Ray::new(v(x), v(x));
+    let i = Interval::new(black_box(x), black_box(<S as isect::Arithmetic>::INFINITY));
+    let mut hit = false;
+    #[cfg(feature = "kernel-sphere")]
+    {
+        hit |= Sphere::new(v(x), x).closest_hit(&ray, i).is_some();
+    }
+    #[cfg(feature = "kernel-plane")]
+    {
+        hit |= Plane::new(v(x), x).closest_hit(&ray, i).is_some();
+    }
+    #[cfg(feature = "kernel-cramer")]
+    {
+        let t = isect::triangle::Triangle::new(v(x), v(x), v(x));
+        hit |= t
+            .closest_hit_with::<isect::triangle::Cramer>(&ray, i)
+            .is_some();
+    }
+    #[cfg(feature = "kernel-moller-trumbore")]
+    {
+        let t = isect::triangle::Triangle::new(v(x), v(x), v(x));
+        hit |= t
+            .closest_hit_with::<isect::triangle::MollerTrumbore>(&ray, i)
+            .is_some();
+    }
+    #[cfg(feature = "kernel-projection")]
+    {
+        let t = isect::triangle::Triangle::new(v(x), v(x), v(x));
+        hit |= t
+            .closest_hit_with::<isect::triangle::Projection>(&ray, i)
+            .is_some();
+    }
+    #[cfg(feature = "kernel-watertight")]
+    {
+        let t = isect::triangle::Triangle::new(v(x), v(x), v(x));
+        hit |= t
+            .closest_hit_with::<isect::triangle::Watertight>(&ray, i)
+            .is_some();
+    }
+    #[cfg(feature = "kernel-edge-normal")]
+    {
+        let t = isect::triangle::Triangle::new(v(x), v(x), v(x));
+        hit |= isect::triangle::PreparedTriangle::from(t)
+            .closest_hit(&ray, i)
+            .is_some();
+    }
+    #[cfg(feature = "kernel-scene")]
+    {
+        use isect::scene::{Object, Scene};
+        let t = isect::triangle::Triangle::new(v(x), v(x), v(x));
+        let objects = [
+            Object::Sphere(Sphere::new(v(x), x)),
+            Object::Plane(Plane::new(v(x), x)),
+            Object::Triangle(t),
+        ];
+        hit |= Scene::new(&objects).closest_hit(&ray, i).is_some();
+    }
+    hit
+}
+
+#[entry]
+fn main() -> ! {
+    let x: S = black_box(<S as isect::Arithmetic>::ONE);
+    black_box(query(x));
+    loop {
+        cortex_m::asm::wfi();
+    }
+}
+
+#[panic_handler]
+fn panic(_: &core::panic::PanicInfo) -> ! {
+    loop {
+        cortex_m::asm::wfi();
+    }
+}
