@@ -45,6 +45,8 @@ struct Built<S: Float> {
     plain: Vec<Object<'static, S>>,
     /// The triangle each prepared triangle was made from, for the oracle.
     sources: Vec<Triangle<S>>,
+    /// The prepared triangles the objects borrow.
+    prepared: Vec<PreparedTriangle<S>>,
 }
 
 fn random_scene<S: Float>(rng: &mut Rng) -> Built<S>
@@ -58,6 +60,7 @@ where
         kinds: Vec::new(),
         plain: Vec::new(),
         sources: Vec::new(),
+        prepared: Vec::new(),
     };
     for _ in 0..n {
         let kind = rng.next_u64() % 5;
@@ -75,7 +78,9 @@ where
                     Object::Triangle(tri)
                 } else {
                     built.sources.push(tri);
-                    Object::Prepared(tri.into())
+                    built.prepared.push(tri.into());
+                    // A placeholder: prepared triangles are borrowed once the storage stops moving.
+                    Object::Triangle(tri)
                 }
             }
             _ => {
@@ -96,16 +101,17 @@ impl<S: Float> Built<S> {
     /// The objects, meshes included, borrowing this storage.
     fn objects(&self) -> Vec<Object<'_, S>> {
         let mut meshes = self.vertices.iter().zip(&self.indices);
+        let mut prepared = self.prepared.iter();
         self.kinds
             .iter()
             .zip(&self.plain)
-            .map(|(&kind, &object)| {
-                if kind == 4 {
+            .map(|(&kind, &object)| match kind {
+                3 => Object::Prepared(prepared.next().unwrap()),
+                4 => {
                     let (v, f) = meshes.next().unwrap();
                     Object::Mesh(Mesh::new(v, f).unwrap())
-                } else {
-                    object
                 }
+                _ => object,
             })
             .collect()
     }
@@ -271,11 +277,12 @@ fn every_shape_hit_picks_the_nearest_and_ties_go_to_the_first() {
         Vec3::new(1.0, -1.0, -8.0),
         Vec3::new(0.0, 1.0, -8.0),
     );
+    let prepared = PreparedTriangle::from(tri);
     let objects = [
         Object::Mesh(mesh),
         ball(-20.0),
         Object::Triangle(tri),
-        Object::Prepared(PreparedTriangle::from(tri)),
+        Object::Prepared(&prepared),
         Object::Plane(Plane::new(Vec3::new(0.0, 0.0, 1.0), 30.0)),
         ball(-5.0),
     ];
@@ -342,5 +349,5 @@ fn sizes_per_object_kind() {
     );
     assert_eq!(size_of::<Sphere<f32>>(), 16);
     assert_eq!(size_of::<Plane<f32>>(), 16);
-    assert!(size_of::<Object<'_, f32>>() <= 56);
+    assert!(size_of::<Object<'_, f32>>() <= 48);
 }

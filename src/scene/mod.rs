@@ -78,8 +78,9 @@ pub enum Object<'a, S: Scalar> {
     Plane(Plane<S>),
     /// A triangle, tested with [`DefaultTest`](crate::triangle::DefaultTest).
     Triangle(Triangle<S>),
-    /// A prepared triangle (edge-normal test).
-    Prepared(PreparedTriangle<S>),
+    /// A prepared triangle (edge-normal test), borrowed: a prepared fixed-point triangle is
+    /// 160 bytes, and every `Object` is as large as its largest kind.
+    Prepared(&'a PreparedTriangle<S>),
     /// An indexed mesh (watertight test).
     Mesh(Mesh<'a, S>),
     /// An implicit surface.

@@ -74,8 +74,28 @@ fn report(name: &str, frame: &[u8], got: u32, expected: u32) -> bool {
     ok
 }
 
+/// What a scene costs on this target, per object and in all.
+fn sizes() {
+    use core::mem::size_of;
+    use isect::scene::{Mesh, Object};
+    use isect::triangle::{PreparedTriangle, Triangle};
+    use isect::{Plane, Sphere};
+    hprintln!(
+        "sizes on this target (bytes): Object<f32> {}, Object<Q16> {}; f32 sphere {}, plane {}, triangle {}, prepared triangle {}, mesh {}; Q16 prepared triangle {}",
+        size_of::<Object<'static, f32>>(),
+        size_of::<Object<'static, Q16>>(),
+        size_of::<Sphere<f32>>(),
+        size_of::<Plane<f32>>(),
+        size_of::<Triangle<f32>>(),
+        size_of::<PreparedTriangle<f32>>(),
+        size_of::<Mesh<'static, f32>>(),
+        size_of::<PreparedTriangle<Q16>>()
+    );
+}
+
 #[entry]
 fn main() -> ! {
+    sizes();
     let mut frame = [0u8; WIDTH * HEIGHT];
     let f32_sum = render(
         &scene_f32::SCENE,

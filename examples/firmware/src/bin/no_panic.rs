@@ -79,7 +79,7 @@ fn exercise<S: Scalar>(
             Object::Sphere(sphere),
             Object::Plane(plane),
             Object::Triangle(tri),
-            Object::Prepared(prepared),
+            Object::Prepared(&prepared),
             Object::Mesh(mesh),
             Object::Implicit(implicit),
         ];
