@@ -108,7 +108,7 @@ fn check<S: Wild>(what: &str, case: &Case<S>, closest: Option<Hit<S>>, any: bool
         closest
     );
     if let Some(hit) = closest {
-        if let Err(e) = hit_invariants(case, &hit) {
+        if let Err(e) = hit_invariants(case.interval, &hit) {
             panic!("{what}: {e}: {:?} {:?} {hit:?}", case.ray, case.interval);
         }
     }

@@ -35,6 +35,7 @@
 //! The oracle is accurate while no intermediate overflows or underflows `f64` (coordinates
 //! between about `1e-70` and `1e70` in magnitude).
 
+pub mod check;
 mod dd;
 
 use dd::Dd;

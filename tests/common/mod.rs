@@ -1,11 +1,13 @@
 //! The differential-test harness: seeded case generators, and a tally that checks each
 //! kernel answer against the reference oracle and keeps the worst errors it saw.
 
-#![allow(dead_code)] // each test file uses a different part
+#![allow(dead_code, unused_imports)] // each test file uses a different part
 #![allow(clippy::neg_cmp_op_on_partial_ord)] // `!(x <= bound)` fails on NaN too
 
+use isect::reference::check::{Checked, check};
+pub use isect::reference::check::{Measures, hit_invariants};
 use isect::reference::{Outcome, Query};
-use isect::{ErrorBound, Hit, Interval, Ray, Scalar, Vec3};
+use isect::{ErrorBound, Hit, Interval, Ray, Vec3};
 use std::fmt::Debug;
 
 /// Cases per distribution, type and routine.
@@ -117,17 +119,13 @@ pub fn perpendicular(rng: &mut Rng, u: [f64; 3]) -> [f64; 3] {
 }
 
 /// The float types under test.
-pub trait Float: Scalar + Into<f64> + Debug + 'static {
+pub trait Float: Checked + Debug + 'static {
     const NAME: &'static str;
-    const EPSILON: f64;
     /// Largest decimal exponent a "scaled" case may use, so that no kernel product leaves the
     /// type's normal range: the sphere's discriminant is quartic in the scale.
     const SCALE_EXPONENT: f64;
     fn round(x: f64) -> Self;
 
-    /// Fixed point: the band and the errors are absolute (in units), not relative to the
-    /// query's length scale, because the type's step is.
-    const FIXED: bool = false;
     /// How far from the coordinate origin a generator may place anything.
     const RANGE: f64 = 1e30;
     /// The sizes of "tiny" triangles.
@@ -155,7 +153,6 @@ pub trait Float: Scalar + Into<f64> + Debug + 'static {
 
 impl Float for f32 {
     const NAME: &'static str = "f32";
-    const EPSILON: f64 = f32::EPSILON as f64;
     const SCALE_EXPONENT: f64 = 6.0;
     fn round(x: f64) -> Self {
         x as f32
@@ -164,7 +161,6 @@ impl Float for f32 {
 
 impl Float for f64 {
     const NAME: &'static str = "f64";
-    const EPSILON: f64 = f64::EPSILON;
     const SCALE_EXPONENT: f64 = 60.0;
     fn round(x: f64) -> Self {
         x
@@ -172,13 +168,10 @@ impl Float for f64 {
 }
 
 macro_rules! fixed_float {
-    ($t:ty, $name:expr, $step:expr, $unit:expr, $range:expr) => {
+    ($t:ty, $name:expr, $unit:expr, $range:expr) => {
         impl Float for $t {
             const NAME: &'static str = $name;
-            /// One step of the format.
-            const EPSILON: f64 = $step;
             const SCALE_EXPONENT: f64 = 0.0;
-            const FIXED: bool = true;
             const RANGE: f64 = $range;
             const TINY: (f64, f64) = (2e-3, 5e-2);
             const UNIT: f64 = $unit;
@@ -201,14 +194,8 @@ macro_rules! fixed_float {
     };
 }
 
-fixed_float!(isect::fixed_point::Q16, "q16", 1.0 / 65536.0, 1.0, 4000.0);
-fixed_float!(
-    isect::fixed_point::Q24,
-    "q24",
-    1.0 / 256.0,
-    256.0,
-    500_000.0
-);
+fixed_float!(isect::fixed_point::Q16, "q16", 1.0, 4000.0);
+fixed_float!(isect::fixed_point::Q24, "q24", 256.0, 500_000.0);
 
 /// Rounds an `f64` vector to the type under test.
 pub fn vec<S: Float>(a: [f64; 3]) -> Vec3<S> {
@@ -254,21 +241,6 @@ pub fn interval_near(rng: &mut Rng, t_hit: f64) -> (f64, f64) {
         8 => (-t_hit * rng.range(0.0, 3.0), t_hit * rng.range(0.0, 3.0)),
         _ => (t_hit * rng.range(0.0, 1e-3), f64::INFINITY),
     }
-}
-
-/// What the error measures need to know of the shape under test.
-#[derive(Clone, Copy)]
-pub enum Measures {
-    /// A fixed-point sphere normal errs by its own step plus its point's step over `r`, so its
-    /// error is weighed by `r / (r + 1)`.
-    Sphere {
-        radius: f64,
-    },
-    Plane,
-    /// The heights over the edges opposite each vertex, for the barycentric error.
-    Triangle {
-        heights: [f64; 3],
-    },
 }
 
 /// Checks answers against the oracle and keeps the worst errors.
@@ -324,95 +296,33 @@ impl Tally {
         describe: &dyn Fn() -> String,
     ) -> Result<(), String> {
         self.cases += 1;
-        let fail = |what: String| -> Result<(), String> {
-            Err(format!(
+        self.hits += usize::from(closest.is_some());
+        let verdict = check(
+            &case.ray,
+            case.interval,
+            closest,
+            any,
+            outcome,
+            shape,
+            &self.bound,
+        )
+        .map_err(|what| {
+            format!(
                 "{}: {what}\n  case: {}\n  got: {closest:?}\n  reference: {outcome:?}",
                 self.label,
                 describe()
-            ))
-        };
-        if any != closest.is_some() {
-            return fail(format!("any_hit = {any} disagrees with closest_hit"));
-        }
-        if let Some(hit) = &closest {
-            self.hits += 1;
-            if let Err(e) = hit_invariants(case, hit) {
-                return fail(e);
-            }
-        }
-        let mut margin = if S::FIXED {
-            outcome.margin * outcome.scale
-        } else {
-            outcome.margin
-        };
-        // A hit the type cannot represent (fixed point far away) is a documented miss; so near
-        // the edge of the range, either answer is right.
-        if let Some(r) = &outcome.hit {
-            let fits = |x: f64| S::round(x * 1.01).is_finite();
-            if !(fits(r.t) && r.point.iter().all(|&x| fits(x))) {
-                margin = 0.0;
-            }
-        }
-        if !(margin >= self.bound.band) {
+            )
+        })?;
+        if verdict.in_band {
             self.band += 1;
-            if closest.is_some() != outcome.hit.is_some() {
-                self.widest_disagreement = self.widest_disagreement.max(margin);
+            if verdict.disagreed {
+                self.widest_disagreement = self.widest_disagreement.max(verdict.margin);
             }
-            return Ok(());
         }
-        let (hit, reference) = match (&closest, &outcome.hit) {
-            (None, None) => return Ok(()),
-            (Some(h), Some(r)) => (h, r),
-            _ => return fail(format!("hit/miss disagrees at margin {:e}", outcome.margin)),
-        };
-        if hit.front_face != reference.front_face {
-            return fail("front_face disagrees".into());
-        }
-        let d = exact(case.ray.direction);
-        let t: f64 = hit.t.into();
-        let cos = dot(reference.normal, d).abs() / norm(d);
-        let (t_err, normal_err) = if S::FIXED {
-            // A sphere's normal also carries the point's quantisation, over its radius.
-            let weight = match shape {
-                Measures::Sphere { radius: r } => r / (r + 1.0),
-                _ => 1.0,
-            };
-            let normal_err = norm(sub(exact(hit.normal), reference.normal)) * weight;
-            ((t - reference.t).abs(), normal_err)
-        } else {
-            let t_err = (t - reference.t).abs() * norm(d) * cos / outcome.scale;
-            let normal_err = norm(sub(exact(hit.normal), reference.normal)) / outcome.condition;
-            (t_err, normal_err)
-        };
-        if !(t_err <= self.bound.t) {
-            return fail(format!("t error {t_err:e} above bound {:e}", self.bound.t));
-        }
-        if !(normal_err <= self.bound.normal) {
-            return fail(format!(
-                "normal error {normal_err:e} above bound {:e}",
-                self.bound.normal
-            ));
-        }
-        self.max_t = self.max_t.max(t_err);
-        self.max_normal = self.max_normal.max(normal_err);
-        if let (Measures::Triangle { heights: h }, Some(w), Some(w_ref)) =
-            (shape, hit.barycentric, reference.barycentric)
-        {
-            for i in 0..3 {
-                let w: f64 = w[i].into();
-                let err = if S::FIXED {
-                    (w - w_ref[i]).abs()
-                } else {
-                    (w - w_ref[i]).abs() * h[i] * cos / outcome.scale
-                };
-                if !(err <= self.bound.weights) {
-                    return fail(format!(
-                        "weight {i} error {err:e} above bound {:e}",
-                        self.bound.weights
-                    ));
-                }
-                self.max_weight = self.max_weight.max(err);
-            }
+        if let Some(e) = verdict.errors {
+            self.max_t = self.max_t.max(e.t);
+            self.max_normal = self.max_normal.max(e.normal);
+            self.max_weight = self.max_weight.max(e.weights);
         }
         Ok(())
     }
@@ -450,29 +360,4 @@ impl Tally {
             self.label
         );
     }
-}
-
-/// What every hit must satisfy, whatever the input: finite fields, `t` in the interval, a unit
-/// normal, weights in `[0, 1]` summing to one.
-pub fn hit_invariants<S: Float>(case: &Case<S>, hit: &Hit<S>) -> Result<(), String> {
-    if !(hit.t.is_finite() && hit.point.is_finite() && hit.normal.is_finite()) {
-        return Err("non-finite field".into());
-    }
-    if !case.interval.contains(hit.t) {
-        return Err("t outside the interval".into());
-    }
-    let n2: f64 = hit.normal.length_squared().into();
-    if !((n2 - 1.0).abs() <= 8.0 * S::EPSILON) {
-        return Err(format!("normal length² {n2}"));
-    }
-    if let Some(w) = hit.barycentric {
-        let w: [f64; 3] = w.map(Into::into);
-        if !w.iter().all(|w| (0.0..=1.0).contains(w)) {
-            return Err("weight outside [0, 1]".into());
-        }
-        if !((w.iter().sum::<f64>() - 1.0).abs() <= 4.0 * S::EPSILON) {
-            return Err("weights do not sum to 1".into());
-        }
-    }
-    Ok(())
 }

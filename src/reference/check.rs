@@ -1,0 +1,286 @@
+//! The checks any ray-casting routine should pass, judged by the oracle: the ones this crate's
+//! differential tests and fuzz targets run, public so that other crates can run them on their
+//! own routines.
+//!
+//! [`check`] takes a routine's answer (closest hit and any-hit) and the oracle's [`Outcome`] for
+//! the same query, and fails with a message if:
+//! - `any_hit` disagrees with `closest_hit`;
+//! - a hit has a non-finite field, a `t` outside the interval, a normal that is not unit
+//!   length, or barycentric weights outside `[0, 1]` or not summing to one;
+//! - outside the [`ErrorBound`]'s band, hit or miss, `front_face`, `t`, the normal or the
+//!   weights disagree with the oracle beyond the bound.
+//!
+//! ```
+//! use isect::reference::check::{Measures, check};
+//! use isect::reference::ray_sphere;
+//! use isect::{Interval, Ray, Shape, Sphere, Vec3, sphere};
+//!
+//! let ball = Sphere::new(Vec3::new(0.0f32, 0.0, -4.0), 1.0);
+//! let ray = Ray::new(Vec3::ZERO, Vec3::new(0.1, 0.0, -1.0));
+//! let interval = Interval::FORWARD;
+//! // Your routine here; this one is the crate's.
+//! let (closest, any) = (ball.closest_hit(&ray, interval), ball.any_hit(&ray, interval));
+//! let query = isect::reference::Query {
+//!     origin: [0.0; 3],
+//!     direction: [0.1, 0.0, -1.0].map(|x: f32| x.into()),
+//!     t_min: 0.0,
+//!     t_max: f64::INFINITY,
+//! };
+//! let outcome = ray_sphere(&query, [0.0, 0.0, -4.0], 1.0);
+//! let shape = Measures::Sphere { radius: 1.0 };
+//! let verdict = check(&ray, interval, closest, any, &outcome, shape, &sphere::ERROR_BOUND_F32);
+//! assert!(verdict.unwrap().errors.is_some());
+//! ```
+
+use super::{Outcome, RefHit};
+use crate::bound::ErrorBound;
+use crate::hit::Hit;
+use crate::interval::Interval;
+use crate::ray::Ray;
+use crate::scalar::Scalar;
+use crate::vec3::Vec3;
+use std::format;
+use std::string::{String, ToString};
+
+/// A scalar the checks can judge: its precision, and whether its errors are absolute.
+pub trait Checked: Scalar + Into<f64> {
+    /// Machine epsilon for floats; the step for fixed point.
+    const EPSILON: f64;
+    /// Fixed point: band and errors in absolute units rather than relative to the scene.
+    const FIXED: bool;
+    /// Whether `x` lies within the type's range (fixed point only has a finite one).
+    fn representable(x: f64) -> bool;
+}
+
+impl Checked for f32 {
+    const EPSILON: f64 = f32::EPSILON as f64;
+    const FIXED: bool = false;
+    fn representable(x: f64) -> bool {
+        x.abs() < f32::MAX as f64
+    }
+}
+
+impl Checked for f64 {
+    const EPSILON: f64 = f64::EPSILON;
+    const FIXED: bool = false;
+    fn representable(x: f64) -> bool {
+        x.is_finite()
+    }
+}
+
+#[cfg(feature = "fixed")]
+impl Checked for crate::fixed_point::Q16 {
+    const EPSILON: f64 = 1.0 / 65536.0;
+    const FIXED: bool = true;
+    fn representable(x: f64) -> bool {
+        x.abs() < 32767.0
+    }
+}
+
+#[cfg(feature = "fixed")]
+impl Checked for crate::fixed_point::Q24 {
+    const EPSILON: f64 = 1.0 / 256.0;
+    const FIXED: bool = true;
+    fn representable(x: f64) -> bool {
+        x.abs() < 8_388_607.0
+    }
+}
+
+/// What the error measures need to know of the shape.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Measures {
+    /// A fixed-point sphere normal errs by its own step plus its point's step over `r`, so its
+    /// error is weighed by `r / (r + 1)`.
+    Sphere {
+        /// The sphere's radius.
+        radius: f64,
+    },
+    /// A plane.
+    Plane,
+    /// A triangle, with its heights over the edges opposite each vertex (for the weights).
+    Triangle {
+        /// Heights over the edges opposite `v0`, `v1`, `v2`.
+        heights: [f64; 3],
+    },
+}
+
+/// The errors of one hit that both the routine and the oracle reported, in the units of
+/// [`ErrorBound`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Errors {
+    /// `t` error.
+    pub t: f64,
+    /// Normal error.
+    pub normal: f64,
+    /// Largest barycentric weight error (zero for other shapes).
+    pub weights: f64,
+}
+
+/// A passed check: where the case lay, and the errors if both reported a hit outside the band.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Verdict {
+    /// The margin the band was compared with (relative, or absolute for fixed point; zero for
+    /// a hit the type cannot represent).
+    pub margin: f64,
+    /// `true` if the case lay inside the band, where only the invariants were checked.
+    pub in_band: bool,
+    /// `true` if routine and oracle disagreed on hit or miss (only possible in the band).
+    pub disagreed: bool,
+    /// The errors, when both hit outside the band.
+    pub errors: Option<Errors>,
+}
+
+fn exact<S: Checked>(v: Vec3<S>) -> [f64; 3] {
+    [v.x.into(), v.y.into(), v.z.into()]
+}
+
+fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+
+fn distance(a: [f64; 3], b: [f64; 3]) -> f64 {
+    let d = [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
+    dot(d, d).sqrt()
+}
+
+/// What every hit must satisfy, whatever the input: finite fields, `t` in the interval, a unit
+/// normal, weights in `[0, 1]` summing to one.
+pub fn hit_invariants<S: Checked>(interval: Interval<S>, hit: &Hit<S>) -> Result<(), String> {
+    if !(hit.t.is_finite() && hit.point.is_finite() && hit.normal.is_finite()) {
+        return Err("non-finite field".to_string());
+    }
+    if !interval.contains(hit.t) {
+        return Err("t outside the interval".to_string());
+    }
+    let n2: f64 = hit.normal.length_squared().into();
+    if !((n2 - 1.0).abs() <= 8.0 * S::EPSILON) {
+        return Err(format!("normal length² {n2}"));
+    }
+    if let Some(w) = hit.barycentric {
+        let w: [f64; 3] = w.map(Into::into);
+        if !w.iter().all(|w| (0.0..=1.0).contains(w)) {
+            return Err("weight outside [0, 1]".to_string());
+        }
+        if !((w.iter().sum::<f64>() - 1.0).abs() <= 4.0 * S::EPSILON) {
+            return Err("weights do not sum to 1".to_string());
+        }
+    }
+    Ok(())
+}
+
+/// Judges one answer of a routine against the oracle's `outcome` for the same query.
+pub fn check<S: Checked>(
+    ray: &Ray<S>,
+    interval: Interval<S>,
+    closest: Option<Hit<S>>,
+    any: bool,
+    outcome: &Outcome,
+    shape: Measures,
+    bound: &ErrorBound,
+) -> Result<Verdict, String> {
+    if any != closest.is_some() {
+        return Err(format!("any_hit = {any} disagrees with closest_hit"));
+    }
+    if let Some(hit) = &closest {
+        hit_invariants(interval, hit)?;
+    }
+    let mut margin = if S::FIXED {
+        outcome.margin * outcome.scale
+    } else {
+        outcome.margin
+    };
+    // A hit the type cannot represent is a documented miss; near the edge of the range either
+    // answer is right.
+    if let Some(r) = &outcome.hit {
+        let fits = |x: f64| S::representable(x * 1.01);
+        if !(fits(r.t) && r.point.iter().all(|&x| fits(x))) {
+            margin = 0.0;
+        }
+    }
+    let disagreed = closest.is_some() != outcome.hit.is_some();
+    if !(margin >= bound.band) {
+        let verdict = Verdict {
+            margin,
+            in_band: true,
+            disagreed,
+            errors: None,
+        };
+        return Ok(verdict);
+    }
+    let (hit, reference) = match (&closest, &outcome.hit) {
+        (None, None) => {
+            return Ok(Verdict {
+                margin,
+                in_band: false,
+                disagreed,
+                errors: None,
+            });
+        }
+        (Some(h), Some(r)) => (h, r),
+        _ => return Err(format!("hit/miss disagrees at margin {:e}", outcome.margin)),
+    };
+    if hit.front_face != reference.front_face {
+        return Err("front_face disagrees".to_string());
+    }
+    let errors = errors(ray, hit, reference, outcome, shape);
+    if !(errors.t <= bound.t) {
+        return Err(format!("t error {:e} above bound {:e}", errors.t, bound.t));
+    }
+    if !(errors.normal <= bound.normal) {
+        return Err(format!(
+            "normal error {:e} above bound {:e}",
+            errors.normal, bound.normal
+        ));
+    }
+    if !(errors.weights <= bound.weights) {
+        return Err(format!(
+            "weight error {:e} above bound {:e}",
+            errors.weights, bound.weights
+        ));
+    }
+    Ok(Verdict {
+        margin,
+        in_band: false,
+        disagreed,
+        errors: Some(errors),
+    })
+}
+
+fn errors<S: Checked>(
+    ray: &Ray<S>,
+    hit: &Hit<S>,
+    reference: &RefHit,
+    outcome: &Outcome,
+    shape: Measures,
+) -> Errors {
+    let d = exact(ray.direction);
+    let d_len = dot(d, d).sqrt();
+    let t: f64 = hit.t.into();
+    let cos = dot(reference.normal, d).abs() / d_len;
+    let normal_diff = distance(exact(hit.normal), reference.normal);
+    let (t, normal) = if S::FIXED {
+        let weight = match shape {
+            Measures::Sphere { radius: r } => r / (r + 1.0),
+            _ => 1.0,
+        };
+        ((t - reference.t).abs(), normal_diff * weight)
+    } else {
+        let t = (t - reference.t).abs() * d_len * cos / outcome.scale;
+        (t, normal_diff / outcome.condition)
+    };
+    let mut weights = 0.0f64;
+    if let (Measures::Triangle { heights }, Some(w), Some(w_ref)) =
+        (shape, hit.barycentric, reference.barycentric)
+    {
+        for i in 0..3 {
+            let diff = (Into::<f64>::into(w[i]) - w_ref[i]).abs();
+            let err = if S::FIXED {
+                diff
+            } else {
+                diff * heights[i] * cos / outcome.scale
+            };
+            weights = weights.max(err);
+        }
+    }
+    Errors { t, normal, weights }
+}
