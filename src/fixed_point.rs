@@ -233,6 +233,14 @@ macro_rules! fixed_scalar {
             }
         }
 
+        /// Any bit pattern, [`Self::INVALID`] included.
+        #[cfg(feature = "arbitrary")]
+        impl<'a> arbitrary::Arbitrary<'a> for $narrow {
+            fn arbitrary(u: &mut arbitrary::Unstructured<'a>) -> arbitrary::Result<Self> {
+                Ok(Self::from_bits(i32::arbitrary(u)?))
+            }
+        }
+
         impl From<$narrow> for f64 {
             #[inline]
             fn from(x: $narrow) -> f64 {

@@ -22,6 +22,9 @@
 //! - Two roots within one step cancel: a thin shell or a ray that enters and leaves within a
 //!   step is missed. Use more steps, or a smaller `reach`.
 //! - Roots beyond `reach`, or of a `g` that is `NaN` at the step ends, are not seen.
+//! - A root that `iterations` evaluations do not close in on (the bracket still has
+//!   representable values of `t` inside), or next to which `g` is not finite, is not reported:
+//!   a miss rather than an imprecise hit.
 //!
 //! # Exit order
 //!
@@ -31,7 +34,7 @@
 //!
 //! # Error bound
 //!
-//! `t` is refined until the bracket stops shrinking or the evaluations run out. Against a torus
+//! `t` is refined until no representable value lies inside the bracket. Against a torus
 //! solved by a dense f64 search (100,000 steps and 200 bisections; `tests/implicit.rs`, 1,997
 //! rays, 999 hits, 400 steps and 80 iterations) the worst relative `t` error was 6.1e-16 in
 //! f64 and 4.4e-7 in f32; against the analytic sphere and plane (tests below) `t` agrees within
@@ -146,24 +149,26 @@ impl<S: Scalar> Implicit<S> {
         None
     }
 
-    /// Illinois regula falsi inside `[a, b]`, bisection when an iterate leaves the bracket.
-    fn refine(&self, ray: &Ray<S>, [mut a, mut b, mut ga, mut gb]: [S; 4]) -> S {
+    /// Illinois regula falsi inside `[a, b]`, bisection when an iterate leaves the bracket;
+    /// `None` if the evaluations run out before the bracket has closed.
+    fn refine(&self, ray: &Ray<S>, [mut a, mut b, mut ga, mut gb]: [S; 4]) -> Option<S> {
         let two = S::ONE + S::ONE;
         let mut side = 0i8;
         for _ in 0..self.iterations {
             if gb == S::ZERO {
-                return b;
+                return Some(b);
             }
             let secant = b - gb * (b - a) / (gb - ga);
             let mid = a + (b - a) / two;
             let inside = (secant > a.min(b) && secant < a.max(b)) && secant.is_finite();
             let c = if inside { secant } else { mid };
             if c == a || c == b {
-                break;
+                // No representable t between the bracket's ends: converged.
+                return Some(b);
             }
             let gc = self.g(ray, c);
             if !gc.is_finite() {
-                break;
+                return None;
             }
             if Self::brackets(gc, gb) || gc == S::ZERO {
                 // The root lies in [c, b]: c replaces a.
@@ -179,7 +184,7 @@ impl<S: Scalar> Implicit<S> {
                 side = 1;
             }
         }
-        b
+        (gb == S::ZERO).then_some(b)
     }
 
     fn normal_at(&self, p: Vec3<S>) -> Option<Vec3<S>> {
@@ -199,7 +204,7 @@ impl<S: Scalar> Implicit<S> {
     }
 
     fn solve(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<(S, Vec3<S>, Vec3<S>)> {
-        let t = self.refine(ray, self.bracket(ray, interval)?);
+        let t = self.refine(ray, self.bracket(ray, interval)?)?;
         let point = ray.at(t);
         let normal = self.normal_at(point)?;
         let ok = interval.contains(t) && t.is_finite() && point.is_finite();

@@ -17,6 +17,7 @@ use crate::scalar::Arithmetic;
 /// assert!(!Interval::new(1.0f32, f32::NAN).contains(1.0));
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "arbitrary", derive(arbitrary::Arbitrary))]
 pub struct Interval<T> {
     /// Smallest accepted `t`.
     pub min: T,

@@ -58,13 +58,15 @@
 //!   (Q24.8), on the `fixed` crate.
 //! - `heapless`: [`scene::SceneBuffer`], a scene with its capacity in its type.
 //! - `reference`: the `f64` test oracle, which uses `std`.
+//! - `arbitrary`: `Arbitrary` for the value types and shapes (uses `std`); with `reference`,
+//!   [`reference::fuzz`], the bodies of the crate's fuzz targets.
 #![no_std]
 #![forbid(unsafe_code)]
 #![deny(missing_docs)]
 // Every rejection is written `!(accept)`, so that a NaN anywhere rejects.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
-#[cfg(feature = "reference")]
+#[cfg(any(feature = "reference", feature = "arbitrary"))]
 extern crate std;
 
 mod bound;

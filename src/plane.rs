@@ -68,6 +68,7 @@ use crate::vec3::Vec3;
 /// assert!(!FLOOR.any_hit(&level, Interval::FORWARD));
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "arbitrary", derive(arbitrary::Arbitrary))]
 pub struct Plane<S> {
     /// `(a, b, c)`: the side it points to is the front. Any non-zero length.
     pub normal: Vec3<S>,

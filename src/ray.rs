@@ -20,6 +20,7 @@ use crate::vec3::Vec3;
 /// assert_eq!(ray.at(1.0), pixel);
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "arbitrary", derive(arbitrary::Arbitrary))]
 pub struct Ray<T> {
     /// Where the ray starts (`t = 0`).
     pub origin: Vec3<T>,

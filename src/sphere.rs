@@ -80,6 +80,7 @@ use crate::vec3::Vec3;
 /// assert_eq!((exit.t, exit.front_face), (2.0, false));
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "arbitrary", derive(arbitrary::Arbitrary))]
 pub struct Sphere<S> {
     /// Centre.
     pub center: Vec3<S>,

@@ -14,6 +14,7 @@ use core::ops::{Add, Div, Mul, Neg, Sub};
 /// assert_eq!((x + y).length_squared(), 2.0);
 /// ```
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[cfg_attr(feature = "arbitrary", derive(arbitrary::Arbitrary))]
 pub struct Vec3<T> {
     /// First component.
     pub x: T,

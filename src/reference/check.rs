@@ -258,6 +258,8 @@ fn errors<S: Checked>(
     let t: f64 = hit.t.into();
     let cos = dot(reference.normal, d).abs() / d_len;
     let normal_diff = distance(exact(hit.normal), reference.normal);
+    // An error of zero is zero at any scale, even a degenerate one.
+    let over = |err: f64, scale: f64| if err == 0.0 { 0.0 } else { err / scale };
     let (t, normal) = if S::FIXED {
         let weight = match shape {
             Measures::Sphere { radius: r } => r / (r + 1.0),
@@ -265,8 +267,8 @@ fn errors<S: Checked>(
         };
         ((t - reference.t).abs(), normal_diff * weight)
     } else {
-        let t = (t - reference.t).abs() * d_len * cos / outcome.scale;
-        (t, normal_diff / outcome.condition)
+        let t = over((t - reference.t).abs() * d_len * cos, outcome.scale);
+        (t, over(normal_diff, outcome.condition))
     };
     let mut weights = 0.0f64;
     if let (Measures::Triangle { heights }, Some(w), Some(w_ref)) =

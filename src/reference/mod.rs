@@ -28,8 +28,9 @@
 //! ```
 //!
 //! Conventions match the kernels': closed intervals, any direction length, normals not flipped,
-//! `front_face` when `normal · direction < 0`. Invalid input (a non-finite value, a zero
-//! direction, a radius that is not positive, a zero plane normal) is a miss with margin `+∞`:
+//! `front_face` when `normal · direction < 0`. Invalid input (a non-finite value, a direction
+//! or plane normal whose components are all zero, a radius that is not positive) is a miss with
+//! margin `+∞`:
 //! every kernel must miss too. A degenerate triangle or a ray exactly parallel to a plane or
 //! triangle is a miss with margin `0`, since rounding in the kernel's type may make it a hit.
 //! The oracle is accurate while no intermediate overflows or underflows `f64` (coordinates
@@ -37,6 +38,8 @@
 
 pub mod check;
 mod dd;
+#[cfg(all(feature = "arbitrary", feature = "fixed"))]
+pub mod fuzz;
 
 use dd::Dd;
 use std::vec::Vec;
@@ -72,6 +75,17 @@ pub struct Outcome {
     /// turns its normal; `1` for a plane; `|e1||e2| / |e1 × e2|` (one over the sine of the
     /// angle at `v0`) for a triangle.
     pub condition: f64,
+    /// The input is one every routine must miss: a non-finite value, a zero direction or plane
+    /// normal, a radius that is not positive.
+    pub invalid: bool,
+}
+
+impl Outcome {
+    /// `true` for input every routine must miss (non-finite values, a zero direction or plane
+    /// normal, a radius that is not positive).
+    pub fn must_miss(&self) -> bool {
+        self.invalid
+    }
 }
 
 /// A hit as the oracle reports it.
@@ -138,6 +152,11 @@ fn finite(values: &[[f64; 3]], scalars: &[f64]) -> bool {
 /// `min(|t − end|)·speed / length` over the finite interval ends: how close a root at `t`
 /// is to entering or leaving the interval.
 fn end_margin(q: &Query, roots: &[Dd], speed: Dd, length: Dd) -> f64 {
+    if length.is_zero() {
+        // A query of zero length scale (the origin on a plane through the coordinate origin)
+        // sits on every boundary.
+        return 0.0;
+    }
     let mut m = f64::INFINITY;
     for &t in roots {
         for end in [q.t_min, q.t_max] {
@@ -162,6 +181,7 @@ const INVALID: Outcome = Outcome {
     margin: f64::INFINITY,
     scale: f64::NAN,
     condition: f64::NAN,
+    invalid: true,
 };
 
 /// The first hit of `query` on the sphere with `center` and `radius`.
@@ -176,7 +196,7 @@ pub fn ray_sphere(query: &Query, center: [f64; 3], radius: f64) -> Outcome {
     }
     let d = v(query.direction);
     let a = dot(d, d);
-    if a.is_zero() {
+    if query.direction == [0.0; 3] {
         return INVALID;
     }
     let r = Dd::from(radius);
@@ -192,6 +212,7 @@ pub fn ray_sphere(query: &Query, center: [f64; 3], radius: f64) -> Outcome {
         margin: silhouette,
         scale: length.to_f64(),
         condition: (length / r).to_f64(),
+        invalid: false,
     };
 
     let disc = b * b - Dd::from(4.0) * a * c;
@@ -247,7 +268,7 @@ pub fn ray_plane(query: &Query, normal: [f64; 3], offset: f64) -> Outcome {
     let n = v(normal);
     let d = v(query.direction);
     let (n_len, d_len) = (norm(n), norm(d));
-    if n_len.is_zero() || d_len.is_zero() {
+    if normal == [0.0; 3] || query.direction == [0.0; 3] {
         return INVALID;
     }
     let o = v(query.origin);
@@ -258,6 +279,7 @@ pub fn ray_plane(query: &Query, normal: [f64; 3], offset: f64) -> Outcome {
             margin: 0.0,
             scale: (norm(o) + Dd::from(offset).abs() / n_len).to_f64(),
             condition: 1.0,
+            invalid: false,
         };
     }
     let t = -(dot(n, o) + Dd::from(offset)) / denom;
@@ -278,6 +300,7 @@ pub fn ray_plane(query: &Query, normal: [f64; 3], offset: f64) -> Outcome {
         margin,
         scale: length.to_f64(),
         condition: 1.0,
+        invalid: false,
     }
 }
 
@@ -328,7 +351,7 @@ pub fn ray_triangle(query: &Query, vertices: [[f64; 3]; 3], cull_back: bool) -> 
     }
     let d = v(query.direction);
     let d_len = norm(d);
-    if d_len.is_zero() {
+    if query.direction == [0.0; 3] {
         return INVALID;
     }
     let (v0, v1, v2) = (v(a), v(b), v(c));
@@ -344,6 +367,7 @@ pub fn ray_triangle(query: &Query, vertices: [[f64; 3]; 3], cull_back: bool) -> 
         margin: 0.0,
         scale: length.to_f64(),
         condition,
+        invalid: false,
     };
     if n_len.is_zero() || denom.is_zero() {
         return on_boundary;

@@ -74,6 +74,7 @@ pub type DefaultTest = Cramer;
 
 /// Which faces of a triangle a ray can hit.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[cfg_attr(feature = "arbitrary", derive(arbitrary::Arbitrary))]
 pub enum Culling {
     /// Both faces are hit.
     #[default]
@@ -108,6 +109,7 @@ pub enum Culling {
 /// assert!(!TRI.with_culling(Culling::Back).any_hit(&up, Interval::FORWARD));
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "arbitrary", derive(arbitrary::Arbitrary))]
 pub struct Triangle<S> {
     /// First vertex; the barycentric weight `w0` belongs to it.
     pub v0: Vec3<S>,

@@ -1,0 +1,444 @@
+//! The bodies of the crate's fuzz targets, one per routine, shared by `fuzz/` (cargo-fuzz) and
+//! by `tests/fuzz_replay.rs`, which replays the kept corpus on stable Rust.
+//!
+//! [`run`] decodes `data` the way `libfuzzer-sys`'s `fuzz_target!` does
+//! ([`Arbitrary::arbitrary_take_rest`]), so a corpus file means the same case in both, and runs
+//! the [`check`](super::check) of that routine: no panic, consistent queries, valid hits, and,
+//! inside the domain where both the kernel and the oracle are exact to their bounds, agreement
+//! with the oracle. Outside that domain (values whose products could leave the type's range),
+//! only the invariants are checked: there a miss is a documented answer.
+//!
+//! ```
+//! use isect::reference::fuzz::{TARGETS, run};
+//!
+//! for target in TARGETS {
+//!     run(target, &[0x3f; 64]).unwrap();
+//! }
+//! ```
+
+use super::check::{Checked, Measures, check, hit_invariants};
+use super::{Outcome, Query, ray_plane, ray_sphere, ray_triangle};
+use crate::bound::ErrorBound;
+use crate::hit::Hit;
+use crate::implicit::Implicit;
+use crate::interval::Interval;
+use crate::plane::{self, Plane};
+use crate::ray::Ray;
+use crate::scene::{Object, Scene};
+use crate::shape::Shape;
+use crate::sphere::{self, Sphere};
+use crate::triangle::{
+    self, Cramer, MollerTrumbore, PreparedTriangle, Projection, Triangle, TriangleTest, Watertight,
+};
+use crate::vec3::Vec3;
+use arbitrary::{Arbitrary, Unstructured};
+use std::format;
+use std::string::String;
+use std::vec::Vec;
+
+/// Every target [`run`] knows.
+pub const TARGETS: &[&str] = &[
+    "sphere_f32",
+    "sphere_f64",
+    "plane_f32",
+    "plane_f64",
+    "triangle_cramer",
+    "triangle_moller_trumbore",
+    "triangle_projection",
+    "triangle_watertight",
+    "triangle_edge_normal",
+    "fixed_q16",
+    "fixed_q24",
+    "scene_closest_hit",
+    "scene_any_hit",
+    "implicit",
+];
+
+/// Runs fuzz target `target` on `data`; `Err` describes the first failed check.
+pub fn run(target: &str, data: &[u8]) -> Result<(), String> {
+    let u = Unstructured::new(data);
+    match target {
+        "sphere_f32" => decode(u).map_or(Ok(()), sphere_case::<f32>),
+        "sphere_f64" => decode(u).map_or(Ok(()), sphere_case::<f64>),
+        "plane_f32" => decode(u).map_or(Ok(()), plane_case::<f32>),
+        "plane_f64" => decode(u).map_or(Ok(()), plane_case::<f64>),
+        "triangle_cramer" => decode(u).map_or(Ok(()), triangle_case::<f32, Cramer>),
+        "triangle_moller_trumbore" => {
+            decode(u).map_or(Ok(()), triangle_case::<f32, MollerTrumbore>)
+        }
+        "triangle_projection" => decode(u).map_or(Ok(()), triangle_case::<f32, Projection>),
+        "triangle_watertight" => decode(u).map_or(Ok(()), triangle_case::<f32, Watertight>),
+        "triangle_edge_normal" => decode(u).map_or(Ok(()), prepared_case),
+        "fixed_q16" => fixed::<crate::fixed_point::Q16>(u),
+        "fixed_q24" => fixed::<crate::fixed_point::Q24>(u),
+        "scene_closest_hit" | "scene_any_hit" => decode(u).map_or(Ok(()), scene_case),
+        "implicit" => decode(u).map_or(Ok(()), implicit_case),
+        _ => Err(format!("no fuzz target {target}")),
+    }
+}
+
+fn decode<'a, T: Arbitrary<'a>>(u: Unstructured<'a>) -> Option<T> {
+    T::arbitrary_take_rest(u).ok()
+}
+
+/// A scalar type's domain for the differential part: every magnitude, zero aside, within
+/// `[2^-k, 2^k]` so that no product of up to five inputs leaves the normal range.
+trait Fuzzed: Checked {
+    const EXPONENT: i32;
+    fn bound(kernel: &str) -> ErrorBound;
+}
+
+impl Fuzzed for f32 {
+    const EXPONENT: i32 = 20;
+    fn bound(kernel: &str) -> ErrorBound {
+        bounds(kernel).0
+    }
+}
+
+impl Fuzzed for f64 {
+    const EXPONENT: i32 = 150;
+    fn bound(kernel: &str) -> ErrorBound {
+        bounds(kernel).1
+    }
+}
+
+fn bounds(kernel: &str) -> (ErrorBound, ErrorBound) {
+    use triangle::{cramer, edge_normal, moller_trumbore, projection, watertight};
+    match kernel {
+        "sphere" => (sphere::ERROR_BOUND_F32, sphere::ERROR_BOUND_F64),
+        "plane" => (plane::ERROR_BOUND_F32, plane::ERROR_BOUND_F64),
+        "moller_trumbore" => (
+            moller_trumbore::ERROR_BOUND_F32,
+            moller_trumbore::ERROR_BOUND_F64,
+        ),
+        "projection" => (projection::ERROR_BOUND_F32, projection::ERROR_BOUND_F64),
+        "watertight" => (watertight::ERROR_BOUND_F32, watertight::ERROR_BOUND_F64),
+        "edge_normal" => (edge_normal::ERROR_BOUND_F32, edge_normal::ERROR_BOUND_F64),
+        _ => (cramer::ERROR_BOUND_F32, cramer::ERROR_BOUND_F64),
+    }
+}
+
+fn exact<S: Checked>(v: Vec3<S>) -> [f64; 3] {
+    [v.x.into(), v.y.into(), v.z.into()]
+}
+
+fn query<S: Checked>(ray: &Ray<S>, interval: Interval<S>) -> Query {
+    Query {
+        origin: exact(ray.origin),
+        direction: exact(ray.direction),
+        t_min: interval.min.into(),
+        t_max: interval.max.into(),
+    }
+}
+
+/// Whether every value lies in the type's differential domain (interval ends may be infinite).
+fn in_domain<S: Fuzzed>(values: &[f64]) -> bool {
+    let (lo, hi) = (2f64.powi(-S::EXPONENT), 2f64.powi(S::EXPONENT));
+    values
+        .iter()
+        .all(|&x| x == 0.0 || (lo..=hi).contains(&x.abs()))
+}
+
+/// The check, with the band widened to everything outside the domain.
+#[allow(clippy::too_many_arguments)]
+fn judge<S: Checked>(
+    ray: &Ray<S>,
+    interval: Interval<S>,
+    answer: (Option<Hit<S>>, bool),
+    outcome: &Outcome,
+    shape: Measures,
+    bound: ErrorBound,
+    in_domain: bool,
+    what: &str,
+) -> Result<(), String> {
+    // Outside the domain every case is in the band (no margin compares true with NaN, not
+    // even an infinite one): only consistency and the hit invariants are checked, and that
+    // input every routine must miss is missed.
+    let band = if in_domain { bound.band } else { f64::NAN };
+    let bound = ErrorBound { band, ..bound };
+    if outcome.must_miss() && answer.0.is_some() {
+        return Err(format!(
+            "{what}: a hit on input every routine must miss: {ray:?} {interval:?}"
+        ));
+    }
+    check(ray, interval, answer.0, answer.1, outcome, shape, &bound)
+        .map(|_| ())
+        .map_err(|e| format!("{what}: {e} for {ray:?} {interval:?}"))
+}
+
+fn ray_values<S: Checked>(ray: &Ray<S>, interval: Interval<S>) -> Vec<f64> {
+    let mut v = Vec::from(exact(ray.origin));
+    v.extend(exact(ray.direction));
+    for end in [interval.min.into(), interval.max.into()] {
+        let end: f64 = end;
+        if end.is_finite() {
+            v.push(end);
+        }
+    }
+    v
+}
+
+fn sphere_case<S: Fuzzed>(
+    (s, ray, interval): (Sphere<S>, Ray<S>, Interval<S>),
+) -> Result<(), String> {
+    let outcome = ray_sphere(&query(&ray, interval), exact(s.center), s.radius.into());
+    let mut values = ray_values(&ray, interval);
+    values.extend(exact(s.center));
+    values.push(s.radius.into());
+    let answer = (s.closest_hit(&ray, interval), s.any_hit(&ray, interval));
+    let shape = Measures::Sphere {
+        radius: s.radius.into(),
+    };
+    judge(
+        &ray,
+        interval,
+        answer,
+        &outcome,
+        shape,
+        S::bound("sphere"),
+        in_domain::<S>(&values),
+        "sphere",
+    )
+}
+
+fn plane_case<S: Fuzzed>(
+    (p, ray, interval): (Plane<S>, Ray<S>, Interval<S>),
+) -> Result<(), String> {
+    let outcome = ray_plane(&query(&ray, interval), exact(p.normal), p.offset.into());
+    let mut values = ray_values(&ray, interval);
+    values.extend(exact(p.normal));
+    values.push(p.offset.into());
+    let answer = (p.closest_hit(&ray, interval), p.any_hit(&ray, interval));
+    judge(
+        &ray,
+        interval,
+        answer,
+        &outcome,
+        Measures::Plane,
+        S::bound("plane"),
+        in_domain::<S>(&values),
+        "plane",
+    )
+}
+
+fn triangle_measures<S: Checked>(t: &Triangle<S>) -> Measures {
+    let [a, b, c] = [t.v0, t.v1, t.v2].map(exact);
+    let sub = |p: [f64; 3], q: [f64; 3]| [p[0] - q[0], p[1] - q[1], p[2] - q[2]];
+    let len = |p: [f64; 3]| (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]).sqrt();
+    let (e1, e2) = (sub(b, a), sub(c, a));
+    let n = [
+        e1[1] * e2[2] - e1[2] * e2[1],
+        e1[2] * e2[0] - e1[0] * e2[2],
+        e1[0] * e2[1] - e1[1] * e2[0],
+    ];
+    let twice_area = len(n);
+    Measures::Triangle {
+        heights: [sub(c, b), e2, e1].map(|e| twice_area / len(e)),
+    }
+}
+
+fn triangle_outcome<S: Checked>(
+    t: &Triangle<S>,
+    ray: &Ray<S>,
+    interval: Interval<S>,
+) -> (Outcome, Vec<f64>) {
+    let outcome = ray_triangle(
+        &query(ray, interval),
+        [t.v0, t.v1, t.v2].map(exact),
+        t.culling == triangle::Culling::Back,
+    );
+    let mut values = ray_values(ray, interval);
+    for v in [t.v0, t.v1, t.v2] {
+        values.extend(exact(v));
+    }
+    (outcome, values)
+}
+
+fn method_name<M: TriangleTest>() -> &'static str {
+    let full = core::any::type_name::<M>();
+    match full.rsplit("::").next().unwrap_or(full) {
+        "MollerTrumbore" => "moller_trumbore",
+        "Projection" => "projection",
+        "Watertight" => "watertight",
+        _ => "cramer",
+    }
+}
+
+fn triangle_case<S: Fuzzed, M: TriangleTest>(
+    (t, ray, interval): (Triangle<S>, Ray<S>, Interval<S>),
+) -> Result<(), String> {
+    let (outcome, values) = triangle_outcome(&t, &ray, interval);
+    let answer = (
+        t.closest_hit_with::<M>(&ray, interval),
+        t.any_hit_with::<M>(&ray, interval),
+    );
+    let name = method_name::<M>();
+    judge(
+        &ray,
+        interval,
+        answer,
+        &outcome,
+        triangle_measures(&t),
+        S::bound(name),
+        in_domain::<S>(&values),
+        name,
+    )
+}
+
+fn prepared_case(
+    (t, ray, interval): (Triangle<f32>, Ray<f32>, Interval<f32>),
+) -> Result<(), String> {
+    let (outcome, values) = triangle_outcome(&t, &ray, interval);
+    let p = PreparedTriangle::from(t);
+    let answer = (p.closest_hit(&ray, interval), p.any_hit(&ray, interval));
+    let bound = f32::bound("edge_normal");
+    judge(
+        &ray,
+        interval,
+        answer,
+        &outcome,
+        triangle_measures(&t),
+        bound,
+        in_domain::<f32>(&values),
+        "edge_normal",
+    )
+}
+
+/// Fixed point: every kernel on one arbitrary case; overflow anywhere must be a miss.
+fn fixed<'a, S>(u: Unstructured<'a>) -> Result<(), String>
+where
+    S: Checked + Arbitrary<'a>,
+    PreparedTriangle<S>: From<Triangle<S>>,
+{
+    let Some((s, p, t, ray, interval)) =
+        decode::<(Sphere<S>, Plane<S>, Triangle<S>, Ray<S>, Interval<S>)>(u)
+    else {
+        return Ok(());
+    };
+    let prepared = PreparedTriangle::from(t);
+    let kernels: [(&str, Option<Hit<S>>, bool); 7] = [
+        (
+            "sphere",
+            s.closest_hit(&ray, interval),
+            s.any_hit(&ray, interval),
+        ),
+        (
+            "plane",
+            p.closest_hit(&ray, interval),
+            p.any_hit(&ray, interval),
+        ),
+        (
+            "cramer",
+            t.closest_hit_with::<Cramer>(&ray, interval),
+            t.any_hit_with::<Cramer>(&ray, interval),
+        ),
+        (
+            "moller_trumbore",
+            t.closest_hit_with::<MollerTrumbore>(&ray, interval),
+            t.any_hit_with::<MollerTrumbore>(&ray, interval),
+        ),
+        (
+            "projection",
+            t.closest_hit_with::<Projection>(&ray, interval),
+            t.any_hit_with::<Projection>(&ray, interval),
+        ),
+        (
+            "watertight",
+            t.closest_hit_with::<Watertight>(&ray, interval),
+            t.any_hit_with::<Watertight>(&ray, interval),
+        ),
+        (
+            "edge_normal",
+            prepared.closest_hit(&ray, interval),
+            prepared.any_hit(&ray, interval),
+        ),
+    ];
+    for (name, closest, any) in kernels {
+        if any != closest.is_some() {
+            return Err(format!("{name}: any_hit disagrees"));
+        }
+        if let Some(hit) = closest {
+            hit_invariants(interval, &hit).map_err(|e| format!("{name}: {e}"))?;
+        }
+    }
+    Ok(())
+}
+
+/// A small scene of arbitrary spheres, planes and triangles.
+#[derive(Arbitrary, Debug)]
+enum SceneObject {
+    Sphere(Sphere<f32>),
+    Plane(Plane<f32>),
+    Triangle(Triangle<f32>),
+}
+
+fn scene_case(
+    (objects, ray, interval): (Vec<SceneObject>, Ray<f32>, Interval<f32>),
+) -> Result<(), String> {
+    let objects: Vec<Object<'_, f32>> = objects
+        .iter()
+        .take(16)
+        .map(|o| match *o {
+            SceneObject::Sphere(s) => Object::Sphere(s),
+            SceneObject::Plane(p) => Object::Plane(p),
+            SceneObject::Triangle(t) => Object::Triangle(t),
+        })
+        .collect();
+    let scene = Scene::new(&objects);
+    let got = scene.closest_hit(&ray, interval);
+    if scene.any_hit(&ray, interval) != got.is_some() {
+        return Err("scene: any_hit disagrees with closest_hit".into());
+    }
+    // The brute-force minimum over the objects, first object winning ties.
+    let mut best: Option<(Hit<f32>, usize)> = None;
+    for (k, o) in objects.iter().enumerate() {
+        let hit = match o {
+            Object::Sphere(s) => s.closest_hit(&ray, interval),
+            Object::Plane(p) => p.closest_hit(&ray, interval),
+            Object::Triangle(t) => t.closest_hit(&ray, interval),
+            _ => None,
+        };
+        if let Some(h) = hit {
+            if best.is_none_or(|(b, _)| h.t < b.t) {
+                best = Some((h, k));
+            }
+        }
+    }
+    if got.map(|g| (g.hit, g.object)) != best {
+        return Err(format!(
+            "scene: {got:?} is not the brute-force minimum {best:?}"
+        ));
+    }
+    if let Some(g) = got {
+        hit_invariants(interval, &g.hit).map_err(|e| format!("scene: {e}"))?;
+    }
+    Ok(())
+}
+
+/// An implicit sphere against the analytic one: consistent, valid hits on the surface.
+fn implicit_case(
+    (s, ray, interval, steps): (Sphere<f64>, Ray<f64>, Interval<f64>, u8),
+) -> Result<(), String> {
+    fn ball(p: Vec3<f64>) -> f64 {
+        p.length_squared() - 1.0
+    }
+    // The unit sphere, searched with a reach and a step count from the input.
+    let reach = s.radius.abs().min(1e6);
+    let implicit = Implicit::new(ball, reach, u32::from(steps % 64) + 1, 60, 1e-6);
+    let closest = implicit.closest_hit(&ray, interval);
+    if implicit.any_hit(&ray, interval) != closest.is_some() {
+        return Err("implicit: any_hit disagrees with closest_hit".into());
+    }
+    if let Some(hit) = closest {
+        hit_invariants(interval, &hit).map_err(|e| format!("implicit: {e}"))?;
+        // The point lies on the sphere, to the precision the march and refinement allow.
+        let off = (hit.point.length() - 1.0).abs();
+        let scale = 1.0 + ray.origin.length() + hit.t.abs() * ray.direction.length();
+        if !(off <= 1e-6 * scale) {
+            return Err(format!(
+                "implicit: hit {off:e} off the surface: {hit:?} for {ray:?} {interval:?}, reach {reach}, {steps} steps"
+            ));
+        }
+    }
+    Ok(())
+}
