@@ -7,8 +7,11 @@
 //! - `any_hit` disagrees with `closest_hit`;
 //! - a hit has a non-finite field, a `t` outside the interval, a normal that is not unit
 //!   length, or barycentric weights outside `[0, 1]` or not summing to one;
-//! - outside the [`ErrorBound`]'s band, hit or miss, `front_face`, `t`, the normal or the
-//!   weights disagree with the oracle beyond the bound.
+//! - outside the [`ErrorBound`]'s band, hit or miss, `front_face`, `t` (whose error measure
+//!   is the hit's distance from the surface, relative to the scene), the normal or the weights
+//!   disagree with the oracle beyond the bound, or the front-face flag disagrees with the sign
+//!   of `normal · direction` (inside the band, a sliver's normal may be too inaccurate to
+//!   tell).
 //!
 //! ```
 //! use isect::reference::check::{Measures, check};
@@ -168,6 +171,21 @@ pub fn hit_invariants<S: Checked>(interval: Interval<S>, hit: &Hit<S>) -> Result
     Ok(())
 }
 
+/// The front-face flag agrees with the sign of `normal · direction` wherever that sign is
+/// clear: the cosine beyond 10⁻³, or 16 steps of a coarse fixed-point normal (a grazing hit
+/// may go either way).
+pub fn front_face_matches<S: Checked>(ray: &Ray<S>, hit: &Hit<S>) -> Result<(), String> {
+    let d = exact(ray.direction);
+    let cos = dot(exact(hit.normal), d) / dot(d, d).sqrt();
+    if cos.abs() > 1e-3f64.max(16.0 * S::EPSILON) && (cos < 0.0) != hit.front_face {
+        return Err(format!(
+            "front_face {} against normal · direction {cos:e}",
+            hit.front_face
+        ));
+    }
+    Ok(())
+}
+
 /// Judges one answer of a routine against the oracle's `outcome` for the same query.
 pub fn check<S: Checked>(
     ray: &Ray<S>,
@@ -222,6 +240,8 @@ pub fn check<S: Checked>(
     if hit.front_face != reference.front_face {
         return Err("front_face disagrees".to_string());
     }
+    // Outside the band only: there the normal is as accurate as its bound says.
+    front_face_matches(ray, hit)?;
     let errors = errors(ray, hit, reference, outcome, shape);
     if !(errors.t <= bound.t) {
         return Err(format!("t error {:e} above bound {:e}", errors.t, bound.t));
