@@ -38,3 +38,22 @@ pub struct ErrorBound {
     /// Largest barycentric weight error outside the band (triangles only).
     pub weights: f64,
 }
+
+impl ErrorBound {
+    /// A bound given in multiples of `unit` (a float type's ε, or a fixed-point type's step).
+    ///
+    /// ```
+    /// use isect::ErrorBound;
+    ///
+    /// let b = ErrorBound::in_units(0.5, 16.0, 4.0, 2.0, 0.0);
+    /// assert_eq!((b.band, b.t, b.normal, b.weights), (8.0, 2.0, 1.0, 0.0));
+    /// ```
+    pub const fn in_units(unit: f64, band: f64, t: f64, normal: f64, weights: f64) -> Self {
+        Self {
+            band: band * unit,
+            t: t * unit,
+            normal: normal * unit,
+            weights: weights * unit,
+        }
+    }
+}

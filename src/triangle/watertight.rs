@@ -74,40 +74,21 @@ use crate::vec3::{Axis, Vec3};
 pub struct Watertight;
 
 /// Measured error of the `f32` test, with the band it holds outside of.
-pub const ERROR_BOUND_F32: ErrorBound = ErrorBound {
-    band: 16.0 * f32::EPSILON as f64,
-    t: 10.0 * f32::EPSILON as f64,
-    normal: 2.0 * f32::EPSILON as f64,
-    weights: 4.0 * f32::EPSILON as f64,
-};
+pub const ERROR_BOUND_F32: ErrorBound =
+    ErrorBound::in_units(f32::EPSILON as f64, 16.0, 10.0, 2.0, 4.0);
 
 /// Measured error of the `f64` test, with the band it holds outside of.
-pub const ERROR_BOUND_F64: ErrorBound = ErrorBound {
-    band: 16.0 * f64::EPSILON,
-    t: 160.0 * f64::EPSILON,
-    normal: 2.0 * f64::EPSILON,
-    weights: 4.0 * f64::EPSILON,
-};
+pub const ERROR_BOUND_F64: ErrorBound = ErrorBound::in_units(f64::EPSILON, 16.0, 160.0, 2.0, 4.0);
 
 /// Measured error of the [`Q16`](crate::fixed_point::Q16) kernel, in absolute units (see
 /// [`ErrorBound`]), with the band it holds outside of.
 #[cfg(feature = "fixed")]
-pub const ERROR_BOUND_Q16: ErrorBound = ErrorBound {
-    band: 4.0 / 65536.0,
-    t: 1.0 / 65536.0,
-    normal: 2.0 / 65536.0,
-    weights: 2.0 / 65536.0,
-};
+pub const ERROR_BOUND_Q16: ErrorBound = ErrorBound::in_units(1.0 / 65536.0, 4.0, 1.0, 2.0, 2.0);
 
 /// Measured error of the [`Q24`](crate::fixed_point::Q24) kernel, in absolute units (see
 /// [`ErrorBound`]), with the band it holds outside of.
 #[cfg(feature = "fixed")]
-pub const ERROR_BOUND_Q24: ErrorBound = ErrorBound {
-    band: 4.0 / 256.0,
-    t: 1.0 / 256.0,
-    normal: 2.0 / 256.0,
-    weights: 2.0 / 256.0,
-};
+pub const ERROR_BOUND_Q24: ErrorBound = ErrorBound::in_units(1.0 / 256.0, 4.0, 1.0, 2.0, 2.0);
 
 /// A ray prepared for the watertight test: its axis permutation and shear.
 ///
