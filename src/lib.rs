@@ -52,8 +52,8 @@
 //!
 //! # Features
 //!
-//! - `libm` (default): square roots for `f32` and `f64` without `std`. Without it (or a later
-//!   square-root backend) neither float implements [`Scalar`].
+//! - `libm` (default): square roots for `f32` and `f64` without `std`. Without it neither
+//!   float implements [`Scalar`] (fixed point needs no `libm`).
 //! - `fixed`: the fixed-point scalars [`fixed_point::Q16`] (Q16.16) and [`fixed_point::Q24`]
 //!   (Q24.8), on the `fixed` crate.
 //! - `heapless`: [`scene::SceneBuffer`], a scene with its capacity in its type.

@@ -1,7 +1,7 @@
 //! The numeric types the kernels run on.
 //!
-//! Every kernel is written once, generic over [`Scalar`], and runs in `f32` and `f64` (and,
-//! later, fixed point).
+//! Every kernel is written once, generic over [`Scalar`], and runs in `f32`, `f64` and (feature
+//! `fixed`) the fixed-point types of [`fixed_point`](crate::fixed_point).
 //!
 //! # Design: a narrow type for data, a wide type for decisions
 //!
@@ -145,6 +145,7 @@ fn difference_of_products_f64(a: f64, b: f64, c: f64, d: f64) -> f64 {
     libm::fma(a, b, -cd) + error
 }
 
+#[cfg(feature = "libm")]
 macro_rules! impl_float {
     ($t:ty, $sqrt:path, $difference_of_products:path) => {
         impl Arithmetic for $t {

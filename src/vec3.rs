@@ -158,6 +158,7 @@ impl<T: Arithmetic> Vec3<T> {
 /// The same operations as `const fn` for the float types, for constructors that must run at
 /// compile time (a prepared triangle in a `static`). Trait methods cannot be `const` on stable
 /// Rust, so these few are written again on the concrete types.
+#[cfg(feature = "libm")]
 macro_rules! impl_const_float {
     ($t:ty) => {
         impl Vec3<$t> {
@@ -188,7 +189,9 @@ macro_rules! impl_const_float {
     };
 }
 
+#[cfg(feature = "libm")]
 impl_const_float!(f32);
+#[cfg(feature = "libm")]
 impl_const_float!(f64);
 
 impl<S: Scalar> Vec3<S> {

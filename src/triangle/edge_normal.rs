@@ -65,7 +65,7 @@
 //! representable length work.
 
 use super::sealed::{Candidate, Crossing, accept, cross_plane};
-use super::{Culling, Triangle};
+use super::Culling;
 use crate::bound::ErrorBound;
 use crate::hit::Hit;
 use crate::interval::Interval;
@@ -120,6 +120,7 @@ pub struct PreparedTriangle<S: Scalar> {
     culling: Culling,
 }
 
+#[cfg(feature = "libm")]
 macro_rules! impl_prepare {
     ($t:ty) => {
         impl PreparedTriangle<$t> {
@@ -148,15 +149,17 @@ macro_rules! impl_prepare {
             }
         }
 
-        impl From<Triangle<$t>> for PreparedTriangle<$t> {
-            fn from(tri: Triangle<$t>) -> Self {
+        impl From<super::Triangle<$t>> for PreparedTriangle<$t> {
+            fn from(tri: super::Triangle<$t>) -> Self {
                 Self::new(tri.v0, tri.v1, tri.v2).with_culling(tri.culling)
             }
         }
     };
 }
 
+#[cfg(feature = "libm")]
 impl_prepare!(f32);
+#[cfg(feature = "libm")]
 impl_prepare!(f64);
 
 /// Fixed-point arithmetic cannot run in a `const fn` (its operators are trait methods), so
@@ -167,8 +170,8 @@ impl_prepare!(f64);
 #[cfg(feature = "fixed")]
 macro_rules! impl_prepare_at_run_time {
     ($t:ty) => {
-        impl From<Triangle<$t>> for PreparedTriangle<$t> {
-            fn from(tri: Triangle<$t>) -> Self {
+        impl From<super::Triangle<$t>> for PreparedTriangle<$t> {
+            fn from(tri: super::Triangle<$t>) -> Self {
                 let e1 = (tri.v1 - tri.v0).widen();
                 let e2 = (tri.v2 - tri.v0).widen();
                 let n = e1.cross(e2);
@@ -233,6 +236,7 @@ impl<S: Scalar> Shape<S> for PreparedTriangle<S> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::triangle::Triangle;
 
     #[test]
     fn prepared_size_is_as_documented() {
