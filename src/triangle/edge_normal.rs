@@ -64,8 +64,8 @@
 //! `MIN_POSITIVE`, and the products of the rescaled quantities finite: edges of any
 //! representable length work.
 
-use super::sealed::{Candidate, Crossing, accept, cross_plane};
 use super::Culling;
+use super::sealed::{Candidate, Crossing, accept, cross_plane};
 use crate::bound::ErrorBound;
 use crate::hit::Hit;
 use crate::interval::Interval;
