@@ -13,7 +13,7 @@
 //! A [`PreparedTriangle`] stores `v0`, the plane normal `n = e1 × e2` (of the edges rescaled
 //! to a largest component of one) and the two scaled edge normals: 12 scalars and the culling
 //! flag, **52 bytes in `f32`, 104 in `f64`**, against 40
-//! (80) for a [`Triangle`]. The three vectors are kept in the scalar's wide type, which for
+//! (80) for a [`Triangle`](super::Triangle). The three vectors are kept in the scalar's wide type, which for
 //! floats is the type itself and for fixed point keeps the test exact: 160 bytes in Q16.16. Its constructors are `const fn`, so a firmware
 //! scene can keep prepared triangles in a `static` in flash.
 //!
