@@ -13,14 +13,13 @@
 //!
 //! # Exit order
 //!
-//! 1. `n` not finite: miss.
-//! 2. `|n·D|` below `MIN_POSITIVE` (parallel, zero direction, zero normal, `NaN`) or
-//!    overflowed: miss.
-//! 3. With `s = sign(n·D)`: `s·num < |n·D|·t_min` or `s·num > |n·D|·t_max`, `num = −(n·O + d)`:
+//! 1. `|n·D|` below `MIN_POSITIVE` (parallel, zero direction, zero normal, `NaN`) or not
+//!    finite (overflow, or `n` or `D` not finite): miss.
+//! 2. With `s = sign(n·D)`: `s·num < |n·D|·t_min` or `s·num > |n·D|·t_max`, `num = −(n·O + d)`:
 //!    the hit is outside the interval, miss. Division-free.
-//! 4. One division gives `t`; `t` rounded outside the interval, or a point `O + tD` that
+//! 3. One division gives `t`; `t` rounded outside the interval, or a point `O + tD` that
 //!    overflows: miss.
-//! 5. `closest_hit` only: the unit normal (a square root).
+//! 4. `closest_hit` only: the unit normal (a square root).
 //!
 //! `front_face` is `n·D < 0`: the ray comes from the side `n` points to.
 //!
@@ -124,9 +123,8 @@ impl<S: Scalar> Plane<S> {
     /// `(t, point, front_face)` of the hit, if any.
     #[inline]
     fn solve(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<(S, Vec3<S>, bool)> {
-        if !self.normal.is_finite() {
-            return None;
-        }
+        // A normal or direction that is not finite makes `denom` not finite (∞·0 is `NaN`),
+        // which the test on `den` rejects.
         let n = self.normal.widen();
         let denom = n.dot(ray.direction.widen());
         let num = -(n.dot(ray.origin.widen()) + self.offset.widen());

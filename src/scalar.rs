@@ -58,6 +58,13 @@ pub trait Arithmetic:
     /// `false` for `NaN` and the infinities; always `true` for types without them.
     fn is_finite(self) -> bool;
 
+    /// `true` if all three are finite. Floats test `(a − a) + (b − b) + (c − c) = 0`, which is
+    /// `NaN` as soon as one is not finite: one branch instead of three.
+    #[inline]
+    fn all_finite(a: Self, b: Self, c: Self) -> bool {
+        a.is_finite() && b.is_finite() && c.is_finite()
+    }
+
     /// `a·b − c·d` with about one rounding instead of three, so that its sign is the sign of
     /// the exact value unless it underflows: the tie-breaker of the watertight triangle test.
     fn difference_of_products(a: Self, b: Self, c: Self, d: Self) -> Self;
@@ -165,6 +172,12 @@ macro_rules! impl_float {
             }
 
             #[inline]
+            #[allow(clippy::eq_op)] // `x − x` is zero exactly when `x` is finite
+            fn all_finite(a: Self, b: Self, c: Self) -> bool {
+                (a - a) + (b - b) + (c - c) == 0.0
+            }
+
+            #[inline]
             fn difference_of_products(a: Self, b: Self, c: Self, d: Self) -> Self {
                 $difference_of_products(a, b, c, d)
             }
@@ -224,6 +237,18 @@ mod tests {
         let exact = -f64::EPSILON * f64::EPSILON;
         assert_eq!(f64::difference_of_products(a, b, 1.0, 1.0), exact);
         assert_eq!(f64::difference_of_products(3.0, 5.0, 5.0, 3.0), 0.0);
+    }
+
+    #[test]
+    fn all_finite_rejects_any_nan_or_infinity() {
+        assert!(f32::all_finite(f32::MAX, -f32::MAX, 0.0));
+        assert!(f64::all_finite(f64::MIN_POSITIVE, -0.0, 1e300));
+        for bad in [f32::NAN, f32::INFINITY, f32::NEG_INFINITY] {
+            assert!(!f32::all_finite(bad, 1.0, 1.0));
+            assert!(!f32::all_finite(1.0, bad, 1.0));
+            assert!(!f32::all_finite(1.0, 1.0, bad));
+        }
+        assert!(!f64::all_finite(f64::INFINITY, f64::NEG_INFINITY, 0.0));
     }
 
     #[test]

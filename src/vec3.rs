@@ -79,7 +79,7 @@ impl<T: Arithmetic> Vec3<T> {
     /// `true` if every component is finite.
     #[inline]
     pub fn is_finite(self) -> bool {
-        self.x.is_finite() && self.y.is_finite() && self.z.is_finite()
+        T::all_finite(self.x, self.y, self.z)
     }
 
     /// The unit vector in this direction, or `None` for a zero or non-finite vector.
