@@ -9,14 +9,18 @@
 //! the best of 7 timed runs of at least 20 ms. The watertight test is timed twice: with its
 //! per-ray setup in every query (`Watertight`), and with the setup done once per ray outside the
 //! loop (`WatertightRay`), as a scene that tests one ray against many triangles would.
+//!
+//! The batch rows test ray `j` against the `N` triangles of its group of `N` pairs (one of them
+//! the triangle it was aimed at), and triangle `k` against the `N` rays of its group, with the
+//! batch types and with the scalar Cramer test in a loop; figures are per ray–triangle test.
 
 #[path = "../tests/common/mod.rs"]
 mod common;
 
 use common::{Float, Rng, add, scale, sub, vec};
 use isect::triangle::{
-    Cramer, MollerTrumbore, PreparedTriangle, Projection, Triangle, TriangleTest, Watertight,
-    WatertightRay,
+    Cramer, MollerTrumbore, PreparedTriangle, Projection, RayBatch, Triangle, TriangleBatch,
+    TriangleTest, Watertight, WatertightRay,
 };
 use isect::{Interval, Ray, Shape};
 use std::hint::black_box;
@@ -56,7 +60,12 @@ fn workload<S: Float>(seed: u64, aim_inside: bool) -> (Vec<Triangle<S>>, Vec<Ray
 }
 
 /// Nanoseconds per call of `f` over the workload: best of 7 runs of at least 20 ms.
-fn time(mut pass: impl FnMut() -> usize) -> (f64, usize) {
+fn time(pass: impl FnMut() -> usize) -> (f64, usize) {
+    time_tests(PAIRS, pass)
+}
+
+/// Nanoseconds per test of a pass that makes `tests` tests: best of 7 runs of at least 20 ms.
+fn time_tests(tests: usize, mut pass: impl FnMut() -> usize) -> (f64, usize) {
     let mut best = f64::INFINITY;
     let mut hits = 0;
     for _ in 0..7 {
@@ -64,7 +73,7 @@ fn time(mut pass: impl FnMut() -> usize) -> (f64, usize) {
         let mut calls = 0;
         while start.elapsed() < Duration::from_millis(20) {
             hits = black_box(pass());
-            calls += PAIRS;
+            calls += tests;
         }
         best = best.min(start.elapsed().as_nanos() as f64 / calls as f64);
     }
@@ -158,7 +167,167 @@ where
     }
 }
 
+/// One ray against `N` triangles and `N` rays against one triangle, batched and scalar: ray `j`
+/// meets the `N` triangles of its group of `N` (one of them aimed at), and so on.
+fn bench_batches<S: Float, const N: usize>() {
+    let interval = Interval::FORWARD;
+    for (name, aim_inside) in [("hits", true), ("misses", false)] {
+        let (tris, rays) = workload::<S>(7, aim_inside);
+        let batches: Vec<TriangleBatch<S, N>> = tris
+            .chunks_exact(N)
+            .map(|group| {
+                let mut batch = TriangleBatch::new();
+                for &t in group {
+                    batch.push(t).unwrap();
+                }
+                batch
+            })
+            .collect();
+        let ray_batches: Vec<RayBatch<S, N>> = rays
+            .chunks_exact(N)
+            .map(|group| {
+                let mut batch = RayBatch::new();
+                for &r in group {
+                    batch.push(r).unwrap();
+                }
+                batch
+            })
+            .collect();
+        let tests = PAIRS * N;
+        let rows: [(&str, Pass); 8] = [
+            (
+                "1 ray, N triangles: closest, scalar",
+                Box::new(|| {
+                    rays.iter()
+                        .enumerate()
+                        .filter(|(j, r)| {
+                            let group = &tris[j / N * N..][..N];
+                            let mut best = None;
+                            for (k, t) in black_box(group).iter().enumerate() {
+                                if let Some(h) = t.closest_hit_with::<Cramer>(r, interval) {
+                                    if best.is_none_or(|(_, b)| h.t < b) {
+                                        best = Some((k, h.t));
+                                    }
+                                }
+                            }
+                            best.is_some()
+                        })
+                        .count()
+                }),
+            ),
+            (
+                "1 ray, N triangles: closest, batch",
+                Box::new(|| {
+                    rays.iter()
+                        .enumerate()
+                        .filter(|(j, r)| {
+                            black_box(&batches[j / N])
+                                .closest_hit(r, interval)
+                                .is_some()
+                        })
+                        .count()
+                }),
+            ),
+            (
+                "N rays, 1 triangle: closest, scalar",
+                Box::new(|| {
+                    tris.iter()
+                        .enumerate()
+                        .map(|(k, t)| {
+                            let group = &rays[k / N * N..][..N];
+                            black_box(group)
+                                .iter()
+                                .filter(|r| t.closest_hit_with::<Cramer>(r, interval).is_some())
+                                .count()
+                        })
+                        .sum()
+                }),
+            ),
+            (
+                "N rays, 1 triangle: closest, batch",
+                Box::new(|| {
+                    tris.iter()
+                        .enumerate()
+                        .map(|(k, t)| {
+                            black_box(&ray_batches[k / N])
+                                .closest_hits(t, interval)
+                                .iter()
+                                .filter(|h| h.is_some())
+                                .count()
+                        })
+                        .sum()
+                }),
+            ),
+            (
+                "1 ray, N triangles: any, scalar",
+                Box::new(|| {
+                    rays.iter()
+                        .enumerate()
+                        .filter(|(j, r)| {
+                            black_box(&tris[j / N * N..][..N])
+                                .iter()
+                                .any(|t| t.any_hit_with::<Cramer>(r, interval))
+                        })
+                        .count()
+                }),
+            ),
+            (
+                "1 ray, N triangles: any, batch",
+                Box::new(|| {
+                    rays.iter()
+                        .enumerate()
+                        .filter(|(j, r)| black_box(&batches[j / N]).any_hit(r, interval))
+                        .count()
+                }),
+            ),
+            (
+                "N rays, 1 triangle: any, scalar",
+                Box::new(|| {
+                    tris.iter()
+                        .enumerate()
+                        .map(|(k, t)| {
+                            black_box(&rays[k / N * N..][..N])
+                                .iter()
+                                .filter(|r| t.any_hit_with::<Cramer>(r, interval))
+                                .count()
+                        })
+                        .sum()
+                }),
+            ),
+            (
+                "N rays, 1 triangle: any, batch",
+                Box::new(|| {
+                    tris.iter()
+                        .enumerate()
+                        .map(|(k, t)| {
+                            black_box(&ray_batches[k / N])
+                                .any_hits(t, interval)
+                                .iter()
+                                .filter(|h| **h)
+                                .count()
+                        })
+                        .sum()
+                }),
+            ),
+        ];
+        for (method, mut pass) in rows {
+            let (ns, _) = time_tests(tests, &mut pass);
+            println!(
+                "{:<4} {:<7} N = {:<2} {:<36} {:>6.2} ns/test",
+                S::NAME,
+                name,
+                N,
+                method,
+                ns,
+            );
+        }
+    }
+}
+
 fn main() {
     bench::<f32>();
     bench::<f64>();
+    bench_batches::<f32, 8>();
+    bench_batches::<f32, 16>();
+    bench_batches::<f64, 8>();
 }

@@ -209,3 +209,118 @@ fn hostile_q16() {
 fn hostile_q24() {
     hostile::<Q24>(64);
 }
+
+/// A vector near `scale`-sized geometry, or a wild one.
+fn sometimes_wild<S: Wild>(rng: &mut Rng, scale: f64) -> Vec3<S> {
+    if rng.chance(0.1) {
+        wild_vec(rng)
+    } else {
+        vec(rng.in_cube(scale))
+    }
+}
+
+/// The batch queries against the scalar Cramer test they must equal, bit for bit: 125,000
+/// batches of eight triangles per ray and eight rays per triangle (1,000,000 pairs each), a
+/// tenth of their vectors wild, most rays aimed at or near a triangle.
+fn batches_equal_the_scalar_test<S: Wild>(seed: u64) {
+    use isect::triangle::{RayBatch, TriangleBatch};
+    let mut rng = Rng::new(seed);
+    let (mut hits, mut pairs) = (0usize, 0usize);
+    let triangle = |rng: &mut Rng| {
+        let culling = if rng.chance(0.3) {
+            Culling::Back
+        } else {
+            Culling::Off
+        };
+        Triangle::new(
+            sometimes_wild(rng, 10.0),
+            sometimes_wild(rng, 10.0),
+            sometimes_wild(rng, 10.0),
+        )
+        .with_culling(culling)
+    };
+    let aimed = |rng: &mut Rng, tri: &Triangle<S>| {
+        let (u, v) = (rng.range(-0.2, 1.2), rng.range(-0.2, 1.2));
+        let [a, b, c] = [tri.v0, tri.v1, tri.v2].map(exact);
+        let target = add(a, add(scale(sub(b, a), u), scale(sub(c, a), v)));
+        let origin = add(target, rng.in_cube(20.0));
+        if target.iter().chain(&origin).all(|x| x.is_finite()) && rng.chance(0.9) {
+            Ray::new(vec(origin), vec(sub(target, origin)))
+        } else {
+            Ray::new(wild_vec(rng), wild_vec(rng))
+        }
+    };
+    for _ in 0..ROUNDS / 8 {
+        let interval = if rng.chance(0.7) {
+            Interval::FORWARD
+        } else {
+            Interval::new(S::wild(&mut rng), S::wild(&mut rng))
+        };
+        // One ray, eight triangles.
+        let mut batch: TriangleBatch<S, 8> = TriangleBatch::new();
+        let tris: [Triangle<S>; 8] = core::array::from_fn(|_| triangle(&mut rng));
+        for tri in tris {
+            batch.push(tri).unwrap();
+        }
+        let pick = (rng.next_u64() % 8) as usize;
+        let ray = aimed(&mut rng, &tris[pick]);
+        let scalar: Vec<Option<Hit<S>>> = tris
+            .iter()
+            .map(|t| t.closest_hit_with::<Cramer>(&ray, interval))
+            .collect();
+        let mut expected: Option<(usize, Hit<S>)> = None;
+        for (k, hit) in scalar.iter().enumerate() {
+            if let Some(h) = hit {
+                if expected.is_none_or(|(_, b)| h.t < b.t) {
+                    expected = Some((k, *h));
+                }
+            }
+        }
+        assert_eq!(
+            batch.closest_hit(&ray, interval),
+            expected,
+            "{ray:?} {tris:?}"
+        );
+        assert_eq!(batch.any_hit(&ray, interval), expected.is_some());
+        // One triangle, eight rays.
+        let tri = tris[0];
+        let mut rays: RayBatch<S, 8> = RayBatch::new();
+        let list: [Ray<S>; 8] = core::array::from_fn(|_| aimed(&mut rng, &tri));
+        for r in list {
+            rays.push(r).unwrap();
+        }
+        let closest = rays.closest_hits(&tri, interval);
+        let any = rays.any_hits(&tri, interval);
+        for k in 0..8 {
+            let scalar = tri.closest_hit_with::<Cramer>(&list[k], interval);
+            assert_eq!(closest[k], scalar, "{:?} {tri:?}", list[k]);
+            assert_eq!(any[k], scalar.is_some());
+            hits += usize::from(any[k]);
+        }
+        hits += scalar.iter().filter(|h| h.is_some()).count();
+        pairs += 16;
+    }
+    println!(
+        "batches {}: {pairs} pairs, {hits} hits, all equal to the scalar test",
+        S::NAME
+    );
+    assert!(
+        hits > pairs / 20,
+        "the cases should hit often: {hits} of {pairs}"
+    );
+}
+
+#[test]
+fn batches_f32() {
+    batches_equal_the_scalar_test::<f32>(71);
+}
+
+#[test]
+fn batches_f64() {
+    batches_equal_the_scalar_test::<f64>(72);
+}
+
+#[test]
+fn batches_q16() {
+    batches_equal_the_scalar_test::<Q16>(73);
+}

@@ -49,12 +49,14 @@
 //! [`Triangle`] implements [`Shape`] with [`DefaultTest`]; `closest_hit_with` and
 //! `any_hit_with` pick a test by type. [`PreparedTriangle`] is its own [`Shape`].
 
+pub mod batch;
 pub mod cramer;
 pub mod edge_normal;
 pub mod moller_trumbore;
 pub mod projection;
 pub mod watertight;
 
+pub use batch::{RayBatch, TriangleBatch};
 pub use cramer::Cramer;
 pub use edge_normal::PreparedTriangle;
 pub use moller_trumbore::MollerTrumbore;

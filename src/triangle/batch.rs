@@ -1,0 +1,476 @@
+//! Batch queries: one ray against up to `N` triangles ([`TriangleBatch`]) and up to `N` rays
+//! against one triangle ([`RayBatch`]), in structure-of-arrays form.
+//!
+//! # Method
+//!
+//! The [`Cramer`] test, split in two passes. The first runs the test's whole rejection part
+//! (orientation, culling, the determinant's precision, the interval, both edge tests) on every
+//! lane without a branch, each value in its own array, so that the compiler turns the loop into
+//! SIMD instructions for `f32` and `f64` (SSE2 on x86-64 gives four `f32` lanes, with no
+//! `unsafe` and no target feature). The operations are those of the scalar test in the same
+//! order, so a lane passes exactly when the scalar test would reach its acceptance step. The
+//! second pass runs the scalar [`Cramer`] test on the lanes that passed: the answers are the
+//! scalar test's answers, bit for bit, and a miss never divides.
+//!
+//! The structure-of-arrays layout follows Wald et al., "Interactive Rendering with Coherent Ray
+//! Tracing" (*Computer Graphics Forum*, 2001), which tests four rays at once against one
+//! triangle; here the lanes are either triangles or rays.
+//!
+//! # Exit order
+//!
+//! Pass one never exits; pass two is [`Cramer`]'s order on each passing lane. [`TriangleBatch`]
+//! reports the hit with the smallest `t` over all lanes, ties going to the lower index, exactly
+//! the minimum of the scalar `closest_hit_with::<Cramer>` results.
+//!
+//! # Error bound
+//!
+//! [`Cramer`]'s: the answers are identical (checked by `tests/robustness.rs` on 2,000,000
+//! triangle–ray pairs per type in f32, f64 and Q16.16, a tenth of the vectors hostile). Speed: `cargo bench --bench
+//! triangles`, reported in the README.
+//!
+//! Fixed-point types work too, with the same exact answers, but their wide arithmetic does not
+//! vectorise and pass one does the work the scalar test skips: for them the scalar test is the
+//! faster choice.
+
+use super::{Cramer, Culling, Triangle};
+use crate::hit::Hit;
+use crate::interval::Interval;
+use crate::ray::Ray;
+use crate::scalar::{Arithmetic, Scalar};
+use crate::vec3::Vec3;
+
+/// Three coordinate arrays: lane `k` is the vector `(x[k], y[k], z[k])`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Lanes<T, const N: usize> {
+    x: [T; N],
+    y: [T; N],
+    z: [T; N],
+}
+
+impl<T: Copy, const N: usize> Lanes<T, N> {
+    const fn splat(value: T) -> Self {
+        Self {
+            x: [value; N],
+            y: [value; N],
+            z: [value; N],
+        }
+    }
+
+    #[inline(always)]
+    fn get(&self, k: usize) -> Vec3<T> {
+        Vec3::new(self.x[k], self.y[k], self.z[k])
+    }
+
+    #[inline]
+    fn set(&mut self, k: usize, v: Vec3<T>) {
+        (self.x[k], self.y[k], self.z[k]) = (v.x, v.y, v.z);
+    }
+}
+
+/// Cramer's rejection tests without a branch: `true` exactly when the scalar [`Cramer`] test
+/// reaches its acceptance step. `n = e1 × e2`, `s = O − v0`, `d = D`, all widened.
+#[inline(always)]
+#[allow(clippy::too_many_arguments)] // the lanes' values, unpacked so they vectorise
+fn passes<W: Arithmetic>(
+    n: Vec3<W>,
+    e1: Vec3<W>,
+    e2: Vec3<W>,
+    s: Vec3<W>,
+    d: Vec3<W>,
+    back_culled: bool,
+    min: W,
+    max: W,
+) -> bool {
+    let raw = -n.dot(d);
+    let front_face = raw > W::ZERO;
+    let sign = if front_face { W::ONE } else { -W::ONE };
+    let det = raw * sign;
+    let t = n.dot(s) * sign;
+    let alpha = s.dot(d.cross(e2)) * sign;
+    let beta = d.dot(s.cross(e1)) * sign;
+    (front_face | !back_culled)
+        & (det >= W::MIN_POSITIVE)
+        & det.is_finite()
+        & (t >= det * min)
+        & (t <= det * max)
+        & (alpha >= W::ZERO)
+        & (alpha <= det)
+        & (beta >= W::ZERO)
+        & (alpha + beta <= det)
+}
+
+/// Up to `N` triangles in structure-of-arrays form, for one ray against all of them.
+///
+/// Each lane stores its triangle's vertices, edges and normal (15 values, 60 bytes in `f32`)
+/// and its culling mode. `N = 8` or `16` suits `f32` on x86-64.
+///
+/// ```
+/// use isect::triangle::{Triangle, TriangleBatch};
+/// use isect::{Interval, Ray, Vec3};
+///
+/// let mut batch: TriangleBatch<f32, 8> = TriangleBatch::new();
+/// for z in [-3.0, -1.0, -2.0] {
+///     let tri = Triangle::new(
+///         Vec3::new(-1.0, -1.0, z),
+///         Vec3::new(1.0, -1.0, z),
+///         Vec3::new(0.0, 1.0, z),
+///     );
+///     assert!(batch.push(tri).is_ok());
+/// }
+/// let ray = Ray::new(Vec3::ZERO, Vec3::new(0.0, 0.0, -1.0));
+/// let (index, hit) = batch.closest_hit(&ray, Interval::FORWARD).unwrap();
+/// assert_eq!((index, hit.t), (1, 1.0));
+/// assert!(batch.any_hit(&ray, Interval::new(0.0, 1.5)));
+/// assert!(!batch.any_hit(&ray, Interval::new(0.0, 0.5)));
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TriangleBatch<S: Scalar, const N: usize> {
+    v0: Lanes<S, N>,
+    v1: Lanes<S, N>,
+    v2: Lanes<S, N>,
+    e1: Lanes<S::Wide, N>,
+    e2: Lanes<S::Wide, N>,
+    normal: Lanes<S::Wide, N>,
+    back_culled: [bool; N],
+    len: usize,
+}
+
+impl<S: Scalar, const N: usize> Default for TriangleBatch<S, N> {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl<S: Scalar, const N: usize> TriangleBatch<S, N> {
+    /// An empty batch. Empty lanes are zero-area triangles, which pass one rejects.
+    pub const fn new() -> Self {
+        Self {
+            v0: Lanes::splat(S::ZERO),
+            v1: Lanes::splat(S::ZERO),
+            v2: Lanes::splat(S::ZERO),
+            e1: Lanes::splat(S::Wide::ZERO),
+            e2: Lanes::splat(S::Wide::ZERO),
+            normal: Lanes::splat(S::Wide::ZERO),
+            back_culled: [false; N],
+            len: 0,
+        }
+    }
+
+    /// Appends `triangle`, or hands it back if the batch is full.
+    pub fn push(&mut self, triangle: Triangle<S>) -> Result<(), Triangle<S>> {
+        let k = self.len;
+        if k == N {
+            return Err(triangle);
+        }
+        let e1 = (triangle.v1 - triangle.v0).widen();
+        let e2 = (triangle.v2 - triangle.v0).widen();
+        self.v0.set(k, triangle.v0);
+        self.v1.set(k, triangle.v1);
+        self.v2.set(k, triangle.v2);
+        self.e1.set(k, e1);
+        self.e2.set(k, e2);
+        self.normal.set(k, e1.cross(e2));
+        self.back_culled[k] = triangle.culling == Culling::Back;
+        self.len = k + 1;
+        Ok(())
+    }
+
+    /// The number of triangles.
+    pub const fn len(&self) -> usize {
+        self.len
+    }
+
+    /// `true` if there are no triangles.
+    pub const fn is_empty(&self) -> bool {
+        self.len == 0
+    }
+
+    /// Triangle `index`, as pushed.
+    pub fn get(&self, index: usize) -> Option<Triangle<S>> {
+        (index < self.len).then(|| {
+            let culling = if self.back_culled[index] {
+                Culling::Back
+            } else {
+                Culling::Off
+            };
+            Triangle::new(self.v0.get(index), self.v1.get(index), self.v2.get(index))
+                .with_culling(culling)
+        })
+    }
+
+    /// Pass one: bit `k` set if lane `k` may hit.
+    #[inline]
+    fn candidates(&self, ray: &Ray<S>, interval: Interval<S>) -> [bool; N] {
+        let d = ray.direction.widen();
+        let (min, max) = (interval.min.widen(), interval.max.widen());
+        let mut pass = [false; N];
+        for (k, lane) in pass.iter_mut().enumerate() {
+            let s = (ray.origin - self.v0.get(k)).widen();
+            *lane = passes(
+                self.normal.get(k),
+                self.e1.get(k),
+                self.e2.get(k),
+                s,
+                d,
+                self.back_culled[k],
+                min,
+                max,
+            );
+        }
+        pass
+    }
+
+    /// The closest hit in `interval` and the index of its triangle; ties go to the lower
+    /// index. The same answer as the smallest `t` of each triangle's
+    /// `closest_hit_with::<Cramer>`.
+    pub fn closest_hit(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<(usize, Hit<S>)> {
+        let pass = self.candidates(ray, interval);
+        let mut best: Option<(usize, Hit<S>)> = None;
+        for (k, _) in pass.iter().enumerate().filter(|(_, p)| **p) {
+            let hit = self
+                .get(k)
+                .and_then(|tri| tri.closest_hit_with::<Cramer>(ray, interval));
+            if let Some(hit) = hit {
+                if best.as_ref().is_none_or(|(_, b)| hit.t < b.t) {
+                    best = Some((k, hit));
+                }
+            }
+        }
+        best
+    }
+
+    /// Whether any triangle is hit in `interval`: the same answer as any triangle's
+    /// `any_hit_with::<Cramer>`.
+    pub fn any_hit(&self, ray: &Ray<S>, interval: Interval<S>) -> bool {
+        let pass = self.candidates(ray, interval);
+        pass.iter().enumerate().any(|(k, p)| {
+            *p && self
+                .get(k)
+                .is_some_and(|tri| tri.any_hit_with::<Cramer>(ray, interval))
+        })
+    }
+}
+
+/// Up to `N` rays in structure-of-arrays form, for all of them against one triangle.
+///
+/// ```
+/// use isect::triangle::{RayBatch, Triangle};
+/// use isect::{Interval, Ray, Vec3};
+///
+/// let tri = Triangle::new(
+///     Vec3::new(-1.0f32, -1.0, -2.0),
+///     Vec3::new(1.0, -1.0, -2.0),
+///     Vec3::new(0.0, 1.0, -2.0),
+/// );
+/// let mut rays: RayBatch<f32, 4> = RayBatch::new();
+/// for x in [0.0, 5.0] {
+///     rays.push(Ray::new(Vec3::new(x, 0.0, 0.0), Vec3::new(0.0, 0.0, -1.0))).unwrap();
+/// }
+/// assert_eq!(rays.any_hits(&tri, Interval::FORWARD), [true, false, false, false]);
+/// let hits = rays.closest_hits(&tri, Interval::FORWARD);
+/// assert_eq!(hits[0].unwrap().t, 2.0);
+/// assert!(hits[1].is_none());
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RayBatch<S: Scalar, const N: usize> {
+    origin: Lanes<S, N>,
+    direction: Lanes<S, N>,
+    len: usize,
+}
+
+impl<S: Scalar, const N: usize> Default for RayBatch<S, N> {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl<S: Scalar, const N: usize> RayBatch<S, N> {
+    /// An empty batch. Empty lanes hold zero directions, which pass one rejects.
+    pub const fn new() -> Self {
+        Self {
+            origin: Lanes::splat(S::ZERO),
+            direction: Lanes::splat(S::ZERO),
+            len: 0,
+        }
+    }
+
+    /// Appends `ray`, or hands it back if the batch is full.
+    pub fn push(&mut self, ray: Ray<S>) -> Result<(), Ray<S>> {
+        let k = self.len;
+        if k == N {
+            return Err(ray);
+        }
+        self.origin.set(k, ray.origin);
+        self.direction.set(k, ray.direction);
+        self.len = k + 1;
+        Ok(())
+    }
+
+    /// The number of rays.
+    pub const fn len(&self) -> usize {
+        self.len
+    }
+
+    /// `true` if there are no rays.
+    pub const fn is_empty(&self) -> bool {
+        self.len == 0
+    }
+
+    /// Ray `index`, as pushed.
+    pub fn get(&self, index: usize) -> Option<Ray<S>> {
+        (index < self.len).then(|| Ray::new(self.origin.get(index), self.direction.get(index)))
+    }
+
+    /// Pass one against `triangle`.
+    #[inline]
+    fn candidates(&self, triangle: &Triangle<S>, interval: Interval<S>) -> [bool; N] {
+        let e1 = (triangle.v1 - triangle.v0).widen();
+        let e2 = (triangle.v2 - triangle.v0).widen();
+        let n = e1.cross(e2);
+        let back_culled = triangle.culling == Culling::Back;
+        let (min, max) = (interval.min.widen(), interval.max.widen());
+        let mut pass = [false; N];
+        for (k, lane) in pass.iter_mut().enumerate() {
+            let s = (self.origin.get(k) - triangle.v0).widen();
+            let d = self.direction.get(k).widen();
+            *lane = passes(n, e1, e2, s, d, back_culled, min, max);
+        }
+        pass
+    }
+
+    /// Each ray's closest hit on `triangle` in `interval` (`None` past [`len`](Self::len)):
+    /// the same answers as `triangle.closest_hit_with::<Cramer>` ray by ray.
+    pub fn closest_hits(
+        &self,
+        triangle: &Triangle<S>,
+        interval: Interval<S>,
+    ) -> [Option<Hit<S>>; N] {
+        let pass = self.candidates(triangle, interval);
+        core::array::from_fn(|k| {
+            if pass[k] {
+                self.get(k)
+                    .and_then(|ray| triangle.closest_hit_with::<Cramer>(&ray, interval))
+            } else {
+                None
+            }
+        })
+    }
+
+    /// Whether each ray hits `triangle` in `interval` (`false` past [`len`](Self::len)): the
+    /// same answers as `triangle.any_hit_with::<Cramer>` ray by ray.
+    pub fn any_hits(&self, triangle: &Triangle<S>, interval: Interval<S>) -> [bool; N] {
+        let pass = self.candidates(triangle, interval);
+        core::array::from_fn(|k| {
+            pass[k]
+                && self
+                    .get(k)
+                    .is_some_and(|ray| triangle.any_hit_with::<Cramer>(&ray, interval))
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn unit() -> Triangle<f64> {
+        Triangle::new(
+            Vec3::new(0.0, 0.0, 0.0),
+            Vec3::new(1.0, 0.0, 0.0),
+            Vec3::new(0.0, 1.0, 0.0),
+        )
+    }
+
+    fn down(x: f64, y: f64) -> Ray<f64> {
+        Ray::new(Vec3::new(x, y, 1.0), Vec3::new(0.0, 0.0, -1.0))
+    }
+
+    #[test]
+    fn a_full_batch_hands_the_triangle_back() {
+        let mut batch: TriangleBatch<f64, 2> = TriangleBatch::new();
+        assert!(batch.is_empty());
+        assert!(batch.push(unit()).is_ok());
+        assert!(batch.push(unit().with_culling(Culling::Back)).is_ok());
+        let third = unit();
+        assert_eq!(batch.push(third), Err(third));
+        assert_eq!(batch.len(), 2);
+        assert_eq!(batch.get(1), Some(unit().with_culling(Culling::Back)));
+        assert_eq!(batch.get(2), None);
+        let mut rays: RayBatch<f64, 1> = RayBatch::new();
+        assert!(rays.push(down(0.0, 0.0)).is_ok());
+        assert_eq!(rays.push(down(1.0, 1.0)), Err(down(1.0, 1.0)));
+        assert_eq!(rays.get(0), Some(down(0.0, 0.0)));
+    }
+
+    #[test]
+    fn empty_lanes_never_hit() {
+        let batch: TriangleBatch<f32, 4> = TriangleBatch::new();
+        let ray = Ray::new(Vec3::ZERO, Vec3::new(0.0, 0.0, 1.0));
+        assert_eq!(batch.closest_hit(&ray, Interval::FORWARD), None);
+        assert!(!batch.any_hit(&ray, Interval::FORWARD));
+        let rays: RayBatch<f32, 4> = RayBatch::new();
+        let tri = Triangle::new(
+            Vec3::new(-1.0, -1.0, 0.0),
+            Vec3::new(1.0, -1.0, 0.0),
+            Vec3::new(0.0, 1.0, 0.0),
+        );
+        assert_eq!(rays.any_hits(&tri, Interval::FORWARD), [false; 4]);
+    }
+
+    #[test]
+    fn edges_culling_and_interval_ends_follow_the_scalar_test() {
+        let mut batch: TriangleBatch<f64, 4> = TriangleBatch::new();
+        batch.push(unit().with_culling(Culling::Back)).unwrap();
+        // An edge and a vertex count, as in the scalar test.
+        for (x, y) in [(0.5, 0.0), (0.0, 0.0), (0.5, 0.5)] {
+            assert_eq!(
+                batch.closest_hit(&down(x, y), Interval::FORWARD).unwrap().0,
+                0
+            );
+        }
+        // From below the culled triangle misses.
+        let up = Ray::new(Vec3::new(0.2, 0.2, -1.0), Vec3::new(0.0, 0.0, 1.0));
+        assert!(!batch.any_hit(&up, Interval::FORWARD));
+        // The interval is closed.
+        assert!(batch.any_hit(&down(0.2, 0.2), Interval::new(1.0, 1.0)));
+        assert!(!batch.any_hit(&down(0.2, 0.2), Interval::new(0.0, 0.999)));
+    }
+
+    #[test]
+    fn ties_go_to_the_lower_index() {
+        let mut batch: TriangleBatch<f64, 4> = TriangleBatch::new();
+        for _ in 0..3 {
+            batch.push(unit()).unwrap();
+        }
+        assert_eq!(
+            batch
+                .closest_hit(&down(0.1, 0.1), Interval::FORWARD)
+                .unwrap()
+                .0,
+            0
+        );
+    }
+
+    #[test]
+    fn bad_input_misses() {
+        let mut batch: TriangleBatch<f32, 2> = TriangleBatch::new();
+        let nan = Vec3::new(f32::NAN, 0.0, 0.0);
+        batch
+            .push(Triangle::new(
+                nan,
+                Vec3::new(1.0, 0.0, 0.0),
+                Vec3::new(0.0, 1.0, 0.0),
+            ))
+            .unwrap();
+        let ray = Ray::new(Vec3::new(0.2, 0.2, 1.0), Vec3::new(0.0, 0.0, -1.0));
+        assert!(!batch.any_hit(&ray, Interval::FORWARD));
+        let flat = Vec3::new(1.0, 1.0, 0.0);
+        batch
+            .push(Triangle::new(Vec3::ZERO, flat, flat * 2.0))
+            .unwrap();
+        assert!(!batch.any_hit(&ray, Interval::FORWARD));
+        for bad in [Vec3::ZERO, Vec3::new(f32::INFINITY, 0.0, -1.0)] {
+            assert!(!batch.any_hit(&Ray::new(ray.origin, bad), Interval::FORWARD));
+        }
+    }
+}
