@@ -1,0 +1,146 @@
+//! Executed instructions per test, for `.ci/count-instructions`: every kernel in f32 and
+//! Q16.16, on one hit and one miss each, between two marker calls.
+//!
+//! QEMU runs it one instruction per translation block (`-singlestep -d exec,nochain`) and logs
+//! every block it executes with its symbol; the script counts the log lines between entering
+//! `count_begin` and entering `count_end` and subtracts the same count for an empty test. The
+//! counts include the soft-float or fixed-point helpers a kernel calls, and are the same on
+//! every run. The names of the tests come out over semihosting, in the same order.
+
+#![no_std]
+#![no_main]
+
+use core::hint::black_box;
+use cortex_m_rt::entry;
+use cortex_m_semihosting::{debug, hprintln};
+use isect::fixed_point::Q16;
+use isect::triangle::{
+    Cramer, MollerTrumbore, PreparedTriangle, Projection, Triangle, TriangleBatch, Watertight,
+    WatertightRay,
+};
+use isect::{Interval, Plane, Ray, Scalar, Shape, Sphere, Vec3};
+
+#[unsafe(no_mangle)]
+#[inline(never)]
+extern "C" fn count_begin() {
+    // An instruction the compiler cannot remove; the two markers differ so they are not merged.
+    cortex_m::asm::nop();
+}
+
+#[unsafe(no_mangle)]
+#[inline(never)]
+extern "C" fn count_end() {
+    cortex_m::asm::nop();
+    cortex_m::asm::nop();
+}
+
+#[inline(never)]
+fn measure<T>(kind: &str, name: &str, case: &str, test: impl FnOnce() -> T) {
+    hprintln!("{} {} {}", kind, name, case);
+    count_begin();
+    black_box(test());
+    count_end();
+}
+
+/// The test values, from `f32`.
+trait Make: Scalar {
+    const KIND: &'static str;
+    fn of(x: f32) -> Self;
+    fn v(x: f32, y: f32, z: f32) -> Vec3<Self> {
+        Vec3::new(Self::of(x), Self::of(y), Self::of(z))
+    }
+}
+
+impl Make for f32 {
+    const KIND: &'static str = "f32";
+    fn of(x: f32) -> Self {
+        x
+    }
+}
+
+impl Make for Q16 {
+    const KIND: &'static str = "q16";
+    fn of(x: f32) -> Self {
+        Q16::from_f32(x).unwrap_or(Q16::INVALID)
+    }
+}
+
+fn suite<S: Make>()
+where
+    PreparedTriangle<S>: From<Triangle<S>>,
+{
+    let k = S::KIND;
+    let i = black_box(Interval::FORWARD);
+    let origin = S::v(0.0, 0.0, 0.0);
+    let ray = |x, y, z| black_box(Ray::new(origin, S::v(x, y, z)));
+    measure(k, "empty", "-", || ());
+
+    let sphere = black_box(Sphere::new(S::v(0.0, 0.0, -5.0), S::of(1.0)));
+    for (case, r) in [("hit", ray(0.1, 0.05, -1.0)), ("miss", ray(0.5, 0.5, -1.0))] {
+        measure(k, "sphere", case, || sphere.closest_hit(&r, i));
+        measure(k, "sphere-any", case, || sphere.any_hit(&r, i));
+    }
+
+    let plane = black_box(Plane::new(S::v(0.0, 1.0, 0.0), S::of(1.0)));
+    for (case, r) in [("hit", ray(0.1, -0.5, -1.0)), ("miss", ray(0.1, 0.5, -1.0))] {
+        measure(k, "plane", case, || plane.closest_hit(&r, i));
+        measure(k, "plane-any", case, || plane.any_hit(&r, i));
+    }
+
+    let tri = black_box(Triangle::new(
+        S::v(-1.0, -1.0, -3.0),
+        S::v(1.0, -1.0, -3.0),
+        S::v(0.0, 1.0, -3.0),
+    ));
+    let prepared = black_box(PreparedTriangle::from(tri));
+    let mut batch: TriangleBatch<S, 8> = TriangleBatch::new();
+    for _ in 0..8 {
+        let _ = batch.push(tri);
+    }
+    let batch = black_box(batch);
+    for (case, r) in [
+        ("hit", ray(0.05, 0.02, -1.0)),
+        ("miss", ray(0.5, 0.5, -1.0)),
+    ] {
+        measure(k, "cramer", case, || tri.closest_hit_with::<Cramer>(&r, i));
+        measure(k, "cramer-any", case, || tri.any_hit_with::<Cramer>(&r, i));
+        measure(k, "moller-trumbore", case, || {
+            tri.closest_hit_with::<MollerTrumbore>(&r, i)
+        });
+        measure(k, "moller-trumbore-any", case, || {
+            tri.any_hit_with::<MollerTrumbore>(&r, i)
+        });
+        measure(k, "projection", case, || {
+            tri.closest_hit_with::<Projection>(&r, i)
+        });
+        measure(k, "watertight", case, || {
+            tri.closest_hit_with::<Watertight>(&r, i)
+        });
+        let sheared = black_box(WatertightRay::new(&r));
+        measure(k, "watertight-ray", case, || {
+            sheared.map(|w| w.closest_hit(&tri, i))
+        });
+        measure(k, "edge-normal", case, || prepared.closest_hit(&r, i));
+        measure(k, "batch-of-8-any", case, || batch.any_hit(&r, i));
+    }
+}
+
+#[entry]
+fn main() -> ! {
+    suite::<f32>();
+    suite::<Q16>();
+    hprintln!("done");
+    debug::exit(debug::EXIT_SUCCESS);
+    loop {
+        cortex_m::asm::wfi();
+    }
+}
+
+#[panic_handler]
+fn panic(_: &core::panic::PanicInfo) -> ! {
+    hprintln!("panic");
+    debug::exit(debug::EXIT_FAILURE);
+    loop {
+        cortex_m::asm::wfi();
+    }
+}
