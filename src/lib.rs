@@ -1,7 +1,7 @@
 //! Where does this ray first hit this sphere, plane or triangle?
 //!
 //! `isect` answers that in `f32`, `f64` or fixed point on anything from a Cortex-M0 to a
-//! desktop CPU: `#![no_std]`, no allocation, no panics, no `unsafe`. Every kernel is written
+//! desktop CPU: `#![no_std]`, no allocation, no panics. Every kernel is written
 //! once, generic over [`Scalar`], and checked by the crate's tests against an independent high-precision
 //! [`reference`](mod@reference) on hundreds of thousands of ordinary and adversarial cases.
 //!
@@ -54,6 +54,11 @@
 //!
 //! - `libm` (default): square roots for `f32` and `f64` without `std`. Without it neither
 //!   float implements [`Scalar`] (fixed point needs no `libm`).
+//! - `micromath`: the `f32` square root from micromath's estimate refined by Newton steps,
+//!   within one ulp; faster than `libm`'s on soft-float targets. See [`sqrt`].
+//! - `hardware-sqrt`: the FPU's `VSQRT.F32` on 32-bit Arm hard-float targets (Cortex-M4F and
+//!   up), where `libm`'s square root is software; `libm` elsewhere. It is the crate's only
+//!   `unsafe` code: one inline-assembly instruction, tested under QEMU. See [`sqrt`].
 //! - `fixed`: the fixed-point scalars [`fixed_point::Q16`] (Q16.16) and [`fixed_point::Q24`]
 //!   (Q24.8), on the `fixed` crate.
 //! - `heapless`: [`scene::SceneBuffer`], a scene with its capacity in its type.
@@ -61,7 +66,8 @@
 //! - `arbitrary`: `Arbitrary` for the value types and shapes (uses `std`); with `reference`,
 //!   [`reference::fuzz`], the bodies of the crate's fuzz targets.
 #![no_std]
-#![forbid(unsafe_code)]
+// The one exception is the `hardware-sqrt` instruction in `sqrt`.
+#![deny(unsafe_code)]
 #![deny(missing_docs)]
 // Every rejection is written `!(accept)`, so that a NaN anywhere rejects.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
@@ -88,6 +94,8 @@ pub mod reference;
 pub mod scalar;
 pub mod scene;
 pub mod sphere;
+#[cfg(feature = "libm")]
+pub mod sqrt;
 pub mod triangle;
 
 pub use bound::ErrorBound;

@@ -201,7 +201,7 @@ macro_rules! impl_float {
 }
 
 #[cfg(feature = "libm")]
-impl_float!(f32, libm::sqrtf, difference_of_products_f32);
+impl_float!(f32, crate::sqrt::sqrt_f32, difference_of_products_f32);
 #[cfg(feature = "libm")]
 impl_float!(f64, libm::sqrt, difference_of_products_f64);
 

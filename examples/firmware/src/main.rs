@@ -93,9 +93,27 @@ fn sizes() {
     );
 }
 
+/// The crate's `f32` square root under the active backend against `libm`'s correctly rounded
+/// one, on every 4,099th `f32` from zero to infinity (about 520,000 values): the
+/// `hardware-sqrt` instruction must give the same bits, micromath's refinement at most one
+/// ulp off. Returns whether it held.
+fn sqrt_backend() -> bool {
+    use isect::Arithmetic;
+    let allowed = isect::sqrt::MAX_ERROR_ULPS;
+    let mut worst = 0;
+    for bits in (0..=0x7f80_0000u32).step_by(4099) {
+        let x = f32::from_bits(bits);
+        let got = <f32 as Arithmetic>::sqrt(x).to_bits();
+        worst = worst.max(got.abs_diff(libm::sqrtf(x).to_bits()));
+    }
+    hprintln!("f32 square root: worst {} ulp (allowed {})", worst, allowed);
+    worst <= allowed
+}
+
 #[entry]
 fn main() -> ! {
     sizes();
+    let sqrt_ok = sqrt_backend();
     let mut frame = [0u8; WIDTH * HEIGHT];
     let f32_sum = render(
         &scene_f32::SCENE,
@@ -112,7 +130,7 @@ fn main() -> ! {
     );
     let q16_ok = report("Q16.16", &frame, q16_sum, EXPECTED_Q16);
     hprint!("");
-    debug::exit(if f32_ok && q16_ok {
+    debug::exit(if f32_ok && q16_ok && sqrt_ok {
         debug::EXIT_SUCCESS
     } else {
         debug::EXIT_FAILURE

@@ -75,6 +75,11 @@ where
     let ray = |x, y, z| black_box(Ray::new(origin, S::v(x, y, z)));
     measure(k, "empty", "-", || ());
 
+    if S::KIND == "f32" {
+        let x = black_box(S::of(1234.5678));
+        measure(k, "sqrt", "-", || x.sqrt());
+    }
+
     let sphere = black_box(Sphere::new(S::v(0.0, 0.0, -5.0), S::of(1.0)));
     for (case, r) in [("hit", ray(0.1, 0.05, -1.0)), ("miss", ray(0.5, 0.5, -1.0))] {
         measure(k, "sphere", case, || sphere.closest_hit(&r, i));
