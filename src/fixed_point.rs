@@ -267,8 +267,22 @@ macro_rules! fixed_scalar {
 
         impl Mul for $wide {
             type Output = Self;
+            /// Exact whenever the exact product is representable. The kernels' operands are
+            /// products of narrow values, whose low half of the fractional bits is zero; for
+            /// those that also fit 64 bits after dropping it, the product is one 64×64→128-bit
+            /// multiplication, with no rounding and no overflow possible, instead of the
+            /// general 128×128→256-bit one.
             #[inline]
             fn mul(self, rhs: Self) -> Self {
+                const HALF: u32 = <$w>::FRAC_NBITS / 2;
+                let (a, b) = (self.0.to_bits(), rhs.0.to_bits());
+                let low = (1i128 << HALF) - 1;
+                if self.is_valid() && rhs.is_valid() && (a | b) & low == 0 {
+                    let (a, b) = (a >> HALF, b >> HALF);
+                    if let (Ok(a), Ok(b)) = (i64::try_from(a), i64::try_from(b)) {
+                        return Self(<$w>::from_bits(i128::from(a) * i128::from(b)));
+                    }
+                }
                 self.both(rhs, <$w>::checked_mul)
             }
         }
@@ -400,6 +414,51 @@ mod tests {
 
     fn q(x: f64) -> Q16 {
         Q16::from_f64(x).unwrap()
+    }
+
+    /// The fast path of the wide product against the general one, on operands that take it
+    /// (products of narrow values, the limits of 64 bits) and on operands that do not.
+    #[test]
+    fn the_wide_product_equals_the_general_one() {
+        let general = |a: Q16Wide, b: Q16Wide| Q16Wide::lift(a.0.checked_mul(b.0));
+        let mut seed = 0x9e37_79b9_7f4a_7c15u64;
+        let mut next = || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            seed
+        };
+        let edges = [
+            0,
+            1,
+            -1,
+            i64::MAX,
+            i64::MIN,
+            i64::MAX - 1,
+            1 << 40,
+            -(1 << 50),
+        ];
+        for k in 0..200_000 {
+            let pick = |r: u64, n: u64| -> i128 {
+                match (r >> 60) % 4 {
+                    // A widened narrow value, or a product of two.
+                    0 => i128::from(n as i32) << 48,
+                    1 => i128::from(n as i32) * i128::from((n >> 32) as i32) << 32,
+                    2 => i128::from(edges[(n % 8) as usize]) << 32,
+                    _ => (i128::from(n) << 64 | i128::from(r)) >> (r % 64),
+                }
+            };
+            let a = Q16Wide(I64F64::from_bits(pick(next(), next())));
+            let b = Q16Wide(I64F64::from_bits(pick(next(), next())));
+            let (fast, slow) = (a * b, general(a, b));
+            assert!(
+                fast.0 == slow.0 && fast.is_valid() == slow.is_valid(),
+                "{k}: {a:?} * {b:?}"
+            );
+        }
+        assert!(!(Q16Wide::INVALID * Q16Wide::ONE).is_valid());
+        let q24 = |x: f64| Q24::from_f64(x).unwrap().widen();
+        assert_eq!(q24(1000.5) * q24(-3.25), q24(-3251.625));
     }
 
     #[test]
