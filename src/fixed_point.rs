@@ -443,9 +443,9 @@ mod tests {
                 match (r >> 60) % 4 {
                     // A widened narrow value, or a product of two.
                     0 => i128::from(n as i32) << 48,
-                    1 => i128::from(n as i32) * i128::from((n >> 32) as i32) << 32,
+                    1 => (i128::from(n as i32) * i128::from((n >> 32) as i32)) << 32,
                     2 => i128::from(edges[(n % 8) as usize]) << 32,
-                    _ => (i128::from(n) << 64 | i128::from(r)) >> (r % 64),
+                    _ => ((i128::from(n) << 64) | i128::from(r)) >> (r % 64),
                 }
             };
             let a = Q16Wide(I64F64::from_bits(pick(next(), next())));
