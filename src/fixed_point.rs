@@ -341,7 +341,8 @@ macro_rules! fixed_scalar {
 
             #[inline]
             fn quotients(numerators: [Self; 3], denominator: Self) -> [Self; 3] {
-                numerators.map(|n| n / denominator)
+                let [a, b, c] = numerators;
+                [a / denominator, b / denominator, c / denominator]
             }
         }
 

@@ -75,7 +75,9 @@ pub trait Arithmetic:
     #[inline]
     fn quotients(numerators: [Self; 3], denominator: Self) -> [Self; 3] {
         let inverse = Self::ONE / denominator;
-        numerators.map(|n| n * inverse)
+        // Spelled out: `map` stays a loop through the stack at `opt-level = "s"`.
+        let [a, b, c] = numerators;
+        [a * inverse, b * inverse, c * inverse]
     }
 
     /// Absolute value. `NaN` stays `NaN`.
