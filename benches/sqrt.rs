@@ -21,7 +21,10 @@ fn main() {
         let start = Instant::now();
         let mut roots = 0usize;
         while start.elapsed() < Duration::from_millis(20) {
-            let sum: f32 = black_box(&values).iter().map(|&x| <f32 as Arithmetic>::sqrt(x)).sum();
+            let sum: f32 = black_box(&values)
+                .iter()
+                .map(|&x| <f32 as Arithmetic>::sqrt(x))
+                .sum();
             black_box(sum);
             roots += values.len();
         }

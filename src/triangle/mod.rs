@@ -11,24 +11,29 @@
 //! # Choosing a test
 //!
 //! Measured on this crate's test machine (x86-64; `cargo test` for the errors and leaks,
-//! `cargo bench --bench triangles` for the times, f32, one query per (ray, triangle) pair):
+//! `cargo bench --bench triangles` for the times, f32, one query per (ray, triangle) pair) and on
+//! a Cortex-M4F under QEMU (`.ci/count-instructions`, executed instructions, exact):
 //!
-//! | test | `t` error | widest hit/miss disagreement | leaks in 1,050,000 rays | ns per miss | ns per hit |
-//! |------|-----------|------------------------------|-------------------------|-------------|------------|
-//! | Cramer | 1.9ε | 6.3ε | 98,972 (9.4 %) | 11.9 | 30.5 |
-//! | MollerTrumbore | 25.4ε | 6.3ε | 89,243 (8.5 %) | 10.0 | 32.2 |
-//! | Projection | 1.7ε | 1.0ε | 64,515 (6.1 %) | 36.2 | 35.3 |
-//! | PreparedTriangle | 1.9ε | 1.0ε | 108,228 (10.3 %) | 11.0 | 23.3 |
-//! | Watertight | 5.6ε | 0.39ε | 0 | 30.0 | 42.0 |
-//! | Watertight, ray prepared once | 5.6ε | 0.39ε | 0 | 24.9 | 35.3 |
+//! | test | `t` error | widest hit/miss disagreement | leaks in 1,050,000 rays | ns miss / hit | M4F instructions miss / hit |
+//! |------|-----------|------------------------------|-------------------------|---------------|-----------------------------|
+//! | Cramer | 1.9ε | 6.3ε | 98,972 (9.4 %) | 21.4 / 29.3 | 132 / 269 |
+//! | MollerTrumbore | 25.4ε | 6.3ε | 89,243 (8.5 %) | 13.4 / 32.0 | 113 / 273 |
+//! | Projection | 1.7ε | 1.0ε | 64,515 (6.1 %) | 38.0 / 36.5 | 180 / 331 |
+//! | PreparedTriangle | 1.9ε | 1.0ε | 108,228 (10.3 %) | 11.7 / 25.6 | 99 / 255 |
+//! | Watertight | 5.6ε | 0.39ε | 0 | 29.8 / 41.9 | 232 / 425 |
+//! | Watertight, ray prepared once | 5.6ε | 0.39ε | 0 | 22.4 / 32.4 | 153 / 345 |
 //!
-//! [`DefaultTest`] is [`Cramer`]: as fast as Möller–Trumbore within 2 ns, with the accurate
-//! `t` of the tests that share the plane normal between numerator and determinant (in f64 its
-//! worst `t` error is 1.9ε against Möller–Trumbore's 250ε), and no division on a miss. Leaks
-//! only matter where triangles share edges: a mesh wants [`Watertight`] with one
-//! [`WatertightRay`] per ray, which no other test matches for leaks or hit/miss accuracy but
-//! which costs two to three times as much per miss, and one division per ray. Firmware that can
-//! spend 52 bytes of flash per triangle gets the fastest test, [`PreparedTriangle`].
+//! Host times move with code layout (the Cramer and Möller–Trumbore misses swap places between
+//! f32 and f64 builds); the instruction counts do not.
+//!
+//! [`DefaultTest`] is [`Cramer`]: the same hit cost as Möller–Trumbore, with the accurate `t` of
+//! the tests that share the plane normal between numerator and determinant (in f64 its worst
+//! `t` error is 1.9ε against Möller–Trumbore's 250ε), and no division on a miss; Möller–Trumbore
+//! rejects an edge miss about 15 % sooner. Leaks only matter where triangles share edges: a
+//! mesh wants [`Watertight`] with one [`WatertightRay`] per ray, which no other test matches for
+//! leaks or hit/miss accuracy but which costs more per miss, and one division per ray.
+//! Firmware that can spend 52 bytes of flash per triangle gets the fastest test,
+//! [`PreparedTriangle`]. One ray against many triangles on a desktop CPU: [`TriangleBatch`].
 //!
 //! Every test answers the same question with the same conventions, so they can be swapped
 //! freely:
