@@ -18,6 +18,7 @@ use core::fmt;
 /// assert_eq!(Ray::try_new(Vec3::ZERO, Vec3::<f32>::ZERO), Err(InputError::Zero));
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub enum InputError {
     /// A value is `NaN`, infinite, or a fixed-point `INVALID`.
     NotFinite,

@@ -65,6 +65,8 @@ macro_rules! poisoned_ops {
             pub const INVALID: Self = Self(<$inner>::MIN);
 
             /// `false` for [`Self::INVALID`].
+            ///
+            #[doc = concat!("```\nuse isect::fixed_point::", stringify!($t), " as Q;\n\n", "assert!(!Q::INVALID.is_valid());\nassert!(Q::default().is_valid());\n", "```")]
             #[inline]
             pub const fn is_valid(self) -> bool {
                 self.0.to_bits() != <$inner>::MIN.to_bits()
@@ -161,6 +163,8 @@ macro_rules! fixed_scalar {
 
         impl $narrow {
             /// The value whose two's-complement representation is `bits`.
+            ///
+            #[doc = concat!("```\nuse isect::fixed_point::", stringify!($narrow), " as Q;\n\n", "let three = Q::from_int(3);\nassert_eq!(Q::from_bits(three.to_bits()), three);\nassert_eq!(Q::from_bits(i32::MIN).is_valid(), false);\n", "```")]
             #[inline]
             pub const fn from_bits(bits: i32) -> Self {
                 Self(<$n>::from_bits(bits))
@@ -168,6 +172,8 @@ macro_rules! fixed_scalar {
 
             /// The integer `n`, usable in a `const` (a `static` scene); [`Self::INVALID`] if
             /// `n` is out of range.
+            ///
+            #[doc = concat!("```\nuse isect::fixed_point::", stringify!($narrow), " as Q;\n\n", "const TWO: Q = Q::from_int(2);\nassert_eq!(TWO.to_f64(), 2.0);\nassert!(!Q::from_int(i32::MAX).is_valid());\n", "```")]
             #[inline]
             pub const fn from_int(n: i32) -> Self {
                 match n.checked_mul(1 << <$n>::FRAC_NBITS) {
@@ -177,12 +183,16 @@ macro_rules! fixed_scalar {
             }
 
             /// The two's-complement representation.
+            ///
+            #[doc = concat!("```\nuse isect::fixed_point::", stringify!($narrow), " as Q;\n\n", "let step = Q::from_bits(1);\nassert_eq!(step.to_bits(), 1);\nassert_eq!(Q::from_int(-1).to_bits() < 0, true);\n", "```")]
             #[inline]
             pub const fn to_bits(self) -> i32 {
                 self.0.to_bits()
             }
 
             /// The nearest value (ties to even); `None` if `x` is not finite or out of range.
+            ///
+            #[doc = concat!("```\nuse isect::fixed_point::", stringify!($narrow), " as Q;\n\n", "assert_eq!(Q::from_f64(0.5).unwrap().to_f64(), 0.5);\nassert_eq!(Q::from_f64(f64::NAN), None);\nassert_eq!(Q::from_f64(1e12), None);\n", "```")]
             #[inline]
             pub fn from_f64(x: f64) -> Option<Self> {
                 let v = Self::lift(<$n>::checked_from_num(x));
@@ -190,6 +200,8 @@ macro_rules! fixed_scalar {
             }
 
             /// The nearest value (ties to even); `None` if `x` is not finite or out of range.
+            ///
+            #[doc = concat!("```\nuse isect::fixed_point::", stringify!($narrow), " as Q;\n\n", "assert_eq!(Q::from_f32(-2.25).unwrap().to_f32(), -2.25);\nassert_eq!(Q::from_f32(f32::INFINITY), None);\n", "```")]
             #[inline]
             pub fn from_f32(x: f32) -> Option<Self> {
                 let v = Self::lift(<$n>::checked_from_num(x));
@@ -197,12 +209,16 @@ macro_rules! fixed_scalar {
             }
 
             /// The exact value; `NaN` for [`Self::INVALID`].
+            ///
+            #[doc = concat!("```\nuse isect::fixed_point::", stringify!($narrow), " as Q;\n\n", "assert_eq!(Q::from_int(7).to_f64(), 7.0);\nassert!(Q::INVALID.to_f64().is_nan());\n", "```")]
             #[inline]
             pub fn to_f64(self) -> f64 {
                 if self.is_valid() { self.0.to_num() } else { f64::NAN }
             }
 
             /// The nearest `f32`; `NaN` for [`Self::INVALID`].
+            ///
+            #[doc = concat!("```\nuse isect::fixed_point::", stringify!($narrow), " as Q;\n\n", "assert_eq!(Q::from_int(-7).to_f32(), -7.0);\nassert!(Q::INVALID.to_f32().is_nan());\n", "```")]
             #[inline]
             pub fn to_f32(self) -> f32 {
                 if self.is_valid() { self.0.to_num() } else { f32::NAN }
@@ -238,6 +254,18 @@ macro_rules! fixed_scalar {
         impl<'a> arbitrary::Arbitrary<'a> for $narrow {
             fn arbitrary(u: &mut arbitrary::Unstructured<'a>) -> arbitrary::Result<Self> {
                 Ok(Self::from_bits(i32::arbitrary(u)?))
+            }
+        }
+
+        /// The nearest `f32`, or `invalid`.
+        #[cfg(feature = "defmt")]
+        impl defmt::Format for $narrow {
+            fn format(&self, f: defmt::Formatter<'_>) {
+                if self.is_valid() {
+                    defmt::write!(f, "{=f32}", self.to_f32())
+                } else {
+                    defmt::write!(f, "invalid")
+                }
             }
         }
 
@@ -392,6 +420,17 @@ fixed_scalar! {
     /// ```
     Q16(I16F16),
     /// The wide type of [`Q16`]: Q64.64 in an `i128`, exact for products of up to four `Q16`.
+    ///
+    /// ```
+    /// use isect::fixed_point::Q16;
+    /// use isect::Scalar;
+    ///
+    /// // The product of two steps is below Q16's step, but exact in the wide type.
+    /// let step = Q16::from_bits(1);
+    /// let tiny = step.widen() * step.widen();
+    /// assert!(tiny > isect::Arithmetic::ZERO);
+    /// assert_eq!(Q16::narrow(tiny).to_bits(), 0);
+    /// ```
     Q16Wide(I64F64),
     half_step_bits: 47,
     domain: 8192,
@@ -402,8 +441,28 @@ fixed_scalar! {
     ///
     /// Domain ([`Scalar::DOMAIN`]): coordinates, direction components and radii of magnitude up
     /// to 2²⁰ = 1,048,576.
+    ///
+    /// ```
+    /// use isect::fixed_point::Q24;
+    /// use isect::{Interval, Plane, Ray, Shape, Vec3};
+    ///
+    /// // A floor 100 km below a ray that falls at 1 unit per unit of t.
+    /// let q = Q24::from_int;
+    /// let floor = Plane::new(Vec3::new(q(0), q(1), q(0)), q(100_000));
+    /// let ray = Ray::new(Vec3::new(q(0), q(0), q(0)), Vec3::new(q(0), q(-1), q(0)));
+    /// assert_eq!(floor.closest_hit(&ray, Interval::FORWARD).unwrap().t.to_f64(), 100_000.0);
+    /// ```
     Q24(I24F8),
     /// The wide type of [`Q24`]: Q96.32 in an `i128`, exact for products of up to four `Q24`.
+    ///
+    /// ```
+    /// use isect::fixed_point::Q24;
+    /// use isect::Scalar;
+    ///
+    /// let big = Q24::from_int(1 << 20).widen();
+    /// // (2²⁰)⁴ = 2⁸⁰ fits the wide type's 96 integer bits.
+    /// assert!((big * big * big * big).is_valid());
+    /// ```
     Q24Wide(I96F32),
     half_step_bits: 23,
     domain: 1048576,

@@ -7,6 +7,7 @@ use crate::vec3::Vec3;
 /// Every field of a returned `Hit` is finite: a query whose result would not be (an overflow,
 /// a degenerate shape) reports no hit instead.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct Hit<T> {
     /// Ray parameter of the hit, inside the query's interval.
     pub t: T,

@@ -81,6 +81,19 @@ impl<S> Implicit<S> {
     /// The surface `f = 0`, searched up to `t = reach` in `steps` steps and refined with at
     /// most `iterations` more evaluations; its normal is estimated by central differences of
     /// step `h` (in the units of `X`).
+    ///
+    /// ```
+    /// use isect::implicit::Implicit;
+    /// use isect::{Interval, Ray, Shape, Vec3};
+    ///
+    /// // The plane z = 1 as an implicit surface: found by marching and refining.
+    /// let wall = Implicit::new(|p: Vec3<f32>| p.z - 1.0, 5.0, 16, 30, 1e-3);
+    /// let ray = Ray::new(Vec3::ZERO, Vec3::new(0.0, 0.0, 1.0));
+    /// let hit = wall.closest_hit(&ray, Interval::FORWARD).unwrap();
+    /// assert!((hit.t - 1.0).abs() < 1e-6);
+    /// // Beyond `reach` it is not searched.
+    /// assert!(!wall.any_hit(&Ray::new(Vec3::new(0.0, 0.0, -10.0), ray.direction), Interval::FORWARD));
+    /// ```
     pub const fn new(f: fn(Vec3<S>) -> S, reach: S, steps: u32, iterations: u32, h: S) -> Self {
         Self {
             f,
@@ -95,6 +108,21 @@ impl<S> Implicit<S> {
 
 impl<S: Copy> Implicit<S> {
     /// The same surface with an exact gradient for its normals.
+    ///
+    /// ```
+    /// use isect::implicit::Implicit;
+    /// use isect::{Interval, Ray, Shape, Vec3};
+    ///
+    /// fn ball(p: Vec3<f64>) -> f64 {
+    ///     p.length_squared() - 1.0
+    /// }
+    /// fn gradient(p: Vec3<f64>) -> Vec3<f64> {
+    ///     p * 2.0
+    /// }
+    /// let exact = Implicit::new(ball, 10.0, 64, 60, 1e-6).with_gradient(gradient);
+    /// let ray = Ray::new(Vec3::new(0.0, 0.0, -3.0), Vec3::new(0.0, 0.0, 1.0));
+    /// assert_eq!(exact.closest_hit(&ray, Interval::FORWARD).unwrap().normal, Vec3::new(0.0, 0.0, -1.0));
+    /// ```
     pub const fn with_gradient(self, gradient: fn(Vec3<S>) -> Vec3<S>) -> Self {
         Self {
             gradient: Some(gradient),

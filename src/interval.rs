@@ -18,6 +18,7 @@ use crate::scalar::Arithmetic;
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "arbitrary", derive(arbitrary::Arbitrary))]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct Interval<T> {
     /// Smallest accepted `t`.
     pub min: T,

@@ -37,31 +37,104 @@
 //!   non-positive radii, degenerate triangles) never panics: it is a miss, as each kernel's
 //!   documentation states.
 //!
-//! # Scenes and other surfaces
+//! # Guide
 //!
-//! [`scene::Scene`] answers the same two queries over a borrowed slice of objects (spheres,
-//! planes, triangles, prepared triangles, indexed [`scene::Mesh`]es, [`implicit::Implicit`]
-//! surfaces), so that a firmware scene is a `static`; [`scene::SceneBuffer`] (feature
-//! `heapless`) is filled at run time.
+//! ## Choosing a numeric type
 //!
-//! # Accuracy
+//! | type | for | precision | cost |
+//! |------|-----|-----------|------|
+//! | `f32` | anything with an FPU (Cortex-M4F and up, desktop) | 24 bits; errors of a few ε, see each kernel | the fastest wherever there is hardware float |
+//! | `f64` | host tools, very large or very small scenes | 53 bits | like `f32` on a desktop; software on Cortex-M |
+//! | [`fixed_point::Q16`] (feature `fixed`) | integer-only targets that need exact, reproducible decisions | step 2⁻¹⁶, coordinates up to ±8,192 | exact hit/miss decisions and leak-free meshes, but 128-bit wide arithmetic: 2–9× the instructions of soft-float `f32` on a Cortex-M0 |
+//! | [`fixed_point::Q24`] | the same for worlds kilometres across | step 2⁻⁸, up to ±1,048,576 | as `Q16` |
+//!
+//! Every kernel is generic over [`Scalar`], so a scene written for one type is written for all;
+//! only the literals change (`Q16::from_int`, `Q16::from_f32`). On a Cortex-M0 without an FPU,
+//! soft-float `f32` is faster than `Q16`; choose `Q16` for its exactness, not its speed. On a
+//! Cortex-M4F, enable `hardware-sqrt`.
+//!
+//! ## Choosing a triangle test
+//!
+//! [`Triangle`] uses [`triangle::Cramer`] (the lecture's solve, accurate `t`, no division on a
+//! miss). For a mesh, where rays must not slip between triangles that share an edge, use
+//! [`triangle::Watertight`] with one [`triangle::WatertightRay`] per ray, as
+//! [`scene::Mesh`] does. For the fewest instructions per test in flash, a
+//! [`triangle::PreparedTriangle`] (`const`, 52 bytes in `f32`). For one ray against many
+//! triangles on a desktop CPU, [`triangle::TriangleBatch`]. The [`triangle`] module has the
+//! measured table.
+//!
+//! ## Accuracy and domains
 //!
 //! Each kernel module states its method, its exit order and its measured [`ErrorBound`] per
 //! type (for example [`sphere::ERROR_BOUND_F32`]), measured by the differential tests against
-//! [`reference`](mod@reference) outside a narrow band around hit/miss boundaries.
+//! [`reference`](mod@reference) outside a narrow band around hit/miss boundaries. Inside the
+//! band (a ray grazing a silhouette, a hit on an edge) the answer may go either way; outside it,
+//! hit or miss is always right. Each module also states its domain: where the products stay in
+//! range (floats) or below the wide type's limit (fixed point). Outside the domain a query
+//! misses; it never returns a wrong or non-finite hit. The `try_new` constructors of [`Ray`],
+//! [`Sphere`], [`Plane`] and [`Triangle`] check values against [`Scalar::DOMAIN`] and return an
+//! [`InputError`]:
+//!
+//! ```
+//! use isect::{InputError, Sphere, Vec3};
+//!
+//! assert_eq!(Sphere::try_new(Vec3::ZERO, -1.0f32), Err(InputError::NonPositiveRadius));
+//! assert!(Sphere::try_new(Vec3::new(f32::NAN, 0.0, 0.0), 1.0).is_err());
+//! ```
+//!
+//! ## Static scenes
+//!
+//! [`scene::Scene`] answers the same two queries over a borrowed slice of objects (spheres,
+//! planes, triangles, prepared triangles, indexed [`scene::Mesh`]es, [`implicit::Implicit`]
+//! surfaces), so that a firmware scene is a `static` in flash, built by `const fn`s and checked
+//! at compile time; [`scene::SceneBuffer`] (feature `heapless`) is filled at run time.
+//!
+//! ```
+//! use isect::scene::{Object, Scene};
+//! use isect::{Interval, Plane, Ray, Sphere, Vec3};
+//!
+//! static OBJECTS: [Object<'static, f32>; 2] = [
+//!     Object::Plane(Plane::new(Vec3::new(0.0, 1.0, 0.0), 1.0)), // the floor, y = -1
+//!     Object::Sphere(Sphere::new(Vec3::new(0.0, 0.0, -4.0), 1.0)),
+//! ];
+//! static SCENE: Scene<'static, f32> = Scene::new(&OBJECTS);
+//!
+//! let ray = Ray::new(Vec3::ZERO, Vec3::new(0.0, 0.0, -1.0));
+//! let hit = SCENE.closest_hit(&ray, Interval::FORWARD).unwrap();
+//! assert_eq!((hit.object, hit.hit.t), (1, 3.0));
+//! // A shadow ray from the floor up to a light above.
+//! let shadow = Ray::new(Vec3::new(3.0, -1.0, 0.0), Vec3::new(0.0, 1.0, 0.0));
+//! assert!(!SCENE.any_hit(&shadow, Interval::new(1e-4, 10.0)));
+//! ```
+//!
+//! ## Fuzzing your own routine
+//!
+//! With the features `reference` and `arbitrary` (dev-dependency only: both use `std`), the
+//! checks behind the crate's own fuzz targets are public: [`reference::check::check`] takes
+//! your routine's answer for a query and the oracle's [`reference::Outcome`] and reports any
+//! broken invariant (non-finite field, `t` outside the interval, non-unit normal) or any
+//! disagreement with the oracle outside your stated [`ErrorBound`]. A fuzz target is then a
+//! few lines: decode a shape, a ray and an interval with `arbitrary`, ask the oracle, ask your
+//! routine, call `check`. The README has a complete target; [`reference::fuzz`] holds the
+//! crate's own.
 //!
 //! # Features
 //!
 //! - `libm` (default): square roots for `f32` and `f64` without `std`. Without it neither
 //!   float implements [`Scalar`] (fixed point needs no `libm`).
 //! - `micromath`: the `f32` square root from micromath's estimate refined by Newton steps,
-//!   within one ulp; faster than `libm`'s on soft-float targets. See [`sqrt`].
+//!   within one ulp; slightly faster than `libm`'s on a Cortex-M4F without `hardware-sqrt`,
+//!   slower elsewhere (see [`sqrt`] for the counts).
 //! - `hardware-sqrt`: the FPU's `VSQRT.F32` on 32-bit Arm hard-float targets (Cortex-M4F and
 //!   up), where `libm`'s square root is software; `libm` elsewhere. It is the crate's only
 //!   `unsafe` code: one inline-assembly instruction, tested under QEMU. See [`sqrt`].
 //! - `fixed`: the fixed-point scalars [`fixed_point::Q16`] (Q16.16) and [`fixed_point::Q24`]
 //!   (Q24.8), on the `fixed` crate.
 //! - `heapless`: [`scene::SceneBuffer`], a scene with its capacity in its type.
+//! - `mint`: conversions between [`Vec3`] and `mint::Vector3`/`mint::Point3`, the types glam,
+//!   nalgebra and cgmath exchange.
+//! - `defmt`: `defmt::Format` for the value types, shapes, hits and errors, for firmware that
+//!   logs with defmt.
 //! - `reference`: the `f64` test oracle, which uses `std`.
 //! - `arbitrary`: `Arbitrary` for the value types and shapes (uses `std`); with `reference`,
 //!   [`reference::fuzz`], the bodies of the crate's fuzz targets.

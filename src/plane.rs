@@ -68,6 +68,7 @@ use crate::vec3::Vec3;
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "arbitrary", derive(arbitrary::Arbitrary))]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct Plane<S> {
     /// `(a, b, c)`: the side it points to is the front. Any non-zero length.
     pub normal: Vec3<S>,
@@ -94,6 +95,14 @@ pub const ERROR_BOUND_Q24: ErrorBound = ErrorBound::in_units(1.0 / 256.0, 2.0, 1
 
 impl<S> Plane<S> {
     /// The plane `normal · X + offset = 0`.
+    ///
+    /// ```
+    /// use isect::{Plane, Vec3};
+    ///
+    /// // y = 2, facing up: 0·x + 1·y + 0·z − 2 = 0.
+    /// const SHELF: Plane<f32> = Plane::new(Vec3::new(0.0, 1.0, 0.0), -2.0);
+    /// assert_eq!(SHELF.offset, -2.0);
+    /// ```
     #[inline]
     pub const fn new(normal: Vec3<S>, offset: S) -> Self {
         Self { normal, offset }
@@ -103,6 +112,13 @@ impl<S> Plane<S> {
 impl<S: Scalar> Plane<S> {
     /// The plane `normal · X + offset = 0`, checked: finite values within
     /// [`Scalar::DOMAIN`] and a non-zero normal.
+    ///
+    /// ```
+    /// use isect::{InputError, Plane, Vec3};
+    ///
+    /// assert_eq!(Plane::try_new(Vec3::ZERO, 1.0f32), Err(InputError::Zero));
+    /// assert!(Plane::try_new(Vec3::new(0.0f32, 0.0, 2.0), 1.0).is_ok());
+    /// ```
     pub fn try_new(normal: Vec3<S>, offset: S) -> Result<Self, InputError> {
         Ok(Self::new(nonzero_in_domain(normal)?, in_domain(offset)?))
     }

@@ -21,6 +21,7 @@ use crate::vec3::Vec3;
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "arbitrary", derive(arbitrary::Arbitrary))]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct Ray<T> {
     /// Where the ray starts (`t = 0`).
     pub origin: Vec3<T>,

@@ -31,6 +31,15 @@ use core::ops::{Add, Div, Mul, Neg, Sub};
 ///
 /// `f32` and `f64` implement it when the `libm` feature (on by default) provides their square
 /// roots.
+///
+/// ```
+/// use isect::Arithmetic;
+///
+/// fn lerp<T: Arithmetic>(a: T, b: T, t: T) -> T {
+///     a + (b - a) * t
+/// }
+/// assert_eq!(lerp(2.0f32, 4.0, 0.25), 2.5);
+/// ```
 pub trait Arithmetic:
     Copy
     + PartialOrd
@@ -53,13 +62,34 @@ pub trait Arithmetic:
     const MIN_POSITIVE: Self;
 
     /// Square root; `NaN` (or an unspecified value for types without `NaN`) for negative input.
+    ///
+    /// ```
+    /// use isect::Arithmetic;
+    ///
+    /// assert_eq!(Arithmetic::sqrt(6.25f64), 2.5);
+    /// assert!(Arithmetic::sqrt(-1.0f32).is_nan());
+    /// ```
     fn sqrt(self) -> Self;
 
     /// `false` for `NaN` and the infinities; always `true` for types without them.
+    ///
+    /// ```
+    /// use isect::Arithmetic;
+    ///
+    /// assert!(Arithmetic::is_finite(1e30f32));
+    /// assert!(!Arithmetic::is_finite(f64::NAN));
+    /// ```
     fn is_finite(self) -> bool;
 
     /// `true` if all three are finite. Floats test `(a − a) + (b − b) + (c − c) = 0`, which is
     /// `NaN` as soon as one is not finite: one branch instead of three.
+    ///
+    /// ```
+    /// use isect::Arithmetic;
+    ///
+    /// assert!(f32::all_finite(1.0, -2.0, f32::MAX));
+    /// assert!(!f32::all_finite(1.0, f32::INFINITY, 0.0));
+    /// ```
     #[inline]
     fn all_finite(a: Self, b: Self, c: Self) -> bool {
         a.is_finite() && b.is_finite() && c.is_finite()
@@ -67,11 +97,26 @@ pub trait Arithmetic:
 
     /// `a·b − c·d` with about one rounding instead of three, so that its sign is the sign of
     /// the exact value unless it underflows: the tie-breaker of the watertight triangle test.
+    ///
+    /// ```
+    /// use isect::Arithmetic;
+    ///
+    /// // (1 + ε)(1 − ε) − 1 = −ε², which the plain expression rounds to zero.
+    /// let (a, b) = (1.0 + f32::EPSILON, 1.0 - f32::EPSILON);
+    /// assert_eq!(a * b - 1.0, 0.0);
+    /// assert!(f32::difference_of_products(a, b, 1.0, 1.0) < 0.0);
+    /// ```
     fn difference_of_products(a: Self, b: Self, c: Self, d: Self) -> Self;
 
     /// `[a/d, b/d, c/d]`: the one place a kernel divides, on a hit. Floats multiply by the
     /// reciprocal (one division); fixed point divides each, since a reciprocal of a large
     /// denominator would keep few significant bits.
+    ///
+    /// ```
+    /// use isect::Arithmetic;
+    ///
+    /// assert_eq!(f32::quotients([1.0, 2.0, 3.0], 4.0), [0.25, 0.5, 0.75]);
+    /// ```
     #[inline]
     fn quotients(numerators: [Self; 3], denominator: Self) -> [Self; 3] {
         let inverse = Self::ONE / denominator;
@@ -81,12 +126,25 @@ pub trait Arithmetic:
     }
 
     /// Absolute value. `NaN` stays `NaN`.
+    ///
+    /// ```
+    /// use isect::Arithmetic;
+    ///
+    /// assert_eq!(Arithmetic::abs(-3.5f32), 3.5);
+    /// ```
     #[inline]
     fn abs(self) -> Self {
         if self < Self::ZERO { -self } else { self }
     }
 
     /// The smaller of two values; if either is `NaN`, the other one.
+    ///
+    /// ```
+    /// use isect::Arithmetic;
+    ///
+    /// assert_eq!(Arithmetic::min(2.0f64, -1.0), -1.0);
+    /// assert_eq!(Arithmetic::min(f32::NAN, 1.0), 1.0);
+    /// ```
     #[inline]
     #[allow(clippy::eq_op)] // `self != self` is the generic NaN test
     fn min(self, other: Self) -> Self {
@@ -98,6 +156,13 @@ pub trait Arithmetic:
     }
 
     /// The larger of two values; if either is `NaN`, the other one.
+    ///
+    /// ```
+    /// use isect::Arithmetic;
+    ///
+    /// assert_eq!(Arithmetic::max(2.0f64, -1.0), 2.0);
+    /// assert_eq!(Arithmetic::max(1.0, f32::NAN), 1.0);
+    /// ```
     #[inline]
     #[allow(clippy::eq_op)] // `self != self` is the generic NaN test
     fn max(self, other: Self) -> Self {
@@ -132,9 +197,21 @@ pub trait Scalar: Arithmetic {
     const DOMAIN: Self;
 
     /// Converts exactly to the wide type.
+    ///
+    /// ```
+    /// use isect::Scalar;
+    ///
+    /// assert_eq!(0.1f32.widen(), 0.1f32);
+    /// ```
     fn widen(self) -> Self::Wide;
 
     /// Converts back from the wide type, rounding to nearest.
+    ///
+    /// ```
+    /// use isect::Scalar;
+    ///
+    /// assert_eq!(f64::narrow(0.5), 0.5);
+    /// ```
     fn narrow(wide: Self::Wide) -> Self;
 }
 

@@ -82,6 +82,7 @@ use crate::vec3::Vec3;
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "arbitrary", derive(arbitrary::Arbitrary))]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct Sphere<S> {
     /// Centre.
     pub center: Vec3<S>,
@@ -91,6 +92,13 @@ pub struct Sphere<S> {
 
 impl<S> Sphere<S> {
     /// A sphere from its centre and radius.
+    ///
+    /// ```
+    /// use isect::{Sphere, Vec3};
+    ///
+    /// const BALL: Sphere<f32> = Sphere::new(Vec3::new(0.0, 0.0, -5.0), 1.0);
+    /// assert_eq!(BALL.radius, 1.0);
+    /// ```
     #[inline]
     pub const fn new(center: Vec3<S>, radius: S) -> Self {
         Self { center, radius }
@@ -125,6 +133,14 @@ struct Root<S: Scalar> {
 
 impl<S: Scalar> Sphere<S> {
     /// The sphere, checked: finite values within [`Scalar::DOMAIN`] and a positive radius.
+    ///
+    /// ```
+    /// use isect::{InputError, Sphere, Vec3};
+    ///
+    /// assert!(Sphere::try_new(Vec3::new(0.0f32, 0.0, -5.0), 1.0).is_ok());
+    /// assert_eq!(Sphere::try_new(Vec3::ZERO, 0.0f32), Err(InputError::NonPositiveRadius));
+    /// assert_eq!(Sphere::try_new(Vec3::ZERO, f32::NAN), Err(InputError::NotFinite));
+    /// ```
     pub fn try_new(center: Vec3<S>, radius: S) -> Result<Self, InputError> {
         let radius = in_domain(radius)?;
         if !(radius > S::ZERO) {

@@ -13,8 +13,13 @@ use core::ops::{Add, Div, Mul, Neg, Sub};
 /// assert_eq!(x.cross(y), Vec3::new(0.0, 0.0, 1.0));
 /// assert_eq!((x + y).length_squared(), 2.0);
 /// ```
+///
+/// With the `mint` feature it converts both ways with `mint::Vector3` and `mint::Point3`
+/// (`From`), and implements `mint::IntoMint`, so glam, nalgebra and cgmath vectors pass in with
+/// `.into()`.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 #[cfg_attr(feature = "arbitrary", derive(arbitrary::Arbitrary))]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct Vec3<T> {
     /// First component.
     pub x: T,
@@ -259,6 +264,52 @@ impl<T: Arithmetic> Div<T> for Vec3<T> {
     #[inline]
     fn div(self, s: T) -> Self {
         Self::new(self.x / s, self.y / s, self.z / s)
+    }
+}
+
+/// `mint` conversions (feature `mint`), so that glam, nalgebra and cgmath vectors pass
+/// straight in and hits come straight back.
+///
+/// ```
+/// use isect::Vec3;
+///
+/// let v: Vec3<f32> = mint::Vector3 { x: 1.0, y: 2.0, z: 3.0 }.into();
+/// assert_eq!(v, Vec3::new(1.0, 2.0, 3.0));
+/// let p: mint::Point3<f32> = v.into();
+/// assert_eq!((p.x, p.y, p.z), (1.0, 2.0, 3.0));
+/// ```
+#[cfg(feature = "mint")]
+mod mint_conversions {
+    use super::Vec3;
+
+    /// Both directions between `Vec3` and one of mint's three-component types.
+    macro_rules! both_ways {
+        ($mint:ident) => {
+            impl<T> From<mint::$mint<T>> for Vec3<T> {
+                #[inline]
+                fn from(v: mint::$mint<T>) -> Self {
+                    Self::new(v.x, v.y, v.z)
+                }
+            }
+
+            impl<T> From<Vec3<T>> for mint::$mint<T> {
+                #[inline]
+                fn from(v: Vec3<T>) -> Self {
+                    Self {
+                        x: v.x,
+                        y: v.y,
+                        z: v.z,
+                    }
+                }
+            }
+        };
+    }
+
+    both_ways!(Vector3);
+    both_ways!(Point3);
+
+    impl<T> mint::IntoMint for Vec3<T> {
+        type MintType = mint::Vector3<T>;
     }
 }
 

@@ -12,6 +12,8 @@ fn main() {
     let out = PathBuf::from(env::var("OUT_DIR").unwrap());
     fs::copy(map, out.join("memory.x")).unwrap();
     println!("cargo:rustc-link-search={}", out.display());
+    // defmt's linker script, for the one binary that logs with defmt.
+    println!("cargo:rustc-link-arg-bin=log=-Tdefmt.x");
     println!("cargo:rerun-if-changed={map}");
     println!("cargo:rerun-if-changed=build.rs");
 }

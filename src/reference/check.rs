@@ -46,12 +46,26 @@ use std::format;
 use std::string::{String, ToString};
 
 /// A scalar the checks can judge: its precision, and whether its errors are absolute.
+///
+/// ```
+/// use isect::reference::check::Checked;
+///
+/// assert_eq!(<f32 as Checked>::EPSILON, f32::EPSILON as f64);
+/// assert!(!<f64 as Checked>::FIXED);
+/// ```
 pub trait Checked: Scalar + Into<f64> {
     /// Machine epsilon for floats; the step for fixed point.
     const EPSILON: f64;
     /// Fixed point: band and errors in absolute units rather than relative to the scene.
     const FIXED: bool;
     /// Whether `x` lies within the type's range (fixed point only has a finite one).
+    ///
+    /// ```
+    /// use isect::reference::check::Checked;
+    ///
+    /// assert!(f32::representable(1e38));
+    /// assert!(!f32::representable(1e39));
+    /// ```
     fn representable(x: f64) -> bool;
 }
 
@@ -90,6 +104,21 @@ impl Checked for crate::fixed_point::Q24 {
 }
 
 /// What the error measures need to know of the shape.
+///
+/// ```
+/// use isect::reference::check::{Measures, check};
+/// use isect::reference::{Query, ray_sphere};
+/// use isect::{Interval, Ray, Shape, Sphere, Vec3, sphere};
+///
+/// let ray = Ray::new(Vec3::ZERO, Vec3::new(0.0f32, 0.0, -1.0));
+/// let ball = Sphere::new(Vec3::new(0.0, 0.0, -5.0), 1.0);
+/// let query = Query { origin: [0.0; 3], direction: [0.0, 0.0, -1.0], t_min: 0.0, t_max: f64::INFINITY };
+/// let outcome = ray_sphere(&query, [0.0, 0.0, -5.0], 1.0);
+/// let hit = ball.closest_hit(&ray, Interval::FORWARD);
+/// let verdict = check(&ray, Interval::FORWARD, hit, hit.is_some(), &outcome,
+///     Measures::Sphere { radius: 1.0 }, &sphere::ERROR_BOUND_F32).unwrap();
+/// assert!(!verdict.in_band);
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Measures {
     /// A fixed-point sphere normal errs by its own step plus its point's step over `r`, so its
@@ -109,6 +138,22 @@ pub enum Measures {
 
 /// The errors of one hit that both the routine and the oracle reported, in the units of
 /// [`ErrorBound`].
+///
+/// ```
+/// use isect::reference::check::{Measures, check};
+/// use isect::reference::{Query, ray_sphere};
+/// use isect::{Interval, Ray, Shape, Sphere, Vec3, sphere};
+///
+/// let ray = Ray::new(Vec3::ZERO, Vec3::new(0.0f32, 0.0, -1.0));
+/// let ball = Sphere::new(Vec3::new(0.0, 0.0, -5.0), 1.0);
+/// let query = Query { origin: [0.0; 3], direction: [0.0, 0.0, -1.0], t_min: 0.0, t_max: f64::INFINITY };
+/// let outcome = ray_sphere(&query, [0.0, 0.0, -5.0], 1.0);
+/// let hit = ball.closest_hit(&ray, Interval::FORWARD);
+/// let verdict = check(&ray, Interval::FORWARD, hit, hit.is_some(), &outcome,
+///     Measures::Sphere { radius: 1.0 }, &sphere::ERROR_BOUND_F32).unwrap();
+/// // An exact hit: no error at all.
+/// assert_eq!(verdict.errors.unwrap().t, 0.0);
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Errors {
     /// `t` error.
@@ -120,6 +165,21 @@ pub struct Errors {
 }
 
 /// A passed check: where the case lay, and the errors if both reported a hit outside the band.
+///
+/// ```
+/// use isect::reference::check::{Measures, check};
+/// use isect::reference::{Query, ray_sphere};
+/// use isect::{Interval, Ray, Shape, Sphere, Vec3, sphere};
+///
+/// let ray = Ray::new(Vec3::ZERO, Vec3::new(0.0f32, 0.0, -1.0));
+/// let ball = Sphere::new(Vec3::new(0.0, 0.0, -5.0), 1.0);
+/// let query = Query { origin: [0.0; 3], direction: [0.0, 0.0, -1.0], t_min: 0.0, t_max: f64::INFINITY };
+/// let outcome = ray_sphere(&query, [0.0, 0.0, -5.0], 1.0);
+/// let hit = ball.closest_hit(&ray, Interval::FORWARD);
+/// let verdict = check(&ray, Interval::FORWARD, hit, hit.is_some(), &outcome,
+///     Measures::Sphere { radius: 1.0 }, &sphere::ERROR_BOUND_F32).unwrap();
+/// assert!(!verdict.in_band && !verdict.disagreed);
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Verdict {
     /// The margin the band was compared with (relative, or absolute for fixed point; zero for
@@ -148,6 +208,16 @@ fn distance(a: [f64; 3], b: [f64; 3]) -> f64 {
 
 /// What every hit must satisfy, whatever the input: finite fields, `t` in the interval, a unit
 /// normal, weights in `[0, 1]` summing to one.
+///
+/// ```
+/// use isect::reference::check::hit_invariants;
+/// use isect::{Hit, Interval, Vec3};
+///
+/// let mut hit = Hit { t: 1.0f32, point: Vec3::ZERO, normal: Vec3::new(0.0, 0.0, 1.0), front_face: true, barycentric: None };
+/// assert!(hit_invariants(Interval::FORWARD, &hit).is_ok());
+/// hit.normal = Vec3::new(0.0, 0.0, 2.0);
+/// assert!(hit_invariants(Interval::FORWARD, &hit).is_err());
+/// ```
 pub fn hit_invariants<S: Checked>(interval: Interval<S>, hit: &Hit<S>) -> Result<(), String> {
     if !(hit.t.is_finite() && hit.point.is_finite() && hit.normal.is_finite()) {
         return Err("non-finite field".to_string());
@@ -174,6 +244,16 @@ pub fn hit_invariants<S: Checked>(interval: Interval<S>, hit: &Hit<S>) -> Result
 /// The front-face flag agrees with the sign of `normal · direction` wherever that sign is
 /// clear: the cosine beyond 10⁻³, or 16 steps of a coarse fixed-point normal (a grazing hit
 /// may go either way).
+///
+/// ```
+/// use isect::reference::check::front_face_matches;
+/// use isect::{Hit, Ray, Vec3};
+///
+/// let ray = Ray::new(Vec3::ZERO, Vec3::new(0.0f32, 0.0, -1.0));
+/// let hit = Hit { t: 1.0, point: Vec3::new(0.0, 0.0, -1.0), normal: Vec3::new(0.0, 0.0, 1.0), front_face: true, barycentric: None };
+/// assert!(front_face_matches(&ray, &hit).is_ok());
+/// assert!(front_face_matches(&ray, &Hit { front_face: false, ..hit }).is_err());
+/// ```
 pub fn front_face_matches<S: Checked>(ray: &Ray<S>, hit: &Hit<S>) -> Result<(), String> {
     let d = exact(ray.direction);
     let cos = dot(exact(hit.normal), d) / dot(d, d).sqrt();
@@ -187,6 +267,22 @@ pub fn front_face_matches<S: Checked>(ray: &Ray<S>, hit: &Hit<S>) -> Result<(), 
 }
 
 /// Judges one answer of a routine against the oracle's `outcome` for the same query.
+///
+/// ```
+/// use isect::reference::check::{Measures, check};
+/// use isect::reference::{Query, ray_sphere};
+/// use isect::{Interval, Ray, Shape, Sphere, Vec3, sphere};
+///
+/// let ray = Ray::new(Vec3::ZERO, Vec3::new(0.0f32, 0.0, -1.0));
+/// let ball = Sphere::new(Vec3::new(0.0, 0.0, -5.0), 1.0);
+/// let query = Query { origin: [0.0; 3], direction: [0.0, 0.0, -1.0], t_min: 0.0, t_max: f64::INFINITY };
+/// let outcome = ray_sphere(&query, [0.0, 0.0, -5.0], 1.0);
+/// let hit = ball.closest_hit(&ray, Interval::FORWARD);
+/// let shape = Measures::Sphere { radius: 1.0 };
+/// assert!(check(&ray, Interval::FORWARD, hit, hit.is_some(), &outcome, shape, &sphere::ERROR_BOUND_F32).is_ok());
+/// // A routine that misses this clear hit fails the check.
+/// assert!(check(&ray, Interval::FORWARD, None, false, &outcome, shape, &sphere::ERROR_BOUND_F32).is_err());
+/// ```
 pub fn check<S: Checked>(
     ray: &Ray<S>,
     interval: Interval<S>,

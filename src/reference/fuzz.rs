@@ -55,6 +55,15 @@ pub const TARGETS: &[&str] = &[
 ];
 
 /// Runs fuzz target `target` on `data`; `Err` describes the first failed check.
+///
+/// ```
+/// use isect::reference::fuzz::{TARGETS, run};
+///
+/// for target in TARGETS {
+///     assert!(run(target, &[0; 64]).is_ok(), "{target}");
+/// }
+/// assert!(run("no_such_target", &[]).is_err());
+/// ```
 pub fn run(target: &str, data: &[u8]) -> Result<(), String> {
     let u = Unstructured::new(data);
     match target {

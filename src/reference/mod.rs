@@ -45,6 +45,13 @@ use dd::Dd;
 use std::vec::Vec;
 
 /// A ray and the interval of `t` it accepts.
+///
+/// ```
+/// use isect::reference::{Query, ray_sphere};
+///
+/// let query = Query { origin: [0.0, 0.0, 0.0], direction: [0.0, 0.0, -1.0], t_min: 0.0, t_max: f64::INFINITY };
+/// assert_eq!(ray_sphere(&query, [0.0, 0.0, -5.0], 1.0).hit.unwrap().t, 4.0);
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Query {
     /// Ray origin.
@@ -58,6 +65,16 @@ pub struct Query {
 }
 
 /// The oracle's answer to one query.
+///
+/// ```
+/// use isect::reference::{Query, ray_sphere};
+///
+/// let query = Query { origin: [0.0, 0.0, 0.0], direction: [0.0, 0.0, -1.0], t_min: 0.0, t_max: f64::INFINITY };
+/// let outcome = ray_sphere(&query, [0.0, 3.0, -5.0], 1.0);
+/// assert!(outcome.hit.is_none());
+/// // Three units off against a radius of one: far from the boundary, relative to |O − C| + r.
+/// assert!(outcome.margin > 0.1 && !outcome.invalid);
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Outcome {
     /// The closest hit in the interval, rounded to `f64`.
@@ -83,12 +100,28 @@ pub struct Outcome {
 impl Outcome {
     /// `true` for input every routine must miss (non-finite values, a zero direction or plane
     /// normal, a radius that is not positive).
+    ///
+    /// ```
+    /// use isect::reference::{Query, ray_sphere};
+    ///
+    /// let query = Query { origin: [0.0, 0.0, 0.0], direction: [0.0, 0.0, -1.0], t_min: 0.0, t_max: f64::INFINITY };
+    /// assert!(ray_sphere(&query, [0.0, 0.0, -5.0], -1.0).must_miss());
+    /// assert!(!ray_sphere(&query, [0.0, 0.0, -5.0], 1.0).must_miss());
+    /// ```
     pub fn must_miss(&self) -> bool {
         self.invalid
     }
 }
 
 /// A hit as the oracle reports it.
+///
+/// ```
+/// use isect::reference::{Query, ray_sphere};
+///
+/// let query = Query { origin: [0.0, 0.0, 0.0], direction: [0.0, 0.0, -1.0], t_min: 0.0, t_max: f64::INFINITY };
+/// let hit = ray_sphere(&query, [0.0, 0.0, -5.0], 1.0).hit.unwrap();
+/// assert_eq!((hit.point, hit.normal, hit.front_face), ([0.0, 0.0, -4.0], [0.0, 0.0, 1.0], true));
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct RefHit {
     /// Ray parameter.
@@ -190,6 +223,14 @@ const INVALID: Outcome = Outcome {
 /// `t = (−b ± √(b² − 4ac)) / 2a`. Margin: the ray's perpendicular distance from the centre
 /// against `r`, and each root against the interval ends times the cosine of incidence, both
 /// relative to `|O − C| + r`.
+///
+/// ```
+/// use isect::reference::{Query, ray_sphere};
+///
+/// let query = Query { origin: [0.0, 0.0, 0.0], direction: [0.0, 0.0, -1.0], t_min: 0.0, t_max: f64::INFINITY };
+/// let outcome = ray_sphere(&query, [0.0, 0.0, -5.0], 1.0);
+/// assert_eq!(outcome.hit.unwrap().t, 4.0);
+/// ```
 pub fn ray_sphere(query: &Query, center: [f64; 3], radius: f64) -> Outcome {
     if !finite(&[query.origin, query.direction, center], &[radius]) || !(radius > 0.0) {
         return INVALID;
@@ -261,6 +302,17 @@ pub fn ray_sphere(query: &Query, center: [f64; 3], radius: f64) -> Outcome {
 ///
 /// `t = −(n·O + d) / (n·D)`. Margin: the cosine between ray and plane (zero when parallel), and
 /// the root against the interval ends relative to `|O| + |d|/|n| + |tD|`, scaled by that cosine.
+///
+/// ```
+/// use isect::reference::{Query, ray_plane};
+///
+/// let query = Query { origin: [0.0, 2.0, 0.0], direction: [0.0, -1.0, 0.0], t_min: 0.0, t_max: f64::INFINITY };
+/// // The floor y = 0.
+/// assert_eq!(ray_plane(&query, [0.0, 1.0, 0.0], 0.0).hit.unwrap().t, 2.0);
+/// // A parallel ray is on the boundary: margin zero.
+/// let level = Query { direction: [1.0, 0.0, 0.0], ..query };
+/// assert_eq!(ray_plane(&level, [0.0, 1.0, 0.0], 0.0).margin, 0.0);
+/// ```
 pub fn ray_plane(query: &Query, normal: [f64; 3], offset: f64) -> Outcome {
     if !finite(&[query.origin, query.direction, normal], &[offset]) {
         return INVALID;
@@ -344,6 +396,18 @@ fn solve3(columns: [V; 3], rhs: V) -> Option<V> {
 /// triangle's boundary (inside: the nearest edge; outside: the farthest edge line it is beyond),
 /// and the root against the interval ends, both relative to the [`scale`](Outcome::scale) and
 /// multiplied by the cosine between ray and plane; with culling, also that cosine itself.
+///
+/// ```
+/// use isect::reference::{Query, ray_triangle};
+///
+/// let query = Query { origin: [0.25, 0.25, 1.0], direction: [0.0, 0.0, -1.0], t_min: 0.0, t_max: 10.0 };
+/// let tri = [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]];
+/// let hit = ray_triangle(&query, tri, false).hit.unwrap();
+/// assert_eq!((hit.t, hit.barycentric), (1.0, Some([0.5, 0.25, 0.25])));
+/// // From below, with culling: a miss.
+/// let below = Query { origin: [0.25, 0.25, -1.0], direction: [0.0, 0.0, 1.0], ..query };
+/// assert!(ray_triangle(&below, tri, true).hit.is_none());
+/// ```
 pub fn ray_triangle(query: &Query, vertices: [[f64; 3]; 3], cull_back: bool) -> Outcome {
     let [a, b, c] = vertices;
     if !finite(&[query.origin, query.direction, a, b, c], &[]) {

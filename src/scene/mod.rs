@@ -70,6 +70,19 @@ use crate::sphere::Sphere;
 use crate::triangle::{PreparedTriangle, Triangle};
 
 /// One shape of a scene.
+///
+/// ```
+/// use isect::scene::{Object, Scene};
+/// use isect::{Interval, Plane, Ray, Sphere, Vec3};
+///
+/// static OBJECTS: [Object<'static, f32>; 2] = [
+///     Object::Plane(Plane::new(Vec3::new(0.0, 1.0, 0.0), 1.0)),
+///     Object::Sphere(Sphere::new(Vec3::new(0.0, 0.0, -4.0), 1.0)),
+/// ];
+/// static SCENE: Scene<'static, f32> = Scene::new(&OBJECTS);
+/// let ray = Ray::new(Vec3::ZERO, Vec3::new(0.0, 0.0, -1.0));
+/// assert!(matches!(SCENE.objects()[1], Object::Sphere(_)));
+/// ```
 #[derive(Clone, Copy, Debug)]
 pub enum Object<'a, S: Scalar> {
     /// A sphere.
@@ -118,7 +131,22 @@ impl<S: Scalar> Object<'_, S> {
 }
 
 /// A scene's closest hit: the hit, and which object (and which mesh triangle) it is on.
+///
+/// ```
+/// use isect::scene::{Object, Scene};
+/// use isect::{Interval, Plane, Ray, Sphere, Vec3};
+///
+/// static OBJECTS: [Object<'static, f32>; 2] = [
+///     Object::Plane(Plane::new(Vec3::new(0.0, 1.0, 0.0), 1.0)),
+///     Object::Sphere(Sphere::new(Vec3::new(0.0, 0.0, -4.0), 1.0)),
+/// ];
+/// static SCENE: Scene<'static, f32> = Scene::new(&OBJECTS);
+/// let ray = Ray::new(Vec3::ZERO, Vec3::new(0.0, 0.0, -1.0));
+/// let found = SCENE.closest_hit(&ray, Interval::FORWARD).unwrap();
+/// assert_eq!((found.object, found.triangle, found.hit.t), (1, None, 3.0));
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct SceneHit<S> {
     /// The hit itself.
     pub hit: Hit<S>,
@@ -129,6 +157,19 @@ pub struct SceneHit<S> {
 }
 
 /// A scene over a borrowed slice of objects.
+///
+/// ```
+/// use isect::scene::{Object, Scene};
+/// use isect::{Interval, Plane, Ray, Sphere, Vec3};
+///
+/// static OBJECTS: [Object<'static, f32>; 2] = [
+///     Object::Plane(Plane::new(Vec3::new(0.0, 1.0, 0.0), 1.0)),
+///     Object::Sphere(Sphere::new(Vec3::new(0.0, 0.0, -4.0), 1.0)),
+/// ];
+/// static SCENE: Scene<'static, f32> = Scene::new(&OBJECTS);
+/// let ray = Ray::new(Vec3::ZERO, Vec3::new(0.0, 0.0, -1.0));
+/// assert!(SCENE.any_hit(&ray, Interval::FORWARD));
+/// ```
 #[derive(Clone, Copy, Debug)]
 pub struct Scene<'a, S: Scalar> {
     objects: &'a [Object<'a, S>],
@@ -136,17 +177,59 @@ pub struct Scene<'a, S: Scalar> {
 
 impl<'a, S: Scalar> Scene<'a, S> {
     /// The scene of `objects`.
+    ///
+    /// ```
+    /// use isect::scene::{Object, Scene};
+    /// use isect::{Interval, Plane, Ray, Sphere, Vec3};
+    ///
+    /// static OBJECTS: [Object<'static, f32>; 2] = [
+    ///     Object::Plane(Plane::new(Vec3::new(0.0, 1.0, 0.0), 1.0)),
+    ///     Object::Sphere(Sphere::new(Vec3::new(0.0, 0.0, -4.0), 1.0)),
+    /// ];
+    /// static SCENE: Scene<'static, f32> = Scene::new(&OBJECTS);
+    /// let ray = Ray::new(Vec3::ZERO, Vec3::new(0.0, 0.0, -1.0));
+    /// assert_eq!(SCENE.objects().len(), 2);
+    /// ```
     pub const fn new(objects: &'a [Object<'a, S>]) -> Self {
         Self { objects }
     }
 
     /// The objects, in the order their indices refer to.
+    ///
+    /// ```
+    /// use isect::scene::{Object, Scene};
+    /// use isect::{Interval, Plane, Ray, Sphere, Vec3};
+    ///
+    /// static OBJECTS: [Object<'static, f32>; 2] = [
+    ///     Object::Plane(Plane::new(Vec3::new(0.0, 1.0, 0.0), 1.0)),
+    ///     Object::Sphere(Sphere::new(Vec3::new(0.0, 0.0, -4.0), 1.0)),
+    /// ];
+    /// static SCENE: Scene<'static, f32> = Scene::new(&OBJECTS);
+    /// let ray = Ray::new(Vec3::ZERO, Vec3::new(0.0, 0.0, -1.0));
+    /// assert!(matches!(SCENE.objects()[0], Object::Plane(_)));
+    /// ```
     pub const fn objects(&self) -> &'a [Object<'a, S>] {
         self.objects
     }
 
     /// The closest hit in `interval` over every object. On equal `t`, the object that comes
     /// first wins.
+    ///
+    /// ```
+    /// use isect::scene::{Object, Scene};
+    /// use isect::{Interval, Plane, Ray, Sphere, Vec3};
+    ///
+    /// static OBJECTS: [Object<'static, f32>; 2] = [
+    ///     Object::Plane(Plane::new(Vec3::new(0.0, 1.0, 0.0), 1.0)),
+    ///     Object::Sphere(Sphere::new(Vec3::new(0.0, 0.0, -4.0), 1.0)),
+    /// ];
+    /// static SCENE: Scene<'static, f32> = Scene::new(&OBJECTS);
+    /// let ray = Ray::new(Vec3::ZERO, Vec3::new(0.0, 0.0, -1.0));
+    /// // Down towards the floor y = -1: the plane, object 0.
+    /// let down = Ray::new(Vec3::ZERO, Vec3::new(0.0, -1.0, 0.0));
+    /// assert_eq!(SCENE.closest_hit(&down, Interval::FORWARD).unwrap().object, 0);
+    /// assert_eq!(SCENE.closest_hit(&ray, Interval::FORWARD).unwrap().object, 1);
+    /// ```
     pub fn closest_hit(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<SceneHit<S>> {
         let mut interval = interval;
         let mut best: Option<SceneHit<S>> = None;
@@ -166,6 +249,20 @@ impl<'a, S: Scalar> Scene<'a, S> {
     }
 
     /// Whether anything is hit in `interval`; stops at the first object hit.
+    ///
+    /// ```
+    /// use isect::scene::{Object, Scene};
+    /// use isect::{Interval, Plane, Ray, Sphere, Vec3};
+    ///
+    /// static OBJECTS: [Object<'static, f32>; 2] = [
+    ///     Object::Plane(Plane::new(Vec3::new(0.0, 1.0, 0.0), 1.0)),
+    ///     Object::Sphere(Sphere::new(Vec3::new(0.0, 0.0, -4.0), 1.0)),
+    /// ];
+    /// static SCENE: Scene<'static, f32> = Scene::new(&OBJECTS);
+    /// let ray = Ray::new(Vec3::ZERO, Vec3::new(0.0, 0.0, -1.0));
+    /// assert!(SCENE.any_hit(&ray, Interval::FORWARD));
+    /// assert!(!SCENE.any_hit(&ray, Interval::new(0.0, 2.5)));
+    /// ```
     pub fn any_hit(&self, ray: &Ray<S>, interval: Interval<S>) -> bool {
         self.objects.iter().any(|o| o.any_hit(ray, interval))
     }

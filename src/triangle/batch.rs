@@ -143,6 +143,13 @@ impl<S: Scalar, const N: usize> Default for TriangleBatch<S, N> {
 
 impl<S: Scalar, const N: usize> TriangleBatch<S, N> {
     /// An empty batch. Empty lanes are zero-area triangles, which pass one rejects.
+    ///
+    /// ```
+    /// use isect::triangle::TriangleBatch;
+    ///
+    /// static EMPTY: TriangleBatch<f32, 8> = TriangleBatch::new();
+    /// assert!(EMPTY.is_empty());
+    /// ```
     pub const fn new() -> Self {
         Self {
             v0: Lanes::splat(S::ZERO),
@@ -157,6 +164,16 @@ impl<S: Scalar, const N: usize> TriangleBatch<S, N> {
     }
 
     /// Appends `triangle`, or hands it back if the batch is full.
+    ///
+    /// ```
+    /// use isect::triangle::{Triangle, TriangleBatch};
+    /// use isect::{Interval, Ray, Vec3};
+    ///
+    /// let tri = Triangle::new(Vec3::new(0.0f32, 0.0, -1.0), Vec3::new(1.0, 0.0, -1.0), Vec3::new(0.0, 1.0, -1.0));
+    /// let mut batch: TriangleBatch<f32, 1> = TriangleBatch::new();
+    /// assert_eq!(batch.push(tri), Ok(()));
+    /// assert_eq!(batch.push(tri), Err(tri));
+    /// ```
     pub fn push(&mut self, triangle: Triangle<S>) -> Result<(), Triangle<S>> {
         let k = self.len;
         if k == N {
@@ -176,16 +193,48 @@ impl<S: Scalar, const N: usize> TriangleBatch<S, N> {
     }
 
     /// The number of triangles.
+    ///
+    /// ```
+    /// use isect::triangle::{Triangle, TriangleBatch};
+    /// use isect::{Interval, Ray, Vec3};
+    ///
+    /// let tri = Triangle::new(Vec3::new(0.0f32, 0.0, -1.0), Vec3::new(1.0, 0.0, -1.0), Vec3::new(0.0, 1.0, -1.0));
+    /// let mut batch: TriangleBatch<f32, 4> = TriangleBatch::new();
+    /// batch.push(tri).unwrap();
+    /// assert_eq!(batch.len(), 1);
+    /// ```
     pub const fn len(&self) -> usize {
         self.len
     }
 
     /// `true` if there are no triangles.
+    ///
+    /// ```
+    /// use isect::triangle::{Triangle, TriangleBatch};
+    /// use isect::{Interval, Ray, Vec3};
+    ///
+    /// let tri = Triangle::new(Vec3::new(0.0f32, 0.0, -1.0), Vec3::new(1.0, 0.0, -1.0), Vec3::new(0.0, 1.0, -1.0));
+    /// let mut batch: TriangleBatch<f32, 4> = TriangleBatch::new();
+    /// assert!(batch.is_empty());
+    /// batch.push(tri).unwrap();
+    /// assert!(!batch.is_empty());
+    /// ```
     pub const fn is_empty(&self) -> bool {
         self.len == 0
     }
 
     /// Triangle `index`, as pushed.
+    ///
+    /// ```
+    /// use isect::triangle::{Triangle, TriangleBatch};
+    /// use isect::{Interval, Ray, Vec3};
+    ///
+    /// let tri = Triangle::new(Vec3::new(0.0f32, 0.0, -1.0), Vec3::new(1.0, 0.0, -1.0), Vec3::new(0.0, 1.0, -1.0));
+    /// let mut batch: TriangleBatch<f32, 4> = TriangleBatch::new();
+    /// batch.push(tri).unwrap();
+    /// assert_eq!(batch.get(0), Some(tri));
+    /// assert_eq!(batch.get(1), None);
+    /// ```
     pub fn get(&self, index: usize) -> Option<Triangle<S>> {
         (index < self.len).then(|| {
             let culling = if self.back_culled[index] {
@@ -223,6 +272,18 @@ impl<S: Scalar, const N: usize> TriangleBatch<S, N> {
     /// The closest hit in `interval` and the index of its triangle; ties go to the lower
     /// index. The same answer as the smallest `t` of each triangle's
     /// `closest_hit_with::<Cramer>`.
+    ///
+    /// ```
+    /// use isect::triangle::{Triangle, TriangleBatch};
+    /// use isect::{Interval, Ray, Vec3};
+    ///
+    /// let tri = Triangle::new(Vec3::new(0.0f32, 0.0, -1.0), Vec3::new(1.0, 0.0, -1.0), Vec3::new(0.0, 1.0, -1.0));
+    /// let mut batch: TriangleBatch<f32, 4> = TriangleBatch::new();
+    /// batch.push(tri).unwrap();
+    /// let ray = Ray::new(Vec3::new(0.2, 0.2, 0.0), Vec3::new(0.0, 0.0, -1.0));
+    /// let (index, hit) = batch.closest_hit(&ray, Interval::FORWARD).unwrap();
+    /// assert_eq!((index, hit.t), (0, 1.0));
+    /// ```
     pub fn closest_hit(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<(usize, Hit<S>)> {
         let pass = self.candidates(ray, interval);
         let mut best: Option<(usize, Hit<S>)> = None;
@@ -241,6 +302,18 @@ impl<S: Scalar, const N: usize> TriangleBatch<S, N> {
 
     /// Whether any triangle is hit in `interval`: the same answer as any triangle's
     /// `any_hit_with::<Cramer>`.
+    ///
+    /// ```
+    /// use isect::triangle::{Triangle, TriangleBatch};
+    /// use isect::{Interval, Ray, Vec3};
+    ///
+    /// let tri = Triangle::new(Vec3::new(0.0f32, 0.0, -1.0), Vec3::new(1.0, 0.0, -1.0), Vec3::new(0.0, 1.0, -1.0));
+    /// let mut batch: TriangleBatch<f32, 4> = TriangleBatch::new();
+    /// batch.push(tri).unwrap();
+    /// let ray = Ray::new(Vec3::new(0.2, 0.2, 0.0), Vec3::new(0.0, 0.0, -1.0));
+    /// assert!(batch.any_hit(&ray, Interval::FORWARD));
+    /// assert!(!batch.any_hit(&ray, Interval::new(0.0, 0.5)));
+    /// ```
     pub fn any_hit(&self, ray: &Ray<S>, interval: Interval<S>) -> bool {
         let pass = self.candidates(ray, interval);
         pass.iter().enumerate().any(|(k, p)| {
@@ -286,6 +359,16 @@ impl<S: Scalar, const N: usize> Default for RayBatch<S, N> {
 
 impl<S: Scalar, const N: usize> RayBatch<S, N> {
     /// An empty batch. Empty lanes hold zero directions, which pass one rejects.
+    ///
+    /// ```
+    /// use isect::triangle::{RayBatch, Triangle};
+    /// use isect::{Interval, Ray, Vec3};
+    ///
+    /// let tri = Triangle::new(Vec3::new(0.0f32, 0.0, -1.0), Vec3::new(1.0, 0.0, -1.0), Vec3::new(0.0, 1.0, -1.0));
+    /// let down = Ray::new(Vec3::new(0.2, 0.2, 0.0), Vec3::new(0.0, 0.0, -1.0));
+    /// let rays: RayBatch<f32, 4> = RayBatch::new();
+    /// assert_eq!(rays.any_hits(&tri, Interval::FORWARD), [false; 4]);
+    /// ```
     pub const fn new() -> Self {
         Self {
             origin: Lanes::splat(S::ZERO),
@@ -295,6 +378,17 @@ impl<S: Scalar, const N: usize> RayBatch<S, N> {
     }
 
     /// Appends `ray`, or hands it back if the batch is full.
+    ///
+    /// ```
+    /// use isect::triangle::{RayBatch, Triangle};
+    /// use isect::{Interval, Ray, Vec3};
+    ///
+    /// let tri = Triangle::new(Vec3::new(0.0f32, 0.0, -1.0), Vec3::new(1.0, 0.0, -1.0), Vec3::new(0.0, 1.0, -1.0));
+    /// let down = Ray::new(Vec3::new(0.2, 0.2, 0.0), Vec3::new(0.0, 0.0, -1.0));
+    /// let mut rays: RayBatch<f32, 1> = RayBatch::new();
+    /// assert_eq!(rays.push(down), Ok(()));
+    /// assert_eq!(rays.push(down), Err(down));
+    /// ```
     pub fn push(&mut self, ray: Ray<S>) -> Result<(), Ray<S>> {
         let k = self.len;
         if k == N {
@@ -307,16 +401,51 @@ impl<S: Scalar, const N: usize> RayBatch<S, N> {
     }
 
     /// The number of rays.
+    ///
+    /// ```
+    /// use isect::triangle::{RayBatch, Triangle};
+    /// use isect::{Interval, Ray, Vec3};
+    ///
+    /// let tri = Triangle::new(Vec3::new(0.0f32, 0.0, -1.0), Vec3::new(1.0, 0.0, -1.0), Vec3::new(0.0, 1.0, -1.0));
+    /// let down = Ray::new(Vec3::new(0.2, 0.2, 0.0), Vec3::new(0.0, 0.0, -1.0));
+    /// let mut rays: RayBatch<f32, 4> = RayBatch::new();
+    /// rays.push(down).unwrap();
+    /// assert_eq!(rays.len(), 1);
+    /// ```
     pub const fn len(&self) -> usize {
         self.len
     }
 
     /// `true` if there are no rays.
+    ///
+    /// ```
+    /// use isect::triangle::{RayBatch, Triangle};
+    /// use isect::{Interval, Ray, Vec3};
+    ///
+    /// let tri = Triangle::new(Vec3::new(0.0f32, 0.0, -1.0), Vec3::new(1.0, 0.0, -1.0), Vec3::new(0.0, 1.0, -1.0));
+    /// let down = Ray::new(Vec3::new(0.2, 0.2, 0.0), Vec3::new(0.0, 0.0, -1.0));
+    /// let mut rays: RayBatch<f32, 4> = RayBatch::new();
+    /// assert!(rays.is_empty());
+    /// rays.push(down).unwrap();
+    /// assert!(!rays.is_empty());
+    /// ```
     pub const fn is_empty(&self) -> bool {
         self.len == 0
     }
 
     /// Ray `index`, as pushed.
+    ///
+    /// ```
+    /// use isect::triangle::{RayBatch, Triangle};
+    /// use isect::{Interval, Ray, Vec3};
+    ///
+    /// let tri = Triangle::new(Vec3::new(0.0f32, 0.0, -1.0), Vec3::new(1.0, 0.0, -1.0), Vec3::new(0.0, 1.0, -1.0));
+    /// let down = Ray::new(Vec3::new(0.2, 0.2, 0.0), Vec3::new(0.0, 0.0, -1.0));
+    /// let mut rays: RayBatch<f32, 4> = RayBatch::new();
+    /// rays.push(down).unwrap();
+    /// assert_eq!(rays.get(0), Some(down));
+    /// assert_eq!(rays.get(1), None);
+    /// ```
     pub fn get(&self, index: usize) -> Option<Ray<S>> {
         (index < self.len).then(|| Ray::new(self.origin.get(index), self.direction.get(index)))
     }
@@ -340,6 +469,19 @@ impl<S: Scalar, const N: usize> RayBatch<S, N> {
 
     /// Each ray's closest hit on `triangle` in `interval` (`None` past [`len`](Self::len)):
     /// the same answers as `triangle.closest_hit_with::<Cramer>` ray by ray.
+    ///
+    /// ```
+    /// use isect::triangle::{RayBatch, Triangle};
+    /// use isect::{Interval, Ray, Vec3};
+    ///
+    /// let tri = Triangle::new(Vec3::new(0.0f32, 0.0, -1.0), Vec3::new(1.0, 0.0, -1.0), Vec3::new(0.0, 1.0, -1.0));
+    /// let down = Ray::new(Vec3::new(0.2, 0.2, 0.0), Vec3::new(0.0, 0.0, -1.0));
+    /// let mut rays: RayBatch<f32, 2> = RayBatch::new();
+    /// rays.push(down).unwrap();
+    /// let hits = rays.closest_hits(&tri, Interval::FORWARD);
+    /// assert_eq!(hits[0].unwrap().t, 1.0);
+    /// assert_eq!(hits[1], None);
+    /// ```
     pub fn closest_hits(
         &self,
         triangle: &Triangle<S>,
@@ -358,6 +500,18 @@ impl<S: Scalar, const N: usize> RayBatch<S, N> {
 
     /// Whether each ray hits `triangle` in `interval` (`false` past [`len`](Self::len)): the
     /// same answers as `triangle.any_hit_with::<Cramer>` ray by ray.
+    ///
+    /// ```
+    /// use isect::triangle::{RayBatch, Triangle};
+    /// use isect::{Interval, Ray, Vec3};
+    ///
+    /// let tri = Triangle::new(Vec3::new(0.0f32, 0.0, -1.0), Vec3::new(1.0, 0.0, -1.0), Vec3::new(0.0, 1.0, -1.0));
+    /// let down = Ray::new(Vec3::new(0.2, 0.2, 0.0), Vec3::new(0.0, 0.0, -1.0));
+    /// let mut rays: RayBatch<f32, 2> = RayBatch::new();
+    /// rays.push(down).unwrap();
+    /// rays.push(Ray::new(Vec3::new(5.0, 5.0, 0.0), Vec3::new(0.0, 0.0, -1.0))).unwrap();
+    /// assert_eq!(rays.any_hits(&tri, Interval::FORWARD), [true, false]);
+    /// ```
     pub fn any_hits(&self, triangle: &Triangle<S>, interval: Interval<S>) -> [bool; N] {
         let pass = self.candidates(triangle, interval);
         core::array::from_fn(|k| {

@@ -126,6 +126,18 @@ macro_rules! impl_prepare {
         impl PreparedTriangle<$t> {
             /// Prepares the triangle `v0, v1, v2`, hit from both sides. A degenerate triangle
             /// prepares to one that is never hit.
+            ///
+            /// ```
+            /// use isect::triangle::PreparedTriangle;
+            /// use isect::{Interval, Ray, Shape, Vec3};
+            ///
+            /// static TRI: PreparedTriangle<f32> =
+            ///     PreparedTriangle::<f32>::new(Vec3::new(0.0, 0.0, 0.0), Vec3::new(1.0, 0.0, 0.0), Vec3::new(0.0, 1.0, 0.0));
+            /// let down = Ray::new(Vec3::new(0.25, 0.25, 1.0), Vec3::new(0.0, 0.0, -1.0));
+            /// assert_eq!(TRI.closest_hit(&down, Interval::FORWARD).unwrap().t, 1.0);
+            /// let flat = PreparedTriangle::<f32>::new(Vec3::ZERO, Vec3::new(1.0f32, 1.0, 1.0), Vec3::new(2.0, 2.0, 2.0));
+            /// assert!(!flat.any_hit(&down, Interval::FORWARD));
+            /// ```
             pub const fn new(v0: Vec3<$t>, v1: Vec3<$t>, v2: Vec3<$t>) -> Self {
                 // Edges scaled to a largest component of one, so that |n|², quartic in the
                 // lengths, neither underflows nor overflows.
@@ -144,6 +156,16 @@ macro_rules! impl_prepare {
             }
 
             /// The same triangle with another culling mode.
+            ///
+            /// ```
+            /// use isect::triangle::{Culling, PreparedTriangle};
+            /// use isect::{Interval, Ray, Shape, Vec3};
+            ///
+            /// let tri = PreparedTriangle::<f32>::new(Vec3::new(0.0f32, 0.0, 0.0), Vec3::new(1.0, 0.0, 0.0), Vec3::new(0.0, 1.0, 0.0));
+            /// let up = Ray::new(Vec3::new(0.25, 0.25, -1.0), Vec3::new(0.0, 0.0, 1.0));
+            /// assert!(tri.any_hit(&up, Interval::FORWARD));
+            /// assert!(!tri.with_culling(Culling::Back).any_hit(&up, Interval::FORWARD));
+            /// ```
             pub const fn with_culling(self, culling: Culling) -> Self {
                 Self { culling, ..self }
             }

@@ -80,8 +80,19 @@ use crate::vec3::Vec3;
 pub type DefaultTest = Cramer;
 
 /// Which faces of a triangle a ray can hit.
+///
+/// ```
+/// use isect::triangle::{Culling, Triangle};
+/// use isect::{Interval, Ray, Shape, Vec3};
+///
+/// let tri = Triangle::new(Vec3::new(0.0f32, 0.0, 0.0), Vec3::new(1.0, 0.0, 0.0), Vec3::new(0.0, 1.0, 0.0));
+/// let up = Ray::new(Vec3::new(0.25, 0.25, -1.0), Vec3::new(0.0, 0.0, 1.0)); // from behind
+/// assert!(tri.any_hit(&up, Interval::FORWARD));
+/// assert!(!tri.with_culling(Culling::Back).any_hit(&up, Interval::FORWARD));
+/// ```
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 #[cfg_attr(feature = "arbitrary", derive(arbitrary::Arbitrary))]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub enum Culling {
     /// Both faces are hit.
     #[default]
@@ -117,6 +128,7 @@ pub enum Culling {
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "arbitrary", derive(arbitrary::Arbitrary))]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct Triangle<S> {
     /// First vertex; the barycentric weight `w0` belongs to it.
     pub v0: Vec3<S>,
@@ -130,6 +142,14 @@ pub struct Triangle<S> {
 
 impl<S> Triangle<S> {
     /// A triangle hit from both sides.
+    ///
+    /// ```
+    /// use isect::triangle::{Culling, Triangle};
+    /// use isect::Vec3;
+    ///
+    /// static TRI: Triangle<f32> = Triangle::new(Vec3::ZERO, Vec3::new(1.0, 0.0, 0.0), Vec3::new(0.0, 1.0, 0.0));
+    /// assert_eq!(TRI.culling, Culling::Off);
+    /// ```
     #[inline]
     pub const fn new(v0: Vec3<S>, v1: Vec3<S>, v2: Vec3<S>) -> Self {
         Self {
@@ -143,6 +163,14 @@ impl<S> Triangle<S> {
 
 impl<S: Copy> Triangle<S> {
     /// The same triangle with another culling mode.
+    ///
+    /// ```
+    /// use isect::triangle::{Culling, Triangle};
+    /// use isect::Vec3;
+    ///
+    /// let tri = Triangle::new(Vec3::ZERO, Vec3::new(1.0f32, 0.0, 0.0), Vec3::new(0.0, 1.0, 0.0));
+    /// assert_eq!(tri.with_culling(Culling::Back).culling, Culling::Back);
+    /// ```
     #[inline]
     pub const fn with_culling(self, culling: Culling) -> Self {
         Self { culling, ..self }
@@ -151,6 +179,15 @@ impl<S: Copy> Triangle<S> {
 
 impl<S: Scalar> Triangle<S> {
     /// The triangle, checked: finite vertices within [`Scalar::DOMAIN`], not collinear.
+    ///
+    /// ```
+    /// use isect::triangle::Triangle;
+    /// use isect::{InputError, Vec3};
+    ///
+    /// let a = Vec3::new(1.0f32, 1.0, 1.0);
+    /// assert_eq!(Triangle::try_new(Vec3::ZERO, a, a * 2.0), Err(InputError::Degenerate));
+    /// assert!(Triangle::try_new(Vec3::ZERO, a, Vec3::new(0.0, 1.0, 0.0)).is_ok());
+    /// ```
     pub fn try_new(v0: Vec3<S>, v1: Vec3<S>, v2: Vec3<S>) -> Result<Self, InputError> {
         let (v0, v1, v2) = (vec_in_domain(v0)?, vec_in_domain(v1)?, vec_in_domain(v2)?);
         let n = (v1 - v0).widen().cross((v2 - v0).widen());
@@ -161,6 +198,18 @@ impl<S: Scalar> Triangle<S> {
     }
 
     /// The closest hit in `interval`, found with the test `M`.
+    ///
+    /// ```
+    /// use isect::triangle::Triangle;
+    /// use isect::{Interval, Ray, Vec3};
+    ///
+    /// let tri = Triangle::new(Vec3::new(0.0f32, 0.0, 0.0), Vec3::new(1.0, 0.0, 0.0), Vec3::new(0.0, 1.0, 0.0));
+    /// let down = Ray::new(Vec3::new(0.25, 0.25, 1.0), Vec3::new(0.0, 0.0, -1.0));
+    /// use isect::triangle::Watertight;
+    ///
+    /// let hit = tri.closest_hit_with::<Watertight>(&down, Interval::FORWARD).unwrap();
+    /// assert_eq!(hit.barycentric, Some([0.5, 0.25, 0.25]));
+    /// ```
     #[inline]
     pub fn closest_hit_with<M: TriangleTest>(
         &self,
@@ -171,6 +220,18 @@ impl<S: Scalar> Triangle<S> {
     }
 
     /// Whether any hit lies in `interval`, found with the test `M`.
+    ///
+    /// ```
+    /// use isect::triangle::Triangle;
+    /// use isect::{Interval, Ray, Vec3};
+    ///
+    /// let tri = Triangle::new(Vec3::new(0.0f32, 0.0, 0.0), Vec3::new(1.0, 0.0, 0.0), Vec3::new(0.0, 1.0, 0.0));
+    /// let down = Ray::new(Vec3::new(0.25, 0.25, 1.0), Vec3::new(0.0, 0.0, -1.0));
+    /// use isect::triangle::MollerTrumbore;
+    ///
+    /// assert!(tri.any_hit_with::<MollerTrumbore>(&down, Interval::FORWARD));
+    /// assert!(!tri.any_hit_with::<MollerTrumbore>(&down, Interval::new(2.0, 3.0)));
+    /// ```
     #[inline]
     pub fn any_hit_with<M: TriangleTest>(&self, ray: &Ray<S>, interval: Interval<S>) -> bool {
         M::solve(self, ray, interval).is_some()
@@ -193,6 +254,22 @@ impl<S: Scalar> Shape<S> for Triangle<S> {
 /// [`Watertight`].
 ///
 /// Sealed: the tests are the crate's, so each is covered by its differential tests.
+///
+/// ```
+/// use isect::triangle::Triangle;
+/// use isect::{Interval, Ray, Vec3};
+///
+/// let tri = Triangle::new(Vec3::new(0.0f32, 0.0, 0.0), Vec3::new(1.0, 0.0, 0.0), Vec3::new(0.0, 1.0, 0.0));
+/// let down = Ray::new(Vec3::new(0.25, 0.25, 1.0), Vec3::new(0.0, 0.0, -1.0));
+/// use isect::triangle::{Cramer, MollerTrumbore, Projection, TriangleTest, Watertight};
+///
+/// fn t_by<M: TriangleTest>(tri: &Triangle<f32>, ray: &Ray<f32>) -> Option<f32> {
+///     tri.closest_hit_with::<M>(ray, Interval::FORWARD).map(|h| h.t)
+/// }
+/// assert_eq!(t_by::<Cramer>(&tri, &down), Some(1.0));
+/// assert_eq!(t_by::<MollerTrumbore>(&tri, &down), t_by::<Watertight>(&tri, &down));
+/// assert_eq!(t_by::<Projection>(&tri, &down), Some(1.0));
+/// ```
 pub trait TriangleTest: sealed::Solve {}
 
 impl<M: sealed::Solve> TriangleTest for M {}

@@ -57,6 +57,19 @@ use crate::ray::Ray;
 use crate::scalar::{Arithmetic, Scalar};
 
 /// Möller–Trumbore (1997), division-free until a hit.
+///
+/// ```
+/// use isect::triangle::Triangle;
+/// use isect::{Interval, Ray, Vec3};
+///
+/// let tri = Triangle::new(Vec3::new(0.0f32, 0.0, 0.0), Vec3::new(1.0, 0.0, 0.0), Vec3::new(0.0, 1.0, 0.0));
+/// let down = Ray::new(Vec3::new(0.25, 0.25, 1.0), Vec3::new(0.0, 0.0, -1.0));
+/// use isect::triangle::MollerTrumbore;
+///
+/// let hit = tri.closest_hit_with::<MollerTrumbore>(&down, Interval::FORWARD).unwrap();
+/// assert_eq!(hit.t, 1.0);
+/// assert!(!tri.any_hit_with::<MollerTrumbore>(&down, Interval::new(0.0, 0.5)));
+/// ```
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct MollerTrumbore;
 

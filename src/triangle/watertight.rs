@@ -70,6 +70,19 @@ use crate::vec3::{Axis, Vec3};
 /// Woop, Benthin and Wald's watertight test (2013), with the per-ray work redone per query.
 ///
 /// To test one ray against many triangles, build a [`WatertightRay`] once instead.
+///
+/// ```
+/// use isect::triangle::Triangle;
+/// use isect::{Interval, Ray, Vec3};
+///
+/// let tri = Triangle::new(Vec3::new(0.0f32, 0.0, 0.0), Vec3::new(1.0, 0.0, 0.0), Vec3::new(0.0, 1.0, 0.0));
+/// let down = Ray::new(Vec3::new(0.25, 0.25, 1.0), Vec3::new(0.0, 0.0, -1.0));
+/// use isect::triangle::Watertight;
+///
+/// let hit = tri.closest_hit_with::<Watertight>(&down, Interval::FORWARD).unwrap();
+/// assert_eq!(hit.t, 1.0);
+/// assert!(!tri.any_hit_with::<Watertight>(&down, Interval::new(0.0, 0.5)));
+/// ```
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct Watertight;
 
@@ -117,6 +130,18 @@ pub struct WatertightRay<S: Scalar> {
 
 impl<S: Scalar> WatertightRay<S> {
     /// Prepares `ray`; `None` if its direction is zero or not finite, which no triangle hits.
+    ///
+    /// ```
+    /// use isect::triangle::Triangle;
+    /// use isect::{Interval, Ray, Vec3};
+    ///
+    /// let tri = Triangle::new(Vec3::new(0.0f32, 0.0, 0.0), Vec3::new(1.0, 0.0, 0.0), Vec3::new(0.0, 1.0, 0.0));
+    /// let down = Ray::new(Vec3::new(0.25, 0.25, 1.0), Vec3::new(0.0, 0.0, -1.0));
+    /// use isect::triangle::WatertightRay;
+    ///
+    /// assert!(WatertightRay::new(&down).is_some());
+    /// assert!(WatertightRay::new(&Ray::new(Vec3::ZERO, Vec3::<f32>::ZERO)).is_none());
+    /// ```
     #[inline]
     pub fn new(ray: &Ray<S>) -> Option<Self> {
         let d = ray.direction.widen();
@@ -145,12 +170,38 @@ impl<S: Scalar> WatertightRay<S> {
     }
 
     /// The hit on `tri` in `interval`, with the full [`Hit`].
+    ///
+    /// ```
+    /// use isect::triangle::Triangle;
+    /// use isect::{Interval, Ray, Vec3};
+    ///
+    /// let tri = Triangle::new(Vec3::new(0.0f32, 0.0, 0.0), Vec3::new(1.0, 0.0, 0.0), Vec3::new(0.0, 1.0, 0.0));
+    /// let down = Ray::new(Vec3::new(0.25, 0.25, 1.0), Vec3::new(0.0, 0.0, -1.0));
+    /// use isect::triangle::WatertightRay;
+    ///
+    /// let prepared = WatertightRay::new(&down).unwrap();
+    /// let hit = prepared.closest_hit(&tri, Interval::FORWARD).unwrap();
+    /// assert_eq!((hit.t, hit.barycentric), (1.0, Some([0.5, 0.25, 0.25])));
+    /// ```
     #[inline]
     pub fn closest_hit(&self, tri: &Triangle<S>, interval: Interval<S>) -> Option<Hit<S>> {
         self.solve(tri, interval)?.into_hit()
     }
 
     /// Whether `tri` is hit in `interval`.
+    ///
+    /// ```
+    /// use isect::triangle::Triangle;
+    /// use isect::{Interval, Ray, Vec3};
+    ///
+    /// let tri = Triangle::new(Vec3::new(0.0f32, 0.0, 0.0), Vec3::new(1.0, 0.0, 0.0), Vec3::new(0.0, 1.0, 0.0));
+    /// let down = Ray::new(Vec3::new(0.25, 0.25, 1.0), Vec3::new(0.0, 0.0, -1.0));
+    /// use isect::triangle::WatertightRay;
+    ///
+    /// let prepared = WatertightRay::new(&down).unwrap();
+    /// assert!(prepared.any_hit(&tri, Interval::FORWARD));
+    /// assert!(!prepared.any_hit(&tri, Interval::new(2.0, 3.0)));
+    /// ```
     #[inline]
     pub fn any_hit(&self, tri: &Triangle<S>, interval: Interval<S>) -> bool {
         self.solve(tri, interval).is_some()
