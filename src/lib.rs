@@ -45,7 +45,7 @@
 //! |------|-----|-----------|------|
 //! | `f32` | anything with an FPU (Cortex-M4F and up, desktop) | 24 bits; errors of a few ε, see each kernel | the fastest wherever there is hardware float |
 //! | `f64` | host tools, very large or very small scenes | 53 bits | like `f32` on a desktop; software on Cortex-M |
-//! | [`fixed_point::Q16`] (feature `fixed`) | integer-only targets that need exact, reproducible decisions | step 2⁻¹⁶, coordinates up to ±8,192 | exact hit/miss decisions and leak-free meshes, but 128-bit wide arithmetic: 2–9× the instructions of soft-float `f32` on a Cortex-M0 |
+//! | [`fixed_point::Q16`] (feature `fixed`) | integer-only targets that need exact, reproducible decisions | step 2⁻¹⁶, coordinates up to ±8,192 | exact hit/miss decisions and leak-free meshes, but 128-bit wide arithmetic: 2–10× the instructions of soft-float `f32` on a Cortex-M0 |
 //! | [`fixed_point::Q24`] | the same for worlds kilometres across | step 2⁻⁸, up to ±1,048,576 | as `Q16` |
 //!
 //! Every kernel is generic over [`Scalar`], so a scene written for one type is written for all;

@@ -25,10 +25,9 @@
 //! 3. `a·r²` below [`MIN_POSITIVE`](crate::Arithmetic::MIN_POSITIVE) (zero or vanishing
 //!    direction, underflow), `Δ < 0` (the ray passes the sphere), or `Δ` or `c` not finite
 //!    (overflow, `NaN`): miss. No square root, no division.
-//! 4. One square root and one division give the near root (the sign of `b` says which of
-//!    `c/q` and `q/a` it is); if in the interval, it is a front-face hit. Otherwise a second
-//!    division gives the far root, a back-face hit if in the interval (the ray leaves the
-//!    sphere, e.g. from an origin inside it); otherwise a miss.
+//! 4. One square root and two divisions give the roots. The near root, if in the interval, is
+//!    a front-face hit; otherwise the far root, if in the interval, is a back-face hit (the
+//!    ray leaves the sphere, e.g. from an origin inside it); otherwise a miss.
 //! 5. `closest_hit` only: the normal, `P − C` normalised (a second square root).
 //!
 //! # Error bound
@@ -176,16 +175,13 @@ impl<S: Scalar> Sphere<S> {
             return None;
         }
         let root = disc.sqrt();
-        // The roots are `q/a` and `c/q`; with `a > 0` the sign of `b` orders them, so the far
-        // root's division runs only when the near one is rejected.
-        let moving_away = b >= zero;
-        let q = if moving_away { -(b + root) } else { root - b };
-        let near = if moving_away { q / a } else { c / q };
-        let far = || match (moving_away, q == zero) {
-            (true, true) => near,
-            (true, false) => c / q,
-            (false, _) => q / a,
-        };
+        let q = if b >= zero { -(b + root) } else { root - b };
+        let t_q = q / a;
+        let t_c = if q == zero { t_q } else { c / q };
+        // Sorted rather than ordered by the sign of `b`, which orders them in exact arithmetic:
+        // rounded (and with subnormal inputs) they can come out the other way, and the closest
+        // hit must be the smaller, or a shorter interval could find a nearer hit.
+        let (near, far) = if t_c <= t_q { (t_c, t_q) } else { (t_q, t_c) };
 
         let accept = |t_wide: S::Wide, front_face: bool| {
             let (t, point) = (S::narrow(t_wide), ray.at_wide(t_wide));
@@ -202,7 +198,7 @@ impl<S: Scalar> Sphere<S> {
                 radial,
             })
         };
-        accept(near, true).or_else(|| accept(far(), false))
+        accept(near, true).or_else(|| accept(far, false))
     }
 }
 
