@@ -52,6 +52,7 @@ pub const TARGETS: &[&str] = &[
     "scene_closest_hit",
     "scene_any_hit",
     "implicit",
+    "triangle_batch",
 ];
 
 /// Runs fuzz target `target` on `data`; `Err` describes the first failed check.
@@ -82,6 +83,7 @@ pub fn run(target: &str, data: &[u8]) -> Result<(), String> {
         "fixed_q24" => fixed::<crate::fixed_point::Q24>(u),
         "scene_closest_hit" | "scene_any_hit" => decode(u).map_or(Ok(()), scene_case),
         "implicit" => decode(u).map_or(Ok(()), implicit_case),
+        "triangle_batch" => decode(u).map_or(Ok(()), batch_case),
         _ => Err(format!("no fuzz target {target}")),
     }
 }
@@ -447,6 +449,61 @@ fn implicit_case(
             return Err(format!(
                 "implicit: hit {off:e} off the surface: {hit:?} for {ray:?} {interval:?}, reach {reach}, {steps} steps"
             ));
+        }
+    }
+    Ok(())
+}
+
+/// Up to eight triangles and eight rays: [`TriangleBatch`](triangle::TriangleBatch) and
+/// [`RayBatch`](triangle::RayBatch) must give exactly the scalar Cramer test's answers.
+fn batch_case(
+    (tris, rays, interval): (Vec<Triangle<f32>>, Vec<Ray<f32>>, Interval<f32>),
+) -> Result<(), String> {
+    use triangle::{RayBatch, TriangleBatch};
+    let mut batch: TriangleBatch<f32, 8> = TriangleBatch::new();
+    let tris: Vec<Triangle<f32>> = tris.into_iter().take(8).collect();
+    for &tri in &tris {
+        batch
+            .push(tri)
+            .map_err(|_| String::from("a batch of eight refused a triangle"))?;
+    }
+    for ray in rays.iter().take(8) {
+        let mut expected: Option<(usize, Hit<f32>)> = None;
+        for (k, tri) in tris.iter().enumerate() {
+            if let Some(hit) = tri.closest_hit_with::<Cramer>(ray, interval) {
+                if expected.is_none_or(|(_, best)| hit.t < best.t) {
+                    expected = Some((k, hit));
+                }
+            }
+        }
+        let got = batch.closest_hit(ray, interval);
+        if got != expected {
+            return Err(format!("batch closest hit {got:?}, scalar {expected:?}"));
+        }
+        if batch.any_hit(ray, interval) != expected.is_some() {
+            return Err(format!("batch any hit disagrees with {expected:?}"));
+        }
+    }
+    let mut ray_batch: RayBatch<f32, 8> = RayBatch::new();
+    let rays: Vec<Ray<f32>> = rays.into_iter().take(8).collect();
+    for &ray in &rays {
+        ray_batch
+            .push(ray)
+            .map_err(|_| String::from("a batch of eight refused a ray"))?;
+    }
+    for tri in &tris {
+        let (closest, any) = (
+            ray_batch.closest_hits(tri, interval),
+            ray_batch.any_hits(tri, interval),
+        );
+        for (k, ray) in rays.iter().enumerate() {
+            let scalar = tri.closest_hit_with::<Cramer>(ray, interval);
+            if closest[k] != scalar || any[k] != scalar.is_some() {
+                return Err(format!(
+                    "ray batch lane {k}: {:?} / {}, scalar {scalar:?}",
+                    closest[k], any[k]
+                ));
+            }
         }
     }
     Ok(())
