@@ -327,6 +327,8 @@ fn bench_batches<S: Float, const N: usize>() {
 fn main() {
     bench::<f32>();
     bench::<f64>();
+    bench::<isect::fixed_point::Q16>();
+    bench::<isect::fixed_point::Q24>();
     bench_batches::<f32, 8>();
     bench_batches::<f32, 16>();
     bench_batches::<f64, 8>();

@@ -16,15 +16,15 @@
 //!
 //! | test | `t` error | widest hit/miss disagreement | leaks in 1,050,000 rays | ns miss / hit | M4F instructions miss / hit |
 //! |------|-----------|------------------------------|-------------------------|---------------|-----------------------------|
-//! | Cramer | 1.9ε | 6.3ε | 98,972 (9.4 %) | 21.4 / 29.3 | 132 / 269 |
-//! | MollerTrumbore | 25.4ε | 6.3ε | 89,243 (8.5 %) | 13.4 / 32.0 | 113 / 273 |
-//! | Projection | 1.7ε | 1.0ε | 64,515 (6.1 %) | 38.0 / 36.5 | 180 / 331 |
-//! | PreparedTriangle | 1.9ε | 1.0ε | 108,228 (10.3 %) | 11.7 / 25.6 | 99 / 255 |
-//! | Watertight | 5.6ε | 0.39ε | 0 | 29.8 / 41.9 | 232 / 425 |
-//! | Watertight, ray prepared once | 5.6ε | 0.39ε | 0 | 22.4 / 32.4 | 153 / 345 |
+//! | Cramer | 1.9ε | 6.3ε | 98,972 (9.4 %) | 12.1 / 28.0 | 132 / 269 |
+//! | MollerTrumbore | 25.4ε | 6.3ε | 89,243 (8.5 %) | 10.0 / 28.6 | 113 / 273 |
+//! | Projection | 1.7ε | 1.0ε | 64,515 (6.1 %) | 32.9 / 34.4 | 180 / 331 |
+//! | PreparedTriangle | 1.9ε | 1.0ε | 108,228 (10.3 %) | 11.3 / 24.8 | 99 / 255 |
+//! | Watertight | 5.6ε | 0.39ε | 0 | 31.0 / 42.1 | 232 / 425 |
+//! | Watertight, ray prepared once | 5.6ε | 0.39ε | 0 | 25.0 / 34.2 | 153 / 345 |
 //!
-//! Host times move with code layout (the Cramer and Möller–Trumbore misses swap places between
-//! f32 and f64 builds); the instruction counts do not.
+//! Host times move with code layout (the same Cramer miss path has measured 11 to 22 ns from one
+//! build to the next); the instruction counts do not.
 //!
 //! [`DefaultTest`] is [`Cramer`]: the same hit cost as Möller–Trumbore, with the accurate `t` of
 //! the tests that share the plane normal between numerator and determinant (in f64 its worst
