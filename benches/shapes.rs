@@ -73,7 +73,10 @@ fn bench<S: Float>() {
                 let towards = sub(add(at, rng.in_cube(5.0)), o);
                 let d = if aim { towards } else { scale(towards, -1.0) };
                 let offset = -common::dot(n, at);
-                (Plane::new(vec(n), S::round(offset)), Ray::new(vec(o), vec(unit(d))))
+                (
+                    Plane::new(vec(n), S::round(offset)),
+                    Ray::new(vec(o), vec(unit(d))),
+                )
             })
             .collect();
         let spheres = &spheres;
