@@ -488,14 +488,13 @@ impl<S: Scalar, const N: usize> RayBatch<S, N> {
         interval: Interval<S>,
     ) -> [Option<Hit<S>>; N] {
         let pass = self.candidates(triangle, interval);
-        core::array::from_fn(|k| {
-            if pass[k] {
-                self.get(k)
-                    .and_then(|ray| triangle.closest_hit_with::<Cramer>(&ray, interval))
-            } else {
-                None
-            }
-        })
+        let mut hits = [None; N];
+        for (k, hit) in hits.iter_mut().enumerate().filter(|(k, _)| pass[*k]) {
+            *hit = self
+                .get(k)
+                .and_then(|ray| triangle.closest_hit_with::<Cramer>(&ray, interval));
+        }
+        hits
     }
 
     /// Whether each ray hits `triangle` in `interval` (`false` past [`len`](Self::len)): the
