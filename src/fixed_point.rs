@@ -480,7 +480,7 @@ mod tests {
     /// (products of narrow values, the limits of 64 bits) and on operands that do not.
     #[test]
     fn the_wide_product_equals_the_general_one() {
-        let general = |a: Q16Wide, b: Q16Wide| Q16Wide::lift(a.0.checked_mul(b.0));
+        let general = |a: Q16Wide, b: Q16Wide| a.both(b, I64F64::checked_mul);
         let mut seed = 0x9e37_79b9_7f4a_7c15u64;
         let mut next = || {
             seed ^= seed << 13;
