@@ -142,6 +142,13 @@
 // The one exception is the `hardware-sqrt` instruction in `sqrt`.
 #![deny(unsafe_code)]
 #![deny(missing_docs)]
+// The docs link to feature-gated items (the oracle, fixed point, the scene buffer); CI checks
+// every link with all features, as docs.rs builds them. Without those features the links have
+// nothing to point to, which is not an error.
+#![cfg_attr(
+    not(all(feature = "reference", feature = "fixed", feature = "heapless")),
+    allow(rustdoc::broken_intra_doc_links)
+)]
 // Every rejection is written `!(accept)`, so that a NaN anywhere rejects.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
