@@ -11,11 +11,12 @@
 
 #[path = "../tests/common/mod.rs"]
 mod common;
+#[path = "support/timing.rs"]
+mod timing;
 
 use common::{Float, Rng, add, norm, scale, sub, vec};
 use isect::{Interval, Plane, Ray, Shape, Sphere};
 use std::hint::black_box;
-use std::time::{Duration, Instant};
 
 const PAIRS: usize = 4096;
 
@@ -23,20 +24,9 @@ fn unit(v: [f64; 3]) -> [f64; 3] {
     scale(v, 1.0 / norm(v))
 }
 
-/// Nanoseconds per test over the workload: best of 7 runs of at least 20 ms.
-fn time(mut pass: impl FnMut() -> usize) -> (f64, usize) {
-    let mut best = f64::INFINITY;
-    let mut hits = 0;
-    for _ in 0..7 {
-        let start = Instant::now();
-        let mut calls = 0;
-        while start.elapsed() < Duration::from_millis(20) {
-            hits = black_box(pass());
-            calls += PAIRS;
-        }
-        best = best.min(start.elapsed().as_nanos() as f64 / calls as f64);
-    }
-    (best, hits)
+/// Nanoseconds per test over the workload.
+fn time(pass: impl FnMut() -> usize) -> (f64, usize) {
+    timing::per_test(PAIRS, pass)
 }
 
 fn report<S: Float>(shape: &str, workload: &str, query: &str, (ns, hits): (f64, usize)) {

@@ -16,6 +16,8 @@
 
 #[path = "../tests/common/mod.rs"]
 mod common;
+#[path = "support/timing.rs"]
+mod timing;
 
 use common::{Float, Rng, add, scale, sub, vec};
 use isect::triangle::{
@@ -24,7 +26,6 @@ use isect::triangle::{
 };
 use isect::{Interval, Ray, Shape};
 use std::hint::black_box;
-use std::time::{Duration, Instant};
 
 const PAIRS: usize = 4096;
 
@@ -59,25 +60,9 @@ fn workload<S: Float>(seed: u64, aim_inside: bool) -> (Vec<Triangle<S>>, Vec<Ray
     (tris, rays)
 }
 
-/// Nanoseconds per call of `f` over the workload: best of 7 runs of at least 20 ms.
+/// Nanoseconds per test over the workload.
 fn time(pass: impl FnMut() -> usize) -> (f64, usize) {
-    time_tests(PAIRS, pass)
-}
-
-/// Nanoseconds per test of a pass that makes `tests` tests: best of 7 runs of at least 20 ms.
-fn time_tests(tests: usize, mut pass: impl FnMut() -> usize) -> (f64, usize) {
-    let mut best = f64::INFINITY;
-    let mut hits = 0;
-    for _ in 0..7 {
-        let start = Instant::now();
-        let mut calls = 0;
-        while start.elapsed() < Duration::from_millis(20) {
-            hits = black_box(pass());
-            calls += tests;
-        }
-        best = best.min(start.elapsed().as_nanos() as f64 / calls as f64);
-    }
-    (best, hits)
+    timing::per_test(PAIRS, pass)
 }
 
 fn by<S: Float, M: TriangleTest>(tris: &[Triangle<S>], rays: &[Ray<S>], full: bool) -> usize {
@@ -311,7 +296,7 @@ fn bench_batches<S: Float, const N: usize>() {
             ),
         ];
         for (method, mut pass) in rows {
-            let (ns, _) = time_tests(tests, &mut pass);
+            let (ns, _) = timing::per_test(tests, &mut pass);
             println!(
                 "{:<4} {:<7} N = {:<2} {:<36} {:>6.2} ns/test",
                 S::NAME,

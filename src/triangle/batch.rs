@@ -32,7 +32,7 @@
 //! vectorise and pass one does the work the scalar test skips: for them the scalar test is the
 //! faster choice.
 
-use super::{Cramer, Culling, Triangle};
+use super::{Cramer, Culling, Triangle, cramer};
 use crate::hit::Hit;
 use crate::interval::Interval;
 use crate::ray::Ray;
@@ -65,38 +65,6 @@ impl<T: Copy, const N: usize> Lanes<T, N> {
     fn set(&mut self, k: usize, v: Vec3<T>) {
         (self.x[k], self.y[k], self.z[k]) = (v.x, v.y, v.z);
     }
-}
-
-/// Cramer's rejection tests without a branch: `true` exactly when the scalar [`Cramer`] test
-/// reaches its acceptance step. `n = e1 × e2`, `s = O − v0`, `d = D`, all widened.
-#[inline(always)]
-#[allow(clippy::too_many_arguments)] // the lanes' values, unpacked so they vectorise
-fn passes<W: Arithmetic>(
-    n: Vec3<W>,
-    e1: Vec3<W>,
-    e2: Vec3<W>,
-    s: Vec3<W>,
-    d: Vec3<W>,
-    back_culled: bool,
-    min: W,
-    max: W,
-) -> bool {
-    let raw = -n.dot(d);
-    let front_face = raw > W::ZERO;
-    let sign = if front_face { W::ONE } else { -W::ONE };
-    let det = raw * sign;
-    let t = n.dot(s) * sign;
-    let alpha = s.dot(d.cross(e2)) * sign;
-    let beta = d.dot(s.cross(e1)) * sign;
-    (front_face | !back_culled)
-        & (det >= W::MIN_POSITIVE)
-        & det.is_finite()
-        & (t >= det * min)
-        & (t <= det * max)
-        & (alpha >= W::ZERO)
-        & (alpha <= det)
-        & (beta >= W::ZERO)
-        & (alpha + beta <= det)
 }
 
 /// Up to `N` triangles in structure-of-arrays form, for one ray against all of them.
@@ -255,7 +223,7 @@ impl<S: Scalar, const N: usize> TriangleBatch<S, N> {
         let mut pass = [false; N];
         for (k, lane) in pass.iter_mut().enumerate() {
             let s = (ray.origin - self.v0.get(k)).widen();
-            *lane = passes(
+            *lane = cramer::passes(
                 self.normal.get(k),
                 self.e1.get(k),
                 self.e2.get(k),
@@ -462,7 +430,7 @@ impl<S: Scalar, const N: usize> RayBatch<S, N> {
         for (k, lane) in pass.iter_mut().enumerate() {
             let s = (self.origin.get(k) - triangle.v0).widen();
             let d = self.direction.get(k).widen();
-            *lane = passes(n, e1, e2, s, d, back_culled, min, max);
+            *lane = cramer::passes(n, e1, e2, s, d, back_culled, min, max);
         }
         pass
     }

@@ -49,6 +49,7 @@ use crate::bound::ErrorBound;
 use crate::interval::Interval;
 use crate::ray::Ray;
 use crate::scalar::{Arithmetic, Scalar};
+use crate::vec3::Vec3;
 
 /// The lecture's Cramer solve: `t`, then `α`, then `β`, each rejected as soon as it is known.
 ///
@@ -114,4 +115,38 @@ impl Solve for Cramer {
         let [t, alpha, beta] = S::Wide::quotients([t, alpha, beta], det);
         accept(ray, interval, front_face, t, [alpha, beta], n)
     }
+}
+
+/// The same rejection tests without a branch, for the batch queries' vectorised pass: `true`
+/// exactly when [`Cramer`]'s `solve` reaches its acceptance step. The same operations in the
+/// same order, so the two cannot disagree (`tests/robustness.rs` checks it). `n = e1 × e2`,
+/// `s = O − v0`, `d = D`, all widened.
+#[inline(always)]
+#[allow(clippy::too_many_arguments)] // the lanes' values, unpacked so they vectorise
+pub(super) fn passes<W: Arithmetic>(
+    n: Vec3<W>,
+    e1: Vec3<W>,
+    e2: Vec3<W>,
+    s: Vec3<W>,
+    d: Vec3<W>,
+    back_culled: bool,
+    min: W,
+    max: W,
+) -> bool {
+    let raw = -n.dot(d);
+    let front_face = raw > W::ZERO;
+    let sign = if front_face { W::ONE } else { -W::ONE };
+    let det = raw * sign;
+    let t = n.dot(s) * sign;
+    let alpha = s.dot(d.cross(e2)) * sign;
+    let beta = d.dot(s.cross(e1)) * sign;
+    (front_face | !back_culled)
+        & (det >= W::MIN_POSITIVE)
+        & det.is_finite()
+        & (t >= det * min)
+        & (t <= det * max)
+        & (alpha >= W::ZERO)
+        & (alpha <= det)
+        & (beta >= W::ZERO)
+        & (alpha + beta <= det)
 }

@@ -19,9 +19,11 @@ use parry3d::math::Vector;
 use parry3d::query::{Ray as PRay, RayCast};
 use parry3d::shape::{Ball, HalfSpace, Triangle as PTriangle};
 use std::hint::black_box;
-use std::time::{Duration, Instant};
 
 const PAIRS: usize = 4096;
+
+#[path = "../../support/timing.rs"]
+mod timing;
 
 struct Rng(u64);
 
@@ -53,20 +55,9 @@ fn e(v: Vec3<f32>) -> [f64; 3] {
     [v.x.into(), v.y.into(), v.z.into()]
 }
 
-/// Nanoseconds per call: best of 5 runs of at least 20 ms over all pairs.
-fn time(mut pass: impl FnMut() -> usize) -> (f64, usize) {
-    let mut best = f64::INFINITY;
-    let mut hits = 0;
-    for _ in 0..5 {
-        let start = Instant::now();
-        let mut calls = 0;
-        while start.elapsed() < Duration::from_millis(20) {
-            hits = black_box(pass());
-            calls += PAIRS;
-        }
-        best = best.min(start.elapsed().as_nanos() as f64 / calls as f64);
-    }
-    (best, hits)
+/// Nanoseconds per call over all pairs.
+fn time(pass: impl FnMut() -> usize) -> (f64, usize) {
+    timing::per_test(PAIRS, pass)
 }
 
 fn row(
