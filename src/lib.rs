@@ -184,7 +184,7 @@ pub use hit::Hit;
 pub use interval::Interval;
 pub use plane::Plane;
 pub use ray::Ray;
-pub use scalar::{Arithmetic, Scalar};
+pub use scalar::{Arithmetic, Exact, Scalar};
 pub use shape::Shape;
 pub use sphere::Sphere;
 pub use triangle::Triangle;

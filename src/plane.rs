@@ -44,7 +44,7 @@ use crate::error::{InputError, in_domain, nonzero_in_domain};
 use crate::hit::Hit;
 use crate::interval::Interval;
 use crate::ray::Ray;
-use crate::scalar::{Arithmetic, Scalar};
+use crate::scalar::{Exact, Scalar};
 use crate::shape::Shape;
 use crate::vec3::Vec3;
 
@@ -139,25 +139,32 @@ impl<S: Scalar> Plane<S> {
     /// `(t, point, front_face)` of the hit, if any.
     #[inline]
     fn solve(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<(S, Vec3<S>, bool)> {
+        // Any normal and offset: their products with in-domain values fit (see the domain).
+        let n = self.normal;
+        let admitted = n.x.in_range()
+            & n.y.in_range()
+            & n.z.in_range()
+            & self.offset.in_range()
+            & ray.admitted(interval);
+        if !admitted {
+            return None;
+        }
         // A normal or direction that is not finite makes `denom` not finite (∞·0 is `NaN`),
         // which the test on `den` rejects.
-        let n = self.normal.widen();
-        let denom = n.dot(ray.direction.widen());
-        let num = -(n.dot(ray.origin.widen()) + self.offset.widen());
-        let front_face = denom < S::Wide::ZERO;
-        let (num, den) = if front_face {
-            (-num, -denom)
-        } else {
-            (num, denom)
-        };
-        if !(den >= S::Wide::MIN_POSITIVE && den.is_finite()) {
+        let n = self.normal.exact();
+        let denom: S::E2 = n.dot(ray.direction.exact());
+        let num: S::E2 = -(n.dot(ray.origin.exact()) + self.offset.exact().into());
+        let front_face = denom < S::E2::ZERO;
+        let (num, den) = (num.negate_if(front_face), denom.negate_if(front_face));
+        if !(den >= S::E2::MIN_POSITIVE && den.is_finite()) {
             return None;
         }
-        if !(num >= den * interval.min.widen() && num <= den * interval.max.widen()) {
+        let num_3 = S::E3::from(num);
+        if !(num_3 >= den * interval.min.exact() && num_3 <= den * interval.max.exact()) {
             return None;
         }
-        let t_wide = num / den;
-        let (t, point) = (S::narrow(t_wide), ray.at_wide(t_wide));
+        let t = S::ratio2(num, den);
+        let point = ray.at_exact(t);
         (interval.contains(t) && t.is_finite() && point.is_finite())
             .then_some((t, point, front_face))
     }
@@ -170,9 +177,8 @@ impl<S: Scalar> Shape<S> for Plane<S> {
         Some(Hit {
             t,
             point,
-            // A finite normal with |n·D| > 0 is non-zero, so this always succeeds. Normalised
-            // in the wide type, so a fixed-point normal is rounded once.
-            normal: Vec3::narrow(self.normal.widen().try_normalize()?),
+            // A finite normal with |n·D| > 0 is non-zero, so this always succeeds.
+            normal: S::unit(self.normal.exact().lift::<S::E2>().lift())?,
             front_face,
             barycentric: None,
         })

@@ -1,6 +1,7 @@
 //! Rays `R(t) = origin + t·direction`.
 
 use crate::error::{InputError, nonzero_in_domain, vec_in_domain};
+use crate::interval::Interval;
 use crate::scalar::{Arithmetic, Scalar};
 use crate::vec3::Vec3;
 
@@ -43,6 +44,24 @@ impl<S: Scalar> Ray<S> {
     #[inline]
     pub fn at_wide(&self, t: S::Wide) -> Vec3<S> {
         Vec3::narrow(self.origin.widen() + self.direction.widen() * t)
+    }
+
+    /// The point at `t`, formed in the scalar's exact arithmetic and rounded once: for fixed
+    /// point, `t·direction` may leave the type's range where the point does not.
+    #[inline]
+    pub fn at_exact(&self, t: S) -> Vec3<S> {
+        let o: Vec3<S::E2> = self.origin.exact().lift();
+        (o + self.direction.exact().scale(t.exact())).map(S::round2)
+    }
+
+    /// Whether the exact arithmetic may take this ray and `interval` (always, for floats):
+    /// origin and direction within the domain, the interval's ends any value.
+    #[inline]
+    pub(crate) fn admitted(&self, interval: Interval<S>) -> bool {
+        self.origin.in_domain()
+            & self.direction.in_domain()
+            & interval.min.in_range()
+            & interval.max.in_range()
     }
 
     /// The ray from `origin` along `direction`, checked: every component finite and within

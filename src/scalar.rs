@@ -3,31 +3,93 @@
 //! Every kernel is written once, generic over [`Scalar`], and runs in `f32`, `f64` and (feature
 //! `fixed`) the fixed-point types of [`fixed_point`](crate::fixed_point).
 //!
-//! # Design: a narrow type for data, a wide type for decisions
+//! # Design: products typed by their degree
 //!
-//! A kernel takes its inputs in the *narrow* type `S` (vertices, centres, rays), forms the few
-//! differences it needs there (`v1 - v0`, `origin - center`), then converts them to
-//! [`Scalar::Wide`] and does every product, sum and comparison that decides hit or miss in the
-//! wide type. It comes back to `S` ([`Scalar::narrow`]) only for the values it reports: `t`, the
-//! point, the normal, the barycentric weights.
+//! A kernel takes its inputs in the scalar type `S` (vertices, centres, rays), converts them
+//! once to [`Scalar::E1`] and forms the few differences it needs there (`v1 − v0`,
+//! `origin − center`). Every product then has the type of its degree: a product of two values
+//! is an [`Scalar::E2`] (a cross product, `b = f·D`), of three an [`Scalar::E3`] (a triangle's
+//! determinant and numerators), of four an [`Scalar::E4`] (the sphere's discriminant, a
+//! numerator compared with `det·t_max`). Sums and comparisons stay within one degree, and
+//! `From` lifts a value to the next degree, so a comparison of `t·det` with a numerator is
+//! written as it reads. The kernel comes back to `S` only for the values it reports, through a
+//! quotient ([`Scalar::ratio2`], [`Scalar::ratio3`]) or a unit vector ([`Scalar::unit`]).
 //!
-//! For `f32` and `f64`, `Wide` is the type itself: `widen` and `narrow` are the identity and the
-//! generated code is exactly the plain float code. The split exists for types whose products do
-//! not fit in the type: a Q16.16 value times another is a Q32.32 value, a triple product (a
-//! triangle determinant) needs 96 bits, and the sphere's discriminant multiplies four values.
-//! Such a type sets `Wide` to a format whose fractional bits hold a product of four narrow
-//! values exactly (for Q16.16, a Q64.64 in an `i128`), so that its hit/miss decisions are exact
-//! and its range limits come from the narrow inputs alone, which a constructor can check. Division, the one operation that is neither exact nor cheap, happens
-//! in the wide type once, on a hit, and narrows its result.
+//! For `f32` and `f64` every degree is the type itself and every conversion the identity, so
+//! the generated code is exactly the plain float code. For the fixed-point types each degree
+//! is the narrowest integer that holds its products exactly over the domain (Q16.16: `i32`,
+//! `i64`, `i128`, `i128`), so hit/miss decisions are exact and cost 32- and 64-bit integer
+//! multiplications, not 128-bit ones.
 //!
-//! The alternative, a trait of fused kernel primitives (`dot3`, `cross`, ...), was rejected: it
-//! would put the algorithms' arithmetic into every numeric type instead of into one file per
-//! algorithm.
+//! [`Scalar::Wide`], a single wide type for every product, is what the edge-normal, projection
+//! and watertight triangle tests still use: their float algorithms divide before they decide
+//! (a shear, a projected point, prepared edge normals), which no bounded integer degree can
+//! hold exactly.
 
+use crate::vec3::Vec3;
 use core::fmt::Debug;
 use core::ops::{Add, Div, Mul, Neg, Sub};
 
-/// Ring-and-order operations shared by the narrow and the wide type of a [`Scalar`].
+/// Additive-group and order operations: what every degree of a [`Scalar`]'s products offers.
+///
+/// ```
+/// use isect::Exact;
+///
+/// fn clamp_below<T: Exact>(x: T, limit: T) -> T {
+///     if x > limit { limit } else { x }
+/// }
+/// assert_eq!(clamp_below(3.0f32, 2.0), 2.0);
+/// assert!(Exact::is_finite(1e30f32));
+/// ```
+pub trait Exact:
+    Copy + PartialOrd + Debug + Add<Output = Self> + Sub<Output = Self> + Neg<Output = Self>
+{
+    /// Additive identity.
+    const ZERO: Self;
+    /// The smallest positive value at full precision: the smallest normal value for floats, one
+    /// unit in the last place for fixed point. A product below it has lost its precision, so the
+    /// kernels treat such a determinant or squared length as zero.
+    const MIN_POSITIVE: Self;
+
+    /// `false` for `NaN` and the infinities; always `true` for types without them.
+    ///
+    /// ```
+    /// use isect::Exact;
+    ///
+    /// assert!(Exact::is_finite(1e30f32));
+    /// assert!(!Exact::is_finite(f64::NAN));
+    /// ```
+    fn is_finite(self) -> bool;
+
+    /// `true` if all three are finite. Floats test `(a − a) + (b − b) + (c − c) = 0`, which is
+    /// `NaN` as soon as one is not finite: one branch instead of three.
+    ///
+    /// ```
+    /// use isect::Exact;
+    ///
+    /// assert!(f32::all_finite(1.0, -2.0, f32::MAX));
+    /// assert!(!f32::all_finite(1.0, f32::INFINITY, 0.0));
+    /// ```
+    #[inline]
+    fn all_finite(a: Self, b: Self, c: Self) -> bool {
+        a.is_finite() && b.is_finite() && c.is_finite()
+    }
+
+    /// `-self` if `negate`, else `self`: folds a sign into a value of any degree.
+    ///
+    /// ```
+    /// use isect::Exact;
+    ///
+    /// assert_eq!(2.5f32.negate_if(true), -2.5);
+    /// assert_eq!(2.5f32.negate_if(false), 2.5);
+    /// ```
+    #[inline]
+    fn negate_if(self, negate: bool) -> Self {
+        if negate { -self } else { self }
+    }
+}
+
+/// Ring-and-order operations of a value type: a [`Scalar`], or its [`Scalar::Wide`] type.
 ///
 /// `f32` and `f64` implement it when the `libm` feature (on by default) provides their square
 /// roots.
@@ -40,26 +102,11 @@ use core::ops::{Add, Div, Mul, Neg, Sub};
 /// }
 /// assert_eq!(lerp(2.0f32, 4.0, 0.25), 2.5);
 /// ```
-pub trait Arithmetic:
-    Copy
-    + PartialOrd
-    + Debug
-    + Add<Output = Self>
-    + Sub<Output = Self>
-    + Mul<Output = Self>
-    + Div<Output = Self>
-    + Neg<Output = Self>
-{
-    /// Additive identity.
-    const ZERO: Self;
+pub trait Arithmetic: Exact + Mul<Output = Self> + Div<Output = Self> {
     /// Multiplicative identity.
     const ONE: Self;
     /// The largest value: `+∞` for floats, the largest representable value otherwise.
     const INFINITY: Self;
-    /// The smallest positive value at full precision: the smallest normal value for floats, one
-    /// unit in the last place for fixed point. A product below it has lost its precision, so the
-    /// kernels treat such a determinant or squared length as zero.
-    const MIN_POSITIVE: Self;
 
     /// Square root; `NaN` (or an unspecified value for types without `NaN`) for negative input.
     ///
@@ -70,30 +117,6 @@ pub trait Arithmetic:
     /// assert!(Arithmetic::sqrt(-1.0f32).is_nan());
     /// ```
     fn sqrt(self) -> Self;
-
-    /// `false` for `NaN` and the infinities; always `true` for types without them.
-    ///
-    /// ```
-    /// use isect::Arithmetic;
-    ///
-    /// assert!(Arithmetic::is_finite(1e30f32));
-    /// assert!(!Arithmetic::is_finite(f64::NAN));
-    /// ```
-    fn is_finite(self) -> bool;
-
-    /// `true` if all three are finite. Floats test `(a − a) + (b − b) + (c − c) = 0`, which is
-    /// `NaN` as soon as one is not finite: one branch instead of three.
-    ///
-    /// ```
-    /// use isect::Arithmetic;
-    ///
-    /// assert!(f32::all_finite(1.0, -2.0, f32::MAX));
-    /// assert!(!f32::all_finite(1.0, f32::INFINITY, 0.0));
-    /// ```
-    #[inline]
-    fn all_finite(a: Self, b: Self, c: Self) -> bool {
-        a.is_finite() && b.is_finite() && c.is_finite()
-    }
 
     /// `a·b − c·d` with about one rounding instead of three, so that its sign is the sign of
     /// the exact value unless it underflows: the tie-breaker of the watertight triangle test.
@@ -108,9 +131,8 @@ pub trait Arithmetic:
     /// ```
     fn difference_of_products(a: Self, b: Self, c: Self, d: Self) -> Self;
 
-    /// `[a/d, b/d, c/d]`: the one place a kernel divides, on a hit. Floats multiply by the
-    /// reciprocal (one division); fixed point divides each, since a reciprocal of a large
-    /// denominator would keep few significant bits.
+    /// `[a/d, b/d, c/d]`. Floats multiply by the reciprocal (one division); fixed point divides
+    /// each, since a reciprocal of a large denominator would keep few significant bits.
     ///
     /// ```
     /// use isect::Arithmetic;
@@ -174,27 +196,148 @@ pub trait Arithmetic:
     }
 }
 
-/// A numeric type the kernels accept: the narrow type of points, directions and results.
+/// A numeric type the kernels accept: the type of points, directions and results.
 ///
-/// See the [module documentation](self) for why it carries a second, wide type.
+/// See the [module documentation](self) for its degree types.
 ///
 /// ```
 /// use isect::{Arithmetic, Scalar};
 ///
-/// // For floats the wide type is the type itself.
-/// let w: f32 = 1.5f32.widen();
-/// assert_eq!(f32::narrow(w * w), 2.25);
+/// // For floats every degree is the type itself.
+/// let x: f32 = 1.5f32.exact();
+/// assert_eq!(f32::ratio2(x * x, 1.0), 2.25);
 /// assert_eq!(<f32 as Arithmetic>::sqrt(2.25), 1.5);
 /// ```
 pub trait Scalar: Arithmetic {
-    /// The type in which products, their sums and hit/miss comparisons are computed.
+    /// Values of degree one: inputs and their differences.
+    type E1: Exact + Mul<Self::E1, Output = Self::E2>;
+    /// Products of two values.
+    type E2: Exact
+        + From<Self::E1>
+        + Mul<Self::E1, Output = Self::E3>
+        + Mul<Self::E2, Output = Self::E4>;
+    /// Products of three values.
+    type E3: Exact + From<Self::E2> + Mul<Self::E1, Output = Self::E4>;
+    /// Products of four values.
+    type E4: Exact + From<Self::E3>;
+    /// One type for products of any degree, for the tests that divide before they decide.
     type Wide: Arithmetic;
 
     /// The largest magnitude of a coordinate, direction component or radius for which no
     /// kernel's intermediate can overflow: the largest finite value for floats, whose
     /// overflow becomes an infinity that the kernels reject; a derived bound for fixed point.
-    /// The shapes' and rays' `try_new` constructors check it.
+    /// The shapes' and rays' `try_new` constructors check it, and the fixed-point kernels
+    /// check it once per query.
     const DOMAIN: Self;
+
+    /// The value as a degree-one [`Scalar::E1`], exactly.
+    ///
+    /// ```
+    /// use isect::Scalar;
+    ///
+    /// assert_eq!(0.1f32.exact(), 0.1f32);
+    /// ```
+    fn exact(self) -> Self::E1;
+
+    /// Whether the exact kernels may take `self` as a coordinate, direction component, radius
+    /// or plane coefficient: within [`Scalar::DOMAIN`]. Always `true` for floats, whose kernels
+    /// reject overflow by its infinities instead, so the check costs them nothing.
+    ///
+    /// ```
+    /// use isect::Scalar;
+    ///
+    /// assert!(f32::MAX.in_domain());
+    /// ```
+    fn in_domain(self) -> bool;
+
+    /// Whether the exact kernels may take `self` as an end of an interval: any value (not a
+    /// fixed-point `INVALID`). Always `true` for floats, whose `NaN` fails every comparison.
+    ///
+    /// ```
+    /// use isect::Scalar;
+    ///
+    /// assert!(f32::INFINITY.in_range());
+    /// ```
+    fn in_range(self) -> bool;
+
+    /// `num / den` in this type, rounded to nearest; not finite (`NaN`, `INVALID`) if it does
+    /// not fit or `den` is not positive for fixed point.
+    ///
+    /// ```
+    /// use isect::Scalar;
+    ///
+    /// assert_eq!(f32::ratio2(1.0, 4.0), 0.25);
+    /// ```
+    fn ratio2(num: Self::E2, den: Self::E2) -> Self;
+
+    /// `num / den` in this type, rounded to nearest; as [`Scalar::ratio2`].
+    ///
+    /// ```
+    /// use isect::Scalar;
+    ///
+    /// assert_eq!(f64::ratio3(3.0, -4.0), -0.75);
+    /// ```
+    fn ratio3(num: Self::E3, den: Self::E3) -> Self;
+
+    /// `num / den` kept to the precision of [`Scalar::E2`] (for fixed point, twice the
+    /// fractional bits of `Self`), for a point or normal that a long direction would magnify
+    /// the rounding of `t` in; not finite if it does not fit.
+    ///
+    /// ```
+    /// use isect::Scalar;
+    ///
+    /// assert_eq!(f32::fine_ratio2(1.0, 8.0), 0.125);
+    /// ```
+    fn fine_ratio2(num: Self::E2, den: Self::E2) -> Self::E2;
+
+    /// `x` rounded to this type, for a value kept in [`Scalar::E2`]'s precision.
+    ///
+    /// ```
+    /// use isect::Scalar;
+    ///
+    /// assert_eq!(f32::round2(0.5), 0.5);
+    /// ```
+    fn round2(x: Self::E2) -> Self;
+
+    /// `x` rounded to this type, for a value kept in [`Scalar::E3`]'s precision.
+    ///
+    /// ```
+    /// use isect::Scalar;
+    ///
+    /// assert_eq!(f64::round3(-0.5), -0.5);
+    /// ```
+    fn round3(x: Self::E3) -> Self;
+
+    /// A positive multiple of `f + d·(num/den)`: the direction from a centre to a point on a
+    /// ray, without the rounding of the quotient. Floats divide (the same division a kernel's
+    /// `t` needs, so the compiler shares it); fixed point returns `f·den + d·num`, exact.
+    ///
+    /// ```
+    /// use isect::{Scalar, Vec3};
+    ///
+    /// let v = f32::along(Vec3::new(1.0, 0.0, 0.0), Vec3::new(0.0, 1.0, 0.0), 3.0, 2.0);
+    /// assert_eq!(v, Vec3::new(1.0, 1.5, 0.0));
+    /// ```
+    fn along(f: Vec3<Self::E1>, d: Vec3<Self::E1>, num: Self::E2, den: Self::E2) -> Vec3<Self::E3>;
+
+    /// `√x`, a value of degree two from one of degree four; `NaN` for negative floats, an
+    /// unspecified value for negative fixed point (the kernels never ask).
+    ///
+    /// ```
+    /// use isect::Scalar;
+    ///
+    /// assert_eq!(f32::sqrt4(6.25), 2.5);
+    /// ```
+    fn sqrt4(x: Self::E4) -> Self::E2;
+
+    /// The unit vector along `v`, or `None` for a zero or non-finite vector.
+    ///
+    /// ```
+    /// use isect::{Scalar, Vec3};
+    ///
+    /// assert_eq!(f32::unit(Vec3::new(0.0, 3.0, 4.0)), Some(Vec3::new(0.0, 0.6, 0.8)));
+    /// ```
+    fn unit(v: Vec3<Self::E3>) -> Option<Vec3<Self>>;
 
     /// Converts exactly to the wide type.
     ///
@@ -234,16 +377,9 @@ fn difference_of_products_f64(a: f64, b: f64, c: f64, d: f64) -> f64 {
 #[cfg(feature = "libm")]
 macro_rules! impl_float {
     ($t:ty, $sqrt:path, $difference_of_products:path) => {
-        impl Arithmetic for $t {
+        impl Exact for $t {
             const ZERO: Self = 0.0;
-            const ONE: Self = 1.0;
-            const INFINITY: Self = <$t>::INFINITY;
             const MIN_POSITIVE: Self = <$t>::MIN_POSITIVE;
-
-            #[inline]
-            fn sqrt(self) -> Self {
-                $sqrt(self)
-            }
 
             #[inline]
             fn is_finite(self) -> bool {
@@ -256,6 +392,22 @@ macro_rules! impl_float {
                 (a - a) + (b - b) + (c - c) == 0.0
             }
 
+            /// A multiplication by ±1, exact, which a kernel shares across the values it flips.
+            #[inline]
+            fn negate_if(self, negate: bool) -> Self {
+                self * if negate { -1.0 } else { 1.0 }
+            }
+        }
+
+        impl Arithmetic for $t {
+            const ONE: Self = 1.0;
+            const INFINITY: Self = <$t>::INFINITY;
+
+            #[inline]
+            fn sqrt(self) -> Self {
+                $sqrt(self)
+            }
+
             #[inline]
             fn difference_of_products(a: Self, b: Self, c: Self, d: Self) -> Self {
                 $difference_of_products(a, b, c, d)
@@ -263,8 +415,67 @@ macro_rules! impl_float {
         }
 
         impl Scalar for $t {
+            type E1 = $t;
+            type E2 = $t;
+            type E3 = $t;
+            type E4 = $t;
             type Wide = $t;
             const DOMAIN: Self = <$t>::MAX;
+
+            #[inline]
+            fn exact(self) -> Self {
+                self
+            }
+
+            #[inline]
+            fn in_domain(self) -> bool {
+                true
+            }
+
+            #[inline]
+            fn in_range(self) -> bool {
+                true
+            }
+
+            #[inline]
+            fn ratio2(num: Self, den: Self) -> Self {
+                num / den
+            }
+
+            #[inline]
+            fn ratio3(num: Self, den: Self) -> Self {
+                num / den
+            }
+
+            #[inline]
+            fn along(f: Vec3<Self>, d: Vec3<Self>, num: Self, den: Self) -> Vec3<Self> {
+                f + d.scale(num / den)
+            }
+
+            #[inline]
+            fn fine_ratio2(num: Self, den: Self) -> Self {
+                num / den
+            }
+
+            #[inline]
+            fn round2(x: Self) -> Self {
+                x
+            }
+
+            #[inline]
+            fn round3(x: Self) -> Self {
+                x
+            }
+
+            #[inline]
+            fn sqrt4(x: Self) -> Self {
+                $sqrt(x)
+            }
+
+            #[inline]
+            fn unit(v: Vec3<Self>) -> Option<Vec3<Self>> {
+                v.try_normalize()
+            }
 
             #[inline]
             fn widen(self) -> Self {

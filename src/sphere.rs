@@ -54,7 +54,7 @@ use crate::error::{InputError, in_domain, vec_in_domain};
 use crate::hit::Hit;
 use crate::interval::Interval;
 use crate::ray::Ray;
-use crate::scalar::{Arithmetic, Scalar};
+use crate::scalar::{Exact, Scalar};
 use crate::shape::Shape;
 use crate::vec3::Vec3;
 
@@ -126,8 +126,8 @@ struct Root<S: Scalar> {
     t: S,
     point: Vec3<S>,
     front_face: bool,
-    /// `O − C + tD`, the unnormalised outward normal, in the wide type.
-    radial: Vec3<S::Wide>,
+    /// `O − C + tD`, the unnormalised outward normal.
+    radial: Vec3<S::E3>,
 }
 
 impl<S: Scalar> Sphere<S> {
@@ -151,45 +151,68 @@ impl<S: Scalar> Sphere<S> {
     #[inline]
     fn solve(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<Root<S>> {
         let r = self.radius;
-        if !(r > S::ZERO) {
+        let admitted = self.center.in_domain() & r.in_domain() & ray.admitted(interval);
+        if !(r > S::ZERO && admitted) {
             return None;
         }
-        let zero = S::Wide::ZERO;
-        let f = (ray.origin - self.center).widen();
-        let d = ray.direction.widen();
-        let r = r.widen();
-        let r2 = r * r;
-        let b = f.dot(d);
-        let c = f.length_squared() - r2;
+        let zero = S::E2::ZERO;
+        let f = ray.origin.exact() - self.center.exact();
+        let d = ray.direction.exact();
+        let r = r.exact();
+        let r2: S::E2 = r * r;
+        let b: S::E2 = f.dot(d);
+        let c: S::E2 = f.length_squared() - r2;
         if c > zero && b > zero && interval.min >= S::ZERO {
             return None;
         }
-        let a = d.length_squared();
-        let ar2 = a * r2;
-        if !(ar2 >= S::Wide::MIN_POSITIVE) {
+        let a: S::E2 = d.length_squared();
+        let ar2: S::E4 = a * r2;
+        if !(ar2 >= S::E4::MIN_POSITIVE) {
             return None;
         }
-        let perpendicular = f.cross(d);
+        let perpendicular: Vec3<S::E2> = f.cross(d);
         let disc = ar2 - perpendicular.length_squared();
-        if !(disc >= zero && disc.is_finite() && c.is_finite()) {
+        if !(disc >= S::E4::ZERO && disc.is_finite() && c.is_finite()) {
             return None;
         }
-        let root = disc.sqrt();
+        let root = S::sqrt4(disc);
         let q = if b >= zero { -(b + root) } else { root - b };
-        let t_q = q / a;
-        let t_c = if q == zero { t_q } else { c / q };
-        // Sorted rather than ordered by the sign of `b`, which orders them in exact arithmetic:
-        // rounded (and with subnormal inputs) they can come out the other way, and the closest
-        // hit must be the smaller, or a shorter interval could find a nearer hit.
-        let (near, far) = if t_c <= t_q { (t_c, t_q) } else { (t_q, t_c) };
+        // Each root with its quotient: `t` and the point are kept finer than the reported `t`
+        // (a long direction magnifies its rounding), the normal comes from the exact quotient.
+        let root_q = (S::fine_ratio2(q, a), q, a);
+        let root_c = if q == zero {
+            root_q
+        } else {
+            (S::fine_ratio2(c, q), c, q)
+        };
+        // Sorted by their rounded values rather than ordered by the sign of `q`, which orders
+        // them in exact arithmetic (`t_q − t_c = (q² − ac)/(aq)` and `q² ≥ ac`): rounded (and
+        // with subnormal inputs) they can come out the other way, and the closest hit must be
+        // the smaller, or a shorter interval could find a nearer hit. On a tie, the sign of `q`
+        // says which is the entry.
+        let (t_c, t_q) = (root_c.0, root_q.0);
+        let c_first = t_c < t_q || (t_c == t_q && q >= zero);
+        let (near, far) = if c_first {
+            (root_c, root_q)
+        } else {
+            (root_q, root_c)
+        };
 
-        let accept = |t_wide: S::Wide, front_face: bool| {
-            let (t, point) = (S::narrow(t_wide), ray.at_wide(t_wide));
+        let origin = ray.origin.exact().lift::<S::E2>().lift::<S::E3>();
+        let accept = |(t_fine, num, den): (S::E2, S::E2, S::E2), front_face: bool| {
+            let t = S::round2(t_fine);
+            let point = (origin + d.scale(t_fine)).map(S::round3);
             // Finite, since `c` is: |f| and so |tD| are bounded.
-            let radial = f + d * t_wide;
-            // Before and after rounding: a fixed-point root just below `t_min` can round to it.
-            let unrounded = interval.min.widen() <= t_wide && t_wide <= interval.max.widen();
-            let ok = unrounded && interval.contains(t) && t.is_finite() && point.is_finite();
+            let radial = S::along(f, d, num, den);
+            // The interval test on the quotient's numerator as well as on the rounded `t`:
+            // a root just outside can round onto an end.
+            let negative = den < zero;
+            let (num, den) = (
+                S::E3::from(num.negate_if(negative)),
+                den.negate_if(negative),
+            );
+            let within = num >= den * interval.min.exact() && num <= den * interval.max.exact();
+            let ok = within && interval.contains(t) && t.is_finite() && point.is_finite();
             // A zero radial vector needs a sphere below the rounding of its own distance.
             (ok && radial.is_finite() && radial != Vec3::ZERO).then_some(Root {
                 t,
@@ -209,9 +232,8 @@ impl<S: Scalar> Shape<S> for Sphere<S> {
         Some(Hit {
             t: root.t,
             point: root.point,
-            // Normalised, not divided by r: unit length even where rounding moved the point;
-            // in the wide type, so a fixed-point normal is rounded once.
-            normal: Vec3::narrow(root.radial.try_normalize()?),
+            // Normalised, not divided by r: unit length even where rounding moved the point.
+            normal: S::unit(root.radial)?,
             front_face: root.front_face,
             barycentric: None,
         })

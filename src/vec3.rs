@@ -1,6 +1,6 @@
 //! Three-component vectors: the crate's one home for vector arithmetic.
 
-use crate::scalar::{Arithmetic, Scalar};
+use crate::scalar::{Arithmetic, Exact, Scalar};
 use core::ops::{Add, Div, Mul, Neg, Sub};
 
 /// A point or direction in 3D.
@@ -37,7 +37,7 @@ impl<T> Vec3<T> {
     }
 }
 
-impl<T: Arithmetic> Vec3<T> {
+impl<T: Exact> Vec3<T> {
     /// All components zero.
     pub const ZERO: Self = Self::new(T::ZERO, T::ZERO, T::ZERO);
 
@@ -47,28 +47,75 @@ impl<T: Arithmetic> Vec3<T> {
         Self::new(v, v, v)
     }
 
-    /// Dot product.
+    /// `true` if every component is finite.
     #[inline]
-    pub fn dot(self, rhs: Self) -> T {
+    pub fn is_finite(self) -> bool {
+        T::all_finite(self.x, self.y, self.z)
+    }
+}
+
+impl<T: Copy> Vec3<T> {
+    /// Dot product. Its type is the components' product type: the same for floats, the next
+    /// degree for the exact fixed-point types of [`Scalar`].
+    #[inline]
+    pub fn dot<R: Copy, U: Add<Output = U>>(self, rhs: Vec3<R>) -> U
+    where
+        T: Mul<R, Output = U>,
+    {
         self.x * rhs.x + self.y * rhs.y + self.z * rhs.z
     }
 
-    /// Cross product (right-handed).
+    /// Cross product (right-handed), in the components' product type like [`Vec3::dot`].
     #[inline]
-    pub fn cross(self, rhs: Self) -> Self {
-        Self::new(
+    pub fn cross<U: Sub<Output = U>>(self, rhs: Self) -> Vec3<U>
+    where
+        T: Mul<Output = U>,
+    {
+        Vec3::new(
             self.y * rhs.z - self.z * rhs.y,
             self.z * rhs.x - self.x * rhs.z,
             self.x * rhs.y - self.y * rhs.x,
         )
     }
 
-    /// Squared Euclidean length.
+    /// `s` times each component, in their product type.
     #[inline]
-    pub fn length_squared(self) -> T {
-        self.dot(self)
+    pub fn scale<R, U>(self, s: R) -> Vec3<U>
+    where
+        R: Copy + Mul<T, Output = U>,
+    {
+        Vec3::new(s * self.x, s * self.y, s * self.z)
     }
 
+    /// `f` applied to each component.
+    ///
+    /// ```
+    /// use isect::Vec3;
+    ///
+    /// assert_eq!(Vec3::new(1.0f32, -2.0, 3.0).map(f32::abs), Vec3::new(1.0, 2.0, 3.0));
+    /// ```
+    #[inline]
+    pub fn map<U>(self, f: impl Fn(T) -> U) -> Vec3<U> {
+        Vec3::new(f(self.x), f(self.y), f(self.z))
+    }
+
+    /// Each component converted to the next degree (`From`), exactly.
+    #[inline]
+    pub fn lift<U: From<T>>(self) -> Vec3<U> {
+        Vec3::new(self.x.into(), self.y.into(), self.z.into())
+    }
+
+    /// Squared Euclidean length, in the components' product type.
+    #[inline]
+    pub fn length_squared<U: Add<Output = U>>(self) -> U
+    where
+        T: Mul<Output = U>,
+    {
+        self.dot(self)
+    }
+}
+
+impl<T: Arithmetic> Vec3<T> {
     /// Euclidean length.
     #[inline]
     pub fn length(self) -> T {
@@ -79,12 +126,6 @@ impl<T: Arithmetic> Vec3<T> {
     #[inline]
     pub fn max_abs(self) -> T {
         self.x.abs().max(self.y.abs()).max(self.z.abs())
-    }
-
-    /// `true` if every component is finite.
-    #[inline]
-    pub fn is_finite(self) -> bool {
-        T::all_finite(self.x, self.y, self.z)
     }
 
     /// The unit vector in this direction, or `None` for a zero or non-finite vector.
@@ -200,6 +241,18 @@ impl_const_float!(f32);
 impl_const_float!(f64);
 
 impl<S: Scalar> Vec3<S> {
+    /// Each component as the scalar's degree-one [`Scalar::E1`], exactly.
+    #[inline]
+    pub fn exact(self) -> Vec3<S::E1> {
+        Vec3::new(self.x.exact(), self.y.exact(), self.z.exact())
+    }
+
+    /// Whether every component is within the scalar's domain ([`Scalar::in_domain`]).
+    #[inline]
+    pub fn in_domain(self) -> bool {
+        self.x.in_domain() & self.y.in_domain() & self.z.in_domain()
+    }
+
     /// Converts each component to the scalar's wide type (exactly).
     #[inline]
     pub fn widen(self) -> Vec3<S::Wide> {
@@ -227,7 +280,7 @@ impl<T> From<Vec3<T>> for [T; 3] {
     }
 }
 
-impl<T: Arithmetic> Add for Vec3<T> {
+impl<T: Exact> Add for Vec3<T> {
     type Output = Self;
     #[inline]
     fn add(self, rhs: Self) -> Self {
@@ -235,7 +288,7 @@ impl<T: Arithmetic> Add for Vec3<T> {
     }
 }
 
-impl<T: Arithmetic> Sub for Vec3<T> {
+impl<T: Exact> Sub for Vec3<T> {
     type Output = Self;
     #[inline]
     fn sub(self, rhs: Self) -> Self {
@@ -243,7 +296,7 @@ impl<T: Arithmetic> Sub for Vec3<T> {
     }
 }
 
-impl<T: Arithmetic> Neg for Vec3<T> {
+impl<T: Exact> Neg for Vec3<T> {
     type Output = Self;
     #[inline]
     fn neg(self) -> Self {

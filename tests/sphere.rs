@@ -46,7 +46,10 @@ fn generate<S: Float>(rng: &mut Rng, dist: Distribution) -> (Sphere<S>, Case<S>)
                 c,
                 scale(
                     rng.unit_vector(),
-                    (r * rng.log_range(10.0, 1e4)).min(S::RANGE),
+                    // Within the fixed-point domain, where the exact kernels answer.
+                    (r * rng.log_range(10.0, 1e4))
+                        .min(S::RANGE)
+                        .min(within_domain::<S>(20.0)),
                 ),
             );
             (c, r, o, add(c, rng.in_ball(1.2 * r)))

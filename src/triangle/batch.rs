@@ -36,7 +36,7 @@ use super::{Cramer, Culling, Triangle, cramer};
 use crate::hit::Hit;
 use crate::interval::Interval;
 use crate::ray::Ray;
-use crate::scalar::{Arithmetic, Scalar};
+use crate::scalar::{Exact, Scalar};
 use crate::vec3::Vec3;
 
 /// Three coordinate arrays: lane `k` is the vector `(x[k], y[k], z[k])`.
@@ -96,9 +96,9 @@ pub struct TriangleBatch<S: Scalar, const N: usize> {
     v0: Lanes<S, N>,
     v1: Lanes<S, N>,
     v2: Lanes<S, N>,
-    e1: Lanes<S::Wide, N>,
-    e2: Lanes<S::Wide, N>,
-    normal: Lanes<S::Wide, N>,
+    e1: Lanes<S::E1, N>,
+    e2: Lanes<S::E1, N>,
+    normal: Lanes<S::E2, N>,
     back_culled: [bool; N],
     len: usize,
 }
@@ -123,9 +123,9 @@ impl<S: Scalar, const N: usize> TriangleBatch<S, N> {
             v0: Lanes::splat(S::ZERO),
             v1: Lanes::splat(S::ZERO),
             v2: Lanes::splat(S::ZERO),
-            e1: Lanes::splat(S::Wide::ZERO),
-            e2: Lanes::splat(S::Wide::ZERO),
-            normal: Lanes::splat(S::Wide::ZERO),
+            e1: Lanes::splat(S::E1::ZERO),
+            e2: Lanes::splat(S::E1::ZERO),
+            normal: Lanes::splat(S::E2::ZERO),
             back_culled: [false; N],
             len: 0,
         }
@@ -147,8 +147,12 @@ impl<S: Scalar, const N: usize> TriangleBatch<S, N> {
         if k == N {
             return Err(triangle);
         }
-        let e1 = (triangle.v1 - triangle.v0).widen();
-        let e2 = (triangle.v2 - triangle.v0).widen();
+        // A triangle outside the domain keeps zero edges, which pass one rejects.
+        let (mut e1, mut e2) = (Vec3::ZERO, Vec3::ZERO);
+        if triangle.v0.in_domain() & triangle.v1.in_domain() & triangle.v2.in_domain() {
+            let v0 = triangle.v0.exact();
+            (e1, e2) = (triangle.v1.exact() - v0, triangle.v2.exact() - v0);
+        }
         self.v0.set(k, triangle.v0);
         self.v1.set(k, triangle.v1);
         self.v2.set(k, triangle.v2);
@@ -218,20 +222,23 @@ impl<S: Scalar, const N: usize> TriangleBatch<S, N> {
     /// Pass one: bit `k` set if lane `k` may hit.
     #[inline]
     fn candidates(&self, ray: &Ray<S>, interval: Interval<S>) -> [bool; N] {
-        let d = ray.direction.widen();
-        let (min, max) = (interval.min.widen(), interval.max.widen());
         let mut pass = [false; N];
+        if !ray.admitted(interval) {
+            return pass;
+        }
+        let (o, d) = (ray.origin.exact(), ray.direction.exact());
         for (k, lane) in pass.iter_mut().enumerate() {
-            let s = (ray.origin - self.v0.get(k)).widen();
+            // A lane outside the domain has zero edges; any in-domain `v0` keeps `s` in range.
+            let v0 = self.v0.get(k);
+            let v0 = if v0.in_domain() { v0.exact() } else { o };
             *lane = cramer::passes(
                 self.normal.get(k),
                 self.e1.get(k),
                 self.e2.get(k),
-                s,
+                o - v0,
                 d,
                 self.back_culled[k],
-                min,
-                max,
+                interval,
             );
         }
         pass
@@ -421,16 +428,30 @@ impl<S: Scalar, const N: usize> RayBatch<S, N> {
     /// Pass one against `triangle`.
     #[inline]
     fn candidates(&self, triangle: &Triangle<S>, interval: Interval<S>) -> [bool; N] {
-        let e1 = (triangle.v1 - triangle.v0).widen();
-        let e2 = (triangle.v2 - triangle.v0).widen();
+        let mut pass = [false; N];
+        let admitted = triangle.v0.in_domain()
+            & triangle.v1.in_domain()
+            & triangle.v2.in_domain()
+            & interval.min.in_range()
+            & interval.max.in_range();
+        if !admitted {
+            return pass;
+        }
+        let v0 = triangle.v0.exact();
+        let e1 = triangle.v1.exact() - v0;
+        let e2 = triangle.v2.exact() - v0;
         let n = e1.cross(e2);
         let back_culled = triangle.culling == Culling::Back;
-        let (min, max) = (interval.min.widen(), interval.max.widen());
-        let mut pass = [false; N];
         for (k, lane) in pass.iter_mut().enumerate() {
-            let s = (self.origin.get(k) - triangle.v0).widen();
-            let d = self.direction.get(k).widen();
-            *lane = cramer::passes(n, e1, e2, s, d, back_culled, min, max);
+            // A ray outside the domain becomes a zero direction from `v0`, which pass one
+            // rejects.
+            let (o, d) = (self.origin.get(k), self.direction.get(k));
+            let (s, d) = if o.in_domain() & d.in_domain() {
+                (o.exact() - v0, d.exact())
+            } else {
+                (Vec3::ZERO, Vec3::ZERO)
+            };
+            *lane = cramer::passes(n, e1, e2, s, d, back_culled, interval);
         }
         pass
     }

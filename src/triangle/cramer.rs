@@ -44,11 +44,11 @@
 //! As for Möller–Trumbore: `|e1|·|e2|·|D|` at least `MIN_POSITIVE`, triple products finite.
 
 use super::Triangle;
-use super::sealed::{Candidate, Crossing, Solve, accept, cross_plane};
+use super::sealed::{Candidate, Crossing, Solve, accept, cross_plane, edges, within};
 use crate::bound::ErrorBound;
 use crate::interval::Interval;
 use crate::ray::Ray;
-use crate::scalar::{Arithmetic, Scalar};
+use crate::scalar::{Exact, Scalar};
 use crate::vec3::Vec3;
 
 /// The lecture's Cramer solve: `t`, then `α`, then `β`, each rejected as soon as it is known.
@@ -92,61 +92,59 @@ impl Solve for Cramer {
         ray: &Ray<S>,
         interval: Interval<S>,
     ) -> Option<Candidate<S>> {
-        let zero = S::Wide::ZERO;
-        let e1 = (tri.v1 - tri.v0).widen();
-        let e2 = (tri.v2 - tri.v0).widen();
+        let zero = S::E3::ZERO;
+        let (v0, e1, e2) = edges(tri, ray, interval)?;
         let n = e1.cross(e2);
         let Crossing {
             s,
             d,
             det,
-            sign,
+            negate,
             t,
             front_face,
-        } = cross_plane(n, tri.v0, tri.culling, ray, interval)?;
-        let alpha = s.dot(d.cross(e2)) * sign;
+        } = cross_plane(n, v0, tri.culling, ray, interval)?;
+        let alpha = d.cross(e2).dot(s).negate_if(negate);
         if !(alpha >= zero && alpha <= det) {
             return None;
         }
-        let beta = d.dot(s.cross(e1)) * sign;
+        let beta = s.cross(e1).dot(d).negate_if(negate);
         if !(beta >= zero && alpha + beta <= det) {
             return None;
         }
-        let [t, alpha, beta] = S::Wide::quotients([t, alpha, beta], det);
-        accept(ray, interval, front_face, t, [alpha, beta], n)
+        accept(ray, interval, front_face, t, det, [alpha, beta], n)
     }
 }
 
 /// The same rejection tests without a branch, for the batch queries' vectorised pass: `true`
 /// exactly when [`Cramer`]'s `solve` reaches its acceptance step. The same operations in the
 /// same order, so the two cannot disagree (`tests/robustness.rs` checks it). `n = e1 × e2`,
-/// `s = O − v0`, `d = D`, all widened.
+/// `s = O − v0`, `d = D`, all within the domain (a batch zeroes a lane that is not, which this
+/// then rejects as degenerate).
 #[inline(always)]
 #[allow(clippy::too_many_arguments)] // the lanes' values, unpacked so they vectorise
-pub(super) fn passes<W: Arithmetic>(
-    n: Vec3<W>,
-    e1: Vec3<W>,
-    e2: Vec3<W>,
-    s: Vec3<W>,
-    d: Vec3<W>,
+pub(super) fn passes<S: Scalar>(
+    n: Vec3<S::E2>,
+    e1: Vec3<S::E1>,
+    e2: Vec3<S::E1>,
+    s: Vec3<S::E1>,
+    d: Vec3<S::E1>,
     back_culled: bool,
-    min: W,
-    max: W,
+    interval: Interval<S>,
 ) -> bool {
+    let zero = S::E3::ZERO;
     let raw = -n.dot(d);
-    let front_face = raw > W::ZERO;
-    let sign = if front_face { W::ONE } else { -W::ONE };
-    let det = raw * sign;
-    let t = n.dot(s) * sign;
-    let alpha = s.dot(d.cross(e2)) * sign;
-    let beta = d.dot(s.cross(e1)) * sign;
+    let front_face = raw > zero;
+    let negate = !front_face;
+    let det = raw.negate_if(negate);
+    let t = n.dot(s).negate_if(negate);
+    let alpha = d.cross(e2).dot(s).negate_if(negate);
+    let beta = s.cross(e1).dot(d).negate_if(negate);
     (front_face | !back_culled)
-        & (det >= W::MIN_POSITIVE)
+        & (det >= S::E3::MIN_POSITIVE)
         & det.is_finite()
-        & (t >= det * min)
-        & (t <= det * max)
-        & (alpha >= W::ZERO)
+        & within(t, det, interval)
+        & (alpha >= zero)
         & (alpha <= det)
-        & (beta >= W::ZERO)
+        & (beta >= zero)
         & (alpha + beta <= det)
 }

@@ -65,12 +65,12 @@
 //! representable length work.
 
 use super::Culling;
-use super::sealed::{Candidate, Crossing, accept, cross_plane};
+use super::sealed::{Candidate, accept_wide, cross_plane_wide};
 use crate::bound::ErrorBound;
 use crate::hit::Hit;
 use crate::interval::Interval;
 use crate::ray::Ray;
-use crate::scalar::{Arithmetic, Scalar};
+use crate::scalar::{Arithmetic, Exact, Scalar};
 use crate::shape::Shape;
 use crate::vec3::Vec3;
 
@@ -220,15 +220,8 @@ impl<S: Scalar> PreparedTriangle<S> {
     fn solve(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<Candidate<S>> {
         let zero = S::Wide::ZERO;
         let n = self.normal;
-        let crossing = cross_plane(n, self.v0, self.culling, ray, interval)?;
-        let Crossing {
-            s,
-            d,
-            det,
-            t,
-            front_face,
-            ..
-        } = crossing;
+        let (s, d, det, _, t, front_face) =
+            cross_plane_wide(n, self.v0, self.culling, ray, interval)?;
         let (na, nb) = (self.alpha, self.beta);
         let alpha = det * na.dot(s) + t * na.dot(d);
         if !(alpha >= zero && alpha <= det) {
@@ -239,7 +232,7 @@ impl<S: Scalar> PreparedTriangle<S> {
             return None;
         }
         let [t, alpha, beta] = S::Wide::quotients([t, alpha, beta], det);
-        accept(ray, interval, front_face, t, [alpha, beta], n)
+        accept_wide(ray, interval, front_face, t, [alpha, beta], n)
     }
 }
 

@@ -72,7 +72,7 @@ use crate::error::{InputError, vec_in_domain};
 use crate::hit::Hit;
 use crate::interval::Interval;
 use crate::ray::Ray;
-use crate::scalar::{Arithmetic, Scalar};
+use crate::scalar::Scalar;
 use crate::shape::Shape;
 use crate::vec3::Vec3;
 
@@ -190,7 +190,8 @@ impl<S: Scalar> Triangle<S> {
     /// ```
     pub fn try_new(v0: Vec3<S>, v1: Vec3<S>, v2: Vec3<S>) -> Result<Self, InputError> {
         let (v0, v1, v2) = (vec_in_domain(v0)?, vec_in_domain(v1)?, vec_in_domain(v2)?);
-        let n = (v1 - v0).widen().cross((v2 - v0).widen());
+        let e0 = v0.exact();
+        let n = (v1.exact() - e0).cross(v2.exact() - e0);
         if n == Vec3::ZERO || !n.is_finite() {
             return Err(InputError::Degenerate);
         }
@@ -276,6 +277,7 @@ impl<M: sealed::Solve> TriangleTest for M {}
 
 pub(crate) mod sealed {
     use super::*;
+    use crate::scalar::Exact;
 
     /// What a test computes before the shared acceptance step.
     pub trait Solve {
@@ -291,78 +293,161 @@ pub(crate) mod sealed {
         t: S,
         point: Vec3<S>,
         front_face: bool,
-        /// The weights of `v1` and `v2`.
-        weights: [S::Wide; 2],
-        normal: Vec3<S::Wide>,
+        rest: Rest<S>,
     }
 
-    /// Folds the determinant's sign away: `(|det|, sign, front_face)`, to multiply each
-    /// numerator by `sign`. `None` for a back face under [`Culling::Back`], or a determinant
+    /// The weights of `v1` and `v2` and the unnormalised normal, in the form a test has them.
+    enum Rest<S: Scalar> {
+        /// Exact numerators over `det`, divided only by `closest_hit`.
+        Exact {
+            det: S::E3,
+            weights: [S::E3; 2],
+            normal: Vec3<S::E2>,
+        },
+        /// Quotients in the wide type, from the tests that divide before they decide.
+        Wide {
+            weights: [S::Wide; 2],
+            normal: Vec3<S::Wide>,
+        },
+    }
+
+    /// `(v0, e1, e2)` in the exact arithmetic, or `None` if an input is outside what it may
+    /// take (never, for floats): the domain check of the exact tests, once per query.
+    #[inline]
+    #[allow(clippy::type_complexity)]
+    pub fn edges<S: Scalar>(
+        tri: &Triangle<S>,
+        ray: &Ray<S>,
+        interval: Interval<S>,
+    ) -> Option<(Vec3<S::E1>, Vec3<S::E1>, Vec3<S::E1>)> {
+        let admitted =
+            tri.v0.in_domain() & tri.v1.in_domain() & tri.v2.in_domain() & ray.admitted(interval);
+        if !admitted {
+            return None;
+        }
+        let v0 = tri.v0.exact();
+        Some((v0, tri.v1.exact() - v0, tri.v2.exact() - v0))
+    }
+
+    /// Folds the determinant's sign away: `(|det|, negate, front_face)`, to negate each
+    /// numerator if `negate`. `None` for a back face under [`Culling::Back`], or a determinant
     /// that has lost its precision or overflowed (or is `NaN`): with a finite determinant, the
     /// numerators that pass the edge tests are finite too.
     #[inline]
-    pub fn orient<W: Arithmetic>(det: W, culling: Culling) -> Option<(W, W, bool)> {
-        let front_face = det > W::ZERO;
+    pub fn orient<E: Exact>(det: E, culling: Culling) -> Option<(E, bool, bool)> {
+        let front_face = det > E::ZERO;
         if culling == Culling::Back && !front_face {
             return None;
         }
-        let sign = if front_face { W::ONE } else { -W::ONE };
-        let det = det * sign;
-        (det >= W::MIN_POSITIVE && det.is_finite()).then_some((det, sign, front_face))
+        let det = det.negate_if(!front_face);
+        (det >= E::MIN_POSITIVE && det.is_finite()).then_some((det, !front_face, front_face))
     }
 
     /// `det·t_min ≤ t ≤ det·t_max` for `t` over a positive `det`: the interval test without a
-    /// division.
+    /// division, exact in fixed point.
     #[inline]
-    pub fn within<S: Scalar>(t: S::Wide, det: S::Wide, interval: Interval<S>) -> bool {
+    pub fn within<S: Scalar>(t: S::E3, det: S::E3, interval: Interval<S>) -> bool {
+        let t = S::E4::from(t);
+        t >= det * interval.min.exact() && t <= det * interval.max.exact()
+    }
+
+    /// [`within`] in the wide type.
+    #[inline]
+    pub fn within_wide<S: Scalar>(t: S::Wide, det: S::Wide, interval: Interval<S>) -> bool {
         t >= det * interval.min.widen() && t <= det * interval.max.widen()
     }
 
     /// Where a ray crosses a triangle's plane `n·(X − v0) = 0`, as numerators over `det`.
-    pub struct Crossing<W> {
+    pub struct Crossing<S: Scalar> {
         /// `O − v0`.
-        pub s: Vec3<W>,
+        pub s: Vec3<S::E1>,
         /// The ray direction.
-        pub d: Vec3<W>,
+        pub d: Vec3<S::E1>,
         /// `|n·D|`.
-        pub det: W,
-        /// The sign folded into `det` and `t`.
-        pub sign: W,
+        pub det: S::E3,
+        /// Whether the determinant's sign was negative, and so is folded into `t`.
+        pub negate: bool,
         /// `t·det`.
-        pub t: W,
+        pub t: S::E3,
         pub front_face: bool,
     }
 
-    /// The plane part shared by the tests that know the normal first ([`Cramer`],
-    /// [`Projection`], [`PreparedTriangle`]): `None` for a back face under culling, a
-    /// determinant without precision, or a crossing outside the interval. Division-free.
+    /// The plane part of [`Cramer`]: `None` for a back face under culling, a determinant
+    /// without precision, or a crossing outside the interval. Division-free.
     #[inline]
     pub fn cross_plane<S: Scalar>(
-        n: Vec3<S::Wide>,
-        v0: Vec3<S>,
+        n: Vec3<S::E2>,
+        v0: Vec3<S::E1>,
         culling: Culling,
         ray: &Ray<S>,
         interval: Interval<S>,
-    ) -> Option<Crossing<S::Wide>> {
-        let d = ray.direction.widen();
-        let (det, sign, front_face) = orient(-n.dot(d), culling)?;
-        let s = (ray.origin - v0).widen();
-        let t = n.dot(s) * sign;
+    ) -> Option<Crossing<S>> {
+        let d = ray.direction.exact();
+        let (det, negate, front_face) = orient(-n.dot(d), culling)?;
+        let s = ray.origin.exact() - v0;
+        let t = n.dot(s).negate_if(negate);
         within(t, det, interval).then_some(Crossing {
             s,
             d,
             det,
-            sign,
+            negate,
             t,
             front_face,
         })
     }
 
-    /// The checks every test shares once its edge and interval tests pass: the triangle is
-    /// not degenerate (`normal`, its edge cross product, is finite and non-zero), `t` rounded
-    /// inside the interval, and the hit point is finite. `weights` are those of `v1` and `v2`.
+    /// [`cross_plane`] in the wide type, for [`Projection`] and [`PreparedTriangle`]:
+    /// `(s, d, det, negate, t, front_face)`.
     #[inline]
+    #[allow(clippy::type_complexity)]
+    pub fn cross_plane_wide<S: Scalar>(
+        n: Vec3<S::Wide>,
+        v0: Vec3<S>,
+        culling: Culling,
+        ray: &Ray<S>,
+        interval: Interval<S>,
+    ) -> Option<(Vec3<S::Wide>, Vec3<S::Wide>, S::Wide, bool, S::Wide, bool)> {
+        let d = ray.direction.widen();
+        let (det, negate, front_face) = orient(-n.dot(d), culling)?;
+        let s = (ray.origin - v0).widen();
+        let t = n.dot(s).negate_if(negate);
+        within_wide(t, det, interval).then_some((s, d, det, negate, t, front_face))
+    }
+
+    /// The checks every exact test shares once its edge and interval tests pass: the triangle
+    /// is not degenerate (`normal`, its edge cross product, is finite and non-zero), `t`
+    /// rounded inside the interval, and the hit point is finite. The one division, `t`.
+    #[inline]
+    #[allow(clippy::too_many_arguments)]
     pub fn accept<S: Scalar>(
+        ray: &Ray<S>,
+        interval: Interval<S>,
+        front_face: bool,
+        t: S::E3,
+        det: S::E3,
+        weights: [S::E3; 2],
+        normal: Vec3<S::E2>,
+    ) -> Option<Candidate<S>> {
+        if !(normal.is_finite() && normal != Vec3::ZERO) {
+            return None;
+        }
+        let t = S::ratio3(t, det);
+        let point = ray.at_exact(t);
+        (interval.contains(t) && t.is_finite() && point.is_finite()).then_some(Candidate {
+            t,
+            point,
+            front_face,
+            rest: Rest::Exact {
+                det,
+                weights,
+                normal,
+            },
+        })
+    }
+
+    /// [`accept`] for the tests that work in the wide type and have divided already.
+    #[inline]
+    pub fn accept_wide<S: Scalar>(
         ray: &Ray<S>,
         interval: Interval<S>,
         front_face: bool,
@@ -379,8 +464,7 @@ pub(crate) mod sealed {
             t,
             point,
             front_face,
-            weights,
-            normal,
+            rest: Rest::Wide { weights, normal },
         })
     }
 
@@ -389,13 +473,26 @@ pub(crate) mod sealed {
         /// exactly against their denominator, so only the last rounding can push them out.
         #[inline]
         pub fn into_hit(self) -> Option<Hit<S>> {
-            let unit = |w: S::Wide| S::narrow(w).min(S::ONE);
-            let [w1, w2] = self.weights.map(unit);
+            let ([w1, w2], normal) = match self.rest {
+                Rest::Exact {
+                    det,
+                    weights: [a, b],
+                    normal,
+                } => (
+                    [S::ratio3(a, det), S::ratio3(b, det)],
+                    S::unit(normal.lift())?,
+                ),
+                Rest::Wide { weights, normal } => (
+                    weights.map(S::narrow),
+                    Vec3::narrow(normal.try_normalize()?),
+                ),
+            };
+            let (w1, w2) = (w1.min(S::ONE), w2.min(S::ONE));
             let w0 = (S::ONE - w1 - w2).max(S::ZERO);
             Some(Hit {
                 t: self.t,
                 point: self.point,
-                normal: Vec3::narrow(self.normal.try_normalize()?),
+                normal,
                 front_face: self.front_face,
                 barycentric: Some([w0, w1, w2]),
             })

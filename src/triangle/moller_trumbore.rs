@@ -50,11 +50,11 @@
 //! the query is a miss.
 
 use super::Triangle;
-use super::sealed::{Candidate, Solve, accept, orient, within};
+use super::sealed::{Candidate, Solve, accept, edges, orient, within};
 use crate::bound::ErrorBound;
 use crate::interval::Interval;
 use crate::ray::Ray;
-use crate::scalar::{Arithmetic, Scalar};
+use crate::scalar::{Exact, Scalar};
 
 /// Möller–Trumbore (1997), division-free until a hit.
 ///
@@ -97,27 +97,25 @@ impl Solve for MollerTrumbore {
         ray: &Ray<S>,
         interval: Interval<S>,
     ) -> Option<Candidate<S>> {
-        let zero = S::Wide::ZERO;
-        let e1 = (tri.v1 - tri.v0).widen();
-        let e2 = (tri.v2 - tri.v0).widen();
-        let d = ray.direction.widen();
+        let zero = S::E3::ZERO;
+        let (v0, e1, e2) = edges(tri, ray, interval)?;
+        let d = ray.direction.exact();
         let p = d.cross(e2);
-        let (det, sign, front_face) = orient(e1.dot(p), tri.culling)?;
-        let s = (ray.origin - tri.v0).widen();
-        let u = s.dot(p) * sign;
+        let (det, negate, front_face) = orient(p.dot(e1), tri.culling)?;
+        let s = ray.origin.exact() - v0;
+        let u = p.dot(s).negate_if(negate);
         if !(u >= zero && u <= det) {
             return None;
         }
         let q = s.cross(e1);
-        let v = d.dot(q) * sign;
+        let v = q.dot(d).negate_if(negate);
         if !(v >= zero && u + v <= det) {
             return None;
         }
-        let t = e2.dot(q) * sign;
+        let t = q.dot(e2).negate_if(negate);
         if !within(t, det, interval) {
             return None;
         }
-        let [t, u, v] = S::Wide::quotients([t, u, v], det);
-        accept(ray, interval, front_face, t, [u, v], e1.cross(e2))
+        accept(ray, interval, front_face, t, det, [u, v], e1.cross(e2))
     }
 }

@@ -40,11 +40,11 @@
 //! finite.
 
 use super::Triangle;
-use super::sealed::{Candidate, Crossing, Solve, accept, cross_plane};
+use super::sealed::{Candidate, Solve, accept_wide, cross_plane_wide};
 use crate::bound::ErrorBound;
 use crate::interval::Interval;
 use crate::ray::Ray;
-use crate::scalar::{Arithmetic, Scalar};
+use crate::scalar::{Arithmetic, Exact, Scalar};
 
 /// Badouel's projection test (1990): plane hit, then a 2D point-in-triangle test.
 ///
@@ -91,15 +91,8 @@ impl Solve for Projection {
         let e1 = (tri.v1 - tri.v0).widen();
         let e2 = (tri.v2 - tri.v0).widen();
         let n = e1.cross(e2);
-        let crossing = cross_plane(n, tri.v0, tri.culling, ray, interval)?;
-        let Crossing {
-            s,
-            d,
-            det,
-            t: t_num,
-            front_face,
-            ..
-        } = crossing;
+        let (s, d, det, _, t_num, front_face) =
+            cross_plane_wide(n, tri.v0, tri.culling, ray, interval)?;
         let t = t_num / det;
         let p = s + d * t;
         let k = n.dominant_axis();
@@ -123,6 +116,6 @@ impl Solve for Projection {
             return None;
         }
         let [alpha, beta, _] = S::Wide::quotients([alpha, beta, zero], m);
-        accept(ray, interval, front_face, t, [alpha, beta], n)
+        accept_wide(ray, interval, front_face, t, [alpha, beta], n)
     }
 }

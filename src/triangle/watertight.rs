@@ -59,12 +59,12 @@
 //! a direction is usable if its largest component is at least `MIN_POSITIVE`.
 
 use super::Triangle;
-use super::sealed::{Candidate, Solve, accept, orient, within};
+use super::sealed::{Candidate, Solve, accept_wide, orient, within_wide};
 use crate::bound::ErrorBound;
 use crate::hit::Hit;
 use crate::interval::Interval;
 use crate::ray::Ray;
-use crate::scalar::{Arithmetic, Scalar};
+use crate::scalar::{Arithmetic, Exact, Scalar};
 use crate::vec3::{Axis, Vec3};
 
 /// Woop, Benthin and Wald's watertight test (2013), with the per-ray work redone per query.
@@ -236,14 +236,15 @@ impl<S: Scalar> WatertightRay<S> {
         if negative && positive {
             return None;
         }
-        let (det, sign, front_face) = orient(u + v + w, tri.culling)?;
-        let t = (u * a.z + v * b.z + w * c.z) * sign;
-        if !within(t, det, interval) {
+        let (det, negate, front_face) = orient(u + v + w, tri.culling)?;
+        let t = (u * a.z + v * b.z + w * c.z).negate_if(negate);
+        if !within_wide(t, det, interval) {
             return None;
         }
-        let [t, v, w] = S::Wide::quotients([t, v * sign, w * sign], det);
+        let (v, w) = (v.negate_if(negate), w.negate_if(negate));
+        let [t, v, w] = S::Wide::quotients([t, v, w], det);
         let normal = (tri.v1 - tri.v0).widen().cross((tri.v2 - tri.v0).widen());
-        accept(&self.ray, interval, front_face, t, [v, w], normal)
+        accept_wide(&self.ray, interval, front_face, t, [v, w], normal)
     }
 }
 

@@ -197,6 +197,13 @@ macro_rules! fixed_float {
 fixed_float!(isect::fixed_point::Q16, "q16", 1.0, 4000.0);
 fixed_float!(isect::fixed_point::Q24, "q24", 256.0, 500_000.0);
 
+/// How far from the coordinate origin, in units of [`Float::UNIT`], a point may be placed and
+/// still have `margin` units around it inside the type's domain.
+pub fn within_domain<S: Float>(margin: f64) -> f64 {
+    let domain: f64 = S::DOMAIN.into();
+    domain / S::UNIT - margin
+}
+
 /// Rounds an `f64` vector to the type under test.
 pub fn vec<S: Float>(a: [f64; 3]) -> Vec3<S> {
     Vec3::new(S::round(a[0]), S::round(a[1]), S::round(a[2]))

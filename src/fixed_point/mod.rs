@@ -51,7 +51,12 @@
 //! and return `None` for `NaN`, infinities and values out of range; `to_f64` is exact and
 //! `to_f32` rounds to nearest.
 
-use crate::scalar::{Arithmetic, Scalar};
+mod exact;
+pub(crate) mod integer;
+
+pub use exact::{Cubic, Linear, Quadratic, Quartic};
+
+use crate::scalar::{Arithmetic, Exact, Scalar};
 use crate::vec3::Vec3;
 use core::cmp::Ordering;
 use core::fmt;
@@ -147,6 +152,7 @@ macro_rules! fixed_scalar {
         $narrow:ident($n:ty),
         $(#[$wide_doc:meta])*
         $wide:ident($w:ty),
+        frac: $frac:expr,
         half_step_bits: $half:expr,
         domain: $domain:expr,
     ) => {
@@ -278,18 +284,31 @@ macro_rules! fixed_scalar {
 
         impl Mul for $narrow {
             type Output = Self;
-            /// Exact in the wide type, then rounded to nearest.
+            /// Exact, then rounded to nearest (ties up); [`Self::INVALID`] if out of range.
             #[inline]
             fn mul(self, rhs: Self) -> Self {
-                Self::narrow(self.widen() * rhs.widen())
+                if !(self.is_valid() && rhs.is_valid()) {
+                    return Self::INVALID;
+                }
+                let product = integer::mul_32(self.to_bits(), rhs.to_bits());
+                let rounded = (product + (1 << ($frac - 1))) >> $frac;
+                match i32::try_from(rounded) {
+                    Ok(bits) => Self::from_bits(bits),
+                    Err(_) => Self::INVALID,
+                }
             }
         }
 
         impl Div for $narrow {
             type Output = Self;
+            /// Rounded to nearest (ties away from zero); [`Self::INVALID`] if out of range or
+            /// for a zero divisor.
             #[inline]
             fn div(self, rhs: Self) -> Self {
-                Self::narrow(self.widen() / rhs.widen())
+                if !(self.is_valid() && rhs.is_valid()) {
+                    return Self::INVALID;
+                }
+                Self::ratio_of(i128::from(self.to_bits()), i128::from(rhs.to_bits()))
             }
         }
 
@@ -323,20 +342,23 @@ macro_rules! fixed_scalar {
             }
         }
 
-        impl Arithmetic for $narrow {
+        impl Exact for $narrow {
             const ZERO: Self = Self(<$n>::ZERO);
-            const ONE: Self = Self(<$n>::ONE);
-            const INFINITY: Self = Self(<$n>::MAX);
             const MIN_POSITIVE: Self = Self(<$n>::DELTA);
-
-            #[inline]
-            fn sqrt(self) -> Self {
-                Self::narrow(self.widen().sqrt())
-            }
 
             #[inline]
             fn is_finite(self) -> bool {
                 self.is_valid()
+            }
+        }
+
+        impl Arithmetic for $narrow {
+            const ONE: Self = Self(<$n>::ONE);
+            const INFINITY: Self = Self(<$n>::MAX);
+
+            #[inline]
+            fn sqrt(self) -> Self {
+                Self::narrow(self.widen().sqrt())
             }
 
             #[inline]
@@ -345,20 +367,23 @@ macro_rules! fixed_scalar {
             }
         }
 
-        impl Arithmetic for $wide {
+        impl Exact for $wide {
             const ZERO: Self = Self(<$w>::ZERO);
-            const ONE: Self = Self(<$w>::ONE);
-            const INFINITY: Self = Self(<$w>::MAX);
             const MIN_POSITIVE: Self = Self(<$w>::DELTA);
-
-            #[inline]
-            fn sqrt(self) -> Self {
-                if self.is_valid() { Self::lift(self.0.checked_sqrt()) } else { self }
-            }
 
             #[inline]
             fn is_finite(self) -> bool {
                 self.is_valid()
+            }
+        }
+
+        impl Arithmetic for $wide {
+            const ONE: Self = Self(<$w>::ONE);
+            const INFINITY: Self = Self(<$w>::MAX);
+
+            #[inline]
+            fn sqrt(self) -> Self {
+                if self.is_valid() { Self::lift(self.0.checked_sqrt()) } else { self }
             }
 
             /// Exact where the products are: fixed-point addition and subtraction never round.
@@ -374,9 +399,105 @@ macro_rules! fixed_scalar {
             }
         }
 
+        impl $narrow {
+            /// `n / d` (raw integers of one degree) rounded to this type: the one division.
+            #[inline]
+            fn ratio_of(n: i128, d: i128) -> Self {
+                let (n, d) = if d < 0 { (-n, -d) } else { (n, d) };
+                match integer::div_round(n, d, $frac) {
+                    Some(bits) => Self::from_bits(bits),
+                    None => Self::INVALID,
+                }
+            }
+
+            /// `x · 2^(−shift)` rounded to nearest (ties up), [`Self::INVALID`] if out of range.
+            #[inline]
+            fn round_bits(x: i128, shift: u32) -> Self {
+                match i32::try_from((x + (1 << (shift - 1))) >> shift) {
+                    Ok(bits) if bits != i32::MIN => Self::from_bits(bits),
+                    _ => Self::INVALID,
+                }
+            }
+        }
+
         impl Scalar for $narrow {
+            type E1 = Linear<$frac>;
+            type E2 = Quadratic<$frac>;
+            type E3 = Cubic<$frac>;
+            type E4 = Quartic<$frac>;
             type Wide = $wide;
             const DOMAIN: Self = Self(<$n>::from_bits($domain << <$n>::FRAC_NBITS));
+
+            #[inline]
+            fn exact(self) -> Linear<$frac> {
+                Linear(self.to_bits())
+            }
+
+            #[inline]
+            fn in_domain(self) -> bool {
+                // |bits| ≤ D as one unsigned comparison; INVALID (i32::MIN) is far outside.
+                const D: u32 = ($domain as u32) << $frac;
+                (self.to_bits() as u32).wrapping_add(D) <= 2 * D
+            }
+
+            #[inline]
+            fn in_range(self) -> bool {
+                self.is_valid()
+            }
+
+            #[inline]
+            fn ratio2(num: Quadratic<$frac>, den: Quadratic<$frac>) -> Self {
+                Self::ratio_of(i128::from(num.0), i128::from(den.0))
+            }
+
+            #[inline]
+            fn ratio3(num: Cubic<$frac>, den: Cubic<$frac>) -> Self {
+                Self::ratio_of(num.0, den.0)
+            }
+
+            /// With `2F` fractional bits; a quotient of `2^(31 − F)` or more, or a
+            /// non-positive `den`, gives `i64::MIN`, which [`round2`](Self::round2) makes
+            /// [`Self::INVALID`].
+            #[inline]
+            fn fine_ratio2(num: Quadratic<$frac>, den: Quadratic<$frac>) -> Quadratic<$frac> {
+                let (n, d) = (i128::from(num.0), i128::from(den.0));
+                let (n, d) = if d < 0 { (-n, -d) } else { (n, d) };
+                Quadratic(integer::div_round_bits(n, d, 2 * $frac, 31 + $frac).unwrap_or(i64::MIN))
+            }
+
+            #[inline]
+            fn along(
+                f: Vec3<Linear<$frac>>,
+                d: Vec3<Linear<$frac>>,
+                num: Quadratic<$frac>,
+                den: Quadratic<$frac>,
+            ) -> Vec3<Cubic<$frac>> {
+                let (num, den) = if den < Quadratic(0) { (-num, -den) } else { (num, den) };
+                f.scale(den) + d.scale(num)
+            }
+
+            #[inline]
+            fn round2(x: Quadratic<$frac>) -> Self {
+                Self::round_bits(i128::from(x.0), $frac)
+            }
+
+            #[inline]
+            fn round3(x: Cubic<$frac>) -> Self {
+                Self::round_bits(x.0, 2 * $frac)
+            }
+
+            #[inline]
+            fn sqrt4(x: Quartic<$frac>) -> Quadratic<$frac> {
+                // √(x·2^(−4F)) = √x·2^(−2F): the integer root is the quadratic's bits.
+                let (root, shift) = integer::isqrt_128(x.0.max(0) as u128);
+                Quadratic(i64::from(root) << shift)
+            }
+
+            #[inline]
+            fn unit(v: Vec3<Cubic<$frac>>) -> Option<Vec3<Self>> {
+                let [x, y, z] = integer::unit([v.x.0, v.y.0, v.z.0], $frac)?;
+                Some(Vec3::new(Self::from_bits(x), Self::from_bits(y), Self::from_bits(z)))
+            }
 
             #[inline]
             fn widen(self) -> $wide {
@@ -428,10 +549,11 @@ fixed_scalar! {
     /// // The product of two steps is below Q16's step, but exact in the wide type.
     /// let step = Q16::from_bits(1);
     /// let tiny = step.widen() * step.widen();
-    /// assert!(tiny > isect::Arithmetic::ZERO);
+    /// assert!(tiny > isect::Exact::ZERO);
     /// assert_eq!(Q16::narrow(tiny).to_bits(), 0);
     /// ```
     Q16Wide(I64F64),
+    frac: 16,
     half_step_bits: 47,
     domain: 8192,
 }
@@ -464,6 +586,7 @@ fixed_scalar! {
     /// assert!((big * big * big * big).is_valid());
     /// ```
     Q24Wide(I96F32),
+    frac: 8,
     half_step_bits: 23,
     domain: 1048576,
 }
