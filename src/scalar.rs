@@ -26,6 +26,7 @@
 //! (a shear, a projected point, prepared edge normals), which no bounded integer degree can
 //! hold exactly.
 
+use crate::interval::Interval;
 use crate::vec3::Vec3;
 use core::fmt::Debug;
 use core::ops::{Add, Div, Mul, Neg, Sub};
@@ -75,7 +76,30 @@ pub trait Exact:
         a.is_finite() && b.is_finite() && c.is_finite()
     }
 
-    /// `-self` if `negate`, else `self`: folds a sign into a value of any degree.
+    /// A sign to fold into several values: `±1` for floats, which multiply by it (one
+    /// instruction each, sharing one select), a flag for the integers, which negate.
+    type Sign: Copy;
+
+    /// The sign that [`Exact::flip`] applies: negative if `negative`.
+    ///
+    /// ```
+    /// use isect::Exact;
+    ///
+    /// assert_eq!(f32::sign(true), -1.0);
+    /// ```
+    fn sign(negative: bool) -> Self::Sign;
+
+    /// `self` times `sign`.
+    ///
+    /// ```
+    /// use isect::Exact;
+    ///
+    /// let minus = f32::sign(true);
+    /// assert_eq!((2.5f32.flip(minus), 2.5f32.flip(f32::sign(false))), (-2.5, 2.5));
+    /// ```
+    fn flip(self, sign: Self::Sign) -> Self;
+
+    /// `-self` if `negate`, else `self`.
     ///
     /// ```
     /// use isect::Exact;
@@ -290,6 +314,18 @@ pub trait Scalar: Arithmetic {
     /// ```
     fn fine_ratio2(num: Self::E2, den: Self::E2) -> Self::E2;
 
+    /// The root `num/den` of a quadratic, of which `t` is the quotient from
+    /// [`Scalar::fine_ratio2`], rounded to this type; not finite if the fixed-point types find
+    /// by its numerator that it lies outside `interval`, where its rounding could land on an
+    /// end. Floats leave the interval to the caller's test of the rounded value.
+    ///
+    /// ```
+    /// use isect::{Interval, Scalar};
+    ///
+    /// assert_eq!(f32::root_in(0.5, 1.0, 2.0, Interval::new(0.0, 1.0)), 0.5);
+    /// ```
+    fn root_in(t: Self::E2, num: Self::E2, den: Self::E2, interval: Interval<Self>) -> Self;
+
     /// `x` rounded to this type, for a value kept in [`Scalar::E2`]'s precision.
     ///
     /// ```
@@ -308,17 +344,23 @@ pub trait Scalar: Arithmetic {
     /// ```
     fn round3(x: Self::E3) -> Self;
 
-    /// A positive multiple of `f + d·(num/den)`: the direction from a centre to a point on a
-    /// ray, without the rounding of the quotient. Floats divide (the same division a kernel's
-    /// `t` needs, so the compiler shares it); fixed point returns `f·den + d·num`, exact.
+    /// A positive multiple of `f + d·(num/den)`, of which `t` is the quotient from
+    /// [`Scalar::fine_ratio2`]: the direction from a centre to a point on a ray. Floats return
+    /// `f + d·t`; fixed point returns `f·den + d·num`, exact.
     ///
     /// ```
     /// use isect::{Scalar, Vec3};
     ///
-    /// let v = f32::along(Vec3::new(1.0, 0.0, 0.0), Vec3::new(0.0, 1.0, 0.0), 3.0, 2.0);
+    /// let v = f32::along(Vec3::new(1.0, 0.0, 0.0), Vec3::new(0.0, 1.0, 0.0), 1.5, 3.0, 2.0);
     /// assert_eq!(v, Vec3::new(1.0, 1.5, 0.0));
     /// ```
-    fn along(f: Vec3<Self::E1>, d: Vec3<Self::E1>, num: Self::E2, den: Self::E2) -> Vec3<Self::E3>;
+    fn along(
+        f: Vec3<Self::E1>,
+        d: Vec3<Self::E1>,
+        t: Self::E2,
+        num: Self::E2,
+        den: Self::E2,
+    ) -> Vec3<Self::E3>;
 
     /// `√x`, a value of degree two from one of degree four; `NaN` for negative floats, an
     /// unspecified value for negative fixed point (the kernels never ask).
@@ -392,10 +434,17 @@ macro_rules! impl_float {
                 (a - a) + (b - b) + (c - c) == 0.0
             }
 
-            /// A multiplication by ±1, exact, which a kernel shares across the values it flips.
+            type Sign = Self;
+
             #[inline]
-            fn negate_if(self, negate: bool) -> Self {
-                self * if negate { -1.0 } else { 1.0 }
+            fn sign(negative: bool) -> Self {
+                if negative { -1.0 } else { 1.0 }
+            }
+
+            /// A multiplication by ±1: exact, and one instruction.
+            #[inline]
+            fn flip(self, sign: Self) -> Self {
+                self * sign
             }
         }
 
@@ -448,13 +497,18 @@ macro_rules! impl_float {
             }
 
             #[inline]
-            fn along(f: Vec3<Self>, d: Vec3<Self>, num: Self, den: Self) -> Vec3<Self> {
-                f + d.scale(num / den)
+            fn along(f: Vec3<Self>, d: Vec3<Self>, t: Self, _: Self, _: Self) -> Vec3<Self> {
+                f + d.scale(t)
             }
 
             #[inline]
             fn fine_ratio2(num: Self, den: Self) -> Self {
                 num / den
+            }
+
+            #[inline]
+            fn root_in(t: Self, _: Self, _: Self, _: Interval<Self>) -> Self {
+                t
             }
 
             #[inline]

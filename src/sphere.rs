@@ -191,7 +191,7 @@ impl<S: Scalar> Sphere<S> {
         // the smaller, or a shorter interval could find a nearer hit. On a tie, the sign of `q`
         // says which is the entry.
         let (t_c, t_q) = (root_c.0, root_q.0);
-        let c_first = t_c < t_q || (t_c == t_q && q >= zero);
+        let c_first = if q >= zero { t_c <= t_q } else { t_c < t_q };
         let (near, far) = if c_first {
             (root_c, root_q)
         } else {
@@ -200,19 +200,11 @@ impl<S: Scalar> Sphere<S> {
 
         let origin = ray.origin.exact().lift::<S::E2>().lift::<S::E3>();
         let accept = |(t_fine, num, den): (S::E2, S::E2, S::E2), front_face: bool| {
-            let t = S::round2(t_fine);
+            let t = S::root_in(t_fine, num, den, interval);
             let point = (origin + d.scale(t_fine)).map(S::round3);
             // Finite, since `c` is: |f| and so |tD| are bounded.
-            let radial = S::along(f, d, num, den);
-            // The interval test on the quotient's numerator as well as on the rounded `t`:
-            // a root just outside can round onto an end.
-            let negative = den < zero;
-            let (num, den) = (
-                S::E3::from(num.negate_if(negative)),
-                den.negate_if(negative),
-            );
-            let within = num >= den * interval.min.exact() && num <= den * interval.max.exact();
-            let ok = within && interval.contains(t) && t.is_finite() && point.is_finite();
+            let radial = S::along(f, d, t_fine, num, den);
+            let ok = interval.contains(t) && t.is_finite() && point.is_finite();
             // A zero radial vector needs a sphere below the rounding of its own distance.
             (ok && radial.is_finite() && radial != Vec3::ZERO).then_some(Root {
                 t,

@@ -79,10 +79,21 @@ macro_rules! degree {
         impl<const F: u32> Exact for $name<F> {
             const ZERO: Self = Self(0);
             const MIN_POSITIVE: Self = Self(1);
+            type Sign = bool;
 
             #[inline]
             fn is_finite(self) -> bool {
                 true
+            }
+
+            #[inline]
+            fn sign(negative: bool) -> bool {
+                negative
+            }
+
+            #[inline]
+            fn flip(self, negative: bool) -> Self {
+                self.negate_if(negative)
             }
         }
 

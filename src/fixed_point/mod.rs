@@ -56,6 +56,7 @@ pub(crate) mod integer;
 
 pub use exact::{Cubic, Linear, Quadratic, Quartic};
 
+use crate::interval::Interval;
 use crate::scalar::{Arithmetic, Exact, Scalar};
 use crate::vec3::Vec3;
 use core::cmp::Ordering;
@@ -345,10 +346,21 @@ macro_rules! fixed_scalar {
         impl Exact for $narrow {
             const ZERO: Self = Self(<$n>::ZERO);
             const MIN_POSITIVE: Self = Self(<$n>::DELTA);
+            type Sign = bool;
 
             #[inline]
             fn is_finite(self) -> bool {
                 self.is_valid()
+            }
+
+            #[inline]
+            fn sign(negative: bool) -> bool {
+                negative
+            }
+
+            #[inline]
+            fn flip(self, negative: bool) -> Self {
+                self.negate_if(negative)
             }
         }
 
@@ -370,10 +382,21 @@ macro_rules! fixed_scalar {
         impl Exact for $wide {
             const ZERO: Self = Self(<$w>::ZERO);
             const MIN_POSITIVE: Self = Self(<$w>::DELTA);
+            type Sign = bool;
 
             #[inline]
             fn is_finite(self) -> bool {
                 self.is_valid()
+            }
+
+            #[inline]
+            fn sign(negative: bool) -> bool {
+                negative
+            }
+
+            #[inline]
+            fn flip(self, negative: bool) -> Self {
+                self.negate_if(negative)
             }
         }
 
@@ -469,11 +492,25 @@ macro_rules! fixed_scalar {
             fn along(
                 f: Vec3<Linear<$frac>>,
                 d: Vec3<Linear<$frac>>,
+                _: Quadratic<$frac>,
                 num: Quadratic<$frac>,
                 den: Quadratic<$frac>,
             ) -> Vec3<Cubic<$frac>> {
                 let (num, den) = if den < Quadratic(0) { (-num, -den) } else { (num, den) };
                 f.scale(den) + d.scale(num)
+            }
+
+            #[inline]
+            fn root_in(
+                t: Quadratic<$frac>,
+                num: Quadratic<$frac>,
+                den: Quadratic<$frac>,
+                interval: Interval<Self>,
+            ) -> Self {
+                let negative = den < Quadratic(0);
+                let (num, den) = (Cubic::from(num.negate_if(negative)), den.negate_if(negative));
+                let within = num >= den * interval.min.exact() && num <= den * interval.max.exact();
+                if within { Self::round2(t) } else { Self::INVALID }
             }
 
             #[inline]

@@ -44,7 +44,7 @@
 //! As for Möller–Trumbore: `|e1|·|e2|·|D|` at least `MIN_POSITIVE`, triple products finite.
 
 use super::Triangle;
-use super::sealed::{Candidate, Crossing, Solve, accept, cross_plane, edges, within};
+use super::sealed::{Candidate, Crossing, Numerators, Solve, accept, cross_plane, edges, within};
 use crate::bound::ErrorBound;
 use crate::interval::Interval;
 use crate::ray::Ray;
@@ -86,12 +86,14 @@ pub const ERROR_BOUND_Q16: ErrorBound = ErrorBound::in_units(1.0 / 65536.0, 1.0,
 pub const ERROR_BOUND_Q24: ErrorBound = ErrorBound::in_units(1.0 / 256.0, 1.0, 1.0, 2.0, 2.0);
 
 impl Solve for Cramer {
+    type Rest<S: Scalar> = Numerators<S>;
+
     #[inline]
     fn solve<S: Scalar>(
         tri: &Triangle<S>,
         ray: &Ray<S>,
         interval: Interval<S>,
-    ) -> Option<Candidate<S>> {
+    ) -> Option<Candidate<S, Numerators<S>>> {
         let zero = S::E3::ZERO;
         let (v0, e1, e2) = edges(tri, ray, interval)?;
         let n = e1.cross(e2);
@@ -99,15 +101,15 @@ impl Solve for Cramer {
             s,
             d,
             det,
-            negate,
+            sign,
             t,
             front_face,
         } = cross_plane(n, v0, tri.culling, ray, interval)?;
-        let alpha = d.cross(e2).dot(s).negate_if(negate);
+        let alpha = d.cross(e2).dot(s).flip(sign);
         if !(alpha >= zero && alpha <= det) {
             return None;
         }
-        let beta = s.cross(e1).dot(d).negate_if(negate);
+        let beta = s.cross(e1).dot(d).flip(sign);
         if !(beta >= zero && alpha + beta <= det) {
             return None;
         }
@@ -134,11 +136,11 @@ pub(super) fn passes<S: Scalar>(
     let zero = S::E3::ZERO;
     let raw = -n.dot(d);
     let front_face = raw > zero;
-    let negate = !front_face;
-    let det = raw.negate_if(negate);
-    let t = n.dot(s).negate_if(negate);
-    let alpha = d.cross(e2).dot(s).negate_if(negate);
-    let beta = s.cross(e1).dot(d).negate_if(negate);
+    let sign = S::E3::sign(!front_face);
+    let det = raw.flip(sign);
+    let t = n.dot(s).flip(sign);
+    let alpha = d.cross(e2).dot(s).flip(sign);
+    let beta = s.cross(e1).dot(d).flip(sign);
     (front_face | !back_culled)
         & (det >= S::E3::MIN_POSITIVE)
         & det.is_finite()

@@ -65,7 +65,7 @@
 //! representable length work.
 
 use super::Culling;
-use super::sealed::{Candidate, accept_wide, cross_plane_wide};
+use super::sealed::{Candidate, Quotients, accept_wide, cross_plane_wide};
 use crate::bound::ErrorBound;
 use crate::hit::Hit;
 use crate::interval::Interval;
@@ -217,11 +217,10 @@ impl_prepare_at_run_time!(crate::fixed_point::Q24);
 
 impl<S: Scalar> PreparedTriangle<S> {
     #[inline]
-    fn solve(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<Candidate<S>> {
+    fn solve(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<Candidate<S, Quotients<S>>> {
         let zero = S::Wide::ZERO;
         let n = self.normal;
-        let (s, d, det, _, t, front_face) =
-            cross_plane_wide(n, self.v0, self.culling, ray, interval)?;
+        let (s, d, det, t, front_face) = cross_plane_wide(n, self.v0, self.culling, ray, interval)?;
         let (na, nb) = (self.alpha, self.beta);
         let alpha = det * na.dot(s) + t * na.dot(d);
         if !(alpha >= zero && alpha <= det) {

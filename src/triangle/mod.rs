@@ -281,34 +281,57 @@ pub(crate) mod sealed {
 
     /// What a test computes before the shared acceptance step.
     pub trait Solve {
+        /// What the test keeps for `closest_hit`: [`Numerators`] or [`Quotients`].
+        type Rest<S: Scalar>: Finish<S>;
+
         fn solve<S: Scalar>(
             tri: &Triangle<S>,
             ray: &Ray<S>,
             interval: Interval<S>,
-        ) -> Option<Candidate<S>>;
+        ) -> Option<Candidate<S, Self::Rest<S>>>;
     }
 
     /// An accepted hit, before the work only `closest_hit` needs.
-    pub struct Candidate<S: Scalar> {
+    pub struct Candidate<S: Scalar, R> {
         t: S,
         point: Vec3<S>,
         front_face: bool,
-        rest: Rest<S>,
+        rest: R,
     }
 
-    /// The weights of `v1` and `v2` and the unnormalised normal, in the form a test has them.
-    enum Rest<S: Scalar> {
-        /// Exact numerators over `det`, divided only by `closest_hit`.
-        Exact {
-            det: S::E3,
-            weights: [S::E3; 2],
-            normal: Vec3<S::E2>,
-        },
-        /// Quotients in the wide type, from the tests that divide before they decide.
-        Wide {
-            weights: [S::Wide; 2],
-            normal: Vec3<S::Wide>,
-        },
+    /// The weights of `v1` and `v2` and the unit normal, from what a test kept.
+    pub trait Finish<S: Scalar> {
+        fn finish(self) -> Option<([S; 2], Vec3<S>)>;
+    }
+
+    /// Exact numerators over `det` and the edge cross product, divided only by `closest_hit`.
+    pub struct Numerators<S: Scalar> {
+        det: S::E3,
+        weights: [S::E3; 2],
+        normal: Vec3<S::E2>,
+    }
+
+    impl<S: Scalar> Finish<S> for Numerators<S> {
+        #[inline]
+        fn finish(self) -> Option<([S; 2], Vec3<S>)> {
+            let [a, b] = self.weights;
+            let weights = [S::ratio3(a, self.det), S::ratio3(b, self.det)];
+            Some((weights, S::unit(self.normal.lift())?))
+        }
+    }
+
+    /// Quotients in the wide type, from the tests that divide before they decide.
+    pub struct Quotients<S: Scalar> {
+        weights: [S::Wide; 2],
+        normal: Vec3<S::Wide>,
+    }
+
+    impl<S: Scalar> Finish<S> for Quotients<S> {
+        #[inline]
+        fn finish(self) -> Option<([S; 2], Vec3<S>)> {
+            let normal = Vec3::narrow(self.normal.try_normalize()?);
+            Some((self.weights.map(S::narrow), normal))
+        }
     }
 
     /// `(v0, e1, e2)` in the exact arithmetic, or `None` if an input is outside what it may
@@ -329,18 +352,19 @@ pub(crate) mod sealed {
         Some((v0, tri.v1.exact() - v0, tri.v2.exact() - v0))
     }
 
-    /// Folds the determinant's sign away: `(|det|, negate, front_face)`, to negate each
-    /// numerator if `negate`. `None` for a back face under [`Culling::Back`], or a determinant
+    /// Folds the determinant's sign away: `(|det|, sign, front_face)`, to flip each numerator
+    /// by `sign`. `None` for a back face under [`Culling::Back`], or a determinant
     /// that has lost its precision or overflowed (or is `NaN`): with a finite determinant, the
     /// numerators that pass the edge tests are finite too.
     #[inline]
-    pub fn orient<E: Exact>(det: E, culling: Culling) -> Option<(E, bool, bool)> {
+    pub fn orient<E: Exact>(det: E, culling: Culling) -> Option<(E, E::Sign, bool)> {
         let front_face = det > E::ZERO;
         if culling == Culling::Back && !front_face {
             return None;
         }
-        let det = det.negate_if(!front_face);
-        (det >= E::MIN_POSITIVE && det.is_finite()).then_some((det, !front_face, front_face))
+        let sign = E::sign(!front_face);
+        let det = det.flip(sign);
+        (det >= E::MIN_POSITIVE && det.is_finite()).then_some((det, sign, front_face))
     }
 
     /// `det·t_min ≤ t ≤ det·t_max` for `t` over a positive `det`: the interval test without a
@@ -365,8 +389,8 @@ pub(crate) mod sealed {
         pub d: Vec3<S::E1>,
         /// `|n·D|`.
         pub det: S::E3,
-        /// Whether the determinant's sign was negative, and so is folded into `t`.
-        pub negate: bool,
+        /// The determinant's sign, folded into `t`.
+        pub sign: <S::E3 as Exact>::Sign,
         /// `t·det`.
         pub t: S::E3,
         pub front_face: bool,
@@ -383,21 +407,21 @@ pub(crate) mod sealed {
         interval: Interval<S>,
     ) -> Option<Crossing<S>> {
         let d = ray.direction.exact();
-        let (det, negate, front_face) = orient(-n.dot(d), culling)?;
+        let (det, sign, front_face) = orient(-n.dot(d), culling)?;
         let s = ray.origin.exact() - v0;
-        let t = n.dot(s).negate_if(negate);
+        let t = n.dot(s).flip(sign);
         within(t, det, interval).then_some(Crossing {
             s,
             d,
             det,
-            negate,
+            sign,
             t,
             front_face,
         })
     }
 
     /// [`cross_plane`] in the wide type, for [`Projection`] and [`PreparedTriangle`]:
-    /// `(s, d, det, negate, t, front_face)`.
+    /// `(s, d, det, t, front_face)`.
     #[inline]
     #[allow(clippy::type_complexity)]
     pub fn cross_plane_wide<S: Scalar>(
@@ -406,12 +430,12 @@ pub(crate) mod sealed {
         culling: Culling,
         ray: &Ray<S>,
         interval: Interval<S>,
-    ) -> Option<(Vec3<S::Wide>, Vec3<S::Wide>, S::Wide, bool, S::Wide, bool)> {
+    ) -> Option<(Vec3<S::Wide>, Vec3<S::Wide>, S::Wide, S::Wide, bool)> {
         let d = ray.direction.widen();
-        let (det, negate, front_face) = orient(-n.dot(d), culling)?;
+        let (det, sign, front_face) = orient(-n.dot(d), culling)?;
         let s = (ray.origin - v0).widen();
-        let t = n.dot(s).negate_if(negate);
-        within_wide(t, det, interval).then_some((s, d, det, negate, t, front_face))
+        let t = n.dot(s).flip(sign);
+        within_wide(t, det, interval).then_some((s, d, det, t, front_face))
     }
 
     /// The checks every exact test shares once its edge and interval tests pass: the triangle
@@ -427,7 +451,7 @@ pub(crate) mod sealed {
         det: S::E3,
         weights: [S::E3; 2],
         normal: Vec3<S::E2>,
-    ) -> Option<Candidate<S>> {
+    ) -> Option<Candidate<S, Numerators<S>>> {
         if !(normal.is_finite() && normal != Vec3::ZERO) {
             return None;
         }
@@ -437,7 +461,7 @@ pub(crate) mod sealed {
             t,
             point,
             front_face,
-            rest: Rest::Exact {
+            rest: Numerators {
                 det,
                 weights,
                 normal,
@@ -454,7 +478,7 @@ pub(crate) mod sealed {
         t: S::Wide,
         weights: [S::Wide; 2],
         normal: Vec3<S::Wide>,
-    ) -> Option<Candidate<S>> {
+    ) -> Option<Candidate<S, Quotients<S>>> {
         if !(normal.is_finite() && normal != Vec3::ZERO) {
             return None;
         }
@@ -464,29 +488,16 @@ pub(crate) mod sealed {
             t,
             point,
             front_face,
-            rest: Rest::Wide { weights, normal },
+            rest: Quotients { weights, normal },
         })
     }
 
-    impl<S: Scalar> Candidate<S> {
+    impl<S: Scalar, R: Finish<S>> Candidate<S, R> {
         /// The full hit. The weights are rounded into `[0, 1]`: the numerators were checked
         /// exactly against their denominator, so only the last rounding can push them out.
         #[inline]
         pub fn into_hit(self) -> Option<Hit<S>> {
-            let ([w1, w2], normal) = match self.rest {
-                Rest::Exact {
-                    det,
-                    weights: [a, b],
-                    normal,
-                } => (
-                    [S::ratio3(a, det), S::ratio3(b, det)],
-                    S::unit(normal.lift())?,
-                ),
-                Rest::Wide { weights, normal } => (
-                    weights.map(S::narrow),
-                    Vec3::narrow(normal.try_normalize()?),
-                ),
-            };
+            let ([w1, w2], normal) = self.rest.finish()?;
             let (w1, w2) = (w1.min(S::ONE), w2.min(S::ONE));
             let w0 = (S::ONE - w1 - w2).max(S::ZERO);
             Some(Hit {

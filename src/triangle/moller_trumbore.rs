@@ -50,7 +50,7 @@
 //! the query is a miss.
 
 use super::Triangle;
-use super::sealed::{Candidate, Solve, accept, edges, orient, within};
+use super::sealed::{Candidate, Numerators, Solve, accept, edges, orient, within};
 use crate::bound::ErrorBound;
 use crate::interval::Interval;
 use crate::ray::Ray;
@@ -91,28 +91,30 @@ pub const ERROR_BOUND_Q16: ErrorBound = ErrorBound::in_units(1.0 / 65536.0, 1.0,
 pub const ERROR_BOUND_Q24: ErrorBound = ErrorBound::in_units(1.0 / 256.0, 1.0, 1.0, 2.0, 2.0);
 
 impl Solve for MollerTrumbore {
+    type Rest<S: Scalar> = Numerators<S>;
+
     #[inline]
     fn solve<S: Scalar>(
         tri: &Triangle<S>,
         ray: &Ray<S>,
         interval: Interval<S>,
-    ) -> Option<Candidate<S>> {
+    ) -> Option<Candidate<S, Numerators<S>>> {
         let zero = S::E3::ZERO;
         let (v0, e1, e2) = edges(tri, ray, interval)?;
         let d = ray.direction.exact();
         let p = d.cross(e2);
-        let (det, negate, front_face) = orient(p.dot(e1), tri.culling)?;
+        let (det, sign, front_face) = orient(p.dot(e1), tri.culling)?;
         let s = ray.origin.exact() - v0;
-        let u = p.dot(s).negate_if(negate);
+        let u = p.dot(s).flip(sign);
         if !(u >= zero && u <= det) {
             return None;
         }
         let q = s.cross(e1);
-        let v = q.dot(d).negate_if(negate);
+        let v = q.dot(d).flip(sign);
         if !(v >= zero && u + v <= det) {
             return None;
         }
-        let t = q.dot(e2).negate_if(negate);
+        let t = q.dot(e2).flip(sign);
         if !within(t, det, interval) {
             return None;
         }

@@ -40,7 +40,7 @@
 //! finite.
 
 use super::Triangle;
-use super::sealed::{Candidate, Solve, accept_wide, cross_plane_wide};
+use super::sealed::{Candidate, Quotients, Solve, accept_wide, cross_plane_wide};
 use crate::bound::ErrorBound;
 use crate::interval::Interval;
 use crate::ray::Ray;
@@ -81,17 +81,19 @@ pub const ERROR_BOUND_Q16: ErrorBound = ErrorBound::in_units(1.0 / 65536.0, 1.0,
 pub const ERROR_BOUND_Q24: ErrorBound = ErrorBound::in_units(1.0 / 256.0, 1.0, 1.0, 2.0, 2.0);
 
 impl Solve for Projection {
+    type Rest<S: Scalar> = Quotients<S>;
+
     #[inline]
     fn solve<S: Scalar>(
         tri: &Triangle<S>,
         ray: &Ray<S>,
         interval: Interval<S>,
-    ) -> Option<Candidate<S>> {
+    ) -> Option<Candidate<S, Quotients<S>>> {
         let zero = S::Wide::ZERO;
         let e1 = (tri.v1 - tri.v0).widen();
         let e2 = (tri.v2 - tri.v0).widen();
         let n = e1.cross(e2);
-        let (s, d, det, _, t_num, front_face) =
+        let (s, d, det, t_num, front_face) =
             cross_plane_wide(n, tri.v0, tri.culling, ray, interval)?;
         let t = t_num / det;
         let p = s + d * t;

@@ -59,7 +59,7 @@
 //! a direction is usable if its largest component is at least `MIN_POSITIVE`.
 
 use super::Triangle;
-use super::sealed::{Candidate, Solve, accept_wide, orient, within_wide};
+use super::sealed::{Candidate, Quotients, Solve, accept_wide, orient, within_wide};
 use crate::bound::ErrorBound;
 use crate::hit::Hit;
 use crate::interval::Interval;
@@ -220,7 +220,11 @@ impl<S: Scalar> WatertightRay<S> {
     }
 
     #[inline]
-    fn solve(&self, tri: &Triangle<S>, interval: Interval<S>) -> Option<Candidate<S>> {
+    fn solve(
+        &self,
+        tri: &Triangle<S>,
+        interval: Interval<S>,
+    ) -> Option<Candidate<S, Quotients<S>>> {
         let zero = S::Wide::ZERO;
         let (a, b, c) = (self.shear(tri.v0), self.shear(tri.v1), self.shear(tri.v2));
         let mut u = c.x * b.y - c.y * b.x;
@@ -236,12 +240,12 @@ impl<S: Scalar> WatertightRay<S> {
         if negative && positive {
             return None;
         }
-        let (det, negate, front_face) = orient(u + v + w, tri.culling)?;
-        let t = (u * a.z + v * b.z + w * c.z).negate_if(negate);
+        let (det, sign, front_face) = orient(u + v + w, tri.culling)?;
+        let t = (u * a.z + v * b.z + w * c.z).flip(sign);
         if !within_wide(t, det, interval) {
             return None;
         }
-        let (v, w) = (v.negate_if(negate), w.negate_if(negate));
+        let (v, w) = (v.flip(sign), w.flip(sign));
         let [t, v, w] = S::Wide::quotients([t, v, w], det);
         let normal = (tri.v1 - tri.v0).widen().cross((tri.v2 - tri.v0).widen());
         accept_wide(&self.ray, interval, front_face, t, [v, w], normal)
@@ -249,12 +253,14 @@ impl<S: Scalar> WatertightRay<S> {
 }
 
 impl Solve for Watertight {
+    type Rest<S: Scalar> = Quotients<S>;
+
     #[inline]
     fn solve<S: Scalar>(
         tri: &Triangle<S>,
         ray: &Ray<S>,
         interval: Interval<S>,
-    ) -> Option<Candidate<S>> {
+    ) -> Option<Candidate<S, Quotients<S>>> {
         WatertightRay::new(ray)?.solve(tri, interval)
     }
 }
