@@ -159,8 +159,7 @@ impl<S: Scalar> Plane<S> {
         if !(den >= S::E2::MIN_POSITIVE && den.is_finite()) {
             return None;
         }
-        let num_3 = S::E3::from(num);
-        if !(num_3 >= den * interval.min.exact() && num_3 <= den * interval.max.exact()) {
+        if !S::ratio_within2(num, den, interval) {
             return None;
         }
         let t = S::ratio2(num, den);

@@ -284,6 +284,40 @@ pub trait Scalar: Arithmetic {
     /// ```
     fn in_range(self) -> bool;
 
+    /// The reciprocal of a positive divisor of degree three, for several quotients by it: the
+    /// float `1/den`, or an integer reciprocal.
+    type Inverse: Copy;
+
+    /// The reciprocal of `den > 0`, for [`Scalar::ratio3_by`] and [`Scalar::weight_by`].
+    ///
+    /// ```
+    /// use isect::Scalar;
+    ///
+    /// assert_eq!(f32::inverse3(4.0), 0.25);
+    /// ```
+    fn inverse3(den: Self::E3) -> Self::Inverse;
+
+    /// `num / den` given `den`'s [`Scalar::inverse3`]: floats multiply by it (one rounding
+    /// more than a division); fixed point is correctly rounded, and not finite if it does not
+    /// fit.
+    ///
+    /// ```
+    /// use isect::Scalar;
+    ///
+    /// assert_eq!(f32::ratio3_by(3.0, 4.0, f32::inverse3(4.0)), 0.75);
+    /// ```
+    fn ratio3_by(num: Self::E3, den: Self::E3, inverse: Self::Inverse) -> Self;
+
+    /// `num / den` for `0 ≤ num ≤ den`, given `den`'s [`Scalar::inverse3`], within one unit
+    /// in the last place: a barycentric weight.
+    ///
+    /// ```
+    /// use isect::Scalar;
+    ///
+    /// assert_eq!(f32::weight_by(1.0, f32::inverse3(4.0)), 0.25);
+    /// ```
+    fn weight_by(num: Self::E3, inverse: Self::Inverse) -> Self;
+
     /// `num / den` in this type, rounded to nearest; not finite (`NaN`, `INVALID`) if it does
     /// not fit or `den` is not positive for fixed point.
     ///
@@ -302,6 +336,37 @@ pub trait Scalar: Arithmetic {
     /// assert_eq!(f64::ratio3(3.0, -4.0), -0.75);
     /// ```
     fn ratio3(num: Self::E3, den: Self::E3) -> Self;
+
+    /// `a · b` for a vector of degree two and one of degree one: the triangle tests'
+    /// determinants and numerators. Floats form the plain dot product; fixed point sums its
+    /// partial products in 64 bits before it widens once.
+    ///
+    /// ```
+    /// use isect::{Scalar, Vec3};
+    ///
+    /// assert_eq!(f32::dot21(Vec3::new(1.0, 2.0, 3.0), Vec3::new(4.0, 5.0, 6.0)), 32.0);
+    /// ```
+    fn dot21(a: Vec3<Self::E2>, b: Vec3<Self::E1>) -> Self::E3;
+
+    /// Whether `interval.min ≤ num / den ≤ interval.max` for a positive `den`, without a
+    /// division: `num` against `den·min` and `den·max`, exact for fixed point.
+    ///
+    /// ```
+    /// use isect::{Interval, Scalar};
+    ///
+    /// assert!(f32::ratio_within2(3.0, 2.0, Interval::new(0.0, 1.5)));
+    /// assert!(!f32::ratio_within2(3.0, 2.0, Interval::new(0.0, 1.4)));
+    /// ```
+    fn ratio_within2(num: Self::E2, den: Self::E2, interval: Interval<Self>) -> bool;
+
+    /// [`Scalar::ratio_within2`] for values of degree three.
+    ///
+    /// ```
+    /// use isect::{Interval, Scalar};
+    ///
+    /// assert!(f64::ratio_within3(-1.0, 4.0, Interval::new(-0.25, 0.0)));
+    /// ```
+    fn ratio_within3(num: Self::E3, den: Self::E3, interval: Interval<Self>) -> bool;
 
     /// `num / den` kept to the precision of [`Scalar::E2`] (for fixed point, twice the
     /// fractional bits of `Self`), for a point or normal that a long direction would magnify
@@ -486,6 +551,23 @@ macro_rules! impl_float {
                 true
             }
 
+            type Inverse = Self;
+
+            #[inline]
+            fn inverse3(den: Self) -> Self {
+                1.0 / den
+            }
+
+            #[inline]
+            fn ratio3_by(num: Self, _: Self, inverse: Self) -> Self {
+                num * inverse
+            }
+
+            #[inline]
+            fn weight_by(num: Self, inverse: Self) -> Self {
+                num * inverse
+            }
+
             #[inline]
             fn ratio2(num: Self, den: Self) -> Self {
                 num / den
@@ -504,6 +586,21 @@ macro_rules! impl_float {
             #[inline]
             fn fine_ratio2(num: Self, den: Self) -> Self {
                 num / den
+            }
+
+            #[inline]
+            fn dot21(a: Vec3<Self>, b: Vec3<Self>) -> Self {
+                a.dot(b)
+            }
+
+            #[inline]
+            fn ratio_within2(num: Self, den: Self, interval: Interval<Self>) -> bool {
+                num >= den * interval.min && num <= den * interval.max
+            }
+
+            #[inline]
+            fn ratio_within3(num: Self, den: Self, interval: Interval<Self>) -> bool {
+                num >= den * interval.min && num <= den * interval.max
             }
 
             #[inline]

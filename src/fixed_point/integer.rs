@@ -16,43 +16,118 @@
 //! [`div_round`]). The square root is the bit-by-bit method of the same section's exercises
 //! (also Warren §11-1), on the top 64 bits of its argument.
 
-/// `a · b`, exactly.
+/// Whether this target lacks a 32 × 32 → 64-bit multiply (Thumb-1: Cortex-M0, M0+, M1).
+macro_rules! thumb1 {
+    ($($item:item)*) => {$(
+        #[cfg(all(target_arch = "arm", not(target_feature = "thumb2")))]
+        $item
+    )*};
+}
+
+macro_rules! not_thumb1 {
+    ($($item:item)*) => {$(
+        #[cfg(not(all(target_arch = "arm", not(target_feature = "thumb2"))))]
+        $item
+    )*};
+}
+
+/// `a · b` from 16-bit halves, for a core whose only multiply is 32 × 32 → 32: signed high
+/// halves and unsigned low halves, so each partial product fits 32 bits without correction.
 #[inline]
-pub(crate) fn mul_32(a: i32, b: i32) -> i64 {
-    #[cfg(all(target_arch = "arm", not(target_feature = "thumb2")))]
-    {
-        // Thumb-1 has no long multiply: the unsigned product from 16-bit halves, then the
-        // two's-complement correction of its high word.
-        let (ua, ub) = (a as u32, b as u32);
-        let (a0, a1) = (ua & 0xffff, ua >> 16);
-        let (b0, b1) = (ub & 0xffff, ub >> 16);
-        let low = u64::from(a0 * b0);
-        let middle = u64::from(a0 * b1) + u64::from(a1 * b0);
-        let high = a1 * b1;
-        let mut high = high.wrapping_add((middle >> 16) as u32);
-        let low = low + ((middle & 0xffff) << 16);
-        high = high.wrapping_add((low >> 32) as u32);
-        if a < 0 {
-            high = high.wrapping_sub(ub);
-        }
-        if b < 0 {
-            high = high.wrapping_sub(ua);
-        }
-        ((u64::from(high) << 32) | (low & 0xffff_ffff)) as i64
+#[cfg_attr(
+    not(all(target_arch = "arm", not(target_feature = "thumb2"))),
+    allow(dead_code)
+)]
+fn mul_32_by_halves(a: i32, b: i32) -> i64 {
+    let (a1, a0) = (a >> 16, a & 0xffff);
+    let (b1, b0) = (b >> 16, b & 0xffff);
+    let low = i64::from((a0 as u32) * (b0 as u32));
+    let middle = i64::from(a1 * b0) + i64::from(a0 * b1);
+    let high = i64::from(a1 * b1);
+    (high << 32) + (middle << 16) + low
+}
+
+/// `round(2¹⁵ / D)` for `D` at the middle of `[i/128, (i+1)/128)`, `i = 64..128`: the start of
+/// [`Reciprocal`]'s iterations.
+const RECIPROCALS: [u16; 64] = {
+    let mut table = [0u16; 64];
+    let mut i = 0;
+    while i < 64 {
+        // 2¹⁵ / ((64 + i + ½) / 128) = 2²³ / (129 + 2i), rounded.
+        let d = 129 + 2 * i as u32;
+        table[i] = (2 * (1 << 23) / d).div_ceil(2) as u16;
+        i += 1;
     }
-    #[cfg(not(all(target_arch = "arm", not(target_feature = "thumb2"))))]
-    {
-        i64::from(a) * i64::from(b)
+    table
+};
+
+/// `a · b` for an unsigned `a`, from 16-bit halves like [`mul_32_by_halves`].
+#[inline]
+#[cfg_attr(
+    not(all(target_arch = "arm", not(target_feature = "thumb2"))),
+    allow(dead_code)
+)]
+fn mul_u32_i32_by_halves(a: u32, b: i32) -> i64 {
+    let (a1, a0) = ((a >> 16) as i32, (a & 0xffff) as i32);
+    let (b1, b0) = (b >> 16, b & 0xffff);
+    let low = i64::from((a0 as u32) * (b0 as u32));
+    let middle = i64::from((a1 as u32) * (b0 as u32)) + i64::from(a0 * b1);
+    let high = i64::from(a1 * b1);
+    (high << 32) + (middle << 16) + low
+}
+
+/// `a · b`, both unsigned, from 16-bit halves like [`mul_32_by_halves`].
+#[inline]
+#[cfg_attr(
+    not(all(target_arch = "arm", not(target_feature = "thumb2"))),
+    allow(dead_code)
+)]
+fn mul_u32_by_halves(a: u32, b: u32) -> u64 {
+    let (a1, a0) = (a >> 16, a & 0xffff);
+    let (b1, b0) = (b >> 16, b & 0xffff);
+    let middle = u64::from(a1 * b0) + u64::from(a0 * b1);
+    (u64::from(a1 * b1) << 32) + (middle << 16) + u64::from(a0 * b0)
+}
+
+thumb1! {
+    /// `a · b`, exactly.
+    #[inline]
+    pub(crate) fn mul_32(a: i32, b: i32) -> i64 {
+        mul_32_by_halves(a, b)
+    }
+
+    /// `a · b`, both unsigned, exactly.
+    #[inline]
+    fn mul_u32(a: u32, b: u32) -> u64 {
+        mul_u32_by_halves(a, b)
+    }
+
+    /// `a · b` for `a ≥ 0` below 2³², exactly.
+    #[inline]
+    fn mul_u32_i32(a: u32, b: i32) -> i64 {
+        mul_u32_i32_by_halves(a, b)
     }
 }
 
-/// `a · b` for `a ≥ 0` below 2³², exactly.
-#[inline]
-#[cfg_attr(target_pointer_width = "64", allow(dead_code))] // tested on every target
-fn mul_u32_i32(a: u32, b: i32) -> i64 {
-    // a·b = (a − 2³¹)·b + 2³¹·b, both products of two i32 values.
-    let shifted = (a ^ 0x8000_0000) as i32;
-    mul_32(shifted, b) + (i64::from(b) << 31)
+not_thumb1! {
+    /// `a · b`, exactly.
+    #[inline]
+    pub(crate) fn mul_32(a: i32, b: i32) -> i64 {
+        i64::from(a) * i64::from(b)
+    }
+
+    /// `a · b`, both unsigned, exactly.
+    #[inline]
+    fn mul_u32(a: u32, b: u32) -> u64 {
+        u64::from(a) * u64::from(b)
+    }
+
+    /// `a · b` for `a ≥ 0` below 2³², exactly.
+    #[inline]
+    #[cfg_attr(target_pointer_width = "64", allow(dead_code))] // tested on every target
+    fn mul_u32_i32(a: u32, b: i32) -> i64 {
+        i64::from(a) * i64::from(b)
+    }
 }
 
 /// `a · b`, exactly (|result| < 2⁹⁵).
@@ -86,6 +161,29 @@ pub(crate) fn mul_64(a: i64, b: i64) -> i128 {
     }
 }
 
+/// `a₀b₀ + a₁b₁ + a₂b₂`, exactly, for `|aᵢ| ≤ 2⁶²` and `|bᵢ| ≤ 2³⁰`: each `aᵢ` split at bit
+/// 31, the three high and the three low partial products summed in 64 bits, then combined
+/// once (one 128-bit addition instead of five).
+#[inline]
+pub(crate) fn dot_64_32(a: [i64; 3], b: [i32; 3]) -> i128 {
+    #[cfg(target_pointer_width = "64")]
+    {
+        i128::from(a[0]) * i128::from(b[0])
+            + i128::from(a[1]) * i128::from(b[1])
+            + i128::from(a[2]) * i128::from(b[2])
+    }
+    #[cfg(not(target_pointer_width = "64"))]
+    {
+        // |aᵢ >> 31| ≤ 2³¹ and |bᵢ| ≤ 2³⁰: each high product ≤ 2⁶¹, their sum < 2⁶³; each
+        // low part is below 2³¹, its product below 2⁶¹.
+        let high = |k: usize| mul_32((a[k] >> 31) as i32, b[k]);
+        let low = |k: usize| mul_32((a[k] & 0x7fff_ffff) as i32, b[k]);
+        let h = high(0) + high(1) + high(2);
+        let l = low(0) + low(1) + low(2);
+        (i128::from(h) << 31) + i128::from(l)
+    }
+}
+
 /// `a · b` for `|a| < 2⁹⁵`, exactly (the caller keeps `|a · b| < 2¹²⁷`).
 #[inline]
 pub(crate) fn mul_128_32(a: i128, b: i32) -> i128 {
@@ -102,99 +200,257 @@ pub(crate) fn mul_128_32(a: i128, b: i32) -> i128 {
     }
 }
 
-/// Number of significant bits of `x` (0 for 0).
+/// Whether `min ≤ num / den ≤ max` for `den > 0`, with `num` and `den` of one degree and the
+/// ends `min`, `max` with `frac` fractional bits: `num·2^frac` against `den·min` and `den·max`,
+/// exactly. An end of zero, or one on the other side of zero than `num`, needs no product;
+/// `max = i32::MAX` (the fixed-point infinity) only shifts.
+#[inline]
+pub(crate) fn ratio_within(num: i128, den: i128, min: i32, max: i32, frac: u32) -> bool {
+    let scaled = num << frac;
+    let above_min = if min <= 0 && num >= 0 {
+        true
+    } else if min >= 0 && num < 0 {
+        false
+    } else {
+        scaled >= mul_128_32(den, min)
+    };
+    let below_max = if max >= 0 && num <= 0 {
+        true
+    } else if max <= 0 && num > 0 {
+        false
+    } else if max == i32::MAX {
+        // den·(2³¹ − 1) written without the product, which the compiler would form again.
+        scaled + den <= den << 31
+    } else {
+        scaled <= mul_128_32(den, max)
+    };
+    above_min && below_max
+}
+
+/// Number of significant bits of `x` (0 for 0), by halving: a Cortex-M0 has no count of
+/// leading zeros, and the library's is a call per 32-bit word.
 #[inline]
 fn bits(x: u128) -> u32 {
-    128 - x.leading_zeros()
+    let (mut word, mut base) = if x >> 64 != 0 {
+        ((x >> 64) as u64, 64)
+    } else {
+        (x as u64, 0)
+    };
+    if word >> 32 != 0 {
+        word >>= 32;
+        base += 32;
+    }
+    let mut w = word as u32;
+    if w == 0 {
+        return base;
+    }
+    let mut n = base + 1;
+    for step in [16, 8, 4, 2, 1] {
+        if w >> step != 0 {
+            w >>= step;
+            n += step;
+        }
+    }
+    n
 }
 
-/// `round(num · 2^shift / den)` to nearest (ties away from zero), or `None` if `den` is not
-/// positive or the quotient does not fit an `i32` other than `i32::MIN`.
+/// The reciprocal of a positive fixed-point divisor ([`Scalar::Inverse`](crate::Scalar::Inverse)
+/// of [`Q16`](super::Q16) and [`Q24`](super::Q24)), for quotients by multiplication: `x ≈ 2⁶²/top`,
+/// `top` the 32 leading bits of the divisor and `k` its bit count. Quotients by it are
+/// corrected by their exact remainder, so they are correctly rounded.
 ///
-/// Exact while `den < 2⁶³` and `|num| · 2^(shift+1) < 2¹²⁷`; beyond, both are shifted right by
-/// the same amount first, which changes the quotient by less than 2⁻⁶¹ of itself before
-/// rounding.
-#[inline]
-pub(crate) fn div_round(num: i128, den: i128, shift: u32) -> Option<i32> {
-    div_round_bits(num, den, shift, 31).map(|q| q as i32)
+/// ```
+/// use isect::fixed_point::{Cubic, Q16};
+/// use isect::Scalar;
+///
+/// let det = Cubic::<16>::from_bits(3 << 48); // 3
+/// let inverse = Q16::inverse3(det);
+/// let t = Q16::ratio3_by(Cubic::from_bits(1 << 48), det, inverse);
+/// assert_eq!(t, Q16::from_bits(21845)); // 1/3, rounded
+/// ```
+///
+/// `x` comes from Newton–Raphson iterations on `1/D`, `D = top/2³² ∈ [½, 1)` (Ercegovac and
+/// Lang, *Digital Arithmetic*, 2004, §7.2), started from a 64-entry table of `1/D` at the
+/// middle of each 1/128-wide step (relative error below 2⁻⁷); each iteration, two 32-bit
+/// products, squares the error, so two leave it below 4·10⁻⁹ (measured: the tests below).
+#[derive(Clone, Copy, Debug)]
+pub struct Reciprocal {
+    x: u32,
+    k: u32,
 }
 
-/// [`div_round`] for a quotient of up to `bits` bits and a sign (`bits ≤ 63`).
+impl Reciprocal {
+    #[inline]
+    pub(crate) fn new(d: u128) -> Self {
+        let k = bits(d).max(1);
+        let top = if k > 32 {
+            (d >> (k - 32)) as u32
+        } else {
+            (d as u32) << (32 - k)
+        };
+        let mut x = u32::from(RECIPROCALS[(top >> 25) as usize - 64]) << 15;
+        for _ in 0..2 {
+            // e = 2⁶² − top·x, small; x += x·e/2⁶².
+            let e = (1u64 << 62).wrapping_sub(mul_u32(top, x)) as i64;
+            let step = mul_32(x.min(i32::MAX as u32) as i32, (e >> 31) as i32) >> 31;
+            x = (i64::from(x) + step) as u32;
+        }
+        Self { x, k }
+    }
+
+    /// An estimate of `floor(n / d)` for `n < d · 2³⁴`, within `3 + 2⁻²⁸` of it.
+    #[inline]
+    fn estimate(self, n: u128) -> u64 {
+        // n / d ≈ (n >> (k − 1)) · x / 2³¹, with n >> (k − 1) below 2³⁵.
+        let high = (n >> (self.k - 1)) as u64;
+        let product = u128::from(mul_u32(high as u32, self.x))
+            + (u128::from(mul_u32((high >> 32) as u32, self.x)) << 32);
+        (product >> 31) as u64
+    }
+}
+
+/// `(floor(n / d), n mod d)` if the quotient is below 2³², with `d`'s reciprocal given: an
+/// estimate by multiplication, then corrected by the exact remainder. `0 < d < 2⁹⁵`.
 #[inline]
-pub(crate) fn div_round_bits(num: i128, den: i128, shift: u32, bits: u32) -> Option<i64> {
+fn floor_div(n: u128, d: u128, inverse: Reciprocal) -> Option<(u32, u128)> {
+    if n >> 32 >= d {
+        return None;
+    }
+    let mut q = inverse.estimate(n).min(u64::from(u32::MAX)) as u32;
+    let d_signed = d as i128;
+    let mut rem = n as i128 - mul_128_u32(d_signed, q);
+    while rem < 0 {
+        q -= 1;
+        rem += d_signed;
+    }
+    while rem >= d_signed {
+        q += 1;
+        rem -= d_signed;
+    }
+    Some((q, rem as u128))
+}
+
+/// `a · b` for `|a| < 2⁹⁵` and an unsigned `b`, exactly (within `i128`).
+#[inline]
+fn mul_128_u32(a: i128, b: u32) -> i128 {
+    mul_128_32(a, (b ^ 0x8000_0000) as i32) + (a << 31)
+}
+
+/// `round(num · 2^shift / den)` like [`div_round`], with the divisor's reciprocal given, and
+/// exact: `0 < den < 2⁹⁵`, `|num| · 2^(shift+2) < 2¹²⁷`.
+#[inline]
+pub(crate) fn div_round_by(num: i128, den: i128, shift: u32, inverse: Reciprocal) -> Option<i32> {
     if den <= 0 {
         return None;
     }
-    let negative = num < 0;
-    let mut n = num.unsigned_abs();
-    let mut d = den as u128;
-    // Room for the shift and the rounding bit: `n·2^(shift+1)` must fit. Beyond, both lose
-    // the same low bits, which keeps their ratio.
-    let shift = shift + 1;
-    let drop = shift.saturating_sub(127 - self::bits(n).min(127));
-    if drop > 0 {
-        n >>= drop;
-        d >>= drop;
-        if d == 0 {
-            return None;
-        }
-    }
-    // Keep the divisor below 2⁶³, so that twice it fits the 64-bit remainder.
-    let excess = self::bits(d).saturating_sub(63);
-    let (n, d) = ((n << shift) >> excess, d >> excess);
-    // round(num·2^s/den) = floor((2n·2^s + d) / 2d).
-    let (n, d2) = (n + d, d << 1);
-    quotient(n, d2 as u64, bits).map(|q| if negative { -(q as i64) } else { q as i64 })
+    let d = den as u128;
+    // round(n/d) = floor((2n + d) / 2d) = floor(floor((2n + d)/d) / 2).
+    let n2 = (num.unsigned_abs() << (shift + 1)) + d;
+    let (q, _) = floor_div(n2, d, inverse)?;
+    let q = (q >> 1) as i32;
+    Some(if num < 0 { -q } else { q })
 }
 
-/// `floor(n / d)` if it is below `2^bits`, for `0 < d < 2⁶⁴` and `bits ≤ 63`.
+/// `round(num · 2^(2·shift) / den)`, a quotient of up to `31 + shift` bits, exactly: its high
+/// part by [`floor_div`], its low part from the remainder. `0 < den < 2⁹⁵`.
 #[inline]
-fn quotient(n: u128, d: u64, bits: u32) -> Option<u64> {
-    if d == 0 {
+pub(crate) fn div_round_fine_by(
+    num: i128,
+    den: i128,
+    shift: u32,
+    inverse: Reciprocal,
+) -> Option<i64> {
+    if den <= 0 {
         return None;
     }
-    // The quotient fits exactly when n < d·2^bits.
-    let top = n >> bits;
-    if top >= u128::from(d) {
+    let d = den as u128;
+    let (high, rem) = floor_div(num.unsigned_abs() << shift, d, inverse)?;
+    if high >> 31 != 0 {
         return None;
     }
-    // `top < d < 2⁶⁴`: long division of the low bits, remainder below 2d < 2⁶⁵.
-    let mut rem = top as u64;
-    let low = n as u64;
-    let mut q = 0u64;
-    let mut bit = bits;
-    while bit > 0 {
-        bit -= 1;
-        let carry = rem >> 63;
-        rem = (rem << 1) | ((low >> bit) & 1);
-        q <<= 1;
-        if carry != 0 || rem >= d {
-            rem = rem.wrapping_sub(d);
-            q |= 1;
-        }
-    }
-    Some(q)
+    // rem < d, so its rounded share of one high unit is at most 2^shift.
+    let low = div_round_by(rem as i128, den, shift, inverse)?;
+    let q = (i64::from(high) << shift) + i64::from(low);
+    Some(if num < 0 { -q } else { q })
 }
 
-/// `floor(√x)`.
+/// `num · 2^shift / den` for `0 ≤ num ≤ den`, within one unit: a barycentric weight from the
+/// determinant's reciprocal, with no correction.
+#[inline]
+pub(crate) fn ratio_by(num: i128, shift: u32, inverse: Reciprocal) -> i32 {
+    let n = (num.max(0) as u128) << shift;
+    ((inverse.estimate(n << 1) + 1) >> 1).min(1 << shift) as i32
+}
+
+/// `2³⁰ / √L` for `L = l / 2⁶²` and `l ∈ [2⁶⁰, 2⁶²)`, within `2⁻²⁹` of itself: Newton–Raphson
+/// iterations `y ← y·(3 − L·y²)/2` for `1/√L` (multiplications only; Ercegovac and Lang,
+/// §7.3) from a 48-entry table (relative error below 2⁻⁶; each iteration takes `ε` to
+/// about `1.5ε²`, so three reach the 32-bit products' own rounding).
+#[inline]
+fn inverse_sqrt_62(l: u64) -> u32 {
+    let mut y = u32::from(INVERSE_SQRTS[(l >> 56) as usize - 16]) << 15;
+    let half = (l >> 31) as u32;
+    for _ in 0..3 {
+        // L·y²·2⁶⁰ ≈ 2⁶⁰; y ← y·(3·2⁶⁰ − L·y²·2⁶⁰)/2⁶¹.
+        let y2 = (mul_u32(y, y) >> 31) as u32;
+        let e = (3u64 << 60).saturating_sub(mul_u32(half, y2));
+        y = (mul_u32(y, (e >> 30) as u32) >> 31).min(u64::from(u32::MAX)) as u32;
+    }
+    y
+}
+
+/// `round(2¹⁵ / √L)` for `L` at the middle of `[i/64, (i+1)/64)`, `i = 16..64`: the start of
+/// [`inverse_sqrt_62`]'s iterations.
+const INVERSE_SQRTS: [u16; 48] = {
+    let mut table = [0u16; 48];
+    let mut i = 0;
+    while i < 48 {
+        // 2¹⁵ / √((16 + i + ½)/64) = √(2³⁷ / (33 + 2i)).
+        table[i] = const_isqrt((1u64 << 37) / (33 + 2 * i as u64) + 1) as u16;
+        i += 1;
+    }
+    table
+};
+
+/// `floor(√x)` at compile time, for the table.
+const fn const_isqrt(x: u64) -> u64 {
+    let mut r = 0u64;
+    let mut bit = 1u64 << 31;
+    while bit > 0 {
+        if (r + bit) * (r + bit) <= x {
+            r += bit;
+        }
+        bit >>= 1;
+    }
+    r
+}
+
+/// `floor(√x)`: an estimate `l·(1/√l)` from [`inverse_sqrt_62`] on `x` shifted by an even
+/// amount into `[2⁶⁰, 2⁶²)`, corrected by its exact square.
 #[inline]
 pub(crate) fn isqrt_64(x: u64) -> u32 {
-    let mut rem = x;
-    let mut root = 0u64;
-    let mut place = 1u64 << 62;
-    while place > rem {
-        place >>= 2;
+    if x == 0 {
+        return 0;
     }
-    while place != 0 {
-        if rem >= root + place {
-            rem -= root + place;
-            root = (root >> 1) + place;
-        } else {
-            root >>= 1;
-        }
-        place >>= 2;
+    // x·4^k ∈ [2⁶⁰, 2⁶²), k ≤ 30, or x/4 for the top two bits (the correction restores the
+    // bit this loses).
+    let size = bits(u128::from(x));
+    let (l, up, down) = if size > 62 {
+        (x >> 2, 1, 0)
+    } else {
+        let k = (62 - size) / 2;
+        (x << (2 * k), 0, k)
+    };
+    // √l = l·y/2⁶¹ with y = inverse_sqrt_62(l); then √x = √l·2^up / 2^down.
+    let root = ((mul_u32((l >> 31) as u32, inverse_sqrt_62(l)) >> 30) << up) >> down;
+    let mut r = root.min(u64::from(u32::MAX)) as u32;
+    while r > 0 && mul_u32(r, r) > x {
+        r -= 1;
     }
-    root as u32
+    while r < u32::MAX && mul_u32(r + 1, r + 1) <= x {
+        r += 1;
+    }
+    r
 }
 
 /// `√x` to 31 significant bits: `(r, k)` with `r · 2^k ≤ √x < (r + 1) · 2^k`, `r < 2³²`.
@@ -207,8 +463,9 @@ pub(crate) fn isqrt_128(x: u128) -> (u32, u32) {
 /// The unit vector along `v` with `frac` fractional bits, each component rounded to nearest;
 /// `None` for the zero vector.
 ///
-/// The components are shifted to 30 bits, their length taken by [`isqrt_64`], and each
-/// multiplied by one reciprocal of 31 bits: within one step of the exact unit vector.
+/// The components are shifted to 30 bits and multiplied by the inverse of their length from
+/// [`inverse_sqrt_62`]: no square root and no division, within one step of the exact unit
+/// vector.
 #[inline]
 pub(crate) fn unit(v: [i128; 3], frac: u32) -> Option<[i32; 3]> {
     let largest = v.iter().fold(0u128, |m, x| m.max(x.unsigned_abs()));
@@ -224,11 +481,12 @@ pub(crate) fn unit(v: [i128; 3], frac: u32) -> Option<[i32; 3]> {
         }
     });
     let [x, y, z] = scaled;
+    // |largest| ∈ [2²⁹, 2³⁰]: len² ∈ [2⁵⁸, 3·2⁶⁰], brought into [2⁶⁰, 2⁶²) by 4^k, k ≤ 1.
     let len2 = mul_32(x, x) as u64 + mul_32(y, y) as u64 + mul_32(z, z) as u64;
-    let len = isqrt_64(len2);
-    // len ∈ [2²⁹, 2³¹): the reciprocal 2⁶⁰/len ∈ (2²⁹, 2³¹].
-    let inverse = quotient(1u128 << 60, u64::from(len), 31).unwrap_or(i32::MAX as u64) as i32;
-    let shift = 60 - frac;
+    let k = u32::from(len2 < 1 << 60);
+    // 1/len = y·2^k/2⁶¹.
+    let inverse = inverse_sqrt_62(len2 << (2 * k)).min(i32::MAX as u32) as i32;
+    let shift = 61 - frac - k;
     let half = 1i64 << (shift - 1);
     Some(scaled.map(|c| ((mul_32(c, inverse) + half) >> shift) as i32))
 }
@@ -271,11 +529,32 @@ mod tests {
             };
             let (a, b) = (pick32(next()), pick32(next()));
             assert_eq!(mul_32(a, b), i64::from(a) * i64::from(b), "{k}: {a} {b}");
+            assert_eq!(
+                mul_32_by_halves(a, b),
+                i64::from(a) * i64::from(b),
+                "{a} {b}"
+            );
+            let ua = a as u32;
+            assert_eq!(
+                mul_u32_i32_by_halves(ua, b),
+                i64::from(ua) * i64::from(b),
+                "{a} {b}"
+            );
+            let ub = b as u32;
+            assert_eq!(
+                mul_u32_by_halves(ua, ub),
+                u64::from(ua) * u64::from(ub),
+                "{a} {b}"
+            );
             let a64 = (next() as i64) >> (next() % 63);
             assert_eq!(mul_64_32(a64, b), i128::from(a64) * i128::from(b));
             assert_eq!(mul_u32_i32(a as u32, b), i64::from(a as u32) * i64::from(b));
             let b64 = (next() as i64) >> (next() % 63);
             assert_eq!(mul_64(a64, b64), i128::from(a64) * i128::from(b64));
+            let a3 = [0; 3].map(|_| (next() as i64) >> (1 + next() % 63));
+            let b3 = [0; 3].map(|_| (next() as i32) >> (1 + next() % 31));
+            let want: i128 = (0..3).map(|k| i128::from(a3[k]) * i128::from(b3[k])).sum();
+            assert_eq!(dot_64_32(a3, b3), want, "{a3:?} {b3:?}");
             let a128 = ((i128::from(next() as i64) << 64) | i128::from(next())) >> 33;
             assert_eq!(mul_128_32(a128, b), a128 * i128::from(b));
         }
@@ -286,50 +565,110 @@ mod tests {
     /// Round to nearest, ties away from zero, in exact rational arithmetic.
     fn reference_round(num: i128, den: i128, shift: u32) -> Option<i32> {
         let n = num.checked_mul(1i128 << shift)?;
+        n.checked_mul(2)?.checked_add(den)?;
         let q = (2 * n.abs() + den) / (2 * den);
         let q = if n < 0 { -q } else { q };
         (q > i128::from(i32::MIN) && q <= i128::from(i32::MAX)).then_some(q as i32)
     }
 
     #[test]
-    fn division_rounds_to_nearest() {
-        let mut next = stream(0x0bad_cafe_f00d_d00d);
-        for k in 0..200_000 {
-            let den = ((next() >> (next() % 64)) as i128 + 1) << (next() % 30);
-            let den = den.min(1i128 << 61);
-            let q = (next() as i64 >> (24 + next() % 40)) as i128;
-            let num = q * den + (next() as i128 % den);
+    fn reciprocals_give_correctly_rounded_quotients() {
+        let mut next = stream(0x3141_5926_5358_9793);
+        for k in 0..300_000 {
+            let den = ((next() >> (next() % 64)) as i128 + 1) << (next() % 32);
+            let q = (next() as i64 >> (32 + next() % 32)) as i128;
+            let num = q * den + (next() as i128 % den) - den / 2;
             let shift = [0, 8, 16][k % 3];
             let num = num >> shift;
-            assert_eq!(
-                div_round(num, den, shift),
-                reference_round(num, den, shift),
-                "{num} {den} {shift}"
+            let inverse = Reciprocal::new(den as u128);
+            let got = div_round_by(num, den, shift, inverse);
+            if num.unsigned_abs() < 1 << (124 - shift) {
+                assert_eq!(got, reference_round(num, den, shift), "{num} {den} {shift}");
+            }
+            if shift > 0 && num.unsigned_abs() < 1 << (100 - shift) {
+                // The fine quotient against exact rational rounding at twice the shift.
+                let n = num << (2 * shift);
+                let q = (2 * n.abs() + den) / (2 * den);
+                let q = if n < 0 { -q } else { q };
+                let want = (q.unsigned_abs() < 1u128 << (31 + shift)).then_some(q as i64);
+                assert_eq!(
+                    div_round_fine_by(num, den, shift, inverse),
+                    want,
+                    "{num} {den}"
+                );
+            }
+            let w = (next() as i128 % den).abs();
+            let exact = w as f64 * 65536.0 / den as f64;
+            let got = ratio_by(w, 16, inverse);
+            assert!(
+                (f64::from(got) - exact).abs() <= 1.0,
+                "{w} {den}: {got} {exact}"
             );
         }
-        assert_eq!(div_round(3, 2, 0), Some(2));
-        assert_eq!(div_round(-3, 2, 0), Some(-2));
-        assert_eq!(div_round(1, 3, 16), Some(21845));
-        assert_eq!(div_round(1, 0, 16), None);
-        assert_eq!(div_round(1, -1, 16), None);
-        assert_eq!(div_round(1 << 15, 1, 16), None); // 2³¹ does not fit
-        assert_eq!(div_round(-(1 << 15), 1, 16), None); // −2³¹ is the invalid pattern
+        for d in [
+            1u128,
+            2,
+            3,
+            (1 << 31) - 1,
+            1 << 31,
+            u64::MAX as u128,
+            (1 << 94) + 12345,
+        ] {
+            let inverse = Reciprocal::new(d);
+            let exact = (1u128 << 62) as f64 / (d >> (inverse.k.max(32) - 32)) as f64;
+            let exact = if inverse.k < 32 {
+                exact / 2f64.powi(32 - inverse.k as i32)
+            } else {
+                exact
+            };
+            assert!((f64::from(inverse.x) / exact - 1.0).abs() < 4e-9, "{d}");
+        }
     }
 
     #[test]
-    fn division_of_wide_operands_is_within_its_stated_error() {
-        let mut next = stream(0x5151_a5a5_0f0f_3c3c);
-        for _ in 0..100_000 {
-            let fine = (next() >> 20) as i128;
-            let den = (next() >> (next() % 64)) as i128 + 1;
-            let got = div_round_bits(fine * den + den / 3, den, 0, 45);
-            assert_eq!(got, Some(fine as i64), "{fine} {den}");
-            let den = ((i128::from(next() >> 1)) << (next() % 50)) + 1;
-            let t = (next() >> 40) as i128;
-            let num = (den >> 16) * t;
-            let got = div_round(num, den, 16).unwrap();
-            let exact = num as f64 * 65536.0 / den as f64;
-            assert!((f64::from(got) - exact).abs() <= 0.5 + 1e-6, "{num} {den}");
+    fn bit_counts() {
+        for x in [
+            0u128,
+            1,
+            2,
+            3,
+            255,
+            256,
+            u32::MAX as u128,
+            1 << 32,
+            u64::MAX as u128,
+            1 << 64,
+            u128::MAX,
+        ] {
+            assert_eq!(bits(x), 128 - x.leading_zeros(), "{x}");
+        }
+    }
+
+    #[test]
+    fn interval_tests_are_exact() {
+        let mut next = stream(0x7777_1234_abcd_0001);
+        let ends = [0, 1, -1, i32::MAX, -i32::MAX, 1 << 16, -(5 << 16), 3];
+        for _ in 0..200_000 {
+            let den = ((next() >> (next() % 64)) as i128 + 1) << (next() % 30);
+            let num = (next() as i64 >> (next() % 64)) as i128 * (1 + (next() % 5) as i128);
+            let pick = |r: u64| {
+                if r % 3 == 0 {
+                    ends[(r >> 8) as usize % 8]
+                } else {
+                    (r >> 20) as i32
+                }
+            };
+            let (min, max) = (pick(next()), pick(next()));
+            for frac in [8, 16] {
+                // Exact rationals: num/den ≥ min/2^frac ⟺ num·2^frac ≥ den·min.
+                let s = num << frac;
+                let want = s >= den * i128::from(min) && s <= den * i128::from(max);
+                assert_eq!(
+                    ratio_within(num, den, min, max, frac),
+                    want,
+                    "{num} {den} {min} {max}"
+                );
+            }
         }
     }
 

@@ -54,6 +54,8 @@
 mod exact;
 pub(crate) mod integer;
 
+pub use integer::Reciprocal;
+
 pub use exact::{Cubic, Linear, Quadratic, Quartic};
 
 use crate::interval::Interval;
@@ -427,7 +429,15 @@ macro_rules! fixed_scalar {
             #[inline]
             fn ratio_of(n: i128, d: i128) -> Self {
                 let (n, d) = if d < 0 { (-n, -d) } else { (n, d) };
-                match integer::div_round(n, d, $frac) {
+                if d <= 0 {
+                    return Self::INVALID;
+                }
+                Self::ratio_bits(integer::div_round_by(n, d, $frac, Reciprocal::new(d as u128)))
+            }
+
+            #[inline]
+            fn ratio_bits(bits: Option<i32>) -> Self {
+                match bits {
                     Some(bits) => Self::from_bits(bits),
                     None => Self::INVALID,
                 }
@@ -468,6 +478,23 @@ macro_rules! fixed_scalar {
                 self.is_valid()
             }
 
+            type Inverse = Reciprocal;
+
+            #[inline]
+            fn inverse3(den: Cubic<$frac>) -> Reciprocal {
+                Reciprocal::new(den.0.max(1) as u128)
+            }
+
+            #[inline]
+            fn ratio3_by(num: Cubic<$frac>, den: Cubic<$frac>, inverse: Reciprocal) -> Self {
+                Self::ratio_bits(integer::div_round_by(num.0, den.0, $frac, inverse))
+            }
+
+            #[inline]
+            fn weight_by(num: Cubic<$frac>, inverse: Reciprocal) -> Self {
+                Self::from_bits(integer::ratio_by(num.0, $frac, inverse))
+            }
+
             #[inline]
             fn ratio2(num: Quadratic<$frac>, den: Quadratic<$frac>) -> Self {
                 Self::ratio_of(i128::from(num.0), i128::from(den.0))
@@ -485,7 +512,11 @@ macro_rules! fixed_scalar {
             fn fine_ratio2(num: Quadratic<$frac>, den: Quadratic<$frac>) -> Quadratic<$frac> {
                 let (n, d) = (i128::from(num.0), i128::from(den.0));
                 let (n, d) = if d < 0 { (-n, -d) } else { (n, d) };
-                Quadratic(integer::div_round_bits(n, d, 2 * $frac, 31 + $frac).unwrap_or(i64::MIN))
+                if d <= 0 {
+                    return Quadratic(i64::MIN);
+                }
+                let inverse = Reciprocal::new(d as u128);
+                Quadratic(integer::div_round_fine_by(n, d, $frac, inverse).unwrap_or(i64::MIN))
             }
 
             #[inline]
@@ -508,9 +539,29 @@ macro_rules! fixed_scalar {
                 interval: Interval<Self>,
             ) -> Self {
                 let negative = den < Quadratic(0);
-                let (num, den) = (Cubic::from(num.negate_if(negative)), den.negate_if(negative));
-                let within = num >= den * interval.min.exact() && num <= den * interval.max.exact();
-                if within { Self::round2(t) } else { Self::INVALID }
+                let (num, den) = (num.negate_if(negative), den.negate_if(negative));
+                if Self::ratio_within2(num, den, interval) { Self::round2(t) } else { Self::INVALID }
+            }
+
+            #[inline]
+            fn dot21(a: Vec3<Quadratic<$frac>>, b: Vec3<Linear<$frac>>) -> Cubic<$frac> {
+                Cubic(integer::dot_64_32([a.x.0, a.y.0, a.z.0], [b.x.0, b.y.0, b.z.0]))
+            }
+
+            #[inline]
+            fn ratio_within2(
+                num: Quadratic<$frac>,
+                den: Quadratic<$frac>,
+                interval: Interval<Self>,
+            ) -> bool {
+                let (min, max) = (interval.min.to_bits(), interval.max.to_bits());
+                integer::ratio_within(i128::from(num.0), i128::from(den.0), min, max, $frac)
+            }
+
+            #[inline]
+            fn ratio_within3(num: Cubic<$frac>, den: Cubic<$frac>, interval: Interval<Self>) -> bool {
+                let (min, max) = (interval.min.to_bits(), interval.max.to_bits());
+                integer::ratio_within(num.0, den.0, min, max, $frac)
             }
 
             #[inline]

@@ -105,11 +105,11 @@ impl Solve for Cramer {
             t,
             front_face,
         } = cross_plane(n, v0, tri.culling, ray, interval)?;
-        let alpha = d.cross(e2).dot(s).flip(sign);
+        let alpha = S::dot21(d.cross(e2), s).flip(sign);
         if !(alpha >= zero && alpha <= det) {
             return None;
         }
-        let beta = s.cross(e1).dot(d).flip(sign);
+        let beta = S::dot21(s.cross(e1), d).flip(sign);
         if !(beta >= zero && alpha + beta <= det) {
             return None;
         }
@@ -134,13 +134,13 @@ pub(super) fn passes<S: Scalar>(
     interval: Interval<S>,
 ) -> bool {
     let zero = S::E3::ZERO;
-    let raw = -n.dot(d);
+    let raw = -S::dot21(n, d);
     let front_face = raw > zero;
     let sign = S::E3::sign(!front_face);
     let det = raw.flip(sign);
-    let t = n.dot(s).flip(sign);
-    let alpha = d.cross(e2).dot(s).flip(sign);
-    let beta = s.cross(e1).dot(d).flip(sign);
+    let t = S::dot21(n, s).flip(sign);
+    let alpha = S::dot21(d.cross(e2), s).flip(sign);
+    let beta = S::dot21(s.cross(e1), d).flip(sign);
     (front_face | !back_culled)
         & (det >= S::E3::MIN_POSITIVE)
         & det.is_finite()

@@ -306,7 +306,7 @@ pub(crate) mod sealed {
 
     /// Exact numerators over `det` and the edge cross product, divided only by `closest_hit`.
     pub struct Numerators<S: Scalar> {
-        det: S::E3,
+        inverse: S::Inverse,
         weights: [S::E3; 2],
         normal: Vec3<S::E2>,
     }
@@ -315,7 +315,7 @@ pub(crate) mod sealed {
         #[inline]
         fn finish(self) -> Option<([S; 2], Vec3<S>)> {
             let [a, b] = self.weights;
-            let weights = [S::ratio3(a, self.det), S::ratio3(b, self.det)];
+            let weights = [S::weight_by(a, self.inverse), S::weight_by(b, self.inverse)];
             Some((weights, S::unit(self.normal.lift())?))
         }
     }
@@ -371,8 +371,7 @@ pub(crate) mod sealed {
     /// division, exact in fixed point.
     #[inline]
     pub fn within<S: Scalar>(t: S::E3, det: S::E3, interval: Interval<S>) -> bool {
-        let t = S::E4::from(t);
-        t >= det * interval.min.exact() && t <= det * interval.max.exact()
+        S::ratio_within3(t, det, interval)
     }
 
     /// [`within`] in the wide type.
@@ -407,9 +406,9 @@ pub(crate) mod sealed {
         interval: Interval<S>,
     ) -> Option<Crossing<S>> {
         let d = ray.direction.exact();
-        let (det, sign, front_face) = orient(-n.dot(d), culling)?;
+        let (det, sign, front_face) = orient(-S::dot21(n, d), culling)?;
         let s = ray.origin.exact() - v0;
-        let t = n.dot(s).flip(sign);
+        let t = S::dot21(n, s).flip(sign);
         within(t, det, interval).then_some(Crossing {
             s,
             d,
@@ -455,14 +454,15 @@ pub(crate) mod sealed {
         if !(normal.is_finite() && normal != Vec3::ZERO) {
             return None;
         }
-        let t = S::ratio3(t, det);
+        let inverse = S::inverse3(det);
+        let t = S::ratio3_by(t, det, inverse);
         let point = ray.at_exact(t);
         (interval.contains(t) && t.is_finite() && point.is_finite()).then_some(Candidate {
             t,
             point,
             front_face,
             rest: Numerators {
-                det,
+                inverse,
                 weights,
                 normal,
             },

@@ -103,18 +103,18 @@ impl Solve for MollerTrumbore {
         let (v0, e1, e2) = edges(tri, ray, interval)?;
         let d = ray.direction.exact();
         let p = d.cross(e2);
-        let (det, sign, front_face) = orient(p.dot(e1), tri.culling)?;
+        let (det, sign, front_face) = orient(S::dot21(p, e1), tri.culling)?;
         let s = ray.origin.exact() - v0;
-        let u = p.dot(s).flip(sign);
+        let u = S::dot21(p, s).flip(sign);
         if !(u >= zero && u <= det) {
             return None;
         }
         let q = s.cross(e1);
-        let v = q.dot(d).flip(sign);
+        let v = S::dot21(q, d).flip(sign);
         if !(v >= zero && u + v <= det) {
             return None;
         }
-        let t = q.dot(e2).flip(sign);
+        let t = S::dot21(q, e2).flip(sign);
         if !within(t, det, interval) {
             return None;
         }
