@@ -177,7 +177,7 @@ impl<S: Scalar> Shape<S> for Plane<S> {
             t,
             point,
             // A finite normal with |n·D| > 0 is non-zero, so this always succeeds.
-            normal: S::unit(self.normal.exact().lift::<S::E2>().lift())?,
+            normal: S::unit2(self.normal.exact().lift())?,
             front_face,
             barycentric: None,
         })

@@ -442,9 +442,18 @@ pub trait Scalar: Arithmetic {
     /// ```
     /// use isect::{Scalar, Vec3};
     ///
-    /// assert_eq!(f32::unit(Vec3::new(0.0, 3.0, 4.0)), Some(Vec3::new(0.0, 0.6, 0.8)));
+    /// assert_eq!(f32::unit2(Vec3::new(0.0, 3.0, 4.0)), Some(Vec3::new(0.0, 0.6, 0.8)));
     /// ```
-    fn unit(v: Vec3<Self::E3>) -> Option<Vec3<Self>>;
+    fn unit2(v: Vec3<Self::E2>) -> Option<Vec3<Self>>;
+
+    /// [`Scalar::unit2`] for a vector of degree three.
+    ///
+    /// ```
+    /// use isect::{Scalar, Vec3};
+    ///
+    /// assert_eq!(f64::unit3(Vec3::new(0.0, -2.0, 0.0)), Some(Vec3::new(0.0, -1.0, 0.0)));
+    /// ```
+    fn unit3(v: Vec3<Self::E3>) -> Option<Vec3<Self>>;
 
     /// Converts exactly to the wide type.
     ///
@@ -624,7 +633,12 @@ macro_rules! impl_float {
             }
 
             #[inline]
-            fn unit(v: Vec3<Self>) -> Option<Vec3<Self>> {
+            fn unit2(v: Vec3<Self>) -> Option<Vec3<Self>> {
+                v.try_normalize()
+            }
+
+            #[inline]
+            fn unit3(v: Vec3<Self>) -> Option<Vec3<Self>> {
                 v.try_normalize()
             }
 

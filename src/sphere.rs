@@ -225,7 +225,7 @@ impl<S: Scalar> Shape<S> for Sphere<S> {
             t: root.t,
             point: root.point,
             // Normalised, not divided by r: unit length even where rounding moved the point.
-            normal: S::unit(root.radial)?,
+            normal: S::unit3(root.radial)?,
             front_face: root.front_face,
             barycentric: None,
         })

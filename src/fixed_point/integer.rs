@@ -96,10 +96,15 @@ thumb1! {
         mul_32_by_halves(a, b)
     }
 
-    /// `a · b`, both unsigned, exactly.
+    /// `a · b`, both unsigned, exactly: the signed product of `a − 2³¹` and `b − 2³¹`,
+    /// corrected, because the compiler turns the plain unsigned one into a call of its
+    /// 64-bit multiplication (37 instructions instead of 14).
     #[inline]
     fn mul_u32(a: u32, b: u32) -> u64 {
-        mul_u32_by_halves(a, b)
+        let signed = mul_32_by_halves((a ^ 0x8000_0000) as i32, (b ^ 0x8000_0000) as i32);
+        (signed as u64)
+            .wrapping_add((u64::from(a) + u64::from(b)) << 31)
+            .wrapping_sub(1 << 62)
     }
 
     /// `a · b` for `a ≥ 0` below 2³², exactly.
@@ -206,50 +211,92 @@ pub(crate) fn mul_128_32(a: i128, b: i32) -> i128 {
 /// `max = i32::MAX` (the fixed-point infinity) only shifts.
 #[inline]
 pub(crate) fn ratio_within(num: i128, den: i128, min: i32, max: i32, frac: u32) -> bool {
-    let scaled = num << frac;
-    let above_min = if min <= 0 && num >= 0 {
-        true
-    } else if min >= 0 && num < 0 {
-        false
+    ratio_within_by(num, min, max, frac, |end| mul_128_32(den, end), den)
+}
+
+/// [`ratio_within`] for a 64-bit numerator and divisor (one product narrower).
+#[inline]
+pub(crate) fn ratio_within_64(num: i64, den: i64, min: i32, max: i32, frac: u32) -> bool {
+    ratio_within_by(
+        i128::from(num),
+        min,
+        max,
+        frac,
+        |end| mul_64_32(den, end),
+        i128::from(den),
+    )
+}
+
+/// The shared body: `times(end)` is `den·end`; products and shifts only where a sign does
+/// not decide.
+#[inline]
+fn ratio_within_by(
+    num: i128,
+    min: i32,
+    max: i32,
+    frac: u32,
+    times: impl Fn(i32) -> i128,
+    den: i128,
+) -> bool {
+    let above_min = if num >= 0 {
+        min <= 0 || (num << frac) >= times(min)
     } else {
-        scaled >= mul_128_32(den, min)
+        min < 0 && (num << frac) >= times(min)
     };
-    let below_max = if max >= 0 && num <= 0 {
-        true
-    } else if max <= 0 && num > 0 {
-        false
+    if !above_min {
+        return false;
+    }
+    if num <= 0 {
+        max >= 0 || (num << frac) <= times(max)
     } else if max == i32::MAX {
         // den·(2³¹ − 1) written without the product, which the compiler would form again.
-        scaled + den <= den << 31
+        (num << frac) + den <= den << 31
     } else {
-        scaled <= mul_128_32(den, max)
-    };
-    above_min && below_max
+        max > 0 && (num << frac) <= times(max)
+    }
 }
 
 /// Number of significant bits of `x` (0 for 0), by halving: a Cortex-M0 has no count of
 /// leading zeros, and the library's is a call per 32-bit word.
 #[inline]
 fn bits(x: u128) -> u32 {
-    let (mut word, mut base) = if x >> 64 != 0 {
+    let (word, base) = if x >> 64 != 0 {
         ((x >> 64) as u64, 64)
     } else {
         (x as u64, 0)
     };
     if word >> 32 != 0 {
-        word >>= 32;
-        base += 32;
+        base + 32 + bits_32((word >> 32) as u32)
+    } else {
+        base + bits_32(word as u32)
     }
-    let mut w = word as u32;
+}
+
+/// [`bits`] of a 32-bit word, by halving, spelled out (a loop stays a loop at `opt-level = "s"`).
+#[inline]
+fn bits_32(mut w: u32) -> u32 {
     if w == 0 {
-        return base;
+        return 0;
     }
-    let mut n = base + 1;
-    for step in [16, 8, 4, 2, 1] {
-        if w >> step != 0 {
-            w >>= step;
-            n += step;
-        }
+    let mut n = 1;
+    if w >> 16 != 0 {
+        w >>= 16;
+        n += 16;
+    }
+    if w >> 8 != 0 {
+        w >>= 8;
+        n += 8;
+    }
+    if w >> 4 != 0 {
+        w >>= 4;
+        n += 4;
+    }
+    if w >> 2 != 0 {
+        w >>= 2;
+        n += 2;
+    }
+    if w >> 1 != 0 {
+        n += 1;
     }
     n
 }
@@ -283,11 +330,36 @@ impl Reciprocal {
     #[inline]
     pub(crate) fn new(d: u128) -> Self {
         let k = bits(d).max(1);
-        let top = if k > 32 {
-            (d >> (k - 32)) as u32
-        } else {
-            (d as u32) << (32 - k)
+        if d >> 64 == 0 {
+            return Self::new_64(d as u64);
+        }
+        let top = (d >> (k - 32)) as u32;
+        Self {
+            x: Self::of_top(top),
+            k,
+        }
+    }
+
+    /// The reciprocal of a positive `d < 2⁶⁴`, without 128-bit arithmetic.
+    #[inline]
+    pub(crate) fn new_64(d: u64) -> Self {
+        let k = bits(u128::from(d)).max(1);
+        // The 32 leading bits, by 32-bit shifts (a 64-bit one is a library call on the M0).
+        let (high, low) = ((d >> 32) as u32, d as u32);
+        let top = match k {
+            33..=63 => (high << (64 - k)) | (low >> (k - 32)),
+            64 => high,
+            _ => low << (32 - k),
         };
+        Self {
+            x: Self::of_top(top),
+            k,
+        }
+    }
+
+    /// `≈ 2⁶²/top` for `top ∈ [2³¹, 2³²)`.
+    #[inline]
+    fn of_top(top: u32) -> u32 {
         let mut x = u32::from(RECIPROCALS[(top >> 25) as usize - 64]) << 15;
         for _ in 0..2 {
             // e = 2⁶² − top·x, small; x += x·e/2⁶².
@@ -295,7 +367,7 @@ impl Reciprocal {
             let step = mul_32(x.min(i32::MAX as u32) as i32, (e >> 31) as i32) >> 31;
             x = (i64::from(x) + step) as u32;
         }
-        Self { x, k }
+        x
     }
 
     /// An estimate of `floor(n / d)` for `n < d · 2³⁴`, within `3 + 2⁻²⁸` of it.
@@ -330,6 +402,28 @@ fn floor_div(n: u128, d: u128, inverse: Reciprocal) -> Option<(u32, u128)> {
     Some((q, rem as u128))
 }
 
+/// [`floor_div`] for `0 < d < 2⁶³`: the remainder's product in 64-bit pieces.
+#[inline]
+fn floor_div_64(n: u128, d: u64, inverse: Reciprocal) -> Option<(u32, u128)> {
+    if n >> 32 >= u128::from(d) {
+        return None;
+    }
+    let mut q = inverse.estimate(n).min(u64::from(u32::MAX)) as u32;
+    let d_signed = i128::from(d);
+    let product =
+        i128::from(mul_u32(d as u32, q)) + (i128::from(mul_u32((d >> 32) as u32, q)) << 32);
+    let mut rem = n as i128 - product;
+    while rem < 0 {
+        q -= 1;
+        rem += d_signed;
+    }
+    while rem >= d_signed {
+        q += 1;
+        rem -= d_signed;
+    }
+    Some((q, rem as u128))
+}
+
 /// `a · b` for `|a| < 2⁹⁵` and an unsigned `b`, exactly (within `i128`).
 #[inline]
 fn mul_128_u32(a: i128, b: u32) -> i128 {
@@ -346,7 +440,11 @@ pub(crate) fn div_round_by(num: i128, den: i128, shift: u32, inverse: Reciprocal
     let d = den as u128;
     // round(n/d) = floor((2n + d) / 2d) = floor(floor((2n + d)/d) / 2).
     let n2 = (num.unsigned_abs() << (shift + 1)) + d;
-    let (q, _) = floor_div(n2, d, inverse)?;
+    let (q, _) = if d >> 63 == 0 {
+        floor_div_64(n2, d as u64, inverse)?
+    } else {
+        floor_div(n2, d, inverse)?
+    };
     let q = (q >> 1) as i32;
     Some(if num < 0 { -q } else { q })
 }
@@ -364,7 +462,12 @@ pub(crate) fn div_round_fine_by(
         return None;
     }
     let d = den as u128;
-    let (high, rem) = floor_div(num.unsigned_abs() << shift, d, inverse)?;
+    let n = num.unsigned_abs() << shift;
+    let (high, rem) = if d >> 63 == 0 {
+        floor_div_64(n, d as u64, inverse)?
+    } else {
+        floor_div(n, d, inverse)?
+    };
     if high >> 31 != 0 {
         return None;
     }
@@ -469,10 +572,19 @@ pub(crate) fn isqrt_128(x: u128) -> (u32, u32) {
 #[inline]
 pub(crate) fn unit(v: [i128; 3], frac: u32) -> Option<[i32; 3]> {
     let largest = v.iter().fold(0u128, |m, x| m.max(x.unsigned_abs()));
+    // Shifted (exactly or not: only the direction matters) into 64 bits first.
+    let excess = bits(largest).saturating_sub(62);
+    unit_64(v.map(|x| (x >> excess) as i64), frac)
+}
+
+/// [`unit`] for components of up to 64 bits.
+#[inline]
+pub(crate) fn unit_64(v: [i64; 3], frac: u32) -> Option<[i32; 3]> {
+    let largest = v.iter().fold(0u64, |m, x| m.max(x.unsigned_abs()));
     if largest == 0 {
         return None;
     }
-    let size = bits(largest);
+    let size = bits(u128::from(largest));
     let scaled = v.map(|x| {
         if size > 30 {
             (x >> (size - 30)) as i32

@@ -555,7 +555,7 @@ macro_rules! fixed_scalar {
                 interval: Interval<Self>,
             ) -> bool {
                 let (min, max) = (interval.min.to_bits(), interval.max.to_bits());
-                integer::ratio_within(i128::from(num.0), i128::from(den.0), min, max, $frac)
+                integer::ratio_within_64(num.0, den.0, min, max, $frac)
             }
 
             #[inline]
@@ -582,7 +582,13 @@ macro_rules! fixed_scalar {
             }
 
             #[inline]
-            fn unit(v: Vec3<Cubic<$frac>>) -> Option<Vec3<Self>> {
+            fn unit2(v: Vec3<Quadratic<$frac>>) -> Option<Vec3<Self>> {
+                let [x, y, z] = integer::unit_64([v.x.0, v.y.0, v.z.0], $frac)?;
+                Some(Vec3::new(Self::from_bits(x), Self::from_bits(y), Self::from_bits(z)))
+            }
+
+            #[inline]
+            fn unit3(v: Vec3<Cubic<$frac>>) -> Option<Vec3<Self>> {
                 let [x, y, z] = integer::unit([v.x.0, v.y.0, v.z.0], $frac)?;
                 Some(Vec3::new(Self::from_bits(x), Self::from_bits(y), Self::from_bits(z)))
             }

@@ -316,7 +316,7 @@ pub(crate) mod sealed {
         fn finish(self) -> Option<([S; 2], Vec3<S>)> {
             let [a, b] = self.weights;
             let weights = [S::weight_by(a, self.inverse), S::weight_by(b, self.inverse)];
-            Some((weights, S::unit(self.normal.lift())?))
+            Some((weights, S::unit2(self.normal)?))
         }
     }
 
