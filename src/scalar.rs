@@ -379,6 +379,33 @@ pub trait Scalar: Arithmetic {
     /// ```
     fn fine_ratio2(num: Self::E2, den: Self::E2) -> Self::E2;
 
+    /// The roots `c/q` and `q/a` of a quadratic whose `q² ≥ ac`, `a > 0`, as
+    /// `(quotient, num, den)`, the smaller first; a quotient is from [`Scalar::fine_ratio2`].
+    /// Floats compare both rounded quotients (rounded, they can come out in either order; on a
+    /// tie the sign of `q` decides); fixed point orders them by the sign of `q`, which is exact
+    /// (`q/a − c/q = (q² − ac)/(aq)`), and leaves the larger's quotient to
+    /// [`Scalar::settle_root`], so that it divides for it only when it is needed. A zero `q`
+    /// gives the double root `q/a` twice.
+    ///
+    /// ```
+    /// use isect::Scalar;
+    ///
+    /// // t² − 3t + 2 = 0 as a t² + 2b t + c: a = 1, b = −1.5, c = 2, q = √(b² − ac) − b = 2.
+    /// let [near, far] = f32::order_roots(2.0, 2.0, 1.0);
+    /// assert_eq!((near, far), ((1.0, 2.0, 2.0), (2.0, 2.0, 1.0)));
+    /// ```
+    #[allow(clippy::type_complexity)]
+    fn order_roots(c: Self::E2, q: Self::E2, a: Self::E2) -> [(Self::E2, Self::E2, Self::E2); 2];
+
+    /// A root's quotient from [`Scalar::order_roots`], divided for now if it was left.
+    ///
+    /// ```
+    /// use isect::Scalar;
+    ///
+    /// assert_eq!(f32::settle_root((2.0, 2.0, 1.0)), 2.0);
+    /// ```
+    fn settle_root(root: (Self::E2, Self::E2, Self::E2)) -> Self::E2;
+
     /// The root `num/den` of a quadratic, of which `t` is the quotient from
     /// [`Scalar::fine_ratio2`], rounded to this type; not finite if the fixed-point types find
     /// by its numerator that it lies outside `interval`, where its rounding could land on an
@@ -610,6 +637,24 @@ macro_rules! impl_float {
             #[inline]
             fn ratio_within3(num: Self, den: Self, interval: Interval<Self>) -> bool {
                 num >= den * interval.min && num <= den * interval.max
+            }
+
+            #[inline(always)]
+            fn order_roots(c: Self, q: Self, a: Self) -> [(Self, Self, Self); 2] {
+                let root_q = (q / a, q, a);
+                let root_c = if q == 0.0 { root_q } else { (c / q, c, q) };
+                // On a tie the sign of `q` says which is the entry (`t_c ≤ t_q` when `q ≥ 0`).
+                let c_first = root_c.0 < root_q.0 || (root_c.0 == root_q.0 && q >= 0.0);
+                if c_first {
+                    [root_c, root_q]
+                } else {
+                    [root_q, root_c]
+                }
+            }
+
+            #[inline]
+            fn settle_root((t, _, _): (Self, Self, Self)) -> Self {
+                t
             }
 
             #[inline]

@@ -177,29 +177,13 @@ impl<S: Scalar> Sphere<S> {
         }
         let root = S::sqrt4(disc);
         let q = if b >= zero { -(b + root) } else { root - b };
-        // Each root with its quotient: `t` and the point are kept finer than the reported `t`
-        // (a long direction magnifies its rounding), the normal comes from the exact quotient.
-        let root_q = (S::fine_ratio2(q, a), q, a);
-        let root_c = if q == zero {
-            root_q
-        } else {
-            (S::fine_ratio2(c, q), c, q)
-        };
-        // Sorted by their rounded values rather than ordered by the sign of `q`, which orders
-        // them in exact arithmetic (`t_q − t_c = (q² − ac)/(aq)` and `q² ≥ ac`): rounded (and
-        // with subnormal inputs) they can come out the other way, and the closest hit must be
-        // the smaller, or a shorter interval could find a nearer hit. On a tie, the sign of `q`
-        // says which is the entry.
-        let (t_c, t_q) = (root_c.0, root_q.0);
-        let c_first = if q >= zero { t_c <= t_q } else { t_c < t_q };
-        let (near, far) = if c_first {
-            (root_c, root_q)
-        } else {
-            (root_q, root_c)
-        };
-
+        // The smaller root first; the larger is divided for only if the smaller is rejected.
+        // Its `t` and point are kept finer than the reported `t` (a long direction magnifies
+        // its rounding), its normal comes from the exact quotient.
+        let [near, far] = S::order_roots(c, q, a);
         let origin = ray.origin.exact().lift::<S::E2>().lift::<S::E3>();
-        let accept = |(t_fine, num, den): (S::E2, S::E2, S::E2), front_face: bool| {
+        let accept = |root: (S::E2, S::E2, S::E2), front_face: bool| {
+            let (t_fine, num, den) = (S::settle_root(root), root.1, root.2);
             let t = S::root_in(t_fine, num, den, interval);
             let point = (origin + d.scale(t_fine)).map(S::round3);
             // Finite, since `c` is: |f| and so |tD| are bounded.

@@ -76,19 +76,6 @@ fn mul_u32_i32_by_halves(a: u32, b: i32) -> i64 {
     (high << 32) + (middle << 16) + low
 }
 
-/// `a · b`, both unsigned, from 16-bit halves like [`mul_32_by_halves`].
-#[inline]
-#[cfg_attr(
-    not(all(target_arch = "arm", not(target_feature = "thumb2"))),
-    allow(dead_code)
-)]
-fn mul_u32_by_halves(a: u32, b: u32) -> u64 {
-    let (a1, a0) = (a >> 16, a & 0xffff);
-    let (b1, b0) = (b >> 16, b & 0xffff);
-    let middle = u64::from(a1 * b0) + u64::from(a0 * b1);
-    (u64::from(a1 * b1) << 32) + (middle << 16) + u64::from(a0 * b0)
-}
-
 thumb1! {
     /// `a · b`, exactly.
     #[inline]
@@ -449,8 +436,9 @@ pub(crate) fn div_round_by(num: i128, den: i128, shift: u32, inverse: Reciprocal
     Some(if num < 0 { -q } else { q })
 }
 
-/// `round(num · 2^(2·shift) / den)`, a quotient of up to `31 + shift` bits, exactly: its high
-/// part by [`floor_div`], its low part from the remainder. `0 < den < 2⁹⁵`.
+/// `num · 2^(2·shift) / den`, a quotient of up to `31 + shift` bits, within two units of its
+/// last place: its high part exactly by [`floor_div`], its low part estimated from the
+/// remainder (it only refines below the reported step). `0 < den < 2⁹⁵`.
 #[inline]
 pub(crate) fn div_round_fine_by(
     num: i128,
@@ -471,8 +459,8 @@ pub(crate) fn div_round_fine_by(
     if high >> 31 != 0 {
         return None;
     }
-    // rem < d, so its rounded share of one high unit is at most 2^shift.
-    let low = div_round_by(rem as i128, den, shift, inverse)?;
+    // rem < d, so its share of one high unit is at most 2^shift.
+    let low = ratio_by(rem as i128, shift, inverse);
     let q = (i64::from(high) << shift) + i64::from(low);
     Some(if num < 0 { -q } else { q })
 }
@@ -653,11 +641,7 @@ mod tests {
                 "{a} {b}"
             );
             let ub = b as u32;
-            assert_eq!(
-                mul_u32_by_halves(ua, ub),
-                u64::from(ua) * u64::from(ub),
-                "{a} {b}"
-            );
+            assert_eq!(mul_u32(ua, ub), u64::from(ua) * u64::from(ub), "{a} {b}");
             let a64 = (next() as i64) >> (next() % 63);
             assert_eq!(mul_64_32(a64, b), i128::from(a64) * i128::from(b));
             assert_eq!(mul_u32_i32(a as u32, b), i64::from(a as u32) * i64::from(b));
@@ -702,12 +686,14 @@ mod tests {
                 let n = num << (2 * shift);
                 let q = (2 * n.abs() + den) / (2 * den);
                 let q = if n < 0 { -q } else { q };
-                let want = (q.unsigned_abs() < 1u128 << (31 + shift)).then_some(q as i64);
-                assert_eq!(
-                    div_round_fine_by(num, den, shift, inverse),
-                    want,
-                    "{num} {den}"
-                );
+                let fits = q.unsigned_abs() < 1u128 << (31 + shift);
+                let got = div_round_fine_by(num, den, shift, inverse);
+                if fits && (q.unsigned_abs() >> shift) < (1 << 31) - 1 {
+                    let got = got.expect("fits");
+                    assert!((i128::from(got) - q).abs() <= 2, "{num} {den}: {got} {q}");
+                } else if !fits {
+                    assert_eq!(got, None, "{num} {den}");
+                }
             }
             let w = (next() as i128 % den).abs();
             let exact = w as f64 * 65536.0 / den as f64;

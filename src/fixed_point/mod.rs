@@ -532,6 +532,32 @@ macro_rules! fixed_scalar {
             }
 
             #[inline]
+            fn order_roots(
+                c: Quadratic<$frac>,
+                q: Quadratic<$frac>,
+                a: Quadratic<$frac>,
+            ) -> [(Quadratic<$frac>, Quadratic<$frac>, Quadratic<$frac>); 2] {
+                // The larger root's quotient is left as `i64::MAX` for `settle_root`.
+                let zero = Quadratic(0);
+                let left = Quadratic(i64::MAX);
+                let ((n, d), (m, e)) = if q == zero {
+                    ((q, a), (q, a))
+                } else if q > zero {
+                    ((c, q), (q, a))
+                } else {
+                    ((q, a), (c, q))
+                };
+                [(Self::fine_ratio2(n, d), n, d), (left, m, e)]
+            }
+
+            #[inline]
+            fn settle_root(
+                (t, num, den): (Quadratic<$frac>, Quadratic<$frac>, Quadratic<$frac>),
+            ) -> Quadratic<$frac> {
+                if t == Quadratic(i64::MAX) { Self::fine_ratio2(num, den) } else { t }
+            }
+
+            #[inline]
             fn root_in(
                 t: Quadratic<$frac>,
                 num: Quadratic<$frac>,
