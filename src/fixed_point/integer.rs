@@ -306,7 +306,8 @@ fn bits_32(mut w: u32) -> u32 {
 /// `x` comes from Newton–Raphson iterations on `1/D`, `D = top/2³² ∈ [½, 1)` (Ercegovac and
 /// Lang, *Digital Arithmetic*, 2004, §7.2), started from a 64-entry table of `1/D` at the
 /// middle of each 1/128-wide step (relative error below 2⁻⁷); each iteration, two 32-bit
-/// products, squares the error, so two leave it below 4·10⁻⁹ (measured: the tests below).
+/// products, squares the error, so two leave it at the products' own rounding: 4.47·10⁻⁹ at
+/// worst over 10⁶ divisors (`reciprocal_error_is_below_its_bound`).
 #[derive(Clone, Copy, Debug)]
 pub struct Reciprocal {
     x: u32,
@@ -357,7 +358,7 @@ impl Reciprocal {
         x
     }
 
-    /// An estimate of `floor(n / d)` for `n < d · 2³⁴`, within `3 + 2⁻²⁸` of it.
+    /// An estimate of `floor(n / d)` for `n < d · 2³⁴`, within `3 + 4.5·10⁻⁹·floor(n / d)` of it.
     #[inline]
     fn estimate(self, n: u128) -> u64 {
         // n / d ≈ (n >> (k − 1)) · x / 2³¹, with n >> (k − 1) below 2³⁵.
@@ -375,18 +376,9 @@ fn floor_div(n: u128, d: u128, inverse: Reciprocal) -> Option<(u32, u128)> {
     if n >> 32 >= d {
         return None;
     }
-    let mut q = inverse.estimate(n).min(u64::from(u32::MAX)) as u32;
-    let d_signed = d as i128;
-    let mut rem = n as i128 - mul_128_u32(d_signed, q);
-    while rem < 0 {
-        q -= 1;
-        rem += d_signed;
-    }
-    while rem >= d_signed {
-        q += 1;
-        rem -= d_signed;
-    }
-    Some((q, rem as u128))
+    let q = inverse.estimate(n).min(u64::from(u32::MAX)) as u32;
+    let rem = n as i128 - mul_128_u32(d as i128, q);
+    Some(corrected(q, rem, d as i128))
 }
 
 /// [`floor_div`] for `0 < d < 2⁶³`: the remainder's product in 64-bit pieces.
@@ -395,20 +387,46 @@ fn floor_div_64(n: u128, d: u64, inverse: Reciprocal) -> Option<(u32, u128)> {
     if n >> 32 >= u128::from(d) {
         return None;
     }
-    let mut q = inverse.estimate(n).min(u64::from(u32::MAX)) as u32;
-    let d_signed = i128::from(d);
+    let q = inverse.estimate(n).min(u64::from(u32::MAX)) as u32;
     let product =
         i128::from(mul_u32(d as u32, q)) + (i128::from(mul_u32((d >> 32) as u32, q)) << 32);
-    let mut rem = n as i128 - product;
-    while rem < 0 {
-        q -= 1;
-        rem += d_signed;
+    Some(corrected(q, n as i128 - product, i128::from(d)))
+}
+
+/// `(q + k, rem − k·d)` for the `k` that brings the remainder `rem` of an estimate `q` into
+/// `[0, d)`. [`Reciprocal::estimate`] is within `3 + 4.5·10⁻⁹·q` of the quotient, so below
+/// 2³² within ±23: a shift of 32 for a negative remainder, then five binary steps of 16 down to
+/// 1, cover errors from −32 to +31. Steps rather than a loop: the compiler turns a subtracting loop into a 128-bit
+/// division, which it expands into a library-calling routine on 32-bit targets.
+#[inline]
+fn corrected(q: u32, rem: i128, d: i128) -> (u32, u128) {
+    let (mut q, mut rem) = (q, rem);
+    if rem < 0 {
+        q = q.wrapping_sub(32);
+        rem += d << 5;
     }
-    while rem >= d_signed {
-        q += 1;
-        rem -= d_signed;
+    // Spelled out: an array of steps stays a loop through the stack at `opt-level = "s"`.
+    if rem >= d << 4 {
+        q = q.wrapping_add(16);
+        rem -= d << 4;
     }
-    Some((q, rem as u128))
+    if rem >= d << 3 {
+        q = q.wrapping_add(8);
+        rem -= d << 3;
+    }
+    if rem >= d << 2 {
+        q = q.wrapping_add(4);
+        rem -= d << 2;
+    }
+    if rem >= d << 1 {
+        q = q.wrapping_add(2);
+        rem -= d << 1;
+    }
+    if rem >= d {
+        q = q.wrapping_add(1);
+        rem -= d;
+    }
+    (q, rem as u128)
 }
 
 /// `a · b` for `|a| < 2⁹⁵` and an unsigned `b`, exactly (within `i128`).
@@ -721,6 +739,26 @@ mod tests {
             };
             assert!((f64::from(inverse.x) / exact - 1.0).abs() < 4e-9, "{d}");
         }
+    }
+
+    /// The reciprocal's relative error over every leading-bits pattern class, which bounds the
+    /// estimate's error and so the correction's range.
+    #[test]
+    fn reciprocal_error_is_below_its_bound() {
+        let mut next = stream(0xdead_beef_cafe_f00d);
+        let mut worst = 0.0f64;
+        for k in 0..1_000_000u64 {
+            let top = if k < 65_536 {
+                (1u32 << 31) + (k as u32) * 32_768
+            } else {
+                (next() as u32) | (1 << 31)
+            };
+            let x = Reciprocal::new(u128::from(top)).x;
+            let exact = (1u128 << 62) as f64 / f64::from(top);
+            worst = worst.max((f64::from(x) / exact - 1.0).abs());
+        }
+        // Measured: 4.47e-9 (2^-27.7).
+        assert!(worst < 4.5e-9, "{worst:e}");
     }
 
     #[test]

@@ -1,5 +1,6 @@
-//! Executed instructions per test, for `.ci/count-instructions`: every kernel in f32 and
-//! Q16.16, on one hit and one miss each, between two marker calls.
+//! Executed instructions per test, for `.ci/count-instructions`: every kernel in f32, Q16.16
+//! and Q24.8, on one hit and one miss each (triangles: on an axis-aligned and on a skewed
+//! triangle), between two marker calls.
 //!
 //! QEMU runs it one instruction per translation block (`-singlestep -d exec,nochain`) and logs
 //! every block it executes with its symbol; the script counts the log lines between entering
@@ -13,7 +14,7 @@
 use core::hint::black_box;
 use cortex_m_rt::entry;
 use cortex_m_semihosting::{debug, hprintln};
-use isect::fixed_point::Q16;
+use isect::fixed_point::{Q16, Q24};
 use isect::triangle::{
     Cramer, MollerTrumbore, PreparedTriangle, Projection, Triangle, TriangleBatch, Watertight,
     WatertightRay,
@@ -36,10 +37,7 @@ extern "C" fn count_end() {
 
 #[inline(never)]
 fn measure<T>(kind: &str, name: &str, case: &str, test: impl FnOnce() -> T) {
-    hprintln!("{} {} {}", kind, name, case);
-    count_begin();
-    black_box(test());
-    count_end();
+    measure2(kind, (name, ""), case, test);
 }
 
 /// The test values, from `f32`.
@@ -62,6 +60,13 @@ impl Make for Q16 {
     const KIND: &'static str = "q16";
     fn of(x: f32) -> Self {
         Q16::from_f32(x).unwrap_or(Q16::INVALID)
+    }
+}
+
+impl Make for Q24 {
+    const KIND: &'static str = "q24";
+    fn of(x: f32) -> Self {
+        Q24::from_f32(x).unwrap_or(Q24::INVALID)
     }
 }
 
@@ -92,48 +97,79 @@ where
         measure(k, "plane-any", case, || plane.any_hit(&r, i));
     }
 
-    let tri = black_box(Triangle::new(
+    // An axis-aligned triangle facing the rays, and a skewed one (no edge or normal along an
+    // axis), each with a ray through its inside and one that crosses its plane outside it.
+    let square = [
         S::v(-1.0, -1.0, -3.0),
         S::v(1.0, -1.0, -3.0),
         S::v(0.0, 1.0, -3.0),
-    ));
-    let prepared = black_box(PreparedTriangle::from(tri));
-    let mut batch: TriangleBatch<S, 8> = TriangleBatch::new();
-    for _ in 0..8 {
-        let _ = batch.push(tri);
-    }
-    let batch = black_box(batch);
-    for (case, r) in [
-        ("hit", ray(0.05, 0.02, -1.0)),
-        ("miss", ray(0.5, 0.5, -1.0)),
+    ];
+    let skewed = [
+        S::v(-1.3, -0.6, -2.7),
+        S::v(1.1, -0.9, -3.6),
+        S::v(0.2, 1.4, -2.9),
+    ];
+    for (shape, vertices, hit, miss) in [
+        ("", square, ray(0.05, 0.02, -1.0), ray(0.5, 0.5, -1.0)),
+        (
+            "-skewed",
+            skewed,
+            ray(0.03, 0.04, -1.0),
+            ray(-0.45, 0.5, -1.0),
+        ),
     ] {
-        measure(k, "cramer", case, || tri.closest_hit_with::<Cramer>(&r, i));
-        measure(k, "cramer-any", case, || tri.any_hit_with::<Cramer>(&r, i));
-        measure(k, "moller-trumbore", case, || {
-            tri.closest_hit_with::<MollerTrumbore>(&r, i)
-        });
-        measure(k, "moller-trumbore-any", case, || {
-            tri.any_hit_with::<MollerTrumbore>(&r, i)
-        });
-        measure(k, "projection", case, || {
-            tri.closest_hit_with::<Projection>(&r, i)
-        });
-        measure(k, "watertight", case, || {
-            tri.closest_hit_with::<Watertight>(&r, i)
-        });
-        let sheared = black_box(WatertightRay::new(&r));
-        measure(k, "watertight-ray", case, || {
-            sheared.map(|w| w.closest_hit(&tri, i))
-        });
-        measure(k, "edge-normal", case, || prepared.closest_hit(&r, i));
-        measure(k, "batch-of-8-any", case, || batch.any_hit(&r, i));
+        let [v0, v1, v2] = vertices;
+        let tri = black_box(Triangle::new(v0, v1, v2));
+        let prepared = black_box(PreparedTriangle::from(tri));
+        let mut batch: TriangleBatch<S, 8> = TriangleBatch::new();
+        for _ in 0..8 {
+            let _ = batch.push(tri);
+        }
+        let batch = black_box(batch);
+        for (case, r) in [("hit", hit), ("miss", miss)] {
+            let name = |test: &'static str| (test, shape);
+            measure2(k, name("cramer"), case, || {
+                tri.closest_hit_with::<Cramer>(&r, i)
+            });
+            measure2(k, name("cramer-any"), case, || {
+                tri.any_hit_with::<Cramer>(&r, i)
+            });
+            measure2(k, name("moller-trumbore"), case, || {
+                tri.closest_hit_with::<MollerTrumbore>(&r, i)
+            });
+            measure2(k, name("moller-trumbore-any"), case, || {
+                tri.any_hit_with::<MollerTrumbore>(&r, i)
+            });
+            measure2(k, name("projection"), case, || {
+                tri.closest_hit_with::<Projection>(&r, i)
+            });
+            measure2(k, name("watertight"), case, || {
+                tri.closest_hit_with::<Watertight>(&r, i)
+            });
+            let sheared = black_box(WatertightRay::new(&r));
+            measure2(k, name("watertight-ray"), case, || {
+                sheared.map(|w| w.closest_hit(&tri, i))
+            });
+            measure2(k, name("edge-normal"), case, || prepared.closest_hit(&r, i));
+            measure2(k, name("batch-of-8-any"), case, || batch.any_hit(&r, i));
+        }
     }
+}
+
+/// [`measure`] for a test name with a suffix (the skewed triangle's).
+#[inline(never)]
+fn measure2<T>(kind: &str, (test, suffix): (&str, &str), case: &str, run: impl FnOnce() -> T) {
+    hprintln!("{} {}{} {}", kind, test, suffix, case);
+    count_begin();
+    black_box(run());
+    count_end();
 }
 
 #[entry]
 fn main() -> ! {
     suite::<f32>();
     suite::<Q16>();
+    suite::<Q24>();
     hprintln!("done");
     debug::exit(debug::EXIT_SUCCESS);
     loop {
