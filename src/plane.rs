@@ -141,12 +141,12 @@ impl<S: Scalar> Plane<S> {
     fn solve(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<(S, Vec3<S>, bool)> {
         // Any normal and offset: their products with in-domain values fit (see the domain).
         let n = self.normal;
-        let admitted = n.x.in_range()
-            & n.y.in_range()
-            & n.z.in_range()
-            & self.offset.in_range()
-            & ray.admitted(interval);
-        if !admitted {
+        let outside = n.x.outside_range()
+            | n.y.outside_range()
+            | n.z.outside_range()
+            | self.offset.outside_range()
+            | ray.outside(interval);
+        if outside != 0 {
             return None;
         }
         // A normal or direction that is not finite makes `denom` not finite (∞·0 is `NaN`),

@@ -58,10 +58,16 @@ impl<S: Scalar> Ray<S> {
     /// origin and direction within the domain, the interval's ends any value.
     #[inline]
     pub(crate) fn admitted(&self, interval: Interval<S>) -> bool {
-        self.origin.in_domain()
-            & self.direction.in_domain()
-            & interval.min.in_range()
-            & interval.max.in_range()
+        self.outside(interval) == 0
+    }
+
+    /// [`Ray::admitted`] as a mask to OR with a shape's: zero if admitted.
+    #[inline]
+    pub(crate) fn outside(&self, interval: Interval<S>) -> u32 {
+        self.origin.outside_domain()
+            | self.direction.outside_domain()
+            | interval.min.outside_range()
+            | interval.max.outside_range()
     }
 
     /// The ray from `origin` along `direction`, checked: every component finite and within

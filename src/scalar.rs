@@ -263,26 +263,52 @@ pub trait Scalar: Arithmetic {
     /// ```
     fn exact(self) -> Self::E1;
 
-    /// Whether the exact kernels may take `self` as a coordinate, direction component, radius
-    /// or plane coefficient: within [`Scalar::DOMAIN`]. Always `true` for floats, whose kernels
-    /// reject overflow by its infinities instead, so the check costs them nothing.
+    /// Zero if the exact kernels may take `self` as a coordinate, direction component or
+    /// radius: within [`Scalar::DOMAIN`] (fixed point: within `[−DOMAIN − step, DOMAIN]`, a
+    /// power-of-two range). Always zero for floats, whose kernels reject overflow by its
+    /// infinities instead, so the check costs them nothing. A kernel ORs it over its inputs
+    /// and branches once.
+    ///
+    /// ```
+    /// use isect::Scalar;
+    ///
+    /// assert_eq!(f32::MAX.outside_domain(), 0);
+    /// ```
+    fn outside_domain(self) -> u32;
+
+    /// Zero if the exact kernels may take `self` as an end of an interval: any value but a
+    /// fixed-point `INVALID`. Always zero for floats, whose `NaN` fails every comparison.
+    ///
+    /// ```
+    /// use isect::Scalar;
+    ///
+    /// assert_eq!(f32::INFINITY.outside_range(), 0);
+    /// ```
+    fn outside_range(self) -> u32;
+
+    /// Whether `self` is within the domain of the exact kernels ([`Scalar::outside_domain`]).
     ///
     /// ```
     /// use isect::Scalar;
     ///
     /// assert!(f32::MAX.in_domain());
     /// ```
-    fn in_domain(self) -> bool;
+    #[inline]
+    fn in_domain(self) -> bool {
+        self.outside_domain() == 0
+    }
 
-    /// Whether the exact kernels may take `self` as an end of an interval: any value (not a
-    /// fixed-point `INVALID`). Always `true` for floats, whose `NaN` fails every comparison.
+    /// Whether `self` may be an end of an interval ([`Scalar::outside_range`]).
     ///
     /// ```
     /// use isect::Scalar;
     ///
     /// assert!(f32::INFINITY.in_range());
     /// ```
-    fn in_range(self) -> bool;
+    #[inline]
+    fn in_range(self) -> bool {
+        self.outside_range() == 0
+    }
 
     /// The reciprocal of a positive divisor of degree three, for several quotients by it: the
     /// float `1/den`, or an integer reciprocal.
@@ -379,8 +405,10 @@ pub trait Scalar: Arithmetic {
     /// ```
     fn fine_ratio2(num: Self::E2, den: Self::E2) -> Self::E2;
 
-    /// The roots `c/q` and `q/a` of a quadratic whose `q² ≥ ac`, `a > 0`, as
-    /// `(quotient, num, den)`, the smaller first; a quotient is from [`Scalar::fine_ratio2`].
+    /// The roots `c/q` and `q/a` of a quadratic `a t² + 2b t + c` whose quarter discriminant
+    /// is `disc` and `q = −(b + sign(b)·√disc)`, as `(quotient, num, den)`, the smaller first;
+    /// a quotient is from [`Scalar::fine_ratio2`]. Fixed point recomputes a small discriminant's
+    /// root at a finer scale for the quotients, whose `√disc` would otherwise keep few bits.
     /// Floats compare both rounded quotients (rounded, they can come out in either order; on a
     /// tie the sign of `q` decides); fixed point orders them by the sign of `q`, which is exact
     /// (`q/a − c/q = (q² − ac)/(aq)`), and leaves the larger's quotient to
@@ -391,11 +419,17 @@ pub trait Scalar: Arithmetic {
     /// use isect::Scalar;
     ///
     /// // t² − 3t + 2 = 0 as a t² + 2b t + c: a = 1, b = −1.5, c = 2, q = √(b² − ac) − b = 2.
-    /// let [near, far] = f32::order_roots(2.0, 2.0, 1.0);
+    /// let [near, far] = f32::order_roots(-1.5, 2.0, 2.0, 1.0, 0.25);
     /// assert_eq!((near, far), ((1.0, 2.0, 2.0), (2.0, 2.0, 1.0)));
     /// ```
     #[allow(clippy::type_complexity)]
-    fn order_roots(c: Self::E2, q: Self::E2, a: Self::E2) -> [(Self::E2, Self::E2, Self::E2); 2];
+    fn order_roots(
+        b: Self::E2,
+        c: Self::E2,
+        q: Self::E2,
+        a: Self::E2,
+        disc: Self::E4,
+    ) -> [(Self::E2, Self::E2, Self::E2); 2];
 
     /// A root's quotient from [`Scalar::order_roots`], divided for now if it was left.
     ///
@@ -578,13 +612,13 @@ macro_rules! impl_float {
             }
 
             #[inline]
-            fn in_domain(self) -> bool {
-                true
+            fn outside_domain(self) -> u32 {
+                0
             }
 
             #[inline]
-            fn in_range(self) -> bool {
-                true
+            fn outside_range(self) -> u32 {
+                0
             }
 
             type Inverse = Self;
@@ -640,7 +674,7 @@ macro_rules! impl_float {
             }
 
             #[inline(always)]
-            fn order_roots(c: Self, q: Self, a: Self) -> [(Self, Self, Self); 2] {
+            fn order_roots(_: Self, c: Self, q: Self, a: Self, _: Self) -> [(Self, Self, Self); 2] {
                 let root_q = (q / a, q, a);
                 let root_c = if q == 0.0 { root_q } else { (c / q, c, q) };
                 // On a tie the sign of `q` says which is the entry (`t_c ≤ t_q` when `q ≥ 0`).

@@ -151,7 +151,8 @@ impl<S: Scalar> Sphere<S> {
     #[inline]
     fn solve(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<Root<S>> {
         let r = self.radius;
-        let admitted = self.center.in_domain() & r.in_domain() & ray.admitted(interval);
+        let admitted =
+            (self.center.outside_domain() | r.outside_domain() | ray.outside(interval)) == 0;
         if !(r > S::ZERO && admitted) {
             return None;
         }
@@ -180,7 +181,7 @@ impl<S: Scalar> Sphere<S> {
         // The smaller root first; the larger is divided for only if the smaller is rejected.
         // Its `t` and point are kept finer than the reported `t` (a long direction magnifies
         // its rounding), its normal comes from the exact quotient.
-        let [near, far] = S::order_roots(c, q, a);
+        let [near, far] = S::order_roots(b, c, q, a, disc);
         let origin = ray.origin.exact().lift::<S::E2>().lift::<S::E3>();
         let accept = |root: (S::E2, S::E2, S::E2), front_face: bool| {
             let (t_fine, num, den) = (S::settle_root(root), root.1, root.2);

@@ -250,7 +250,13 @@ impl<S: Scalar> Vec3<S> {
     /// Whether every component is within the scalar's domain ([`Scalar::in_domain`]).
     #[inline]
     pub fn in_domain(self) -> bool {
-        self.x.in_domain() & self.y.in_domain() & self.z.in_domain()
+        self.outside_domain() == 0
+    }
+
+    /// The components' [`Scalar::outside_domain`], ORed: zero if all are inside.
+    #[inline]
+    pub(crate) fn outside_domain(self) -> u32 {
+        self.x.outside_domain() | self.y.outside_domain() | self.z.outside_domain()
     }
 
     /// Converts each component to the scalar's wide type (exactly).

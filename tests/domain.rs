@@ -259,6 +259,10 @@ fn constructors_refuse_values_beyond_the_domain() {
 #[test]
 fn the_q16_domain_is_a_world_of_at_least_a_hundred_units() {
     assert!(domain::<Q16>() >= 100.0 && domain::<Q24>() >= 100.0);
+    // One step below 2¹³ and 2²⁰: the kernels' check is a power-of-two range.
     let d: f64 = Q16::DOMAIN.into();
-    assert_eq!(d, 8192.0);
+    assert_eq!(d, 8192.0 - 1.0 / 65536.0);
+    let d: f64 = Q24::DOMAIN.into();
+    assert_eq!(d, 1048576.0 - 1.0 / 256.0);
+    assert!(domain::<Q16>() >= 4096.0 && domain::<Q24>() >= 524_288.0);
 }

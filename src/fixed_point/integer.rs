@@ -400,6 +400,17 @@ fn floor_div_64(n: u128, d: u64, inverse: Reciprocal) -> Option<(u32, u128)> {
 /// division, which it expands into a library-calling routine on 32-bit targets.
 #[inline]
 fn corrected(q: u32, rem: i128, d: i128) -> (u32, u128) {
+    // Most estimates are exact or one off.
+    if rem >= 0 {
+        if rem < d {
+            return (q, rem as u128);
+        }
+        if rem < d << 1 {
+            return (q.wrapping_add(1), (rem - d) as u128);
+        }
+    } else if rem >= -d {
+        return (q.wrapping_sub(1), (rem + d) as u128);
+    }
     let (mut q, mut rem) = (q, rem);
     if rem < 0 {
         q = q.wrapping_sub(32);
@@ -560,6 +571,22 @@ pub(crate) fn isqrt_64(x: u64) -> u32 {
         r += 1;
     }
     r
+}
+
+/// `(q·2^k, k)` for `q = −(b + sign(b)·√disc)` (the sign of `b = 0` taken as positive) and a
+/// small `0 ≤ disc < 2⁶⁰`: the root of `disc·4^k ∈ [2⁶⁰, 2⁶²)` keeps 31 bits where `√disc`
+/// itself would keep few.
+#[inline]
+pub(crate) fn scaled_root(b: i64, disc: i128) -> (i128, u32) {
+    let disc = disc.max(0) as u64;
+    let k = if disc == 0 {
+        0
+    } else {
+        (62 - bits(u128::from(disc))) / 2
+    };
+    let root = i128::from(isqrt_64(disc << (2 * k)));
+    let b = i128::from(b) << k;
+    (if b >= 0 { -(b + root) } else { root - b }, k)
 }
 
 /// `√x` to 31 significant bits: `(r, k)` with `r · 2^k ≤ √x < (r + 1) · 2^k`, `r < 2³²`.

@@ -157,7 +157,7 @@ macro_rules! fixed_scalar {
         $wide:ident($w:ty),
         frac: $frac:expr,
         half_step_bits: $half:expr,
-        domain: $domain:expr,
+        domain_bits: $domain_bits:expr,
     ) => {
         $(#[$doc])*
         #[derive(Clone, Copy, Default)]
@@ -459,7 +459,7 @@ macro_rules! fixed_scalar {
             type E3 = Cubic<$frac>;
             type E4 = Quartic<$frac>;
             type Wide = $wide;
-            const DOMAIN: Self = Self(<$n>::from_bits($domain << <$n>::FRAC_NBITS));
+            const DOMAIN: Self = Self(<$n>::from_bits((1 << ($domain_bits + $frac)) - 1));
 
             #[inline]
             fn exact(self) -> Linear<$frac> {
@@ -467,15 +467,21 @@ macro_rules! fixed_scalar {
             }
 
             #[inline]
-            fn in_domain(self) -> bool {
-                // |bits| ≤ D as one unsigned comparison; INVALID (i32::MIN) is far outside.
-                const D: u32 = ($domain as u32) << $frac;
-                (self.to_bits() as u32).wrapping_add(D) <= 2 * D
+            fn outside_domain(self) -> u32 {
+                // bits ∈ [−H, H) as one addition and a mask: H = DOMAIN + one step, a power of
+                // two; INVALID (i32::MIN) is far outside.
+                const H: u32 = 1 << ($domain_bits + $frac);
+                (self.to_bits() as u32).wrapping_add(H) >> ($domain_bits + $frac + 1)
             }
 
             #[inline]
-            fn in_range(self) -> bool {
-                self.is_valid()
+            fn outside_range(self) -> u32 {
+                u32::from(!self.is_valid())
+            }
+
+            #[inline]
+            fn ratio2(num: Quadratic<$frac>, den: Quadratic<$frac>) -> Self {
+                Self::ratio_of(i128::from(num.0), i128::from(den.0))
             }
 
             type Inverse = Reciprocal;
@@ -493,11 +499,6 @@ macro_rules! fixed_scalar {
             #[inline]
             fn weight_by(num: Cubic<$frac>, inverse: Reciprocal) -> Self {
                 Self::from_bits(integer::ratio_by(num.0, $frac, inverse))
-            }
-
-            #[inline]
-            fn ratio2(num: Quadratic<$frac>, den: Quadratic<$frac>) -> Self {
-                Self::ratio_of(i128::from(num.0), i128::from(den.0))
             }
 
             #[inline]
@@ -533,13 +534,13 @@ macro_rules! fixed_scalar {
 
             #[inline]
             fn order_roots(
+                b: Quadratic<$frac>,
                 c: Quadratic<$frac>,
                 q: Quadratic<$frac>,
                 a: Quadratic<$frac>,
+                disc: Quartic<$frac>,
             ) -> [(Quadratic<$frac>, Quadratic<$frac>, Quadratic<$frac>); 2] {
-                // The larger root's quotient is left as `i64::MAX` for `settle_root`.
                 let zero = Quadratic(0);
-                let left = Quadratic(i64::MAX);
                 let ((n, d), (m, e)) = if q == zero {
                     ((q, a), (q, a))
                 } else if q > zero {
@@ -547,7 +548,24 @@ macro_rules! fixed_scalar {
                 } else {
                     ((q, a), (c, q))
                 };
-                [(Self::fine_ratio2(n, d), n, d), (left, m, e)]
+                if disc.0 >= 1 << 60 {
+                    // √disc keeps 31 bits: the larger root's quotient is left as `i64::MAX`
+                    // for `settle_root`, which divides only if it is needed.
+                    return [(Self::fine_ratio2(n, d), n, d), (Quadratic(i64::MAX), m, e)];
+                }
+                // A small discriminant: q·2^k from √(disc·4^k) with 31 bits, and both
+                // quotients from it (scaled numerators and denominators, same ratios).
+                let (q_k, k) = integer::scaled_root(b.0, disc.0);
+                let (c_k, a_k) = (i128::from(c.0) << k, i128::from(a.0) << k);
+                let fine = |num: i128, den: i128| {
+                    let (num, den) = if den < 0 { (-num, -den) } else { (num, den) };
+                    let inverse = Reciprocal::new(den.max(1) as u128);
+                    let t = integer::div_round_fine_by(num, den, $frac, inverse);
+                    Quadratic(t.unwrap_or(i64::MIN))
+                };
+                let (t_c, t_q) = (if q == zero { fine(q_k, a_k) } else { fine(c_k, q_k) }, fine(q_k, a_k));
+                let (first, second) = if q > zero { (t_c, t_q) } else { (t_q, t_c) };
+                [(first, n, d), (second, m, e)]
             }
 
             #[inline]
@@ -675,7 +693,7 @@ fixed_scalar! {
     Q16Wide(I64F64),
     frac: 16,
     half_step_bits: 47,
-    domain: 8192,
+    domain_bits: 13,
 }
 
 fixed_scalar! {
@@ -708,7 +726,7 @@ fixed_scalar! {
     Q24Wide(I96F32),
     frac: 8,
     half_step_bits: 23,
-    domain: 1048576,
+    domain_bits: 20,
 }
 
 #[cfg(test)]

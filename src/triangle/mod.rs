@@ -343,8 +343,11 @@ pub(crate) mod sealed {
         ray: &Ray<S>,
         interval: Interval<S>,
     ) -> Option<(Vec3<S::E1>, Vec3<S::E1>, Vec3<S::E1>)> {
-        let admitted =
-            tri.v0.in_domain() & tri.v1.in_domain() & tri.v2.in_domain() & ray.admitted(interval);
+        let admitted = (tri.v0.outside_domain()
+            | tri.v1.outside_domain()
+            | tri.v2.outside_domain()
+            | ray.outside(interval))
+            == 0;
         if !admitted {
             return None;
         }
