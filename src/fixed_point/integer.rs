@@ -494,12 +494,23 @@ pub(crate) fn div_round_fine_by(
     Some(if num < 0 { -q } else { q })
 }
 
-/// `num · 2^shift / den` for `0 ≤ num ≤ den`, within one unit: a barycentric weight from the
-/// determinant's reciprocal, with no correction.
+/// `round(num · 2^shift / den)` for `0 ≤ num ≤ den`, from `den`'s reciprocal alone: the
+/// dividend keeps 32 bits more than [`Reciprocal::estimate`]'s, so the result is within
+/// `0.5 + 4.5·10⁻⁹·2^shift` of the quotient (correctly rounded unless the quotient is that
+/// close to a tie): a barycentric weight, with no correction step.
 #[inline]
 pub(crate) fn ratio_by(num: i128, shift: u32, inverse: Reciprocal) -> i32 {
     let n = (num.max(0) as u128) << shift;
-    ((inverse.estimate(n << 1) + 1) >> 1).min(1 << shift) as i32
+    // n / d ≈ (n / 2^(k−32)) · x / 2⁶², with n / 2^(k−32) < 2^(shift + 33).
+    let k = inverse.k;
+    let top = if k >= 32 {
+        n >> (k - 32)
+    } else {
+        n << (32 - k)
+    } as u64;
+    let product = (u128::from(mul_u32((top >> 32) as u32, inverse.x)) << 32)
+        + u128::from(mul_u32(top as u32, inverse.x));
+    (((product + (1 << 61)) >> 62) as u64).min(1 << shift) as i32
 }
 
 /// `2³⁰ / √L` for `L = l / 2⁶²` and `l ∈ [2⁶⁰, 2⁶²)`, within `2⁻²⁹` of itself: Newton–Raphson
