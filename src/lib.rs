@@ -45,13 +45,21 @@
 //! |------|-----|-----------|------|
 //! | `f32` | anything with an FPU (Cortex-M4F and up, desktop) | 24 bits; errors of a few ε, see each kernel | the fastest wherever there is hardware float |
 //! | `f64` | host tools, very large or very small scenes | 53 bits | like `f32` on a desktop; software on Cortex-M |
-//! | [`fixed_point::Q16`] (feature `fixed`) | integer-only targets that need exact, reproducible decisions | step 2⁻¹⁶, coordinates up to ±8,192 | exact hit/miss decisions and leak-free meshes, but 128-bit wide arithmetic: 2–10× the instructions of soft-float `f32` on a Cortex-M0 |
-//! | [`fixed_point::Q24`] | the same for worlds kilometres across | step 2⁻⁸, up to ±1,048,576 | as `Q16` |
+//! | [`fixed_point::Q16`] (feature `fixed`) | integer-only targets (Cortex-M0, RISC-V without F) | step 2⁻¹⁶, coordinates below ±8,192 | exact hit/miss decisions and leak-free meshes; on a Cortex-M0, 2.2–4.7× fewer instructions than soft-float `f32` for the triangle tests, 1.5–2.9× for sphere and plane (see the README) |
+//! | [`fixed_point::Q24`] | the same for worlds kilometres across | step 2⁻⁸, below ±1,048,576 | as `Q16` |
 //!
 //! Every kernel is generic over [`Scalar`], so a scene written for one type is written for all;
-//! only the literals change (`Q16::from_int`, `Q16::from_f32`). On a Cortex-M0 without an FPU,
-//! soft-float `f32` is faster than `Q16`; choose `Q16` for its exactness, not its speed. On a
-//! Cortex-M4F, enable `hardware-sqrt`.
+//! only the literals change (`Q16::from_int`, `Q16::from_f32`). On a Cortex-M4F, use `f32` with
+//! `hardware-sqrt`.
+//!
+//! **On a Cortex-M0** (no FPU, no 64-bit multiply, no divide), use `Q16` with the default
+//! [`triangle::Cramer`] or [`triangle::MollerTrumbore`]: measured under QEMU, a triangle miss
+//! costs 750–1,650 instructions against 3,500–5,500 in soft-float `f32`, an occlusion test
+//! (`any_hit`) 2,600 against 6,800–8,800, a full hit 4,000 against 8,800–11,200, with exact
+//! decisions and no leaks between triangles. The sphere (miss 1,030, hit 5,200) and plane (miss
+//! 340, hit 2,160) gain less, since their hits are mostly the one quotient. Avoid the
+//! projection, watertight and prepared (edge-normal) tests there: in fixed point they still use
+//! 128-bit arithmetic and cost 2–10× soft-float `f32`. `Q24` costs the same as `Q16`.
 //!
 //! ## Choosing a triangle test
 //!

@@ -8,7 +8,7 @@
 //!
 //! A ray parallel to the plane (`n·D = 0`) never meets it, even if it lies in it: that is a
 //! miss, decided before any division. So is `|n·D|` below
-//! [`MIN_POSITIVE`](crate::Arithmetic::MIN_POSITIVE), where the quotient would have lost its
+//! [`MIN_POSITIVE`](crate::Exact::MIN_POSITIVE), where the quotient would have lost its
 //! precision.
 //!
 //! # Exit order

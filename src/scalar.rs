@@ -13,7 +13,7 @@
 //! numerator compared with `det·t_max`). Sums and comparisons stay within one degree, and
 //! `From` lifts a value to the next degree, so a comparison of `t·det` with a numerator is
 //! written as it reads. The kernel comes back to `S` only for the values it reports, through a
-//! quotient ([`Scalar::ratio2`], [`Scalar::ratio3`]) or a unit vector ([`Scalar::unit`]).
+//! quotient ([`Scalar::ratio2`], [`Scalar::ratio3`]) or a unit vector ([`Scalar::unit2`]).
 //!
 //! For `f32` and `f64` every degree is the type itself and every conversion the identity, so
 //! the generated code is exactly the plain float code. For the fixed-point types each degree

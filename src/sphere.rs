@@ -22,7 +22,7 @@
 //! 1. Radius not positive (or `NaN`): miss.
 //! 2. Origin outside (`c > 0`) moving away (`b > 0`) with `interval.min ≥ 0`: both roots are
 //!    negative, miss. No square root, no division.
-//! 3. `a·r²` below [`MIN_POSITIVE`](crate::Arithmetic::MIN_POSITIVE) (zero or vanishing
+//! 3. `a·r²` below [`MIN_POSITIVE`](crate::Exact::MIN_POSITIVE) (zero or vanishing
 //!    direction, underflow), `Δ < 0` (the ray passes the sphere), or `Δ` or `c` not finite
 //!    (overflow, `NaN`): miss. No square root, no division.
 //! 4. One square root and two divisions give the roots. The near root, if in the interval, is

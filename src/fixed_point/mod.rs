@@ -1,49 +1,70 @@
-//! Fixed-point scalars whose overflow poisons instead of wrapping.
+//! Fixed-point scalars for targets without an FPU: exact hit/miss decisions on 32- and 64-bit
+//! integer arithmetic.
 //!
 //! [`Q16`] (Q16.16: range ±32768, step 2⁻¹⁶ ≈ 1.5e-5) serves firmware scenes of a few hundred
 //! units at sub-millimetre precision (if the unit is a metre); [`Q24`] (Q24.8: range ±8.4e6,
 //! step 2⁻⁸ ≈ 0.004) serves large worlds, kilometres across at millimetre-to-centimetre
-//! steps. Both store one `i32` and run on integer instructions only, so a Cortex-M0 without an
-//! FPU runs the same kernels as a desktop CPU.
+//! steps. Both store one `i32`, and one integer design serves both: only the number of
+//! fractional bits `F` (16 or 8) differs.
 //!
-//! # Exact decisions
+//! # Exact decisions, by degree
 //!
-//! Each type's [`Scalar::Wide`] (`Q16Wide`, Q64.64 in an `i128`; `Q24Wide`, Q96.32) has
-//! four times the narrow type's fractional bits, so every product of up to four narrow values,
-//! which is every product a kernel's hit/miss decision needs, is exact: the triangle tests
-//! decide on the exact signs of their edge functions and are watertight by construction.
-//! Division, square root and the conversion back to the narrow type ([`Scalar::narrow`],
-//! rounded to nearest, ties up) are the only inexact steps.
+//! A kernel converts its inputs once to [`Linear`] values (the `i32` itself) and types every
+//! product by its degree ([`Scalar`]'s `E1`…`E4`): a product of two is a [`Quadratic`]
+//! (`i64`, `2F` fractional bits), of three a [`Cubic`] (`i128` below 2⁹⁵, `3F`), of four a
+//! [`Quartic`] (`i128`, `4F`). No product rounds, so every sign a decision tests (an edge
+//! numerator, a determinant, a discriminant, a numerator against `det·t_max`) is exact, and the
+//! triangle tests that decide on such signs are watertight by construction (`tests/leaks.rs`).
+//! The products are built from 32 × 32 → 64-bit multiplications (four 16-bit `MULS` on a
+//! Cortex-M0), sums of partial products stay in 64 bits where the bounds allow (the dot
+//! product of a quadratic and a linear vector), and 128-bit arithmetic is used only for values
+//! of degree three and four.
 //!
-//! # Overflow
+//! Only the reported values round: `t` and the barycentric weights are quotients, correctly
+//! rounded (`t`) or within `0.5 + 3·10⁻⁴` steps (the weights), by multiplication with one
+//! Newton–Raphson reciprocal of the determinant ([`Reciprocal`]); unit normals come from a
+//! Newton–Raphson inverse square root; no kernel divides or takes a square root bit by bit.
+//! The sphere's root is an integer square root of the exact discriminant.
 //!
-//! Every operation is checked. One that overflows (or divides by zero, or takes the square
-//! root of a negative number) returns the type's `INVALID` value, which, like a float's `NaN`,
-//! propagates through all arithmetic, compares false with everything and is not
-//! [`is_finite`](crate::Arithmetic::is_finite). So a query whose intermediates leave the
-//! representable range is a miss, never a wrapped result, in debug and release builds alike.
-//! Within [`Scalar::DOMAIN`] no intermediate overflows; the `try_new` constructors of the
-//! shapes and [`Ray`](crate::Ray) reject values outside it with an [`InputError`](crate::InputError).
+//! The edge-normal, projection and watertight triangle tests and the prepared triangle still
+//! run in the older wide types ([`Q16Wide`], Q64.64, and [`Q24Wide`], Q96.32, checked 128-bit
+//! arithmetic): their float algorithms divide before they decide, which no bounded degree
+//! holds exactly. They are exact where measured and leak-free, and 5–10× slower.
 //!
-//! # Domains
+//! # Domain, checked once
 //!
-//! With every coordinate, direction component and radius of magnitude at most `M`, the
-//! largest intermediates are: a difference of two coordinates, `2M`, which must fit the narrow
-//! type; the sphere's discriminant terms, `a·r² + |f × D|² ≤ 51·M⁴`; and the triangle tests'
-//! `det·t_max ≤ 24·M³·MAX`. The wide type must hold the last two:
+//! Coordinates, direction components and radii must lie within [`Scalar::DOMAIN`] (one step
+//! below 2¹³ units for `Q16`, 2²⁰ for `Q24`); plane normals and offsets and interval ends may
+//! be any value but `INVALID`. Each query checks its inputs once, as one OR of per-value masks
+//! (about two instructions a value), and misses if one is outside; the `try_new` constructors
+//! reject such values with an [`InputError`](crate::InputError) up front. With every input
+//! below `M = 2^(13+16) = 2^(20+8) = 2²⁹` in units of the last place, the largest intermediates
+//! (in units of their own last place) are:
 //!
-//! | type | `M` (`DOMAIN`) | `2M` vs narrow range | `51·M⁴` vs wide range | `24·M³·MAX` vs wide range |
-//! |------|----------------|----------------------|-----------------------|---------------------------|
-//! | `Q16` | 8,192 (2¹³) | 16,384 < 32,768 | 2.3e17 < 9.2e18 (2⁶³) | 4.3e17 < 9.2e18 |
-//! | `Q24` | 1,048,576 (2²⁰) | 2.1e6 < 8.4e6 | 6.2e25 < 4.0e28 (2⁹⁵) | 2.3e26 < 4.0e28 |
+//! | value | degree | bound | type |
+//! |-------|--------|-------|------|
+//! | a difference (`v1 − v0`, `O − C`) | 1 | 2³⁰ | `i32` |
+//! | a cross product component, `b = f·D`, `c = f·f − r²`, `a = D·D` | 2 | 3.25·2⁶⁰ < 2⁶² | `i64` |
+//! | a determinant or edge numerator (`e2·(s × e1)`, …) | 3 | 3·2⁹¹ < 2⁹³ | `i128` |
+//! | a numerator against `det·t_max` (`t_max < 2³¹`) | 4 | 2¹²⁴ | `i128` |
+//! | the sphere's `a·r²` and `|f × D|²` | 4 | 3·2¹²⁰ | `i128` |
+//! | the plane's `n·O` with any normal | 2 | 3·2⁶⁰ | `i64` |
 //!
-//! So edges may be up to `2M` long per component, and a Q16.16 scene may span ±8,192 units,
-//! far more than the ±100 a firmware scene needs. `tests/domain.rs` runs every kernel at the
-//! corners of both domains, in debug and release builds, against the oracle.
+//! so nothing overflows within the domain, and nothing wraps: the integer arithmetic of the
+//! kernels is unchecked, which a debug build would trap, and `tests/domain.rs` runs every kernel
+//! at the corners of both domains in debug and release builds against the oracle.
 //!
-//! `t` is quantised to the narrow step, so directions should be of about unit length: a long
-//! direction multiplies the step's error in the hit point (points are computed from the
-//! unrounded `t`, but `t` itself is reported rounded).
+//! `t` is quantised to the step, so directions of about unit length give the most precise hits:
+//! a long direction multiplies `t`'s rounding in the hit point (the sphere keeps its root to
+//! `2F` fractional bits for its point and normal, the other kernels round `t` once).
+//!
+//! # Overflow in user arithmetic
+//!
+//! The operators on `Q16` and `Q24` themselves are checked: one that overflows (or divides by
+//! zero, or takes the square root of a negative number) returns the type's `INVALID` value,
+//! which, like a float's `NaN`, propagates through all arithmetic, compares false with
+//! everything and is not [`is_finite`](crate::Exact::is_finite). A query on an `INVALID` input
+//! misses.
 //!
 //! # Conversions
 //!

@@ -16,12 +16,12 @@
 //!
 //! | test | `t` error | widest hit/miss disagreement | leaks in 1,050,000 rays | ns miss / hit | M4F instructions miss / hit |
 //! |------|-----------|------------------------------|-------------------------|---------------|-----------------------------|
-//! | Cramer | 1.9ε | 6.3ε | 98,972 (9.4 %) | 12.1 / 28.0 | 132 / 269 |
-//! | MollerTrumbore | 25.4ε | 6.3ε | 89,243 (8.5 %) | 10.0 / 28.6 | 113 / 273 |
-//! | Projection | 1.7ε | 1.0ε | 64,515 (6.1 %) | 32.9 / 34.4 | 180 / 331 |
-//! | PreparedTriangle | 1.9ε | 1.0ε | 108,228 (10.3 %) | 11.3 / 24.8 | 99 / 255 |
-//! | Watertight | 5.6ε | 0.39ε | 0 | 31.0 / 42.1 | 232 / 425 |
-//! | Watertight, ray prepared once | 5.6ε | 0.39ε | 0 | 25.0 / 34.2 | 153 / 345 |
+//! | Cramer | 1.9ε | 6.3ε | 98,972 (9.4 %) | 12.1 / 28.0 | 133 / 262 |
+//! | MollerTrumbore | 25.4ε | 6.3ε | 89,243 (8.5 %) | 10.0 / 28.6 | 115 / 262 |
+//! | Projection | 1.7ε | 1.0ε | 64,515 (6.1 %) | 32.9 / 34.4 | 185 / 335 |
+//! | PreparedTriangle | 1.9ε | 1.0ε | 108,228 (10.3 %) | 11.3 / 24.8 | 107 / 210 |
+//! | Watertight | 5.6ε | 0.39ε | 0 | 31.0 / 42.1 | 233 / 412 |
+//! | Watertight, ray prepared once | 5.6ε | 0.39ε | 0 | 25.0 / 34.2 | 153 / 331 |
 //!
 //! Host times move with code layout (the same Cramer miss path has measured 11 to 22 ns from one
 //! build to the next); the instruction counts do not.
@@ -46,7 +46,7 @@
 //!   coincident vertices) or not finite is never hit, whatever a test's determinant rounds to.
 //! - **No absolute epsilon.** Each test compares its numerators against its determinant, so a
 //!   triangle of size `1e-20` is hit like one of size `1`. A determinant below
-//!   [`MIN_POSITIVE`](crate::Arithmetic::MIN_POSITIVE), where a float has lost its precision, is
+//!   [`MIN_POSITIVE`](crate::Exact::MIN_POSITIVE), where a float has lost its precision, is
 //!   a miss: a ray parallel to the triangle, or a scene near the type's underflow limit.
 //! - **Division on hits only.** The tests reject on numerators compared with `det·t_min`,
 //!   `det·t_max` and `det`; the one division (`1/det`) is paid only by a hit.
