@@ -348,7 +348,9 @@ impl Reciprocal {
     /// `≈ 2⁶²/top` for `top ∈ [2³¹, 2³²)`.
     #[inline]
     fn of_top(top: u32) -> u32 {
-        let mut x = u32::from(RECIPROCALS[(top >> 25) as usize - 64]) << 15;
+        // top ∈ [2³¹, 2³²): its bits 25..31 are 64 + the index, so the mask is the index (and
+        // proves it in bounds: no panic path).
+        let mut x = u32::from(RECIPROCALS[(top >> 25) as usize & 63]) << 15;
         for _ in 0..2 {
             // e = 2⁶² − top·x, small; x += x·e/2⁶².
             let e = (1u64 << 62).wrapping_sub(mul_u32(top, x)) as i64;
@@ -519,7 +521,8 @@ pub(crate) fn ratio_by(num: i128, shift: u32, inverse: Reciprocal) -> i32 {
 /// about `1.5ε²`, so three reach the 32-bit products' own rounding).
 #[inline]
 fn inverse_sqrt_62(l: u64) -> u32 {
-    let mut y = u32::from(INVERSE_SQRTS[(l >> 56) as usize - 16]) << 15;
+    // l ∈ [2⁶⁰, 2⁶²): bits 56..61 are the index (16..64); masked, it is provably in bounds.
+    let mut y = u32::from(INVERSE_SQRTS[(l >> 56) as usize & 63]) << 15;
     let half = (l >> 31) as u32;
     for _ in 0..3 {
         // L·y²·2⁶⁰ ≈ 2⁶⁰; y ← y·(3·2⁶⁰ − L·y²·2⁶⁰)/2⁶¹.
@@ -531,13 +534,14 @@ fn inverse_sqrt_62(l: u64) -> u32 {
 }
 
 /// `round(2¹⁵ / √L)` for `L` at the middle of `[i/64, (i+1)/64)`, `i = 16..64`: the start of
-/// [`inverse_sqrt_62`]'s iterations.
-const INVERSE_SQRTS: [u16; 48] = {
-    let mut table = [0u16; 48];
+/// [`inverse_sqrt_62`]'s iterations (entries below 16 are never read; they repeat entry 16).
+const INVERSE_SQRTS: [u16; 64] = {
+    let mut table = [0u16; 64];
     let mut i = 0;
-    while i < 48 {
-        // 2¹⁵ / √((16 + i + ½)/64) = √(2³⁷ / (33 + 2i)).
-        table[i] = const_isqrt((1u64 << 37) / (33 + 2 * i as u64) + 1) as u16;
+    while i < 64 {
+        // 2¹⁵ / √((i + ½)/64) = √(2³⁷ / (2i + 1)).
+        let j = if i < 16 { 16 } else { i as u64 };
+        table[i] = const_isqrt((1u64 << 37) / (2 * j + 1) + 1) as u16;
         i += 1;
     }
     table
