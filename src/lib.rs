@@ -56,8 +56,8 @@
 //! [`triangle::Cramer`] or [`triangle::MollerTrumbore`]: measured under QEMU, a triangle miss
 //! costs 750–1,650 instructions against 3,500–5,500 in soft-float `f32`, an occlusion test
 //! (`any_hit`) 2,600 against 6,800–8,800, a full hit 4,000 against 8,800–11,200, with exact
-//! decisions and no leaks between triangles. The sphere (miss 1,030, hit 5,200) and plane (miss
-//! 340, hit 2,160) gain less, since their hits are mostly the one quotient. Avoid the
+//! decisions and no leaks between triangles. The sphere (miss 1,030, hit 5,150) and plane (miss
+//! 340, hit 2,150) gain less, since their hits are mostly the one quotient. Avoid the
 //! projection, watertight and prepared (edge-normal) tests there: in fixed point they still use
 //! 128-bit arithmetic and cost 2–10× soft-float `f32`. `Q24` costs the same as `Q16`.
 //!
