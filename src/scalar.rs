@@ -13,7 +13,7 @@
 //! numerator compared with `det·t_max`). Sums and comparisons stay within one degree, and
 //! `From` lifts a value to the next degree, so a comparison of `t·det` with a numerator is
 //! written as it reads. The kernel comes back to `S` only for the values it reports, through a
-//! quotient ([`Scalar::ratio2`], [`Scalar::ratio3`]) or a unit vector ([`Scalar::unit2`]).
+//! quotient ([`Scalar::ratio2`], [`Scalar::ratio3_by`]) or a unit vector ([`Scalar::unit2`]).
 //!
 //! For `f32` and `f64` every degree is the type itself and every conversion the identity, so
 //! the generated code is exactly the plain float code. For the fixed-point types each degree
@@ -354,15 +354,6 @@ pub trait Scalar: Arithmetic {
     /// ```
     fn ratio2(num: Self::E2, den: Self::E2) -> Self;
 
-    /// `num / den` in this type, rounded to nearest; as [`Scalar::ratio2`].
-    ///
-    /// ```
-    /// use isect::Scalar;
-    ///
-    /// assert_eq!(f64::ratio3(3.0, -4.0), -0.75);
-    /// ```
-    fn ratio3(num: Self::E3, den: Self::E3) -> Self;
-
     /// `a · b` for a vector of degree two and one of degree one: the triangle tests'
     /// determinants and numerators. Floats form the plain dot product; fixed point sums its
     /// partial products in 64 bits before it widens once.
@@ -640,11 +631,6 @@ macro_rules! impl_float {
 
             #[inline]
             fn ratio2(num: Self, den: Self) -> Self {
-                num / den
-            }
-
-            #[inline]
-            fn ratio3(num: Self, den: Self) -> Self {
                 num / den
             }
 

@@ -158,6 +158,28 @@ macro_rules! poisoned_ops {
             }
         }
 
+        /// `INVALID` is the one value that is not finite.
+        impl Exact for $t {
+            const ZERO: Self = Self(<$inner>::ZERO);
+            const MIN_POSITIVE: Self = Self(<$inner>::DELTA);
+            type Sign = bool;
+
+            #[inline]
+            fn is_finite(self) -> bool {
+                self.is_valid()
+            }
+
+            #[inline]
+            fn sign(negative: bool) -> bool {
+                negative
+            }
+
+            #[inline]
+            fn flip(self, negative: bool) -> Self {
+                self.negate_if(negative)
+            }
+        }
+
         impl fmt::Debug for $t {
             fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
                 if self.is_valid() {
@@ -366,27 +388,6 @@ macro_rules! fixed_scalar {
             }
         }
 
-        impl Exact for $narrow {
-            const ZERO: Self = Self(<$n>::ZERO);
-            const MIN_POSITIVE: Self = Self(<$n>::DELTA);
-            type Sign = bool;
-
-            #[inline]
-            fn is_finite(self) -> bool {
-                self.is_valid()
-            }
-
-            #[inline]
-            fn sign(negative: bool) -> bool {
-                negative
-            }
-
-            #[inline]
-            fn flip(self, negative: bool) -> Self {
-                self.negate_if(negative)
-            }
-        }
-
         impl Arithmetic for $narrow {
             const ONE: Self = Self(<$n>::ONE);
             const INFINITY: Self = Self(<$n>::MAX);
@@ -399,27 +400,6 @@ macro_rules! fixed_scalar {
             #[inline]
             fn difference_of_products(a: Self, b: Self, c: Self, d: Self) -> Self {
                 Self::narrow(a.widen() * b.widen() - c.widen() * d.widen())
-            }
-        }
-
-        impl Exact for $wide {
-            const ZERO: Self = Self(<$w>::ZERO);
-            const MIN_POSITIVE: Self = Self(<$w>::DELTA);
-            type Sign = bool;
-
-            #[inline]
-            fn is_finite(self) -> bool {
-                self.is_valid()
-            }
-
-            #[inline]
-            fn sign(negative: bool) -> bool {
-                negative
-            }
-
-            #[inline]
-            fn flip(self, negative: bool) -> Self {
-                self.negate_if(negative)
             }
         }
 
@@ -520,11 +500,6 @@ macro_rules! fixed_scalar {
             #[inline]
             fn weight_by(num: Cubic<$frac>, inverse: Reciprocal) -> Self {
                 Self::from_bits(integer::ratio_by(num.0, $frac, inverse))
-            }
-
-            #[inline]
-            fn ratio3(num: Cubic<$frac>, den: Cubic<$frac>) -> Self {
-                Self::ratio_of(num.0, den.0)
             }
 
             /// With `2F` fractional bits; a quotient of `2^(31 − F)` or more, or a

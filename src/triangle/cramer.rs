@@ -44,7 +44,7 @@
 //! As for Möller–Trumbore: `|e1|·|e2|·|D|` at least `MIN_POSITIVE`, triple products finite.
 
 use super::Triangle;
-use super::sealed::{Candidate, Crossing, Numerators, Solve, accept, cross_plane, edges, within};
+use super::sealed::{Candidate, Crossing, Numerators, Solve, accept, cross_plane, edges};
 use crate::bound::ErrorBound;
 use crate::interval::Interval;
 use crate::ray::Ray;
@@ -144,7 +144,7 @@ pub(super) fn passes<S: Scalar>(
     (front_face | !back_culled)
         & (det >= S::E3::MIN_POSITIVE)
         & det.is_finite()
-        & within(t, det, interval)
+        & S::ratio_within3(t, det, interval)
         & (alpha >= zero)
         & (alpha <= det)
         & (beta >= zero)

@@ -370,14 +370,8 @@ pub(crate) mod sealed {
         (det >= E::MIN_POSITIVE && det.is_finite()).then_some((det, sign, front_face))
     }
 
-    /// `det·t_min ≤ t ≤ det·t_max` for `t` over a positive `det`: the interval test without a
-    /// division, exact in fixed point.
-    #[inline]
-    pub fn within<S: Scalar>(t: S::E3, det: S::E3, interval: Interval<S>) -> bool {
-        S::ratio_within3(t, det, interval)
-    }
-
-    /// [`within`] in the wide type.
+    /// `det·t_min ≤ t ≤ det·t_max` for `t` over a positive `det`, in the wide type: the
+    /// interval test without a division ([`Scalar::ratio_within3`] for the exact tests).
     #[inline]
     pub fn within_wide<S: Scalar>(t: S::Wide, det: S::Wide, interval: Interval<S>) -> bool {
         t >= det * interval.min.widen() && t <= det * interval.max.widen()
@@ -412,7 +406,7 @@ pub(crate) mod sealed {
         let (det, sign, front_face) = orient(-S::dot21(n, d), culling)?;
         let s = ray.origin.exact() - v0;
         let t = S::dot21(n, s).flip(sign);
-        within(t, det, interval).then_some(Crossing {
+        S::ratio_within3(t, det, interval).then_some(Crossing {
             s,
             d,
             det,

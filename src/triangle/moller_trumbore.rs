@@ -50,7 +50,7 @@
 //! the query is a miss.
 
 use super::Triangle;
-use super::sealed::{Candidate, Numerators, Solve, accept, edges, orient, within};
+use super::sealed::{Candidate, Numerators, Solve, accept, edges, orient};
 use crate::bound::ErrorBound;
 use crate::interval::Interval;
 use crate::ray::Ray;
@@ -115,7 +115,7 @@ impl Solve for MollerTrumbore {
             return None;
         }
         let t = S::dot21(q, e2).flip(sign);
-        if !within(t, det, interval) {
+        if !S::ratio_within3(t, det, interval) {
             return None;
         }
         accept(ray, interval, front_face, t, det, [u, v], e1.cross(e2))
