@@ -133,7 +133,7 @@ impl<S: Scalar> Plane<S> {
     /// ```
     #[inline]
     pub fn from_point_normal(point: Vec3<S>, normal: Vec3<S>) -> Self {
-        Self::new(normal, S::narrow(-normal.widen().dot(point.widen())))
+        Self::new(normal, -S::dot_rounded(normal, point))
     }
 
     /// `(t, point, front_face)` of the hit, if any.

@@ -39,13 +39,6 @@ impl<T> Ray<T> {
 }
 
 impl<S: Scalar> Ray<S> {
-    /// The point at a parameter given in the scalar's wide type, rounded once: for fixed
-    /// point, more precise than [`Ray::at`] of the rounded parameter.
-    #[inline]
-    pub fn at_wide(&self, t: S::Wide) -> Vec3<S> {
-        Vec3::narrow(self.origin.widen() + self.direction.widen() * t)
-    }
-
     /// The point at `t`, formed in the scalar's exact arithmetic and rounded once: for fixed
     /// point, `t·direction` may leave the type's range where the point does not.
     #[inline]

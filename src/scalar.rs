@@ -21,10 +21,11 @@
 //! `i64`, `i128`, `i128`), so hit/miss decisions are exact and cost 32- and 64-bit integer
 //! multiplications, not 128-bit ones.
 //!
-//! [`Scalar::Wide`], a single wide type for every product, is what the edge-normal, projection
-//! and watertight triangle tests still use: their float algorithms divide before they decide
-//! (a shear, a projected point, prepared edge normals), which no bounded integer degree can
-//! hold exactly.
+//! Three triangle tests divide before they decide in their float form (a shear, a projected
+//! point, prepared edge normals), which no bounded integer degree holds exactly. Their first
+//! steps are primitives here ([`Scalar::edge_functions`], [`Scalar::projected_weights`],
+//! [`Scalar::prepared_weight`]): the published float step for floats, its exact equivalent of
+//! bounded degree for fixed point.
 
 use crate::interval::Interval;
 use crate::vec3::Vec3;
@@ -113,7 +114,7 @@ pub trait Exact:
     }
 }
 
-/// Ring-and-order operations of a value type: a [`Scalar`], or its [`Scalar::Wide`] type.
+/// Ring-and-order operations of a value type: a [`Scalar`].
 ///
 /// `f32` and `f64` implement it when the `libm` feature (on by default) provides their square
 /// roots.
@@ -244,8 +245,6 @@ pub trait Scalar: Arithmetic {
     type E3: Exact + From<Self::E2> + Mul<Self::E1, Output = Self::E4>;
     /// Products of four values.
     type E4: Exact + From<Self::E3>;
-    /// One type for products of any degree, for the tests that divide before they decide.
-    type Wide: Arithmetic;
 
     /// The largest magnitude of a coordinate, direction component or radius for which no
     /// kernel's intermediate can overflow: the largest finite value for floats, whose
@@ -507,23 +506,138 @@ pub trait Scalar: Arithmetic {
     /// ```
     fn unit3(v: Vec3<Self::E3>) -> Option<Vec3<Self>>;
 
-    /// Converts exactly to the wide type.
-    ///
-    /// ```
-    /// use isect::Scalar;
-    ///
-    /// assert_eq!(0.1f32.widen(), 0.1f32);
-    /// ```
-    fn widen(self) -> Self::Wide;
+    /// The per-ray part of the [watertight test](crate::triangle::watertight): Woop et al.'s
+    /// [`Shear`](crate::triangle::watertight::Shear) for floats, nothing for fixed point, whose
+    /// edge functions are exact triple products.
+    type Shear: Copy + Debug + PartialEq;
 
-    /// Converts back from the wide type, rounding to nearest.
+    /// The shear of a ray direction; `None` if the direction is zero or not finite.
+    ///
+    /// ```
+    /// use isect::{Scalar, Vec3};
+    ///
+    /// assert!(f32::shear(Vec3::new(0.0, 0.0, 1.0)).is_some());
+    /// assert!(f32::shear(Vec3::ZERO).is_none());
+    /// ```
+    fn shear(direction: Vec3<Self>) -> Option<Self::Shear>;
+
+    /// A vertex relative to the ray's origin in the watertight test's frame: sheared so that
+    /// the ray runs along `+z` for floats, as it is for fixed point.
+    ///
+    /// ```
+    /// use isect::{Scalar, Vec3};
+    ///
+    /// let shear = f64::shear(Vec3::new(0.0, 0.0, 2.0)).unwrap();
+    /// assert_eq!(f64::sheared(&shear, Vec3::new(1.0, 2.0, 4.0)), Vec3::new(1.0, 2.0, 2.0));
+    /// ```
+    fn sheared(shear: &Self::Shear, vertex: Vec3<Self::E1>) -> Vec3<Self::E1>;
+
+    /// The watertight test's edge functions `[U, V, W]` of the [`Scalar::sheared`] vertices,
+    /// for a ray with direction `d`: twice the signed areas of the sheared triangle for
+    /// floats, `D·(C × B)`, `D·(A × C)`, `D·(B × A)` exactly for fixed point (the same values
+    /// times `|D[kz]|`).
+    ///
+    /// ```
+    /// use isect::{Scalar, Vec3};
+    ///
+    /// let d = Vec3::new(0.0, 0.0, 1.0);
+    /// let [a, b, c] = [Vec3::new(0.0, 0.0, 1.0), Vec3::new(1.0, 0.0, 1.0), Vec3::new(0.0, 1.0, 1.0)];
+    /// let shear = f64::shear(d).unwrap();
+    /// assert_eq!(f64::edge_functions(&shear, d, [a, b, c]), [-1.0, 0.0, 0.0]);
+    /// ```
+    fn edge_functions(
+        shear: &Self::Shear,
+        d: Vec3<Self::E1>,
+        vertices: [Vec3<Self::E1>; 3],
+    ) -> [Self::E3; 3];
+
+    /// `t·(U + V + W)` for the [`Scalar::edge_functions`] `[U, V, W]`: `U·Az + V·Bz + W·Cz` of
+    /// the sheared vertices for floats, `n·(O − v0)` for fixed point.
+    ///
+    /// ```
+    /// use isect::{Scalar, Vec3};
+    ///
+    /// let d = Vec3::new(0.0, 0.0, 1.0);
+    /// let shear = f64::shear(d).unwrap();
+    /// let vertices = [Vec3::new(0.0, 0.0, 2.0), Vec3::new(1.0, 0.0, 2.0), Vec3::new(0.0, 1.0, 2.0)]
+    ///     .map(|p| f64::sheared(&shear, p));
+    /// let edges = f64::edge_functions(&shear, d, vertices);
+    /// assert_eq!(f64::sheared_depth(&shear, vertices, edges) / edges.iter().sum::<f64>(), 2.0);
+    /// ```
+    fn sheared_depth(
+        shear: &Self::Shear,
+        vertices: [Vec3<Self::E1>; 3],
+        edge_functions: [Self::E3; 3],
+    ) -> Self::E3;
+
+    /// The [projection test](crate::triangle::projection)'s 2D weights `[α, β]` of the point
+    /// where the ray `s + t·d` (`s = O − v0`) crosses the plane of the edges `[e1, e2]` with
+    /// normal `n`, at `t = t/det` (`plane = [t, det]`, `det` positive and `sign` its sign
+    /// before folding), and the bound `m` they are tested against (`α, β ≥ 0`, `α + β ≤ m`):
+    /// for floats the point's projected edge functions and `|n_k|`; for fixed point the same
+    /// values times `det / |n_k|`, which are the exact edge numerators over `det`. `None` if
+    /// `α` lies outside `[0, m]` (the first edge test, made here so that such a miss never
+    /// forms `β`), or for a projection without precision.
+    ///
+    /// ```
+    /// use isect::{Exact, Scalar, Vec3};
+    ///
+    /// let (e1, e2) = (Vec3::new(1.0, 0.0, 0.0), Vec3::new(0.0, 1.0, 0.0));
+    /// let (s, d) = (Vec3::new(0.25, 0.5, 1.0), Vec3::new(0.0, 0.0, -1.0));
+    /// let n = e1.cross(e2);
+    /// let plane = [1.0, 1.0];
+    /// let weights = f32::projected_weights(s, d, [e1, e2], n, plane, f32::sign(false));
+    /// assert_eq!(weights, Some(([0.25, 0.5], 1.0)));
+    /// ```
+    fn projected_weights(
+        s: Vec3<Self::E1>,
+        d: Vec3<Self::E1>,
+        edges: [Vec3<Self::E1>; 2],
+        n: Vec3<Self::E2>,
+        plane: [Self::E3; 2],
+        sign: <Self::E3 as Exact>::Sign,
+    ) -> Option<([Self::E3; 2], Self::E3)>;
+
+    /// The projection test's hit: `t/det` and the inverse of the bound `m` of its
+    /// [`Scalar::projected_weights`], which scales them to barycentric weights.
     ///
     /// ```
     /// use isect::Scalar;
     ///
-    /// assert_eq!(f64::narrow(0.5), 0.5);
+    /// let (t, inverse) = f32::projected_hit(3.0, 2.0, 4.0);
+    /// assert_eq!((t, f32::weight_by(1.0, inverse)), (1.5, 0.25));
     /// ```
-    fn narrow(wide: Self::Wide) -> Self;
+    fn projected_hit(t: Self::E3, det: Self::E3, bound: Self::E3) -> (Self, Self::Inverse);
+
+    /// One weight's numerator over `det` in the [prepared test](crate::triangle::edge_normal):
+    /// `det·(edge·s) + t·(edge·d)` of a stored scaled edge normal for floats; for fixed point,
+    /// which stores the edge itself, the exact numerator `(d × edge)·s` with `sign` folded in.
+    ///
+    /// ```
+    /// use isect::{Exact, Scalar, Vec3};
+    ///
+    /// let edge_normal = Vec3::new(1.0, 0.0, 0.0);
+    /// let (s, d) = (Vec3::new(0.25, 0.5, 1.0), Vec3::new(0.0, 0.0, -1.0));
+    /// assert_eq!(f64::prepared_weight(edge_normal, s, d, 1.0, 1.0, f64::sign(false)), 0.25);
+    /// ```
+    fn prepared_weight(
+        edge: Vec3<Self::E1>,
+        s: Vec3<Self::E1>,
+        d: Vec3<Self::E1>,
+        det: Self::E3,
+        t: Self::E3,
+        sign: <Self::E3 as Exact>::Sign,
+    ) -> Self::E3;
+
+    /// `a · b` rounded once: the plain dot product for floats, the exact one rounded to
+    /// nearest for fixed point (`INVALID` if it is out of range).
+    ///
+    /// ```
+    /// use isect::{Scalar, Vec3};
+    ///
+    /// assert_eq!(f32::dot_rounded(Vec3::new(1.0, 2.0, 3.0), Vec3::new(4.0, 5.0, 6.0)), 32.0);
+    /// ```
+    fn dot_rounded(a: Vec3<Self>, b: Vec3<Self>) -> Self;
 }
 
 /// `f32` products are exact in `f64`: one rounding for the difference, one back to `f32`.
@@ -594,7 +708,6 @@ macro_rules! impl_float {
             type E2 = $t;
             type E3 = $t;
             type E4 = $t;
-            type Wide = $t;
             const DOMAIN: Self = <$t>::MAX;
 
             #[inline]
@@ -707,14 +820,68 @@ macro_rules! impl_float {
                 v.try_normalize()
             }
 
+            type Shear = crate::triangle::watertight::Shear<Self>;
+
             #[inline]
-            fn widen(self) -> Self {
-                self
+            fn shear(direction: Vec3<Self>) -> Option<Self::Shear> {
+                Self::Shear::new(direction)
             }
 
             #[inline]
-            fn narrow(wide: Self) -> Self {
-                wide
+            fn sheared(shear: &Self::Shear, vertex: Vec3<Self>) -> Vec3<Self> {
+                shear.vertex(vertex)
+            }
+
+            #[inline]
+            fn edge_functions(
+                _: &Self::Shear,
+                _: Vec3<Self>,
+                vertices: [Vec3<Self>; 3],
+            ) -> [Self; 3] {
+                Self::Shear::edge_functions(vertices)
+            }
+
+            #[inline]
+            fn sheared_depth(
+                _: &Self::Shear,
+                vertices: [Vec3<Self>; 3],
+                edge_functions: [Self; 3],
+            ) -> Self {
+                Self::Shear::depth(vertices, edge_functions)
+            }
+
+            #[inline]
+            fn projected_weights(
+                s: Vec3<Self>,
+                d: Vec3<Self>,
+                edges: [Vec3<Self>; 2],
+                n: Vec3<Self>,
+                [t, det]: [Self; 2],
+                _: Self,
+            ) -> Option<([Self; 2], Self)> {
+                crate::triangle::projection::project(s + d * (t / det), edges, n)
+            }
+
+            #[inline]
+            fn projected_hit(t: Self, det: Self, bound: Self) -> (Self, Self) {
+                (t / det, 1.0 / bound)
+            }
+
+            #[inline]
+            fn prepared_weight(
+                edge: Vec3<Self>,
+                s: Vec3<Self>,
+                d: Vec3<Self>,
+                det: Self,
+                t: Self,
+                _: Self,
+            ) -> Self {
+                det * edge.dot(s) + t * edge.dot(d)
+            }
+
+            #[inline]
+            fn dot_rounded(a: Vec3<Self>, b: Vec3<Self>) -> Self {
+                a.dot(b)
             }
         }
     };

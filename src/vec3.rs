@@ -258,18 +258,6 @@ impl<S: Scalar> Vec3<S> {
     pub(crate) fn outside_domain(self) -> u32 {
         self.x.outside_domain() | self.y.outside_domain() | self.z.outside_domain()
     }
-
-    /// Converts each component to the scalar's wide type (exactly).
-    #[inline]
-    pub fn widen(self) -> Vec3<S::Wide> {
-        Vec3::new(self.x.widen(), self.y.widen(), self.z.widen())
-    }
-
-    /// Converts each component back from the scalar's wide type.
-    #[inline]
-    pub fn narrow(wide: Vec3<S::Wide>) -> Self {
-        Self::new(S::narrow(wide.x), S::narrow(wide.y), S::narrow(wide.z))
-    }
 }
 
 impl<T> From<[T; 3]> for Vec3<T> {

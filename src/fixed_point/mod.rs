@@ -26,10 +26,13 @@
 //! Newton–Raphson inverse square root; no kernel divides or takes a square root bit by bit.
 //! The sphere's root is an integer square root of the exact discriminant.
 //!
-//! The edge-normal, projection and watertight triangle tests and the prepared triangle still
-//! run in the older wide types ([`Q16Wide`], Q64.64, and [`Q24Wide`], Q96.32, checked 128-bit
-//! arithmetic): their float algorithms divide before they decide, which no bounded degree
-//! holds exactly. They are exact where measured and leak-free, and 5–10× slower.
+//! The three triangle tests whose float algorithms divide before they decide (a per-ray
+//! shear, a projected point, prepared edge normals) decide on the same exact edge numerators
+//! in fixed point: the watertight test on triple products `D·(C × B)` of the vertices relative
+//! to the origin (its sheared edge functions times `|D[kz]|`), the projection test on the
+//! numerators its projected weights are proportional to, and a fixed-point
+//! [`PreparedTriangle`](crate::triangle::PreparedTriangle) stores the exact normal and edges.
+//! Each test's module says how; all five are leak-free (`tests/leaks.rs`).
 //!
 //! # Domain, checked once
 //!
@@ -85,7 +88,7 @@ use crate::vec3::Vec3;
 use core::cmp::Ordering;
 use core::fmt;
 use core::ops::{Add, Div, Mul, Neg, Sub};
-use fixed::types::{I16F16, I24F8, I64F64, I96F32};
+use fixed::types::{I16F16, I24F8};
 
 macro_rules! poisoned_ops {
     ($t:ident, $inner:ty) => {
@@ -196,22 +199,14 @@ macro_rules! fixed_scalar {
     (
         $(#[$doc:meta])*
         $narrow:ident($n:ty),
-        $(#[$wide_doc:meta])*
-        $wide:ident($w:ty),
         frac: $frac:expr,
-        half_step_bits: $half:expr,
         domain_bits: $domain_bits:expr,
     ) => {
         $(#[$doc])*
         #[derive(Clone, Copy, Default)]
         pub struct $narrow($n);
 
-        $(#[$wide_doc])*
-        #[derive(Clone, Copy, Default)]
-        pub struct $wide($w);
-
         poisoned_ops!($narrow, $n);
-        poisoned_ops!($wide, $w);
 
         impl $narrow {
             /// The value whose two's-complement representation is `bits`.
@@ -358,70 +353,31 @@ macro_rules! fixed_scalar {
             }
         }
 
-        impl Mul for $wide {
-            type Output = Self;
-            /// Exact whenever the exact product is representable. The kernels' operands are
-            /// products of narrow values, whose low half of the fractional bits is zero; for
-            /// those that also fit 64 bits after dropping it, the product is one 64×64→128-bit
-            /// multiplication, with no rounding and no overflow possible, instead of the
-            /// general 128×128→256-bit one.
-            #[inline]
-            fn mul(self, rhs: Self) -> Self {
-                const HALF: u32 = <$w>::FRAC_NBITS / 2;
-                let (a, b) = (self.0.to_bits(), rhs.0.to_bits());
-                let low = (1i128 << HALF) - 1;
-                if self.is_valid() && rhs.is_valid() && (a | b) & low == 0 {
-                    let (a, b) = (a >> HALF, b >> HALF);
-                    if let (Ok(a), Ok(b)) = (i64::try_from(a), i64::try_from(b)) {
-                        return Self(<$w>::from_bits(i128::from(a) * i128::from(b)));
-                    }
-                }
-                self.both(rhs, <$w>::checked_mul)
-            }
-        }
-
-        impl Div for $wide {
-            type Output = Self;
-            #[inline]
-            fn div(self, rhs: Self) -> Self {
-                self.both(rhs, <$w>::checked_div)
-            }
-        }
-
         impl Arithmetic for $narrow {
             const ONE: Self = Self(<$n>::ONE);
             const INFINITY: Self = Self(<$n>::MAX);
 
+            /// Rounded to nearest; [`Self::INVALID`] for a negative or invalid value.
             #[inline]
             fn sqrt(self) -> Self {
-                Self::narrow(self.widen().sqrt())
+                if !(self.is_valid() && self.to_bits() >= 0) {
+                    return Self::INVALID;
+                }
+                // √(b·2^(−F)) = √(b·2^F)·2^(−F); (r + ½)² = r² + r + ¼ rounds up above r² + r.
+                let x = (self.to_bits() as u64) << $frac;
+                let r = integer::isqrt_64(x);
+                let up = x - u64::from(r) * u64::from(r) > u64::from(r);
+                Self::from_bits((r + u32::from(up)) as i32)
             }
 
+            /// Exact, then rounded once.
             #[inline]
             fn difference_of_products(a: Self, b: Self, c: Self, d: Self) -> Self {
-                Self::narrow(a.widen() * b.widen() - c.widen() * d.widen())
-            }
-        }
-
-        impl Arithmetic for $wide {
-            const ONE: Self = Self(<$w>::ONE);
-            const INFINITY: Self = Self(<$w>::MAX);
-
-            #[inline]
-            fn sqrt(self) -> Self {
-                if self.is_valid() { Self::lift(self.0.checked_sqrt()) } else { self }
-            }
-
-            /// Exact where the products are: fixed-point addition and subtraction never round.
-            #[inline]
-            fn difference_of_products(a: Self, b: Self, c: Self, d: Self) -> Self {
-                a * b - c * d
-            }
-
-            #[inline]
-            fn quotients(numerators: [Self; 3], denominator: Self) -> [Self; 3] {
-                let [a, b, c] = numerators;
-                [a / denominator, b / denominator, c / denominator]
+                if !(a.is_valid() && b.is_valid() && c.is_valid() && d.is_valid()) {
+                    return Self::INVALID;
+                }
+                let product = |x: Self, y: Self| i128::from(integer::mul_32(x.to_bits(), y.to_bits()));
+                Self::round_bits(product(a, b) - product(c, d), $frac)
             }
         }
 
@@ -459,7 +415,6 @@ macro_rules! fixed_scalar {
             type E2 = Quadratic<$frac>;
             type E3 = Cubic<$frac>;
             type E4 = Quartic<$frac>;
-            type Wide = $wide;
             const DOMAIN: Self = Self(<$n>::from_bits((1 << ($domain_bits + $frac)) - 1));
 
             #[inline]
@@ -634,21 +589,80 @@ macro_rules! fixed_scalar {
             }
 
             #[inline]
-            fn widen(self) -> $wide {
-                if self.is_valid() { $wide(<$w>::from_num(self.0)) } else { $wide::INVALID }
+            fn dot_rounded(a: Vec3<Self>, b: Vec3<Self>) -> Self {
+                if !(a.is_finite() && b.is_finite()) {
+                    return Self::INVALID;
+                }
+                let product = |x: Self, y: Self| i128::from(integer::mul_32(x.to_bits(), y.to_bits()));
+                Self::round_bits(product(a.x, b.x) + product(a.y, b.y) + product(a.z, b.z), $frac)
+            }
+
+            type Shear = ();
+
+            #[inline]
+            fn shear(direction: Vec3<Self>) -> Option<()> {
+                (direction.is_finite() && direction != Vec3::ZERO).then_some(())
             }
 
             #[inline]
-            fn narrow(wide: $wide) -> Self {
-                // Fixed-to-fixed conversion truncates towards −∞: add half a step first.
-                let half = $wide(<$w>::from_bits(1 << $half));
-                let rounded = wide + half;
-                if rounded.is_valid() {
-                    Self::lift(rounded.0.checked_to_num())
-                } else {
-                    Self::INVALID
-                }
+            fn sheared(_: &(), vertex: Vec3<Linear<$frac>>) -> Vec3<Linear<$frac>> {
+                vertex
             }
+
+            #[inline]
+            fn edge_functions(
+                _: &(),
+                d: Vec3<Linear<$frac>>,
+                vertices: [Vec3<Linear<$frac>>; 3],
+            ) -> [Cubic<$frac>; 3] {
+                crate::triangle::watertight::triple_products::<Self>(d, vertices)
+            }
+
+            #[inline]
+            fn sheared_depth(
+                _: &(),
+                vertices: [Vec3<Linear<$frac>>; 3],
+                _: [Cubic<$frac>; 3],
+            ) -> Cubic<$frac> {
+                crate::triangle::watertight::triple_depth::<Self>(vertices)
+            }
+
+            #[inline]
+            fn projected_weights(
+                s: Vec3<Linear<$frac>>,
+                d: Vec3<Linear<$frac>>,
+                [e1, e2]: [Vec3<Linear<$frac>>; 2],
+                _: Vec3<Quadratic<$frac>>,
+                [_, det]: [Cubic<$frac>; 2],
+                sign: bool,
+            ) -> Option<([Cubic<$frac>; 2], Cubic<$frac>)> {
+                use crate::triangle::cramer::weight_numerator;
+                let alpha = weight_numerator::<Self>(e2, s, d, sign);
+                if !(alpha >= Cubic(0) && alpha <= det) {
+                    return None;
+                }
+                let beta = weight_numerator::<Self>(-e1, s, d, sign);
+                Some(([alpha, beta], det))
+            }
+
+            #[inline]
+            fn projected_hit(t: Cubic<$frac>, det: Cubic<$frac>, _: Cubic<$frac>) -> (Self, Reciprocal) {
+                let inverse = Self::inverse3(det);
+                (Self::ratio3_by(t, det, inverse), inverse)
+            }
+
+            #[inline]
+            fn prepared_weight(
+                edge: Vec3<Linear<$frac>>,
+                s: Vec3<Linear<$frac>>,
+                d: Vec3<Linear<$frac>>,
+                _: Cubic<$frac>,
+                _: Cubic<$frac>,
+                sign: bool,
+            ) -> Cubic<$frac> {
+                crate::triangle::cramer::weight_numerator::<Self>(edge, s, d, sign)
+            }
+
         }
     };
 }
@@ -674,21 +688,7 @@ fixed_scalar! {
     /// assert!(!(big + big).is_valid());
     /// ```
     Q16(I16F16),
-    /// The wide type of [`Q16`]: Q64.64 in an `i128`, exact for products of up to four `Q16`.
-    ///
-    /// ```
-    /// use isect::fixed_point::Q16;
-    /// use isect::Scalar;
-    ///
-    /// // The product of two steps is below Q16's step, but exact in the wide type.
-    /// let step = Q16::from_bits(1);
-    /// let tiny = step.widen() * step.widen();
-    /// assert!(tiny > isect::Exact::ZERO);
-    /// assert_eq!(Q16::narrow(tiny).to_bits(), 0);
-    /// ```
-    Q16Wide(I64F64),
     frac: 16,
-    half_step_bits: 47,
     domain_bits: 13,
 }
 
@@ -709,19 +709,7 @@ fixed_scalar! {
     /// assert_eq!(floor.closest_hit(&ray, Interval::FORWARD).unwrap().t.to_f64(), 100_000.0);
     /// ```
     Q24(I24F8),
-    /// The wide type of [`Q24`]: Q96.32 in an `i128`, exact for products of up to four `Q24`.
-    ///
-    /// ```
-    /// use isect::fixed_point::Q24;
-    /// use isect::Scalar;
-    ///
-    /// let big = Q24::from_int(1 << 20).widen();
-    /// // (2²⁰)⁴ = 2⁸⁰ fits the wide type's 96 integer bits.
-    /// assert!((big * big * big * big).is_valid());
-    /// ```
-    Q24Wide(I96F32),
     frac: 8,
-    half_step_bits: 23,
     domain_bits: 20,
 }
 
@@ -731,51 +719,6 @@ mod tests {
 
     fn q(x: f64) -> Q16 {
         Q16::from_f64(x).unwrap()
-    }
-
-    /// The fast path of the wide product against the general one, on operands that take it
-    /// (products of narrow values, the limits of 64 bits) and on operands that do not.
-    #[test]
-    fn the_wide_product_equals_the_general_one() {
-        let general = |a: Q16Wide, b: Q16Wide| a.both(b, I64F64::checked_mul);
-        let mut seed = 0x9e37_79b9_7f4a_7c15u64;
-        let mut next = || {
-            seed ^= seed << 13;
-            seed ^= seed >> 7;
-            seed ^= seed << 17;
-            seed
-        };
-        let edges = [
-            0,
-            1,
-            -1,
-            i64::MAX,
-            i64::MIN,
-            i64::MAX - 1,
-            1 << 40,
-            -(1 << 50),
-        ];
-        for k in 0..200_000 {
-            let pick = |r: u64, n: u64| -> i128 {
-                match (r >> 60) % 4 {
-                    // A widened narrow value, or a product of two.
-                    0 => i128::from(n as i32) << 48,
-                    1 => (i128::from(n as i32) * i128::from((n >> 32) as i32)) << 32,
-                    2 => i128::from(edges[(n % 8) as usize]) << 32,
-                    _ => ((i128::from(n) << 64) | i128::from(r)) >> (r % 64),
-                }
-            };
-            let a = Q16Wide(I64F64::from_bits(pick(next(), next())));
-            let b = Q16Wide(I64F64::from_bits(pick(next(), next())));
-            let (fast, slow) = (a * b, general(a, b));
-            assert!(
-                fast.0 == slow.0 && fast.is_valid() == slow.is_valid(),
-                "{k}: {a:?} * {b:?}"
-            );
-        }
-        assert!(!(Q16Wide::INVALID * Q16Wide::ONE).is_valid());
-        let q24 = |x: f64| Q24::from_f64(x).unwrap().widen();
-        assert_eq!(q24(1000.5) * q24(-3.25), q24(-3251.625));
     }
 
     #[test]
@@ -795,23 +738,12 @@ mod tests {
     }
 
     #[test]
-    fn products_of_four_are_exact_in_the_wide_type() {
-        let x = Q16::from_bits(0x7fff_ffff); // 32767.99998
-        let y = Q16::from_bits(1); // 2^-16
-        let four = x.widen() * y.widen() * y.widen() * y.widen();
-        assert_eq!(four.0.to_bits(), 0x7fff_ffff); // x · 2^-48 = (2^31 − 1) · 2^-64 exactly
-        let w = Q24::from_bits(1).widen();
-        assert_eq!((w * w * w * w).0.to_bits(), 1);
-    }
-
-    #[test]
-    fn narrowing_rounds_to_nearest_and_checks_the_range() {
-        let third = Q16::ONE.widen() / Q16::from_f64(3.0).unwrap().widen();
-        assert_eq!(Q16::narrow(third), Q16::from_bits(21845)); // 0.333328 (65536/3 = 21845.33)
-        let two_thirds = third + third;
-        assert_eq!(Q16::narrow(two_thirds), Q16::from_bits(43691)); // rounds up
-        let huge = Q16::from_f64(20000.0).unwrap().widen() * Q16::from_f64(2.0).unwrap().widen();
-        assert!(!Q16::narrow(huge).is_valid());
+    fn operations_round_to_nearest_and_check_the_range() {
+        let third = Q16::ONE / Q16::from_f64(3.0).unwrap();
+        assert_eq!(third, Q16::from_bits(21845)); // 0.333328 (65536/3 = 21845.33)
+        let two = Q16::from_int(2);
+        assert_eq!(two / Q16::from_f64(3.0).unwrap(), Q16::from_bits(43691)); // rounds up
+        assert!(!(Q16::from_f64(20000.0).unwrap() * two).is_valid());
         assert_eq!(Q16::from_f64(1e9), None);
         assert_eq!(Q16::from_f64(f64::NAN), None);
         assert_eq!(Q16::from_f64(-32768.0), None); // the INVALID bit pattern is not a value
@@ -844,14 +776,21 @@ mod tests {
             Q16::difference_of_products(q(3.0), q(5.0), q(5.0), q(3.0)),
             q(0.0)
         );
-        let eps = Q16::MIN_POSITIVE;
-        // (1 + ε)(1 − ε) − 1 = −ε², below the narrow step: exact in the wide type.
-        let w = |x: Q16| x.widen();
-        let exact = w(q(1.0) + eps) * w(q(1.0) - eps) - w(q(1.0)) * w(q(1.0));
-        assert!(exact < Q16Wide::ZERO);
-        assert!(
-            Q16Wide::difference_of_products(w(q(1.0) + eps), w(q(1.0) - eps), w(q(1.0)), w(q(1.0)))
-                < Q16Wide::ZERO
+        assert_eq!(q(2.0).sqrt(), Q16::from_bits(92682)); // √2·65536 = 92681.9
+        assert_eq!(Q16::from_bits(1).sqrt(), Q16::from_bits(256));
+        assert_eq!(Q16::from_bits(0x7fff_ffff).sqrt(), Q16::from_bits(11863283)); // 181.02
+        assert_eq!(Q24::from_int(1 << 20).sqrt(), Q24::from_int(1 << 10));
+        // One rounding: 1.5·1.5 − 0.5·0.5 = 2 exactly, and (1 + ε)² − 1 = 2ε + ε² → 2ε.
+        assert_eq!(
+            Q16::difference_of_products(q(1.5), q(1.5), q(0.5), q(0.5)),
+            q(2.0)
         );
+        let eps = Q16::MIN_POSITIVE;
+        let one = q(1.0);
+        assert_eq!(
+            Q16::difference_of_products(one + eps, one + eps, one, one),
+            eps + eps
+        );
+        assert!(!Q16::difference_of_products(q(30000.0), q(2.0), one, one).is_valid());
     }
 }

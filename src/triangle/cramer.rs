@@ -44,7 +44,7 @@
 //! As for Möller–Trumbore: `|e1|·|e2|·|D|` at least `MIN_POSITIVE`, triple products finite.
 
 use super::Triangle;
-use super::sealed::{Candidate, Crossing, Numerators, Solve, accept, cross_plane, edges};
+use super::sealed::{Candidate, Crossing, Solve, accept, cross_plane, edges};
 use crate::bound::ErrorBound;
 use crate::interval::Interval;
 use crate::ray::Ray;
@@ -86,14 +86,12 @@ pub const ERROR_BOUND_Q16: ErrorBound = ErrorBound::in_units(1.0 / 65536.0, 1.0,
 pub const ERROR_BOUND_Q24: ErrorBound = ErrorBound::in_units(1.0 / 256.0, 1.0, 1.0, 2.0, 2.0);
 
 impl Solve for Cramer {
-    type Rest<S: Scalar> = Numerators<S>;
-
     #[inline]
     fn solve<S: Scalar>(
         tri: &Triangle<S>,
         ray: &Ray<S>,
         interval: Interval<S>,
-    ) -> Option<Candidate<S, Numerators<S>>> {
+    ) -> Option<Candidate<S>> {
         let zero = S::E3::ZERO;
         let (v0, e1, e2) = edges(tri, ray, interval)?;
         let n = e1.cross(e2);
@@ -105,7 +103,7 @@ impl Solve for Cramer {
             t,
             front_face,
         } = cross_plane(n, v0, tri.culling, ray, interval)?;
-        let alpha = S::dot21(d.cross(e2), s).flip(sign);
+        let alpha = weight_numerator::<S>(e2, s, d, sign);
         if !(alpha >= zero && alpha <= det) {
             return None;
         }
@@ -115,6 +113,19 @@ impl Solve for Cramer {
         }
         accept(ray, interval, front_face, t, det, [alpha, beta], n)
     }
+}
+
+/// The numerator over `det` of the weight of `v1`, `(D × e2)·s`, with the determinant's `sign`
+/// folded in; with `−e1` for `e2`, that of `v2` (`(D × −e1)·s = (s × e1)·D`). The fixed-point
+/// forms of the projection and prepared tests decide on these too.
+#[inline(always)]
+pub(crate) fn weight_numerator<S: Scalar>(
+    edge: Vec3<S::E1>,
+    s: Vec3<S::E1>,
+    d: Vec3<S::E1>,
+    sign: <S::E3 as Exact>::Sign,
+) -> S::E3 {
+    S::dot21(d.cross(edge), s).flip(sign)
 }
 
 /// The same rejection tests without a branch, for the batch queries' vectorised pass: `true`

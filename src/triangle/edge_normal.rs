@@ -12,10 +12,18 @@
 //!
 //! A [`PreparedTriangle`] stores `v0`, the plane normal `n = e1 × e2` (of the edges rescaled
 //! to a largest component of one) and the two scaled edge normals: 12 scalars and the culling
-//! flag, **52 bytes in `f32`, 104 in `f64`**, against 40
-//! (80) for a [`Triangle`](super::Triangle). The three vectors are kept in the scalar's wide type, which for
-//! floats is the type itself and for fixed point keeps the test exact: 160 bytes in Q16.16. Its constructors are `const fn`, so a firmware
-//! scene can keep prepared triangles in a `static` in flash.
+//! flag, **52 bytes in `f32`, 104 in `f64`**, against 40 (80) for a
+//! [`Triangle`](super::Triangle). Its constructors are `const fn` in every numeric type, so a
+//! firmware scene can keep prepared triangles in a `static` in flash.
+//!
+//! In fixed point, the edge normals `(e2 × n)/|n|²` are not integers of any bounded degree
+//! (as numerators they are of degree five). A fixed-point `PreparedTriangle` stores the exact
+//! `n = e1 × e2` (three `i64`), `e2` and `−e1` instead, **64 bytes in Q16.16 and Q24.8**, and
+//! decides on the exact edge numerators `(D × e2)·s` and `(D × −e1)·s` over the same
+//! determinant, which are what the edge normals' weights are times `det`
+//! ([`Scalar::prepared_weight`]). Its decisions are exact, like Cramer's, and it saves the
+//! normal's cross product and the triangle's domain check per query (the constructor makes a
+//! triangle with a vertex outside the domain one that is never hit).
 //!
 //! Per query, `t = n·s / −n·D` with `s = O − v0`, and with `P − v0 = s + tD` the weights are
 //! `α = n_α·s + t·(n_α·D)`. Multiplied through by the determinant `−n·D`, every test is a
@@ -54,23 +62,20 @@
 //!
 //! # Domain
 //!
-//! In fixed point the edge normals, of size `1/length`, keep the wide type's fractional bits
-//! (64 for Q16.16, 32 for Q24.8): in Q24.8 the test holds its bounds on triangles up to about
-//! 2¹² units, and at the corners of the full domain (edges of 2²¹) its hit/miss decisions were
-//! measured to err by up to 1,000 units. For large Q24.8 scenes, use [`Cramer`](super::Cramer)
-//! or [`Watertight`](super::Watertight), whose decisions are exact there.
+//! In fixed point, the vertices and the ray's origin and direction within
+//! [`Scalar::DOMAIN`](crate::Scalar::DOMAIN), as for every exact test; decisions are exact there.
 //!
-//! The direction's component along the (rescaled, roughly unit) normal at least
+//! In floats, the direction's component along the (rescaled, roughly unit) normal at least
 //! `MIN_POSITIVE`, and the products of the rescaled quantities finite: edges of any
 //! representable length work.
 
 use super::Culling;
-use super::sealed::{Candidate, Quotients, accept_wide, cross_plane_wide};
+use super::sealed::{Candidate, Crossing, accept, cross_plane};
 use crate::bound::ErrorBound;
 use crate::hit::Hit;
 use crate::interval::Interval;
 use crate::ray::Ray;
-use crate::scalar::{Arithmetic, Exact, Scalar};
+use crate::scalar::{Exact, Scalar};
 use crate::shape::Shape;
 use crate::vec3::Vec3;
 
@@ -111,12 +116,13 @@ pub const ERROR_BOUND_Q24: ErrorBound = ErrorBound::in_units(1.0 / 256.0, 1.0, 1
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PreparedTriangle<S: Scalar> {
     v0: Vec3<S>,
-    /// `e1 × e2` (rescaled for floats, unit length for fixed point).
-    normal: Vec3<S::Wide>,
-    /// Dotted with `P − v0`, the weight of `v1`.
-    alpha: Vec3<S::Wide>,
-    /// Dotted with `P − v0`, the weight of `v2`.
-    beta: Vec3<S::Wide>,
+    /// `e1 × e2` (of the rescaled edges for floats, exact for fixed point).
+    normal: Vec3<S::E2>,
+    /// For the weight of `v1` ([`Scalar::prepared_weight`]): the scaled edge normal for floats,
+    /// `e2` for fixed point.
+    alpha: Vec3<S::E1>,
+    /// For the weight of `v2`: the scaled edge normal for floats, `−e1` for fixed point.
+    beta: Vec3<S::E1>,
     culling: Culling,
 }
 
@@ -184,54 +190,134 @@ impl_prepare!(f32);
 #[cfg(feature = "libm")]
 impl_prepare!(f64);
 
-/// Fixed-point arithmetic cannot run in a `const fn` (its operators are trait methods), so
-/// fixed-point triangles are prepared at run time. The wide type makes `n`, `e2 × n`, `n × e1`
-/// and `|n|²` exact, so no rescaling is needed, and the prepared vectors are kept in it: rounded
-/// to the narrow type, they cost the test its exactness (measured: hit/miss disagreements 72
-/// steps from the boundary in Q16.16).
+/// Fixed point keeps the exact integers: `n = e1 × e2` (three `i64`), `e2` and `−e1`, and per
+/// query the weights' numerators are the exact edge numerators `(D × e2)·s` and `(D × −e1)·s`
+/// over the same determinant `−n·D` (see [`Scalar::prepared_weight`]): the lecture's edge
+/// normals `(e2 × n)/|n|²` dotted with `P − v0` are these numerators over `det`, but as
+/// integers they would be of degree five. The domain is checked once, here: a triangle with a
+/// vertex outside [`Scalar::DOMAIN`] prepares to one that is never hit.
 #[cfg(feature = "fixed")]
-macro_rules! impl_prepare_at_run_time {
-    ($t:ty) => {
-        impl From<super::Triangle<$t>> for PreparedTriangle<$t> {
-            fn from(tri: super::Triangle<$t>) -> Self {
-                let e1 = (tri.v1 - tri.v0).widen();
-                let e2 = (tri.v2 - tri.v0).widen();
-                let n = e1.cross(e2);
-                let n2 = n.length_squared();
-                Self {
-                    v0: tri.v0,
-                    normal: n,
-                    alpha: e2.cross(n) / n2,
-                    beta: n.cross(e1) / n2,
-                    culling: tri.culling,
+macro_rules! impl_prepare_exact {
+    ($t:ident) => {
+        impl PreparedTriangle<crate::fixed_point::$t> {
+            /// Prepares the triangle `v0, v1, v2`, hit from both sides. A degenerate triangle,
+            /// or one with a vertex outside the domain, prepares to one that is never hit.
+            ///
+            /// ```
+            #[doc = concat!("use isect::fixed_point::", stringify!($t), ";")]
+            /// use isect::triangle::PreparedTriangle;
+            /// use isect::{Interval, Ray, Shape, Vec3};
+            ///
+            #[doc = concat!("const fn v(x: i32, y: i32, z: i32) -> Vec3<", stringify!($t), "> {")]
+            #[doc = concat!("    Vec3::new(", stringify!($t), "::from_int(x), ", stringify!($t), "::from_int(y), ", stringify!($t), "::from_int(z))")]
+            /// }
+            #[doc = concat!("static TRI: PreparedTriangle<", stringify!($t), "> = PreparedTriangle::<", stringify!($t), ">::new(v(0, 0, 0), v(2, 0, 0), v(0, 2, 0));")]
+            /// let down = Ray::new(v(1, 0, 1), v(0, 0, -1));
+            /// assert_eq!(TRI.closest_hit(&down, Interval::FORWARD).unwrap().t.to_f64(), 1.0);
+            #[doc = concat!("let far = PreparedTriangle::<", stringify!($t), ">::new(v(0, 0, 0), v(1 << 22, 0, 0), v(0, 2, 0));")]
+            /// assert!(!far.any_hit(&down, Interval::FORWARD));
+            /// ```
+            pub const fn new(
+                v0: Vec3<crate::fixed_point::$t>,
+                v1: Vec3<crate::fixed_point::$t>,
+                v2: Vec3<crate::fixed_point::$t>,
+            ) -> Self {
+                use crate::fixed_point::{$t, Linear, Quadratic};
+                const fn bits(v: Vec3<$t>) -> [i32; 3] {
+                    [v.x.to_bits(), v.y.to_bits(), v.z.to_bits()]
                 }
+                let (a, b, c) = (bits(v0), bits(v1), bits(v2));
+                // The domain is [−H, H) with H = DOMAIN + one step, as `Scalar::outside_domain`.
+                let h = <$t as Scalar>::DOMAIN.to_bits() as i64 + 1;
+                let mut k = 0;
+                let mut inside = true;
+                while k < 3 {
+                    let (x, y, z) = (a[k] as i64, b[k] as i64, c[k] as i64);
+                    inside &= -h <= x && x < h && -h <= y && y < h && -h <= z && z < h;
+                    k += 1;
+                }
+                if !inside {
+                    let zero = Vec3::new(Linear(0), Linear(0), Linear(0));
+                    return Self {
+                        v0: Vec3::new($t::ZERO, $t::ZERO, $t::ZERO),
+                        normal: Vec3::new(Quadratic(0), Quadratic(0), Quadratic(0)),
+                        alpha: zero,
+                        beta: zero,
+                        culling: Culling::Off,
+                    };
+                }
+                let e1 = [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
+                let e2 = [c[0] - a[0], c[1] - a[1], c[2] - a[2]];
+                let n = [
+                    e1[1] as i64 * e2[2] as i64 - e1[2] as i64 * e2[1] as i64,
+                    e1[2] as i64 * e2[0] as i64 - e1[0] as i64 * e2[2] as i64,
+                    e1[0] as i64 * e2[1] as i64 - e1[1] as i64 * e2[0] as i64,
+                ];
+                Self {
+                    v0,
+                    normal: Vec3::new(Quadratic(n[0]), Quadratic(n[1]), Quadratic(n[2])),
+                    alpha: Vec3::new(Linear(e2[0]), Linear(e2[1]), Linear(e2[2])),
+                    beta: Vec3::new(Linear(-e1[0]), Linear(-e1[1]), Linear(-e1[2])),
+                    culling: Culling::Off,
+                }
+            }
+
+            /// The same triangle with another culling mode.
+            ///
+            /// ```
+            #[doc = concat!("use isect::fixed_point::", stringify!($t), ";")]
+            /// use isect::triangle::{Culling, PreparedTriangle};
+            /// use isect::{Interval, Ray, Shape, Vec3};
+            ///
+            #[doc = concat!("let v = |x, y, z| Vec3::new(", stringify!($t), "::from_int(x), ", stringify!($t), "::from_int(y), ", stringify!($t), "::from_int(z));")]
+            #[doc = concat!("let tri = PreparedTriangle::<", stringify!($t), ">::new(v(0, 0, 0), v(1, 0, 0), v(0, 1, 0));")]
+            /// let up = Ray::new(v(0, 0, -1), v(0, 0, 1));
+            /// assert!(tri.any_hit(&up, Interval::FORWARD));
+            /// assert!(!tri.with_culling(Culling::Back).any_hit(&up, Interval::FORWARD));
+            /// ```
+            pub const fn with_culling(self, culling: Culling) -> Self {
+                Self { culling, ..self }
+            }
+        }
+
+        impl From<super::Triangle<crate::fixed_point::$t>> for PreparedTriangle<crate::fixed_point::$t> {
+            fn from(tri: super::Triangle<crate::fixed_point::$t>) -> Self {
+                Self::new(tri.v0, tri.v1, tri.v2).with_culling(tri.culling)
             }
         }
     };
 }
 
 #[cfg(feature = "fixed")]
-impl_prepare_at_run_time!(crate::fixed_point::Q16);
+impl_prepare_exact!(Q16);
 #[cfg(feature = "fixed")]
-impl_prepare_at_run_time!(crate::fixed_point::Q24);
+impl_prepare_exact!(Q24);
 
 impl<S: Scalar> PreparedTriangle<S> {
     #[inline]
-    fn solve(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<Candidate<S, Quotients<S>>> {
-        let zero = S::Wide::ZERO;
+    fn solve(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<Candidate<S>> {
+        let zero = S::E3::ZERO;
+        if !ray.admitted(interval) {
+            return None;
+        }
         let n = self.normal;
-        let (s, d, det, t, front_face) = cross_plane_wide(n, self.v0, self.culling, ray, interval)?;
-        let (na, nb) = (self.alpha, self.beta);
-        let alpha = det * na.dot(s) + t * na.dot(d);
+        let Crossing {
+            s,
+            d,
+            det,
+            sign,
+            t,
+            front_face,
+        } = cross_plane(n, self.v0.exact(), self.culling, ray, interval)?;
+        let alpha = S::prepared_weight(self.alpha, s, d, det, t, sign);
         if !(alpha >= zero && alpha <= det) {
             return None;
         }
-        let beta = det * nb.dot(s) + t * nb.dot(d);
+        let beta = S::prepared_weight(self.beta, s, d, det, t, sign);
         if !(beta >= zero && alpha + beta <= det) {
             return None;
         }
-        let [t, alpha, beta] = S::Wide::quotients([t, alpha, beta], det);
-        accept_wide(ray, interval, front_face, t, [alpha, beta], n)
+        accept(ray, interval, front_face, t, det, [alpha, beta], n)
     }
 }
 
@@ -261,7 +347,7 @@ mod tests {
         #[cfg(feature = "fixed")]
         assert_eq!(
             core::mem::size_of::<PreparedTriangle<crate::fixed_point::Q16>>(),
-            160
+            64
         );
     }
 

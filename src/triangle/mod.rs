@@ -281,57 +281,22 @@ pub(crate) mod sealed {
 
     /// What a test computes before the shared acceptance step.
     pub trait Solve {
-        /// What the test keeps for `closest_hit`: [`Numerators`] or [`Quotients`].
-        type Rest<S: Scalar>: Finish<S>;
-
         fn solve<S: Scalar>(
             tri: &Triangle<S>,
             ray: &Ray<S>,
             interval: Interval<S>,
-        ) -> Option<Candidate<S, Self::Rest<S>>>;
+        ) -> Option<Candidate<S>>;
     }
 
-    /// An accepted hit, before the work only `closest_hit` needs.
-    pub struct Candidate<S: Scalar, R> {
+    /// An accepted hit, before the work only `closest_hit` needs: the weights' exact
+    /// numerators over the determinant, its inverse, and the edge cross product.
+    pub struct Candidate<S: Scalar> {
         t: S,
         point: Vec3<S>,
         front_face: bool,
-        rest: R,
-    }
-
-    /// The weights of `v1` and `v2` and the unit normal, from what a test kept.
-    pub trait Finish<S: Scalar> {
-        fn finish(self) -> Option<([S; 2], Vec3<S>)>;
-    }
-
-    /// Exact numerators over `det` and the edge cross product, divided only by `closest_hit`.
-    pub struct Numerators<S: Scalar> {
         inverse: S::Inverse,
         weights: [S::E3; 2],
         normal: Vec3<S::E2>,
-    }
-
-    impl<S: Scalar> Finish<S> for Numerators<S> {
-        #[inline]
-        fn finish(self) -> Option<([S; 2], Vec3<S>)> {
-            let [a, b] = self.weights;
-            let weights = [S::weight_by(a, self.inverse), S::weight_by(b, self.inverse)];
-            Some((weights, S::unit2(self.normal)?))
-        }
-    }
-
-    /// Quotients in the wide type, from the tests that divide before they decide.
-    pub struct Quotients<S: Scalar> {
-        weights: [S::Wide; 2],
-        normal: Vec3<S::Wide>,
-    }
-
-    impl<S: Scalar> Finish<S> for Quotients<S> {
-        #[inline]
-        fn finish(self) -> Option<([S; 2], Vec3<S>)> {
-            let normal = Vec3::narrow(self.normal.try_normalize()?);
-            Some((self.weights.map(S::narrow), normal))
-        }
     }
 
     /// `(v0, e1, e2)` in the exact arithmetic, or `None` if an input is outside what it may
@@ -343,16 +308,21 @@ pub(crate) mod sealed {
         ray: &Ray<S>,
         interval: Interval<S>,
     ) -> Option<(Vec3<S::E1>, Vec3<S::E1>, Vec3<S::E1>)> {
-        let admitted = (tri.v0.outside_domain()
-            | tri.v1.outside_domain()
-            | tri.v2.outside_domain()
-            | ray.outside(interval))
-            == 0;
-        if !admitted {
+        if !admitted(tri, ray, interval) {
             return None;
         }
         let v0 = tri.v0.exact();
         Some((v0, tri.v1.exact() - v0, tri.v2.exact() - v0))
+    }
+
+    /// Whether every input is inside the domain of the exact arithmetic (always, for floats).
+    #[inline]
+    pub fn admitted<S: Scalar>(tri: &Triangle<S>, ray: &Ray<S>, interval: Interval<S>) -> bool {
+        (tri.v0.outside_domain()
+            | tri.v1.outside_domain()
+            | tri.v2.outside_domain()
+            | ray.outside(interval))
+            == 0
     }
 
     /// Folds the determinant's sign away: `(|det|, sign, front_face)`, to flip each numerator
@@ -368,13 +338,6 @@ pub(crate) mod sealed {
         let sign = E::sign(!front_face);
         let det = det.flip(sign);
         (det >= E::MIN_POSITIVE && det.is_finite()).then_some((det, sign, front_face))
-    }
-
-    /// `det·t_min ≤ t ≤ det·t_max` for `t` over a positive `det`, in the wide type: the
-    /// interval test without a division ([`Scalar::ratio_within3`] for the exact tests).
-    #[inline]
-    pub fn within_wide<S: Scalar>(t: S::Wide, det: S::Wide, interval: Interval<S>) -> bool {
-        t >= det * interval.min.widen() && t <= det * interval.max.widen()
     }
 
     /// Where a ray crosses a triangle's plane `n·(X − v0) = 0`, as numerators over `det`.
@@ -394,7 +357,7 @@ pub(crate) mod sealed {
 
     /// The plane part of [`Cramer`]: `None` for a back face under culling, a determinant
     /// without precision, or a crossing outside the interval. Division-free.
-    #[inline]
+    #[inline(always)]
     pub fn cross_plane<S: Scalar>(
         n: Vec3<S::E2>,
         v0: Vec3<S::E1>,
@@ -416,27 +379,8 @@ pub(crate) mod sealed {
         })
     }
 
-    /// [`cross_plane`] in the wide type, for [`Projection`] and [`PreparedTriangle`]:
-    /// `(s, d, det, t, front_face)`.
-    #[inline]
-    #[allow(clippy::type_complexity)]
-    pub fn cross_plane_wide<S: Scalar>(
-        n: Vec3<S::Wide>,
-        v0: Vec3<S>,
-        culling: Culling,
-        ray: &Ray<S>,
-        interval: Interval<S>,
-    ) -> Option<(Vec3<S::Wide>, Vec3<S::Wide>, S::Wide, S::Wide, bool)> {
-        let d = ray.direction.widen();
-        let (det, sign, front_face) = orient(-n.dot(d), culling)?;
-        let s = (ray.origin - v0).widen();
-        let t = n.dot(s).flip(sign);
-        within_wide(t, det, interval).then_some((s, d, det, t, front_face))
-    }
-
-    /// The checks every exact test shares once its edge and interval tests pass: the triangle
-    /// is not degenerate (`normal`, its edge cross product, is finite and non-zero), `t`
-    /// rounded inside the interval, and the hit point is finite. The one division, `t`.
+    /// The checks every test shares once its edge and interval tests pass ([`accept_by`]),
+    /// after the one division, `t`.
     #[inline]
     #[allow(clippy::too_many_arguments)]
     pub fn accept<S: Scalar>(
@@ -447,54 +391,49 @@ pub(crate) mod sealed {
         det: S::E3,
         weights: [S::E3; 2],
         normal: Vec3<S::E2>,
-    ) -> Option<Candidate<S, Numerators<S>>> {
+    ) -> Option<Candidate<S>> {
+        let inverse = S::inverse3(det);
+        let t = S::ratio3_by(t, det, inverse);
+        accept_by(ray, interval, front_face, t, inverse, weights, normal)
+    }
+
+    /// The checks every test shares once its edge and interval tests pass, for a `t` already
+    /// divided and the `inverse` that scales the weights: the triangle is not degenerate
+    /// (`normal`, its edge cross product, is finite and non-zero; a zero normal has a zero
+    /// determinant, rejected before any division, but a float watertight test forms its
+    /// determinant without it), `t` rounded inside the interval, and the hit point is finite.
+    #[inline(always)]
+    pub fn accept_by<S: Scalar>(
+        ray: &Ray<S>,
+        interval: Interval<S>,
+        front_face: bool,
+        t: S,
+        inverse: S::Inverse,
+        weights: [S::E3; 2],
+        normal: Vec3<S::E2>,
+    ) -> Option<Candidate<S>> {
         if !(normal.is_finite() && normal != Vec3::ZERO) {
             return None;
         }
-        let inverse = S::inverse3(det);
-        let t = S::ratio3_by(t, det, inverse);
         let point = ray.at_exact(t);
         (interval.contains(t) && t.is_finite() && point.is_finite()).then_some(Candidate {
             t,
             point,
             front_face,
-            rest: Numerators {
-                inverse,
-                weights,
-                normal,
-            },
+            inverse,
+            weights,
+            normal,
         })
     }
 
-    /// [`accept`] for the tests that work in the wide type and have divided already.
-    #[inline]
-    pub fn accept_wide<S: Scalar>(
-        ray: &Ray<S>,
-        interval: Interval<S>,
-        front_face: bool,
-        t: S::Wide,
-        weights: [S::Wide; 2],
-        normal: Vec3<S::Wide>,
-    ) -> Option<Candidate<S, Quotients<S>>> {
-        if !(normal.is_finite() && normal != Vec3::ZERO) {
-            return None;
-        }
-        let point = ray.at_wide(t);
-        let t = S::narrow(t);
-        (interval.contains(t) && t.is_finite() && point.is_finite()).then_some(Candidate {
-            t,
-            point,
-            front_face,
-            rest: Quotients { weights, normal },
-        })
-    }
-
-    impl<S: Scalar, R: Finish<S>> Candidate<S, R> {
+    impl<S: Scalar> Candidate<S> {
         /// The full hit. The weights are rounded into `[0, 1]`: the numerators were checked
         /// exactly against their denominator, so only the last rounding can push them out.
-        #[inline]
+        #[inline(always)]
         pub fn into_hit(self) -> Option<Hit<S>> {
-            let ([w1, w2], normal) = self.rest.finish()?;
+            let [a, b] = self.weights;
+            let [w1, w2] = [S::weight_by(a, self.inverse), S::weight_by(b, self.inverse)];
+            let normal = S::unit2(self.normal)?;
             let (w1, w2) = (w1.min(S::ONE), w2.min(S::ONE));
             let w0 = (S::ONE - w1 - w2).max(S::ZERO);
             Some(Hit {

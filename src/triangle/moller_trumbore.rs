@@ -50,7 +50,7 @@
 //! the query is a miss.
 
 use super::Triangle;
-use super::sealed::{Candidate, Numerators, Solve, accept, edges, orient};
+use super::sealed::{Candidate, Solve, accept, edges, orient};
 use crate::bound::ErrorBound;
 use crate::interval::Interval;
 use crate::ray::Ray;
@@ -91,14 +91,12 @@ pub const ERROR_BOUND_Q16: ErrorBound = ErrorBound::in_units(1.0 / 65536.0, 1.0,
 pub const ERROR_BOUND_Q24: ErrorBound = ErrorBound::in_units(1.0 / 256.0, 1.0, 1.0, 2.0, 2.0);
 
 impl Solve for MollerTrumbore {
-    type Rest<S: Scalar> = Numerators<S>;
-
     #[inline]
     fn solve<S: Scalar>(
         tri: &Triangle<S>,
         ray: &Ray<S>,
         interval: Interval<S>,
-    ) -> Option<Candidate<S, Numerators<S>>> {
+    ) -> Option<Candidate<S>> {
         let zero = S::E3::ZERO;
         let (v0, e1, e2) = edges(tri, ray, interval)?;
         let d = ray.direction.exact();

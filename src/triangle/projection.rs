@@ -20,8 +20,9 @@
 //! 1. `det = −n·D`: back face under [`Culling::Back`](super::Culling::Back), or `|det|` below
 //!    `MIN_POSITIVE` or not finite (parallel ray, degenerate triangle, `NaN`): miss.
 //! 2. `t` outside `[det·t_min, det·t_max]`: miss. Division-free.
-//! 3. One division for `t`; the projected `α` outside `[0, n_k]`: miss.
-//! 4. `β < 0` or `α + β > n_k`: miss.
+//! 3. One division for `t` (floats; fixed point tests the exact numerator and does not
+//!    divide); the projected `α` outside `[0, |n_k|]`: miss.
+//! 4. `β < 0` or `α + β > |n_k|`: miss.
 //! 5. Shared acceptance; one more division for the weights.
 //!
 //! # Error bound
@@ -34,17 +35,28 @@
 //! | f32  | 16ε  | 1.0ε                | 1.7ε, 4ε           | 1.1ε, 2ε | 1.9ε, 4ε |
 //! | f64  | 16ε  | 0.81ε               | 1.8ε, 4ε           | 1.2ε, 2ε | 1.7ε, 4ε |
 //!
+//! # Fixed point
+//!
+//! Exactly, the projected weight `α` of the crossing point is `|n_k|` times the barycentric
+//! weight `(D × e2)·s / det`, and `β` likewise: the 2D test of the exact point is Cramer's
+//! test of the exact numerators. Fixed point tests those numerators (degree three, exact)
+//! against `det` ([`Scalar::projected_weights`]) instead of rounding `t` and projecting a
+//! rounded point, so its decisions are exact and it costs what Cramer's test costs: one
+//! reciprocal of `det` for `t` and both weights.
+//!
 //! # Domain
 //!
 //! As for the other numerator tests: `|e1|·|e2|·|D|` at least `MIN_POSITIVE`, triple products
-//! finite.
+//! finite. In fixed point: vertices, origin and direction within
+//! [`Scalar::DOMAIN`](crate::Scalar::DOMAIN).
 
 use super::Triangle;
-use super::sealed::{Candidate, Quotients, Solve, accept_wide, cross_plane_wide};
+use super::sealed::{Candidate, Crossing, Solve, accept_by, cross_plane, edges};
 use crate::bound::ErrorBound;
 use crate::interval::Interval;
 use crate::ray::Ray;
 use crate::scalar::{Arithmetic, Exact, Scalar};
+use crate::vec3::Vec3;
 
 /// Badouel's projection test (1990): plane hit, then a 2D point-in-triangle test.
 ///
@@ -81,43 +93,58 @@ pub const ERROR_BOUND_Q16: ErrorBound = ErrorBound::in_units(1.0 / 65536.0, 1.0,
 pub const ERROR_BOUND_Q24: ErrorBound = ErrorBound::in_units(1.0 / 256.0, 1.0, 1.0, 2.0, 2.0);
 
 impl Solve for Projection {
-    type Rest<S: Scalar> = Quotients<S>;
-
     #[inline]
     fn solve<S: Scalar>(
         tri: &Triangle<S>,
         ray: &Ray<S>,
         interval: Interval<S>,
-    ) -> Option<Candidate<S, Quotients<S>>> {
-        let zero = S::Wide::ZERO;
-        let e1 = (tri.v1 - tri.v0).widen();
-        let e2 = (tri.v2 - tri.v0).widen();
+    ) -> Option<Candidate<S>> {
+        let zero = S::E3::ZERO;
+        let (v0, e1, e2) = edges(tri, ray, interval)?;
         let n = e1.cross(e2);
-        let (s, d, det, t_num, front_face) =
-            cross_plane_wide(n, tri.v0, tri.culling, ray, interval)?;
-        let t = t_num / det;
-        let p = s + d * t;
-        let k = n.dominant_axis();
-        let (i, j) = (k.next(), k.next().next());
-        let m = n.get(k);
-        let (m, m_sign) = if m < zero {
-            (-m, -S::Wide::ONE)
-        } else {
-            (m, S::Wide::ONE)
-        };
-        // Only a normal tiny enough to be subnormal while `det` is not; keeps `1/m` finite.
-        if !(m >= S::Wide::MIN_POSITIVE) {
-            return None;
-        }
-        let alpha = (p.get(i) * e2.get(j) - p.get(j) * e2.get(i)) * m_sign;
-        if !(alpha >= zero && alpha <= m) {
-            return None;
-        }
-        let beta = (e1.get(i) * p.get(j) - e1.get(j) * p.get(i)) * m_sign;
+        let Crossing {
+            s,
+            d,
+            det,
+            sign,
+            t,
+            front_face,
+        } = cross_plane(n, v0, tri.culling, ray, interval)?;
+        // The first edge test (`0 ≤ α ≤ m`) is inside, before `β` is formed.
+        let ([alpha, beta], m) = S::projected_weights(s, d, [e1, e2], n, [t, det], sign)?;
         if !(beta >= zero && alpha + beta <= m) {
             return None;
         }
-        let [alpha, beta, _] = S::Wide::quotients([alpha, beta, zero], m);
-        accept_wide(ray, interval, front_face, t, [alpha, beta], n)
+        let (t, inverse) = S::projected_hit(t, det, m);
+        accept_by(ray, interval, front_face, t, inverse, [alpha, beta], n)
     }
+}
+
+/// The float form of [`Scalar::projected_weights`]: the 2D weights of the crossing point
+/// `p − v0` in the coordinate plane that drops `n`'s dominant axis `k`, signed by `n_k`, and
+/// `|n_k|`; `None` if `α` is outside `[0, |n_k|]`, or for a normal so tiny that `|n_k|` is
+/// subnormal while `det` is not (which keeps `1/|n_k|` finite).
+#[inline]
+pub(crate) fn project<T: Arithmetic>(
+    p: Vec3<T>,
+    [e1, e2]: [Vec3<T>; 2],
+    n: Vec3<T>,
+) -> Option<([T; 2], T)> {
+    let k = n.dominant_axis();
+    let (i, j) = (k.next(), k.next().next());
+    let m = n.get(k);
+    let (m, m_sign) = if m < T::ZERO {
+        (-m, -T::ONE)
+    } else {
+        (m, T::ONE)
+    };
+    if !(m >= T::MIN_POSITIVE) {
+        return None;
+    }
+    let alpha = (p.get(i) * e2.get(j) - p.get(j) * e2.get(i)) * m_sign;
+    if !(alpha >= T::ZERO && alpha <= m) {
+        return None;
+    }
+    let beta = (e1.get(i) * p.get(j) - e1.get(j) * p.get(i)) * m_sign;
+    Some(([alpha, beta], m))
 }

@@ -47,19 +47,25 @@
 //! The leak test in `tests/leaks.rs` finds no ray that passes between the triangles of a
 //! closed mesh.
 //!
-//! In fixed point the per-ray shear is a quotient rounded to the wide type (Q96.32 for
-//! Q24.8): with directions of the domain's size rather than about unit length, `t` errs by up
-//! to 9.4 steps in Q24.8 (measured at the domain's corners in `tests/domain.rs`), against half
-//! a step for the other tests.
+//! # Fixed point
+//!
+//! Exactly, the sheared edge functions are triple products of the vertices relative to the
+//! origin divided by `|D[kz]|`: `U·|D[kz]| = D·(C × B)`, and likewise `V` and `W`. Fixed point
+//! computes those triple products (two cross products, degree three, in the integers of
+//! [`fixed_point`](crate::fixed_point)), and `T` as `n·(O − v0)`, so there is no per-ray
+//! division and every sign the test decides on is exact: it agrees with the exact answer
+//! everywhere in the domain, as Cramer's test does, and costs about as much. `t` is rounded
+//! once, to half a step.
 //!
 //! # Domain
 //!
 //! The edge functions are quadratic in lengths measured in the ray's sheared frame, so the
 //! test keeps working where the cubic determinants of the other tests underflow or overflow:
-//! a direction is usable if its largest component is at least `MIN_POSITIVE`.
+//! a direction is usable if its largest component is at least `MIN_POSITIVE`. In fixed point:
+//! vertices, origin and direction within [`Scalar::DOMAIN`](crate::Scalar::DOMAIN).
 
 use super::Triangle;
-use super::sealed::{Candidate, Quotients, Solve, accept_wide, orient, within_wide};
+use super::sealed::{Candidate, Solve, accept, admitted, orient};
 use crate::bound::ErrorBound;
 use crate::hit::Hit;
 use crate::interval::Interval;
@@ -96,14 +102,15 @@ pub const ERROR_BOUND_F64: ErrorBound = ErrorBound::in_units(f64::EPSILON, 16.0,
 /// Measured error of the [`Q16`](crate::fixed_point::Q16) kernel, in absolute units (see
 /// [`ErrorBound`]), with the band it holds outside of.
 #[cfg(feature = "fixed")]
-pub const ERROR_BOUND_Q16: ErrorBound = ErrorBound::in_units(1.0 / 65536.0, 4.0, 1.0, 2.0, 2.0);
+pub const ERROR_BOUND_Q16: ErrorBound = ErrorBound::in_units(1.0 / 65536.0, 1.0, 1.0, 2.0, 2.0);
 
 /// Measured error of the [`Q24`](crate::fixed_point::Q24) kernel, in absolute units (see
 /// [`ErrorBound`]), with the band it holds outside of.
 #[cfg(feature = "fixed")]
-pub const ERROR_BOUND_Q24: ErrorBound = ErrorBound::in_units(1.0 / 256.0, 4.0, 1.0, 2.0, 2.0);
+pub const ERROR_BOUND_Q24: ErrorBound = ErrorBound::in_units(1.0 / 256.0, 1.0, 1.0, 2.0, 2.0);
 
-/// A ray prepared for the watertight test: its axis permutation and shear.
+/// A ray prepared for the watertight test: its origin and direction, and the per-ray part of the
+/// test in the scalar type's form ([`Scalar::Shear`]).
 ///
 /// ```
 /// use isect::triangle::{Triangle, WatertightRay};
@@ -121,11 +128,7 @@ pub const ERROR_BOUND_Q24: ErrorBound = ErrorBound::in_units(1.0 / 256.0, 4.0, 1
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct WatertightRay<S: Scalar> {
     ray: Ray<S>,
-    kx: Axis,
-    ky: Axis,
-    kz: Axis,
-    /// `(Sx, Sy, Sz) = (D[kx], D[ky], 1) / D[kz]`.
-    shear: Vec3<S::Wide>,
+    shear: S::Shear,
 }
 
 impl<S: Scalar> WatertightRay<S> {
@@ -144,28 +147,9 @@ impl<S: Scalar> WatertightRay<S> {
     /// ```
     #[inline]
     pub fn new(ray: &Ray<S>) -> Option<Self> {
-        let d = ray.direction.widen();
-        if !d.is_finite() {
-            return None;
-        }
-        let kz = d.dominant_axis();
-        let (kx, ky) = if d.get(kz) < S::Wide::ZERO {
-            (kz.next().next(), kz.next())
-        } else {
-            (kz.next(), kz.next().next())
-        };
-        let dz = d.get(kz);
-        if !(dz.abs() >= S::Wide::MIN_POSITIVE) {
-            return None;
-        }
-        let [sx, sy, sz] = S::Wide::quotients([d.get(kx), d.get(ky), S::Wide::ONE], dz);
-        let shear = Vec3::new(sx, sy, sz);
         Some(Self {
             ray: *ray,
-            kx,
-            ky,
-            kz,
-            shear,
+            shear: S::shear(ray.direction)?,
         })
     }
 
@@ -207,60 +191,157 @@ impl<S: Scalar> WatertightRay<S> {
         self.solve(tri, interval).is_some()
     }
 
-    /// A vertex relative to the origin, sheared: `(x, y, z)` with the ray along `+z`.
+    /// The vertices relative to the origin in the scalar's frame ([`Scalar::sheared`]), or
+    /// `None` if an input is outside the domain (never, for floats).
     #[inline]
-    fn shear(&self, vertex: Vec3<S>) -> Vec3<S::Wide> {
-        let p = (vertex - self.ray.origin).widen();
-        let z = p.get(self.kz);
-        Vec3::new(
-            p.get(self.kx) - self.shear.x * z,
-            p.get(self.ky) - self.shear.y * z,
-            self.shear.z * z,
-        )
+    fn sheared(&self, tri: &Triangle<S>, interval: Interval<S>) -> Option<[Vec3<S::E1>; 3]> {
+        if !admitted(tri, &self.ray, interval) {
+            return None;
+        }
+        let o = self.ray.origin.exact();
+        let sheared = |v: Vec3<S>| S::sheared(&self.shear, v.exact() - o);
+        Some([sheared(tri.v0), sheared(tri.v1), sheared(tri.v2)])
     }
 
     #[inline]
-    fn solve(
-        &self,
-        tri: &Triangle<S>,
-        interval: Interval<S>,
-    ) -> Option<Candidate<S, Quotients<S>>> {
-        let zero = S::Wide::ZERO;
-        let (a, b, c) = (self.shear(tri.v0), self.shear(tri.v1), self.shear(tri.v2));
-        let mut u = c.x * b.y - c.y * b.x;
-        let mut v = a.x * c.y - a.y * c.x;
-        let mut w = b.x * a.y - b.y * a.x;
-        if u == zero || v == zero || w == zero {
-            u = S::Wide::difference_of_products(c.x, b.y, c.y, b.x);
-            v = S::Wide::difference_of_products(a.x, c.y, a.y, c.x);
-            w = S::Wide::difference_of_products(b.x, a.y, b.y, a.x);
-        }
+    fn solve(&self, tri: &Triangle<S>, interval: Interval<S>) -> Option<Candidate<S>> {
+        let zero = S::E3::ZERO;
+        let vertices = self.sheared(tri, interval)?;
+        let d = self.ray.direction.exact();
+        let [u, v, w] = S::edge_functions(&self.shear, d, vertices);
         let negative = u < zero || v < zero || w < zero;
         let positive = u > zero || v > zero || w > zero;
         if negative && positive {
             return None;
         }
         let (det, sign, front_face) = orient(u + v + w, tri.culling)?;
-        let t = (u * a.z + v * b.z + w * c.z).flip(sign);
-        if !within_wide(t, det, interval) {
+        let t = S::sheared_depth(&self.shear, vertices, [u, v, w]).flip(sign);
+        if !S::ratio_within3(t, det, interval) {
             return None;
         }
-        let (v, w) = (v.flip(sign), w.flip(sign));
-        let [t, v, w] = S::Wide::quotients([t, v, w], det);
-        let normal = (tri.v1 - tri.v0).widen().cross((tri.v2 - tri.v0).widen());
-        accept_wide(&self.ray, interval, front_face, t, [v, w], normal)
+        let v0 = tri.v0.exact();
+        let normal = (tri.v1.exact() - v0).cross(tri.v2.exact() - v0);
+        accept(
+            &self.ray,
+            interval,
+            front_face,
+            t,
+            det,
+            [v.flip(sign), w.flip(sign)],
+            normal,
+        )
     }
 }
 
-impl Solve for Watertight {
-    type Rest<S: Scalar> = Quotients<S>;
+/// Woop et al.'s shear for the float types ([`Scalar::Shear`] of `f32` and `f64`): the axis
+/// `kz` of the direction's largest component, the other two ordered so that the winding is
+/// kept, and `(Sx, Sy, Sz) = (D[kx], D[ky], 1) / D[kz]`.
+///
+/// ```
+/// use isect::{Scalar, Vec3};
+///
+/// let d = Vec3::new(0.0, 0.0, -2.0);
+/// let shear = f32::shear(d).unwrap();
+/// // The ray passes through the centroid: equal weights.
+/// let vertices = [Vec3::new(-1.0, -1.0, -1.0), Vec3::new(2.0, -1.0, -1.0), Vec3::new(-1.0, 2.0, -1.0)];
+/// let [u, v, w] = f32::edge_functions(&shear, d, vertices.map(|p| f32::sheared(&shear, p)));
+/// assert_eq!((u, v, w), (3.0, 3.0, 3.0));
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Shear<T> {
+    kx: Axis,
+    ky: Axis,
+    kz: Axis,
+    factors: Vec3<T>,
+}
 
+impl<T: Arithmetic> Shear<T> {
+    /// The shear of a direction; `None` if it is zero or not finite.
+    #[inline]
+    pub(crate) fn new(d: Vec3<T>) -> Option<Self> {
+        if !d.is_finite() {
+            return None;
+        }
+        let kz = d.dominant_axis();
+        let (kx, ky) = if d.get(kz) < T::ZERO {
+            (kz.next().next(), kz.next())
+        } else {
+            (kz.next(), kz.next().next())
+        };
+        let dz = d.get(kz);
+        if !(dz.abs() >= T::MIN_POSITIVE) {
+            return None;
+        }
+        let [sx, sy, sz] = T::quotients([d.get(kx), d.get(ky), T::ONE], dz);
+        Some(Self {
+            kx,
+            ky,
+            kz,
+            factors: Vec3::new(sx, sy, sz),
+        })
+    }
+
+    /// A vertex relative to the origin, sheared: `(x, y, z)` with the ray along `+z`.
+    #[inline]
+    pub(crate) fn vertex(&self, p: Vec3<T>) -> Vec3<T> {
+        let z = p.get(self.kz);
+        Vec3::new(
+            p.get(self.kx) - self.factors.x * z,
+            p.get(self.ky) - self.factors.y * z,
+            self.factors.z * z,
+        )
+    }
+
+    /// `U`, `V`, `W` of the sheared vertices, recomputed with
+    /// [`Arithmetic::difference_of_products`] when one is zero.
+    #[inline]
+    pub(crate) fn edge_functions([a, b, c]: [Vec3<T>; 3]) -> [T; 3] {
+        let u = c.x * b.y - c.y * b.x;
+        let v = a.x * c.y - a.y * c.x;
+        let w = b.x * a.y - b.y * a.x;
+        if u == T::ZERO || v == T::ZERO || w == T::ZERO {
+            return [
+                T::difference_of_products(c.x, b.y, c.y, b.x),
+                T::difference_of_products(a.x, c.y, a.y, c.x),
+                T::difference_of_products(b.x, a.y, b.y, a.x),
+            ];
+        }
+        [u, v, w]
+    }
+
+    /// `T = U·Az + V·Bz + W·Cz` of the sheared vertices, `t·(U + V + W)`.
+    #[inline]
+    pub(crate) fn depth([a, b, c]: [Vec3<T>; 3], [u, v, w]: [T; 3]) -> T {
+        u * a.z + v * b.z + w * c.z
+    }
+}
+
+/// The edge functions without a shear, for the exact arithmetic of fixed point: `U = D·(C × B)`,
+/// `V = D·(A × C)`, `W = D·(B × A)` of the vertices relative to the origin, which are the
+/// sheared ones times `|D[kz]|` and exact. Two cross products: `U = B·(D × C)`,
+/// `V = −A·(D × C)`, `W = A·(D × B)`.
+#[inline]
+pub(crate) fn triple_products<S: Scalar>(
+    d: Vec3<S::E1>,
+    [a, b, c]: [Vec3<S::E1>; 3],
+) -> [S::E3; 3] {
+    let dc = d.cross(c);
+    [S::dot21(dc, b), -S::dot21(dc, a), S::dot21(d.cross(b), a)]
+}
+
+/// `t·(U + V + W)` for [`triple_products`]: `n·(O − v0) = −A·(B × C)`.
+#[inline]
+pub(crate) fn triple_depth<S: Scalar>([a, b, c]: [Vec3<S::E1>; 3]) -> S::E3 {
+    S::dot21(b.cross(c), -a)
+}
+
+impl Solve for Watertight {
     #[inline]
     fn solve<S: Scalar>(
         tri: &Triangle<S>,
         ray: &Ray<S>,
         interval: Interval<S>,
-    ) -> Option<Candidate<S, Quotients<S>>> {
+    ) -> Option<Candidate<S>> {
         WatertightRay::new(ray)?.solve(tri, interval)
     }
 }
