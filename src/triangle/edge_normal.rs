@@ -63,7 +63,7 @@
 //! # Domain
 //!
 //! In fixed point, the vertices and the ray's origin and direction within
-//! [`Scalar::DOMAIN`](crate::Scalar::DOMAIN), as for every exact test; decisions are exact there.
+//! [`Scalar::DOMAIN`], as for every exact test; decisions are exact there.
 //!
 //! In floats, the direction's component along the (rescaled, roughly unit) normal at least
 //! `MIN_POSITIVE`, and the products of the rescaled quantities finite: edges of any

@@ -48,7 +48,7 @@
 //!
 //! As for the other numerator tests: `|e1|·|e2|·|D|` at least `MIN_POSITIVE`, triple products
 //! finite. In fixed point: vertices, origin and direction within
-//! [`Scalar::DOMAIN`](crate::Scalar::DOMAIN).
+//! [`Scalar::DOMAIN`].
 
 use super::Triangle;
 use super::sealed::{Candidate, Crossing, Solve, accept_by, cross_plane, edges};

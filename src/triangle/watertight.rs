@@ -62,7 +62,7 @@
 //! The edge functions are quadratic in lengths measured in the ray's sheared frame, so the
 //! test keeps working where the cubic determinants of the other tests underflow or overflow:
 //! a direction is usable if its largest component is at least `MIN_POSITIVE`. In fixed point:
-//! vertices, origin and direction within [`Scalar::DOMAIN`](crate::Scalar::DOMAIN).
+//! vertices, origin and direction within [`Scalar::DOMAIN`].
 
 use super::Triangle;
 use super::sealed::{Candidate, Solve, accept, admitted, orient};
