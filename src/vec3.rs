@@ -156,6 +156,7 @@ impl<T: Arithmetic> Vec3<T> {
     }
 }
 
+#[cfg(feature = "libm")]
 /// A coordinate axis, for the tests that work in a projection of space.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub(crate) enum Axis {
@@ -164,6 +165,7 @@ pub(crate) enum Axis {
     Z,
 }
 
+#[cfg(feature = "libm")]
 impl Axis {
     /// The next axis in the cyclic order x → y → z → x.
     #[inline]
@@ -176,6 +178,7 @@ impl Axis {
     }
 }
 
+#[cfg(feature = "libm")]
 impl<T: Arithmetic> Vec3<T> {
     /// The component along `axis`.
     #[inline]

@@ -55,8 +55,9 @@ use super::sealed::{Candidate, Crossing, Solve, accept_by, cross_plane, edges};
 use crate::bound::ErrorBound;
 use crate::interval::Interval;
 use crate::ray::Ray;
-use crate::scalar::{Arithmetic, Exact, Scalar};
-use crate::vec3::Vec3;
+use crate::scalar::{Exact, Scalar};
+#[cfg(feature = "libm")]
+use crate::{scalar::Arithmetic, vec3::Vec3};
 
 /// Badouel's projection test (1990): plane hit, then a 2D point-in-triangle test.
 ///
@@ -120,6 +121,7 @@ impl Solve for Projection {
     }
 }
 
+#[cfg(feature = "libm")]
 /// The float form of [`Scalar::projected_weights`]: the 2D weights of the crossing point
 /// `p − v0` in the coordinate plane that drops `n`'s dominant axis `k`, signed by `n_k`, and
 /// `|n_k|`; `None` if `α` is outside `[0, |n_k|]`, or for a normal so tiny that `|n_k|` is

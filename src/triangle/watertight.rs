@@ -70,8 +70,12 @@ use crate::bound::ErrorBound;
 use crate::hit::Hit;
 use crate::interval::Interval;
 use crate::ray::Ray;
-use crate::scalar::{Arithmetic, Exact, Scalar};
-use crate::vec3::{Axis, Vec3};
+#[cfg(feature = "libm")]
+use crate::scalar::Arithmetic;
+use crate::scalar::{Exact, Scalar};
+#[cfg(feature = "libm")]
+use crate::vec3::Axis;
+use crate::vec3::Vec3;
 
 /// Woop, Benthin and Wald's watertight test (2013), with the per-ray work redone per query.
 ///
@@ -233,6 +237,7 @@ impl<S: Scalar> WatertightRay<S> {
     }
 }
 
+#[cfg(feature = "libm")]
 /// Woop et al.'s shear for the float types ([`Scalar::Shear`] of `f32` and `f64`): the axis
 /// `kz` of the direction's largest component, the other two ordered so that the winding is
 /// kept, and `(Sx, Sy, Sz) = (D[kx], D[ky], 1) / D[kz]`.
@@ -255,6 +260,7 @@ pub struct Shear<T> {
     factors: Vec3<T>,
 }
 
+#[cfg(feature = "libm")]
 impl<T: Arithmetic> Shear<T> {
     /// The shear of a direction; `None` if it is zero or not finite.
     #[inline]
@@ -316,6 +322,7 @@ impl<T: Arithmetic> Shear<T> {
     }
 }
 
+#[cfg(feature = "fixed")]
 /// The edge functions without a shear, for the exact arithmetic of fixed point: `U = D·(C × B)`,
 /// `V = D·(A × C)`, `W = D·(B × A)` of the vertices relative to the origin, which are the
 /// sheared ones times `|D[kz]|` and exact. Two cross products: `U = B·(D × C)`,
@@ -329,6 +336,7 @@ pub(crate) fn triple_products<S: Scalar>(
     [S::dot21(dc, b), -S::dot21(dc, a), S::dot21(d.cross(b), a)]
 }
 
+#[cfg(feature = "fixed")]
 /// `t·(U + V + W)` for [`triple_products`]: `n·(O − v0) = −A·(B × C)`.
 #[inline]
 pub(crate) fn triple_depth<S: Scalar>([a, b, c]: [Vec3<S::E1>; 3]) -> S::E3 {
