@@ -17,9 +17,12 @@
 //!    finite (overflow, or `n` or `D` not finite): miss.
 //! 2. With `s = sign(n·D)`: `s·num < |n·D|·t_min` or `s·num > |n·D|·t_max`, `num = −(n·O + d)`:
 //!    the hit is outside the interval, miss. Division-free.
-//! 3. One division gives `t`; `t` rounded outside the interval, or a point `O + tD` that
+//! 3. Fixed point, `any_hit` only: if the bit lengths of `num`, `|n·D|` and `D` prove the point
+//!    in range ([`Scalar::lands_in_range2`](crate::Scalar::lands_in_range2)), a hit, without
+//!    a division (`t` rounded stays in the interval, whose ends are representable).
+//! 4. One division gives `t`; `t` rounded outside the interval, or a point `O + tD` that
 //!    overflows: miss.
-//! 4. `closest_hit` only: the unit normal (a square root).
+//! 5. `closest_hit` only: the unit normal (a square root).
 //!
 //! `front_face` is `n·D < 0`: the ray comes from the side `n` points to.
 //!
@@ -136,9 +139,10 @@ impl<S: Scalar> Plane<S> {
         Self::new(normal, -S::dot_rounded(normal, point))
     }
 
-    /// `(t, point, front_face)` of the hit, if any.
+    /// `(t·den, den, front_face)` of a crossing inside the interval, with `den` positive.
+    /// Division-free.
     #[inline]
-    fn solve(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<(S, Vec3<S>, bool)> {
+    fn crossing(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<(S::E2, S::E2, bool)> {
         // Any normal and offset: their products with in-domain values fit (see the domain).
         let n = self.normal;
         let outside = n.x.outside_range()
@@ -159,9 +163,23 @@ impl<S: Scalar> Plane<S> {
         if !(den >= S::E2::MIN_POSITIVE && den.is_finite()) {
             return None;
         }
-        if !S::ratio_within2(num, den, interval) {
-            return None;
-        }
+        S::ratio_within2(num, den, interval).then_some((num, den, front_face))
+    }
+
+    /// `(t, point, front_face)` of the hit, if any.
+    #[inline]
+    fn solve(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<(S, Vec3<S>, bool)> {
+        let (num, den, front_face) = self.crossing(ray, interval)?;
+        Self::at((num, den, front_face), ray, interval)
+    }
+
+    /// The hit of a [`Plane::crossing`]: its one division.
+    #[inline(always)]
+    fn at(
+        (num, den, front_face): (S::E2, S::E2, bool),
+        ray: &Ray<S>,
+        interval: Interval<S>,
+    ) -> Option<(S, Vec3<S>, bool)> {
         let t = S::ratio2(num, den);
         let point = ray.at_exact(t);
         (interval.contains(t) && t.is_finite() && point.is_finite())
@@ -185,7 +203,14 @@ impl<S: Scalar> Shape<S> for Plane<S> {
 
     #[inline]
     fn any_hit(&self, ray: &Ray<S>, interval: Interval<S>) -> bool {
-        self.solve(ray, interval).is_some()
+        // `t` rounded stays in the interval (its ends are representable), so only the point
+        // can fail; where it surely fits, `closest_hit` hits without this dividing.
+        let Some(crossing) = self.crossing(ray, interval) else {
+            return false;
+        };
+        let (num, den, _) = crossing;
+        S::lands_in_range2(num, den, ray.direction.exact())
+            || Self::at(crossing, ray, interval).is_some()
     }
 }
 

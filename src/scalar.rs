@@ -364,6 +364,18 @@ pub trait Scalar: Arithmetic {
     /// ```
     fn dot21(a: Vec3<Self::E2>, b: Vec3<Self::E1>) -> Self::E3;
 
+    /// Whether the point `O + t·d` at `t = num / den` (`den` positive) is sure to be
+    /// representable for every origin `O` within [`Scalar::DOMAIN`], decided without a
+    /// division; `false` when unsure. Always `false` for floats, whose kernels form the point
+    /// and check it; fixed point compares bit lengths, so that an `any_hit` need not divide.
+    ///
+    /// ```
+    /// use isect::{Scalar, Vec3};
+    ///
+    /// assert!(!f32::lands_in_range2(1.0, 2.0, Vec3::new(1.0, 0.0, 0.0)));
+    /// ```
+    fn lands_in_range2(num: Self::E2, den: Self::E2, d: Vec3<Self::E1>) -> bool;
+
     /// Whether `interval.min ≤ num / den ≤ interval.max` for a positive `den`, without a
     /// division: `num` against `den·min` and `den·max`, exact for fixed point.
     ///
@@ -760,6 +772,11 @@ macro_rules! impl_float {
             #[inline]
             fn dot21(a: Vec3<Self>, b: Vec3<Self>) -> Self {
                 a.dot(b)
+            }
+
+            #[inline]
+            fn lands_in_range2(_: Self, _: Self, _: Vec3<Self>) -> bool {
+                false
             }
 
             #[inline]

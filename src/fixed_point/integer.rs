@@ -243,6 +243,17 @@ fn ratio_within_by(
     }
 }
 
+/// Whether `|num / den · d| < 2^bound` (in units of `d`'s last place) is sure from the bit
+/// lengths alone, for `den > 0`: `|num| < 2^bn` and `den ≥ 2^(bd − 1)` give
+/// `|num / den| < 2^(bn − bd + 1)`. `false` when unsure.
+#[inline]
+pub(crate) fn ratio_times_below(num: i64, den: i64, d: [i32; 3], bound: u32) -> bool {
+    let largest = d[0].unsigned_abs() | d[1].unsigned_abs() | d[2].unsigned_abs();
+    let bn = bits(u128::from(num.unsigned_abs()));
+    let bd = bits(u128::from(den.unsigned_abs()));
+    bn + 1 + bits_32(largest) <= bound + bd
+}
+
 /// Number of significant bits of `x` (0 for 0), by halving: a Cortex-M0 has no count of
 /// leading zeros, and the library's is a call per 32-bit word.
 #[inline]
@@ -654,6 +665,30 @@ pub(crate) fn unit_64(v: [i64; 3], frac: u32) -> Option<[i32; 3]> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn ratio_times_below_is_sure_only_when_true() {
+        // 3/4 · 8 = 6 < 2³ (and < 2⁴) but the bit lengths only prove < 2⁴: 2 bits, 3, 4.
+        assert!(ratio_times_below(3, 4, [8, -1, 0], 5));
+        assert!(!ratio_times_below(3, 4, [8, -1, 0], 3));
+        let mut seed = 0x2545_f491_4f6c_dd1du64;
+        for _ in 0..100_000 {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            let num = (seed as i64) >> (seed % 50);
+            let den = ((seed >> 8) as i64 >> (8 + (seed >> 3) % 50)).max(1);
+            let d = [(seed >> 16) as i32 >> ((seed >> 40) % 31), 0, 0];
+            let bound = (seed >> 58) as u32 % 64 + 20;
+            if ratio_times_below(num, den, d, bound) {
+                let exact = i128::from(num).unsigned_abs() * u128::from(d[0].unsigned_abs());
+                assert!(
+                    exact < u128::from(den.unsigned_abs()) << bound,
+                    "{num} {den} {d:?}"
+                );
+            }
+        }
+    }
 
     /// A xorshift stream, enough for operand patterns.
     fn stream(mut seed: u64) -> impl FnMut() -> u64 {

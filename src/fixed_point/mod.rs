@@ -544,6 +544,18 @@ macro_rules! fixed_scalar {
             }
 
             #[inline]
+            fn lands_in_range2(
+                num: Quadratic<$frac>,
+                den: Quadratic<$frac>,
+                d: Vec3<Linear<$frac>>,
+            ) -> bool {
+                // |t·d| below the domain, in units of the last place: with |O| below it too,
+                // the point stays within twice the domain, half the type's range, whatever
+                // the rounding of `t`.
+                integer::ratio_times_below(num.0, den.0, [d.x.0, d.y.0, d.z.0], $domain_bits + $frac)
+            }
+
+            #[inline]
             fn ratio_within2(
                 num: Quadratic<$frac>,
                 den: Quadratic<$frac>,
