@@ -18,7 +18,7 @@
 //! 2. With `s = sign(n·D)`: `s·num < |n·D|·t_min` or `s·num > |n·D|·t_max`, `num = −(n·O + d)`:
 //!    the hit is outside the interval, miss. Division-free.
 //! 3. Fixed point, `any_hit` only: if the bit lengths of `num`, `|n·D|` and `D` prove the point
-//!    in range ([`Scalar::lands_in_range2`](crate::Scalar::lands_in_range2)), a hit, without
+//!    in range ([`Scalar::lands_in_range2`]), a hit, without
 //!    a division (`t` rounded stays in the interval, whose ends are representable).
 //! 4. One division gives `t`; `t` rounded outside the interval, or a point `O + tD` that
 //!    overflows: miss.
