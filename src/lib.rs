@@ -52,14 +52,14 @@
 //! only the literals change (`Q16::from_int`, `Q16::from_f32`). On a Cortex-M4F, use `f32` with
 //! `hardware-sqrt`.
 //!
-//! **On a Cortex-M0** (no FPU, no 64-bit multiply, no divide), use `Q16` with the default
-//! [`triangle::Cramer`] or [`triangle::MollerTrumbore`]: measured under QEMU, a triangle miss
-//! costs 750–1,650 instructions against 3,500–5,500 in soft-float `f32`, an occlusion test
-//! (`any_hit`) 2,600 against 6,800–8,800, a full hit 4,000 against 8,800–11,200, with exact
-//! decisions and no leaks between triangles. The sphere (miss 1,030, hit 5,150) and plane (miss
-//! 340, hit 2,150) gain less, since their hits are mostly the one quotient. Avoid the
-//! projection, watertight and prepared (edge-normal) tests there: in fixed point they still use
-//! 128-bit arithmetic and cost 2–10× soft-float `f32`. `Q24` costs the same as `Q16`.
+//! **On a Cortex-M0** (no FPU, no 64-bit multiply, no divide), use `Q16`: measured under QEMU,
+//! a triangle miss costs 740–1,660 instructions against 3,300–5,500 in soft-float `f32`, an
+//! occlusion test (`any_hit`) 2,600 against 6,800–8,800, a full hit 3,650–4,100 against
+//! 7,400–12,000, with exact decisions and no leaks between triangles in every one of the five
+//! triangle tests, which cost about the same in fixed point: take
+//! [`triangle::Watertight`] for meshes, [`triangle::Cramer`] otherwise. The sphere (miss
+//! 1,030, hit 5,160) and plane (miss 340, any-hit 570, hit 2,240) gain less on a full hit,
+//! which is mostly the one quotient. `Q24` costs the same as `Q16`. The README has the table.
 //!
 //! ## Choosing a triangle test
 //!
@@ -78,7 +78,7 @@
 //! [`reference`](mod@reference) outside a narrow band around hit/miss boundaries. Inside the
 //! band (a ray grazing a silhouette, a hit on an edge) the answer may go either way; outside it,
 //! hit or miss is always right. Each module also states its domain: where the products stay in
-//! range (floats) or below the wide type's limit (fixed point). Outside the domain a query
+//! range (floats) or within [`Scalar::DOMAIN`] (fixed point). Outside the domain a query
 //! misses; it never returns a wrong or non-finite hit. The `try_new` constructors of [`Ray`],
 //! [`Sphere`], [`Plane`] and [`Triangle`] check values against [`Scalar::DOMAIN`] and return an
 //! [`InputError`]:

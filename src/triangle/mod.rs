@@ -18,13 +18,15 @@
 //! |------|-----------|------------------------------|-------------------------|---------------|-----------------------------|
 //! | Cramer | 1.9ε | 6.3ε | 98,972 (9.4 %) | 12.1 / 28.0 | 133 / 262 |
 //! | MollerTrumbore | 25.4ε | 6.3ε | 89,243 (8.5 %) | 10.0 / 28.6 | 115 / 262 |
-//! | Projection | 1.7ε | 1.0ε | 64,515 (6.1 %) | 32.9 / 34.4 | 185 / 335 |
+//! | Projection | 1.7ε | 1.0ε | 64,515 (6.1 %) | 32.9 / 34.4 | 195 / 297 |
 //! | PreparedTriangle | 1.9ε | 1.0ε | 108,228 (10.3 %) | 11.3 / 24.8 | 107 / 210 |
-//! | Watertight | 5.6ε | 0.39ε | 0 | 31.0 / 42.1 | 233 / 412 |
-//! | Watertight, ray prepared once | 5.6ε | 0.39ε | 0 | 25.0 / 34.2 | 153 / 331 |
+//! | Watertight | 5.6ε | 0.39ε | 0 | 31.0 / 42.1 | 234 / 414 |
+//! | Watertight, ray prepared once | 5.6ε | 0.39ε | 0 | 25.0 / 34.2 | 153 / 333 |
 //!
 //! Host times move with code layout (the same Cramer miss path has measured 11 to 22 ns from one
-//! build to the next); the instruction counts do not.
+//! build to the next); the instruction counts do not. The times are from before the projection
+//! and watertight tests took their fixed-point form, which reordered their float code (same
+//! operations, M4F counts above from after).
 //!
 //! [`DefaultTest`] is [`Cramer`]: the same hit cost as Möller–Trumbore, with the accurate `t` of
 //! the tests that share the plane normal between numerator and determinant (in f64 its worst
