@@ -302,6 +302,34 @@ mod tests {
         assert_eq!(query(&floor, &r, Interval::FORWARD), None);
     }
 
+    /// The fixed-point `any_hit` shortcut answers only where `closest_hit` hits: a far hit whose
+    /// point leaves Q16's range misses in both, a near one hits in both, and so does one just
+    /// inside the range, where the bit lengths cannot decide and `any_hit` divides.
+    #[cfg(feature = "fixed")]
+    #[test]
+    fn fixed_point_any_hit_agrees_where_the_point_leaves_the_range() {
+        use crate::fixed_point::Q16;
+        let q = Q16::from_int;
+        let floor = Plane::new(Vec3::new(q(0), q(1), q(0)), q(0));
+        let step = Q16::from_bits(1);
+        for (x, y, expected) in [
+            (q(8000), step, false), // t = 65536: outside the interval's range
+            (q(8000), Q16::from_bits(1 << 10), false), // t = 64, point x = 512,000: overflows
+            (q(100), Q16::from_bits(1 << 10), true), // t = 64, x = 6,400
+            (q(500), Q16::from_bits(1 << 10), true), // x = 32,000: in range, but unsure
+            (q(1), q(1), true),
+        ] {
+            let r = Ray::new(Vec3::new(q(0), q(1), q(0)), Vec3::new(x, -y, q(0)));
+            let hit = floor.closest_hit(&r, Interval::FORWARD);
+            assert_eq!(hit.is_some(), expected, "{x:?} {y:?}");
+            assert_eq!(
+                floor.any_hit(&r, Interval::FORWARD),
+                expected,
+                "{x:?} {y:?}"
+            );
+        }
+    }
+
     #[test]
     fn overflowing_denominators_miss() {
         // n·D = 1e400 overflows: without the check, t = num/∞ = 0 would be a false hit.
