@@ -433,26 +433,48 @@ pub trait Scalar: Arithmetic {
         disc: Self::E4,
     ) -> [(Self::E2, Self::E2, Self::E2); 2];
 
-    /// A root's quotient from [`Scalar::order_roots`], divided for now if it was left.
+    /// Which roots of `a t² + 2b t + c` (`a > 0`, real roots) lie in `interval`, decided
+    /// without forming them: `[entry, exit]`, the exit only where the entry is not (`false`
+    /// where it is). Fixed point decides exactly, on the signs of the quadratic and of its
+    /// slope at the interval's ends (a root `t₁ ≤ t₂` is at or after `m` by `g(m)` and
+    /// `a·m + b`), so that an `any_hit` needs neither the square root nor a division; floats
+    /// return `None` and test each rounded root instead.
     ///
     /// ```
-    /// use isect::Scalar;
+    /// use isect::fixed_point::{Quadratic, Q16};
+    /// use isect::{Interval, Scalar};
     ///
-    /// assert_eq!(f32::settle_root((2.0, 2.0, 1.0)), 2.0);
+    /// assert_eq!(f32::roots_within(1.0, -1.5, 2.0, Interval::new(0.0, 1.5)), None);
+    /// // t² − 3t + 2 = 0 (roots 1 and 2), with 2F = 32 fractional bits.
+    /// let q = |x: i64| Quadratic::<16>::from_bits(x << 32);
+    /// let (a, b, c) = (q(1), Quadratic::from_bits(-3 << 31), q(2));
+    /// let within = |m, n| Q16::roots_within(a, b, c, Interval::new(Q16::from_int(m), Q16::from_int(n)));
+    /// assert_eq!(within(0, 1), Some([true, false])); // the entry, 1, on the closed end
+    /// assert_eq!(within(3, 4), Some([false, false]));
+    /// assert_eq!(within(2, 4), Some([false, true]));
     /// ```
-    fn settle_root(root: (Self::E2, Self::E2, Self::E2)) -> Self::E2;
+    fn roots_within(
+        a: Self::E2,
+        b: Self::E2,
+        c: Self::E2,
+        interval: Interval<Self>,
+    ) -> Option<[bool; 2]>;
 
-    /// The root `num/den` of a quadratic, of which `t` is the quotient from
-    /// [`Scalar::fine_ratio2`], rounded to this type; not finite if the fixed-point types find
-    /// by its numerator that it lies outside `interval`, where its rounding could land on an
-    /// end. Floats leave the interval to the caller's test of the rounded value.
+    /// A root from [`Scalar::order_roots`] as `(t, fine)`: `t` rounded to this type and its
+    /// quotient kept finer, for the hit point (divided for now if it was left). Fixed point
+    /// clamps both into `interval`, where [`Scalar::roots_within`] found the exact root, so
+    /// that rounding never moves a hit out of it; floats leave the interval to the caller's
+    /// test of the rounded value.
     ///
     /// ```
     /// use isect::{Interval, Scalar};
     ///
-    /// assert_eq!(f32::root_in(0.5, 1.0, 2.0, Interval::new(0.0, 1.0)), 0.5);
+    /// assert_eq!(f32::settle_root((2.0, 2.0, 1.0), Interval::FORWARD), (2.0, 2.0));
     /// ```
-    fn root_in(t: Self::E2, num: Self::E2, den: Self::E2, interval: Interval<Self>) -> Self;
+    fn settle_root(
+        root: (Self::E2, Self::E2, Self::E2),
+        interval: Interval<Self>,
+    ) -> (Self, Self::E2);
 
     /// `x` rounded to this type, for a value kept in [`Scalar::E2`]'s precision.
     ///
@@ -803,13 +825,13 @@ macro_rules! impl_float {
             }
 
             #[inline]
-            fn settle_root((t, _, _): (Self, Self, Self)) -> Self {
-                t
+            fn roots_within(_: Self, _: Self, _: Self, _: Interval<Self>) -> Option<[bool; 2]> {
+                None
             }
 
             #[inline]
-            fn root_in(t: Self, _: Self, _: Self, _: Interval<Self>) -> Self {
-                t
+            fn settle_root((t, _, _): (Self, Self, Self), _: Interval<Self>) -> (Self, Self) {
+                (t, t)
             }
 
             #[inline]

@@ -25,22 +25,34 @@
 //! 3. `a·r²` below [`MIN_POSITIVE`](crate::Exact::MIN_POSITIVE) (zero or vanishing
 //!    direction, underflow), `Δ < 0` (the ray passes the sphere), or `Δ` or `c` not finite
 //!    (overflow, `NaN`): miss. No square root, no division.
-//! 4. One square root and two divisions give the roots. The near root, if in the interval, is
-//!    a front-face hit; otherwise the far root, if in the interval, is a back-face hit (the
-//!    ray leaves the sphere, e.g. from an origin inside it); otherwise a miss.
-//! 5. `closest_hit` only: the normal, `P − C` normalised (a second square root).
+//! 4. Fixed point only: which root lies in the interval, decided exactly without forming it
+//!    ([`Scalar::roots_within`]: the signs of the quadratic and of its slope at the interval's
+//!    ends). `any_hit` returns here, with no square root and no division.
+//! 5. One square root and a division per root give the roots. The near root, if in the
+//!    interval, is a front-face hit; otherwise the far root, if in the interval, is a
+//!    back-face hit (the ray leaves the sphere, e.g. from an origin inside it); otherwise a
+//!    miss.
+//! 6. `closest_hit` only: the normal, `P − C` normalised (a second square root).
 //!
 //! # Error bound
 //!
 //! Measured by `tests/sphere.rs` against [`reference::ray_sphere`](crate::reference::ray_sphere) on
 //! 500,000 cases per type (uniform, far: 10 to 10⁴ radii, grazing: down to the type's precision
 //! from the silhouette, origins on or inside the surface, scaled by 10^±6 (f32) or 10^±60
-//! (f64)), in the relative units of [`ErrorBound`]; ε is the type's machine epsilon.
+//! (f64); 400,000 unscaled for the fixed-point types), in the relative units of [`ErrorBound`];
+//! ε is the type's machine epsilon, a step the fixed-point type's.
 //!
 //! | type | band | widest hit/miss disagreement | t: measured, bound | normal: measured, bound |
 //! |------|------|------------------------------|--------------------|-------------------------|
 //! | f32  | 16ε  | 0.43ε                        | 2.5ε, 4ε           | 1.3ε, 2ε                |
 //! | f64  | 16ε  | 0.39ε                        | 2.4ε, 4ε           | 1.4ε, 2ε                |
+//! | Q16, Q24 | 10⁻⁶ steps | 0                      | 0.5, 1 step        | 0.9, 2 steps            |
+//!
+//! Fixed point decides hit or miss exactly, including intervals that end on a root
+//! (`fixed_point_decides_at_the_roots_exactly`, against an exact integer oracle); its band is
+//! the double-double oracle's own precision (a ray starting on the surface gives it an entry
+//! root of about −10⁻³³). Its `t` is the exact root's, rounded and clamped into the interval
+//! the root was found in.
 //!
 //! # Domain
 //!
@@ -114,12 +126,25 @@ pub const ERROR_BOUND_F64: ErrorBound = ErrorBound::in_units(f64::EPSILON, 16.0,
 /// Measured error of the [`Q16`](crate::fixed_point::Q16) kernel, in absolute units (see
 /// [`ErrorBound`]), with the band it holds outside of.
 #[cfg(feature = "fixed")]
-pub const ERROR_BOUND_Q16: ErrorBound = ErrorBound::in_units(1.0 / 65536.0, 2.0, 1.0, 2.0, 0.0);
+pub const ERROR_BOUND_Q16: ErrorBound = ErrorBound::in_units(1.0 / 65536.0, 1e-6, 1.0, 2.0, 0.0);
 
 /// Measured error of the [`Q24`](crate::fixed_point::Q24) kernel, in absolute units (see
 /// [`ErrorBound`]), with the band it holds outside of.
 #[cfg(feature = "fixed")]
-pub const ERROR_BOUND_Q24: ErrorBound = ErrorBound::in_units(1.0 / 256.0, 2.0, 1.0, 2.0, 0.0);
+pub const ERROR_BOUND_Q24: ErrorBound = ErrorBound::in_units(1.0 / 256.0, 1e-6, 1.0, 2.0, 0.0);
+
+/// A query's quadratic `a t² + 2b t + c` with `f = O − C` and `D`, its quarter discriminant
+/// `disc ≥ 0`, and which of its roots lie in the interval where the type decides that exactly.
+#[derive(Clone, Copy)]
+struct Equation<S: Scalar> {
+    f: Vec3<S::E1>,
+    d: Vec3<S::E1>,
+    a: S::E2,
+    b: S::E2,
+    c: S::E2,
+    disc: S::E4,
+    within: Option<[bool; 2]>,
+}
 
 /// The accepted root: everything `any_hit` needs, and what `closest_hit` builds on.
 struct Root<S: Scalar> {
@@ -148,8 +173,10 @@ impl<S: Scalar> Sphere<S> {
         Ok(Self::new(vec_in_domain(center)?, radius))
     }
 
-    #[inline]
-    fn solve(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<Root<S>> {
+    /// The query's quadratic, after the exits that need neither a square root nor a
+    /// division (steps 1 to 3).
+    #[inline(always)]
+    fn equation(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<Equation<S>> {
         let r = self.radius;
         let admitted =
             (self.center.outside_domain() | r.outside_domain() | ray.outside(interval)) == 0;
@@ -176,16 +203,45 @@ impl<S: Scalar> Sphere<S> {
         if !(disc >= S::E4::ZERO && disc.is_finite() && c.is_finite()) {
             return None;
         }
+        let within = S::roots_within(a, b, c, interval);
+        Some(Equation {
+            f,
+            d,
+            a,
+            b,
+            c,
+            disc,
+            within,
+        })
+    }
+
+    /// The accepted root of a query's quadratic (step 4).
+    #[inline(always)]
+    fn solve(&self, ray: &Ray<S>, interval: Interval<S>, eq: &Equation<S>) -> Option<Root<S>> {
+        let Equation {
+            f,
+            d,
+            a,
+            b,
+            c,
+            disc,
+            within,
+        } = *eq;
+        let [entry_within, exit_within] = within.unwrap_or([true, true]);
         let root = S::sqrt4(disc);
-        let q = if b >= zero { -(b + root) } else { root - b };
+        let q = if b >= S::E2::ZERO {
+            -(b + root)
+        } else {
+            root - b
+        };
         // The smaller root first; the larger is divided for only if the smaller is rejected.
         // Its `t` and point are kept finer than the reported `t` (a long direction magnifies
         // its rounding), its normal comes from the exact quotient.
         let [near, far] = S::order_roots(b, c, q, a, disc);
         let origin = ray.origin.exact().lift::<S::E2>().lift::<S::E3>();
         let accept = |root: (S::E2, S::E2, S::E2), front_face: bool| {
-            let (t_fine, num, den) = (S::settle_root(root), root.1, root.2);
-            let t = S::root_in(t_fine, num, den, interval);
+            let (num, den) = (root.1, root.2);
+            let (t, t_fine) = S::settle_root(root, interval);
             let point = (origin + d.scale(t_fine)).map(S::round3);
             // Finite, since `c` is: |f| and so |tD| are bounded.
             let radial = S::along(f, d, t_fine, num, den);
@@ -198,14 +254,26 @@ impl<S: Scalar> Sphere<S> {
                 radial,
             })
         };
-        accept(near, true).or_else(|| accept(far, false))
+        let entry = if entry_within {
+            accept(near, true)
+        } else {
+            None
+        };
+        entry.or_else(|| {
+            if exit_within {
+                accept(far, false)
+            } else {
+                None
+            }
+        })
     }
 }
 
 impl<S: Scalar> Shape<S> for Sphere<S> {
     #[inline]
     fn closest_hit(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<Hit<S>> {
-        let root = self.solve(ray, interval)?;
+        let equation = self.equation(ray, interval)?;
+        let root = self.solve(ray, interval, &equation)?;
         Some(Hit {
             t: root.t,
             point: root.point,
@@ -218,7 +286,14 @@ impl<S: Scalar> Shape<S> for Sphere<S> {
 
     #[inline]
     fn any_hit(&self, ray: &Ray<S>, interval: Interval<S>) -> bool {
-        self.solve(ray, interval).is_some()
+        let Some(equation) = self.equation(ray, interval) else {
+            return false;
+        };
+        match equation.within {
+            // Decided exactly: `solve` accepts the root it names.
+            Some([entry, exit]) => entry || exit,
+            None => self.solve(ray, interval, &equation).is_some(),
+        }
     }
 }
 
@@ -383,5 +458,137 @@ mod tests {
         let big = Sphere::new(Vec3::ZERO, 1e20f32);
         let r = Ray::new(Vec3::new(0.0, 0.0, -2e20), Vec3::new(0.0, 0.0, 1.0));
         assert_eq!(query(&big, &r, Interval::FORWARD), None);
+    }
+
+    /// Q16 cases whose interval ends sit on, or a step beside, the rounded roots, against an
+    /// exact integer oracle written the direct way (`t₁ ≥ m ⟺ −b − a·m ≥ √Δ`, squared).
+    #[cfg(feature = "fixed")]
+    #[test]
+    fn fixed_point_decides_at_the_roots_exactly() {
+        use crate::fixed_point::Q16;
+        let mut seed = 0x9e37_79b9_7f4a_7c15u64;
+        let mut next = move |range: i32| {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed % (2 * range as u64 + 1)) as i32 - range
+        };
+        let (mut checked, mut entries, mut exits, mut misses) = (0, 0, 0, 0);
+        for _ in 0..20_000 {
+            // Coordinates within ±64 units, directions within ±2: the oracle's squares fit.
+            let v = |next: &mut dyn FnMut(i32) -> i32, range| {
+                Vec3::new(next(range), next(range), next(range)).map(Q16::from_bits)
+            };
+            let centre = v(&mut next, 64 << 16);
+            let radius = Q16::from_bits(next(16 << 16).abs().max(1));
+            let mut origin = v(&mut next, 64 << 16);
+            if next(1) == 0 {
+                // On the surface: a root at exactly t = 0.
+                origin = centre + Vec3::new(radius, Q16::ZERO, Q16::ZERO);
+            }
+            // Aimed within the radius of the centre, shortened to components within ±2.
+            let aim = centre - origin + v(&mut next, radius.to_bits());
+            let mut direction = aim;
+            while [direction.x, direction.y, direction.z]
+                .iter()
+                .any(|x| x.to_bits().abs() > 2 << 16)
+            {
+                direction = direction.map(|x| Q16::from_bits(x.to_bits() >> 1));
+            }
+            let sphere = Sphere::new(centre, radius);
+            let ray = Ray::new(origin, direction);
+            let raw = |w: Vec3<Q16>| [w.x, w.y, w.z].map(|x| i128::from(x.to_bits()));
+            let (f, d) = (raw(origin - centre), raw(direction));
+            let dot = |p: [i128; 3], q: [i128; 3]| p[0] * q[0] + p[1] * q[1] + p[2] * q[2];
+            let r = i128::from(radius.to_bits());
+            let (a, b, c) = (dot(d, d), dot(f, d), dot(f, f) - r * r);
+            let disc = b * b - a * c;
+            if a == 0 || disc < 0 {
+                continue;
+            }
+            // Against √Δ·2^(3F): X = −b·2^F − a·m, both in units of 2^(−3F).
+            let square = disc << 32;
+            let side = |m: i128| -(b << 16) - a * m;
+            // x² against the square, without overflow (|x| ≥ 2⁶³ is far above it).
+            let above = |x: i128| x.unsigned_abs() >= 1 << 63 || x * x >= square;
+            let below = |x: i128| x.unsigned_abs() < 1 << 63 && x * x <= square;
+            let entry_after = |m| side(m) >= 0 && above(side(m));
+            let entry_before = |m| side(m) <= 0 || below(side(m));
+            let exit_after = |m| side(m) >= 0 || below(side(m));
+            let exit_before = |m| side(m) <= 0 && above(side(m));
+            let mut ends = [0i32; 4];
+            for (k, interval) in [
+                Interval::FORWARD,
+                Interval::new(Q16::from_bits(-i32::MAX), Q16::from_bits(i32::MAX)),
+            ]
+            .iter()
+            .enumerate()
+            {
+                ends[2 * k] = sphere
+                    .closest_hit(&ray, *interval)
+                    .map_or(0, |h| h.t.to_bits());
+                let past = Interval::new(
+                    Q16::from_bits(ends[2 * k].saturating_add(1)),
+                    Q16::from_bits(i32::MAX),
+                );
+                ends[2 * k + 1] = sphere.closest_hit(&ray, past).map_or(0, |h| h.t.to_bits());
+            }
+            for t in ends {
+                for (lo, hi) in [
+                    (0, 0),
+                    (-1, 1),
+                    (1, 1),
+                    (-1, -1),
+                    (1, i32::MAX),
+                    (i32::MIN, -1),
+                ] {
+                    let m = t.saturating_add(lo).max(-i32::MAX);
+                    let n = if hi == i32::MAX {
+                        i32::MAX
+                    } else {
+                        t.saturating_add(hi)
+                    };
+                    if m > n {
+                        continue;
+                    }
+                    let interval = Interval::new(Q16::from_bits(m), Q16::from_bits(n));
+                    let (m, n) = (i128::from(m), i128::from(n));
+                    let entry = entry_after(m) && entry_before(n);
+                    let exit = exit_after(m) && exit_before(n);
+                    let hit = sphere.closest_hit(&ray, interval);
+                    let face = hit.map(|h| h.front_face);
+                    let want = if entry {
+                        Some(true)
+                    } else if exit {
+                        Some(false)
+                    } else {
+                        None
+                    };
+                    assert_eq!(
+                        face,
+                        want,
+                        "{:?} {} {:?} {:?} {:?} {}",
+                        raw(centre),
+                        radius.to_bits(),
+                        raw(origin),
+                        d,
+                        interval.min.to_bits(),
+                        interval.max.to_bits()
+                    );
+                    assert_eq!(sphere.any_hit(&ray, interval), want.is_some());
+                    if let Some(h) = hit {
+                        assert!(interval.contains(h.t));
+                    }
+                    checked += 1;
+                    match want {
+                        Some(true) => entries += 1,
+                        Some(false) => exits += 1,
+                        None => misses += 1,
+                    }
+                }
+            }
+        }
+        // The test reaches all three outcomes, many times each.
+        assert!(checked > 100_000 && entries > 10_000 && exits > 10_000 && misses > 10_000);
     }
 }

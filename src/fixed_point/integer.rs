@@ -243,6 +243,21 @@ fn ratio_within_by(
     }
 }
 
+/// `a·m + b` with `3·frac` fractional bits, exactly: the slope (halved) of
+/// `g(t) = a t² + 2b t + c` at `m`, for `a`, `b` of degree two (`2·frac` fractional bits) and
+/// `m` with `frac`; below 2⁹¹ for `|a|, |b| < 2⁶⁰`.
+#[inline]
+pub(crate) fn slope_at(a: i64, b: i64, m: i32, frac: u32) -> i128 {
+    mul_64_32(a, m) + (i128::from(b) << frac)
+}
+
+/// `g(m)` with `4·frac` fractional bits from the [`slope_at`] `m`, exactly, by Horner's rule:
+/// `(a·m + 2b)·m + c`, below 2¹²³.
+#[inline]
+pub(crate) fn quadratic_at(slope: i128, b: i64, c: i64, m: i32, frac: u32) -> i128 {
+    mul_128_32(slope + (i128::from(b) << frac), m) + (i128::from(c) << (2 * frac))
+}
+
 /// Whether `|num / den · d| < 2^bound` (in units of `d`'s last place) is sure from the bit
 /// lengths alone, for `den > 0`: `|num| < 2^bn` and `den ≥ 2^(bd − 1)` give
 /// `|num / den| < 2^(bn − bd + 1)`. `false` when unsure.

@@ -457,9 +457,9 @@ macro_rules! fixed_scalar {
                 Self::from_bits(integer::ratio_by(num.0, $frac, inverse))
             }
 
-            /// With `2F` fractional bits; a quotient of `2^(31 − F)` or more, or a
-            /// non-positive `den`, gives `i64::MIN`, which [`round2`](Self::round2) makes
-            /// [`Self::INVALID`].
+            /// With `2F` fractional bits; a quotient of `2^(31 − F)` or more in magnitude
+            /// saturates to `i64::MIN` or `i64::MAX`, and a non-positive `den` gives
+            /// `i64::MIN`, both of which [`round2`](Self::round2) makes [`Self::INVALID`].
             #[inline]
             fn fine_ratio2(num: Quadratic<$frac>, den: Quadratic<$frac>) -> Quadratic<$frac> {
                 let (n, d) = (i128::from(num.0), i128::from(den.0));
@@ -468,7 +468,8 @@ macro_rules! fixed_scalar {
                     return Quadratic(i64::MIN);
                 }
                 let inverse = Reciprocal::new(d as u128);
-                Quadratic(integer::div_round_fine_by(n, d, $frac, inverse).unwrap_or(i64::MIN))
+                let saturated = if n < 0 { i64::MIN } else { i64::MAX };
+                Quadratic(integer::div_round_fine_by(n, d, $frac, inverse).unwrap_or(saturated))
             }
 
             #[inline]
@@ -520,22 +521,43 @@ macro_rules! fixed_scalar {
             }
 
             #[inline]
-            fn settle_root(
-                (t, num, den): (Quadratic<$frac>, Quadratic<$frac>, Quadratic<$frac>),
-            ) -> Quadratic<$frac> {
-                if t == Quadratic(i64::MAX) { Self::fine_ratio2(num, den) } else { t }
+            fn roots_within(
+                a: Quadratic<$frac>,
+                b: Quadratic<$frac>,
+                c: Quadratic<$frac>,
+                interval: Interval<Self>,
+            ) -> Option<[bool; 2]> {
+                // A root t₁ ≤ t₂ is at or after an end m by the signs of g(m) and of the
+                // slope a·m + b: t₁ ≥ m ⟺ g(m) ≥ 0 ∧ slope ≤ 0, t₂ ≥ m ⟺ g(m) ≤ 0 ∨ slope ≤ 0,
+                // and the mirror image at the other end. g is formed only where a slope
+                // leaves the answer open.
+                let (min, max) = (interval.min.to_bits(), interval.max.to_bits());
+                let slope = |m: i32| integer::slope_at(a.0, b.0, m, $frac);
+                let value = |s: i128, m: i32| integer::quadratic_at(s, b.0, c.0, m, $frac);
+                let (g_min, slope_min) = if min == 0 {
+                    (i128::from(c.0), i128::from(b.0))
+                } else {
+                    let s = slope(min);
+                    (value(s, min), s)
+                };
+                let slope_max = slope(max);
+                if g_min >= 0 && slope_min <= 0 && (slope_max >= 0 || value(slope_max, max) <= 0) {
+                    return Some([true, false]);
+                }
+                let exit = (g_min <= 0 || slope_min <= 0) && slope_max >= 0 && value(slope_max, max) >= 0;
+                Some([false, exit])
             }
 
             #[inline]
-            fn root_in(
-                t: Quadratic<$frac>,
-                num: Quadratic<$frac>,
-                den: Quadratic<$frac>,
+            fn settle_root(
+                (t, num, den): (Quadratic<$frac>, Quadratic<$frac>, Quadratic<$frac>),
                 interval: Interval<Self>,
-            ) -> Self {
-                let negative = den < Quadratic(0);
-                let (num, den) = (num.negate_if(negative), den.negate_if(negative));
-                if Self::ratio_within2(num, den, interval) { Self::round2(t) } else { Self::INVALID }
+            ) -> (Self, Quadratic<$frac>) {
+                let fine = if t == Quadratic(i64::MAX) { Self::fine_ratio2(num, den) } else { t };
+                // The exact root lies in the interval: clamping only moves towards it.
+                let (min, max) = (interval.min.to_bits(), interval.max.to_bits());
+                let fine = fine.0.clamp(i64::from(min) << $frac, i64::from(max) << $frac);
+                (Self::round2(Quadratic(fine)), Quadratic(fine))
             }
 
             #[inline]
