@@ -433,6 +433,29 @@ pub trait Scalar: Arithmetic {
         disc: Self::E4,
     ) -> [(Self::E2, Self::E2, Self::E2); 2];
 
+    /// The sphere's quarter discriminant `b² − ac` for `f = O − C`, `a = D·D`, `b = f·D`,
+    /// `c = f·f − r²`, or `None` where the ray passes the sphere (negative), the direction
+    /// vanishes (`a·r²` below [`Exact::MIN_POSITIVE`]) or a value is not finite. Floats form it
+    /// by Lagrange's identity, `a r² − |f × D|²`, which does not cancel; fixed point, whose
+    /// products are exact, forms `b² − ac` itself (two products instead of four and a cross
+    /// product).
+    ///
+    /// ```
+    /// use isect::{Scalar, Vec3};
+    ///
+    /// // From 3 units before a unit sphere, straight at it: b = −3, c = 8, b² − ac = 1.
+    /// let (f, d) = (Vec3::new(-3.0f32, 0.0, 0.0), Vec3::new(1.0, 0.0, 0.0));
+    /// assert_eq!(f32::sphere_discriminant(f, d, 1.0, 1.0, -3.0, 8.0), Some(1.0));
+    /// ```
+    fn sphere_discriminant(
+        f: Vec3<Self::E1>,
+        d: Vec3<Self::E1>,
+        r2: Self::E2,
+        a: Self::E2,
+        b: Self::E2,
+        c: Self::E2,
+    ) -> Option<Self::E4>;
+
     /// Which roots of `a t² + 2b t + c` (`a > 0`, real roots) lie in `interval`, decided
     /// without forming them: `[entry, exit]`, the exit only where the entry is not (`false`
     /// where it is). Fixed point decides exactly, on the signs of the quadratic and of its
@@ -822,6 +845,24 @@ macro_rules! impl_float {
                 } else {
                     [root_q, root_c]
                 }
+            }
+
+            #[inline]
+            fn sphere_discriminant(
+                f: Vec3<Self>,
+                d: Vec3<Self>,
+                r2: Self,
+                a: Self,
+                _: Self,
+                c: Self,
+            ) -> Option<Self> {
+                let ar2 = a * r2;
+                if !(ar2 >= Self::MIN_POSITIVE) {
+                    return None;
+                }
+                let disc = ar2 - f.cross(d).length_squared();
+                let ok = disc >= 0.0 && Exact::is_finite(disc) && Exact::is_finite(c);
+                ok.then_some(disc)
             }
 
             #[inline]

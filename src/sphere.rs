@@ -12,10 +12,11 @@
 //! Lagrange's identity, `b² − ac = a r² − |f × D|²`: the discriminant from the ray's
 //! perpendicular distance to the centre, as Haines, Günther and Akenine-Möller recommend
 //! ("Precision Improvements for Ray/Sphere Intersection", *Ray Tracing Gems*, 2019, ch. 7), here
-//! in a form that needs no division. The roots come from `q = −(b + sign(b)·√Δ)` as `c/q` and
-//! `q/a` (Press et al., *Numerical Recipes*, §5.6), which never subtracts nearly equal values;
-//! when `b = 0` the sign is taken as positive, and `q = 0` (a tangent ray starting on the
-//! sphere) gives the double root `t = 0`.
+//! in a form that needs no division. Fixed point, whose products are exact, forms `b² − ac`
+//! itself, two products instead of four and a cross product. The roots come from
+//! `q = −(b + sign(b)·√Δ)` as `c/q` and `q/a` (Press et al., *Numerical Recipes*, §5.6), which
+//! never subtracts nearly equal values; when `b = 0` the sign is taken as positive, and
+//! `q = 0` (a tangent ray starting on the sphere) gives the double root `t = 0`.
 //!
 //! # Exit order
 //!
@@ -194,15 +195,7 @@ impl<S: Scalar> Sphere<S> {
             return None;
         }
         let a: S::E2 = d.length_squared();
-        let ar2: S::E4 = a * r2;
-        if !(ar2 >= S::E4::MIN_POSITIVE) {
-            return None;
-        }
-        let perpendicular: Vec3<S::E2> = f.cross(d);
-        let disc = ar2 - perpendicular.length_squared();
-        if !(disc >= S::E4::ZERO && disc.is_finite() && c.is_finite()) {
-            return None;
-        }
+        let disc = S::sphere_discriminant(f, d, r2, a, b, c)?;
         let within = S::roots_within(a, b, c, interval);
         Some(Equation {
             f,

@@ -50,7 +50,8 @@
 //! | a cross product component, `b = f·D`, `c = f·f − r²`, `a = D·D` | 2 | 3.25·2⁶⁰ < 2⁶² | `i64` |
 //! | a determinant or edge numerator (`e2·(s × e1)`, …) | 3 | 3·2⁹¹ < 2⁹³ | `i128` |
 //! | a numerator against `det·t_max` (`t_max < 2³¹`) | 4 | 2¹²⁴ | `i128` |
-//! | the sphere's `a·r²` and `|f × D|²` | 4 | 3·2¹²⁰ | `i128` |
+//! | the sphere's `b²`, `a·c` and their difference | 4 | 20·2¹¹⁸ < 2¹²³ | `i128` |
+//! | the sphere's `g(t) = a t² + 2b t + c` at an interval end (`|t| < 2³¹`) | 4 | 2¹²³ | `i128` |
 //! | the plane's `n·O` with any normal | 2 | 3·2⁶⁰ | `i64` |
 //!
 //! so nothing overflows within the domain, and nothing wraps: the integer arithmetic of the
@@ -518,6 +519,20 @@ macro_rules! fixed_scalar {
                 let (t_c, t_q) = (if q == zero { fine(q_k, a_k) } else { fine(c_k, q_k) }, fine(q_k, a_k));
                 let (first, second) = if q > zero { (t_c, t_q) } else { (t_q, t_c) };
                 [(first, n, d), (second, m, e)]
+            }
+
+            #[inline(always)]
+            fn sphere_discriminant(
+                _: Vec3<Linear<$frac>>,
+                _: Vec3<Linear<$frac>>,
+                _: Quadratic<$frac>,
+                a: Quadratic<$frac>,
+                b: Quadratic<$frac>,
+                c: Quadratic<$frac>,
+            ) -> Option<Quartic<$frac>> {
+                // r > 0 is checked: a·r² > 0 ⟺ a > 0. Exact, |b²|, |ac| < 2¹²⁴.
+                let disc = b * b - a * c;
+                (a > Quadratic(0) && disc >= Quartic(0)).then_some(disc)
             }
 
             #[inline]
