@@ -453,6 +453,24 @@ mod tests {
         assert_eq!(query(&big, &r, Interval::FORWARD), None);
     }
 
+    #[cfg(feature = "fixed")]
+    #[test]
+    fn fixed_point_misses_on_an_empty_interval() {
+        use crate::fixed_point::Q16;
+        let q = Q16::from_int;
+        let ball = Sphere::new(Vec3::new(q(0), q(0), q(0)), q(2));
+        let ray = Ray::new(Vec3::new(q(0), q(0), q(-5)), Vec3::new(q(0), q(0), q(1)));
+        assert_eq!(
+            ball.closest_hit(&ray, Interval::FORWARD).map(|h| h.t),
+            Some(q(3))
+        );
+        for (min, max) in [(4, 2), (7, 3), (3, 2), (8, 6)] {
+            let empty = Interval::new(q(min), q(max));
+            assert_eq!(ball.closest_hit(&ray, empty), None);
+            assert!(!ball.any_hit(&ray, empty));
+        }
+    }
+
     /// Q16 cases whose interval ends sit on, or a step beside, the rounded roots, against an
     /// exact integer oracle written the direct way (`t₁ ≥ m ⟺ −b − a·m ≥ √Δ`, squared).
     #[cfg(feature = "fixed")]

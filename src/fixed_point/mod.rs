@@ -571,7 +571,8 @@ macro_rules! fixed_scalar {
                 let fine = if t == Quadratic(i64::MAX) { Self::fine_ratio2(num, den) } else { t };
                 // The exact root lies in the interval: clamping only moves towards it.
                 let (min, max) = (interval.min.to_bits(), interval.max.to_bits());
-                let fine = fine.0.clamp(i64::from(min) << $frac, i64::from(max) << $frac);
+                // max/min rather than `clamp`, which would panic on an empty interval.
+                let fine = fine.0.max(i64::from(min) << $frac).min(i64::from(max) << $frac);
                 (Self::round2(Quadratic(fine)), Quadratic(fine))
             }
 
