@@ -1,4 +1,4 @@
-//! Picks the memory map for the target: `memory.x` for cortex-m-rt.
+//! Picks the memory map for the target: `memory.x` for cortex-m-rt or riscv-rt.
 
 use std::{env, fs, path::PathBuf};
 
@@ -6,6 +6,8 @@ fn main() {
     let target = env::var("TARGET").unwrap_or_default();
     let map = if target.starts_with("thumbv6m") {
         "memory/microbit.x"
+    } else if target.starts_with("riscv32") {
+        "memory/virt.x"
     } else {
         "memory/mps2-an386.x"
     };

@@ -11,8 +11,9 @@
 #![no_std]
 #![no_main]
 
+use core::arch::asm;
 use core::hint::black_box;
-use cortex_m_rt::entry;
+#[cfg(target_arch = "arm")]
 use cortex_m_semihosting::{debug, hprintln};
 use isect::fixed_point::{Q16, Q24};
 use isect::triangle::{
@@ -20,19 +21,20 @@ use isect::triangle::{
     WatertightRay,
 };
 use isect::{Interval, Plane, Ray, Scalar, Shape, Sphere, Vec3};
+#[cfg(target_arch = "riscv32")]
+use riscv_semihosting::{debug, hprintln};
 
 #[unsafe(no_mangle)]
 #[inline(never)]
 extern "C" fn count_begin() {
     // An instruction the compiler cannot remove; the two markers differ so they are not merged.
-    cortex_m::asm::nop();
+    unsafe { asm!("nop") };
 }
 
 #[unsafe(no_mangle)]
 #[inline(never)]
 extern "C" fn count_end() {
-    cortex_m::asm::nop();
-    cortex_m::asm::nop();
+    unsafe { asm!("nop", "nop") };
 }
 
 #[inline(never)]
@@ -165,7 +167,8 @@ fn measure2<T>(kind: &str, (test, suffix): (&str, &str), case: &str, run: impl F
     count_end();
 }
 
-#[entry]
+#[cfg_attr(target_arch = "arm", cortex_m_rt::entry)]
+#[cfg_attr(target_arch = "riscv32", riscv_rt::entry)]
 fn main() -> ! {
     suite::<f32>();
     suite::<Q16>();
@@ -173,7 +176,7 @@ fn main() -> ! {
     hprintln!("done");
     debug::exit(debug::EXIT_SUCCESS);
     loop {
-        cortex_m::asm::wfi();
+        unsafe { asm!("wfi") };
     }
 }
 
@@ -182,6 +185,6 @@ fn panic(_: &core::panic::PanicInfo) -> ! {
     hprintln!("panic");
     debug::exit(debug::EXIT_FAILURE);
     loop {
-        cortex_m::asm::wfi();
+        unsafe { asm!("wfi") };
     }
 }
