@@ -253,6 +253,18 @@ pub trait Scalar: Arithmetic {
     /// check it once per query.
     const DOMAIN: Self;
 
+    /// Whether a triangle test's exact numerator tests decide a hit on their own: fixed point,
+    /// whose numerators are exact and whose hit point, inside a triangle within the domain, is
+    /// always representable, so that `any_hit` needs no division. Floats decide on the rounded
+    /// quotient and point (`false`).
+    ///
+    /// ```
+    /// use isect::Scalar;
+    ///
+    /// assert!(!f32::EXACT_HITS);
+    /// ```
+    const EXACT_HITS: bool;
+
     /// The value as a degree-one [`Scalar::E1`], exactly.
     ///
     /// ```
@@ -766,6 +778,7 @@ macro_rules! impl_float {
             type E3 = $t;
             type E4 = $t;
             const DOMAIN: Self = <$t>::MAX;
+            const EXACT_HITS: bool = false;
 
             #[inline]
             fn exact(self) -> Self {

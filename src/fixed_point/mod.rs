@@ -417,6 +417,7 @@ macro_rules! fixed_scalar {
             type E3 = Cubic<$frac>;
             type E4 = Quartic<$frac>;
             const DOMAIN: Self = Self(<$n>::from_bits((1 << ($domain_bits + $frac)) - 1));
+            const EXACT_HITS: bool = true;
 
             #[inline]
             fn exact(self) -> Linear<$frac> {
@@ -576,7 +577,7 @@ macro_rules! fixed_scalar {
                 (Self::round2(Quadratic(fine)), Quadratic(fine))
             }
 
-            #[inline]
+            #[inline(always)]
             fn dot21(a: Vec3<Quadratic<$frac>>, b: Vec3<Linear<$frac>>) -> Cubic<$frac> {
                 Cubic(integer::dot_64_32([a.x.0, a.y.0, a.z.0], [b.x.0, b.y.0, b.z.0]))
             }
@@ -701,7 +702,7 @@ macro_rules! fixed_scalar {
                 (Self::ratio3_by(t, det, inverse), inverse)
             }
 
-            #[inline]
+            #[inline(always)]
             fn prepared_weight(
                 edge: Vec3<Linear<$frac>>,
                 s: Vec3<Linear<$frac>>,

@@ -324,7 +324,7 @@ impl<S: Scalar> PreparedTriangle<S> {
 impl<S: Scalar> Shape<S> for PreparedTriangle<S> {
     #[inline]
     fn closest_hit(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<Hit<S>> {
-        self.solve(ray, interval)?.into_hit()
+        self.solve(ray, interval)?.into_hit_prepared(ray)
     }
 
     #[inline]

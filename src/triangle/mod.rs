@@ -219,7 +219,7 @@ impl<S: Scalar> Triangle<S> {
         ray: &Ray<S>,
         interval: Interval<S>,
     ) -> Option<Hit<S>> {
-        M::solve(self, ray, interval)?.into_hit()
+        M::solve(self, ray, interval)?.into_hit(ray)
     }
 
     /// Whether any hit lies in `interval`, found with the test `M`.
@@ -291,14 +291,27 @@ pub(crate) mod sealed {
     }
 
     /// An accepted hit, before the work only `closest_hit` needs: the weights' exact
-    /// numerators over the determinant, its inverse, and the edge cross product.
+    /// numerators over the determinant, the edge cross product, and (where the exact tests
+    /// decided the hit, see [`Scalar::EXACT_HITS`]) the division itself.
     pub struct Candidate<S: Scalar> {
-        t: S,
-        point: Vec3<S>,
+        quotient: Quotient<S>,
         front_face: bool,
-        inverse: S::Inverse,
         weights: [S::E3; 2],
         normal: Vec3<S::E2>,
+    }
+
+    /// `t`, the hit point and the determinant's inverse, or the numerator and determinant
+    /// they come from.
+    enum Quotient<S: Scalar> {
+        Divided {
+            t: S,
+            point: Vec3<S>,
+            inverse: S::Inverse,
+        },
+        Pending {
+            t: S::E3,
+            det: S::E3,
+        },
     }
 
     /// `(v0, e1, e2)` in the exact arithmetic, or `None` if an input is outside what it may
@@ -382,7 +395,9 @@ pub(crate) mod sealed {
     }
 
     /// The checks every test shares once its edge and interval tests pass ([`accept_by`]),
-    /// after the one division, `t`.
+    /// after the one division, `t`; where the exact tests have decided
+    /// ([`Scalar::EXACT_HITS`]), none, and the division waits for [`Candidate::into_hit`], so
+    /// that `any_hit` never divides.
     #[inline]
     #[allow(clippy::too_many_arguments)]
     pub fn accept<S: Scalar>(
@@ -394,6 +409,17 @@ pub(crate) mod sealed {
         weights: [S::E3; 2],
         normal: Vec3<S::E2>,
     ) -> Option<Candidate<S>> {
+        if S::EXACT_HITS {
+            // Decided: `t` rounds into the interval its numerator was tested in, and the point,
+            // inside a triangle within the domain, is representable; `det ≠ 0` makes the
+            // normal non-zero. The division waits for `into_hit`.
+            return Some(Candidate {
+                quotient: Quotient::Pending { t, det },
+                front_face,
+                weights,
+                normal,
+            });
+        }
         let inverse = S::inverse3(det);
         let t = S::ratio3_by(t, det, inverse);
         accept_by(ray, interval, front_face, t, inverse, weights, normal)
@@ -419,28 +445,52 @@ pub(crate) mod sealed {
         }
         let point = ray.at_exact(t);
         (interval.contains(t) && t.is_finite() && point.is_finite()).then_some(Candidate {
-            t,
-            point,
+            quotient: Quotient::Divided { t, point, inverse },
             front_face,
-            inverse,
             weights,
             normal,
         })
     }
 
     impl<S: Scalar> Candidate<S> {
+        /// [`Candidate::into_hit`], as a call of its own where the division is still to do
+        /// ([`Scalar::EXACT_HITS`]): the prepared triangle's fixed-point query compiles to
+        /// about 290 more instructions on a Cortex-M0, on its misses too, with it inlined
+        /// (measured with `.ci/count-instructions`); its float query is faster inlined.
+        #[inline(always)]
+        pub fn into_hit_prepared(self, ray: &Ray<S>) -> Option<Hit<S>> {
+            if S::EXACT_HITS {
+                self.into_hit_outlined(ray)
+            } else {
+                self.into_hit(ray)
+            }
+        }
+
+        #[inline(never)]
+        fn into_hit_outlined(self, ray: &Ray<S>) -> Option<Hit<S>> {
+            self.into_hit(ray)
+        }
+
         /// The full hit. The weights are rounded into `[0, 1]`: the numerators were checked
         /// exactly against their denominator, so only the last rounding can push them out.
         #[inline(always)]
-        pub fn into_hit(self) -> Option<Hit<S>> {
+        pub fn into_hit(self, ray: &Ray<S>) -> Option<Hit<S>> {
+            let (t, point, inverse) = match self.quotient {
+                Quotient::Divided { t, point, inverse } => (t, point, inverse),
+                Quotient::Pending { t, det } => {
+                    let inverse = S::inverse3(det);
+                    let t = S::ratio3_by(t, det, inverse);
+                    (t, ray.at_exact(t), inverse)
+                }
+            };
             let [a, b] = self.weights;
-            let [w1, w2] = [S::weight_by(a, self.inverse), S::weight_by(b, self.inverse)];
+            let [w1, w2] = [S::weight_by(a, inverse), S::weight_by(b, inverse)];
             let normal = S::unit2(self.normal)?;
             let (w1, w2) = (w1.min(S::ONE), w2.min(S::ONE));
             let w0 = (S::ONE - w1 - w2).max(S::ZERO);
             Some(Hit {
-                t: self.t,
-                point: self.point,
+                t,
+                point,
                 normal,
                 front_face: self.front_face,
                 barycentric: Some([w0, w1, w2]),

@@ -173,7 +173,7 @@ impl<S: Scalar> WatertightRay<S> {
     /// ```
     #[inline]
     pub fn closest_hit(&self, tri: &Triangle<S>, interval: Interval<S>) -> Option<Hit<S>> {
-        self.solve(tri, interval)?.into_hit()
+        self.solve(tri, interval)?.into_hit(&self.ray)
     }
 
     /// Whether `tri` is hit in `interval`.
