@@ -541,16 +541,17 @@ pub(crate) fn ratio_by(num: i128, shift: u32, inverse: Reciprocal) -> i32 {
     (((product + (1 << 61)) >> 62) as u64).min(1 << shift) as i32
 }
 
-/// `2³⁰ / √L` for `L = l / 2⁶²` and `l ∈ [2⁶⁰, 2⁶²)`, within `2⁻²⁹` of itself: Newton–Raphson
-/// iterations `y ← y·(3 − L·y²)/2` for `1/√L` (multiplications only; Ercegovac and Lang,
-/// §7.3) from a 48-entry table (relative error below 2⁻⁶; each iteration takes `ε` to
-/// about `1.5ε²`, so three reach the 32-bit products' own rounding).
+/// `2³⁰ / √L` for `L = l / 2⁶²` and `l ∈ [2⁶⁰, 2⁶²)`: Newton–Raphson iterations
+/// `y ← y·(3 − L·y²)/2` for `1/√L` (multiplications only; Ercegovac and Lang, §7.3) from a
+/// 48-entry table (relative error below 2⁻⁶; each iteration takes `ε` to about `1.5ε²`).
+/// `ITERATIONS = 3` reaches the 32-bit products' own rounding (within `2⁻²⁹`), for the
+/// integer square root; 2 leave a relative error below `2⁻²²`, for unit vectors.
 #[inline]
-fn inverse_sqrt_62(l: u64) -> u32 {
+fn inverse_sqrt_62<const ITERATIONS: usize>(l: u64) -> u32 {
     // l ∈ [2⁶⁰, 2⁶²): bits 56..61 are the index (16..64); masked, it is provably in bounds.
     let mut y = u32::from(INVERSE_SQRTS[(l >> 56) as usize & 63]) << 15;
     let half = (l >> 31) as u32;
-    for _ in 0..3 {
+    for _ in 0..ITERATIONS {
         // L·y²·2⁶⁰ ≈ 2⁶⁰; y ← y·(3·2⁶⁰ − L·y²·2⁶⁰)/2⁶¹.
         let y2 = (mul_u32(y, y) >> 31) as u32;
         let e = (3u64 << 60).saturating_sub(mul_u32(half, y2));
@@ -603,7 +604,7 @@ pub(crate) fn isqrt_64(x: u64) -> u32 {
         (x << (2 * k), 0, k)
     };
     // √l = l·y/2⁶¹ with y = inverse_sqrt_62(l); then √x = √l·2^up / 2^down.
-    let root = ((mul_u32((l >> 31) as u32, inverse_sqrt_62(l)) >> 30) << up) >> down;
+    let root = ((mul_u32((l >> 31) as u32, inverse_sqrt_62::<3>(l)) >> 30) << up) >> down;
     let mut r = root.min(u64::from(u32::MAX)) as u32;
     while r > 0 && mul_u32(r, r) > x {
         r -= 1;
@@ -671,7 +672,7 @@ pub(crate) fn unit_64(v: [i64; 3], frac: u32) -> Option<[i32; 3]> {
     let len2 = mul_32(x, x) as u64 + mul_32(y, y) as u64 + mul_32(z, z) as u64;
     let k = u32::from(len2 < 1 << 60);
     // 1/len = y·2^k/2⁶¹.
-    let inverse = inverse_sqrt_62(len2 << (2 * k)).min(i32::MAX as u32) as i32;
+    let inverse = inverse_sqrt_62::<2>(len2 << (2 * k)).min(i32::MAX as u32) as i32;
     let shift = 61 - frac - k;
     let half = 1i64 << (shift - 1);
     Some(scaled.map(|c| ((mul_32(c, inverse) + half) >> shift) as i32))
