@@ -662,9 +662,9 @@ pub(crate) fn unit_64(v: [i64; 3], frac: u32) -> Option<[i32; 3]> {
     let size = bits(u128::from(largest));
     let scaled = v.map(|x| {
         if size > 30 {
-            (x >> (size - 30)) as i32
+            shift_right_to_32(x, size - 30) as i32
         } else {
-            (x << (30 - size)) as i32
+            (x as i32) << (30 - size)
         }
     });
     let [x, y, z] = scaled;
@@ -673,9 +673,22 @@ pub(crate) fn unit_64(v: [i64; 3], frac: u32) -> Option<[i32; 3]> {
     let k = u32::from(len2 < 1 << 60);
     // 1/len = y·2^k/2⁶¹.
     let inverse = inverse_sqrt_62::<2>(len2 << (2 * k)).min(i32::MAX as u32) as i32;
+    // A shift of 32 or more (frac ≤ 28): the high word, shifted within 32 bits.
     let shift = 61 - frac - k;
     let half = 1i64 << (shift - 1);
-    Some(scaled.map(|c| ((mul_32(c, inverse) + half) >> shift) as i32))
+    Some(scaled.map(|c| (((mul_32(c, inverse) + half) >> 32) as i32) >> (shift - 32)))
+}
+
+/// The low word of `x >> s` for `0 < s < 64`, from 32-bit shifts: a variable 64-bit shift is a
+/// library call on a Cortex-M0.
+#[inline]
+fn shift_right_to_32(x: i64, s: u32) -> u32 {
+    let (high, low) = ((x >> 32) as i32, x as u32);
+    if s >= 32 {
+        (high >> (s - 32)) as u32
+    } else {
+        (low >> s) | ((high as u32) << (32 - s))
+    }
 }
 
 #[cfg(test)]
