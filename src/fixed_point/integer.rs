@@ -528,17 +528,19 @@ pub(crate) fn div_round_fine_by(
 /// close to a tie): a barycentric weight, with no correction step.
 #[inline]
 pub(crate) fn ratio_by(num: i128, shift: u32, inverse: Reciprocal) -> i32 {
-    let n = (num.max(0) as u128) << shift;
-    // n / d ≈ (n / 2^(k−32)) · x / 2⁶², with n / 2^(k−32) < 2^(shift + 33).
-    let k = inverse.k;
-    let top = if k >= 32 {
-        n >> (k - 32)
+    // num·2^shift / d ≈ (num·2^shift / 2^(k−32)) · x / 2⁶², the shifted dividend (one shift)
+    // below 2^(shift + 32) as num ≤ d < 2^k.
+    let (num, k) = (num.max(0) as u128, inverse.k);
+    let top = if k >= 32 + shift {
+        num >> (k - 32 - shift)
     } else {
-        n << (32 - k)
+        num << (32 + shift - k)
     } as u64;
-    let product = (u128::from(mul_u32((top >> 32) as u32, inverse.x)) << 32)
-        + u128::from(mul_u32(top as u32, inverse.x));
-    (((product + (1 << 61)) >> 62) as u64).min(1 << shift) as i32
+    // (top·x) / 2⁶² in 64-bit words; the low word's low half only refines below 2⁻³⁰.
+    let high = mul_u32((top >> 32) as u32, inverse.x);
+    let low = mul_u32(top as u32, inverse.x);
+    let sum = high + (low >> 32);
+    ((sum + (1 << 29)) >> 30).min(1 << shift) as i32
 }
 
 /// `2³⁰ / √L` for `L = l / 2⁶²` and `l ∈ [2⁶⁰, 2⁶²)`: Newton–Raphson iterations
