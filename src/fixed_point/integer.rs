@@ -391,9 +391,9 @@ impl Reciprocal {
     fn estimate(self, n: u128) -> u64 {
         // n / d ≈ (n >> (k − 1)) · x / 2³¹, with n >> (k − 1) below 2³⁵.
         let high = (n >> (self.k - 1)) as u64;
-        let product = u128::from(mul_u32(high as u32, self.x))
-            + (u128::from(mul_u32((high >> 32) as u32, self.x)) << 32);
-        (product >> 31) as u64
+        // In 64-bit words: the top word of `high` is below 2³, its product below 2³⁵.
+        let top = u64::from((high >> 32) as u32) * u64::from(self.x);
+        (mul_u32(high as u32, self.x) >> 31) + (top << 1)
     }
 }
 
