@@ -409,64 +409,73 @@ fn floor_div(n: u128, d: u128, inverse: Reciprocal) -> Option<(u32, u128)> {
     Some(corrected(q, rem, d as i128))
 }
 
-/// [`floor_div`] for `0 < d < 2⁶³`: the remainder's product in 64-bit pieces.
+/// [`floor_div`] for `0 < d < 2⁵⁸`: the remainder, within `±32·d` of zero, in 64-bit words
+/// (`n − q·d` modulo 2⁶⁴, exact since it is that small), and corrected in them.
 #[inline]
 fn floor_div_64(n: u128, d: u64, inverse: Reciprocal) -> Option<(u32, u128)> {
     if n >> 32 >= u128::from(d) {
         return None;
     }
     let q = inverse.estimate(n).min(u64::from(u32::MAX)) as u32;
-    let product =
-        i128::from(mul_u32(d as u32, q)) + (i128::from(mul_u32((d >> 32) as u32, q)) << 32);
-    Some(corrected(q, n as i128 - product, i128::from(d)))
+    let product = mul_u32(d as u32, q).wrapping_add(mul_u32((d >> 32) as u32, q) << 32);
+    let (q, rem) = corrected_64(q, (n as u64).wrapping_sub(product) as i64, d as i64);
+    Some((q, u128::from(rem)))
 }
 
 /// `(q + k, rem − k·d)` for the `k` that brings the remainder `rem` of an estimate `q` into
 /// `[0, d)`. [`Reciprocal::estimate`] is within `3 + 4.5·10⁻⁹·q` of the quotient, so below
-/// 2³² within ±23: a shift of 32 for a negative remainder, then five binary steps of 16 down to
-/// 1, cover errors from −32 to +31. Steps rather than a loop: the compiler turns a subtracting loop into a 128-bit
-/// division, which it expands into a library-calling routine on 32-bit targets.
-#[inline]
-fn corrected(q: u32, rem: i128, d: i128) -> (u32, u128) {
-    // Most estimates are exact or one off.
-    if rem >= 0 {
-        if rem < d {
-            return (q, rem as u128);
+/// 2³² within ±23: a shift of 32 for a negative remainder, then five binary steps of 16 down
+/// to 1, cover errors from −32 to +31. Steps rather than a loop: the compiler turns a
+/// subtracting loop into a division, which it expands into a library-calling routine on
+/// 32-bit targets. One body for 128-bit remainders and for 64-bit ones (`d < 2⁵⁸`).
+macro_rules! corrected {
+    ($name:ident, $int:ty, $uint:ty) => {
+        #[inline]
+        fn $name(q: u32, rem: $int, d: $int) -> (u32, $uint) {
+            // Most estimates are exact or one off.
+            if rem >= 0 {
+                if rem < d {
+                    return (q, rem as $uint);
+                }
+                if rem < d << 1 {
+                    return (q.wrapping_add(1), (rem - d) as $uint);
+                }
+            } else if rem >= -d {
+                return (q.wrapping_sub(1), (rem + d) as $uint);
+            }
+            let (mut q, mut rem) = (q, rem);
+            if rem < 0 {
+                q = q.wrapping_sub(32);
+                rem += d << 5;
+            }
+            // Spelled out: an array of steps stays a loop through the stack at `opt-level = "s"`.
+            if rem >= d << 4 {
+                q = q.wrapping_add(16);
+                rem -= d << 4;
+            }
+            if rem >= d << 3 {
+                q = q.wrapping_add(8);
+                rem -= d << 3;
+            }
+            if rem >= d << 2 {
+                q = q.wrapping_add(4);
+                rem -= d << 2;
+            }
+            if rem >= d << 1 {
+                q = q.wrapping_add(2);
+                rem -= d << 1;
+            }
+            if rem >= d {
+                q = q.wrapping_add(1);
+                rem -= d;
+            }
+            (q, rem as $uint)
         }
-        if rem < d << 1 {
-            return (q.wrapping_add(1), (rem - d) as u128);
-        }
-    } else if rem >= -d {
-        return (q.wrapping_sub(1), (rem + d) as u128);
-    }
-    let (mut q, mut rem) = (q, rem);
-    if rem < 0 {
-        q = q.wrapping_sub(32);
-        rem += d << 5;
-    }
-    // Spelled out: an array of steps stays a loop through the stack at `opt-level = "s"`.
-    if rem >= d << 4 {
-        q = q.wrapping_add(16);
-        rem -= d << 4;
-    }
-    if rem >= d << 3 {
-        q = q.wrapping_add(8);
-        rem -= d << 3;
-    }
-    if rem >= d << 2 {
-        q = q.wrapping_add(4);
-        rem -= d << 2;
-    }
-    if rem >= d << 1 {
-        q = q.wrapping_add(2);
-        rem -= d << 1;
-    }
-    if rem >= d {
-        q = q.wrapping_add(1);
-        rem -= d;
-    }
-    (q, rem as u128)
+    };
 }
+
+corrected!(corrected, i128, u128);
+corrected!(corrected_64, i64, u64);
 
 /// `a · b` for `|a| < 2⁹⁵` and an unsigned `b`, exactly (within `i128`).
 #[inline]
@@ -484,7 +493,7 @@ pub(crate) fn div_round_by(num: i128, den: i128, shift: u32, inverse: Reciprocal
     let d = den as u128;
     // round(n/d) = floor((2n + d) / 2d) = floor(floor((2n + d)/d) / 2).
     let n2 = (num.unsigned_abs() << (shift + 1)) + d;
-    let (q, _) = if d >> 63 == 0 {
+    let (q, _) = if d >> 58 == 0 {
         floor_div_64(n2, d as u64, inverse)?
     } else {
         floor_div(n2, d, inverse)?
@@ -508,7 +517,7 @@ pub(crate) fn div_round_fine_by(
     }
     let d = den as u128;
     let n = num.unsigned_abs() << shift;
-    let (high, rem) = if d >> 63 == 0 {
+    let (high, rem) = if d >> 58 == 0 {
         floor_div_64(n, d as u64, inverse)?
     } else {
         floor_div(n, d, inverse)?
