@@ -612,7 +612,11 @@ macro_rules! fixed_scalar {
 
             #[inline]
             fn round2(x: Quadratic<$frac>) -> Self {
-                Self::round_bits(i128::from(x.0), $frac)
+                // In 64 bits (saturating: `i64::MAX` stands for a quotient that overflowed).
+                match i32::try_from(x.0.saturating_add(1 << ($frac - 1)) >> $frac) {
+                    Ok(bits) if bits != i32::MIN => Self::from_bits(bits),
+                    _ => Self::INVALID,
+                }
             }
 
             #[inline]
