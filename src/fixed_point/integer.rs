@@ -61,6 +61,19 @@ const RECIPROCALS: [u16; 64] = {
     table
 };
 
+/// `a · b` for unsigned `a` and `b`, from 16-bit halves like [`mul_32_by_halves`] (every
+/// partial product unsigned, below 2³²: no sign correction).
+#[inline]
+#[cfg_attr(
+    not(all(target_arch = "arm", not(target_feature = "thumb2"))),
+    allow(dead_code)
+)]
+fn mul_u32_by_halves(a: u32, b: u32) -> u64 {
+    let (a1, a0, b1, b0) = (a >> 16, a & 0xffff, b >> 16, b & 0xffff);
+    let middle = u64::from(a1 * b0) + u64::from(a0 * b1);
+    (u64::from(a1 * b1) << 32) + (middle << 16) + u64::from(a0 * b0)
+}
+
 /// `a · b` for an unsigned `a`, from 16-bit halves like [`mul_32_by_halves`].
 #[inline]
 #[cfg_attr(
@@ -83,15 +96,11 @@ thumb1! {
         mul_32_by_halves(a, b)
     }
 
-    /// `a · b`, both unsigned, exactly: the signed product of `a − 2³¹` and `b − 2³¹`,
-    /// corrected, because the compiler turns the plain unsigned one into a call of its
-    /// 64-bit multiplication (37 instructions instead of 14).
+    /// `a · b`, both unsigned, exactly ([`mul_u32_by_halves`]): the compiler turns the plain
+    /// unsigned one into a call of its 64-bit multiplication (37 instructions instead of 14).
     #[inline]
     fn mul_u32(a: u32, b: u32) -> u64 {
-        let signed = mul_32_by_halves((a ^ 0x8000_0000) as i32, (b ^ 0x8000_0000) as i32);
-        (signed as u64)
-            .wrapping_add((u64::from(a) + u64::from(b)) << 31)
-            .wrapping_sub(1 << 62)
+        mul_u32_by_halves(a, b)
     }
 
     /// `a · b` for `a ≥ 0` below 2³², exactly.
@@ -777,6 +786,7 @@ mod tests {
             );
             let ub = b as u32;
             assert_eq!(mul_u32(ua, ub), u64::from(ua) * u64::from(ub), "{a} {b}");
+            assert_eq!(mul_u32_by_halves(ua, ub), u64::from(ua) * u64::from(ub), "{a} {b}");
             let a64 = (next() as i64) >> (next() % 63);
             assert_eq!(mul_64_32(a64, b), i128::from(a64) * i128::from(b));
             assert_eq!(mul_u32_i32(a as u32, b), i64::from(a as u32) * i64::from(b));
