@@ -51,7 +51,7 @@
 //! [`Scalar::DOMAIN`].
 
 use super::Triangle;
-use super::sealed::{Candidate, Crossing, Solve, accept_by, cross_plane, edges};
+use super::sealed::{Candidate, Crossing, Solve, accept, accept_by, cross_plane, edges};
 use crate::bound::ErrorBound;
 use crate::interval::Interval;
 use crate::ray::Ray;
@@ -115,6 +115,11 @@ impl Solve for Projection {
         let ([alpha, beta], m) = S::projected_weights(s, d, [e1, e2], n, [t, det], sign)?;
         if !(beta >= zero && alpha + beta <= m) {
             return None;
+        }
+        if S::EXACT_HITS {
+            // Fixed point's projected weights are Cramer's numerators over `det` (`m = det`):
+            // decided, the division waits for the full hit.
+            return accept(ray, interval, front_face, t, det, [alpha, beta], n);
         }
         let (t, inverse) = S::projected_hit(t, det, m);
         accept_by(ray, interval, front_face, t, inverse, [alpha, beta], n)
