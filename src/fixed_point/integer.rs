@@ -786,7 +786,11 @@ mod tests {
             );
             let ub = b as u32;
             assert_eq!(mul_u32(ua, ub), u64::from(ua) * u64::from(ub), "{a} {b}");
-            assert_eq!(mul_u32_by_halves(ua, ub), u64::from(ua) * u64::from(ub), "{a} {b}");
+            assert_eq!(
+                mul_u32_by_halves(ua, ub),
+                u64::from(ua) * u64::from(ub),
+                "{a} {b}"
+            );
             let a64 = (next() as i64) >> (next() % 63);
             assert_eq!(mul_64_32(a64, b), i128::from(a64) * i128::from(b));
             assert_eq!(mul_u32_i32(a as u32, b), i64::from(a as u32) * i64::from(b));

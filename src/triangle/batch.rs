@@ -291,6 +291,11 @@ impl<S: Scalar, const N: usize> TriangleBatch<S, N> {
     /// ```
     pub fn any_hit(&self, ray: &Ray<S>, interval: Interval<S>) -> bool {
         let pass = self.candidates(ray, interval);
+        if S::EXACT_HITS {
+            // The pass is Cramer's exact decision, and in fixed point a decided crossing is a
+            // hit: nothing to confirm.
+            return pass.contains(&true);
+        }
         pass.iter().enumerate().any(|(k, p)| {
             *p && self
                 .get(k)
@@ -502,6 +507,10 @@ impl<S: Scalar, const N: usize> RayBatch<S, N> {
     /// ```
     pub fn any_hits(&self, triangle: &Triangle<S>, interval: Interval<S>) -> [bool; N] {
         let pass = self.candidates(triangle, interval);
+        if S::EXACT_HITS {
+            // As in `TriangleBatch::any_hit`: the pass decides.
+            return core::array::from_fn(|k| pass[k] && k < self.len);
+        }
         core::array::from_fn(|k| {
             pass[k]
                 && self
