@@ -45,21 +45,22 @@
 //! |------|-----|-----------|------|
 //! | `f32` | anything with an FPU (Cortex-M4F and up, desktop) | 24 bits; errors of a few ε, see each kernel | the fastest wherever there is hardware float |
 //! | `f64` | host tools, very large or very small scenes | 53 bits | like `f32` on a desktop; software on Cortex-M |
-//! | [`fixed_point::Q16`] (feature `fixed`) | integer-only targets (Cortex-M0, RISC-V without F) | step 2⁻¹⁶, coordinates below ±8,192 | exact hit/miss decisions and leak-free meshes; on a Cortex-M0, 2.2–4.7× fewer instructions than soft-float `f32` for the triangle tests, 1.5–2.9× for sphere and plane (see the README) |
+//! | [`fixed_point::Q16`] (feature `fixed`) | integer-only targets (Cortex-M0, RISC-V without F) | step 2⁻¹⁶, coordinates below ±8,192 | exact hit/miss decisions and leak-free meshes; on a Cortex-M0 or RISC-V core, several times fewer instructions than soft-float `f32` (the README's tables) |
 //! | [`fixed_point::Q24`] | the same for worlds kilometres across | step 2⁻⁸, below ±1,048,576 | as `Q16` |
 //!
 //! Every kernel is generic over [`Scalar`], so a scene written for one type is written for all;
 //! only the literals change (`Q16::from_int`, `Q16::from_f32`). On a Cortex-M4F, use `f32` with
 //! `hardware-sqrt`.
 //!
-//! **On a Cortex-M0** (no FPU, no 64-bit multiply, no divide), use `Q16`: measured under QEMU,
-//! a triangle miss costs 740–1,660 instructions against 3,300–5,500 in soft-float `f32`, an
-//! occlusion test (`any_hit`) 2,600 against 6,800–8,800, a full hit 3,650–4,100 against
-//! 7,400–12,000, with exact decisions and no leaks between triangles in every one of the five
-//! triangle tests, which cost about the same in fixed point: take
-//! [`triangle::Watertight`] for meshes, [`triangle::Cramer`] otherwise. The sphere (miss
-//! 1,030, hit 5,160) and plane (miss 340, any-hit 570, hit 2,240) gain less on a full hit,
-//! which is mostly the one quotient. `Q24` costs the same as `Q16`. The README has the table.
+//! **On a Cortex-M0** (no FPU, no 64-bit multiply, no divide) or an FPU-less RISC-V core, use
+//! `Q16`, or `Q24` for worlds of kilometres (the same cost but for the sphere's full hit):
+//! every decision is exact, every `any_hit` is decided on integers without a division (the
+//! sphere's without its square root), and a query runs several times fewer instructions than
+//! soft-float `f32` (the README's tables, from `.ci/count-instructions`). For meshes take
+//! [`triangle::Watertight`] (leak-free); for single triangles [`triangle::Cramer`] or
+//! [`triangle::MollerTrumbore`], whose full hits cost the least; use `any_hit` wherever the
+//! hit's fields are not needed, since most of a full hit's cost is its quotient and unit
+//! normal.
 //!
 //! ## Choosing a triangle test
 //!

@@ -26,6 +26,14 @@
 //! Newton–Raphson inverse square root; no kernel divides or takes a square root bit by bit.
 //! The sphere's root is an integer square root of the exact discriminant.
 //!
+//! Every decision is made before anything rounds: a triangle test's exact numerator tests are
+//! the whole decision (a crossing inside a triangle within the domain is always
+//! representable, [`Scalar::EXACT_HITS`]), and the sphere finds which root lies in the
+//! interval from the signs of its quadratic and slope at the interval's ends
+//! ([`Scalar::roots_within`]). So `any_hit` never divides (the plane's only where it cannot
+//! prove its point in range) and the sphere's takes no square root; `closest_hit` then divides
+//! once (the sphere clamps its rounded root into the interval it was found in).
+//!
 //! The three triangle tests whose float algorithms divide before they decide (a per-ray
 //! shear, a projected point, prepared edge normals) decide on the same exact edge numerators
 //! in fixed point: the watertight test on triple products `D·(C × B)` of the vertices relative

@@ -1,6 +1,8 @@
 //! One kernel, chosen by a `kernel-*` and a `type-*` feature, called on inputs the compiler
-//! cannot see through. `.ci/size-report` builds it for every kernel and type and reports the
-//! growth of `.text` over the build with no kernel: the flash each kernel costs.
+//! cannot see through, its whole hit kept (`black_box`): a kernel whose full hit is built
+//! after the decision would otherwise lose that part to dead-code elimination.
+//! `.ci/size-report` builds it for every kernel and type and reports the growth of `.text`
+//! over the build with no kernel: the flash each kernel costs.
 
 #![no_std]
 #![no_main]
@@ -29,46 +31,36 @@ fn query(x: S) -> bool {
     let mut hit = false;
     #[cfg(feature = "kernel-sphere")]
     {
-        hit |= Sphere::new(v(x), x).closest_hit(&ray, i).is_some();
+        hit |= black_box(Sphere::new(v(x), x).closest_hit(&ray, i)).is_some();
     }
     #[cfg(feature = "kernel-plane")]
     {
-        hit |= Plane::new(v(x), x).closest_hit(&ray, i).is_some();
+        hit |= black_box(Plane::new(v(x), x).closest_hit(&ray, i)).is_some();
     }
     #[cfg(feature = "kernel-cramer")]
     {
         let t = isect::triangle::Triangle::new(v(x), v(x), v(x));
-        hit |= t
-            .closest_hit_with::<isect::triangle::Cramer>(&ray, i)
-            .is_some();
+        hit |= black_box(t.closest_hit_with::<isect::triangle::Cramer>(&ray, i)).is_some();
     }
     #[cfg(feature = "kernel-moller-trumbore")]
     {
         let t = isect::triangle::Triangle::new(v(x), v(x), v(x));
-        hit |= t
-            .closest_hit_with::<isect::triangle::MollerTrumbore>(&ray, i)
-            .is_some();
+        hit |= black_box(t.closest_hit_with::<isect::triangle::MollerTrumbore>(&ray, i)).is_some();
     }
     #[cfg(feature = "kernel-projection")]
     {
         let t = isect::triangle::Triangle::new(v(x), v(x), v(x));
-        hit |= t
-            .closest_hit_with::<isect::triangle::Projection>(&ray, i)
-            .is_some();
+        hit |= black_box(t.closest_hit_with::<isect::triangle::Projection>(&ray, i)).is_some();
     }
     #[cfg(feature = "kernel-watertight")]
     {
         let t = isect::triangle::Triangle::new(v(x), v(x), v(x));
-        hit |= t
-            .closest_hit_with::<isect::triangle::Watertight>(&ray, i)
-            .is_some();
+        hit |= black_box(t.closest_hit_with::<isect::triangle::Watertight>(&ray, i)).is_some();
     }
     #[cfg(feature = "kernel-edge-normal")]
     {
         let t = isect::triangle::Triangle::new(v(x), v(x), v(x));
-        hit |= isect::triangle::PreparedTriangle::from(t)
-            .closest_hit(&ray, i)
-            .is_some();
+        hit |= black_box(isect::triangle::PreparedTriangle::from(t).closest_hit(&ray, i)).is_some();
     }
     #[cfg(feature = "kernel-scene")]
     {
@@ -79,7 +71,7 @@ fn query(x: S) -> bool {
             Object::Plane(Plane::new(v(x), x)),
             Object::Triangle(t),
         ];
-        hit |= Scene::new(&objects).closest_hit(&ray, i).is_some();
+        hit |= black_box(Scene::new(&objects).closest_hit(&ray, i)).is_some();
     }
     hit
 }
