@@ -16,8 +16,9 @@ mod scene;
 #[path = "demo/shade.rs"]
 mod shade;
 
+use isect::Scalar;
 use isect::fixed_point::{Q16, Q24};
-use shade::{Real, ascii, c32, c64, checksum, cq16, cq24, shade};
+use shade::{ascii, c32, c64, checksum, cq16, cq24, shade};
 use std::time::Instant;
 
 demo_scene!(scene_f32, f32, c32, 1.0);
@@ -34,7 +35,7 @@ struct Frame {
 }
 
 /// Renders one frame; `aspect` is the pixels' height over their width.
-fn render<S: Real>(
+fn render<S: Scalar>(
     scene: &isect::scene::Scene<'_, S>,
     light: isect::Vec3<S>,
     primary: fn(usize, usize, usize, usize, f64) -> isect::Ray<S>,

@@ -154,19 +154,15 @@ impl<S: Scalar> Implicit<S> {
         if a.1 == S::ZERO {
             return Some([lo, lo, a.1, a.1]);
         }
-        // t_k = lo + k·(hi − lo)/steps, built by repeated addition of a fraction.
+        // t_k = lo + k·(hi − lo)/steps, the last exactly `hi`.
         let width = hi - lo;
-        let mut count = S::ZERO;
-        let mut total = S::ZERO;
-        for _ in 0..self.steps {
-            total = total + S::ONE;
-        }
-        for _ in 0..self.steps {
-            count = count + S::ONE;
-            let t = if count >= total {
+        let steps = i32::try_from(self.steps).unwrap_or(i32::MAX);
+        let total = S::from_int(steps);
+        for k in 1..=steps {
+            let t = if k == steps {
                 hi
             } else {
-                lo + width * (count / total)
+                lo + width * (S::from_int(k) / total)
             };
             let b = (t, self.g(ray, t));
             if Self::brackets(a.1, b.1) {

@@ -156,6 +156,39 @@ pub trait Arithmetic: Exact + Mul<Output = Self> + Div<Output = Self> {
     /// ```
     fn difference_of_products(a: Self, b: Self, c: Self, d: Self) -> Self;
 
+    /// The value nearest `x` (ties to even). Fixed point gives its invalid value for `NaN`,
+    /// infinities and values out of range (where the inherent `Q16::from_f64` returns `None`).
+    ///
+    /// ```
+    /// use isect::Arithmetic;
+    /// use isect::fixed_point::Q16;
+    ///
+    /// assert_eq!(<f32 as Arithmetic>::from_f64(0.1), 0.1f32);
+    /// assert_eq!(<Q16 as Arithmetic>::from_f64(0.5), Q16::from_bits(1 << 15));
+    /// assert!(!<Q16 as Arithmetic>::from_f64(1e9).is_valid());
+    /// ```
+    fn from_f64(x: f64) -> Self;
+
+    /// The value as an `f64`: exact for `f32`, `f64` and fixed point; `NaN` for fixed point's
+    /// invalid value.
+    ///
+    /// ```
+    /// use isect::Arithmetic;
+    ///
+    /// assert_eq!(Arithmetic::to_f64(0.25f32), 0.25);
+    /// ```
+    fn to_f64(self) -> f64;
+
+    /// The integer `n`, for counts and small constants: exact for floats up to their
+    /// integer precision (2²⁴ for `f32`); fixed point's invalid value out of its range.
+    ///
+    /// ```
+    /// use isect::Arithmetic;
+    ///
+    /// assert_eq!(<f64 as Arithmetic>::from_int(-3), -3.0);
+    /// ```
+    fn from_int(n: i32) -> Self;
+
     /// `[a/d, b/d, c/d]`. Floats multiply by the reciprocal (one division); fixed point divides
     /// each, since a reciprocal of a large denominator would keep few significant bits.
     ///
@@ -769,6 +802,21 @@ macro_rules! impl_float {
             #[inline]
             fn difference_of_products(a: Self, b: Self, c: Self, d: Self) -> Self {
                 $difference_of_products(a, b, c, d)
+            }
+
+            #[inline]
+            fn from_f64(x: f64) -> Self {
+                x as $t
+            }
+
+            #[inline]
+            fn to_f64(self) -> f64 {
+                self as f64
+            }
+
+            #[inline]
+            fn from_int(n: i32) -> Self {
+                n as $t
             }
         }
 

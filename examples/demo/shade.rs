@@ -5,48 +5,6 @@ use isect::fixed_point::{Q16, Q24};
 use isect::scene::Scene;
 use isect::{Interval, Ray, Scalar, Vec3};
 
-/// A numeric type the demo renders in: conversions from and to `f64`.
-pub trait Real: Scalar {
-    fn of(x: f64) -> Self;
-    fn get(self) -> f64;
-}
-
-impl Real for f32 {
-    fn of(x: f64) -> Self {
-        x as f32
-    }
-    fn get(self) -> f64 {
-        self as f64
-    }
-}
-
-impl Real for f64 {
-    fn of(x: f64) -> Self {
-        x
-    }
-    fn get(self) -> f64 {
-        self
-    }
-}
-
-impl Real for Q16 {
-    fn of(x: f64) -> Self {
-        Q16::from_f64(x).unwrap_or(Q16::INVALID)
-    }
-    fn get(self) -> f64 {
-        self.to_f64()
-    }
-}
-
-impl Real for Q24 {
-    fn of(x: f64) -> Self {
-        Q24::from_f64(x).unwrap_or(Q24::INVALID)
-    }
-    fn get(self) -> f64 {
-        self.to_f64()
-    }
-}
-
 /// `const` conversions for the scene statics, rounding to nearest.
 pub const fn c32(x: f64) -> f32 {
     x as f32
@@ -69,7 +27,7 @@ pub const fn cq24(x: f64) -> Q24 {
 
 /// The brightness of the first surface `ray` meets, `1..=255`, or `0` for the sky: Lambert
 /// shading from a point light, with a hard shadow from an any-hit ray. Counts the shadow rays.
-pub fn shade<S: Real>(
+pub fn shade<S: Scalar>(
     scene: &Scene<'_, S>,
     light: Vec3<S>,
     ray: &Ray<S>,
@@ -77,8 +35,8 @@ pub fn shade<S: Real>(
 ) -> u8 {
     // Start secondary rays clear of the surface: 10⁻³, or four steps of a coarse fixed point.
     let four_steps = S::MIN_POSITIVE + S::MIN_POSITIVE + S::MIN_POSITIVE + S::MIN_POSITIVE;
-    let near = S::of(1e-3).max(four_steps);
-    let Some(hit) = scene.closest_hit(ray, Interval::new(near, S::of(100.0))) else {
+    let near = S::from_f64(1e-3).max(four_steps);
+    let Some(hit) = scene.closest_hit(ray, Interval::new(near, S::from_f64(100.0))) else {
         return 0;
     };
     let hit = hit.hit;
@@ -90,9 +48,9 @@ pub fn shade<S: Real>(
     let to_light = Ray::through(hit.point, light);
     *shadow_rays += 1;
     let blocked = scene.any_hit(&to_light, Interval::new(near, S::ONE));
-    let distance = to_light.direction.length().get();
+    let distance = to_light.direction.length().to_f64();
     let lambert = if distance > 0.0 {
-        normal.dot(to_light.direction).get() / distance
+        normal.dot(to_light.direction).to_f64() / distance
     } else {
         0.0
     };

@@ -366,6 +366,21 @@ macro_rules! fixed_scalar {
             const ONE: Self = Self(<$n>::ONE);
             const INFINITY: Self = Self(<$n>::MAX);
 
+            #[inline]
+            fn from_f64(x: f64) -> Self {
+                Self::from_f64(x).unwrap_or(Self::INVALID)
+            }
+
+            #[inline]
+            fn to_f64(self) -> f64 {
+                Self::to_f64(self)
+            }
+
+            #[inline]
+            fn from_int(n: i32) -> Self {
+                Self::from_int(n)
+            }
+
             /// Rounded to nearest; [`Self::INVALID`] for a negative or invalid value.
             #[inline]
             fn sqrt(self) -> Self {

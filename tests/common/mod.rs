@@ -124,7 +124,10 @@ pub trait Float: Checked + Debug + 'static {
     /// Largest decimal exponent a "scaled" case may use, so that no kernel product leaves the
     /// type's normal range: the sphere's discriminant is quartic in the scale.
     const SCALE_EXPONENT: f64;
-    fn round(x: f64) -> Self;
+    /// `x` rounded to the type (fixed point: ±∞ to its largest magnitude).
+    fn round(x: f64) -> Self {
+        Self::from_f64(x)
+    }
 
     /// How far from the coordinate origin a generator may place anything.
     const RANGE: f64 = 1e30;
@@ -154,17 +157,11 @@ pub trait Float: Checked + Debug + 'static {
 impl Float for f32 {
     const NAME: &'static str = "f32";
     const SCALE_EXPONENT: f64 = 6.0;
-    fn round(x: f64) -> Self {
-        x as f32
-    }
 }
 
 impl Float for f64 {
     const NAME: &'static str = "f64";
     const SCALE_EXPONENT: f64 = 60.0;
-    fn round(x: f64) -> Self {
-        x
-    }
 }
 
 macro_rules! fixed_float {

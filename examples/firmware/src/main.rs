@@ -21,8 +21,8 @@ use cortex_m_rt::entry;
 use cortex_m_semihosting::{debug, hprint, hprintln};
 use isect::fixed_point::Q16;
 use isect::scene::Scene;
-use isect::{Ray, Vec3};
-use shade::{Real, ascii, c32, checksum, cq16, shade};
+use isect::{Ray, Scalar, Vec3};
+use shade::{ascii, c32, checksum, cq16, shade};
 
 demo_scene!(scene_f32, f32, c32, 1.0);
 demo_scene!(scene_q16, Q16, cq16, 1.0);
@@ -38,7 +38,7 @@ const EXPECTED_Q16: u32 = 0x289f_383a;
 type Primary<S> = fn(usize, usize, usize, usize, f64) -> Ray<S>;
 
 /// Renders the frame into `frame` and returns its checksum.
-fn render<S: Real>(
+fn render<S: Scalar>(
     scene: &Scene<'_, S>,
     light: Vec3<S>,
     primary: Primary<S>,

@@ -42,34 +42,24 @@ fn measure<T>(kind: &str, name: &str, case: &str, test: impl FnOnce() -> T) {
     measure2(kind, (name, ""), case, test);
 }
 
-/// The test values, from `f32`.
+/// The name of a type in the test names.
 trait Make: Scalar {
     const KIND: &'static str;
-    fn of(x: f32) -> Self;
-    fn v(x: f32, y: f32, z: f32) -> Vec3<Self> {
-        Vec3::new(Self::of(x), Self::of(y), Self::of(z))
+    fn v(x: f64, y: f64, z: f64) -> Vec3<Self> {
+        Vec3::new(Self::from_f64(x), Self::from_f64(y), Self::from_f64(z))
     }
 }
 
 impl Make for f32 {
     const KIND: &'static str = "f32";
-    fn of(x: f32) -> Self {
-        x
-    }
 }
 
 impl Make for Q16 {
     const KIND: &'static str = "q16";
-    fn of(x: f32) -> Self {
-        Q16::from_f32(x).unwrap_or(Q16::INVALID)
-    }
 }
 
 impl Make for Q24 {
     const KIND: &'static str = "q24";
-    fn of(x: f32) -> Self {
-        Q24::from_f32(x).unwrap_or(Q24::INVALID)
-    }
 }
 
 fn suite<S: Make>()
@@ -83,17 +73,17 @@ where
     measure(k, "empty", "-", || ());
 
     if S::KIND == "f32" {
-        let x = black_box(S::of(1234.5678));
+        let x = black_box(S::from_f64(1234.5678));
         measure(k, "sqrt", "-", || x.sqrt());
     }
 
-    let sphere = black_box(Sphere::new(S::v(0.0, 0.0, -5.0), S::of(1.0)));
+    let sphere = black_box(Sphere::new(S::v(0.0, 0.0, -5.0), S::from_f64(1.0)));
     for (case, r) in [("hit", ray(0.1, 0.05, -1.0)), ("miss", ray(0.5, 0.5, -1.0))] {
         measure(k, "sphere", case, || sphere.closest_hit(&r, i));
         measure(k, "sphere-any", case, || sphere.any_hit(&r, i));
     }
 
-    let plane = black_box(Plane::new(S::v(0.0, 1.0, 0.0), S::of(1.0)));
+    let plane = black_box(Plane::new(S::v(0.0, 1.0, 0.0), S::from_f64(1.0)));
     for (case, r) in [("hit", ray(0.1, -0.5, -1.0)), ("miss", ray(0.1, 0.5, -1.0))] {
         measure(k, "plane", case, || plane.closest_hit(&r, i));
         measure(k, "plane-any", case, || plane.any_hit(&r, i));
