@@ -458,15 +458,16 @@ pub trait Scalar: Arithmetic {
     /// root at a finer scale for the quotients, whose `√disc` would otherwise keep few bits.
     /// Floats compare both rounded quotients (rounded, they can come out in either order; on a
     /// tie the sign of `q` decides); fixed point orders them by the sign of `q`, which is exact
-    /// (`q/a − c/q = (q² − ac)/(aq)`), and leaves the larger's quotient to
-    /// [`Scalar::settle_root`], so that it divides for it only when it is needed. A zero `q`
-    /// gives the double root `q/a` twice.
+    /// (`q/a − c/q = (q² − ac)/(aq)`), and leaves the quotients to [`Scalar::settle_root`], so
+    /// that it divides only for the root it accepts (a small discriminant's root is recomputed
+    /// at a finer scale for the root that `within`, from [`Scalar::roots_within`], names). A
+    /// zero `q` gives the double root `q/a` twice.
     ///
     /// ```
     /// use isect::Scalar;
     ///
     /// // t² − 3t + 2 = 0 as a t² + 2b t + c: a = 1, b = −1.5, c = 2, q = √(b² − ac) − b = 2.
-    /// let [near, far] = f32::order_roots(-1.5, 2.0, 2.0, 1.0, 0.25);
+    /// let [near, far] = f32::order_roots(-1.5, 2.0, 2.0, 1.0, 0.25, None);
     /// assert_eq!((near, far), ((1.0, 2.0, 2.0), (2.0, 2.0, 1.0)));
     /// ```
     #[allow(clippy::type_complexity)]
@@ -476,6 +477,7 @@ pub trait Scalar: Arithmetic {
         q: Self::E2,
         a: Self::E2,
         disc: Self::E4,
+        within: Option<[bool; 2]>,
     ) -> [(Self::E2, Self::E2, Self::E2); 2];
 
     /// The sphere's quarter discriminant `b² − ac` for `f = O − C`, `a = D·D`, `b = f·D`,
@@ -896,7 +898,14 @@ macro_rules! impl_float {
             }
 
             #[inline(always)]
-            fn order_roots(_: Self, c: Self, q: Self, a: Self, _: Self) -> [(Self, Self, Self); 2] {
+            fn order_roots(
+                _: Self,
+                c: Self,
+                q: Self,
+                a: Self,
+                _: Self,
+                _: Option<[bool; 2]>,
+            ) -> [(Self, Self, Self); 2] {
                 let root_q = (q / a, q, a);
                 let root_c = if q == 0.0 { root_q } else { (c / q, c, q) };
                 // On a tie the sign of `q` says which is the entry (`t_c ≤ t_q` when `q ≥ 0`).

@@ -227,10 +227,11 @@ impl<S: Scalar> Sphere<S> {
         } else {
             root - b
         };
-        // The smaller root first; the larger is divided for only if the smaller is rejected.
+        // The smaller root first; the larger is divided for only if the smaller is rejected
+        // (fixed point divides only for the root `within` names).
         // Its `t` and point are kept finer than the reported `t` (a long direction magnifies
         // its rounding), its normal comes from the exact quotient.
-        let [near, far] = S::order_roots(b, c, q, a, disc);
+        let [near, far] = S::order_roots(b, c, q, a, disc, within);
         let origin = ray.origin.exact().lift::<S::E2>().lift::<S::E3>();
         let accept = |root: (S::E2, S::E2, S::E2), front_face: bool| {
             let (num, den) = (root.1, root.2);

@@ -516,6 +516,7 @@ macro_rules! fixed_scalar {
                 q: Quadratic<$frac>,
                 a: Quadratic<$frac>,
                 disc: Quartic<$frac>,
+                within: Option<[bool; 2]>,
             ) -> [(Quadratic<$frac>, Quadratic<$frac>, Quadratic<$frac>); 2] {
                 let zero = Quadratic(0);
                 let ((n, d), (m, e)) = if q == zero {
@@ -525,24 +526,32 @@ macro_rules! fixed_scalar {
                 } else {
                     ((q, a), (c, q))
                 };
+                // A quotient left as `i64::MAX` is divided by `settle_root`, for the one root
+                // that is accepted.
+                let later = Quadratic(i64::MAX);
                 if disc.0 >= 1 << 60 {
-                    // √disc keeps 31 bits: the larger root's quotient is left as `i64::MAX`
-                    // for `settle_root`, which divides only if it is needed.
-                    return [(Self::fine_ratio2(n, d), n, d), (Quadratic(i64::MAX), m, e)];
+                    // √disc keeps 31 bits: the quotients of its own numerators.
+                    return [(later, n, d), (later, m, e)];
                 }
-                // A small discriminant: q·2^k from √(disc·4^k) with 31 bits, and both
-                // quotients from it (scaled numerators and denominators, same ratios).
+                // A small discriminant: q·2^k from √(disc·4^k) with 31 bits, and the wanted
+                // root's quotient from it (scaled numerator and denominator, same ratio).
+                let [first, second] = within.unwrap_or([true, true]);
                 let (q_k, k) = integer::scaled_root(b.0, disc.0);
                 let (c_k, a_k) = (i128::from(c.0) << k, i128::from(a.0) << k);
                 let fine = |num: i128, den: i128| {
                     let (num, den) = if den < 0 { (-num, -den) } else { (num, den) };
                     let inverse = Reciprocal::new(den.max(1) as u128);
-                    let t = integer::div_round_fine_by(num, den, $frac, inverse);
-                    Quadratic(t.unwrap_or(i64::MIN))
+                    let saturated = if num < 0 { i64::MIN } else { i64::MAX - 1 };
+                    Quadratic(integer::div_round_fine_by(num, den, $frac, inverse).unwrap_or(saturated))
                 };
-                let (t_c, t_q) = (if q == zero { fine(q_k, a_k) } else { fine(c_k, q_k) }, fine(q_k, a_k));
-                let (first, second) = if q > zero { (t_c, t_q) } else { (t_q, t_c) };
-                [(first, n, d), (second, m, e)]
+                // The entry is c/q for q > 0 and q/a otherwise (both q/a for q = 0).
+                let by_c = |want: bool| if !want { later } else if q == zero { fine(q_k, a_k) } else { fine(c_k, q_k) };
+                let by_a = |want: bool| if want { fine(q_k, a_k) } else { later };
+                if q > zero {
+                    [(by_c(first), n, d), (by_a(second), m, e)]
+                } else {
+                    [(by_a(first), n, d), (by_c(second), m, e)]
+                }
             }
 
             #[inline(always)]
