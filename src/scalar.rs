@@ -24,7 +24,7 @@
 //! Three triangle tests divide before they decide in their float form (a shear, a projected
 //! point, prepared edge normals), which no bounded integer degree holds exactly. Their first
 //! steps are primitives here ([`Scalar::edge_functions`], [`Scalar::projected_weights`],
-//! [`Scalar::prepared_weight`]): the published float step for floats, its exact equivalent of
+//! [`Scalar::prepared_weights`]): the published float step for floats, its exact equivalent of
 //! bounded degree for fixed point.
 
 use crate::interval::Interval;
@@ -713,25 +713,28 @@ pub trait Scalar: Arithmetic {
     /// ```
     fn projected_hit(t: Self::E3, det: Self::E3, bound: Self::E3) -> (Self, Self::Inverse);
 
-    /// One weight's numerator over `det` in the [prepared test](crate::triangle::edge_normal):
-    /// `det·(edge·s) + t·(edge·d)` of a stored scaled edge normal for floats; for fixed point,
-    /// which stores the edge itself, the exact numerator `(d × edge)·s` with `sign` folded in.
+    /// The two weights' numerators over `det` in the [prepared test](crate::triangle::edge_normal),
+    /// the first tested first: `None` unless `0 ≤ α ≤ det`. Floats form
+    /// `det·(edge·s) + t·(edge·d)` of each stored scaled edge normal; fixed point, which stores
+    /// the edges themselves, the exact numerators `(d × edge)·s = edge·(s × d)`, with `sign`
+    /// folded in, from one cross product shared by both.
     ///
     /// ```
     /// use isect::{Exact, Scalar, Vec3};
     ///
-    /// let edge_normal = Vec3::new(1.0, 0.0, 0.0);
+    /// let edge_normals = [Vec3::new(1.0, 0.0, 0.0), Vec3::new(0.0, 1.0, 0.0)];
     /// let (s, d) = (Vec3::new(0.25, 0.5, 1.0), Vec3::new(0.0, 0.0, -1.0));
-    /// assert_eq!(f64::prepared_weight(edge_normal, s, d, 1.0, 1.0, f64::sign(false)), 0.25);
+    /// let weights = f64::prepared_weights(edge_normals, s, d, 1.0, 1.0, f64::sign(false));
+    /// assert_eq!(weights, Some([0.25, 0.5]));
     /// ```
-    fn prepared_weight(
-        edge: Vec3<Self::E1>,
+    fn prepared_weights(
+        edges: [Vec3<Self::E1>; 2],
         s: Vec3<Self::E1>,
         d: Vec3<Self::E1>,
         det: Self::E3,
         t: Self::E3,
         sign: <Self::E3 as Exact>::Sign,
-    ) -> Self::E3;
+    ) -> Option<[Self::E3; 2]>;
 
     /// `a · b` rounded once: the plain dot product for floats, the exact one rounded to
     /// nearest for fixed point (`INVALID` if it is out of range).
@@ -1018,15 +1021,19 @@ macro_rules! impl_float {
             }
 
             #[inline]
-            fn prepared_weight(
-                edge: Vec3<Self>,
+            fn prepared_weights(
+                [alpha, beta]: [Vec3<Self>; 2],
                 s: Vec3<Self>,
                 d: Vec3<Self>,
                 det: Self,
                 t: Self,
                 _: Self,
-            ) -> Self {
-                det * edge.dot(s) + t * edge.dot(d)
+            ) -> Option<[Self; 2]> {
+                let alpha = det * alpha.dot(s) + t * alpha.dot(d);
+                if !(alpha >= 0.0 && alpha <= det) {
+                    return None;
+                }
+                Some([alpha, det * beta.dot(s) + t * beta.dot(d)])
             }
 
             #[inline]

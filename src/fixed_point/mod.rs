@@ -739,15 +739,21 @@ macro_rules! fixed_scalar {
             }
 
             #[inline(always)]
-            fn prepared_weight(
-                edge: Vec3<Linear<$frac>>,
+            fn prepared_weights(
+                [alpha, beta]: [Vec3<Linear<$frac>>; 2],
                 s: Vec3<Linear<$frac>>,
                 d: Vec3<Linear<$frac>>,
-                _: Cubic<$frac>,
+                det: Cubic<$frac>,
                 _: Cubic<$frac>,
                 sign: bool,
-            ) -> Cubic<$frac> {
-                crate::triangle::cramer::weight_numerator::<Self>(edge, s, d, sign)
+            ) -> Option<[Cubic<$frac>; 2]> {
+                // (d × edge)·s = edge·(s × d): one cross product for both.
+                let w = s.cross(d);
+                let alpha = Self::dot21(w, alpha).flip(sign);
+                if !(alpha >= Cubic(0) && alpha <= det) {
+                    return None;
+                }
+                Some([alpha, Self::dot21(w, beta).flip(sign)])
             }
 
         }

@@ -21,7 +21,8 @@
 //! `n = e1 × e2` (three `i64`), `e2` and `−e1` instead, **64 bytes in Q16.16 and Q24.8**, and
 //! decides on the exact edge numerators `(D × e2)·s` and `(D × −e1)·s` over the same
 //! determinant, which are what the edge normals' weights are times `det`
-//! ([`Scalar::prepared_weight`]). Its decisions are exact, like Cramer's, and it saves the
+//! ([`Scalar::prepared_weights`]: as `e2·(s × D)` and `−e1·(s × D)`, one cross product for
+//! both). Its decisions are exact, like Cramer's, and it saves the
 //! normal's cross product and the triangle's domain check per query (the constructor makes a
 //! triangle with a vertex outside the domain one that is never hit).
 //!
@@ -118,7 +119,7 @@ pub struct PreparedTriangle<S: Scalar> {
     v0: Vec3<S>,
     /// `e1 × e2` (of the rescaled edges for floats, exact for fixed point).
     normal: Vec3<S::E2>,
-    /// For the weight of `v1` ([`Scalar::prepared_weight`]): the scaled edge normal for floats,
+    /// For the weight of `v1` ([`Scalar::prepared_weights`]): the scaled edge normal for floats,
     /// `e2` for fixed point.
     alpha: Vec3<S::E1>,
     /// For the weight of `v2`: the scaled edge normal for floats, `−e1` for fixed point.
@@ -192,7 +193,7 @@ impl_prepare!(f64);
 
 /// Fixed point keeps the exact integers: `n = e1 × e2` (three `i64`), `e2` and `−e1`, and per
 /// query the weights' numerators are the exact edge numerators `(D × e2)·s` and `(D × −e1)·s`
-/// over the same determinant `−n·D` (see [`Scalar::prepared_weight`]): the lecture's edge
+/// over the same determinant `−n·D` (see [`Scalar::prepared_weights`]): the lecture's edge
 /// normals `(e2 × n)/|n|²` dotted with `P − v0` are these numerators over `det`, but as
 /// integers they would be of degree five. The domain is checked once, here: a triangle with a
 /// vertex outside [`Scalar::DOMAIN`] prepares to one that is never hit.
@@ -309,11 +310,7 @@ impl<S: Scalar> PreparedTriangle<S> {
             t,
             front_face,
         } = cross_plane(n, self.v0.exact(), self.culling, ray, interval)?;
-        let alpha = S::prepared_weight(self.alpha, s, d, det, t, sign);
-        if !(alpha >= zero && alpha <= det) {
-            return None;
-        }
-        let beta = S::prepared_weight(self.beta, s, d, det, t, sign);
+        let [alpha, beta] = S::prepared_weights([self.alpha, self.beta], s, d, det, t, sign)?;
         if !(beta >= zero && alpha + beta <= det) {
             return None;
         }
