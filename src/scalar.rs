@@ -713,6 +713,28 @@ pub trait Scalar: Arithmetic {
     /// ```
     fn projected_hit(t: Self::E3, det: Self::E3, bound: Self::E3) -> (Self, Self::Inverse);
 
+    /// [Cramer's](crate::triangle::cramer) weight numerators over `det`,
+    /// `α = (D × e2)·s` and `β = (s × e1)·D` with `sign` folded in, the first tested first:
+    /// `None` unless `0 ≤ α ≤ det`. Floats form each as published; fixed point, whose products
+    /// are exact, forms both from one cross product, `w = s × D`: `α = e2·w`, `β = −e1·w`.
+    ///
+    /// ```
+    /// use isect::{Exact, Scalar, Vec3};
+    ///
+    /// let (e1, e2) = (Vec3::new(1.0f32, 0.0, 0.0), Vec3::new(0.0, 1.0, 0.0));
+    /// let (s, d) = (Vec3::new(0.25, 0.5, 1.0), Vec3::new(0.0, 0.0, -1.0));
+    /// // det = −(e1 × e2)·D = 1: the weights are 0.25 and 0.5.
+    /// let weights = f32::cramer_weights([e1, e2], s, d, 1.0, f32::sign(false));
+    /// assert_eq!(weights, Some([0.25, 0.5]));
+    /// ```
+    fn cramer_weights(
+        edges: [Vec3<Self::E1>; 2],
+        s: Vec3<Self::E1>,
+        d: Vec3<Self::E1>,
+        det: Self::E3,
+        sign: <Self::E3 as Exact>::Sign,
+    ) -> Option<[Self::E3; 2]>;
+
     /// The two weights' numerators over `det` in the [prepared test](crate::triangle::edge_normal),
     /// the first tested first: `None` unless `0 ≤ α ≤ det`. Floats form
     /// `det·(edge·s) + t·(edge·d)` of each stored scaled edge normal; fixed point, which stores
@@ -1018,6 +1040,21 @@ macro_rules! impl_float {
             #[inline]
             fn projected_hit(t: Self, det: Self, bound: Self) -> (Self, Self) {
                 (t / det, 1.0 / bound)
+            }
+
+            #[inline(always)]
+            fn cramer_weights(
+                [e1, e2]: [Vec3<Self>; 2],
+                s: Vec3<Self>,
+                d: Vec3<Self>,
+                det: Self,
+                sign: Self,
+            ) -> Option<[Self; 2]> {
+                let alpha = crate::triangle::cramer::weight_numerator::<Self>(e2, s, d, sign);
+                if !(alpha >= 0.0 && alpha <= det) {
+                    return None;
+                }
+                Some([alpha, s.cross(e1).dot(d).flip(sign)])
             }
 
             #[inline]

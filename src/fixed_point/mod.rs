@@ -723,19 +723,25 @@ macro_rules! fixed_scalar {
                 [_, det]: [Cubic<$frac>; 2],
                 sign: bool,
             ) -> Option<([Cubic<$frac>; 2], Cubic<$frac>)> {
-                use crate::triangle::cramer::weight_numerator;
-                let alpha = weight_numerator::<Self>(e2, s, d, sign);
-                if !(alpha >= Cubic(0) && alpha <= det) {
-                    return None;
-                }
-                let beta = weight_numerator::<Self>(-e1, s, d, sign);
-                Some(([alpha, beta], det))
+                Some((Self::cramer_weights([e1, e2], s, d, det, sign)?, det))
             }
 
             #[inline]
             fn projected_hit(t: Cubic<$frac>, det: Cubic<$frac>, _: Cubic<$frac>) -> (Self, Reciprocal) {
                 let inverse = Self::inverse3(det);
                 (Self::ratio3_by(t, det, inverse), inverse)
+            }
+
+            #[inline(always)]
+            fn cramer_weights(
+                [e1, e2]: [Vec3<Linear<$frac>>; 2],
+                s: Vec3<Linear<$frac>>,
+                d: Vec3<Linear<$frac>>,
+                det: Cubic<$frac>,
+                sign: bool,
+            ) -> Option<[Cubic<$frac>; 2]> {
+                // (D × e2)·s = e2·(s × D) and (s × e1)·D = −e1·(s × D).
+                Self::prepared_weights([e2, -e1], s, d, det, Cubic(0), sign)
             }
 
             #[inline(always)]

@@ -103,11 +103,7 @@ impl Solve for Cramer {
             t,
             front_face,
         } = cross_plane(n, v0, tri.culling, ray, interval)?;
-        let alpha = weight_numerator::<S>(e2, s, d, sign);
-        if !(alpha >= zero && alpha <= det) {
-            return None;
-        }
-        let beta = S::dot21(s.cross(e1), d).flip(sign);
+        let [alpha, beta] = S::cramer_weights([e1, e2], s, d, det, sign)?;
         if !(beta >= zero && alpha + beta <= det) {
             return None;
         }
@@ -116,8 +112,7 @@ impl Solve for Cramer {
 }
 
 /// The numerator over `det` of the weight of `v1`, `(D × e2)·s`, with the determinant's `sign`
-/// folded in; with `−e1` for `e2`, that of `v2` (`(D × −e1)·s = (s × e1)·D`). The fixed-point
-/// forms of the projection and prepared tests decide on these too.
+/// folded in: the float form of [`Scalar::cramer_weights`]' first.
 #[inline(always)]
 pub(crate) fn weight_numerator<S: Scalar>(
     edge: Vec3<S::E1>,
