@@ -245,8 +245,9 @@ fn ratio_within_by(
     if num <= 0 {
         max >= 0 || (num << frac) <= times(max)
     } else if max == i32::MAX {
-        // den·(2³¹ − 1) written without the product, which the compiler would form again.
-        (num << frac) + den <= den << 31
+        // A quotient below 2^(30 − frac), half the range, is sure from one shift; otherwise
+        // den·(2³¹ − 1), written without the product, which the compiler would form again.
+        (num >> (30 - frac)) < den || (num << frac) + den <= den << 31
     } else {
         max > 0 && (num << frac) <= times(max)
     }
