@@ -1050,7 +1050,7 @@ macro_rules! impl_float {
                 det: Self,
                 sign: Self,
             ) -> Option<[Self; 2]> {
-                let alpha = crate::triangle::cramer::weight_numerator::<Self>(e2, s, d, sign);
+                let alpha = d.cross(e2).dot(s).flip(sign);
                 if !(alpha >= 0.0 && alpha <= det) {
                     return None;
                 }

@@ -108,6 +108,17 @@ thumb1! {
     fn mul_u32_i32(a: u32, b: i32) -> i64 {
         mul_u32_i32_by_halves(a, b)
     }
+
+    /// [`mul_u32`] as the signed product of `a − 2³¹` and `b − 2³¹`, corrected: where only
+    /// the low 64 bits are used, LLVM can recognise the unsigned halves as one 64-bit product
+    /// and call its library multiplication (37 instructions) for it, but not these.
+    #[inline]
+    fn mul_u32_opaque(a: u32, b: u32) -> u64 {
+        let signed = mul_32_by_halves((a ^ 0x8000_0000) as i32, (b ^ 0x8000_0000) as i32);
+        (signed as u64)
+            .wrapping_add((u64::from(a) + u64::from(b)) << 31)
+            .wrapping_sub(1 << 62)
+    }
 }
 
 not_thumb1! {
@@ -128,6 +139,12 @@ not_thumb1! {
     #[cfg_attr(target_pointer_width = "64", allow(dead_code))] // tested on every target
     fn mul_u32_i32(a: u32, b: i32) -> i64 {
         i64::from(a) * i64::from(b)
+    }
+
+    /// [`mul_u32`].
+    #[inline]
+    fn mul_u32_opaque(a: u32, b: u32) -> u64 {
+        mul_u32(a, b)
     }
 }
 
@@ -389,7 +406,7 @@ impl Reciprocal {
         let mut x = u32::from(RECIPROCALS[(top >> 25) as usize & 63]) << 15;
         for _ in 0..2 {
             // e = 2⁶² − top·x, small; x += x·e/2⁶².
-            let e = (1u64 << 62).wrapping_sub(mul_u32(top, x)) as i64;
+            let e = (1u64 << 62).wrapping_sub(mul_u32_opaque(top, x)) as i64;
             let step = mul_32(x.min(i32::MAX as u32) as i32, (e >> 31) as i32) >> 31;
             x = (i64::from(x) + step) as u32;
         }
@@ -402,7 +419,7 @@ impl Reciprocal {
         // n / d ≈ (n >> (k − 1)) · x / 2³¹, with n >> (k − 1) below 2³⁵.
         let high = (n >> (self.k - 1)) as u64;
         // In 64-bit words: the top word of `high` is below 2³, its product below 2³⁵.
-        let top = u64::from((high >> 32) as u32) * u64::from(self.x);
+        let top = mul_u32((high >> 32) as u32, self.x);
         (mul_u32(high as u32, self.x) >> 31) + (top << 1)
     }
 }
@@ -787,6 +804,11 @@ mod tests {
             );
             let ub = b as u32;
             assert_eq!(mul_u32(ua, ub), u64::from(ua) * u64::from(ub), "{a} {b}");
+            assert_eq!(
+                mul_u32_opaque(ua, ub),
+                u64::from(ua) * u64::from(ub),
+                "{a} {b}"
+            );
             assert_eq!(
                 mul_u32_by_halves(ua, ub),
                 u64::from(ua) * u64::from(ub),

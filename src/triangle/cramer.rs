@@ -25,6 +25,9 @@
 //! 5. Shared acceptance: zero-area or non-finite triangle, `t` rounded out of the interval, or a
 //!    non-finite point: miss. One division.
 //!
+//! In fixed point, whose products are exact, the two weights come from one cross product,
+//! `w = s × D`: `α = e2·w`, `β = −e1·w` ([`Scalar::cramer_weights`]), the same exact values.
+//!
 //! Cost: a miss on the interval costs 16 multiplications (`n` 6, `det` 3, `t` 3, sign 2, ends
 //! 2); the edge tests add 9 each for `α` and `β` plus a sign each. A hit then needs no further
 //! cross product (its `n` is already there), one division and 6 multiplications.
@@ -111,21 +114,10 @@ impl Solve for Cramer {
     }
 }
 
-/// The numerator over `det` of the weight of `v1`, `(D × e2)·s`, with the determinant's `sign`
-/// folded in: the float form of [`Scalar::cramer_weights`]' first.
-#[inline(always)]
-pub(crate) fn weight_numerator<S: Scalar>(
-    edge: Vec3<S::E1>,
-    s: Vec3<S::E1>,
-    d: Vec3<S::E1>,
-    sign: <S::E3 as Exact>::Sign,
-) -> S::E3 {
-    S::dot21(d.cross(edge), s).flip(sign)
-}
-
 /// The same rejection tests without a branch, for the batch queries' vectorised pass: `true`
 /// exactly when [`Cramer`]'s `solve` reaches its acceptance step. The same operations in the
-/// same order, so the two cannot disagree (`tests/robustness.rs` checks it). `n = e1 × e2`,
+/// same order for floats, so the two cannot disagree, and exact values in fixed point, whatever
+/// the order (`tests/robustness.rs` checks it). `n = e1 × e2`,
 /// `s = O − v0`, `d = D`, all within the domain (a batch zeroes a lane that is not, which this
 /// then rejects as degenerate).
 #[inline(always)]
