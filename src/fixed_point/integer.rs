@@ -684,16 +684,26 @@ pub(crate) fn isqrt_128(x: u128) -> (u32, u32) {
 /// vector.
 #[inline]
 pub(crate) fn unit(v: [i128; 3], frac: u32) -> Option<[i32; 3]> {
-    let largest = v.iter().fold(0u128, |m, x| m.max(x.unsigned_abs()));
-    // Shifted (exactly or not: only the direction matters) into 64 bits first.
-    let excess = bits(largest).saturating_sub(62);
-    unit_64(v.map(|x| (x >> excess) as i64), frac)
+    // The OR has the largest component's bit length.
+    let largest = v[0].unsigned_abs() | v[1].unsigned_abs() | v[2].unsigned_abs();
+    if largest == 0 {
+        return None;
+    }
+    let size = bits(largest);
+    let scaled = v.map(|x| {
+        if size > 30 {
+            word_at(x, size - 30) as i32
+        } else {
+            (x as i32) << (30 - size)
+        }
+    });
+    Some(unit_of_30(scaled, frac))
 }
 
 /// [`unit`] for components of up to 64 bits.
 #[inline]
 pub(crate) fn unit_64(v: [i64; 3], frac: u32) -> Option<[i32; 3]> {
-    let largest = v.iter().fold(0u64, |m, x| m.max(x.unsigned_abs()));
+    let largest = v[0].unsigned_abs() | v[1].unsigned_abs() | v[2].unsigned_abs();
     if largest == 0 {
         return None;
     }
@@ -705,8 +715,14 @@ pub(crate) fn unit_64(v: [i64; 3], frac: u32) -> Option<[i32; 3]> {
             (x as i32) << (30 - size)
         }
     });
+    Some(unit_of_30(scaled, frac))
+}
+
+/// The unit vector along components whose largest magnitude is in `[2²⁹, 2³⁰]`.
+#[inline]
+fn unit_of_30(scaled: [i32; 3], frac: u32) -> [i32; 3] {
     let [x, y, z] = scaled;
-    // |largest| ∈ [2²⁹, 2³⁰]: len² ∈ [2⁵⁸, 3·2⁶⁰], brought into [2⁶⁰, 2⁶²) by 4^k, k ≤ 1.
+    // len² ∈ [2⁵⁸, 3·2⁶⁰], brought into [2⁶⁰, 2⁶²) by 4^k, k ≤ 1.
     let len2 = mul_32(x, x) as u64 + mul_32(y, y) as u64 + mul_32(z, z) as u64;
     let k = u32::from(len2 < 1 << 60);
     // 1/len = y·2^k/2⁶¹.
@@ -714,7 +730,25 @@ pub(crate) fn unit_64(v: [i64; 3], frac: u32) -> Option<[i32; 3]> {
     // A shift of 32 or more (frac ≤ 28): the high word, shifted within 32 bits.
     let shift = 61 - frac - k;
     let half = 1i64 << (shift - 1);
-    Some(scaled.map(|c| (((mul_32(c, inverse) + half) >> 32) as i32) >> (shift - 32)))
+    scaled.map(|c| (((mul_32(c, inverse) + half) >> 32) as i32) >> (shift - 32))
+}
+
+/// The 32 bits of `x` from bit `s` on (`0 < s < 127`), from its 32-bit words: a variable
+/// 128-bit shift is long on a 32-bit core.
+#[inline]
+fn word_at(x: i128, s: u32) -> u32 {
+    let (low, high) = match s / 32 {
+        0 => (x as u32, (x >> 32) as u32),
+        1 => ((x >> 32) as u32, (x >> 64) as u32),
+        2 => ((x >> 64) as u32, (x >> 96) as u32),
+        _ => ((x >> 96) as u32, (x >> 127) as u32),
+    };
+    let r = s % 32;
+    if r == 0 {
+        low
+    } else {
+        (low >> r) | (high << (32 - r))
+    }
 }
 
 /// The low word of `x >> s` for `0 < s < 64`, from 32-bit shifts: a variable 64-bit shift is a
