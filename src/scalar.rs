@@ -735,6 +735,23 @@ pub trait Scalar: Arithmetic {
         sign: <Self::E3 as Exact>::Sign,
     ) -> Option<[Self::E3; 2]>;
 
+    /// [`Scalar::cramer_weights`] without the test: both numerators, for the batches'
+    /// branch-free pass.
+    ///
+    /// ```
+    /// use isect::{Exact, Scalar, Vec3};
+    ///
+    /// let (e1, e2) = (Vec3::new(1.0f32, 0.0, 0.0), Vec3::new(0.0, 1.0, 0.0));
+    /// let (s, d) = (Vec3::new(2.0, 0.5, 1.0), Vec3::new(0.0, 0.0, -1.0));
+    /// assert_eq!(f32::cramer_numerators([e1, e2], s, d, f32::sign(false)), [2.0, 0.5]);
+    /// ```
+    fn cramer_numerators(
+        edges: [Vec3<Self::E1>; 2],
+        s: Vec3<Self::E1>,
+        d: Vec3<Self::E1>,
+        sign: <Self::E3 as Exact>::Sign,
+    ) -> [Self::E3; 2];
+
     /// The two weights' numerators over `det` in the [prepared test](crate::triangle::edge_normal),
     /// the first tested first: `None` unless `0 ≤ α ≤ det`. Floats form
     /// `det·(edge·s) + t·(edge·d)` of each stored scaled edge normal; fixed point, which stores
@@ -1040,6 +1057,16 @@ macro_rules! impl_float {
             #[inline]
             fn projected_hit(t: Self, det: Self, bound: Self) -> (Self, Self) {
                 (t / det, 1.0 / bound)
+            }
+
+            #[inline(always)]
+            fn cramer_numerators(
+                [e1, e2]: [Vec3<Self>; 2],
+                s: Vec3<Self>,
+                d: Vec3<Self>,
+                sign: Self,
+            ) -> [Self; 2] {
+                [d.cross(e2).dot(s).flip(sign), s.cross(e1).dot(d).flip(sign)]
             }
 
             #[inline(always)]

@@ -733,6 +733,17 @@ macro_rules! fixed_scalar {
             }
 
             #[inline(always)]
+            fn cramer_numerators(
+                [e1, e2]: [Vec3<Linear<$frac>>; 2],
+                s: Vec3<Linear<$frac>>,
+                d: Vec3<Linear<$frac>>,
+                sign: bool,
+            ) -> [Cubic<$frac>; 2] {
+                let w = s.cross(d);
+                [Self::dot21(w, e2).flip(sign), Self::dot21(w, -e1).flip(sign)]
+            }
+
+            #[inline(always)]
             fn cramer_weights(
                 [e1, e2]: [Vec3<Linear<$frac>>; 2],
                 s: Vec3<Linear<$frac>>,

@@ -137,8 +137,7 @@ pub(super) fn passes<S: Scalar>(
     let sign = S::E3::sign(!front_face);
     let det = raw.flip(sign);
     let t = S::dot21(n, s).flip(sign);
-    let alpha = S::dot21(d.cross(e2), s).flip(sign);
-    let beta = S::dot21(s.cross(e1), d).flip(sign);
+    let [alpha, beta] = S::cramer_numerators([e1, e2], s, d, sign);
     (front_face | !back_culled)
         & (det >= S::E3::MIN_POSITIVE)
         & det.is_finite()
