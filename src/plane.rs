@@ -16,7 +16,9 @@
 //! 1. `|n·D|` below `MIN_POSITIVE` (parallel, zero direction, zero normal, `NaN`) or not
 //!    finite (overflow, or `n` or `D` not finite): miss.
 //! 2. With `s = sign(n·D)`: `s·num < |n·D|·t_min` or `s·num > |n·D|·t_max`, `num = −(n·O + d)`:
-//!    the hit is outside the interval, miss. Division-free.
+//!    the hit is outside the interval, miss. Division-free. Fixed point then tests the normal
+//!    and offset for its invalid value (computing with it is safe: any normal's products fit),
+//!    so a miss does not pay for that test.
 //! 3. Fixed point, `any_hit` only: if the bit lengths of `num`, `|n·D|` and `D` prove the point
 //!    in range ([`Scalar::lands_in_range2`]), a hit, without
 //!    a division (`t` rounded stays in the interval, whose ends are representable).
@@ -143,16 +145,11 @@ impl<S: Scalar> Plane<S> {
     /// Division-free.
     #[inline]
     fn crossing(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<(S::E2, S::E2, bool)> {
-        // Any normal and offset: their products with in-domain values fit (see the domain).
-        let n = self.normal;
-        let outside = n.x.outside_range()
-            | n.y.outside_range()
-            | n.z.outside_range()
-            | self.offset.outside_range()
-            | ray.outside(interval);
-        if outside != 0 {
+        if !ray.admitted(interval) {
             return None;
         }
+        // Any normal and offset: their products with in-domain values fit (see the domain),
+        // even fixed point's invalid value, so its test waits for a crossing (misses skip it).
         // A normal or direction that is not finite makes `denom` not finite (∞·0 is `NaN`),
         // which the test on `den` rejects.
         let n = self.normal.exact();
@@ -163,7 +160,12 @@ impl<S: Scalar> Plane<S> {
         if !(den >= S::E2::MIN_POSITIVE && den.is_finite()) {
             return None;
         }
-        S::ratio_within2(num, den, interval).then_some((num, den, front_face))
+        let n = self.normal;
+        let invalid = n.x.outside_range()
+            | n.y.outside_range()
+            | n.z.outside_range()
+            | self.offset.outside_range();
+        (S::ratio_within2(num, den, interval) && invalid == 0).then_some((num, den, front_face))
     }
 
     /// `(t, point, front_face)` of the hit, if any.
@@ -363,6 +365,35 @@ mod tests {
             assert_eq!(from_b.is_some(), b == f64::NEG_INFINITY);
             let to_b = query(&PLANE, &good, Interval::new(0.0, b));
             assert_eq!(to_b.is_some(), b == f64::INFINITY);
+        }
+    }
+
+    /// Fixed point tests an invalid normal or offset only once a crossing is found: it must
+    /// still never hit.
+    #[cfg(feature = "fixed")]
+    #[test]
+    fn fixed_point_invalid_normal_or_offset_never_hits() {
+        use crate::fixed_point::Q16;
+        let q = Q16::from_int;
+        let ray = Ray::new(Vec3::new(q(0), q(5), q(0)), Vec3::new(q(0), q(-1), q(0)));
+        let good = Plane::new(Vec3::new(q(0), q(1), q(0)), q(0));
+        assert_eq!(
+            good.closest_hit(&ray, Interval::FORWARD).map(|h| h.t),
+            Some(q(5))
+        );
+        let bad = Q16::INVALID;
+        for plane in [
+            Plane::new(Vec3::new(bad, q(1), q(0)), q(0)),
+            Plane::new(Vec3::new(q(0), bad, q(0)), q(0)),
+            Plane::new(Vec3::new(q(0), q(1), bad), q(0)),
+            Plane::new(Vec3::new(q(0), q(1), q(0)), bad),
+        ] {
+            assert_eq!(
+                plane.closest_hit(&ray, Interval::FORWARD),
+                None,
+                "{plane:?}"
+            );
+            assert!(!plane.any_hit(&ray, Interval::FORWARD), "{plane:?}");
         }
     }
 }

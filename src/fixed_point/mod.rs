@@ -633,6 +633,10 @@ macro_rules! fixed_scalar {
                 interval: Interval<Self>,
             ) -> bool {
                 let (min, max) = (interval.min.to_bits(), interval.max.to_bits());
+                // Behind an interval that starts at or after zero: the common miss, inline.
+                if num.0 < 0 && min >= 0 {
+                    return false;
+                }
                 integer::ratio_within_64(num.0, den.0, min, max, $frac)
             }
 
