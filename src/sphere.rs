@@ -175,7 +175,7 @@ impl<S: Scalar> Sphere<S> {
     }
 
     /// The query's quadratic, after the exits that need neither a square root nor a
-    /// division (steps 1 to 3).
+    /// division (steps 1 to 4).
     #[inline(always)]
     fn equation(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<Equation<S>> {
         let r = self.radius;
@@ -208,7 +208,7 @@ impl<S: Scalar> Sphere<S> {
         })
     }
 
-    /// The accepted root of a query's quadratic (step 4).
+    /// The accepted root of a query's quadratic (step 5).
     #[inline(always)]
     fn solve(&self, ray: &Ray<S>, interval: Interval<S>, eq: &Equation<S>) -> Option<Root<S>> {
         let Equation {

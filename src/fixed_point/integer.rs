@@ -686,33 +686,37 @@ pub(crate) fn isqrt_128(x: u128) -> (u32, u32) {
 pub(crate) fn unit(v: [i128; 3], frac: u32) -> Option<[i32; 3]> {
     // The OR has the largest component's bit length.
     let largest = v[0].unsigned_abs() | v[1].unsigned_abs() | v[2].unsigned_abs();
-    if largest == 0 {
-        return None;
-    }
-    let size = bits(largest);
-    let scaled = v.map(|x| {
-        if size > 30 {
-            word_at(x, size - 30) as i32
-        } else {
-            (x as i32) << (30 - size)
-        }
-    });
-    Some(unit_of_30(scaled, frac))
+    unit_sized(v, bits(largest), frac, word_at, |x| x as i32)
 }
 
-/// [`unit`] for components of up to 64 bits.
+/// [`unit`] for components of up to 64 bits (in 64-bit words: through `i128` costs about a
+/// hundred instructions more on a Cortex-M0).
 #[inline]
 pub(crate) fn unit_64(v: [i64; 3], frac: u32) -> Option<[i32; 3]> {
     let largest = v[0].unsigned_abs() | v[1].unsigned_abs() | v[2].unsigned_abs();
-    if largest == 0 {
+    unit_sized(v, bits(u128::from(largest)), frac, shift_right_to_32, |x| {
+        x as i32
+    })
+}
+
+/// The components, whose largest has `size` bits, brought to 30 bits (`word(x, s)`: the 32
+/// bits of `x` from bit `s` on; `low(x)`: its low word), then [`unit_of_30`]; `None` for zero.
+#[inline(always)]
+fn unit_sized<T: Copy>(
+    v: [T; 3],
+    size: u32,
+    frac: u32,
+    word: impl Fn(T, u32) -> u32,
+    low: impl Fn(T) -> i32,
+) -> Option<[i32; 3]> {
+    if size == 0 {
         return None;
     }
-    let size = bits(u128::from(largest));
     let scaled = v.map(|x| {
         if size > 30 {
-            shift_right_to_32(x, size - 30) as i32
+            word(x, size - 30) as i32
         } else {
-            (x as i32) << (30 - size)
+            low(x) << (30 - size)
         }
     });
     Some(unit_of_30(scaled, frac))
