@@ -241,7 +241,7 @@ pub(crate) fn ratio_within_64(num: i64, den: i64, min: i32, max: i32, frac: u32)
 }
 
 /// The shared body: `times(end)` is `den·end`; products and shifts only where a sign does
-/// not decide.
+/// not decide, and one product site per end (each is a few hundred bytes inline).
 #[inline]
 fn ratio_within_by(
     num: i128,
@@ -251,23 +251,31 @@ fn ratio_within_by(
     times: impl Fn(i32) -> i128,
     den: i128,
 ) -> bool {
-    let above_min = if num >= 0 {
-        min <= 0 || (num << frac) >= times(min)
+    // num/den ≥ min: impossible when num < 0 ≤ min, sure when num ≥ 0 ≥ min.
+    let compare_min = if num < 0 {
+        if min >= 0 {
+            return false;
+        }
+        true
     } else {
-        min < 0 && (num << frac) >= times(min)
+        min > 0
     };
-    if !above_min {
+    if compare_min && (num << frac) < times(min) {
         return false;
     }
+    // num/den ≤ max: sure when num ≤ 0 ≤ max, impossible when num > 0 ≥ max.
     if num <= 0 {
-        max >= 0 || (num << frac) <= times(max)
+        if max >= 0 {
+            return true;
+        }
     } else if max == i32::MAX {
         // A quotient below 2^(30 − frac), half the range, is sure from one shift; otherwise
         // den·(2³¹ − 1), written without the product, which the compiler would form again.
-        (num >> (30 - frac)) < den || (num << frac) + den <= den << 31
-    } else {
-        max > 0 && (num << frac) <= times(max)
+        return (num >> (30 - frac)) < den || (num << frac) + den <= den << 31;
+    } else if max <= 0 {
+        return false;
     }
+    (num << frac) <= times(max)
 }
 
 /// `a·m + b` with `3·frac` fractional bits, exactly: the slope (halved) of
