@@ -248,6 +248,20 @@ impl<S: Scalar> Sphere<S> {
                 radial,
             })
         };
+        if S::EXACT_HITS {
+            // One `accept` for both roots, a loop over references: two copies of it would be
+            // a third of the kernel's flash in fixed point (floats keep the faster pair).
+            for (within, root, front_face) in
+                [(entry_within, &near, true), (exit_within, &far, false)]
+            {
+                if within {
+                    if let Some(accepted) = accept(*root, front_face) {
+                        return Some(accepted);
+                    }
+                }
+            }
+            return None;
+        }
         let entry = if entry_within {
             accept(near, true)
         } else {
