@@ -116,24 +116,15 @@ impl<S: Scalar> Mesh<'_, S> {
         (0..self.len()).filter_map(|i| self.triangle(i))
     }
 
-    /// The closest hit in `interval` and the index of the triangle it is on.
+    /// The closest hit in `interval` and the index of the triangle it is on. Each triangle
+    /// crossed narrows the interval, and only the closest builds its full hit (weights and
+    /// unit normal); on equal `t`, the earlier triangle.
     pub fn closest_hit_indexed(
         &self,
         ray: &Ray<S>,
         interval: Interval<S>,
     ) -> Option<(Hit<S>, usize)> {
-        let prepared = WatertightRay::new(ray)?;
-        let mut interval = interval;
-        let mut best: Option<(Hit<S>, usize)> = None;
-        for (i, tri) in self.triangles().enumerate() {
-            if let Some(hit) = prepared.closest_hit(&tri, interval) {
-                if best.is_none_or(|(b, _)| hit.t < b.t) {
-                    interval.max = hit.t;
-                    best = Some((hit, i));
-                }
-            }
-        }
-        best
+        WatertightRay::new(ray)?.closest_of(self.triangles().enumerate(), interval)
     }
 }
 

@@ -32,6 +32,7 @@
 //! vectorise and pass one does the work the scalar test skips: for them the scalar test is the
 //! faster choice.
 
+use super::sealed::{Solve, closest_of};
 use super::{Cramer, Culling, Triangle, cramer};
 use crate::hit::Hit;
 use crate::interval::Interval;
@@ -246,7 +247,7 @@ impl<S: Scalar, const N: usize> TriangleBatch<S, N> {
 
     /// The closest hit in `interval` and the index of its triangle; ties go to the lower
     /// index. The same answer as the smallest `t` of each triangle's
-    /// `closest_hit_with::<Cramer>`.
+    /// `closest_hit_with::<Cramer>`, but only the closest builds its full hit.
     ///
     /// ```
     /// use isect::triangle::{Triangle, TriangleBatch};
@@ -261,18 +262,9 @@ impl<S: Scalar, const N: usize> TriangleBatch<S, N> {
     /// ```
     pub fn closest_hit(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<(usize, Hit<S>)> {
         let pass = self.candidates(ray, interval);
-        let mut best: Option<(usize, Hit<S>)> = None;
-        for (k, _) in pass.iter().enumerate().filter(|(_, p)| **p) {
-            let hit = self
-                .get(k)
-                .and_then(|tri| tri.closest_hit_with::<Cramer>(ray, interval));
-            if let Some(hit) = hit {
-                if best.as_ref().is_none_or(|(_, b)| hit.t < b.t) {
-                    best = Some((k, hit));
-                }
-            }
-        }
-        best
+        let passed = (0..self.len()).filter_map(|k| Some((k, self.get(k).filter(|_| pass[k])?)));
+        let solve = |tri: &Triangle<S>, interval| Cramer::solve(tri, ray, interval);
+        closest_of(passed, ray, interval, solve).map(|(hit, k)| (k, hit))
     }
 
     /// Whether any triangle is hit in `interval`: the same answer as any triangle's

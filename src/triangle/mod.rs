@@ -452,6 +452,33 @@ pub(crate) mod sealed {
         })
     }
 
+    /// The closest hit over indexed `triangles` in `interval` and its index, by `solve`:
+    /// each crossing found narrows the interval, and only the closest builds its full hit
+    /// (weights, unit normal). On equal `t`, the earlier triangle.
+    #[inline]
+    pub fn closest_of<S: Scalar>(
+        triangles: impl Iterator<Item = (usize, Triangle<S>)>,
+        ray: &Ray<S>,
+        interval: Interval<S>,
+        solve: impl Fn(&Triangle<S>, Interval<S>) -> Option<Candidate<S>>,
+    ) -> Option<(Hit<S>, usize)> {
+        let mut interval = interval;
+        let mut best = None;
+        for (i, tri) in triangles {
+            if let Some(mut candidate) = solve(&tri, interval) {
+                let t = candidate.t(ray);
+                // Inside the narrowed interval, so never farther; a tie keeps the earlier.
+                if best.is_none() || t < interval.max {
+                    interval.max = t;
+                    best = Some((candidate, i));
+                }
+            }
+        }
+        // A candidate's normal is finite and non-zero, so its full hit exists.
+        let (candidate, i) = best?;
+        Some((candidate.into_hit(ray)?, i))
+    }
+
     impl<S: Scalar> Candidate<S> {
         /// [`Candidate::into_hit`], as a call of its own where the division is still to do
         /// ([`Scalar::EXACT_HITS`]): the prepared triangle's fixed-point query compiles to
@@ -471,18 +498,33 @@ pub(crate) mod sealed {
             self.into_hit(ray)
         }
 
-        /// The full hit. The weights are rounded into `[0, 1]`: the numerators were checked
-        /// exactly against their denominator, so only the last rounding can push them out.
+        /// Its `t`, divided now if still pending (and kept so): what a search over many
+        /// triangles compares, keeping the weights and the unit normal for the one it keeps.
+        #[inline]
+        pub fn t(&mut self, ray: &Ray<S>) -> S {
+            let (t, point, inverse) = self.quotient(ray);
+            self.quotient = Quotient::Divided { t, point, inverse };
+            t
+        }
+
+        /// `t`, the hit point and the determinant's inverse, divided now if still pending.
         #[inline(always)]
-        pub fn into_hit(self, ray: &Ray<S>) -> Option<Hit<S>> {
-            let (t, point, inverse) = match self.quotient {
+        fn quotient(&self, ray: &Ray<S>) -> (S, Vec3<S>, S::Inverse) {
+            match self.quotient {
                 Quotient::Divided { t, point, inverse } => (t, point, inverse),
                 Quotient::Pending { t, det } => {
                     let inverse = S::inverse3(det);
                     let t = S::ratio3_by(t, det, inverse);
                     (t, ray.at_exact(t), inverse)
                 }
-            };
+            }
+        }
+
+        /// The full hit. The weights are rounded into `[0, 1]`: the numerators were checked
+        /// exactly against their denominator, so only the last rounding can push them out.
+        #[inline(always)]
+        pub fn into_hit(self, ray: &Ray<S>) -> Option<Hit<S>> {
+            let (t, point, inverse) = self.quotient(ray);
             let [a, b] = self.weights;
             let [w1, w2] = [S::weight_by(a, inverse), S::weight_by(b, inverse)];
             let normal = S::unit2(self.normal)?;
@@ -707,5 +749,72 @@ mod tests {
         assert_eq!((hit.t, hit.barycentric), (1.0, Some([0.5, 0.25, 0.25])));
         let short = Ray::new(good.origin, Vec3::new(0.0, 0.0, -1e-310));
         check(&tri, &short, Interval::FORWARD, false);
+    }
+
+    /// Mesh and batch searches keep only their closest candidate's full hit: the same hit and
+    /// index as a scan of whole hits that keeps the first closest, in every type.
+    fn searches_match_a_scan_of_full_hits<S: Scalar>() {
+        use crate::scene::Mesh;
+        let mut state = 0x2545_f491_4f6c_dd1du64;
+        let mut next = move || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+        };
+        let s = S::from_f64;
+        let mut hits = 0;
+        for _ in 0..400 {
+            // Eight triangles crossing one another near the origin, sharing edges.
+            let vertices: [Vec3<S>; 12] =
+                core::array::from_fn(|_| Vec3::new(s(4.0 * next()), s(4.0 * next()), s(next())));
+            // The last repeats the first: a tie whenever that one is the closest.
+            let indices: [[u16; 3]; 8] =
+                core::array::from_fn(|k| [k as u16 % 7, k as u16 % 7 + 1, (k as u16 % 7 + 4) % 12]);
+            let mesh = Mesh::new(&vertices, &indices).unwrap();
+            let mut batch: TriangleBatch<S, 8> = TriangleBatch::new();
+            for k in 0..8 {
+                assert!(batch.push(mesh.triangle(k).unwrap()).is_ok());
+            }
+            let origin = Vec3::new(s(2.0 * next()), s(2.0 * next()), s(3.0));
+            let ray = Ray::new(origin, Vec3::new(s(next()), s(next()), s(-1.0)));
+            let interval = Interval::new(s(0.5 + next()), s(6.0));
+            let first_closest = |hits: &mut dyn Iterator<Item = Option<Hit<S>>>| {
+                let mut best: Option<(Hit<S>, usize)> = None;
+                for (k, hit) in hits.enumerate() {
+                    if let Some(hit) = hit {
+                        if best.is_none_or(|(b, _)| hit.t < b.t) {
+                            best = Some((hit, k));
+                        }
+                    }
+                }
+                best
+            };
+            let prepared = WatertightRay::new(&ray).unwrap();
+            let scan = first_closest(
+                &mut (0..8).map(|k| prepared.closest_hit(&mesh.triangle(k).unwrap(), interval)),
+            );
+            hits += usize::from(scan.is_some());
+            assert_eq!(mesh.closest_hit_indexed(&ray, interval), scan);
+            let scan = first_closest(&mut (0..8).map(|k| {
+                batch
+                    .get(k)
+                    .unwrap()
+                    .closest_hit_with::<Cramer>(&ray, interval)
+            }));
+            assert_eq!(batch.closest_hit(&ray, interval), scan.map(|(h, k)| (k, h)));
+        }
+        assert!(hits > 150, "{hits} of 400 rays hit");
+    }
+
+    #[test]
+    fn searches_keep_the_first_closest_full_hit() {
+        searches_match_a_scan_of_full_hits::<f32>();
+        searches_match_a_scan_of_full_hits::<f64>();
+        #[cfg(feature = "fixed")]
+        {
+            searches_match_a_scan_of_full_hits::<crate::fixed_point::Q16>();
+            searches_match_a_scan_of_full_hits::<crate::fixed_point::Q24>();
+        }
     }
 }

@@ -65,7 +65,7 @@
 //! vertices, origin and direction within [`Scalar::DOMAIN`].
 
 use super::Triangle;
-use super::sealed::{Candidate, Solve, accept, admitted, orient};
+use super::sealed::{Candidate, Solve, accept, admitted, closest_of, orient};
 use crate::bound::ErrorBound;
 use crate::hit::Hit;
 use crate::interval::Interval;
@@ -193,6 +193,16 @@ impl<S: Scalar> WatertightRay<S> {
     #[inline]
     pub fn any_hit(&self, tri: &Triangle<S>, interval: Interval<S>) -> bool {
         self.solve(tri, interval).is_some()
+    }
+
+    /// The closest hit over indexed `triangles` in `interval` and its index ([`closest_of`]).
+    #[inline]
+    pub(crate) fn closest_of(
+        &self,
+        triangles: impl Iterator<Item = (usize, Triangle<S>)>,
+        interval: Interval<S>,
+    ) -> Option<(Hit<S>, usize)> {
+        closest_of(triangles, &self.ray, interval, |tri, i| self.solve(tri, i))
     }
 
     /// The vertices relative to the origin in the scalar's frame ([`Scalar::sheared`]), or
