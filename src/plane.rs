@@ -143,7 +143,7 @@ impl<S: Scalar> Plane<S> {
 
     /// `(t·den, den, front_face)` of a crossing inside the interval, with `den` positive.
     /// Division-free.
-    #[inline]
+    #[inline(always)]
     fn crossing(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<(S::E2, S::E2, bool)> {
         if !ray.admitted(interval) {
             return None;
@@ -153,19 +153,25 @@ impl<S: Scalar> Plane<S> {
         // A normal or direction that is not finite makes `denom` not finite (∞·0 is `NaN`),
         // which the test on `den` rejects.
         let n = self.normal.exact();
-        let denom: S::E2 = n.dot(ray.direction.exact());
-        let num: S::E2 = -(n.dot(ray.origin.exact()) + self.offset.exact().into());
+        let (o, d) = (ray.origin.exact(), ray.direction.exact());
+        let denom: S::E2 = n.dot(d);
+        let num: S::E2 = -(n.dot(o) + self.offset.exact().into());
         let front_face = denom < S::E2::ZERO;
         let (num, den) = (num.negate_if(front_face), denom.negate_if(front_face));
         if !(den >= S::E2::MIN_POSITIVE && den.is_finite()) {
             return None;
         }
-        let n = self.normal;
-        let invalid = n.x.outside_range()
-            | n.y.outside_range()
-            | n.z.outside_range()
+        if !S::ratio_within2(num, den, interval) {
+            return None;
+        }
+        let normal = self.normal;
+        let invalid = normal.x.outside_range()
+            | normal.y.outside_range()
+            | normal.z.outside_range()
             | self.offset.outside_range();
-        (S::ratio_within2(num, den, interval) && invalid == 0).then_some((num, den, front_face))
+        // Both dot products within their band (floats: no digits lost to underflow).
+        let resolved = S::dot_resolved(n, d, den) && S::dot_resolved(n, o, num);
+        (invalid == 0 && resolved).then_some((num, den, front_face))
     }
 
     /// `(t, point, front_face)` of the hit, if any.
@@ -184,7 +190,8 @@ impl<S: Scalar> Plane<S> {
     ) -> Option<(S, Vec3<S>, bool)> {
         let t = S::ratio2(num, den);
         let point = ray.at_exact(t);
-        (interval.contains(t) && t.is_finite() && point.is_finite())
+        let resolved = S::quotient_resolved(t, num == S::E2::ZERO);
+        (interval.contains(t) && t.is_finite() && point.is_finite() && resolved)
             .then_some((t, point, front_face))
     }
 }

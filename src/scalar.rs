@@ -775,6 +775,89 @@ pub trait Scalar: Arithmetic {
         sign: <Self::E3 as Exact>::Sign,
     ) -> Option<[Self::E3; 2]>;
 
+    /// Whether `value`, a dot product `a · b` (plus terms of full precision) as the kernels
+    /// form it, carries only relative rounding errors, so that its sign and its ratios are
+    /// right up to the kernel's band. Floats: `|value|` at least `2²⁴·MIN_POSITIVE` (below it,
+    /// a product that fell under `MIN_POSITIVE` could have lost all its digits, about
+    /// `2⁻²³·MIN_POSITIVE` each), or else no product of two non-zero factors below
+    /// `MIN_POSITIVE`. Fixed point: always, its products are exact.
+    ///
+    /// ```
+    /// use isect::{Scalar, Vec3};
+    ///
+    /// let tiny = Vec3::new(1e-23f32, 0.0, 0.0);
+    /// // 1e-46 is below f32's smallest subnormal: the product is 0, all of it lost.
+    /// assert!(!f32::dot_resolved(tiny, tiny, tiny.dot(tiny)));
+    /// assert!(f32::dot_resolved(tiny, Vec3::new(1.0, 5.0, 0.0), 1e-23));
+    /// // An exact zero from zero factors is resolved.
+    /// assert!(f32::dot_resolved(tiny, Vec3::new(0.0, 1.0, 0.0), 0.0));
+    /// ```
+    fn dot_resolved(a: Vec3<Self::E1>, b: Vec3<Self::E1>, value: Self::E2) -> bool;
+
+    /// [`Scalar::dot_resolved`] for [`Scalar::dot21`]'s product of a degree-two and a
+    /// degree-one vector.
+    ///
+    /// ```
+    /// use isect::{Scalar, Vec3};
+    ///
+    /// let n = Vec3::new(0.0f32, 0.0, 1.0);
+    /// assert!(f32::dot21_resolved(n, Vec3::new(1.0, 2.0, 0.0), 0.0));
+    /// assert!(!f32::dot21_resolved(n, Vec3::new(0.0, 0.0, 1e-40), 1e-40));
+    /// ```
+    fn dot21_resolved(a: Vec3<Self::E2>, b: Vec3<Self::E1>, value: Self::E3) -> bool;
+
+    /// Whether a quotient `t` kept its sign and digits: floats: `|t|` at least `MIN_POSITIVE`,
+    /// or zero from a zero numerator (a quotient that underflowed to a subnormal or to `±0`
+    /// has lost them, and `−0` would pass an interval that starts at zero). Fixed point:
+    /// always, its kernels decide on exact numerators.
+    ///
+    /// ```
+    /// use isect::Scalar;
+    ///
+    /// assert!(f32::quotient_resolved(1e-30, false));
+    /// assert!(!f32::quotient_resolved(-0.0, false));
+    /// assert!(f32::quotient_resolved(0.0, true));
+    /// assert!(!f32::quotient_resolved(1e-40, false));
+    /// ```
+    fn quotient_resolved(t: Self, zero_numerator: bool) -> bool;
+
+    /// Whether a decisive value of a triangle test (determinant, `t` or weight numerator, of
+    /// degree three) is large enough that no product that fell below `MIN_POSITIVE` can have
+    /// changed it beyond its band: floats: `|v|` at least `2²⁴·MIN_POSITIVE`. Smaller ones,
+    /// exact zeros included, are recomputed at a scale where no product underflows. Fixed
+    /// point: always, its products are exact.
+    ///
+    /// ```
+    /// use isect::Scalar;
+    ///
+    /// assert!(f32::value_resolved(1e-20));
+    /// assert!(!f32::value_resolved(0.0));
+    /// ```
+    fn value_resolved(v: Self::E3) -> bool;
+
+    /// `self · 2^k`, exact while the result is normal: floats multiply by two powers of two
+    /// (each representable, where `2^k` itself may not be); fixed point returns `self` (its
+    /// kernels never rescale).
+    ///
+    /// ```
+    /// use isect::Scalar;
+    ///
+    /// assert_eq!(1e-30f32.scale_pow2(100), 1e-30 * 2f32.powi(100));
+    /// assert_eq!(f32::MIN_POSITIVE.scale_pow2(200), 2f32.powi(74));
+    /// ```
+    fn scale_pow2(self, k: i32) -> Self;
+
+    /// The `k` that brings the largest magnitude in `values` into `[1, 2)` by
+    /// [`Scalar::scale_pow2`] (0 for zeros, infinities and `NaN`; fixed point: 0).
+    ///
+    /// ```
+    /// use isect::Scalar;
+    ///
+    /// assert_eq!(f32::unit_exponent(&[3e-20, -0.5, 0.0]), 1);
+    /// assert_eq!(f32::unit_exponent(&[1e-40]), 133);
+    /// ```
+    fn unit_exponent(values: &[Self]) -> i32;
+
     /// `a · b` rounded once: the plain dot product for floats, the exact one rounded to
     /// nearest for fixed point (`INVALID` if it is out of range).
     ///
@@ -804,7 +887,7 @@ fn difference_of_products_f64(a: f64, b: f64, c: f64, d: f64) -> f64 {
 
 #[cfg(feature = "libm")]
 macro_rules! impl_float {
-    ($t:ty, $sqrt:path, $difference_of_products:path) => {
+    ($t:ty, $bits:ty, $sqrt:path, $difference_of_products:path) => {
         impl Exact for $t {
             const ZERO: Self = 0.0;
             const MIN_POSITIVE: Self = <$t>::MIN_POSITIVE;
@@ -929,14 +1012,27 @@ macro_rules! impl_float {
                 false
             }
 
+            /// Whether `num / den` may round into the interval: the interval widened by four
+            /// units of its ends' last place (more than the products' rounding and the
+            /// quotient's), so that a quotient that rounds to an end always passes. The
+            /// kernels then decide on the rounded quotient itself (`Interval::contains`), the
+            /// value they report: a hit at `t` is a hit on every interval containing `t`. (A
+            /// quotient that underflows is a miss, `Scalar::quotient_resolved`.)
             #[inline]
             fn ratio_within2(num: Self, den: Self, interval: Interval<Self>) -> bool {
-                num >= den * interval.min && num <= den * interval.max
+                let slack = 4.0 * <$t>::EPSILON;
+                let (min, max) = (interval.min, interval.max);
+                let low = min - min.abs() * slack;
+                let high = max + max.abs() * slack;
+                // Values too small to be sure of pass: the kernel solves them again at a safe
+                // scale, whatever the interval.
+                (num >= den * low && num <= den * high)
+                    || !(Self::value_resolved(num) && Self::value_resolved(den))
             }
 
             #[inline]
             fn ratio_within3(num: Self, den: Self, interval: Interval<Self>) -> bool {
-                num >= den * interval.min && num <= den * interval.max
+                Self::ratio_within2(num, den, interval)
             }
 
             #[inline(always)]
@@ -1101,6 +1197,68 @@ macro_rules! impl_float {
             }
 
             #[inline]
+            fn dot_resolved(a: Vec3<Self>, b: Vec3<Self>, value: Self) -> bool {
+                const RESOLVED: f64 = <$t>::MIN_POSITIVE as f64 * (1u64 << 24) as f64;
+                /// The rare case, out of line (inlined, it keeps the products apart and
+                /// costs every query its fused multiply-adds): a tiny value is right only if
+                /// no product underflowed.
+                /// (Components, not vectors: in registers, nothing is stored for it.)
+                #[cold]
+                #[inline(never)]
+                fn no_product_lost(ax: $t, ay: $t, az: $t, bx: $t, by: $t, bz: $t) -> bool {
+                    let lost =
+                        |x: $t, y: $t| x != 0.0 && y != 0.0 && (x * y).abs() < <$t>::MIN_POSITIVE;
+                    !(lost(ax, bx) || lost(ay, by) || lost(az, bz))
+                }
+                value.abs() >= RESOLVED as $t || no_product_lost(a.x, a.y, a.z, b.x, b.y, b.z)
+            }
+
+            #[inline]
+            fn value_resolved(v: Self) -> bool {
+                const RESOLVED: f64 = <$t>::MIN_POSITIVE as f64 * (1u64 << 24) as f64;
+                v.abs() >= RESOLVED as $t
+            }
+
+            fn scale_pow2(self, k: i32) -> Self {
+                // 2^a · 2^b with |a|, |b| ≤ half the exponent range: each a normal power.
+                let pow2 = |e: i32| -> Self {
+                    let bias = <$t>::MAX_EXP - 1;
+                    let e = e.clamp(<$t>::MIN_EXP - 1, bias);
+                    <$t>::from_bits(((e + bias) as $bits) << (<$t>::MANTISSA_DIGITS - 1))
+                };
+                let a = k / 2;
+                self * pow2(a) * pow2(k - a)
+            }
+
+            fn unit_exponent(values: &[Self]) -> i32 {
+                let largest = values.iter().fold(0.0, |m: Self, x| m.max(x.abs()));
+                if !(largest > 0.0 && largest.is_finite()) {
+                    return 0;
+                }
+                // Below MIN_POSITIVE, the bits' exponent field is zero: scale up first.
+                let (x, extra) = if largest < <$t>::MIN_POSITIVE {
+                    (
+                        largest.scale_pow2(<$t>::MANTISSA_DIGITS as i32),
+                        <$t>::MANTISSA_DIGITS as i32,
+                    )
+                } else {
+                    (largest, 0)
+                };
+                let field = (x.to_bits() >> (<$t>::MANTISSA_DIGITS - 1)) as i32;
+                (<$t>::MAX_EXP - 1) - field + extra
+            }
+
+            #[inline]
+            fn dot21_resolved(a: Vec3<Self>, b: Vec3<Self>, value: Self) -> bool {
+                Self::dot_resolved(a, b, value)
+            }
+
+            #[inline]
+            fn quotient_resolved(t: Self, zero_numerator: bool) -> bool {
+                t.abs() >= Self::MIN_POSITIVE || (t == 0.0 && zero_numerator)
+            }
+
+            #[inline]
             fn dot_rounded(a: Vec3<Self>, b: Vec3<Self>) -> Self {
                 a.dot(b)
             }
@@ -1109,9 +1267,9 @@ macro_rules! impl_float {
 }
 
 #[cfg(feature = "libm")]
-impl_float!(f32, crate::sqrt::sqrt_f32, difference_of_products_f32);
+impl_float!(f32, u32, crate::sqrt::sqrt_f32, difference_of_products_f32);
 #[cfg(feature = "libm")]
-impl_float!(f64, libm::sqrt, difference_of_products_f64);
+impl_float!(f64, u64, libm::sqrt, difference_of_products_f64);
 
 #[cfg(test)]
 mod tests {

@@ -680,6 +680,36 @@ macro_rules! fixed_scalar {
             }
 
             #[inline]
+            fn dot_resolved(_: Vec3<Linear<$frac>>, _: Vec3<Linear<$frac>>, _: Quadratic<$frac>) -> bool {
+                true
+            }
+
+            #[inline]
+            fn quotient_resolved(_: Self, _: bool) -> bool {
+                true
+            }
+
+            #[inline]
+            fn dot21_resolved(_: Vec3<Quadratic<$frac>>, _: Vec3<Linear<$frac>>, _: Cubic<$frac>) -> bool {
+                true
+            }
+
+            #[inline]
+            fn value_resolved(_: Cubic<$frac>) -> bool {
+                true
+            }
+
+            #[inline]
+            fn scale_pow2(self, _: i32) -> Self {
+                self
+            }
+
+            #[inline]
+            fn unit_exponent(_: &[Self]) -> i32 {
+                0
+            }
+
+            #[inline]
             fn dot_rounded(a: Vec3<Self>, b: Vec3<Self>) -> Self {
                 if !(a.is_finite() && b.is_finite()) {
                     return Self::INVALID;

@@ -32,7 +32,7 @@
 //! vectorise and pass one does the work the scalar test skips: for them the scalar test is the
 //! faster choice.
 
-use super::sealed::{Solve, closest_of};
+use super::sealed::{Solve, closest_of, solve_resolved};
 use super::{Cramer, Culling, Triangle, cramer};
 use crate::hit::Hit;
 use crate::interval::Interval;
@@ -263,7 +263,10 @@ impl<S: Scalar, const N: usize> TriangleBatch<S, N> {
     pub fn closest_hit(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<(usize, Hit<S>)> {
         let pass = self.candidates(ray, interval);
         let passed = (0..self.len()).filter_map(|k| Some((k, self.get(k).filter(|_| pass[k])?)));
-        let solve = |tri: &Triangle<S>, interval| Cramer::solve(tri, ray, interval);
+        let solve = |tri: &Triangle<S>, interval| {
+            let fast = Cramer::solve(tri, ray, interval);
+            solve_resolved(tri, ray, interval, fast, Cramer::solve)
+        };
         closest_of(passed, ray, interval, solve).map(|(hit, k)| (k, hit))
     }
 

@@ -71,7 +71,7 @@
 //! representable length work.
 
 use super::Culling;
-use super::sealed::{Candidate, Crossing, accept, cross_plane};
+use super::sealed::{Candidate, Crossing, accept, accept_sure, cross_plane};
 use crate::bound::ErrorBound;
 use crate::hit::Hit;
 use crate::interval::Interval;
@@ -295,6 +295,15 @@ impl_prepare_exact!(Q16);
 impl_prepare_exact!(Q24);
 
 impl<S: Scalar> PreparedTriangle<S> {
+    /// [`PreparedTriangle::solve`], a miss where its `t` numerator or determinant is too small
+    /// to be sure of (floats; a ray that starts on its plane included): it keeps no vertices
+    /// to solve again at a safer scale. Its weights are trusted: its edges are stored scaled
+    /// to a largest component of one, so they do not underflow with the triangle's size.
+    #[inline]
+    fn resolved(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<Candidate<S>> {
+        self.solve(ray, interval).filter(Candidate::t_is_sure)
+    }
+
     #[inline]
     fn solve(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<Candidate<S>> {
         let zero = S::E3::ZERO;
@@ -314,19 +323,33 @@ impl<S: Scalar> PreparedTriangle<S> {
         if !(beta >= zero && alpha + beta <= det) {
             return None;
         }
-        accept(ray, interval, front_face, t, det, [alpha, beta], n)
+        if S::EXACT_HITS {
+            return accept(ray, interval, front_face, t, det, [alpha, beta], n);
+        }
+        // `t·det` and `det` are dot products with the stored normal: sure unless one of
+        // their products underflowed. The weights come from edges stored at unit scale.
+        let t_sure = S::dot21_resolved(n, d, det) & S::dot21_resolved(n, s, t);
+        accept_sure(
+            ray,
+            interval,
+            front_face,
+            t,
+            det,
+            (t_sure, true),
+            ([alpha, beta], n),
+        )
     }
 }
 
 impl<S: Scalar> Shape<S> for PreparedTriangle<S> {
     #[inline]
     fn closest_hit(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<Hit<S>> {
-        self.solve(ray, interval)?.into_hit_prepared(ray)
+        self.resolved(ray, interval)?.into_hit_prepared(ray)
     }
 
     #[inline]
     fn any_hit(&self, ray: &Ray<S>, interval: Interval<S>) -> bool {
-        self.solve(ray, interval).is_some()
+        self.resolved(ray, interval).is_some()
     }
 }
 

@@ -219,7 +219,7 @@ impl<S: Scalar> Triangle<S> {
         ray: &Ray<S>,
         interval: Interval<S>,
     ) -> Option<Hit<S>> {
-        M::solve(self, ray, interval)?.into_hit(ray)
+        self.candidate_with::<M>(ray, interval)?.into_hit(ray)
     }
 
     /// Whether any hit lies in `interval`, found with the test `M`.
@@ -237,7 +237,18 @@ impl<S: Scalar> Triangle<S> {
     /// ```
     #[inline]
     pub fn any_hit_with<M: TriangleTest>(&self, ray: &Ray<S>, interval: Interval<S>) -> bool {
-        M::solve(self, ray, interval).is_some()
+        self.candidate_with::<M>(ray, interval).is_some()
+    }
+
+    /// The test `M`'s candidate, solved again at a safe scale where it needs to be.
+    #[inline]
+    fn candidate_with<M: TriangleTest>(
+        &self,
+        ray: &Ray<S>,
+        interval: Interval<S>,
+    ) -> Option<sealed::Candidate<S>> {
+        let fast = M::solve(self, ray, interval);
+        sealed::solve_resolved(self, ray, interval, fast, M::solve)
     }
 }
 
@@ -298,6 +309,21 @@ pub(crate) mod sealed {
         front_face: bool,
         weights: [S::E3; 2],
         normal: Vec3<S::E2>,
+        /// Floats: how sure its decisive values are ([`Scalar::value_resolved`]); where they
+        /// are not, the query is solved again at a scale where no product underflows
+        /// ([`solve_resolved`]).
+        sure: Sure,
+    }
+
+    /// Which of a float candidate's decisive values are large enough to be right.
+    #[derive(Clone, Copy, PartialEq, Eq)]
+    pub enum Sure {
+        /// All of them (always, in fixed point).
+        Both,
+        /// `t` (tested against the interval), not a weight: its edges are decided again.
+        Time,
+        /// Not `t` (nor the interval test on it): all is decided again.
+        Neither,
     }
 
     /// `t`, the hit point and the determinant's inverse, or the numerator and determinant
@@ -418,11 +444,82 @@ pub(crate) mod sealed {
                 front_face,
                 weights,
                 normal,
+                sure: Sure::Both,
             });
         }
+        let t_sure = S::value_resolved(det) & S::value_resolved(t);
+        let weights_sure = S::value_resolved(weights[0]) & S::value_resolved(weights[1]);
+        accept_sure(
+            ray,
+            interval,
+            front_face,
+            t,
+            det,
+            (t_sure, weights_sure),
+            (weights, normal),
+        )
+    }
+
+    /// The float part of [`accept`], with how sure `t` and the weights are given.
+    #[inline(always)]
+    pub fn accept_sure<S: Scalar>(
+        ray: &Ray<S>,
+        interval: Interval<S>,
+        front_face: bool,
+        t: S::E3,
+        det: S::E3,
+        (t_sure, weights_sure): (bool, bool),
+        (weights, normal): ([S::E3; 2], Vec3<S::E2>),
+    ) -> Option<Candidate<S>> {
         let inverse = S::inverse3(det);
-        let t = S::ratio3_by(t, det, inverse);
-        accept_by(ray, interval, front_face, t, inverse, weights, normal)
+        let quotient = S::ratio3_by(t, det, inverse);
+        sure_by(
+            ray,
+            interval,
+            front_face,
+            (quotient, inverse),
+            t_sure,
+            t == S::E3::ZERO,
+            weights_sure,
+            (weights, normal),
+        )
+    }
+
+    /// A float candidate as sure as its values are ([`Sure`]): where `t` is (`t_sure`), the
+    /// usual checks ([`accept_by`]); where not, whatever the interval, a candidate that
+    /// [`solve_resolved`] decides again at a safe scale, testing the interval there on the `t`
+    /// it reports, so that a hit at `t` is one on every interval containing `t`.
+    #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
+    pub fn sure_by<S: Scalar>(
+        ray: &Ray<S>,
+        interval: Interval<S>,
+        front_face: bool,
+        (t, inverse): (S, S::Inverse),
+        t_sure: bool,
+        zero_numerator: bool,
+        weights_sure: bool,
+        (weights, normal): ([S::E3; 2], Vec3<S::E2>),
+    ) -> Option<Candidate<S>> {
+        if !t_sure {
+            return Some(Candidate {
+                quotient: Quotient::Divided {
+                    t,
+                    point: Vec3::ZERO,
+                    inverse,
+                },
+                front_face,
+                weights,
+                normal,
+                sure: Sure::Neither,
+            });
+        }
+        if !S::quotient_resolved(t, zero_numerator) {
+            return None;
+        }
+        let candidate = accept_by(ray, interval, front_face, t, inverse, weights, normal)?;
+        let sure = if weights_sure { Sure::Both } else { Sure::Time };
+        Some(Candidate { sure, ..candidate })
     }
 
     /// The checks every test shares once its edge and interval tests pass, for a `t` already
@@ -449,6 +546,80 @@ pub(crate) mod sealed {
             front_face,
             weights,
             normal,
+            sure: Sure::Both,
+        })
+    }
+
+    /// `solve`'s candidate (`fast`, its result on this query), or for a float candidate whose
+    /// decisive values are too small to be sure of ([`Scalar::value_resolved`]; rare: a
+    /// triangle or direction near the bottom of the exponent range, or a value that is exactly
+    /// zero), `solve` again on the same query translated to the ray's origin and scaled by
+    /// powers of two (exactly) so that its largest length and direction component are about
+    /// one, where no product of the triangle tests underflows. Its `t` is scaled back and
+    /// checked against the original interval; a value still small there is one the scale
+    /// cannot make larger, zero or within the band.
+    #[inline]
+    pub fn solve_resolved<S: Scalar>(
+        tri: &Triangle<S>,
+        ray: &Ray<S>,
+        interval: Interval<S>,
+        fast: Option<Candidate<S>>,
+        solve: impl Fn(&Triangle<S>, &Ray<S>, Interval<S>) -> Option<Candidate<S>>,
+    ) -> Option<Candidate<S>> {
+        let candidate = fast?;
+        if S::EXACT_HITS || candidate.sure == Sure::Both {
+            return Some(candidate);
+        }
+        rescaled(tri, ray, interval, candidate, solve)
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn rescaled<S: Scalar>(
+        tri: &Triangle<S>,
+        ray: &Ray<S>,
+        interval: Interval<S>,
+        fast: Candidate<S>,
+        solve: impl Fn(&Triangle<S>, &Ray<S>, Interval<S>) -> Option<Candidate<S>>,
+    ) -> Option<Candidate<S>> {
+        let o = ray.origin;
+        let [a, b, c] = [tri.v0 - o, tri.v1 - o, tri.v2 - o];
+        let lengths = S::unit_exponent(&[a.x, a.y, a.z, b.x, b.y, b.z, c.x, c.y, c.z]);
+        let d = ray.direction;
+        let speed = S::unit_exponent(&[d.x, d.y, d.z]);
+        let scale = |v: Vec3<S>, k: i32| v.map(|x| x.scale_pow2(k));
+        let near = Triangle::new(scale(a, lengths), scale(b, lengths), scale(c, lengths))
+            .with_culling(tri.culling);
+        let scaled = Ray::new(Vec3::ZERO, scale(d, speed));
+        // The edges there, on the whole line: the interval is tested here, on the `t` that
+        // is reported.
+        let line = Interval::new(-S::INFINITY, S::INFINITY);
+        // Trusted there, whatever its values: what is still small at this scale is zero or
+        // within the band.
+        let candidate = solve(&near, &scaled, line)?;
+        let (t_scaled, _, inverse) = candidate.quotient(&scaled);
+        let normal = candidate.normal;
+        if !(t_scaled.is_finite() && normal.is_finite() && normal != Vec3::ZERO) {
+            return None;
+        }
+        let (t, point) = match (fast.sure, fast.quotient) {
+            // Sure already, and tested against the interval.
+            (Sure::Time, Quotient::Divided { t, point, .. }) => (t, point),
+            _ => {
+                // t' = t·2^(lengths − speed).
+                let t = t_scaled.scale_pow2(speed - lengths);
+                let point = ray.at_exact(t);
+                let sure = S::quotient_resolved(t, t_scaled == S::ZERO);
+                if !(sure && interval.contains(t) && t.is_finite() && point.is_finite()) {
+                    return None;
+                }
+                (t, point)
+            }
+        };
+        Some(Candidate {
+            quotient: Quotient::Divided { t, point, inverse },
+            sure: Sure::Both,
+            ..candidate
         })
     }
 
@@ -480,6 +651,13 @@ pub(crate) mod sealed {
     }
 
     impl<S: Scalar> Candidate<S> {
+        /// Whether its `t` is sure ([`Sure`]): the prepared test, which keeps no vertices to
+        /// scale, misses where it is not and trusts its weights.
+        #[inline]
+        pub fn t_is_sure(&self) -> bool {
+            self.sure != Sure::Neither
+        }
+
         /// [`Candidate::into_hit`], as a call of its own where the division is still to do
         /// ([`Scalar::EXACT_HITS`]): the prepared triangle's fixed-point query compiles to
         /// about 290 more instructions on a Cortex-M0, on its misses too, with it inlined
@@ -737,7 +915,12 @@ mod tests {
         // det = ∞ and u = ∞, passed the edge tests and came out at t = 0 with weights [0, 1, 0].
         // The watertight and prepared tests form no such product and find the true hit.
         let double = Triangle::new(tri.v0, tri.v1 * 2.0, tri.v2 * 2.0);
-        let ray = Ray::new(Vec3::new(0.5, 0.5, 1.0), Vec3::new(0.0, 0.0, -f64::MAX));
+        // (From z = 4, so that t stays above MIN_POSITIVE: a quotient that underflows to a
+        // subnormal has lost digits, and every test misses it.)
+        let ray = Ray::new(
+            Vec3::new(0.5, 0.5, 4.0),
+            Vec3::new(0.0, 0.0, -f64::MAX / 2.0),
+        );
         let hit = only_low_degree_tests_hit(&double, &ray, Interval::new(-1.0, 1.0));
         assert_eq!(hit.barycentric, Some([0.5, 0.25, 0.25]));
         assert!(hit.t > 0.0 && hit.t < 1e-307);

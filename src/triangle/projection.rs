@@ -51,7 +51,7 @@
 //! [`Scalar::DOMAIN`].
 
 use super::Triangle;
-use super::sealed::{Candidate, Crossing, Solve, accept, accept_by, cross_plane, edges};
+use super::sealed::{Candidate, Crossing, Solve, accept, cross_plane, edges, sure_by};
 use crate::bound::ErrorBound;
 use crate::interval::Interval;
 use crate::ray::Ray;
@@ -121,8 +121,16 @@ impl Solve for Projection {
             // decided, the division waits for the full hit.
             return accept(ray, interval, front_face, t, det, [alpha, beta], n);
         }
-        let (t, inverse) = S::projected_hit(t, det, m);
-        accept_by(ray, interval, front_face, t, inverse, [alpha, beta], n)
+        sure_by(
+            ray,
+            interval,
+            front_face,
+            S::projected_hit(t, det, m),
+            S::value_resolved(t) & S::value_resolved(det),
+            t == zero,
+            S::value_resolved(alpha) & S::value_resolved(beta),
+            ([alpha, beta], n),
+        )
     }
 }
 

@@ -65,7 +65,7 @@
 //! vertices, origin and direction within [`Scalar::DOMAIN`].
 
 use super::Triangle;
-use super::sealed::{Candidate, Solve, accept, admitted, closest_of, orient};
+use super::sealed::{Candidate, Solve, accept, admitted, closest_of, orient, solve_resolved};
 use crate::bound::ErrorBound;
 use crate::hit::Hit;
 use crate::interval::Interval;
@@ -173,7 +173,7 @@ impl<S: Scalar> WatertightRay<S> {
     /// ```
     #[inline]
     pub fn closest_hit(&self, tri: &Triangle<S>, interval: Interval<S>) -> Option<Hit<S>> {
-        self.solve(tri, interval)?.into_hit(&self.ray)
+        self.resolved(tri, interval)?.into_hit(&self.ray)
     }
 
     /// Whether `tri` is hit in `interval`.
@@ -192,7 +192,17 @@ impl<S: Scalar> WatertightRay<S> {
     /// ```
     #[inline]
     pub fn any_hit(&self, tri: &Triangle<S>, interval: Interval<S>) -> bool {
-        self.solve(tri, interval).is_some()
+        self.resolved(tri, interval).is_some()
+    }
+
+    /// [`WatertightRay::solve`], solved again at a safe scale where it needs to be
+    /// ([`solve_resolved`]).
+    #[inline]
+    fn resolved(&self, tri: &Triangle<S>, interval: Interval<S>) -> Option<Candidate<S>> {
+        let fast = self.solve(tri, interval);
+        solve_resolved(tri, &self.ray, interval, fast, |tri, ray, interval| {
+            WatertightRay::new(ray)?.solve(tri, interval)
+        })
     }
 
     /// The closest hit over indexed `triangles` in `interval` and its index ([`closest_of`]).
@@ -202,7 +212,9 @@ impl<S: Scalar> WatertightRay<S> {
         triangles: impl Iterator<Item = (usize, Triangle<S>)>,
         interval: Interval<S>,
     ) -> Option<(Hit<S>, usize)> {
-        closest_of(triangles, &self.ray, interval, |tri, i| self.solve(tri, i))
+        closest_of(triangles, &self.ray, interval, |tri, i| {
+            self.resolved(tri, i)
+        })
     }
 
     /// The vertices relative to the origin in the scalar's frame ([`Scalar::sheared`]), or
