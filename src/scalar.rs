@@ -806,6 +806,28 @@ pub trait Scalar: Arithmetic {
     /// ```
     fn dot21_resolved(a: Vec3<Self::E2>, b: Vec3<Self::E1>, value: Self::E3) -> bool;
 
+    /// Whether the sphere's quadratic, `a = D·D`, `b = f·D`, `f·f` and `r²` (`f = O − C`), lost
+    /// no digits to underflow: floats: `a`, `r²` and `a·r²` at least `2²⁴·MIN_POSITIVE`, `b` and
+    /// `f·f` [`Scalar::dot_resolved`]. Where not, the sphere solves the query again at a scale
+    /// where nothing underflows. Fixed point: always.
+    ///
+    /// ```
+    /// use isect::{Scalar, Vec3};
+    ///
+    /// let f = Vec3::new(0.0f32, 3.0, 0.0);
+    /// let d = Vec3::new(0.0, -1.0, 0.0);
+    /// assert!(f32::sphere_resolved(f, d, 1.0, d.dot(d), f.dot(d)));
+    /// let slow = d * 1e-23; // D·D underflows
+    /// assert!(!f32::sphere_resolved(f, slow, 1.0, slow.dot(slow), f.dot(slow)));
+    /// ```
+    fn sphere_resolved(
+        f: Vec3<Self::E1>,
+        d: Vec3<Self::E1>,
+        r2: Self::E2,
+        a: Self::E2,
+        b: Self::E2,
+    ) -> bool;
+
     /// Whether a quotient `t` kept its sign and digits: floats: `|t|` at least `MIN_POSITIVE`,
     /// or zero from a zero numerator (a quotient that underflowed to a subnormal or to `±0`
     /// has lost them, and `−0` would pass an interval that starts at zero). Fixed point:
@@ -1246,6 +1268,13 @@ macro_rules! impl_float {
                 };
                 let field = (x.to_bits() >> (<$t>::MANTISSA_DIGITS - 1)) as i32;
                 (<$t>::MAX_EXP - 1) - field + extra
+            }
+
+            #[inline]
+            fn sphere_resolved(f: Vec3<Self>, d: Vec3<Self>, r2: Self, a: Self, b: Self) -> bool {
+                Self::value_resolved(a) & Self::value_resolved(r2) & Self::value_resolved(a * r2)
+                    && Self::dot_resolved(f, d, b)
+                    && Self::dot_resolved(f, f, f.length_squared())
             }
 
             #[inline]

@@ -145,6 +145,9 @@ struct Equation<S: Scalar> {
     c: S::E2,
     disc: S::E4,
     within: Option<[bool; 2]>,
+    /// Floats: no digits lost to underflow ([`Scalar::sphere_resolved`]); if not, the query
+    /// is solved again at a safe scale ([`Sphere::rescaled`]).
+    resolved: bool,
 }
 
 /// The accepted root: everything `any_hit` needs, and what `closest_hit` builds on.
@@ -197,7 +200,9 @@ impl<S: Scalar> Sphere<S> {
         let a: S::E2 = d.length_squared();
         let disc = S::sphere_discriminant(f, d, r2, a, b, c)?;
         let within = S::roots_within(a, b, c, interval);
+        let resolved = S::sphere_resolved(f, d, r2, a, b);
         Some(Equation {
+            resolved,
             f,
             d,
             a,
@@ -219,6 +224,7 @@ impl<S: Scalar> Sphere<S> {
             c,
             disc,
             within,
+            ..
         } = *eq;
         let [entry_within, exit_within] = within.unwrap_or([true, true]);
         let root = S::sqrt4(disc);
@@ -239,7 +245,10 @@ impl<S: Scalar> Sphere<S> {
             let point = (origin + d.scale(t_fine)).map(S::round3);
             // Finite, since `c` is: |f| and so |tD| are bounded.
             let radial = S::along(f, d, t_fine, num, den);
-            let ok = interval.contains(t) && t.is_finite() && point.is_finite();
+            let ok = interval.contains(t)
+                && t.is_finite()
+                && point.is_finite()
+                && S::quotient_resolved(t, num == S::E2::ZERO);
             // A zero radial vector needs a sphere below the rounding of its own distance.
             (ok && radial.is_finite() && radial != Vec3::ZERO).then_some(Root {
                 t,
@@ -280,8 +289,7 @@ impl<S: Scalar> Sphere<S> {
 impl<S: Scalar> Shape<S> for Sphere<S> {
     #[inline]
     fn closest_hit(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<Hit<S>> {
-        let equation = self.equation(ray, interval)?;
-        let root = self.solve(ray, interval, &equation)?;
+        let root = self.root(ray, interval)?;
         Some(Hit {
             t: root.t,
             point: root.point,
@@ -300,8 +308,53 @@ impl<S: Scalar> Shape<S> for Sphere<S> {
         match equation.within {
             // Decided exactly: `solve` accepts the root it names.
             Some([entry, exit]) => entry || exit,
+            None if !equation.resolved => self.rescaled(ray, interval).is_some(),
             None => self.solve(ray, interval, &equation).is_some(),
         }
+    }
+}
+
+impl<S: Scalar> Sphere<S> {
+    /// The accepted root, solved again at a safe scale where the quadratic lost digits.
+    #[inline(always)]
+    fn root(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<Root<S>> {
+        let equation = self.equation(ray, interval)?;
+        if !equation.resolved {
+            return self.rescaled(ray, interval);
+        }
+        self.solve(ray, interval, &equation)
+    }
+
+    /// The query again, centred on the sphere and scaled by powers of two (exactly) so that
+    /// the largest of `|O − C|`'s components and `r`, and of `D`'s, are about one, where no
+    /// product of the quadratic underflows; `t` scaled back and checked against the interval.
+    /// Floats only (fixed point's quadratic is exact); rare: a sphere or direction near the
+    /// bottom of the exponent range.
+    #[cold]
+    #[inline(never)]
+    fn rescaled(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<Root<S>> {
+        let f = ray.origin - self.center;
+        let lengths = S::unit_exponent(&[f.x, f.y, f.z, self.radius]);
+        let d = ray.direction;
+        let speed = S::unit_exponent(&[d.x, d.y, d.z]);
+        let scale = |v: Vec3<S>, k: i32| v.map(|x| x.scale_pow2(k));
+        let near = Sphere::new(Vec3::ZERO, self.radius.scale_pow2(lengths));
+        let scaled = Ray::new(scale(f, lengths), scale(d, speed));
+        // t' = t·2^(lengths − speed).
+        let k = lengths - speed;
+        let wide = Interval::new(interval.min.scale_pow2(k), interval.max.scale_pow2(k));
+        // Trusted there: what is still small at this scale is zero or within the band.
+        let equation = near.equation(&scaled, wide)?;
+        let root = near.solve(&scaled, wide, &equation)?;
+        let t = root.t.scale_pow2(-k);
+        let point = ray.at_exact(t);
+        let sure = S::quotient_resolved(t, root.t == S::ZERO);
+        (sure && interval.contains(t) && t.is_finite() && point.is_finite()).then_some(Root {
+            t,
+            point,
+            // The normal's direction does not depend on the scale.
+            ..root
+        })
     }
 }
 

@@ -296,4 +296,4 @@ fn f32_across_the_exponent_range() {
 
 /// Kernels whose wrong hits at extreme scales are still being fixed: counted and printed,
 /// not yet asserted (their disagreements and `[T, T]` misses are).
-const OPEN: [&str; 2] = ["sphere", "edge_normal"];
+const OPEN: [&str; 1] = ["edge_normal"];

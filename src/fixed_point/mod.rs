@@ -695,6 +695,17 @@ macro_rules! fixed_scalar {
             }
 
             #[inline]
+            fn sphere_resolved(
+                _: Vec3<Linear<$frac>>,
+                _: Vec3<Linear<$frac>>,
+                _: Quadratic<$frac>,
+                _: Quadratic<$frac>,
+                _: Quadratic<$frac>,
+            ) -> bool {
+                true
+            }
+
+            #[inline]
             fn value_resolved(_: Cubic<$frac>) -> bool {
                 true
             }
