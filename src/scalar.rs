@@ -806,27 +806,22 @@ pub trait Scalar: Arithmetic {
     /// ```
     fn dot21_resolved(a: Vec3<Self::E2>, b: Vec3<Self::E1>, value: Self::E3) -> bool;
 
-    /// Whether the sphere's quadratic, `a = D·D`, `b = f·D`, `f·f` and `r²` (`f = O − C`), lost
-    /// no digits to underflow: floats: `a`, `r²` and `a·r²` at least `2²⁴·MIN_POSITIVE`, `b` and
-    /// `f·f` [`Scalar::dot_resolved`]. Where not, the sphere solves the query again at a scale
-    /// where nothing underflows. Fixed point: always.
+    /// Whether the sphere's quadratic (`[r², a, b, c]`: `a = D·D`, `b = f·D`, `c = f·f − r²`,
+    /// `f = O − C`) lost no digits to underflow: floats: `a`, `r²` and `a·r²` at least
+    /// `2²⁴·MIN_POSITIVE`, `b` and `f·f` [`Scalar::dot_resolved`]. Where not, the sphere
+    /// solves the query again at a scale where nothing underflows. Fixed point: always.
     ///
     /// ```
     /// use isect::{Scalar, Vec3};
     ///
     /// let f = Vec3::new(0.0f32, 3.0, 0.0);
+    /// let quadratic = |d: Vec3<f32>| [1.0, d.dot(d), f.dot(d), f.dot(f) - 1.0];
     /// let d = Vec3::new(0.0, -1.0, 0.0);
-    /// assert!(f32::sphere_resolved(f, d, 1.0, d.dot(d), f.dot(d)));
+    /// assert!(f32::sphere_resolved(f, d, quadratic(d)));
     /// let slow = d * 1e-23; // D·D underflows
-    /// assert!(!f32::sphere_resolved(f, slow, 1.0, slow.dot(slow), f.dot(slow)));
+    /// assert!(!f32::sphere_resolved(f, slow, quadratic(slow)));
     /// ```
-    fn sphere_resolved(
-        f: Vec3<Self::E1>,
-        d: Vec3<Self::E1>,
-        r2: Self::E2,
-        a: Self::E2,
-        b: Self::E2,
-    ) -> bool;
+    fn sphere_resolved(f: Vec3<Self::E1>, d: Vec3<Self::E1>, quadratic: [Self::E2; 4]) -> bool;
 
     /// Whether a quotient `t` kept its sign and digits: floats: `|t|` at least `MIN_POSITIVE`,
     /// or zero from a zero numerator (a quotient that underflowed to a subnormal or to `±0`
@@ -1044,17 +1039,15 @@ macro_rules! impl_float {
             fn ratio_within2(num: Self, den: Self, interval: Interval<Self>) -> bool {
                 let slack = 4.0 * <$t>::EPSILON;
                 let (min, max) = (interval.min, interval.max);
-                let low = min - min.abs() * slack;
-                let high = max + max.abs() * slack;
-                // Values too small to be sure of pass: the kernel solves them again at a safe
-                // scale, whatever the interval.
-                (num >= den * low && num <= den * high)
-                    || !(Self::value_resolved(num) && Self::value_resolved(den))
+                num >= den * (min - min.abs() * slack) && num <= den * (max + max.abs() * slack)
             }
 
+            /// [`Scalar::ratio_within2`]; values too small to be sure of also pass: the
+            /// triangle tests solve them again at a safe scale, whatever the interval.
             #[inline]
             fn ratio_within3(num: Self, den: Self, interval: Interval<Self>) -> bool {
                 Self::ratio_within2(num, den, interval)
+                    || !(Self::value_resolved(num) && Self::value_resolved(den))
             }
 
             #[inline(always)]
@@ -1160,7 +1153,7 @@ macro_rules! impl_float {
                 Self::Shear::depth(vertices, edge_functions)
             }
 
-            #[inline]
+            #[inline(always)]
             fn projected_weights(
                 s: Vec3<Self>,
                 d: Vec3<Self>,
@@ -1271,10 +1264,11 @@ macro_rules! impl_float {
             }
 
             #[inline]
-            fn sphere_resolved(f: Vec3<Self>, d: Vec3<Self>, r2: Self, a: Self, b: Self) -> bool {
+            fn sphere_resolved(f: Vec3<Self>, d: Vec3<Self>, [r2, a, b, c]: [Self; 4]) -> bool {
+                // f·f is c + r², near enough for a threshold.
                 Self::value_resolved(a) & Self::value_resolved(r2) & Self::value_resolved(a * r2)
                     && Self::dot_resolved(f, d, b)
-                    && Self::dot_resolved(f, f, f.length_squared())
+                    && Self::dot_resolved(f, f, c + r2)
             }
 
             #[inline]

@@ -200,7 +200,7 @@ impl<S: Scalar> Sphere<S> {
         let a: S::E2 = d.length_squared();
         let disc = S::sphere_discriminant(f, d, r2, a, b, c)?;
         let within = S::roots_within(a, b, c, interval);
-        let resolved = S::sphere_resolved(f, d, r2, a, b);
+        let resolved = S::sphere_resolved(f, d, [r2, a, b, c]);
         Some(Equation {
             resolved,
             f,

@@ -698,9 +698,7 @@ macro_rules! fixed_scalar {
             fn sphere_resolved(
                 _: Vec3<Linear<$frac>>,
                 _: Vec3<Linear<$frac>>,
-                _: Quadratic<$frac>,
-                _: Quadratic<$frac>,
-                _: Quadratic<$frac>,
+                _: [Quadratic<$frac>; 4],
             ) -> bool {
                 true
             }

@@ -213,7 +213,7 @@ impl<S: Scalar> Triangle<S> {
     /// let hit = tri.closest_hit_with::<Watertight>(&down, Interval::FORWARD).unwrap();
     /// assert_eq!(hit.barycentric, Some([0.5, 0.25, 0.25]));
     /// ```
-    #[inline]
+    #[inline(always)]
     pub fn closest_hit_with<M: TriangleTest>(
         &self,
         ray: &Ray<S>,
@@ -235,13 +235,13 @@ impl<S: Scalar> Triangle<S> {
     /// assert!(tri.any_hit_with::<MollerTrumbore>(&down, Interval::FORWARD));
     /// assert!(!tri.any_hit_with::<MollerTrumbore>(&down, Interval::new(2.0, 3.0)));
     /// ```
-    #[inline]
+    #[inline(always)]
     pub fn any_hit_with<M: TriangleTest>(&self, ray: &Ray<S>, interval: Interval<S>) -> bool {
         self.candidate_with::<M>(ray, interval).is_some()
     }
 
     /// The test `M`'s candidate, solved again at a safe scale where it needs to be.
-    #[inline]
+    #[inline(always)]
     fn candidate_with<M: TriangleTest>(
         &self,
         ray: &Ray<S>,
@@ -558,7 +558,7 @@ pub(crate) mod sealed {
     /// one, where no product of the triangle tests underflows. Its `t` is scaled back and
     /// checked against the original interval; a value still small there is one the scale
     /// cannot make larger, zero or within the band.
-    #[inline]
+    #[inline(always)]
     pub fn solve_resolved<S: Scalar>(
         tri: &Triangle<S>,
         ray: &Ray<S>,

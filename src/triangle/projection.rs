@@ -94,7 +94,7 @@ pub const ERROR_BOUND_Q16: ErrorBound = ErrorBound::in_units(1.0 / 65536.0, 1.0,
 pub const ERROR_BOUND_Q24: ErrorBound = ErrorBound::in_units(1.0 / 256.0, 1.0, 1.0, 2.0, 2.0);
 
 impl Solve for Projection {
-    #[inline]
+    #[inline(always)]
     fn solve<S: Scalar>(
         tri: &Triangle<S>,
         ray: &Ray<S>,

@@ -219,7 +219,7 @@ impl<S: Scalar> WatertightRay<S> {
 
     /// The vertices relative to the origin in the scalar's frame ([`Scalar::sheared`]), or
     /// `None` if an input is outside the domain (never, for floats).
-    #[inline]
+    #[inline(always)]
     fn sheared(&self, tri: &Triangle<S>, interval: Interval<S>) -> Option<[Vec3<S::E1>; 3]> {
         if !admitted(tri, &self.ray, interval) {
             return None;
@@ -229,7 +229,7 @@ impl<S: Scalar> WatertightRay<S> {
         Some([sheared(tri.v0), sheared(tri.v1), sheared(tri.v2)])
     }
 
-    #[inline]
+    #[inline(always)]
     fn solve(&self, tri: &Triangle<S>, interval: Interval<S>) -> Option<Candidate<S>> {
         let zero = S::E3::ZERO;
         let vertices = self.sheared(tri, interval)?;
@@ -366,7 +366,7 @@ pub(crate) fn triple_depth<S: Scalar>([a, b, c]: [Vec3<S::E1>; 3]) -> S::E3 {
 }
 
 impl Solve for Watertight {
-    #[inline]
+    #[inline(always)]
     fn solve<S: Scalar>(
         tri: &Triangle<S>,
         ray: &Ray<S>,
