@@ -136,10 +136,16 @@ impl Count {
     }
 }
 
-type Query32 = dyn Fn(&Ray<f32>, Interval<f32>) -> (Option<Hit<f32>>, bool);
+type Run<S> = dyn Fn(&Ray<S>, Interval<S>) -> (Option<Hit<S>>, bool);
 
 /// Checks one kernel's answer on one case against the oracle's `outcome`.
-fn classify(count: &mut Count, run: &Query32, case: &Case<f32>, outcome: &Outcome, band: f64) {
+fn classify<S: Float>(
+    count: &mut Count,
+    run: &Run<S>,
+    case: &Case<S>,
+    outcome: &Outcome,
+    band: f64,
+) {
     let (closest, any) = run(&case.ray, case.interval);
     count.cases += 1;
     count.hits += usize::from(closest.is_some());
@@ -152,7 +158,11 @@ fn classify(count: &mut Count, run: &Query32, case: &Case<f32>, outcome: &Outcom
         if again.is_none() {
             count.requery_failures += 1;
             if std::env::var("SHOW_TT").is_ok() && count.requery_failures <= 2 {
-                println!("  [T,T] miss at t = {:e}: {:?}", hit.t, case.query());
+                println!(
+                    "  [T,T] miss at t = {:e}: {:?}",
+                    Into::<f64>::into(hit.t),
+                    case.query()
+                );
             }
         }
     }
@@ -169,7 +179,7 @@ fn classify(count: &mut Count, run: &Query32, case: &Case<f32>, outcome: &Outcom
             }
             count.note(format!(
                 "wrong hit t = {:e} (margin {:.1e}): {:?}",
-                hit.t,
+                Into::<f64>::into(hit.t),
                 outcome.margin,
                 case.query()
             ));
@@ -185,18 +195,18 @@ struct Kernel {
     counts: [Count; 3],
 }
 
-fn triangle_of(raw: &Raw) -> Triangle<f32> {
+fn triangle_of<S: Float>(raw: &Raw) -> Triangle<S> {
     let [a, b, c] = raw.points;
     Triangle::new(vec(a), vec(b), vec(c))
 }
 
-fn triangle_outcome(q: &Query, tri: &Triangle<f32>) -> Outcome {
+fn triangle_outcome<S: Float>(q: &Query, tri: &Triangle<S>) -> Outcome {
     ray_triangle(q, [tri.v0, tri.v1, tri.v2].map(exact), false)
 }
 
-fn by<M: TriangleTest>(
-    tri: Triangle<f32>,
-) -> impl Fn(&Ray<f32>, Interval<f32>) -> (Option<Hit<f32>>, bool) {
+fn by<M: TriangleTest, S: Float>(
+    tri: Triangle<S>,
+) -> impl Fn(&Ray<S>, Interval<S>) -> (Option<Hit<S>>, bool) {
     move |ray, i| {
         (
             tri.closest_hit_with::<M>(ray, i),
@@ -205,7 +215,7 @@ fn by<M: TriangleTest>(
     }
 }
 
-fn shape<T: Shape<f32>>(s: T) -> impl Fn(&Ray<f32>, Interval<f32>) -> (Option<Hit<f32>>, bool) {
+fn shape<S: Float, T: Shape<S>>(s: T) -> impl Fn(&Ray<S>, Interval<S>) -> (Option<Hit<S>>, bool) {
     move |ray, i| (s.closest_hit(ray, i), s.any_hit(ray, i))
 }
 
@@ -244,16 +254,16 @@ fn run_all(seed: u64, cases: usize) -> Vec<Kernel> {
         let offset = -(dot(exact(normal), exact(sphere.center)) as f32);
         let plane = Plane::new(normal, offset);
         let plane_out = ray_plane(&q, exact(plane.normal), plane.offset.into());
-        let tri = triangle_of(&raw);
+        let tri = triangle_of::<f32>(&raw);
         let tri_out = triangle_outcome(&q, &tri);
         let prepared = PreparedTriangle::from(tri);
-        let runs: [(&Query32, &Outcome); 7] = [
+        let runs: [(&Run<f32>, &Outcome); 7] = [
             (&shape(sphere), &sphere_out),
             (&shape(plane), &plane_out),
-            (&by::<Cramer>(tri), &tri_out),
-            (&by::<MollerTrumbore>(tri), &tri_out),
-            (&by::<Projection>(tri), &tri_out),
-            (&by::<Watertight>(tri), &tri_out),
+            (&by::<Cramer, f32>(tri), &tri_out),
+            (&by::<MollerTrumbore, f32>(tri), &tri_out),
+            (&by::<Projection, f32>(tri), &tri_out),
+            (&by::<Watertight, f32>(tri), &tri_out),
             (&shape(prepared), &tri_out),
         ];
         for (kernel, (run, outcome)) in kernels.iter_mut().zip(runs) {
@@ -297,3 +307,115 @@ fn f32_across_the_exponent_range() {
 /// Kernels whose wrong hits at extreme scales are still being fixed: counted and printed,
 /// not yet asserted (their disagreements and `[T, T]` misses are).
 const OPEN: [&str; 1] = ["edge_normal"];
+
+/// `f64` across its exponent range: the oracle's double-double would overflow there, so the
+/// cases are the **scaled** family only, whose truth is the unit-scale case's. Each case's
+/// lengths are multiplied by `2^a`, its direction by `2^b` and the plane's normal by `2^c`
+/// (`a`, `b`, `c` uniform over `f64`'s exponents); a case whose scaling is not exact (it
+/// overflowed or fell into the subnormals) is skipped, since its geometry changed.
+#[test]
+fn f64_scaled_across_the_exponent_range() {
+    use isect::{Scalar, plane as pl, sphere as sp, triangle as tr};
+    let bound = |b: ErrorBound| b.band;
+    let mut kernels: Vec<Kernel> = [
+        ("sphere", bound(sp::ERROR_BOUND_F64)),
+        ("plane", bound(pl::ERROR_BOUND_F64)),
+        ("cramer", bound(tr::cramer::ERROR_BOUND_F64)),
+        (
+            "moller_trumbore",
+            bound(tr::moller_trumbore::ERROR_BOUND_F64),
+        ),
+        ("projection", bound(tr::projection::ERROR_BOUND_F64)),
+        ("watertight", bound(tr::watertight::ERROR_BOUND_F64)),
+        ("edge_normal", bound(tr::edge_normal::ERROR_BOUND_F64)),
+    ]
+    .into_iter()
+    .map(|(name, band)| Kernel {
+        name,
+        band,
+        counts: Default::default(),
+    })
+    .collect();
+    let mut rng = Rng::new(0x5eed_0064);
+    let mut skipped = 0;
+    let exponent = |rng: &mut Rng| (rng.next_u64() % 2098) as i32 - 1074;
+    let mut case_number = 0;
+    while case_number < CASES {
+        let unit = unit_case(&mut rng);
+        let (a, b, c) = (exponent(&mut rng), exponent(&mut rng), exponent(&mut rng));
+        let exact = |x: f64, k: i32| {
+            let y = x.scale_pow2(k);
+            (y.is_finite() && y.scale_pow2(-k) == x).then_some(y)
+        };
+        let scaled = |v: [f64; 3], k: i32| -> Option<[f64; 3]> {
+            Some([exact(v[0], k)?, exact(v[1], k)?, exact(v[2], k)?])
+        };
+        let normal = sub(unit.points[1], unit.points[0]);
+        let offset = -dot(normal, unit.points[0]);
+        let parts = (|| {
+            Some((
+                scaled(unit.origin, a)?,
+                scaled(unit.direction, b)?,
+                [
+                    scaled(unit.points[0], a)?,
+                    scaled(unit.points[1], a)?,
+                    scaled(unit.points[2], a)?,
+                ],
+                exact(unit.length, a)?,
+                (scaled(normal, c)?, exact(offset, a + c)?),
+                (exact(unit.t.0, a - b)?, exact(unit.t.1, a - b)?),
+            ))
+        })();
+        let Some((origin, direction, points, radius, (n, d), (t0, t1))) = parts else {
+            skipped += 1;
+            continue;
+        };
+        case_number += 1;
+        let q = Case::<f64>::new(unit.origin, unit.direction, unit.t.0, unit.t.1).query();
+        let case = Case::<f64>::new(origin, direction, t0, t1);
+        let sphere = Sphere::new(vec(points[0]), radius);
+        let sphere_out = ray_sphere(&q, unit.points[0], unit.length);
+        let plane = Plane::new(vec(n), d);
+        let plane_out = ray_plane(&q, normal, offset);
+        let tri = Triangle::new(vec(points[0]), vec(points[1]), vec(points[2]));
+        let tri_out = ray_triangle(&q, unit.points, false);
+        let prepared = PreparedTriangle::from(tri);
+        let runs: [(&Run<f64>, &Outcome); 7] = [
+            (&shape(sphere), &sphere_out),
+            (&shape(plane), &plane_out),
+            (&by::<Cramer, f64>(tri), &tri_out),
+            (&by::<MollerTrumbore, f64>(tri), &tri_out),
+            (&by::<Projection, f64>(tri), &tri_out),
+            (&by::<Watertight, f64>(tri), &tri_out),
+            (&shape(prepared), &tri_out),
+        ];
+        for (kernel, (run, outcome)) in kernels.iter_mut().zip(runs) {
+            let band = kernel.band;
+            classify(&mut kernel.counts[0], run, &case, outcome, band);
+        }
+    }
+    println!(
+        "f64 scaled: {CASES} cases; {skipped} more drawn and skipped (their scaling was not exact)"
+    );
+    let mut wrong = 0;
+    for kernel in &kernels {
+        let c = &kernel.counts[0];
+        println!(
+            "{:<16} cases {:>7} hits {:>7} unclear {:>6} wrong hits {:>5} wrong misses {:>6} disagreements {} [T,T] misses {}",
+            kernel.name,
+            c.cases,
+            c.hits,
+            c.unclear,
+            c.wrong_hits,
+            c.wrong_misses,
+            c.disagreements,
+            c.requery_failures
+        );
+        for f in &c.first {
+            println!("    {f}");
+        }
+        wrong += c.wrong_hits + c.disagreements + c.requery_failures;
+    }
+    assert!(kernels.iter().all(|k| k.counts[0].hits > 1000));
+    assert_eq!(wrong, 0, "wrong hits, disagreements or [T, T] misses");
+}
