@@ -363,11 +363,17 @@ fn solve3(columns: [V; 3], rhs: V) -> Option<V> {
         .map(|row| [columns[0][row], columns[1][row], columns[2][row], rhs[row]])
         .collect();
     for col in 0..3 {
-        let pivot = (col..3)
-            .max_by(|&i, &j| m[i][col].abs().partial_cmp(&m[j][col].abs()).unwrap())
-            .unwrap();
+        // The largest pivot; a `NaN` one (intermediates that overflowed) is never chosen
+        // over another, and a `NaN` or zero pivot makes the system unsolvable here.
+        let pivot = (col + 1..3).fold(col, |best, i| {
+            if m[i][col].abs() > m[best][col].abs() {
+                i
+            } else {
+                best
+            }
+        });
         m.swap(col, pivot);
-        if m[col][col].is_zero() {
+        if m[col][col].is_zero() || !m[col][col].to_f64().is_finite() {
             return None;
         }
         for row in col + 1..3 {
@@ -546,5 +552,24 @@ mod tests {
         assert_eq!(ray_triangle(&q, degenerate, false).margin, 0.0);
         let nan = ray_triangle(&query([f64::NAN; 3], [0.0, 0.0, 1.0]), tri, false);
         assert!(nan.hit.is_none() && nan.margin == f64::INFINITY);
+    }
+
+    /// Finite input whose intermediates overflow double-double: no panic (the pivot search
+    /// once unwrapped a comparison with `NaN`), and no hit with a margin to trust.
+    #[test]
+    fn overflowing_triangles_do_not_panic() {
+        let q = query([0.0; 3], [0.0, 0.0, 1.0]);
+        let tri = [[0.0, 1e292, 0.0], [0.0, 0.0, -1.0], [1.0, -f64::MAX, 0.0]];
+        let outcome = ray_triangle(&q, tri, false);
+        assert!(
+            outcome.hit.is_none() || !(outcome.margin > 0.0),
+            "{outcome:?}"
+        );
+        let huge = [
+            [f64::MAX, 0.0, 0.0],
+            [0.0, f64::MAX, 0.0],
+            [-f64::MAX, -f64::MAX, 1.0],
+        ];
+        let _ = ray_triangle(&q, huge, true);
     }
 }
