@@ -180,7 +180,8 @@ impl<S: Copy> Triangle<S> {
 }
 
 impl<S: Scalar> Triangle<S> {
-    /// The triangle, checked: finite vertices within [`Scalar::DOMAIN`], not collinear.
+    /// The triangle, checked: finite vertices within [`Scalar::DOMAIN`], edges that are
+    /// representable, not collinear.
     ///
     /// ```
     /// use isect::triangle::Triangle;
@@ -189,12 +190,31 @@ impl<S: Scalar> Triangle<S> {
     /// let a = Vec3::new(1.0f32, 1.0, 1.0);
     /// assert_eq!(Triangle::try_new(Vec3::ZERO, a, a * 2.0), Err(InputError::Degenerate));
     /// assert!(Triangle::try_new(Vec3::ZERO, a, Vec3::new(0.0, 1.0, 0.0)).is_ok());
+    /// // Any size whose edges are representable: 1e-23 and 3e19 (whose edges' squares would
+    /// // underflow or overflow) too; ±3e38, whose edges overflow, is outside the domain.
+    /// let (x, y) = (Vec3::new(1.0f32, 0.0, 0.0), Vec3::new(0.0f32, 1.0, 0.0));
+    /// assert!(Triangle::try_new(Vec3::ZERO, x * 1e-23, y * 1e-23).is_ok());
+    /// assert!(Triangle::try_new(Vec3::ZERO, x * 3e19, y * 3e19).is_ok());
+    /// assert_eq!(Triangle::try_new(x * -3e38, x * 3e38, y), Err(InputError::OutOfDomain));
     /// ```
     pub fn try_new(v0: Vec3<S>, v1: Vec3<S>, v2: Vec3<S>) -> Result<Self, InputError> {
         let (v0, v1, v2) = (vec_in_domain(v0)?, vec_in_domain(v1)?, vec_in_domain(v2)?);
-        let e0 = v0.exact();
-        let n = (v1.exact() - e0).cross(v2.exact() - e0);
-        if n == Vec3::ZERO || !n.is_finite() {
+        let collinear = if S::EXACT_HITS {
+            let e0 = v0.exact();
+            (v1.exact() - e0).cross(v2.exact() - e0) == Vec3::ZERO
+        } else {
+            // Floats: edges that overflow cannot be formed; the cross product of edges
+            // scaled by a power of two (exactly) to a largest component near one neither
+            // underflows for a tiny triangle nor overflows for a huge one.
+            let (e1, e2) = (v1 - v0, v2 - v0);
+            if !(e1.is_finite() && e2.is_finite()) {
+                return Err(InputError::OutOfDomain);
+            }
+            let k = S::unit_exponent(&[e1.x, e1.y, e1.z, e2.x, e2.y, e2.z]);
+            let scaled = |e: Vec3<S>| e.map(|x| x.scale_pow2(k)).exact();
+            scaled(e1).cross(scaled(e2)) == Vec3::ZERO
+        };
+        if collinear {
             return Err(InputError::Degenerate);
         }
         Ok(Self::new(v0, v1, v2))
