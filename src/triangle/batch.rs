@@ -145,7 +145,9 @@ impl<S: Scalar, const N: usize> TriangleBatch<S, N> {
     /// ```
     pub fn push(&mut self, triangle: Triangle<S>) -> Result<(), Triangle<S>> {
         let k = self.len;
-        if k == N {
+        // `>=`, not `==`: it proves `k < N` to the compiler, so the stores below carry no
+        // bounds check (and no reachable panic).
+        if k >= N {
             return Err(triangle);
         }
         // A triangle outside the domain keeps zero edges, which pass one rejects.
@@ -209,7 +211,8 @@ impl<S: Scalar, const N: usize> TriangleBatch<S, N> {
     /// assert_eq!(batch.get(1), None);
     /// ```
     pub fn get(&self, index: usize) -> Option<Triangle<S>> {
-        (index < self.len).then(|| {
+        // `index < N` too: `len ≤ N` is an invariant the compiler cannot see.
+        (index < self.len && index < N).then(|| {
             let culling = if self.back_culled[index] {
                 Culling::Back
             } else {
@@ -262,7 +265,9 @@ impl<S: Scalar, const N: usize> TriangleBatch<S, N> {
     /// ```
     pub fn closest_hit(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<(usize, Hit<S>)> {
         let pass = self.candidates(ray, interval);
-        let passed = (0..self.len()).filter_map(|k| Some((k, self.get(k).filter(|_| pass[k])?)));
+        let passed = (0..N)
+            .filter(|&k| pass[k])
+            .filter_map(|k| Some((k, self.get(k)?)));
         let solve = |tri: &Triangle<S>, interval| {
             let fast = Cramer::solve(tri, ray, interval);
             solve_resolved(tri, ray, interval, fast, Cramer::solve)
@@ -366,7 +371,7 @@ impl<S: Scalar, const N: usize> RayBatch<S, N> {
     /// ```
     pub fn push(&mut self, ray: Ray<S>) -> Result<(), Ray<S>> {
         let k = self.len;
-        if k == N {
+        if k >= N {
             return Err(ray);
         }
         self.origin.set(k, ray.origin);
@@ -422,7 +427,8 @@ impl<S: Scalar, const N: usize> RayBatch<S, N> {
     /// assert_eq!(rays.get(1), None);
     /// ```
     pub fn get(&self, index: usize) -> Option<Ray<S>> {
-        (index < self.len).then(|| Ray::new(self.origin.get(index), self.direction.get(index)))
+        (index < self.len && index < N)
+            .then(|| Ray::new(self.origin.get(index), self.direction.get(index)))
     }
 
     /// Pass one against `triangle`.
@@ -478,7 +484,11 @@ impl<S: Scalar, const N: usize> RayBatch<S, N> {
     ) -> [Option<Hit<S>>; N] {
         let pass = self.candidates(triangle, interval);
         let mut hits = [None; N];
-        for (k, hit) in hits.iter_mut().enumerate().filter(|(k, _)| pass[*k]) {
+        // Zipped, not indexed: the compiler proves no index out of bounds, so no panic.
+        for (k, (hit, passed)) in hits.iter_mut().zip(pass).enumerate() {
+            if !passed {
+                continue;
+            }
             *hit = self
                 .get(k)
                 .and_then(|ray| triangle.closest_hit_with::<Cramer>(&ray, interval));

@@ -15,7 +15,8 @@ use isect::fixed_point::Q16;
 use isect::implicit::Implicit;
 use isect::scene::{Mesh, Object, Scene};
 use isect::triangle::{
-    Cramer, MollerTrumbore, PreparedTriangle, Projection, Triangle, Watertight, WatertightRay,
+    Cramer, MollerTrumbore, PreparedTriangle, Projection, RayBatch, Triangle, TriangleBatch,
+    Watertight, WatertightRay,
 };
 use isect::{Arithmetic, Interval, Plane, Ray, Scalar, Shape, Sphere, Vec3};
 
@@ -87,6 +88,20 @@ fn exercise<S: Scalar>(
         count(scene.closest_hit(&ray, interval).is_some());
         count(scene.any_hit(&ray, interval));
     }
+    let mut batch: TriangleBatch<S, 4> = TriangleBatch::new();
+    for _ in 0..black_box(5) {
+        count(batch.push(Triangle::new(v(x), v(x), v(x))).is_ok());
+    }
+    count(batch.get(black_box(2)).is_some());
+    count(batch.closest_hit(&ray, interval).is_some());
+    count(batch.any_hit(&ray, interval));
+    let mut rays: RayBatch<S, 4> = RayBatch::new();
+    for _ in 0..black_box(5) {
+        count(rays.push(Ray::new(v(x), v(x))).is_ok());
+    }
+    count(rays.get(black_box(3)).is_some());
+    count(rays.closest_hits(&tri, interval)[black_box(1) & 3].is_some());
+    count(rays.any_hits(&tri, interval)[black_box(2) & 3]);
     count(Ray::try_new(v(x), v(x)).is_ok());
     count(Sphere::try_new(v(x), x).is_ok());
     count(Plane::try_new(v(x), x).is_ok());
