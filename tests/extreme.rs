@@ -419,3 +419,83 @@ fn f64_scaled_across_the_exponent_range() {
     assert!(kernels.iter().all(|k| k.counts[0].hits > 1000));
     assert_eq!(wrong, 0, "wrong hits, disagreements or [T, T] misses");
 }
+
+/// At ordinary scales, 10⁵ cases per type: a float hit at `t = T` is also a hit on `[T, T]`
+/// (asserted). Fixed point decides exactly on the unrounded quotient, so its `[T, T]` holds
+/// only where the root is a multiple of the step: counted and printed, not yet asserted.
+#[test]
+fn requery_at_ordinary_scales() {
+    use isect::fixed_point::{Q16, Q24};
+    fn run<S: Float>(seed: u64) -> Vec<(&'static str, usize, usize)>
+    where
+        PreparedTriangle<S>: From<Triangle<S>>,
+    {
+        let mut rng = Rng::new(seed);
+        let mut out: Vec<(&'static str, usize, usize)> = [
+            "sphere",
+            "plane",
+            "cramer",
+            "moller_trumbore",
+            "projection",
+            "watertight",
+            "edge_normal",
+        ]
+        .iter()
+        .map(|n| (*n, 0, 0))
+        .collect();
+        for _ in 0..100_000 {
+            let raw = unit_case(&mut rng);
+            let u = S::UNIT;
+            let s3 = |p: [f64; 3]| scale(p, 4.0 * u);
+            let case = Case::<S>::new(
+                s3(raw.origin),
+                scale(raw.direction, 1.0 / norm(raw.direction)),
+                raw.t.0.max(0.0) * 4.0 * u,
+                f64::INFINITY,
+            );
+            let sphere = Sphere::new(vec(s3(raw.points[0])), S::round(raw.length * 4.0 * u));
+            let plane = Plane::new(
+                vec(sub(raw.points[1], raw.points[0])),
+                S::round(-dot(sub(raw.points[1], raw.points[0]), s3(raw.points[0]))),
+            );
+            let tri = Triangle::new(
+                vec(s3(raw.points[0])),
+                vec(s3(raw.points[1])),
+                vec(s3(raw.points[2])),
+            );
+            let prepared = PreparedTriangle::from(tri);
+            let runs: [&Run<S>; 7] = [
+                &shape(sphere),
+                &shape(plane),
+                &by::<Cramer, S>(tri),
+                &by::<MollerTrumbore, S>(tri),
+                &by::<Projection, S>(tri),
+                &by::<Watertight, S>(tri),
+                &shape(prepared),
+            ];
+            for (slot, run) in out.iter_mut().zip(runs) {
+                if let Some(hit) = run(&case.ray, case.interval).0 {
+                    slot.1 += 1;
+                    if run(&case.ray, Interval::new(hit.t, hit.t)).0.is_none() {
+                        slot.2 += 1;
+                    }
+                }
+            }
+        }
+        out
+    }
+    for (name, r) in [
+        ("q16", run::<Q16>(1)),
+        ("q24", run::<Q24>(2)),
+        ("f32", run::<f32>(3)),
+        ("f64", run::<f64>(4)),
+    ] {
+        for (k, hits, fails) in r {
+            println!("{name} {k:<16} hits {hits:>6} [T,T] misses {fails}");
+            assert!(hits > 1000);
+            if name.starts_with('f') {
+                assert_eq!(fails, 0, "{name} {k}");
+            }
+        }
+    }
+}
