@@ -22,9 +22,13 @@
 //! 3. Fixed point, `any_hit` only: if the bit lengths of `num`, `|n·D|` and `D` prove the point
 //!    in range ([`Scalar::lands_in_range2`]), a hit, without
 //!    a division (`t` rounded stays in the interval, whose ends are representable).
-//! 4. One division gives `t`; `t` rounded outside the interval, or a point `O + tD` that
-//!    overflows: miss.
-//! 5. `closest_hit` only: the unit normal (a square root).
+//! 4. Floats: a dot product that lost digits to underflow (`|value|` below `2²⁴·MIN_POSITIVE`
+//!    with a product of non-zero factors below `MIN_POSITIVE`, [`Scalar::dot_resolved`]): miss.
+//! 5. One division gives `t`; `t` rounded outside the interval (floats decide on the rounded
+//!    `t`: the division-free test of step 2 is widened by four units in the last place, so
+//!    a hit at `T` is a hit on `[T, T]`), a float `t` that underflows, or a point `O + tD`
+//!    that overflows: miss.
+//! 6. `closest_hit` only: the unit normal (a square root).
 //!
 //! `front_face` is `n·D < 0`: the ray comes from the side `n` points to.
 //!
@@ -41,8 +45,11 @@
 //!
 //! # Domain
 //!
-//! `|n|·|D|` at least `MIN_POSITIVE` and `|n|·|O|`, `|d|` finite; a hit whose point `O + tD`
-//! overflows is a miss.
+//! `|n·D|` at least `MIN_POSITIVE` and `|n|·|O|`, `|d|` finite, both dot products formed
+//! without a product lost to underflow (or of a magnitude where such a loss is below their
+//! rounding, step 4), a `t` that is normal or zero; a hit whose point `O + tD` overflows is a
+//! miss. Outside it the query is a miss, never a wrong hit: `tests/extreme.rs` (10⁶ `f32`
+//! cases across the whole exponent range, 10⁶ `f64` cases scaled across it) finds none.
 
 use crate::bound::ErrorBound;
 use crate::error::{InputError, in_domain, nonzero_in_domain};

@@ -9,8 +9,9 @@ use crate::vec3::Vec3;
 ///
 /// The direction need not have unit length: `t` is measured in units of the direction, as in
 /// the parametric form `R(t) = E + t(P − E)` where `P` is a pixel and `E` the eye, so `t = 1` is
-/// the pixel itself. No query normalises it. A zero, non-finite or vanishingly short direction
-/// (one whose squared length underflows) hits nothing.
+/// the pixel itself. No query normalises it. A zero or non-finite direction hits nothing;
+/// how short or long a direction may be is each kernel's domain (the float sphere and
+/// triangle tests take any, solving a query whose products underflow again at a safe scale).
 ///
 /// ```
 /// use isect::{Ray, Vec3};

@@ -29,11 +29,15 @@
 //! 4. Fixed point only: which root lies in the interval, decided exactly without forming it
 //!    ([`Scalar::roots_within`]: the signs of the quadratic and of its slope at the interval's
 //!    ends). `any_hit` returns here, with no square root and no division.
-//! 5. One square root and a division per root give the roots. The near root, if in the
-//!    interval, is a front-face hit; otherwise the far root, if in the interval, is a
+//! 5. Floats only, rare: if `a`, `r²`, `a·r²`, `b` or `f·f` lost digits to underflow
+//!    ([`Scalar::sphere_resolved`]), the query is solved again centred on the sphere and
+//!    scaled by powers of two (exactly) to lengths and a direction of about one, its `t`
+//!    scaled back.
+//! 6. One square root and a division per root give the roots. The near root, if its rounded
+//!    `t` is in the interval, is a front-face hit; otherwise the far root likewise is a
 //!    back-face hit (the ray leaves the sphere, e.g. from an origin inside it); otherwise a
-//!    miss.
-//! 6. `closest_hit` only: the normal, `P − C` normalised (a second square root).
+//!    miss. A float root that underflows to a subnormal or zero (with `c ≠ 0`) is a miss.
+//! 7. `closest_hit` only: the normal, `P − C` normalised (a second square root).
 //!
 //! # Error bound
 //!
@@ -57,10 +61,13 @@
 //!
 //! # Domain
 //!
-//! Results stay exact to these bounds while the squared quantities stay normal and finite:
-//! `|O − C|`, `|(O − C) × D|` and `|D|·r` below `√MAX` (f32: 1.8e19, f64: 1.3e154) and `|D|·r`
-//! at least `√MIN_POSITIVE` (f32: 1.1e-19, f64: 1.5e-154). Outside it the query is a miss, never
-//! a wrong or non-finite hit.
+//! Floats: every query whose squared quantities (`a`, `r²`, `a·r²`, `b`, `f·f`, `|f × D|²`)
+//! stay finite, at any scale down to the subnormals (a query whose products underflow is
+//! solved again at a safe scale, step 5), with a root that is normal or zero. Outside it the
+//! query is a miss, never a wrong or non-finite hit: `tests/extreme.rs` checks 10⁶ `f32`
+//! cases drawn across the whole exponent range and 10⁶ `f64` cases scaled across it, with no
+//! wrong hit and a hit at `T` always a hit on `[T, T]` (floats decide on the rounded `t` they
+//! report). Its wrong misses are where a squared quantity overflows.
 
 use crate::bound::ErrorBound;
 use crate::error::{InputError, in_domain, vec_in_domain};

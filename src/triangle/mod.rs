@@ -46,12 +46,26 @@
 //! - **Edges.** A hit exactly on an edge or a vertex counts (the barycentric tests are `≥ 0`).
 //! - **Degenerate triangles.** A triangle whose edge cross product is zero (collinear or
 //!   coincident vertices) or not finite is never hit, whatever a test's determinant rounds to.
-//! - **No absolute epsilon.** Each test compares its numerators against its determinant, so a
-//!   triangle of size `1e-20` is hit like one of size `1`. A determinant below
-//!   [`MIN_POSITIVE`](crate::Exact::MIN_POSITIVE), where a float has lost its precision, is
-//!   a miss: a ray parallel to the triangle, or a scene near the type's underflow limit.
+//! - **No absolute epsilon.** Each test compares its numerators against its determinant. A
+//!   determinant below [`MIN_POSITIVE`](crate::Exact::MIN_POSITIVE), where a float has lost
+//!   its precision, is a miss: a ray parallel to the triangle, or a product that underflowed.
+//! - **Any scale (floats).** A candidate whose determinant, `t` numerator or weight numerator
+//!   is below `2²⁴·MIN_POSITIVE` ([`Scalar::value_resolved`]: a product inside it may have
+//!   lost its digits to underflow; exact zeros, a ray through an edge or from the plane, are
+//!   among them) is solved again translated to the ray's origin and scaled by powers of two,
+//!   exactly, to a largest length and direction component of about one (rare; the prepared
+//!   test, which keeps no vertices, checks its two dot products instead and misses where they
+//!   lost digits). A `t` that underflows to a subnormal or zero with a non-zero numerator is a
+//!   miss. So a triangle of size `1e-20` is hit like one of size `1`, and no hit is ever
+//!   reported from digits lost to underflow: `tests/extreme.rs` (10⁶ `f32` cases across the
+//!   whole exponent range, 10⁶ `f64` cases scaled across it) finds no wrong hit; the prepared
+//!   test's one `f32` wrong hit, a sliver 10¹⁴ long seen from 10³¹ away, is still open.
 //! - **Division on hits only.** The tests reject on numerators compared with `det·t_min`,
 //!   `det·t_max` and `det`; the one division (`1/det`) is paid only by a hit.
+//! - **Re-asking agrees (floats).** The interval test on numerators is widened by four units in
+//!   the last place, and the hit decided on the rounded `t` it reports: a hit at `T` is a hit
+//!   on every interval that contains `T`, `[T, T]` included. Fixed point decides exactly on the
+//!   unrounded quotient, so `[T, T]` holds there only for a root on a step.
 //!
 //! [`Triangle`] implements [`Shape`] with [`DefaultTest`]; `closest_hit_with` and
 //! `any_hit_with` pick a test by type. [`PreparedTriangle`] is its own [`Shape`].
