@@ -604,14 +604,15 @@ pub(crate) mod sealed {
         if S::EXACT_HITS || candidate.sure == Sure::Both {
             return Some(candidate);
         }
-        rescaled(tri, ray, interval, candidate, solve)
+        // By value: the copies are made on this cold path only.
+        rescaled(*tri, *ray, interval, candidate, solve)
     }
 
     #[cold]
     #[inline(never)]
     fn rescaled<S: Scalar>(
-        tri: &Triangle<S>,
-        ray: &Ray<S>,
+        tri: Triangle<S>,
+        ray: Ray<S>,
         interval: Interval<S>,
         fast: Candidate<S>,
         solve: impl Fn(&Triangle<S>, &Ray<S>, Interval<S>) -> Option<Candidate<S>>,
