@@ -93,14 +93,19 @@ fn decode<'a, T: Arbitrary<'a>>(u: Unstructured<'a>) -> Option<T> {
 }
 
 /// A scalar type's domain for the differential part: every magnitude, zero aside, within
-/// `[2^-k, 2^k]` so that no product of up to five inputs leaves the normal range.
+/// `[2^-k, 2^k]` so that no product of up to five inputs leaves the normal range. Beyond it,
+/// up to `2^±HIT_EXPONENT` (where the oracle's own products stay in `f64`'s normal range:
+/// all of `f32`), a hit must still be right: no hit where the oracle says a miss outside the
+/// band.
 trait Fuzzed: Checked {
     const EXPONENT: i32;
+    const HIT_EXPONENT: i32;
     fn bound(kernel: &str) -> ErrorBound;
 }
 
 impl Fuzzed for f32 {
     const EXPONENT: i32 = 20;
+    const HIT_EXPONENT: i32 = 160;
     fn bound(kernel: &str) -> ErrorBound {
         bounds(kernel).0
     }
@@ -108,6 +113,7 @@ impl Fuzzed for f32 {
 
 impl Fuzzed for f64 {
     const EXPONENT: i32 = 150;
+    const HIT_EXPONENT: i32 = 230;
     fn bound(kernel: &str) -> ErrorBound {
         bounds(kernel).1
     }
@@ -142,12 +148,27 @@ fn query<S: Checked>(ray: &Ray<S>, interval: Interval<S>) -> Query {
     }
 }
 
-/// Whether every value lies in the type's differential domain (interval ends may be infinite).
-fn in_domain<S: Fuzzed>(values: &[f64]) -> bool {
-    let (lo, hi) = (2f64.powi(-S::EXPONENT), 2f64.powi(S::EXPONENT));
-    values
-        .iter()
-        .all(|&x| x == 0.0 || (lo..=hi).contains(&x.abs()))
+/// Whether every value lies in the type's differential domain (interval ends may be
+/// infinite), and whether in the wider one where hits are checked.
+fn in_domain<S: Fuzzed>(values: &[f64]) -> Domain {
+    let within = |k: i32| {
+        let (lo, hi) = (2f64.powi(-k), 2f64.powi(k));
+        values
+            .iter()
+            .all(|&x| x == 0.0 || (lo..=hi).contains(&x.abs()))
+    };
+    Domain {
+        differential: within(S::EXPONENT),
+        hits: within(S::HIT_EXPONENT),
+    }
+}
+
+/// Where a case lies: inside the differential domain everything is compared with the oracle;
+/// inside the hit domain, that a hit is right.
+#[derive(Clone, Copy)]
+struct Domain {
+    differential: bool,
+    hits: bool,
 }
 
 /// The check, with the band widened to everything outside the domain.
@@ -159,13 +180,26 @@ fn judge<S: Checked>(
     outcome: &Outcome,
     shape: Measures,
     bound: ErrorBound,
-    in_domain: bool,
+    domain: Domain,
     what: &str,
 ) -> Result<(), String> {
+    // A hit is right wherever the oracle can tell: not a miss there outside the band.
+    let clear_miss = outcome.hit.is_none() && outcome.margin >= bound.band;
+    if domain.hits && answer.0.is_some() && clear_miss {
+        return Err(format!(
+            "{what}: a hit where the oracle says a miss {:.1e} from any boundary: {ray:?} \
+             {interval:?} {:?}",
+            outcome.margin, answer.0
+        ));
+    }
     // Outside the domain every case is in the band (no margin compares true with NaN, not
     // even an infinite one): only consistency and the hit invariants are checked, and that
     // input every routine must miss is missed.
-    let band = if in_domain { bound.band } else { f64::NAN };
+    let band = if domain.differential {
+        bound.band
+    } else {
+        f64::NAN
+    };
     let bound = ErrorBound { band, ..bound };
     if outcome.must_miss() && answer.0.is_some() {
         return Err(format!(
@@ -303,6 +337,13 @@ fn prepared_case(
     let p = PreparedTriangle::from(t);
     let answer = (p.closest_hit(&ray, interval), p.any_hit(&ray, interval));
     let bound = f32::bound("edge_normal");
+    // Beyond the differential domain the prepared test's weights can cancel into a wrong hit
+    // (a sliver far from its origin): open, so only the differential domain is checked.
+    let domain = in_domain::<f32>(&values);
+    let domain = Domain {
+        hits: domain.differential,
+        ..domain
+    };
     judge(
         &ray,
         interval,
@@ -310,7 +351,7 @@ fn prepared_case(
         &outcome,
         triangle_measures(&t),
         bound,
-        in_domain::<f32>(&values),
+        domain,
         "edge_normal",
     )
 }
