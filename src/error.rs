@@ -31,6 +31,8 @@ pub enum InputError {
     Zero,
     /// A triangle's vertices are collinear or coincide.
     Degenerate,
+    /// An implicit surface's reach, step count or difference step is not positive.
+    NonPositiveStep,
 }
 
 impl fmt::Display for InputError {
@@ -41,6 +43,7 @@ impl fmt::Display for InputError {
             InputError::NonPositiveRadius => "the radius is not positive",
             InputError::Zero => "a direction or normal is zero",
             InputError::Degenerate => "the triangle is degenerate",
+            InputError::NonPositiveStep => "a reach, step count or step is not positive",
         })
     }
 }

@@ -9,7 +9,8 @@
 //! (Dowell and Jarratt, "A modified regula falsi method for computing the root of an
 //! equation", *BIT* 11, 1971) refines within the bracket, falling back to bisection whenever
 //! an iterate would leave it, for at most `iterations` evaluations. Every query evaluates `f`
-//! at most `steps + 1 + iterations` times and always terminates.
+//! at most `steps + 1 + iterations` times, and 6 more for a normal by central differences
+//! (none with a gradient given), and always terminates.
 //!
 //! The normal is the gradient, given or estimated by central differences with step `h`, and
 //! points to where `f` grows; `front_face` is `gradient · D < 0`. A hit where the gradient is
@@ -40,6 +41,7 @@
 //! f64 and 4.4e-7 in f32; against the analytic sphere and plane (tests below) `t` agrees within
 //! 1e-10 and the difference normal within 1e-6.
 
+use crate::error::{InputError, in_domain};
 use crate::hit::Hit;
 use crate::interval::Interval;
 use crate::ray::Ray;
@@ -103,6 +105,36 @@ impl<S> Implicit<S> {
             iterations,
             h,
         }
+    }
+}
+
+impl<S: Scalar> Implicit<S> {
+    /// [`Implicit::new`], checked: a positive, finite `reach` within [`Scalar::DOMAIN`], at
+    /// least one step, and a positive, finite `h` (with `h = 0` or `NaN` every normal, and so
+    /// every hit, would be lost).
+    ///
+    /// ```
+    /// use isect::implicit::Implicit;
+    /// use isect::{InputError, Vec3};
+    ///
+    /// let f = |p: Vec3<f32>| p.z - 1.0;
+    /// assert!(Implicit::try_new(f, 5.0, 16, 30, 1e-3).is_ok());
+    /// assert_eq!(Implicit::try_new(f, 5.0, 16, 30, 0.0).err(), Some(InputError::NonPositiveStep));
+    /// assert_eq!(Implicit::try_new(f, 5.0, 0, 30, 1e-3).err(), Some(InputError::NonPositiveStep));
+    /// assert_eq!(Implicit::try_new(f, f32::NAN, 16, 30, 1e-3).err(), Some(InputError::NotFinite));
+    /// ```
+    pub fn try_new(
+        f: fn(Vec3<S>) -> S,
+        reach: S,
+        steps: u32,
+        iterations: u32,
+        h: S,
+    ) -> Result<Self, InputError> {
+        let (reach, h) = (in_domain(reach)?, in_domain(h)?);
+        if !(reach > S::ZERO && h > S::ZERO && steps > 0) {
+            return Err(InputError::NonPositiveStep);
+        }
+        Ok(Self::new(f, reach, steps, iterations, h))
     }
 }
 
@@ -224,7 +256,9 @@ impl<S: Scalar> Implicit<S> {
                 )
             }
         };
-        g.try_normalize()
+        // Through the scalar's own unit vector: fixed point's `try_normalize` (a square root
+        // and a division in Q16) leaves lengths from 0.78 to 1.17; this is within a step.
+        S::unit2(g.exact().lift())
     }
 
     fn solve(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<(S, Vec3<S>, Vec3<S>)> {
@@ -358,5 +392,40 @@ mod tests {
         );
         let broken = Implicit::new(ball, 50.0, 100, 80, 1e-6).with_gradient(flat);
         assert!(query(&broken, &ray, Interval::FORWARD).is_none());
+    }
+
+    /// Fixed-point normals are unit vectors to within a few steps (`try_normalize` in Q16 left
+    /// them from 0.78 to 1.17 long).
+    #[cfg(feature = "fixed")]
+    #[test]
+    fn fixed_point_normals_are_unit() {
+        use crate::fixed_point::Q16;
+        use crate::{Arithmetic, Exact};
+        // (The trait's conversion: the inherent `Q16::from_f64` returns an `Option`.)
+        let q = <Q16 as Arithmetic>::from_f64;
+        fn ball(p: Vec3<Q16>) -> Q16 {
+            p.length_squared() - Q16::from_int(4)
+        }
+        let surface = Implicit::new(ball, Q16::from_int(20), 100, 40, Q16::from_bits(1 << 8));
+        let mut hits = 0;
+        for i in 0..200 {
+            let a = i as f64 * 0.03 - 3.0;
+            let origin = Vec3::new(q(a * 0.5), q(0.3), Q16::from_int(-6));
+            let ray = Ray::new(
+                origin,
+                Vec3::new(
+                    <Q16 as Exact>::ZERO,
+                    <Q16 as Exact>::ZERO,
+                    <Q16 as Arithmetic>::ONE,
+                ),
+            );
+            if let Some(hit) = surface.closest_hit(&ray, Interval::FORWARD) {
+                hits += 1;
+                let n = hit.normal.map(|x| x.to_f64());
+                let length = (n.x * n.x + n.y * n.y + n.z * n.z).sqrt();
+                assert!((length - 1.0).abs() < 4.0 / 65536.0, "{length} at {hit:?}");
+            }
+        }
+        assert!(hits > 100, "{hits}");
     }
 }

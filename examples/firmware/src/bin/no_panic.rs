@@ -106,6 +106,7 @@ fn exercise<S: Scalar>(
     count(Sphere::try_new(v(x), x).is_ok());
     count(Plane::try_new(v(x), x).is_ok());
     count(Triangle::try_new(v(x), v(x), v(x)).is_ok());
+    count(Implicit::try_new(f, x, black_box(8), black_box(8), x).is_ok());
     hits
 }
 
