@@ -3,14 +3,20 @@
 //! # Method
 //!
 //! The lecture's rule for implicit surfaces: substitute the ray into `f` and search for the
-//! first root of `g(t) = f(O + tD)`. The search runs over `[t_min, t_max]` clipped to the
-//! surface's `reach`, in `steps` equal steps; the first step whose ends have opposite signs (or
-//! an end that is exactly zero) brackets the root, which the Illinois variant of regula falsi
+//! first root of `g(t) = f(O + tD)`. The search runs over `[t_min, t_max]` clipped to
+//! `[−reach, reach]`, sampling its ends and the points of a grid fixed on the ray,
+//! `t = reach·k/steps` (so `steps` equal steps over `[0, reach]`, as many below zero), that lie
+//! between them: a narrower interval sees the same grid, so a scene that shrinks its interval
+//! to its closest hit so far finds the same first root. The first step whose ends have
+//! opposite signs (or an end that is exactly zero) brackets the root, which the Illinois
+//! variant of regula falsi
 //! (Dowell and Jarratt, "A modified regula falsi method for computing the root of an
 //! equation", *BIT* 11, 1971) refines within the bracket, falling back to bisection whenever
 //! an iterate would leave it, for at most `iterations` evaluations. Every query evaluates `f`
-//! at most `steps + 1 + iterations` times, and 6 more for a normal by central differences
-//! (none with a gradient given), and always terminates.
+//! at most `steps + 1 + iterations` times on an interval within `[0, reach]` (up to `steps`
+//! more for one reaching below zero), and 6 more for a normal by central differences (none
+//! with a gradient given), and always terminates; the grid is exact in fixed point for any
+//! step count.
 //!
 //! The normal is the gradient, given or estimated by central differences with step `h`, and
 //! points to where `f` grows; `front_face` is `gradient · D < 0`. A hit where the gradient is
@@ -175,34 +181,51 @@ impl<S: Scalar> Implicit<S> {
         b == S::ZERO || (a < S::ZERO && b > S::ZERO) || (a > S::ZERO && b < S::ZERO)
     }
 
-    /// The first bracketing step `[lo, hi]` with `g(lo)` and `g(hi)`.
+    /// The first bracketing step `[lo, hi]` with `g(lo)` and `g(hi)`: the samples are the
+    /// interval's ends and the points of a grid fixed on the ray, `t_k = reach·k/steps` for
+    /// `|k| ≤ steps`, between them. The grid does not move with the interval, so a search on
+    /// a narrower interval (a scene's, shrunk to its closest hit so far) sees the same
+    /// brackets inside it and finds the same first root.
     fn bracket(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<[S; 4]> {
-        let lo = interval.min;
-        let hi = interval.max.min(self.reach);
-        if !(lo <= hi && lo.is_finite() && hi.is_finite() && self.steps > 0) {
+        let reach = self.reach;
+        let lo = interval.min.max(-reach);
+        let hi = interval.max.min(reach);
+        let n = self.steps.min(i32::MAX as u32 / 2);
+        if !(lo <= hi && lo.is_finite() && hi.is_finite() && n > 0 && reach > S::ZERO) {
             return None;
         }
+        let point = |k: i32| reach.fraction_of(k, n);
         let mut a = (lo, self.g(ray, lo));
         if a.1 == S::ZERO {
             return Some([lo, lo, a.1, a.1]);
         }
-        // t_k = lo + k·(hi − lo)/steps, the last exactly `hi`.
-        let width = hi - lo;
-        let steps = i32::try_from(self.steps).unwrap_or(i32::MAX);
-        let total = S::from_int(steps);
-        for k in 1..=steps {
-            let t = if k == steps {
-                hi
+        // The first grid point above `lo`, by bisection over k (the grid is monotone).
+        let (mut first, mut last) = (-(n as i32), n as i32 + 1);
+        while first < last {
+            let mid = first + (last - first) / 2;
+            if point(mid) > lo {
+                last = mid;
             } else {
-                lo + width * (S::from_int(k) / total)
+                first = mid + 1;
+            }
+        }
+        let mut k = first;
+        loop {
+            let t = if k <= n as i32 && point(k) < hi {
+                point(k)
+            } else {
+                hi
             };
             let b = (t, self.g(ray, t));
             if Self::brackets(a.1, b.1) {
                 return Some([a.0, b.0, a.1, b.1]);
             }
+            if t == hi {
+                return None;
+            }
             a = b;
+            k += 1;
         }
-        None
     }
 
     /// Illinois regula falsi inside `[a, b]`, bisection when an iterate leaves the bracket;
@@ -427,5 +450,70 @@ mod tests {
             }
         }
         assert!(hits > 100, "{hits}");
+    }
+
+    /// The grid is fixed on the ray: on any narrower interval that still holds the first root,
+    /// the search finds the same root (a scene shrinks its interval to its closest hit so
+    /// far; with a grid spread over the interval, a thin shell was lost behind a plane).
+    #[test]
+    fn a_narrower_interval_finds_the_same_root() {
+        fn thin(p: Vec3<f64>) -> f64 {
+            // A shell 0.01 thick, thinner than a step of the grid below (0.025): found only
+            // where a grid point falls inside it, which must not depend on the interval.
+            let r = p.length();
+            (r - 1.0) * (r - 1.01)
+        }
+        let surface = Implicit::new(thin, 20.0, 800, 80, 1e-6);
+        let (mut hits, mut narrowed) = (0, 0);
+        for i in 0..400 {
+            let a = i as f64 * 0.0157;
+            let ray = Ray::new(
+                Vec3::new(0.3 * a.sin(), 0.2 * a.cos(), -3.0),
+                Vec3::new(0.0, 0.0, 1.0),
+            );
+            let Some(full) = surface.closest_hit(&ray, Interval::FORWARD) else {
+                continue;
+            };
+            hits += 1;
+            for end in [full.t * 1.5, full.t + 0.01, 7.0, 19.0] {
+                // The same root; refined from another last bracket, to its last few bits.
+                let narrow = surface.closest_hit(&ray, Interval::new(0.0, end));
+                let t = narrow.map(|h| h.t);
+                assert!(
+                    t.is_some_and(|t| (t - full.t).abs() <= 1e-12 * full.t),
+                    "{ray:?} up to {end}: {t:?} against {}",
+                    full.t
+                );
+                narrowed += 1;
+            }
+        }
+        assert!(hits > 50 && narrowed > 200, "{hits} {narrowed}");
+    }
+
+    /// Fixed point counts any number of steps: its grid is computed in integers (the steps'
+    /// fractions once went through `from_int`, out of Q16's range from 32,768 on, and every
+    /// surface was missed).
+    #[cfg(feature = "fixed")]
+    #[test]
+    fn fixed_point_takes_any_step_count() {
+        use crate::fixed_point::Q16;
+        use crate::{Arithmetic, Exact};
+        fn wall(p: Vec3<Q16>) -> Q16 {
+            p.z - Q16::from_int(3)
+        }
+        let one = <Q16 as Arithmetic>::ONE;
+        let ray = Ray::new(
+            Vec3::new(
+                <Q16 as Exact>::ZERO,
+                <Q16 as Exact>::ZERO,
+                <Q16 as Exact>::ZERO,
+            ),
+            Vec3::new(<Q16 as Exact>::ZERO, <Q16 as Exact>::ZERO, one),
+        );
+        for steps in [16, 40_000, 100_000] {
+            let surface = Implicit::new(wall, Q16::from_int(10), steps, 40, Q16::from_bits(1 << 8));
+            let hit = surface.closest_hit(&ray, Interval::FORWARD);
+            assert_eq!(hit.map(|h| h.t), Some(Q16::from_int(3)), "{steps} steps");
+        }
     }
 }

@@ -189,6 +189,17 @@ pub trait Arithmetic: Exact + Mul<Output = Self> + Div<Output = Self> {
     /// ```
     fn from_int(n: i32) -> Self;
 
+    /// `self · k / n` for `|k| ≤ n`, the same value whenever asked and non-decreasing in `k`:
+    /// a point of a grid of `n` steps over `[−self, self]`, for any `n` (fixed point computes
+    /// it in integers, where `from_int(k)` would leave its range).
+    ///
+    /// ```
+    /// use isect::Arithmetic;
+    ///
+    /// assert_eq!(<f64 as Arithmetic>::fraction_of(10.0, 3, 4), 7.5);
+    /// ```
+    fn fraction_of(self, k: i32, n: u32) -> Self;
+
     /// `[a/d, b/d, c/d]`. Floats multiply by the reciprocal (one division); fixed point divides
     /// each, since a reciprocal of a large denominator would keep few significant bits.
     ///
@@ -961,6 +972,11 @@ macro_rules! impl_float {
             #[inline]
             fn from_int(n: i32) -> Self {
                 n as $t
+            }
+
+            #[inline]
+            fn fraction_of(self, k: i32, n: u32) -> Self {
+                self * (k as $t / n as $t)
             }
         }
 

@@ -381,6 +381,17 @@ macro_rules! fixed_scalar {
                 Self::from_int(n)
             }
 
+            #[inline]
+            fn fraction_of(self, k: i32, n: u32) -> Self {
+                if !self.is_valid() || n == 0 {
+                    return Self::INVALID;
+                }
+                // floor(raw·k / n) in 64 bits: |raw·k| < 2⁶³, and |k| ≤ n keeps it in range.
+                let k = k.clamp(-(n.min(i32::MAX as u32) as i32), n.min(i32::MAX as u32) as i32);
+                let bits = (i64::from(self.to_bits()) * i64::from(k)).div_euclid(i64::from(n));
+                Self::from_bits(bits as i32)
+            }
+
             /// Rounded to nearest; [`Self::INVALID`] for a negative or invalid value.
             #[inline]
             fn sqrt(self) -> Self {
