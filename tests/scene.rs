@@ -351,3 +351,59 @@ fn sizes_per_object_kind() {
     assert_eq!(size_of::<Plane<f32>>(), 16);
     assert!(size_of::<Object<'_, f32>>() <= 48);
 }
+
+/// A thin implicit shell in front of a plane: the scene's closest hit is the nearest over its
+/// objects. (The plane, tested first, shrinks the interval; with a sample grid spread over the
+/// interval, the shell's thin sign change was lost on the shrunk one, 428 times in 2,000 rays.)
+#[test]
+fn an_implicit_surface_behind_the_first_hit_is_still_found() {
+    use isect::implicit::Implicit;
+    fn shell(p: Vec3<f64>) -> f64 {
+        // Between radii 1 and 1.01, thinner than a step of 20/800.
+        let r = p.length();
+        (r - 1.0) * (r - 1.01)
+    }
+    let objects = [
+        Object::Plane(Plane::new(Vec3::new(0.0, 0.0, 1.0), 5.0)),
+        Object::Implicit(Implicit::new(shell, 20.0, 800, 80, 1e-6)),
+    ];
+    let scene = Scene::new(&objects);
+    let mut rng = Rng::new(404);
+    let (mut shell_hits, mut checked) = (0, 0);
+    for _ in 0..2000 {
+        let origin = Vec3::new(rng.range(-0.5, 0.5), rng.range(-0.5, 0.5), 2.0);
+        let ray = Ray::new(origin, Vec3::new(0.0, 0.0, -1.0));
+        let each: Vec<Option<Hit<f64>>> = objects
+            .iter()
+            .map(|o| match o {
+                Object::Plane(p) => p.closest_hit(&ray, Interval::FORWARD),
+                Object::Implicit(f) => f.closest_hit(&ray, Interval::FORWARD),
+                _ => None,
+            })
+            .collect();
+        let nearest = each
+            .iter()
+            .enumerate()
+            .filter_map(|(k, h)| h.map(|h| (k, h.t)))
+            .min_by(|a, b| a.1.total_cmp(&b.1));
+        let got = scene
+            .closest_hit(&ray, Interval::FORWARD)
+            .map(|h| (h.object, h.hit.t));
+        shell_hits += usize::from(nearest.is_some_and(|(k, _)| k == 1));
+        match (got, nearest) {
+            (Some((k, t)), Some((k_ref, t_ref))) => {
+                assert_eq!(k, k_ref, "{ray:?}");
+                assert!(
+                    (t - t_ref).abs() <= 1e-12 * t_ref,
+                    "{ray:?}: {t} against {t_ref}"
+                );
+            }
+            (g, r) => panic!("{ray:?}: scene {g:?}, objects {r:?}"),
+        }
+        checked += 1;
+    }
+    assert!(
+        checked == 2000 && shell_hits > 200,
+        "{shell_hits} shell hits"
+    );
+}
