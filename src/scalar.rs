@@ -603,7 +603,10 @@ pub trait Scalar: Arithmetic {
     /// ```
     fn sqrt4(x: Self::E4) -> Self::E2;
 
-    /// The unit vector along `v`, or `None` for a zero or non-finite vector.
+    /// The unit vector along `v`, or `None` for a zero or non-finite vector. Fixed point: each
+    /// component within one step of the exact unit vector's, so its length is within `√3`
+    /// steps of one, for every non-zero input (an inverse square root and a product, no
+    /// division; `unit_vectors_are_within_a_step` checks 2·10⁵ inputs of every magnitude).
     ///
     /// ```
     /// use isect::{Scalar, Vec3};

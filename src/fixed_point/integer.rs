@@ -1052,8 +1052,26 @@ mod tests {
                 assert!((f64::from(*c) - exact).abs() <= 1.0, "{v:?} {u:?}");
             }
         }
+        // The 64-bit form shares the arithmetic: the same bound, and so a length within √3
+        // steps of one, for every non-zero input of either.
+        for _ in 0..100_000 {
+            let v = [0; 3].map(|_| (next() as i64) >> (next() % 64));
+            let Some(u) = unit_64(v, 16) else {
+                assert_eq!(v, [0; 3]);
+                continue;
+            };
+            let len = v.iter().map(|&x| (x as f64).powi(2)).sum::<f64>().sqrt();
+            let mut length2 = 0.0;
+            for (c, x) in u.iter().zip(v) {
+                let exact = x as f64 / len * 65536.0;
+                assert!((f64::from(*c) - exact).abs() <= 1.0, "{v:?} {u:?}");
+                length2 += (f64::from(*c) / 65536.0).powi(2);
+            }
+            assert!((length2.sqrt() - 1.0).abs() <= 3f64.sqrt() / 65536.0, "{v:?} {u:?}");
+        }
         assert_eq!(unit([0, 0, 5], 16), Some([0, 0, 65536]));
         assert_eq!(unit([0, -3, 4], 8), Some([0, -154, 205]));
         assert_eq!(unit([0; 3], 16), None);
+        assert_eq!(unit_64([0; 3], 16), None);
     }
 }
