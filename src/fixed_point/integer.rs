@@ -1067,7 +1067,10 @@ mod tests {
                 assert!((f64::from(*c) - exact).abs() <= 1.0, "{v:?} {u:?}");
                 length2 += (f64::from(*c) / 65536.0).powi(2);
             }
-            assert!((length2.sqrt() - 1.0).abs() <= 3f64.sqrt() / 65536.0, "{v:?} {u:?}");
+            assert!(
+                (length2.sqrt() - 1.0).abs() <= 3f64.sqrt() / 65536.0,
+                "{v:?} {u:?}"
+            );
         }
         assert_eq!(unit([0, 0, 5], 16), Some([0, 0, 65536]));
         assert_eq!(unit([0, -3, 4], 8), Some([0, -154, 205]));
