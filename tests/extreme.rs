@@ -219,28 +219,57 @@ fn shape<S: Float, T: Shape<S>>(s: T) -> impl Fn(&Ray<S>, Interval<S>) -> (Optio
     move |ray, i| (s.closest_hit(ray, i), s.any_hit(ray, i))
 }
 
+/// The kernels in one order, with their names: the sphere, the plane, and the five triangle
+/// tests on `tri`.
+const NAMES: [&str; 7] = [
+    "sphere",
+    "plane",
+    "cramer",
+    "moller_trumbore",
+    "projection",
+    "watertight",
+    "edge_normal",
+];
+
+fn kernels_on<S: Float>(sphere: Sphere<S>, plane: Plane<S>, tri: Triangle<S>) -> [Box<Run<S>>; 7]
+where
+    PreparedTriangle<S>: From<Triangle<S>>,
+{
+    [
+        Box::new(shape(sphere)),
+        Box::new(shape(plane)),
+        Box::new(by::<Cramer, S>(tri)),
+        Box::new(by::<MollerTrumbore, S>(tri)),
+        Box::new(by::<Projection, S>(tri)),
+        Box::new(by::<Watertight, S>(tri)),
+        Box::new(shape(PreparedTriangle::from(tri))),
+    ]
+}
+
+/// A tally per kernel, each with its band for the type (`bounds` in [`NAMES`]' order).
+fn tallies(bounds: [ErrorBound; 7]) -> Vec<Kernel> {
+    NAMES
+        .into_iter()
+        .zip(bounds)
+        .map(|(name, bound)| Kernel {
+            name,
+            band: bound.band,
+            counts: Default::default(),
+        })
+        .collect()
+}
+
 fn run_all(seed: u64, cases: usize) -> Vec<Kernel> {
     use isect::{plane as pl, sphere as sp, triangle as tr};
-    let bound = |b: ErrorBound| b.band;
-    let mut kernels: Vec<Kernel> = [
-        ("sphere", bound(sp::ERROR_BOUND_F32)),
-        ("plane", bound(pl::ERROR_BOUND_F32)),
-        ("cramer", bound(tr::cramer::ERROR_BOUND_F32)),
-        (
-            "moller_trumbore",
-            bound(tr::moller_trumbore::ERROR_BOUND_F32),
-        ),
-        ("projection", bound(tr::projection::ERROR_BOUND_F32)),
-        ("watertight", bound(tr::watertight::ERROR_BOUND_F32)),
-        ("edge_normal", bound(tr::edge_normal::ERROR_BOUND_F32)),
-    ]
-    .into_iter()
-    .map(|(name, band)| Kernel {
-        name,
-        band,
-        counts: Default::default(),
-    })
-    .collect();
+    let mut kernels = tallies([
+        sp::ERROR_BOUND_F32,
+        pl::ERROR_BOUND_F32,
+        tr::cramer::ERROR_BOUND_F32,
+        tr::moller_trumbore::ERROR_BOUND_F32,
+        tr::projection::ERROR_BOUND_F32,
+        tr::watertight::ERROR_BOUND_F32,
+        tr::edge_normal::ERROR_BOUND_F32,
+    ]);
     let mut rng = Rng::new(seed);
     for k in 0..cases {
         let family = [Family::Scaled, Family::Mixed, Family::Wild][k % 3];
@@ -256,19 +285,19 @@ fn run_all(seed: u64, cases: usize) -> Vec<Kernel> {
         let plane_out = ray_plane(&q, exact(plane.normal), plane.offset.into());
         let tri = triangle_of::<f32>(&raw);
         let tri_out = triangle_outcome(&q, &tri);
-        let prepared = PreparedTriangle::from(tri);
-        let runs: [(&Run<f32>, &Outcome); 7] = [
-            (&shape(sphere), &sphere_out),
-            (&shape(plane), &plane_out),
-            (&by::<Cramer, f32>(tri), &tri_out),
-            (&by::<MollerTrumbore, f32>(tri), &tri_out),
-            (&by::<Projection, f32>(tri), &tri_out),
-            (&by::<Watertight, f32>(tri), &tri_out),
-            (&shape(prepared), &tri_out),
+        let outcomes = [
+            &sphere_out,
+            &plane_out,
+            &tri_out,
+            &tri_out,
+            &tri_out,
+            &tri_out,
+            &tri_out,
         ];
+        let runs = kernels_on(sphere, plane, tri).into_iter().zip(outcomes);
         for (kernel, (run, outcome)) in kernels.iter_mut().zip(runs) {
             let band = kernel.band;
-            classify(&mut kernel.counts[k % 3], run, &case, outcome, band);
+            classify(&mut kernel.counts[k % 3], &*run, &case, outcome, band);
         }
     }
     kernels
@@ -316,26 +345,15 @@ const OPEN: [&str; 1] = ["edge_normal"];
 #[test]
 fn f64_scaled_across_the_exponent_range() {
     use isect::{Scalar, plane as pl, sphere as sp, triangle as tr};
-    let bound = |b: ErrorBound| b.band;
-    let mut kernels: Vec<Kernel> = [
-        ("sphere", bound(sp::ERROR_BOUND_F64)),
-        ("plane", bound(pl::ERROR_BOUND_F64)),
-        ("cramer", bound(tr::cramer::ERROR_BOUND_F64)),
-        (
-            "moller_trumbore",
-            bound(tr::moller_trumbore::ERROR_BOUND_F64),
-        ),
-        ("projection", bound(tr::projection::ERROR_BOUND_F64)),
-        ("watertight", bound(tr::watertight::ERROR_BOUND_F64)),
-        ("edge_normal", bound(tr::edge_normal::ERROR_BOUND_F64)),
-    ]
-    .into_iter()
-    .map(|(name, band)| Kernel {
-        name,
-        band,
-        counts: Default::default(),
-    })
-    .collect();
+    let mut kernels = tallies([
+        sp::ERROR_BOUND_F64,
+        pl::ERROR_BOUND_F64,
+        tr::cramer::ERROR_BOUND_F64,
+        tr::moller_trumbore::ERROR_BOUND_F64,
+        tr::projection::ERROR_BOUND_F64,
+        tr::watertight::ERROR_BOUND_F64,
+        tr::edge_normal::ERROR_BOUND_F64,
+    ]);
     let mut rng = Rng::new(0x5eed_0064);
     let mut skipped = 0;
     let exponent = |rng: &mut Rng| (rng.next_u64() % 2098) as i32 - 1074;
@@ -379,19 +397,19 @@ fn f64_scaled_across_the_exponent_range() {
         let plane_out = ray_plane(&q, normal, offset);
         let tri = Triangle::new(vec(points[0]), vec(points[1]), vec(points[2]));
         let tri_out = ray_triangle(&q, unit.points, false);
-        let prepared = PreparedTriangle::from(tri);
-        let runs: [(&Run<f64>, &Outcome); 7] = [
-            (&shape(sphere), &sphere_out),
-            (&shape(plane), &plane_out),
-            (&by::<Cramer, f64>(tri), &tri_out),
-            (&by::<MollerTrumbore, f64>(tri), &tri_out),
-            (&by::<Projection, f64>(tri), &tri_out),
-            (&by::<Watertight, f64>(tri), &tri_out),
-            (&shape(prepared), &tri_out),
+        let outcomes = [
+            &sphere_out,
+            &plane_out,
+            &tri_out,
+            &tri_out,
+            &tri_out,
+            &tri_out,
+            &tri_out,
         ];
+        let runs = kernels_on(sphere, plane, tri).into_iter().zip(outcomes);
         for (kernel, (run, outcome)) in kernels.iter_mut().zip(runs) {
             let band = kernel.band;
-            classify(&mut kernel.counts[0], run, &case, outcome, band);
+            classify(&mut kernel.counts[0], &*run, &case, outcome, band);
         }
     }
     println!(
@@ -431,18 +449,7 @@ fn requery_at_ordinary_scales() {
         PreparedTriangle<S>: From<Triangle<S>>,
     {
         let mut rng = Rng::new(seed);
-        let mut out: Vec<(&'static str, usize, usize)> = [
-            "sphere",
-            "plane",
-            "cramer",
-            "moller_trumbore",
-            "projection",
-            "watertight",
-            "edge_normal",
-        ]
-        .iter()
-        .map(|n| (*n, 0, 0))
-        .collect();
+        let mut out: Vec<(&'static str, usize, usize)> = NAMES.iter().map(|n| (*n, 0, 0)).collect();
         for _ in 0..100_000 {
             let raw = unit_case(&mut rng);
             let u = S::UNIT;
@@ -463,16 +470,7 @@ fn requery_at_ordinary_scales() {
                 vec(s3(raw.points[1])),
                 vec(s3(raw.points[2])),
             );
-            let prepared = PreparedTriangle::from(tri);
-            let runs: [&Run<S>; 7] = [
-                &shape(sphere),
-                &shape(plane),
-                &by::<Cramer, S>(tri),
-                &by::<MollerTrumbore, S>(tri),
-                &by::<Projection, S>(tri),
-                &by::<Watertight, S>(tri),
-                &shape(prepared),
-            ];
+            let runs = kernels_on(sphere, plane, tri);
             for (slot, run) in out.iter_mut().zip(runs) {
                 if let Some(hit) = run(&case.ray, case.interval).0 {
                     slot.1 += 1;
