@@ -16,7 +16,9 @@
 //! 1. `|n·D|` below `MIN_POSITIVE` (parallel, zero direction, zero normal, `NaN`) or not
 //!    finite (overflow, or `n` or `D` not finite): miss.
 //! 2. With `s = sign(n·D)`: `s·num < |n·D|·t_min` or `s·num > |n·D|·t_max`, `num = −(n·O + d)`:
-//!    the hit is outside the interval, miss. Division-free. Fixed point then tests the normal
+//!    the hit is outside the interval, miss. Division-free. Fixed point decides exactly on the
+//!    quotient rounded to the nearest step, the `t` it reports (so a hit at `T` is a hit on
+//!    `[T, T]`; its band at the interval's ends is half a step of `t`), then tests the normal
 //!    and offset for its invalid value (computing with it is safe: any normal's products fit),
 //!    so a miss does not pay for that test.
 //! 3. Fixed point, `any_hit` only: if the bit lengths of `num`, `|n·D|` and `D` prove the point

@@ -516,10 +516,11 @@ pub trait Scalar: Arithmetic {
 
     /// Which roots of `a t² + 2b t + c` (`a > 0`, real roots) lie in `interval`, decided
     /// without forming them: `[entry, exit]`, the exit only where the entry is not (`false`
-    /// where it is). Fixed point decides exactly, on the signs of the quadratic and of its
-    /// slope at the interval's ends (a root `t₁ ≤ t₂` is at or after `m` by `g(m)` and
-    /// `a·m + b`), so that an `any_hit` needs neither the square root nor a division; floats
-    /// return `None` and test each rounded root instead.
+    /// where it is). Fixed point decides exactly, on the `t` it reports (the exact root rounded
+    /// to the nearest step, ties up: [`Scalar::settle_root`]), by the signs of the quadratic
+    /// and of its slope half a step outside the interval's ends (a root `t₁ ≤ t₂` is at or
+    /// after `p` by `g(p)` and `a·p + b`), so that an `any_hit` needs neither the square root
+    /// nor a division; floats return `None` and test each rounded root instead.
     ///
     /// ```
     /// use isect::fixed_point::{Quadratic, Q16};
@@ -533,6 +534,10 @@ pub trait Scalar: Arithmetic {
     /// assert_eq!(within(0, 1), Some([true, false])); // the entry, 1, on the closed end
     /// assert_eq!(within(3, 4), Some([false, false]));
     /// assert_eq!(within(2, 4), Some([false, true]));
+    /// // Half a step beyond an end rounds onto it.
+    /// let step = Q16::from_bits(1);
+    /// let near = |m: Q16, n: Q16| Q16::roots_within(a, b, c, Interval::new(m, n));
+    /// assert_eq!(near(Q16::from_int(0), Q16::from_int(1) - step), Some([false, false]));
     /// ```
     fn roots_within(
         a: Self::E2,
@@ -541,20 +546,34 @@ pub trait Scalar: Arithmetic {
         interval: Interval<Self>,
     ) -> Option<[bool; 2]>;
 
+    /// Whether both roots of `a t² + 2b t + c` come before `t = 0` as this type reports `t`,
+    /// for a ray from outside (`c > 0`) moving away (`b > 0`): floats, always; fixed point,
+    /// where the later root is also below −½ step, which would round to 0.
+    ///
+    /// ```
+    /// use isect::Scalar;
+    ///
+    /// assert!(f32::roots_behind(1.0, 3.0, 8.0));
+    /// ```
+    fn roots_behind(a: Self::E2, b: Self::E2, c: Self::E2) -> bool;
+
     /// A root from [`Scalar::order_roots`] as `(t, fine)`: `t` rounded to this type and its
     /// quotient kept finer, for the hit point (divided for now if it was left). Fixed point
-    /// clamps both into `interval`, where [`Scalar::roots_within`] found the exact root, so
-    /// that rounding never moves a hit out of it; floats leave the interval to the caller's
-    /// test of the rounded value.
+    /// reports the exact root of `a t² + 2b t + c` (`quadratic = [a, b, c]`; the larger root
+    /// if `exit`) rounded to the nearest step, ties up, on which [`Scalar::roots_within`]
+    /// decided the interval, and clamps `fine` into `interval`; floats leave the interval to
+    /// the caller's test of the rounded value.
     ///
     /// ```
     /// use isect::{Interval, Scalar};
     ///
-    /// assert_eq!(f32::settle_root((2.0, 2.0, 1.0), Interval::FORWARD), (2.0, 2.0));
+    /// assert_eq!(f32::settle_root((2.0, 2.0, 1.0), Interval::FORWARD, [1.0, -1.5, 2.0], true), (2.0, 2.0));
     /// ```
     fn settle_root(
         root: (Self::E2, Self::E2, Self::E2),
         interval: Interval<Self>,
+        quadratic: [Self::E2; 3],
+        exit: bool,
     ) -> (Self, Self::E2);
 
     /// `x` rounded to this type, for a value kept in [`Scalar::E2`]'s precision.
@@ -1113,7 +1132,17 @@ macro_rules! impl_float {
             }
 
             #[inline]
-            fn settle_root((t, _, _): (Self, Self, Self), _: Interval<Self>) -> (Self, Self) {
+            fn roots_behind(_: Self, b: Self, c: Self) -> bool {
+                c > 0.0 && b > 0.0
+            }
+
+            #[inline]
+            fn settle_root(
+                (t, _, _): (Self, Self, Self),
+                _: Interval<Self>,
+                _: [Self; 3],
+                _: bool,
+            ) -> (Self, Self) {
                 (t, t)
             }
 

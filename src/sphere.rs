@@ -26,9 +26,10 @@
 //! 3. `a·r²` below [`MIN_POSITIVE`](crate::Exact::MIN_POSITIVE) (zero or vanishing
 //!    direction, underflow), `Δ < 0` (the ray passes the sphere), or `Δ` or `c` not finite
 //!    (overflow, `NaN`): miss. No square root, no division.
-//! 4. Fixed point only: which root lies in the interval, decided exactly without forming it
-//!    ([`Scalar::roots_within`]: the signs of the quadratic and of its slope at the interval's
-//!    ends). `any_hit` returns here, with no square root and no division.
+//! 4. Fixed point only: which root, rounded to the step, lies in the interval, decided exactly
+//!    without forming it ([`Scalar::roots_within`]: the signs of the quadratic and of its
+//!    slope half a step outside the interval's ends). `any_hit` returns here, with no square
+//!    root and no division.
 //! 5. Floats only, rare: if `a`, `r²`, `a·r²`, `b` or `f·f` lost digits to underflow
 //!    ([`Scalar::sphere_resolved`]), the query is solved again centred on the sphere and
 //!    scaled by powers of two (exactly) to lengths and a direction of about one, its `t`
@@ -53,11 +54,13 @@
 //! | f64  | 16ε  | 0.39ε                        | 2.4ε, 4ε           | 1.4ε, 2ε                |
 //! | Q16, Q24 | 10⁻⁶ steps | 0                      | 0.5, 1 step        | 0.9, 2 steps            |
 //!
-//! Fixed point decides hit or miss exactly, including intervals that end on a root
-//! (`fixed_point_decides_at_the_roots_exactly`, against an exact integer oracle); its band is
-//! the double-double oracle's own precision (a ray starting on the surface gives it an entry
-//! root of about −10⁻³³). Its `t` is the exact root's, rounded and clamped into the interval
-//! the root was found in.
+//! Fixed point reports the exact root rounded to the nearest step (ties up) and decides hit or
+//! miss exactly on that `t`, including intervals that end on or next to a root
+//! (`fixed_point_decides_at_the_roots_exactly`, against an exact integer oracle), so a hit at
+//! `T` is a hit on every interval containing `T`. Its band is the double-double oracle's own
+//! precision (a ray starting on the surface gives it an entry root of about −10⁻³³) and, at
+//! the interval's ends, half a step of `t` (a root that close outside an end is reported on
+//! it; [`Outcome::end_gap`](crate::reference::Outcome::end_gap)).
 //!
 //! # Domain
 //!
@@ -201,7 +204,11 @@ impl<S: Scalar> Sphere<S> {
         let r2: S::E2 = r * r;
         let b: S::E2 = f.dot(d);
         let c: S::E2 = f.length_squared() - r2;
-        if c > zero && b > zero && interval.min >= S::ZERO {
+        if c > zero
+            && b > zero
+            && interval.min >= S::ZERO
+            && S::roots_behind(d.length_squared(), b, c)
+        {
             return None;
         }
         let a: S::E2 = d.length_squared();
@@ -248,7 +255,7 @@ impl<S: Scalar> Sphere<S> {
         let origin = ray.origin.exact().lift::<S::E2>().lift::<S::E3>();
         let accept = |root: (S::E2, S::E2, S::E2), front_face: bool| {
             let (num, den) = (root.1, root.2);
-            let (t, t_fine) = S::settle_root(root, interval);
+            let (t, t_fine) = S::settle_root(root, interval, [a, b, c], !front_face);
             let point = (origin + d.scale(t_fine)).map(S::round3);
             // Finite, since `c` is: |f| and so |tD| are bounded.
             let radial = S::along(f, d, t_fine, num, den);
@@ -547,7 +554,9 @@ mod tests {
     }
 
     /// Q16 cases whose interval ends sit on, or a step beside, the rounded roots, against an
-    /// exact integer oracle written the direct way (`t₁ ≥ m ⟺ −b − a·m ≥ √Δ`, squared).
+    /// exact integer oracle written the direct way (`t₁ ≥ p ⟺ −b − a·p ≥ √Δ`, squared, at the
+    /// half steps `p` where the rounding of `t` changes); the reported `t` must be the root
+    /// rounded to the nearest step.
     #[cfg(feature = "fixed")]
     #[test]
     fn fixed_point_decides_at_the_roots_exactly() {
@@ -581,6 +590,15 @@ mod tests {
             {
                 direction = direction.map(|x| Q16::from_bits(x.to_bits() >> 1));
             }
+            if next(1) == 0 {
+                // A short direction: roots up to about 2¹³ steps·2¹⁴, where the estimate of
+                // the root errs most.
+                let shift = next(7) + 7;
+                direction = direction.map(|x| Q16::from_bits(x.to_bits() >> shift));
+                if direction == Vec3::ZERO {
+                    continue;
+                }
+            }
             let sphere = Sphere::new(centre, radius);
             let ray = Ray::new(origin, direction);
             let raw = |w: Vec3<Q16>| [w.x, w.y, w.z].map(|x| i128::from(x.to_bits()));
@@ -592,16 +610,19 @@ mod tests {
             if a == 0 || disc < 0 {
                 continue;
             }
-            // Against √Δ·2^(3F): X = −b·2^F − a·m, both in units of 2^(−3F).
-            let square = disc << 32;
-            let side = |m: i128| -(b << 16) - a * m;
+            // A root against the half step p = h/2 (h an integer, in steps): t₁ ≥ p ⟺
+            // X ≥ √Δ·2^(F+1) and t₂ ≥ p ⟺ X ≥ −√Δ·2^(F+1), X = −b·2^(F+1) − a·h.
+            let square = disc << 34;
+            let side = |h: i128| -(b << 17) - a * h;
             // x² against the square, without overflow (|x| ≥ 2⁶³ is far above it).
             let above = |x: i128| x.unsigned_abs() >= 1 << 63 || x * x >= square;
             let below = |x: i128| x.unsigned_abs() < 1 << 63 && x * x <= square;
-            let entry_after = |m| side(m) >= 0 && above(side(m));
-            let entry_before = |m| side(m) <= 0 || below(side(m));
-            let exit_after = |m| side(m) >= 0 || below(side(m));
-            let exit_before = |m| side(m) <= 0 && above(side(m));
+            let entry_from = |h| side(h) >= 0 && above(side(h));
+            let exit_from = |h| side(h) >= 0 || below(side(h));
+            // The reported t is the root rounded to the nearest step, ties up: T ∈ [m, n] ⟺
+            // m − ½ ≤ t < n + ½.
+            let rounds_into =
+                |from: &dyn Fn(i128) -> bool, m: i128, n: i128| from(2 * m - 1) && !from(2 * n + 1);
             let mut ends = [0i32; 4];
             for (k, interval) in [
                 Interval::FORWARD,
@@ -639,8 +660,8 @@ mod tests {
                     }
                     let interval = Interval::new(Q16::from_bits(m), Q16::from_bits(n));
                     let (m, n) = (i128::from(m), i128::from(n));
-                    let entry = entry_after(m) && entry_before(n);
-                    let exit = exit_after(m) && exit_before(n);
+                    let entry = rounds_into(&entry_from, m, n);
+                    let exit = rounds_into(&exit_from, m, n);
                     let hit = sphere.closest_hit(&ray, interval);
                     let face = hit.map(|h| h.front_face);
                     let want = if entry {
@@ -664,6 +685,13 @@ mod tests {
                     assert_eq!(sphere.any_hit(&ray, interval), want.is_some());
                     if let Some(h) = hit {
                         assert!(interval.contains(h.t));
+                        let t = i128::from(h.t.to_bits());
+                        let from: &dyn Fn(i128) -> bool = if h.front_face {
+                            &entry_from
+                        } else {
+                            &exit_from
+                        };
+                        assert!(rounds_into(from, t, t), "t = {t} is not the root rounded");
                     }
                     checked += 1;
                     match want {

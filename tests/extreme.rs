@@ -438,9 +438,9 @@ fn f64_scaled_across_the_exponent_range() {
     assert_eq!(wrong, 0, "wrong hits, disagreements or [T, T] misses");
 }
 
-/// At ordinary scales, 10⁵ cases per type: a float hit at `t = T` is also a hit on `[T, T]`
-/// (asserted). Fixed point decides exactly on the unrounded quotient, so its `[T, T]` holds
-/// only where the root is a multiple of the step: counted and printed, not yet asserted.
+/// At ordinary scales, 10⁵ cases per type: a hit at `t = T` is also a hit on `[T, T]`, on
+/// `[min, T]` and on `[T, ∞)`, in every type (fixed point decides the interval exactly on the
+/// root rounded to its step, the `t` it reports).
 #[test]
 fn requery_at_ordinary_scales() {
     use isect::fixed_point::{Q16, Q24};
@@ -474,7 +474,12 @@ fn requery_at_ordinary_scales() {
             for (slot, run) in out.iter_mut().zip(runs) {
                 if let Some(hit) = run(&case.ray, case.interval).0 {
                     slot.1 += 1;
-                    if run(&case.ray, Interval::new(hit.t, hit.t)).0.is_none() {
+                    let containing = [
+                        Interval::new(hit.t, hit.t),
+                        Interval::new(case.interval.min, hit.t),
+                        Interval::new(hit.t, Interval::<S>::FORWARD.max),
+                    ];
+                    if containing.iter().any(|&i| run(&case.ray, i).0.is_none()) {
                         slot.2 += 1;
                     }
                 }
@@ -489,11 +494,9 @@ fn requery_at_ordinary_scales() {
         ("f64", run::<f64>(4)),
     ] {
         for (k, hits, fails) in r {
-            println!("{name} {k:<16} hits {hits:>6} [T,T] misses {fails}");
+            println!("{name} {k:<16} hits {hits:>6} re-query misses {fails}");
             assert!(hits > 1000);
-            if name.starts_with('f') {
-                assert_eq!(fails, 0, "{name} {k}");
-            }
+            assert_eq!(fails, 0, "{name} {k}");
         }
     }
 }

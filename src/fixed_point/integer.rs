@@ -218,10 +218,13 @@ pub(crate) fn mul_128_32(a: i128, b: i32) -> i128 {
     }
 }
 
-/// Whether `min ≤ num / den ≤ max` for `den > 0`, with `num` and `den` of one degree and the
-/// ends `min`, `max` with `frac` fractional bits: `num·2^frac` against `den·min` and `den·max`,
-/// exactly. An end of zero, or one on the other side of zero than `num`, needs no product;
-/// `max = i32::MAX` (the fixed-point infinity) only shifts.
+/// Whether `num / den`, rounded to the nearest step as [`div_round_by`] reports it (ties away
+/// from zero), lies in `[min, max]`, for `den > 0`, with `num` and `den` of one degree and the
+/// ends `min`, `max` with `frac` fractional bits: exact, so that a hit at `T` is a hit on
+/// every interval containing `T`. In steps, with `x = num·2^frac / den`: `T ≥ min` is
+/// `2x ≥ 2·min − 1` for `x ≥ 0` (`>` for `x < 0`, whose ties round down), `T ≤ max` is
+/// `2x < 2·max + 1` for `x ≥ 0` (`≤` for `x < 0`). An end of zero, or one on the other side of
+/// zero than `num`, needs no product; `max = i32::MAX` (the fixed-point infinity) only shifts.
 #[inline]
 pub(crate) fn ratio_within(num: i128, den: i128, min: i32, max: i32, frac: u32) -> bool {
     ratio_within_by(num, min, max, frac, |end| mul_128_32(den, end), den)
@@ -251,31 +254,36 @@ fn ratio_within_by(
     times: impl Fn(i32) -> i128,
     den: i128,
 ) -> bool {
-    // num/den ≥ min: impossible when num < 0 ≤ min, sure when num ≥ 0 ≥ min.
-    let compare_min = if num < 0 {
-        if min >= 0 {
-            return false;
-        }
-        true
-    } else {
-        min > 0
-    };
-    if compare_min && (num << frac) < times(min) {
+    let negative = num < 0;
+    // 2x·den, and 2·den·end for an end that is not zero.
+    let twice = || num << (frac + 1);
+    let twice_times = |end: i32| if end == 0 { 0 } else { times(end) << 1 };
+    // T ≥ min: impossible when T ≤ 0 < min, or T < 0 ≤ min, sure from `num ≤ −den`
+    // (a quotient of −1 or less); sure when T ≥ 0 ≥ min.
+    if negative && min >= 0 && (min > 0 || num <= -den) {
         return false;
     }
-    // num/den ≤ max: sure when num ≤ 0 ≤ max, impossible when num > 0 ≥ max.
-    if num <= 0 {
+    if negative || min > 0 {
+        let (twice, low) = (twice(), twice_times(min) - den);
+        if twice < low || (negative && twice == low) {
+            return false;
+        }
+    }
+    // T ≤ max: sure when T ≤ 0 ≤ max, impossible when T ≥ 0 > max.
+    if negative {
         if max >= 0 {
             return true;
         }
     } else if max == i32::MAX {
         // A quotient below 2^(30 − frac), half the range, is sure from one shift; otherwise
-        // den·(2³¹ − 1), written without the product, which the compiler would form again.
-        return (num >> (30 - frac)) < den || (num << frac) + den <= den << 31;
-    } else if max <= 0 {
+        // 2·den·(2³¹ − 1) + den, written without the product, which the compiler would form
+        // again (below 2¹²⁷ for den < 2⁹⁵).
+        return (num >> (30 - frac)) < den || twice() + den < den << 32;
+    } else if max < 0 {
         return false;
     }
-    (num << frac) <= times(max)
+    let (twice, high) = (twice(), twice_times(max) + den);
+    twice < high || (negative && twice == high)
 }
 
 /// `a·m + b` with `3·frac` fractional bits, exactly: the slope (halved) of
@@ -287,10 +295,77 @@ pub(crate) fn slope_at(a: i64, b: i64, m: i32, frac: u32) -> i128 {
 }
 
 /// `g(m)` with `4·frac` fractional bits from the [`slope_at`] `m`, exactly, by Horner's rule:
-/// `(a·m + 2b)·m + c`, below 2¹²³.
-#[inline]
+/// `(a·m + 2b)·m + c`, below 2¹²³. Out of line: the sphere forms it at up to four points,
+/// and one copy of the 128-bit product serves them all.
+#[inline(never)]
 pub(crate) fn quadratic_at(slope: i128, b: i64, c: i64, m: i32, frac: u32) -> i128 {
     mul_128_32(slope + (i128::from(b) << frac), m) + (i128::from(c) << (2 * frac))
+}
+
+/// Whether a root of `g(t) = a t² + 2b t + c` (`a > 0`, real roots `t₁ ≤ t₂`; the exit `t₂`
+/// if `exit`) lies at or after a point `p`, from `2s(p)` and `4g(p)` ([`half_step`],
+/// [`below_zero`]; `g` formed only if the slope leaves it open): `t₁ ≥ p ⟺ g(p) ≥ 0 ∧
+/// s(p) ≤ 0`, `t₂ ≥ p ⟺ g(p) ≤ 0 ∨ s(p) ≤ 0`, for the halved slope `s(t) = a t + b`.
+#[inline]
+pub(crate) fn root_after(slope: i128, value: impl FnOnce() -> i128, exit: bool) -> bool {
+    if exit {
+        slope <= 0 || value() <= 0
+    } else {
+        slope <= 0 && value() >= 0
+    }
+}
+
+/// `2s(p)` and `4g(p)` (lazily) at `p = m + half/2` steps, `half` being `−1` or `1`, from the
+/// [`slope_at`] `m` and the [`quadratic_at`] `m`, exactly (Taylor's formula ends at the
+/// square): `2s(m ± ½) = 2s(m) ± a` and `4g(m ± ½) = 4g(m) ± 4s(m) + a`, in the units of
+/// `s(m)` and `g(m)` (below 2¹²⁵).
+#[inline]
+pub(crate) fn half_step(
+    a: i64,
+    slope: i128,
+    value: impl Fn() -> i128 + Copy,
+    half: i32,
+) -> (i128, impl Fn() -> i128 + Copy) {
+    let a = i128::from(a);
+    // ±s(m) and ±a for the side of m.
+    let (step, turn) = if half < 0 { (-slope, -a) } else { (slope, a) };
+    ((slope << 1) + turn, move || {
+        (value() << 2) + (step << 2) + a
+    })
+}
+
+/// [`root_after`] at `m + half/2` steps (`half` being `−1` or `1`), from `a`, `b`, `c` with
+/// `2·frac` fractional bits: [`slope_at`], [`quadratic_at`] and [`half_step`]. Out of line: the
+/// sphere asks it only where the tests at whole steps leave a root within a step of an
+/// interval end or of a tie, and one copy of its products serves every such place.
+#[inline(never)]
+pub(crate) fn root_after_half(
+    a: i64,
+    b: i64,
+    c: i64,
+    m: i32,
+    half: i32,
+    exit: bool,
+    frac: u32,
+) -> bool {
+    let s = slope_at(a, b, m, frac);
+    let (s, g) = half_step(a, s, || quadratic_at(s, b, c, m, frac), half);
+    root_after(s, g, exit)
+}
+
+/// The signs at `p = −½` step that [`root_after`] reads, in 64 bits and without products:
+/// `(s ≤ 0, g ≥ 0, g ≤ 0)` from `2s(−½) = 2b·2^frac − a` and `4g(−½) = X·2^(frac+2) + a`,
+/// `X = c·2^frac − b`, for `a > 0`, `b`, `c` with `2·frac` fractional bits (`|a|, |b| < 2⁶⁰`):
+/// for integers `n` and `k`, `n·2^k ≤ m ⟺ n ≤ ⌊m/2^k⌋`, so each sign is one comparison of a
+/// shifted operand.
+#[inline]
+pub(crate) fn signs_below_zero(a: i64, b: i64, c: i64, frac: u32) -> (bool, bool, bool) {
+    let k = frac + 2;
+    // X·2^k + a ≥ 0 ⟺ X ≥ −⌊a/2^k⌋ ⟺ c·2^frac ≥ b − ⌊a/2^k⌋ = y ⟺ c ≥ ⌈y/2^frac⌉.
+    let y = b - (a >> k);
+    // X·2^k + a ≤ 0 ⟺ X ≤ ⌊−a/2^k⌋ ⟺ c·2^frac ≤ b + ⌊−a/2^k⌋ = z ⟺ c ≤ ⌊z/2^frac⌋.
+    let z = b + ((-a) >> k);
+    (b <= a >> (frac + 1), c >= -((-y) >> frac), c <= z >> frac)
 }
 
 /// Whether `|num / den · d| < 2^bound` (in units of `d`'s last place) is sure from the bit
@@ -996,9 +1071,10 @@ mod tests {
             };
             let (min, max) = (pick(next()), pick(next()));
             for frac in [8, 16] {
-                // Exact rationals: num/den ≥ min/2^frac ⟺ num·2^frac ≥ den·min.
-                let s = num << frac;
-                let want = s >= den * i128::from(min) && s <= den * i128::from(max);
+                // The reported t: round(num·2^frac/den), ties away from zero, by division.
+                let magnitude = ((num.abs() << (frac + 1)) / den + 1) >> 1;
+                let t = if num < 0 { -magnitude } else { magnitude };
+                let want = t >= i128::from(min) && t <= i128::from(max);
                 assert_eq!(
                     ratio_within(num, den, min, max, frac),
                     want,

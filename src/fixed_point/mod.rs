@@ -586,38 +586,97 @@ macro_rules! fixed_scalar {
                 c: Quadratic<$frac>,
                 interval: Interval<Self>,
             ) -> Option<[bool; 2]> {
-                // A root t₁ ≤ t₂ is at or after an end m by the signs of g(m) and of the
-                // slope a·m + b: t₁ ≥ m ⟺ g(m) ≥ 0 ∧ slope ≤ 0, t₂ ≥ m ⟺ g(m) ≤ 0 ∨ slope ≤ 0,
-                // and the mirror image at the other end. g is formed only where a slope
-                // leaves the answer open.
+                // On the reported t, the exact root rounded to the nearest step (ties up,
+                // `settle_root`): T ≥ m ⟺ t ≥ m − ½ and T ≤ n ⟺ t < n + ½, each the side of
+                // a half step that `root_after` tells from g and its slope there, which
+                // `half_step` has from m and n (g formed only where a slope leaves it open).
                 let (min, max) = (interval.min.to_bits(), interval.max.to_bits());
                 let slope = |m: i32| integer::slope_at(a.0, b.0, m, $frac);
                 let value = |s: i128, m: i32| integer::quadratic_at(s, b.0, c.0, m, $frac);
+                // The tests at m and n themselves (t ≥ m, t ≤ n) are sure ones; the half
+                // steps only where they fail.
                 let (g_min, slope_min) = if min == 0 {
                     (i128::from(c.0), i128::from(b.0))
                 } else {
                     let s = slope(min);
                     (value(s, min), s)
                 };
+                let (mut entry_from_min, mut exit_from_min) =
+                    (g_min >= 0 && slope_min <= 0, g_min <= 0 || slope_min <= 0);
+                if !(entry_from_min && exit_from_min) {
+                    // At min − ½: s ≤ 0, g ≥ 0, g ≤ 0.
+                    if min == 0 {
+                        let (falling, above, below) = integer::signs_below_zero(a.0, b.0, c.0, $frac);
+                        entry_from_min |= falling && above;
+                        exit_from_min |= falling || below;
+                    } else {
+                        let after = |exit| integer::root_after_half(a.0, b.0, c.0, min, -1, exit, $frac);
+                        entry_from_min = entry_from_min || after(false);
+                        exit_from_min = exit_from_min || after(true);
+                    }
+                }
                 let slope_max = slope(max);
-                if g_min >= 0 && slope_min <= 0 && (slope_max >= 0 || value(slope_max, max) <= 0) {
+                let before_max = |exit: bool| {
+                    let g = value(slope_max, max);
+                    let sure = if exit { slope_max >= 0 && g >= 0 } else { g <= 0 };
+                    sure || !integer::root_after_half(a.0, b.0, c.0, max, 1, exit, $frac)
+                };
+                if entry_from_min && (slope_max >= 0 || before_max(false)) {
                     return Some([true, false]);
                 }
-                let exit = (g_min <= 0 || slope_min <= 0) && slope_max >= 0 && value(slope_max, max) >= 0;
-                Some([false, exit])
+                Some([false, exit_from_min && before_max(true)])
+            }
+
+            #[inline]
+            fn roots_behind(a: Quadratic<$frac>, b: Quadratic<$frac>, c: Quadratic<$frac>) -> bool {
+                // Both roots before −½ step, which would round to 0: g positive there and
+                // rising.
+                let (falling, _, below) = integer::signs_below_zero(a.0, b.0, c.0, $frac);
+                !falling && !below
             }
 
             #[inline]
             fn settle_root(
                 (t, num, den): (Quadratic<$frac>, Quadratic<$frac>, Quadratic<$frac>),
                 interval: Interval<Self>,
+                [a, b, c]: [Quadratic<$frac>; 3],
+                exit: bool,
             ) -> (Self, Quadratic<$frac>) {
-                let fine = if t == Quadratic(i64::MAX) { Self::fine_ratio2(num, den) } else { t };
-                // The exact root lies in the interval: clamping only moves towards it.
+                let estimate = if t == Quadratic(i64::MAX) { Self::fine_ratio2(num, den) } else { t };
+                // The exact root is within half a step of the interval (`roots_within`):
+                // clamping only moves towards it. max/min rather than `clamp`, which would
+                // panic on an empty interval.
                 let (min, max) = (interval.min.to_bits(), interval.max.to_bits());
-                // max/min rather than `clamp`, which would panic on an empty interval.
-                let fine = fine.0.max(i64::from(min) << $frac).min(i64::from(max) << $frac);
-                (Self::round2(Quadratic(fine)), Quadratic(fine))
+                let fine = estimate.0.max(i64::from(min) << $frac).min(i64::from(max) << $frac);
+                // The reported t is the exact root rounded to the nearest step, ties up, which
+                // `roots_within` decided the interval on. The estimate errs by at most
+                // |t|·2⁻²⁹ + 4 of its units (√Δ keeps 30 bits, so q/a and c/q keep them too,
+                // and the quotient is within two units): where it is farther than that from
+                // a tie, it rounds as the root does.
+                let estimate = estimate.0;
+                let half = 1i64 << ($frac - 1);
+                let position = estimate.wrapping_add(half) & ((1 << $frac) - 1);
+                let error = (estimate.unsigned_abs() >> 29) as i64 + 4;
+                if position > error && position < (1 << $frac) - error {
+                    let t = Self::round2(Quadratic(estimate)).to_bits();
+                    if t >= min && t <= max {
+                        return (Self::from_bits(t), Quadratic(fine));
+                    }
+                }
+                // Otherwise the rounded estimate, moved a step at a time while the root is not
+                // within half a step of it (it is within two steps; it stays in the interval).
+                let mut t = Self::round2(Quadratic(fine)).to_bits();
+                for _ in 0..4 {
+                    let after = |half| integer::root_after_half(a.0, b.0, c.0, t, half, exit, $frac);
+                    if t > min && !after(-1) {
+                        t -= 1;
+                    } else if t < max && after(1) {
+                        t += 1;
+                    } else {
+                        break;
+                    }
+                }
+                (Self::from_bits(t), Quadratic(fine))
             }
 
             #[inline(always)]
@@ -644,8 +703,9 @@ macro_rules! fixed_scalar {
                 interval: Interval<Self>,
             ) -> bool {
                 let (min, max) = (interval.min.to_bits(), interval.max.to_bits());
-                // Behind an interval that starts at or after zero: the common miss, inline.
-                if num.0 < 0 && min >= 0 {
+                // Behind an interval that starts at or after zero, by a unit or more (not
+                // within the half step that rounds to 0): the common miss, inline, in 64 bits.
+                if num.0 < 0 && min >= 0 && (min > 0 || num.0 <= -den.0) {
                     return false;
                 }
                 integer::ratio_within_64(num.0, den.0, min, max, $frac)

@@ -7,7 +7,8 @@
 //! - `any_hit` disagrees with `closest_hit`;
 //! - a hit has a non-finite field, a `t` outside the interval, a normal that is not unit
 //!   length, or barycentric weights outside `[0, 1]` or not summing to one;
-//! - outside the [`ErrorBound`]'s band, hit or miss, `front_face`, `t` (whose error measure
+//! - outside the [`ErrorBound`]'s band (for fixed point also outside half a step of `t` from an
+//!   interval end, where its rounded `t` decides: [`Outcome::end_gap`]), hit or miss, `front_face`, `t` (whose error measure
 //!   is the hit's distance from the surface, relative to the scene), the normal or the weights
 //!   disagree with the oracle beyond the bound, or the front-face flag disagrees with the sign
 //!   of `normal · direction` (inside the band, a sliver's normal may be too inaccurate to
@@ -303,6 +304,11 @@ pub fn check<S: Checked>(
     } else {
         outcome.margin
     };
+    // Fixed point decides the interval on its reported t, the root rounded to the step: a
+    // root within half a step outside an end may be reported on it.
+    if S::FIXED && outcome.end_gap <= 0.5 * S::EPSILON * (1.0 + 1e-9) {
+        margin = 0.0;
+    }
     // A hit the type cannot represent is a documented miss; near the edge of the range either
     // answer is right.
     if let Some(r) = &outcome.hit {

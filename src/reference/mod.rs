@@ -95,6 +95,11 @@ pub struct Outcome {
     /// The input is one every routine must miss: a non-finite value, a zero direction or plane
     /// normal, a radius that is not positive.
     pub invalid: bool,
+    /// How far, in units of `t`, the nearest root is from a finite interval end (`+∞` without
+    /// either). A fixed-point routine reports `t` rounded to its step and decides the interval
+    /// on that value, so a root within half a step outside an end may be reported on it:
+    /// [`check`] counts those cases in the band.
+    pub end_gap: f64,
 }
 
 impl Outcome {
@@ -201,6 +206,19 @@ fn end_margin(q: &Query, roots: &[Dd], speed: Dd, length: Dd) -> f64 {
     m
 }
 
+/// `min(|t − end|)` over the finite interval ends: [`Outcome::end_gap`].
+fn end_gap(q: &Query, roots: &[Dd]) -> f64 {
+    let mut gap = f64::INFINITY;
+    for &t in roots {
+        for end in [q.t_min, q.t_max] {
+            if end.is_finite() {
+                gap = gap.min((t - Dd::from(end)).abs().to_f64());
+            }
+        }
+    }
+    gap
+}
+
 /// `t_min ≤ t ≤ t_max`. Infinite ends are compared in `f64`: double-double sums with an
 /// infinity are `NaN`.
 fn in_interval(q: &Query, t: Dd) -> bool {
@@ -215,6 +233,7 @@ const INVALID: Outcome = Outcome {
     scale: f64::NAN,
     condition: f64::NAN,
     invalid: true,
+    end_gap: f64::INFINITY,
 };
 
 /// The first hit of `query` on the sphere with `center` and `radius`.
@@ -254,6 +273,7 @@ pub fn ray_sphere(query: &Query, center: [f64; 3], radius: f64) -> Outcome {
         scale: length.to_f64(),
         condition: (length / r).to_f64(),
         invalid: false,
+        end_gap: f64::INFINITY,
     };
 
     let disc = b * b - Dd::from(4.0) * a * c;
@@ -289,6 +309,7 @@ pub fn ray_sphere(query: &Query, center: [f64; 3], radius: f64) -> Outcome {
     Outcome {
         hit,
         margin,
+        end_gap: end_gap(query, &[near, far]),
         condition: if hit.is_some() {
             condition
         } else {
@@ -332,6 +353,7 @@ pub fn ray_plane(query: &Query, normal: [f64; 3], offset: f64) -> Outcome {
             scale: (norm(o) + Dd::from(offset).abs() / n_len).to_f64(),
             condition: 1.0,
             invalid: false,
+            end_gap: f64::INFINITY,
         };
     }
     let t = -(dot(n, o) + Dd::from(offset)) / denom;
@@ -353,6 +375,7 @@ pub fn ray_plane(query: &Query, normal: [f64; 3], offset: f64) -> Outcome {
         scale: length.to_f64(),
         condition: 1.0,
         invalid: false,
+        end_gap: end_gap(query, &[t]),
     }
 }
 
@@ -438,6 +461,7 @@ pub fn ray_triangle(query: &Query, vertices: [[f64; 3]; 3], cull_back: bool) -> 
         scale: length.to_f64(),
         condition,
         invalid: false,
+        end_gap: f64::INFINITY,
     };
     if n_len.is_zero() || denom.is_zero() {
         return on_boundary;
@@ -481,6 +505,7 @@ pub fn ray_triangle(query: &Query, vertices: [[f64; 3]; 3], cull_back: bool) -> 
     Outcome {
         hit,
         margin,
+        end_gap: end_gap(query, &[t]),
         ..on_boundary
     }
 }

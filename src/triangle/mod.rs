@@ -62,10 +62,11 @@
 //!   test's one `f32` wrong hit, a sliver 10¹⁴ long seen from 10³¹ away, is still open.
 //! - **Division on hits only.** The tests reject on numerators compared with `det·t_min`,
 //!   `det·t_max` and `det`; the one division (`1/det`) is paid only by a hit.
-//! - **Re-asking agrees (floats).** The interval test on numerators is widened by four units in
-//!   the last place, and the hit decided on the rounded `t` it reports: a hit at `T` is a hit
-//!   on every interval that contains `T`, `[T, T]` included. Fixed point decides exactly on the
-//!   unrounded quotient, so `[T, T]` holds there only for a root on a step.
+//! - **Re-asking agrees.** A hit at `T` is a hit on every interval that contains `T`, `[T, T]`
+//!   included. Floats widen the interval test on numerators by four units in the last place
+//!   and decide on the rounded `t` they report; fixed point decides exactly whether the
+//!   quotient, rounded to the nearest step as it is reported (ties away from zero), lies in
+//!   the interval: its band at the interval's ends is half a step of `t`.
 //!
 //! [`Triangle`] implements [`Shape`] with [`DefaultTest`]; `closest_hit_with` and
 //! `any_hit_with` pick a test by type. [`PreparedTriangle`] is its own [`Shape`].
