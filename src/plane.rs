@@ -47,11 +47,15 @@
 //!
 //! # Domain
 //!
-//! `|n·D|` at least `MIN_POSITIVE` and `|n|·|O|`, `|d|` finite, both dot products formed
-//! without a product lost to underflow (or of a magnitude where such a loss is below their
-//! rounding, step 4), a `t` that is normal or zero; a hit whose point `O + tD` overflows is a
-//! miss. Outside it the query is a miss, never a wrong hit: `tests/extreme.rs` (10⁶ `f32`
-//! cases across the whole exponent range, 10⁶ `f64` cases scaled across it) finds none.
+//! Floats: `n·D` normal and finite (each of its products finite), `n·O`, `d` and `n·O + d`
+//! finite, `n·D` and `n·O + d` formed without a product lost to underflow (or of a magnitude
+//! where such a loss is below their rounding, step 4), a `t` that is normal or zero, and a
+//! finite `t·D` and point `O + tD`. Outside it the query is a miss, never a wrong hit:
+//! `tests/extreme.rs` (10⁶ `f32` cases across the whole exponent range, 10⁶ `f64` cases scaled
+//! across it) finds no wrong hit and no wrong miss inside it (its predicate keeps a factor of
+//! two from `MIN_POSITIVE` and sixteen from `MAX`). Fixed point: origin and direction within
+//! [`Scalar::DOMAIN`], normal, offset and interval valid; none there either, over 10⁶ cases
+//! per type across the whole bit range.
 
 use crate::bound::ErrorBound;
 use crate::error::{InputError, in_domain, nonzero_in_domain};

@@ -25,7 +25,8 @@
 //!    negative, miss. No square root, no division.
 //! 3. `a·r²` below [`MIN_POSITIVE`](crate::Exact::MIN_POSITIVE) (zero or vanishing
 //!    direction, underflow), `Δ < 0` (the ray passes the sphere), or `Δ` or `c` not finite
-//!    (overflow, `NaN`): miss. No square root, no division.
+//!    (overflow, `NaN`): miss, unless (floats) a value it came from lost digits to underflow
+//!    (step 5). No square root, no division.
 //! 4. Fixed point only: which root, rounded to the step, lies in the interval, decided exactly
 //!    without forming it ([`Scalar::roots_within`]: the signs of the quadratic and of its
 //!    slope half a step outside the interval's ends). `any_hit` returns here, with no square
@@ -64,13 +65,20 @@
 //!
 //! # Domain
 //!
-//! Floats: every query whose squared quantities (`a`, `r²`, `a·r²`, `b`, `f·f`, `|f × D|²`)
-//! stay finite, at any scale down to the subnormals (a query whose products underflow is
-//! solved again at a safe scale, step 5), with a root that is normal or zero. Outside it the
-//! query is a miss, never a wrong or non-finite hit: `tests/extreme.rs` checks 10⁶ `f32`
-//! cases drawn across the whole exponent range and 10⁶ `f64` cases scaled across it, with no
-//! wrong hit and a hit at `T` always a hit on `[T, T]` (floats decide on the rounded `t` they
-//! report). Its wrong misses are where a squared quantity overflows.
+//! Floats: every query whose `f = O − C` and squared quantities (`a`, `r²`, `a·r²`, `b`, `f·f`,
+//! `|f × D|²`) are finite, with `a·r²` normal, at any scale down to the subnormals (`a` or
+//! `r²` may underflow: a query whose products lose digits is solved again at a safe scale,
+//! step 5), and a root that is normal or zero, with a finite point. Outside it the query is a
+//! miss, never a wrong or non-finite hit: `tests/extreme.rs` checks 10⁶ `f32` cases drawn
+//! across the whole exponent range and 10⁶ `f64` cases scaled across it, with no wrong hit,
+//! no wrong miss inside this domain (its predicate keeps a factor of two from `MIN_POSITIVE`
+//! and sixteen from `MAX`), and a hit at `T` always a hit on `[T, T]` (floats decide on the
+//! rounded `t` they report).
+//!
+//! Fixed point: centre, radius, origin and direction within
+//! [`Scalar::DOMAIN`], the interval's ends valid; the same test
+//! finds no wrong hit and no wrong miss inside it over 10⁶ cases per type across the whole
+//! bit range.
 
 use crate::bound::ErrorBound;
 use crate::error::{InputError, in_domain, vec_in_domain};
@@ -188,9 +196,10 @@ impl<S: Scalar> Sphere<S> {
     }
 
     /// The query's quadratic, after the exits that need neither a square root nor a
-    /// division (steps 1 to 4).
+    /// division (steps 1 to 4); one without a discriminant that lost digits to underflow is
+    /// left to [`Sphere::rescaled`] if `rescue` (it is not, there).
     #[inline(always)]
-    fn equation(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<Equation<S>> {
+    fn equation(&self, ray: &Ray<S>, interval: Interval<S>, rescue: bool) -> Option<Equation<S>> {
         let r = self.radius;
         let admitted =
             (self.center.outside_domain() | r.outside_domain() | ray.outside(interval)) == 0;
@@ -212,7 +221,21 @@ impl<S: Scalar> Sphere<S> {
             return None;
         }
         let a: S::E2 = d.length_squared();
-        let disc = S::sphere_discriminant(f, d, r2, a, b, c)?;
+        let Some(disc) = S::sphere_discriminant(f, d, r2, a, b, c) else {
+            // Floats: a discriminant or `a·r²` lost to underflow is decided again at a safe
+            // scale (step 5).
+            let resolved = S::sphere_resolved(f, d, [r2, a, b, c]);
+            return (rescue && !resolved).then_some(Equation {
+                resolved,
+                f,
+                d,
+                a,
+                b,
+                c,
+                disc: S::E4::ZERO,
+                within: None,
+            });
+        };
         let within = S::roots_within(a, b, c, interval);
         let resolved = S::sphere_resolved(f, d, [r2, a, b, c]);
         Some(Equation {
@@ -316,7 +339,7 @@ impl<S: Scalar> Shape<S> for Sphere<S> {
 
     #[inline]
     fn any_hit(&self, ray: &Ray<S>, interval: Interval<S>) -> bool {
-        let Some(equation) = self.equation(ray, interval) else {
+        let Some(equation) = self.equation(ray, interval, true) else {
             return false;
         };
         match equation.within {
@@ -332,7 +355,7 @@ impl<S: Scalar> Sphere<S> {
     /// The accepted root, solved again at a safe scale where the quadratic lost digits.
     #[inline(always)]
     fn root(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<Root<S>> {
-        let equation = self.equation(ray, interval)?;
+        let equation = self.equation(ray, interval, true)?;
         if !equation.resolved {
             return self.rescaled(ray, interval);
         }
@@ -358,7 +381,7 @@ impl<S: Scalar> Sphere<S> {
         let k = lengths - speed;
         let wide = Interval::new(interval.min.scale_pow2(k), interval.max.scale_pow2(k));
         // Trusted there: what is still small at this scale is zero or within the band.
-        let equation = near.equation(&scaled, wide)?;
+        let equation = near.equation(&scaled, wide, false)?;
         let root = near.solve(&scaled, wide, &equation)?;
         let t = root.t.scale_pow2(-k);
         let point = ray.at_exact(t);
@@ -486,7 +509,7 @@ mod tests {
     }
 
     #[test]
-    fn invalid_radius_or_direction_misses() {
+    fn invalid_radius_or_direction_misses_and_a_short_one_hits() {
         let r = ray([0.0, 0.0, -5.0], [0.0, 0.0, 1.0]);
         for radius in [0.0, -1.0, -0.0] {
             assert_eq!(
@@ -498,9 +521,10 @@ mod tests {
         assert_eq!(query(&UNIT, &zero, Interval::FORWARD), None);
         let inside_zero = ray([0.0; 3], [0.0; 3]);
         assert_eq!(query(&UNIT, &inside_zero, Interval::new(-1.0, 1.0)), None);
-        // |D|·r below the smallest normal: a documented miss.
+        // |D|²·r² below the smallest normal: solved again at a safe scale.
         let short = ray([0.0, 0.0, -5.0], [0.0, 0.0, 1e-160]);
-        assert_eq!(query(&UNIT, &short, Interval::FORWARD), None);
+        let hit = query(&UNIT, &short, Interval::FORWARD).unwrap();
+        assert!((hit.t / 4e160 - 1.0).abs() < 1e-15, "{}", hit.t);
     }
 
     #[test]

@@ -1,7 +1,9 @@
 //! "A returned hit is right", across the whole exponent range: every kernel in `f32` on cases
 //! whose components take any exponent the type has (subnormals included), checked against the
 //! oracle, which is exact enough there (an `f32` product of four factors stays inside `f64`'s
-//! normal range). Seeded; the figures are printed.
+//! normal range); in `f64` on cases scaled across its exponent range; in `Q16` and `Q24` on
+//! cases across their whole bit range. 10⁶ cases per kernel and type, seeded; the figures are
+//! printed. CI runs this file in debug and in release builds.
 //!
 //! Three families of cases:
 //! - **scaled**: a unit-scale query aimed near the shape (about half of them hit), its lengths
@@ -11,12 +13,16 @@
 //! - **wild**: every component of any sign and exponent.
 //!
 //! Per kernel it counts: wrong hits (a hit where the oracle says miss, outside the band),
-//! wrong misses (the other way round), `closest_hit`/`any_hit` disagreements, and hits at `T`
-//! that the same query on `[T, T]` misses.
+//! wrong misses (the other way round) and those of them inside the kernel's documented domain
+//! (its module's *Domain*, written out here as a predicate on the case: for floats, with a
+//! factor of two from `MIN_POSITIVE` and sixteen from `MAX`), `closest_hit`/`any_hit`
+//! disagreements, and hits at `T` that the same query on `[T, T]` misses. Wrong hits, wrong
+//! misses inside the domain, disagreements and `[T, T]` misses fail the test.
 
 mod common;
 
 use common::*;
+use isect::reference::check::band_margin;
 use isect::reference::{Outcome, Query, ray_plane, ray_sphere, ray_triangle};
 use isect::triangle::{
     Cramer, MollerTrumbore, PreparedTriangle, Projection, Triangle, TriangleTest, Watertight,
@@ -82,18 +88,24 @@ fn unit_case(rng: &mut Rng) -> Raw {
 }
 
 fn draw(rng: &mut Rng, family: Family) -> Raw {
+    draw_scaled(rng, family, &any_power, &|rng| any_exponent(rng).into())
+}
+
+/// A [`unit_case`] scaled by `power()` in length and in direction, in the mixed and wild
+/// families with some or all components replaced by `any()`.
+fn draw_scaled(
+    rng: &mut Rng,
+    family: Family,
+    power: &dyn Fn(&mut Rng) -> f64,
+    any: &dyn Fn(&mut Rng) -> f64,
+) -> Raw {
     let mut raw = unit_case(rng);
-    let (a, b) = (any_power(rng), any_power(rng));
+    let (a, b) = (power(rng), power(rng));
     raw.origin = scale(raw.origin, a);
     raw.points = raw.points.map(|p| scale(p, a));
     raw.length *= a;
     raw.direction = scale(raw.direction, b);
     raw.t = (raw.t.0 * a / b, raw.t.1 * a / b);
-    let replace = |rng: &mut Rng, x: &mut f64, p: f64| {
-        if rng.chance(p) {
-            *x = any_exponent(rng).into();
-        }
-    };
     let p = match family {
         Family::Scaled => return raw,
         Family::Mixed => 0.15,
@@ -104,12 +116,14 @@ fn draw(rng: &mut Rng, family: Family) -> Raw {
         .iter_mut()
         .chain(raw.direction.iter_mut())
         .chain(raw.points.iter_mut().flatten())
+        .chain([&mut raw.length])
     {
-        replace(rng, x, p);
+        if rng.chance(p) {
+            *x = any(rng);
+        }
     }
-    replace(rng, &mut raw.length, p);
     if matches!(family, Family::Wild) && rng.chance(0.5) {
-        raw.t = (any_exponent(rng).into(), f64::INFINITY);
+        raw.t = (any(rng), f64::INFINITY);
     }
     raw
 }
@@ -123,6 +137,9 @@ struct Count {
     wrong_hits: usize,
     far_wrong_hits: usize,
     wrong_misses: usize,
+    /// Wrong misses inside the kernel's documented domain (by a factor of two from each of
+    /// its limits).
+    misses_in_domain: usize,
     disagreements: usize,
     requery_failures: usize,
     first: Vec<String>,
@@ -145,6 +162,8 @@ fn classify<S: Float>(
     case: &Case<S>,
     outcome: &Outcome,
     band: f64,
+    in_domain: bool,
+    shape: &dyn Fn() -> String,
 ) {
     let (closest, any) = run(&case.ray, case.interval);
     count.cases += 1;
@@ -166,7 +185,7 @@ fn classify<S: Float>(
             }
         }
     }
-    let clear = outcome.invalid || outcome.margin >= band;
+    let clear = outcome.invalid || band_margin::<S>(outcome) >= band;
     if !clear {
         count.unclear += 1;
         return;
@@ -178,15 +197,246 @@ fn classify<S: Float>(
                 count.far_wrong_hits += 1;
             }
             count.note(format!(
-                "wrong hit t = {:e} (margin {:.1e}): {:?}",
+                "wrong hit t = {:e} (margin {:.1e}): {:?} {}",
                 Into::<f64>::into(hit.t),
                 outcome.margin,
-                case.query()
+                case.query(),
+                shape()
             ));
         }
-        (None, Some(_)) => count.wrong_misses += 1,
+        (None, Some(r)) => {
+            count.wrong_misses += 1;
+            if in_domain {
+                count.misses_in_domain += 1;
+                count.note(format!(
+                    "wrong miss in the domain, t = {:e} (margin {:.1e}): {:?} {}",
+                    r.t,
+                    outcome.margin,
+                    case.query(),
+                    shape()
+                ));
+            }
+        }
         _ => {}
     }
+}
+
+/// The limits of a float kernel's type, for its domain, by a margin (a factor of two from
+/// `MIN_POSITIVE`, sixteen from `MAX`): a quantity computed in `f64` of
+/// degree `(lengths, direction, normal)`, from a case scaled by `2^scale` in each (zero when
+/// the quantity is computed from the case itself).
+struct Limits {
+    max: f64,
+    min_positive: f64,
+    scale: (i32, i32, i32),
+}
+
+impl Limits {
+    fn of<S: Float>() -> Self {
+        let (max, min_positive) = if S::NAME == "f32" {
+            (f32::MAX.into(), f32::MIN_POSITIVE.into())
+        } else {
+            (f64::MAX, f64::MIN_POSITIVE)
+        };
+        Self {
+            max,
+            min_positive,
+            scale: (0, 0, 0),
+        }
+    }
+
+    fn exponent(&self, v: f64, (l, d, n): (i32, i32, i32)) -> f64 {
+        v.abs().log2() + f64::from(l * self.scale.0 + d * self.scale.1 + n * self.scale.2)
+    }
+
+    /// Finite in the type, by a factor of sixteen (room for the sums and reciprocals a kernel
+    /// forms of it).
+    fn finite(&self, v: f64, degree: (i32, i32, i32)) -> bool {
+        v == 0.0 || self.exponent(v, degree) < self.max.log2() - 4.0
+    }
+
+    /// Normal in the type, by a factor of two.
+    fn normal(&self, v: f64, degree: (i32, i32, i32)) -> bool {
+        v != 0.0 && self.exponent(v, degree) >= self.min_positive.log2() + 1.0
+    }
+
+    /// Zero or normal.
+    fn kept(&self, v: f64, degree: (i32, i32, i32)) -> bool {
+        v == 0.0 || self.normal(v, degree)
+    }
+
+    /// Every product of `a × b` (or `a·b` if not `cross`) zero or normal: none lost digits to
+    /// underflow.
+    fn products_kept(
+        &self,
+        a: [f64; 3],
+        b: [f64; 3],
+        cross: bool,
+        degree: (i32, i32, i32),
+    ) -> bool {
+        let pairs: &[(usize, usize)] = if cross {
+            &[(1, 2), (2, 1), (2, 0), (0, 2), (0, 1), (1, 0)]
+        } else {
+            &[(0, 0), (1, 1), (2, 2)]
+        };
+        pairs.iter().all(|&(i, j)| self.kept(a[i] * b[j], degree))
+    }
+
+    fn all_finite(&self, v: [f64; 3], degree: (i32, i32, i32)) -> bool {
+        v.iter().all(|&x| self.finite(x, degree))
+    }
+
+    /// A dot product `a·b` (or `value`, a sum it is part of) from which no digit was lost to
+    /// underflow: large enough (`Scalar::dot_resolved`'s `2²⁴·MIN_POSITIVE`), or no non-zero
+    /// product below `MIN_POSITIVE`.
+    fn resolved(&self, a: [f64; 3], b: [f64; 3], value: f64, degree: (i32, i32, i32)) -> bool {
+        self.normal(value / 2f64.powi(24), degree)
+            || (0..3).all(|i| a[i] * b[i] == 0.0 || self.normal(a[i] * b[i], degree))
+    }
+
+    /// A root `t` normal or zero and finite, and its point and `t·D` finite.
+    fn root(&self, t: f64, origin: [f64; 3], direction: [f64; 3]) -> bool {
+        let travel = scale(direction, t);
+        (t == 0.0 || self.normal(t, T))
+            && self.finite(t, T)
+            && self.all_finite(travel, L)
+            && self.all_finite(add(origin, travel), L)
+    }
+}
+
+const L: (i32, i32, i32) = (1, 0, 0);
+const T: (i32, i32, i32) = (1, -1, 0);
+
+/// The sphere's float domain (its module's *Domain*): `f = O − C`, `a = D·D`, `r²`, `a·r²`,
+/// `b = f·D`, `f·f` and `|f × D|²` finite, `a·r²` normal, and a root normal or zero with a
+/// finite point.
+fn sphere_domain(lim: &Limits, o: [f64; 3], d: [f64; 3], c: [f64; 3], r: f64, t: f64) -> bool {
+    let f = sub(o, c);
+    let (a, r2) = (dot(d, d), r * r);
+    let fd = cross(f, d);
+    lim.all_finite(f, L)
+        && lim.finite(a, (0, 2, 0))
+        && lim.finite(r2, (2, 0, 0))
+        && lim.finite(a * r2, (2, 2, 0))
+        && lim.normal(a * r2, (2, 2, 0))
+        && lim.finite(dot(f, d), (1, 1, 0))
+        && lim.finite(dot(f, f), (2, 0, 0))
+        && lim.finite(dot(fd, fd), (2, 2, 0))
+        && lim.root(t, o, d)
+}
+
+/// The plane's float domain: `n·D` normal and finite, `n·O`, `d` and `n·O + d` finite, `n·D`
+/// and `n·O + d` resolved (no digit lost to underflow), and a root normal or zero with a finite
+/// point.
+fn plane_domain(lim: &Limits, o: [f64; 3], d: [f64; 3], n: [f64; 3], off: f64, t: f64) -> bool {
+    let nd = (0, 1, 1);
+    let no = (1, 0, 1);
+    lim.all_finite([n[0] * d[0], n[1] * d[1], n[2] * d[2]], nd)
+        && lim.normal(dot(n, d), nd)
+        && lim.finite(dot(n, d), nd)
+        && lim.all_finite([n[0] * o[0], n[1] * o[1], n[2] * o[2]], no)
+        && lim.finite(off, no)
+        && lim.finite(dot(n, o) + off, no)
+        && lim.resolved(n, d, dot(n, d), nd)
+        && lim.resolved(n, o, dot(n, o) + off, no)
+        && lim.root(t, o, d)
+}
+
+/// A triangle test's float domain: the edges and `s = O − v0` finite, their cross products and
+/// triple products with each other and `D` (`n = e1 × e2`, `p = D × e2`, `q = s × e1`, `n·D`,
+/// `n·s`, `s·p`, `D·q`) finite, each of their products zero or normal, the determinant `n·D`
+/// normal, and a root normal or zero with a finite point.
+fn triangle_domain(lim: &Limits, o: [f64; 3], d: [f64; 3], v: [[f64; 3]; 3], t: f64) -> bool {
+    let (e1, e2, s) = (sub(v[1], v[0]), sub(v[2], v[0]), sub(o, v[0]));
+    let (n, p, q) = (cross(e1, e2), cross(d, e2), cross(s, e1));
+    lim.all_finite(e1, L)
+        && lim.all_finite(e2, L)
+        && lim.all_finite(s, L)
+        && lim.all_finite(n, (2, 0, 0))
+        && lim.all_finite(p, (1, 1, 0))
+        && lim.all_finite(q, (2, 0, 0))
+        && lim.finite(dot(n, d), (2, 1, 0))
+        && lim.normal(dot(n, d), (2, 1, 0))
+        && lim.finite(dot(n, s), (3, 0, 0))
+        && lim.finite(dot(s, p), (2, 1, 0))
+        && lim.finite(dot(d, q), (2, 1, 0))
+        && lim.products_kept(e1, e2, true, (2, 0, 0))
+        && lim.products_kept(d, e2, true, (1, 1, 0))
+        && lim.products_kept(s, e1, true, (2, 0, 0))
+        && lim.products_kept(n, d, false, (2, 1, 0))
+        && lim.products_kept(n, s, false, (3, 0, 0))
+        && lim.products_kept(s, p, false, (2, 1, 0))
+        && lim.products_kept(d, q, false, (2, 1, 0))
+        && lim.root(t, o, d)
+}
+
+/// The watertight test's float domain (Woop et al.'s shear, its module's *Method*): the
+/// vertices relative to the origin, `Sz = 1/D[kz]` and the sheared coordinates finite and
+/// their products zero or normal, likewise the edge functions and `T = U·Az + V·Bz + W·Cz`,
+/// `det = U + V + W` normal, the normal `e1 × e2` finite, and a root normal or zero with a
+/// finite point.
+fn watertight_domain(lim: &Limits, o: [f64; 3], d: [f64; 3], v: [[f64; 3]; 3], t: f64) -> bool {
+    let kz = (0..3).fold(0, |k, i| if d[i].abs() > d[k].abs() { i } else { k });
+    let (kx, ky) = ((kz + 1) % 3, (kz + 2) % 3);
+    let sz = 1.0 / d[kz];
+    let (sx, sy) = (d[kx] * sz, d[ky] * sz);
+    let mut ok = lim.finite(sz, (0, -1, 0)) && lim.normal(sz, (0, -1, 0));
+    let sheared = v.map(|p| {
+        let a = sub(p, o);
+        ok &= lim.all_finite(a, L)
+            && lim.kept(sx * a[kz], L)
+            && lim.kept(sy * a[kz], L)
+            && lim.kept(sz * a[kz], (1, -1, 0));
+        [a[kx] - sx * a[kz], a[ky] - sy * a[kz], sz * a[kz]]
+    });
+    let [a, b, c] = sheared;
+    let edge = |p: [f64; 3], q: [f64; 3], ok: &mut bool| {
+        *ok &= lim.kept(p[0] * q[1], (2, 0, 0)) && lim.kept(p[1] * q[0], (2, 0, 0));
+        p[0] * q[1] - p[1] * q[0]
+    };
+    let (u, vv, w) = (
+        edge(c, b, &mut ok),
+        edge(a, c, &mut ok),
+        edge(b, a, &mut ok),
+    );
+    let depth = [u * a[2], vv * b[2], w * c[2]];
+    let n = cross(sub(v[1], v[0]), sub(v[2], v[0]));
+    ok && lim.all_finite([u, vv, w], (2, 0, 0))
+        && lim.normal(u + vv + w, (2, 0, 0))
+        && depth
+            .iter()
+            .all(|&x| lim.kept(x, (3, -1, 0)) && lim.finite(x, (3, -1, 0)))
+        && lim.all_finite(n, (2, 0, 0))
+        && lim.root(t, o, d)
+}
+
+/// Whether a case lies in each kernel's float domain ([`NAMES`]' order), for the oracle's
+/// root `t` (`NaN` without one).
+#[allow(clippy::too_many_arguments)]
+fn float_domains(
+    lim: &Limits,
+    o: [f64; 3],
+    d: [f64; 3],
+    (c, r): ([f64; 3], f64),
+    (n, off): ([f64; 3], f64),
+    v: [[f64; 3]; 3],
+    t: [f64; 3],
+) -> [bool; 7] {
+    let tri = triangle_domain(lim, o, d, v, t[2]);
+    [
+        sphere_domain(lim, o, d, c, r, t[0]),
+        plane_domain(lim, o, d, n, off, t[1]),
+        tri,
+        tri,
+        tri,
+        watertight_domain(lim, o, d, v, t[2]),
+        tri,
+    ]
+}
+
+/// The oracle's root of each outcome (`NaN` without a hit).
+fn roots(outcomes: &[&Outcome; 7]) -> [f64; 3] {
+    [0, 1, 2].map(|k| outcomes[k].hit.map_or(f64::NAN, |h| h.t))
 }
 
 struct Kernel {
@@ -246,6 +496,48 @@ where
     ]
 }
 
+/// The sphere's, the plane's and the triangle's outcome, one per kernel in [`NAMES`]' order.
+fn per_kernel([sphere, plane, tri]: [&Outcome; 3]) -> [&Outcome; 7] {
+    [sphere, plane, tri, tri, tri, tri, tri]
+}
+
+/// Runs every kernel on one case and tallies each in its family's `slot`.
+fn tally_case<S: Float>(
+    kernels: &mut [Kernel],
+    slot: usize,
+    case: &Case<S>,
+    (sphere, plane, tri): (Sphere<S>, Plane<S>, Triangle<S>),
+    outcomes: [&Outcome; 7],
+    domains: [bool; 7],
+) where
+    PreparedTriangle<S>: From<Triangle<S>>,
+{
+    let runs = kernels_on(sphere, plane, tri).into_iter().zip(outcomes);
+    let shape = || format!("{sphere:?} {plane:?} {tri:?}");
+    for ((kernel, (run, outcome)), in_domain) in kernels.iter_mut().zip(runs).zip(domains) {
+        let band = kernel.band;
+        let count = &mut kernel.counts[slot];
+        classify(count, &*run, case, outcome, band, in_domain, &shape);
+    }
+}
+
+/// Each kernel's `ErrorBound` constant named `$name` (`ERROR_BOUND_F32`, ...), in [`NAMES`]'
+/// order.
+macro_rules! bounds {
+    ($name:ident) => {{
+        use isect::{plane, sphere, triangle as tr};
+        [
+            sphere::$name,
+            plane::$name,
+            tr::cramer::$name,
+            tr::moller_trumbore::$name,
+            tr::projection::$name,
+            tr::watertight::$name,
+            tr::edge_normal::$name,
+        ]
+    }};
+}
+
 /// A tally per kernel, each with its band for the type (`bounds` in [`NAMES`]' order).
 fn tallies(bounds: [ErrorBound; 7]) -> Vec<Kernel> {
     NAMES
@@ -260,16 +552,7 @@ fn tallies(bounds: [ErrorBound; 7]) -> Vec<Kernel> {
 }
 
 fn run_all(seed: u64, cases: usize) -> Vec<Kernel> {
-    use isect::{plane as pl, sphere as sp, triangle as tr};
-    let mut kernels = tallies([
-        sp::ERROR_BOUND_F32,
-        pl::ERROR_BOUND_F32,
-        tr::cramer::ERROR_BOUND_F32,
-        tr::moller_trumbore::ERROR_BOUND_F32,
-        tr::projection::ERROR_BOUND_F32,
-        tr::watertight::ERROR_BOUND_F32,
-        tr::edge_normal::ERROR_BOUND_F32,
-    ]);
+    let mut kernels = tallies(bounds!(ERROR_BOUND_F32));
     let mut rng = Rng::new(seed);
     for k in 0..cases {
         let family = [Family::Scaled, Family::Mixed, Family::Wild][k % 3];
@@ -285,20 +568,18 @@ fn run_all(seed: u64, cases: usize) -> Vec<Kernel> {
         let plane_out = ray_plane(&q, exact(plane.normal), plane.offset.into());
         let tri = triangle_of::<f32>(&raw);
         let tri_out = triangle_outcome(&q, &tri);
-        let outcomes = [
-            &sphere_out,
-            &plane_out,
-            &tri_out,
-            &tri_out,
-            &tri_out,
-            &tri_out,
-            &tri_out,
-        ];
-        let runs = kernels_on(sphere, plane, tri).into_iter().zip(outcomes);
-        for (kernel, (run, outcome)) in kernels.iter_mut().zip(runs) {
-            let band = kernel.band;
-            classify(&mut kernel.counts[k % 3], &*run, &case, outcome, band);
-        }
+        let outcomes = per_kernel([&sphere_out, &plane_out, &tri_out]);
+        let domains = float_domains(
+            &Limits::of::<f32>(),
+            exact(case.ray.origin),
+            exact(case.ray.direction),
+            (exact(sphere.center), sphere.radius.into()),
+            (exact(plane.normal), plane.offset.into()),
+            [tri.v0, tri.v1, tri.v2].map(exact),
+            roots(&outcomes),
+        );
+        let shapes = (sphere, plane, tri);
+        tally_case(&mut kernels, k % 3, &case, shapes, outcomes, domains);
     }
     kernels
 }
@@ -306,35 +587,15 @@ fn run_all(seed: u64, cases: usize) -> Vec<Kernel> {
 #[test]
 fn f32_across_the_exponent_range() {
     let kernels = run_all(0x5eed_0001, CASES);
-    let mut wrong = 0;
-    for kernel in &kernels {
-        for (family, c) in ["scaled", "mixed", "wild"].iter().zip(&kernel.counts) {
-            println!(
-                "{:<16} {family:<7} cases {:>7} hits {:>7} unclear {:>6} wrong hits {:>5} (≥1000 bands {:>5}) wrong misses {:>6} disagreements {} [T,T] misses {}",
-                kernel.name,
-                c.cases,
-                c.hits,
-                c.unclear,
-                c.wrong_hits,
-                c.far_wrong_hits,
-                c.wrong_misses,
-                c.disagreements,
-                c.requery_failures
-            );
-            for f in &c.first {
-                println!("    {f}");
-            }
-            if !OPEN.contains(&kernel.name) {
-                wrong += c.wrong_hits;
-            }
-            wrong += c.disagreements + c.requery_failures;
-        }
-    }
-    assert_eq!(wrong, 0, "wrong hits, disagreements or [T, T] misses");
+    let wrong = report("f32", &kernels, &OPEN);
+    assert_eq!(
+        wrong, 0,
+        "wrong hits or misses, disagreements, [T, T] misses"
+    );
 }
 
-/// Kernels whose wrong hits at extreme scales are still being fixed: counted and printed,
-/// not yet asserted (their disagreements and `[T, T]` misses are).
+/// Kernels whose wrong hits and misses at extreme scales are still being fixed: counted and
+/// printed, not yet asserted (their disagreements and `[T, T]` misses are).
 const OPEN: [&str; 1] = ["edge_normal"];
 
 /// `f64` across its exponent range: the oracle's double-double would overflow there, so the
@@ -344,16 +605,8 @@ const OPEN: [&str; 1] = ["edge_normal"];
 /// overflowed or fell into the subnormals) is skipped, since its geometry changed.
 #[test]
 fn f64_scaled_across_the_exponent_range() {
-    use isect::{Scalar, plane as pl, sphere as sp, triangle as tr};
-    let mut kernels = tallies([
-        sp::ERROR_BOUND_F64,
-        pl::ERROR_BOUND_F64,
-        tr::cramer::ERROR_BOUND_F64,
-        tr::moller_trumbore::ERROR_BOUND_F64,
-        tr::projection::ERROR_BOUND_F64,
-        tr::watertight::ERROR_BOUND_F64,
-        tr::edge_normal::ERROR_BOUND_F64,
-    ]);
+    use isect::Scalar;
+    let mut kernels = tallies(bounds!(ERROR_BOUND_F64));
     let mut rng = Rng::new(0x5eed_0064);
     let mut skipped = 0;
     let exponent = |rng: &mut Rng| (rng.next_u64() % 2098) as i32 - 1074;
@@ -397,20 +650,29 @@ fn f64_scaled_across_the_exponent_range() {
         let plane_out = ray_plane(&q, normal, offset);
         let tri = Triangle::new(vec(points[0]), vec(points[1]), vec(points[2]));
         let tri_out = ray_triangle(&q, unit.points, false);
-        let outcomes = [
-            &sphere_out,
-            &plane_out,
-            &tri_out,
-            &tri_out,
-            &tri_out,
-            &tri_out,
-            &tri_out,
-        ];
-        let runs = kernels_on(sphere, plane, tri).into_iter().zip(outcomes);
-        for (kernel, (run, outcome)) in kernels.iter_mut().zip(runs) {
-            let band = kernel.band;
-            classify(&mut kernel.counts[0], &*run, &case, outcome, band);
-        }
+        let outcomes = per_kernel([&sphere_out, &plane_out, &tri_out]);
+        // The domains from the unit case, its quantities scaled by the case's exponents.
+        let limits = Limits {
+            scale: (a, b, c),
+            ..Limits::of::<f64>()
+        };
+        let domains = float_domains(
+            &limits,
+            unit.origin,
+            unit.direction,
+            (unit.points[0], unit.length),
+            (normal, offset),
+            unit.points,
+            roots(&outcomes),
+        );
+        tally_case(
+            &mut kernels,
+            0,
+            &case,
+            (sphere, plane, tri),
+            outcomes,
+            domains,
+        );
     }
     println!(
         "f64 scaled: {CASES} cases; {skipped} more drawn and skipped (their scaling was not exact)"
@@ -419,23 +681,152 @@ fn f64_scaled_across_the_exponent_range() {
     for kernel in &kernels {
         let c = &kernel.counts[0];
         println!(
-            "{:<16} cases {:>7} hits {:>7} unclear {:>6} wrong hits {:>5} wrong misses {:>6} disagreements {} [T,T] misses {}",
+            "{:<16} cases {:>7} hits {:>7} unclear {:>6} wrong hits {:>5} wrong misses {:>6} (in the domain {}) disagreements {} [T,T] misses {}",
             kernel.name,
             c.cases,
             c.hits,
             c.unclear,
             c.wrong_hits,
             c.wrong_misses,
+            c.misses_in_domain,
             c.disagreements,
             c.requery_failures
         );
         for f in &c.first {
             println!("    {f}");
         }
-        wrong += c.wrong_hits + c.disagreements + c.requery_failures;
+        wrong += c.wrong_hits + c.misses_in_domain + c.disagreements + c.requery_failures;
     }
     assert!(kernels.iter().all(|k| k.counts[0].hits > 1000));
-    assert_eq!(wrong, 0, "wrong hits, disagreements or [T, T] misses");
+    assert_eq!(
+        wrong, 0,
+        "wrong hits or misses, disagreements, [T, T] misses"
+    );
+}
+
+/// A value of any bit length the fixed-point type `S` holds, either sign (steps `2^k` to
+/// `2^31`, the top ones beyond the domain), or zero, or now and then the invalid value.
+fn any_bits<S: Float>(rng: &mut Rng) -> f64 {
+    if rng.chance(0.03) {
+        return 0.0;
+    }
+    if rng.chance(0.01) {
+        return f64::NAN;
+    }
+    let k = (rng.next_u64() % 32) as i32;
+    let steps = ((1.0 + rng.unit()) * 2f64.powi(k)).floor();
+    steps * S::EPSILON * rng.sign()
+}
+
+/// The three families for a fixed-point type: a unit case scaled by `2^a` in length and `2^b`
+/// in direction for `a`, `b` across the type's bit range (then rounded to it, so the geometry
+/// is whatever the rounding left), with some or all components replaced by [`any_bits`].
+fn draw_fixed<S: Float>(rng: &mut Rng, family: Family) -> Raw {
+    let bits = -S::EPSILON.log2() as i32;
+    let power = |rng: &mut Rng| 2f64.powi((rng.next_u64() % 32) as i32 - bits);
+    draw_scaled(rng, family, &power, &any_bits::<S>)
+}
+
+/// Every kernel in a fixed-point type on 10⁶ cases across its whole bit range, checked against
+/// the oracle (exact there: the type's values convert exactly and its range is small); the
+/// same counts and assertions as for `f32`.
+fn fixed_across_the_bit_range<S: Float>(seed: u64, bounds: [ErrorBound; 7]) -> Vec<Kernel>
+where
+    PreparedTriangle<S>: From<Triangle<S>>,
+{
+    let mut kernels = tallies(bounds);
+    let mut rng = Rng::new(seed);
+    for k in 0..CASES {
+        let family = [Family::Scaled, Family::Mixed, Family::Wild][k % 3];
+        let raw = draw_fixed::<S>(&mut rng, family);
+        let case = Case::<S>::new(raw.origin, raw.direction, raw.t.0, raw.t.1);
+        let q = case.query();
+        let sphere = Sphere::new(vec::<S>(raw.points[0]), S::round(raw.length));
+        let sphere_out = ray_sphere(&q, exact(sphere.center), sphere.radius.into());
+        let normal: Vec3<S> = vec(sub(raw.points[1], raw.points[0]));
+        let offset = S::round(-dot(exact(normal), exact(sphere.center)));
+        let plane = Plane::new(normal, offset);
+        let plane_out = ray_plane(&q, exact(plane.normal), plane.offset.into());
+        let tri = triangle_of::<S>(&raw);
+        let tri_out = triangle_outcome(&q, &tri);
+        let outcomes = per_kernel([&sphere_out, &plane_out, &tri_out]);
+        // The fixed-point domain: coordinates, direction and radius within `DOMAIN`, the
+        // plane's coefficients and the interval valid.
+        let inside =
+            |v: Vec3<S>| (v.x.outside_domain() | v.y.outside_domain() | v.z.outside_domain()) == 0;
+        let valid = |x: S| x.outside_range() == 0;
+        let ray_in = inside(case.ray.origin)
+            && inside(case.ray.direction)
+            && valid(case.interval.min)
+            && valid(case.interval.max);
+        let sphere_in = inside(sphere.center) && sphere.radius.outside_domain() == 0;
+        let plane_in = [plane.normal.x, plane.normal.y, plane.normal.z, plane.offset]
+            .into_iter()
+            .all(valid);
+        let tri_in = inside(tri.v0) && inside(tri.v1) && inside(tri.v2);
+        let domains =
+            [sphere_in, plane_in, tri_in, tri_in, tri_in, tri_in, tri_in].map(|d| d && ray_in);
+        let shapes = (sphere, plane, tri);
+        tally_case(&mut kernels, k % 3, &case, shapes, outcomes, domains);
+    }
+    kernels
+}
+
+/// Prints the three families' counts per kernel and returns the number of failures: wrong
+/// hits and wrong misses inside the domain (but in `open` kernels), disagreements and `[T, T]`
+/// misses.
+fn report(type_name: &str, kernels: &[Kernel], open: &[&str]) -> usize {
+    let mut wrong = 0;
+    for kernel in kernels {
+        for (family, c) in ["scaled", "mixed", "wild"].iter().zip(&kernel.counts) {
+            println!(
+                "{type_name} {:<16} {family:<7} cases {:>7} hits {:>7} unclear {:>6} wrong hits {:>5} (≥1000 bands {:>5}) wrong misses {:>6} (in the domain {}) disagreements {} [T,T] misses {}",
+                kernel.name,
+                c.cases,
+                c.hits,
+                c.unclear,
+                c.wrong_hits,
+                c.far_wrong_hits,
+                c.wrong_misses,
+                c.misses_in_domain,
+                c.disagreements,
+                c.requery_failures
+            );
+            for f in &c.first {
+                println!("    {f}");
+            }
+            if !open.contains(&kernel.name) {
+                wrong += c.wrong_hits + c.misses_in_domain;
+            }
+            wrong += c.disagreements + c.requery_failures;
+        }
+    }
+    wrong
+}
+
+/// Runs [`fixed_across_the_bit_range`] and asserts as the `f32` test does.
+fn fixed_test<S: Float>(seed: u64, bounds: [ErrorBound; 7])
+where
+    PreparedTriangle<S>: From<Triangle<S>>,
+{
+    let kernels = fixed_across_the_bit_range::<S>(seed, bounds);
+    let hits = |k: &Kernel| k.counts.iter().all(|c| c.hits > 100);
+    assert!(kernels.iter().all(hits));
+    let wrong = report(S::NAME, &kernels, &[]);
+    assert_eq!(
+        wrong, 0,
+        "wrong hits or misses, disagreements, [T, T] misses"
+    );
+}
+
+#[test]
+fn q16_across_the_bit_range() {
+    fixed_test::<isect::fixed_point::Q16>(0x5eed_0016, bounds!(ERROR_BOUND_Q16));
+}
+
+#[test]
+fn q24_across_the_bit_range() {
+    fixed_test::<isect::fixed_point::Q24>(0x5eed_0024, bounds!(ERROR_BOUND_Q24));
 }
 
 /// At ordinary scales, 10⁵ cases per type: a hit at `t = T` is also a hit on `[T, T]`, on

@@ -267,6 +267,39 @@ pub fn front_face_matches<S: Checked>(ray: &Ray<S>, hit: &Hit<S>) -> Result<(), 
     Ok(())
 }
 
+/// The margin of `outcome` that a routine in `S` is judged by, to compare with the band of its
+/// [`ErrorBound`]: relative, or absolute for fixed point; zero for a fixed-point case whose
+/// root lies within half a step outside an interval end (the routine decides on its rounded
+/// `t`: [`Outcome::end_gap`]) and for a hit the type cannot represent (a documented miss, and
+/// near the edge of the range either answer is right).
+///
+/// ```
+/// use isect::reference::check::band_margin;
+/// use isect::reference::{Query, ray_sphere};
+///
+/// let query = Query { origin: [0.0; 3], direction: [0.0, 0.0, -1.0], t_min: 0.0, t_max: 4.0 };
+/// let outcome = ray_sphere(&query, [0.0, 0.0, -5.0], 1.0);
+/// // The root t = 4 is on the interval's end.
+/// assert_eq!(band_margin::<f32>(&outcome), 0.0);
+/// ```
+pub fn band_margin<S: Checked>(outcome: &Outcome) -> f64 {
+    let mut margin = if S::FIXED {
+        outcome.margin * outcome.scale
+    } else {
+        outcome.margin
+    };
+    if S::FIXED && outcome.end_gap <= 0.5 * S::EPSILON * (1.0 + 1e-9) {
+        margin = 0.0;
+    }
+    if let Some(r) = &outcome.hit {
+        let fits = |x: f64| S::representable(x * 1.01);
+        if !(fits(r.t) && r.point.iter().all(|&x| fits(x))) {
+            margin = 0.0;
+        }
+    }
+    margin
+}
+
 /// Judges one answer of a routine against the oracle's `outcome` for the same query.
 ///
 /// ```
@@ -299,24 +332,7 @@ pub fn check<S: Checked>(
     if let Some(hit) = &closest {
         hit_invariants(interval, hit)?;
     }
-    let mut margin = if S::FIXED {
-        outcome.margin * outcome.scale
-    } else {
-        outcome.margin
-    };
-    // Fixed point decides the interval on its reported t, the root rounded to the step: a
-    // root within half a step outside an end may be reported on it.
-    if S::FIXED && outcome.end_gap <= 0.5 * S::EPSILON * (1.0 + 1e-9) {
-        margin = 0.0;
-    }
-    // A hit the type cannot represent is a documented miss; near the edge of the range either
-    // answer is right.
-    if let Some(r) = &outcome.hit {
-        let fits = |x: f64| S::representable(x * 1.01);
-        if !(fits(r.t) && r.point.iter().all(|&x| fits(x))) {
-            margin = 0.0;
-        }
-    }
+    let margin = band_margin::<S>(outcome);
     let disagreed = closest.is_some() != outcome.hit.is_some();
     if !(margin >= bound.band) {
         let verdict = Verdict {

@@ -44,7 +44,7 @@
 //!
 //! # Domain
 //!
-//! As for Möller–Trumbore: `|e1|·|e2|·|D|` at least `MIN_POSITIVE`, triple products finite.
+//! The one the module [`triangle`](super) states for the numerator tests (*Domain*).
 
 use super::Triangle;
 use super::sealed::{Candidate, Crossing, Solve, accept, cross_plane, edges};

@@ -68,6 +68,19 @@
 //!   quotient, rounded to the nearest step as it is reported (ties away from zero), lies in
 //!   the interval: its band at the interval's ends is half a step of `t`.
 //!
+//! # Domain
+//!
+//! Floats, for the numerator tests ([`Cramer`], [`MollerTrumbore`], [`Projection`]): the edges
+//! `e1`, `e2` and `s = O − v0` finite; their cross products `n = e1 × e2`, `D × e2`, `s × e1`
+//! and the triple products `n·D`, `n·s`, `s·(D × e2)`, `D·(s × e1)` finite, with each of
+//! their products zero or normal (a product that lost digits to underflow inside a value that
+//! did not, e.g. a subnormal cross product times a huge direction, is outside); the
+//! determinant `n·D` normal; a root normal or zero with finite `t·D` and point. The watertight
+//! and prepared tests state their own. `tests/extreme.rs` finds no wrong hit and no wrong miss
+//! inside these domains (10⁶ `f32` cases across the exponent range, 10⁶ `f64` scaled across
+//! it; its predicates keep a factor of two from `MIN_POSITIVE` and sixteen from `MAX`). Fixed
+//! point: vertices, origin and direction within [`Scalar::DOMAIN`], for every test.
+//!
 //! [`Triangle`] implements [`Shape`] with [`DefaultTest`]; `closest_hit_with` and
 //! `any_hit_with` pick a test by type. [`PreparedTriangle`] is its own [`Shape`].
 

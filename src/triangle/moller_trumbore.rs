@@ -45,9 +45,9 @@
 //!
 //! # Domain
 //!
-//! The determinant is cubic in the lengths: `|e1|·|e2|·|D|` at least `MIN_POSITIVE` and the
-//! triple products finite (f32: lengths of about 1e-13 to 1e12 when all are alike). Outside it
-//! the query is a miss.
+//! The one the module [`triangle`](super) states for the numerator tests (*Domain*). The
+//! determinant is cubic in the lengths: f32 handles lengths of about 1e-13 to 1e12 when all
+//! are alike. Outside it the query is a miss.
 
 use super::Triangle;
 use super::sealed::{Candidate, Solve, accept, edges, orient};

@@ -46,9 +46,8 @@
 //!
 //! # Domain
 //!
-//! As for the other numerator tests: `|e1|·|e2|·|D|` at least `MIN_POSITIVE`, triple products
-//! finite. In fixed point: vertices, origin and direction within
-//! [`Scalar::DOMAIN`].
+//! The one the module [`triangle`](super) states for the numerator tests (*Domain*). In fixed
+//! point: vertices, origin and direction within [`Scalar::DOMAIN`].
 
 use super::Triangle;
 use super::sealed::{Candidate, Crossing, Solve, accept, cross_plane, edges, sure_by};

@@ -59,9 +59,15 @@
 //!
 //! # Domain
 //!
-//! The edge functions are quadratic in lengths measured in the ray's sheared frame, so the
-//! test keeps working where the cubic determinants of the other tests underflow or overflow:
-//! a direction is usable if its largest component is at least `MIN_POSITIVE`. In fixed point:
+//! Floats: the vertices relative to the origin, `Sz = 1/D[kz]` and the sheared coordinates
+//! finite with each of their products zero or normal (no digit lost to underflow), likewise
+//! the edge functions `U`, `V`, `W` and the terms of `T = U·Az + V·Bz + W·Cz`;
+//! `det = U + V + W` normal; the edge cross product `e1 × e2` finite; a root normal or zero with
+//! finite `t·D` and point. The edge functions are quadratic in lengths measured in the ray's
+//! sheared frame, so the test works where the other tests' cubic determinants underflow or
+//! overflow, but `T` carries `1/D[kz]`. `tests/extreme.rs` finds no wrong hit and no wrong
+//! miss inside this domain (10⁶ `f32` cases across the exponent range, 10⁶ `f64` scaled
+//! across it; a factor of two from `MIN_POSITIVE` and sixteen from `MAX`). In fixed point:
 //! vertices, origin and direction within [`Scalar::DOMAIN`].
 
 use super::Triangle;
