@@ -677,26 +677,7 @@ fn f64_scaled_across_the_exponent_range() {
     println!(
         "f64 scaled: {CASES} cases; {skipped} more drawn and skipped (their scaling was not exact)"
     );
-    let mut wrong = 0;
-    for kernel in &kernels {
-        let c = &kernel.counts[0];
-        println!(
-            "{:<16} cases {:>7} hits {:>7} unclear {:>6} wrong hits {:>5} wrong misses {:>6} (in the domain {}) disagreements {} [T,T] misses {}",
-            kernel.name,
-            c.cases,
-            c.hits,
-            c.unclear,
-            c.wrong_hits,
-            c.wrong_misses,
-            c.misses_in_domain,
-            c.disagreements,
-            c.requery_failures
-        );
-        for f in &c.first {
-            println!("    {f}");
-        }
-        wrong += c.wrong_hits + c.misses_in_domain + c.disagreements + c.requery_failures;
-    }
+    let wrong = report("f64", &kernels, &[]);
     assert!(kernels.iter().all(|k| k.counts[0].hits > 1000));
     assert_eq!(
         wrong, 0,
@@ -778,7 +759,8 @@ where
 fn report(type_name: &str, kernels: &[Kernel], open: &[&str]) -> usize {
     let mut wrong = 0;
     for kernel in kernels {
-        for (family, c) in ["scaled", "mixed", "wild"].iter().zip(&kernel.counts) {
+        let families = ["scaled", "mixed", "wild"].iter().zip(&kernel.counts);
+        for (family, c) in families.filter(|(_, c)| c.cases > 0) {
             println!(
                 "{type_name} {:<16} {family:<7} cases {:>7} hits {:>7} unclear {:>6} wrong hits {:>5} (≥1000 bands {:>5}) wrong misses {:>6} (in the domain {}) disagreements {} [T,T] misses {}",
                 kernel.name,
