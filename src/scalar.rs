@@ -808,6 +808,28 @@ pub trait Scalar: Arithmetic {
         sign: <Self::E3 as Exact>::Sign,
     ) -> Option<[Self::E3; 2]>;
 
+    /// Whether the prepared test's weight numerators
+    /// ([`Scalar::prepared_weights`]) lost no digits to underflow: floats: each stored edge
+    /// normal's dot products with `s` and `d` [`Scalar::dot_resolved`], and their products
+    /// with `det` and `t` zero or normal (a tiny direction makes `edge·d` subnormal while
+    /// `t·(edge·d)` is not). Where not, the prepared test misses. Fixed point: always.
+    ///
+    /// ```
+    /// use isect::{Scalar, Vec3};
+    ///
+    /// let edge_normals = [Vec3::new(1.0f32, 0.0, 0.0), Vec3::new(0.0, 1.0, 0.0)];
+    /// let s = Vec3::new(0.25, 0.5, 1.0);
+    /// assert!(f32::prepared_resolved(edge_normals, s, Vec3::new(0.0, 0.0, -1.0), 1.0, 1.0));
+    /// assert!(!f32::prepared_resolved(edge_normals, s, Vec3::new(1e-40, 0.0, -1e-30), 1e-30, 1.0));
+    /// ```
+    fn prepared_resolved(
+        edges: [Vec3<Self::E1>; 2],
+        s: Vec3<Self::E1>,
+        d: Vec3<Self::E1>,
+        det: Self::E3,
+        t: Self::E3,
+    ) -> bool;
+
     /// Whether `value`, a dot product `a · b` (plus terms of full precision) as the kernels
     /// form it, carries only relative rounding errors, so that its sign and its ratios are
     /// right up to the kernel's band. Floats: `|value|` at least `2²⁴·MIN_POSITIVE` (below it,
@@ -1257,6 +1279,24 @@ macro_rules! impl_float {
                     return None;
                 }
                 Some([alpha, det * beta.dot(s) + t * beta.dot(d)])
+            }
+
+            #[inline]
+            fn prepared_resolved(
+                edges: [Vec3<Self>; 2],
+                s: Vec3<Self>,
+                d: Vec3<Self>,
+                det: Self,
+                t: Self,
+            ) -> bool {
+                let kept = |x: Self| x == 0.0 || x.abs() >= Self::MIN_POSITIVE;
+                edges.iter().all(|&e| {
+                    let (es, ed) = (e.dot(s), e.dot(d));
+                    Self::dot_resolved(e, s, es)
+                        && Self::dot_resolved(e, d, ed)
+                        && kept(det * es)
+                        && kept(t * ed)
+                })
             }
 
             #[inline]

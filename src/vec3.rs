@@ -243,6 +243,14 @@ impl_const_float!(f32);
 #[cfg(feature = "libm")]
 impl_const_float!(f64);
 
+#[cfg(feature = "libm")]
+impl Vec3<f64> {
+    /// For the check of an `f32` prepared triangle against its `f64` precomputation.
+    pub(crate) const fn const_add(self, rhs: Self) -> Self {
+        Self::new(self.x + rhs.x, self.y + rhs.y, self.z + rhs.z)
+    }
+}
+
 impl<S: Scalar> Vec3<S> {
     /// Each component as the scalar's degree-one [`Scalar::E1`], exactly.
     #[inline]
@@ -400,8 +408,9 @@ mod tests {
 
     #[test]
     fn const_operations_match_the_generic_ones() {
-        let a = Vec3::new(0.1f32, -2.5, 3.0);
-        let b = Vec3::new(7.0f32, 0.3, -1.25);
+        let a = Vec3::new(0.1f64, -2.5, 3.0);
+        let b = Vec3::new(7.0f64, 0.3, -1.25);
+        assert_eq!(a.const_add(b), a + b);
         assert_eq!(a.const_sub(b), a - b);
         assert_eq!(a.const_scale(0.7), a * 0.7);
         assert_eq!(a.const_dot(b), a.dot(b));

@@ -228,6 +228,7 @@ fn classify<S: Float>(
 struct Limits {
     max: f64,
     min_positive: f64,
+    epsilon: f64,
     scale: (i32, i32, i32),
 }
 
@@ -241,6 +242,7 @@ impl Limits {
         Self {
             max,
             min_positive,
+            epsilon: S::EPSILON,
             scale: (0, 0, 0),
         }
     }
@@ -410,6 +412,47 @@ fn watertight_domain(lim: &Limits, o: [f64; 3], d: [f64; 3], v: [[f64; 3]; 3], t
         && lim.root(t, o, d)
 }
 
+/// The prepared (edge-normal) test's float domain ([`PreparedTriangle`]'s module): its stored
+/// normal `n` (of the edges scaled to a largest component of one) and edge normals `a`, `b`
+/// zero or normal and finite, their sum `a + b` (the weight of `v0`) keeping at least eight
+/// bits beside them; `det = n·D` normal, `n·D`, `n·s` and the weight numerators'
+/// `a·s`, `a·D`, `det·(a·s)`, `t·(a·D)` (and `b`'s) finite with every product zero or normal;
+/// a root normal or zero with a finite point.
+fn prepared_domain(lim: &Limits, o: [f64; 3], d: [f64; 3], v: [[f64; 3]; 3], t: f64) -> bool {
+    let (e1, e2, s) = (sub(v[1], v[0]), sub(v[2], v[0]), sub(o, v[0]));
+    let size = |v: [f64; 3]| v.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    let k = 1.0 / size(e1).max(size(e2));
+    let (e1, e2) = (scale(e1, k), scale(e2, k));
+    let n = cross(e1, e2);
+    let inv = k / dot(n, n);
+    let (a, b) = (scale(cross(e2, n), inv), scale(cross(n, e1), inv));
+    // The stored vectors' degrees: `n` none, the edge normals one over a length.
+    let (none, per_length) = ((0, 0, 0), (-1, 0, 0));
+    let stored = |v: [f64; 3], deg| v.iter().all(|&x| lim.kept(x, deg) && lim.finite(x, deg));
+    let det = dot(n, d);
+    let t_num = dot(n, s);
+    let weights_kept = [a, b].iter().all(|&e| {
+        lim.products_kept(e, s, false, none)
+            && lim.products_kept(e, d, false, (-1, 1, 0))
+            && lim.kept(det * dot(e, s), (0, 1, 0))
+            && lim.kept(t_num * dot(e, d), (0, 1, 0))
+            && lim.finite(dot(e, s), none)
+            && lim.finite(dot(e, d), (-1, 1, 0))
+    });
+    stored(n, none)
+        && stored(a, per_length)
+        && stored(b, per_length)
+        && size(add(a, b)) >= 2f64.powi(8) * lim.epsilon * size(a)
+        && lim.all_finite(s, L)
+        && lim.normal(det, (0, 1, 0))
+        && lim.finite(det, (0, 1, 0))
+        && lim.products_kept(n, d, false, (0, 1, 0))
+        && lim.products_kept(n, s, false, L)
+        && lim.finite(t_num, L)
+        && weights_kept
+        && lim.root(t, o, d)
+}
+
 /// Whether a case lies in each kernel's float domain ([`NAMES`]' order), for the oracle's
 /// root `t` (`NaN` without one).
 #[allow(clippy::too_many_arguments)]
@@ -430,7 +473,7 @@ fn float_domains(
         tri,
         tri,
         watertight_domain(lim, o, d, v, t[2]),
-        tri,
+        prepared_domain(lim, o, d, v, t[2]),
     ]
 }
 
@@ -587,16 +630,12 @@ fn run_all(seed: u64, cases: usize) -> Vec<Kernel> {
 #[test]
 fn f32_across_the_exponent_range() {
     let kernels = run_all(0x5eed_0001, CASES);
-    let wrong = report("f32", &kernels, &OPEN);
+    let wrong = report("f32", &kernels);
     assert_eq!(
         wrong, 0,
         "wrong hits or misses, disagreements, [T, T] misses"
     );
 }
-
-/// Kernels whose wrong hits and misses at extreme scales are still being fixed: counted and
-/// printed, not yet asserted (their disagreements and `[T, T]` misses are).
-const OPEN: [&str; 1] = ["edge_normal"];
 
 /// `f64` across its exponent range: the oracle's double-double would overflow there, so the
 /// cases are the **scaled** family only, whose truth is the unit-scale case's. Each case's
@@ -677,7 +716,7 @@ fn f64_scaled_across_the_exponent_range() {
     println!(
         "f64 scaled: {CASES} cases; {skipped} more drawn and skipped (their scaling was not exact)"
     );
-    let wrong = report("f64", &kernels, &[]);
+    let wrong = report("f64", &kernels);
     assert!(kernels.iter().all(|k| k.counts[0].hits > 1000));
     assert_eq!(
         wrong, 0,
@@ -753,10 +792,9 @@ where
     kernels
 }
 
-/// Prints the three families' counts per kernel and returns the number of failures: wrong
-/// hits and wrong misses inside the domain (but in `open` kernels), disagreements and `[T, T]`
-/// misses.
-fn report(type_name: &str, kernels: &[Kernel], open: &[&str]) -> usize {
+/// Prints the families' counts per kernel and returns the number of failures: wrong hits,
+/// wrong misses inside the domain, disagreements and `[T, T]` misses.
+fn report(type_name: &str, kernels: &[Kernel]) -> usize {
     let mut wrong = 0;
     for kernel in kernels {
         let families = ["scaled", "mixed", "wild"].iter().zip(&kernel.counts);
@@ -777,10 +815,7 @@ fn report(type_name: &str, kernels: &[Kernel], open: &[&str]) -> usize {
             for f in &c.first {
                 println!("    {f}");
             }
-            if !open.contains(&kernel.name) {
-                wrong += c.wrong_hits + c.misses_in_domain;
-            }
-            wrong += c.disagreements + c.requery_failures;
+            wrong += c.wrong_hits + c.misses_in_domain + c.disagreements + c.requery_failures;
         }
     }
     wrong
@@ -794,7 +829,7 @@ where
     let kernels = fixed_across_the_bit_range::<S>(seed, bounds);
     let hits = |k: &Kernel| k.counts.iter().all(|c| c.hits > 100);
     assert!(kernels.iter().all(hits));
-    let wrong = report(S::NAME, &kernels, &[]);
+    let wrong = report(S::NAME, &kernels);
     assert_eq!(
         wrong, 0,
         "wrong hits or misses, disagreements, [T, T] misses"

@@ -887,6 +887,17 @@ macro_rules! fixed_scalar {
                 Some([alpha, Self::dot21(w, beta).flip(sign)])
             }
 
+            #[inline]
+            fn prepared_resolved(
+                _: [Vec3<Linear<$frac>>; 2],
+                _: Vec3<Linear<$frac>>,
+                _: Vec3<Linear<$frac>>,
+                _: Cubic<$frac>,
+                _: Cubic<$frac>,
+            ) -> bool {
+                true
+            }
+
         }
     };
 }

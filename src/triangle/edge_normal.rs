@@ -66,9 +66,17 @@
 //! In fixed point, the vertices and the ray's origin and direction within
 //! [`Scalar::DOMAIN`], as for every exact test; decisions are exact there.
 //!
-//! In floats, the direction's component along the (rescaled, roughly unit) normal at least
-//! `MIN_POSITIVE`, and the products of the rescaled quantities finite: edges of any
-//! representable length work.
+//! In floats: the stored normal `n` (of the edges rescaled to a largest component of one) and
+//! edge normals `a`, `b` normal and finite, with their sum `a + b` (the weight of `v0`, which
+//! on a sliver is far shorter than either) keeping at least eight bits in the type: an `f32`
+//! triangle checks that against its `f64` precomputation and, where not, prepares to one that
+//! is never hit (a sliver whose condition number is beyond about 2¹⁵); `det = n·D` normal and
+//! finite; `n·D`, `n·s` and the weight numerators' `a·s`, `a·D`, `det·(a·s)`, `t·(a·D)` (and
+//! `b`'s) finite with every product zero or normal ([`Scalar::prepared_resolved`]: the query
+//! misses where one lost digits to underflow); a root normal or zero with a finite point.
+//! Edges of any representable length work. `tests/extreme.rs` finds no wrong hit and no wrong
+//! miss inside this domain (10⁶ `f32` cases across the exponent range, 10⁶ `f64` scaled across
+//! it).
 
 use super::Culling;
 use super::sealed::{Candidate, Crossing, accept, accept_sure, cross_plane};
@@ -146,20 +154,7 @@ macro_rules! impl_prepare {
             /// assert!(!flat.any_hit(&down, Interval::FORWARD));
             /// ```
             pub const fn new(v0: Vec3<$t>, v1: Vec3<$t>, v2: Vec3<$t>) -> Self {
-                // Edges scaled to a largest component of one, so that |n|², quartic in the
-                // lengths, neither underflows nor overflows.
-                let (e1, e2) = (v1.const_sub(v0), v2.const_sub(v0));
-                let k = 1.0 / e1.const_max_abs().max(e2.const_max_abs());
-                let (e1, e2) = (e1.const_scale(k), e2.const_scale(k));
-                let n = e1.const_cross(e2);
-                let inv = k / n.const_dot(n);
-                Self {
-                    v0,
-                    normal: n,
-                    alpha: e2.const_cross(n).const_scale(inv),
-                    beta: n.const_cross(e1).const_scale(inv),
-                    culling: Culling::Off,
-                }
+                Self::prepare(v0, v1, v2)
             }
 
             /// The same triangle with another culling mode.
@@ -184,6 +179,70 @@ macro_rules! impl_prepare {
             }
         }
     };
+}
+
+/// The precomputation, in the type itself.
+#[cfg(feature = "libm")]
+macro_rules! impl_prepare_here {
+    ($t:ty) => {
+        impl PreparedTriangle<$t> {
+            const fn prepare_here(v0: Vec3<$t>, v1: Vec3<$t>, v2: Vec3<$t>) -> Self {
+                // Edges scaled to a largest component of one, so that |n|², quartic in the
+                // lengths, neither underflows nor overflows.
+                let (e1, e2) = (v1.const_sub(v0), v2.const_sub(v0));
+                let k = 1.0 / e1.const_max_abs().max(e2.const_max_abs());
+                let (e1, e2) = (e1.const_scale(k), e2.const_scale(k));
+                let n = e1.const_cross(e2);
+                let inv = k / n.const_dot(n);
+                Self {
+                    v0,
+                    normal: n,
+                    alpha: e2.const_cross(n).const_scale(inv),
+                    beta: n.const_cross(e1).const_scale(inv),
+                    culling: Culling::Off,
+                }
+            }
+        }
+    };
+}
+
+#[cfg(feature = "libm")]
+impl_prepare_here!(f32);
+#[cfg(feature = "libm")]
+impl_prepare_here!(f64);
+
+#[cfg(feature = "libm")]
+impl PreparedTriangle<f64> {
+    const fn prepare(v0: Vec3<f64>, v1: Vec3<f64>, v2: Vec3<f64>) -> Self {
+        Self::prepare_here(v0, v1, v2)
+    }
+}
+
+#[cfg(feature = "libm")]
+impl PreparedTriangle<f32> {
+    /// The precomputation in `f32`, checked against the same in `f64`: the weight of `v0` is
+    /// `1 − α − β`, from the sum of the stored edge normals, which on a sliver is shorter than
+    /// either by about its condition number. Where that sum keeps fewer than eight bits in
+    /// `f32`, a distant ray would find the weight as 1 whatever its true value, so the
+    /// triangle prepares to one that is never hit (a zero normal), like a degenerate one.
+    const fn prepare(v0: Vec3<f32>, v1: Vec3<f32>, v2: Vec3<f32>) -> Self {
+        const fn wide(v: Vec3<f32>) -> Vec3<f64> {
+            Vec3::new(v.x as f64, v.y as f64, v.z as f64)
+        }
+        let here = Self::prepare_here(v0, v1, v2);
+        let reference = PreparedTriangle::<f64>::prepare_here(wide(v0), wide(v1), wide(v2));
+        let sum = reference.alpha.const_add(reference.beta);
+        let stored = wide(here.alpha).const_add(wide(here.beta));
+        let error = stored.const_sub(sum).const_max_abs();
+        if error <= sum.const_max_abs() / 256.0 {
+            here
+        } else {
+            Self {
+                normal: Vec3::new(0.0, 0.0, 0.0),
+                ..here
+            }
+        }
+    }
 }
 
 #[cfg(feature = "libm")]
@@ -295,10 +354,9 @@ impl_prepare_exact!(Q16);
 impl_prepare_exact!(Q24);
 
 impl<S: Scalar> PreparedTriangle<S> {
-    /// [`PreparedTriangle::solve`], a miss where its `t` numerator or determinant is too small
-    /// to be sure of (floats; a ray that starts on its plane included): it keeps no vertices
-    /// to solve again at a safer scale. Its weights are trusted: its edges are stored scaled
-    /// to a largest component of one, so they do not underflow with the triangle's size.
+    /// [`PreparedTriangle::solve`], a miss where its `t` numerator, determinant or weight
+    /// numerators lost digits to underflow (floats; a ray that starts on its plane included):
+    /// it keeps no vertices to solve again at a safer scale.
     #[inline]
     fn resolved(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<Candidate<S>> {
         self.solve(ray, interval).filter(Candidate::t_is_sure)
@@ -326,9 +384,11 @@ impl<S: Scalar> PreparedTriangle<S> {
         if S::EXACT_HITS {
             return accept(ray, interval, front_face, t, det, [alpha, beta], n);
         }
-        // `t·det` and `det` are dot products with the stored normal: sure unless one of
-        // their products underflowed. The weights come from edges stored at unit scale.
-        let t_sure = S::dot21_resolved(n, d, det) & S::dot21_resolved(n, s, t);
+        // `t·det` and `det` are dot products with the stored normal, the weights of the
+        // stored edge normals: sure unless one of their products underflowed.
+        let t_sure = S::dot21_resolved(n, d, det)
+            & S::dot21_resolved(n, s, t)
+            & S::prepared_resolved([self.alpha, self.beta], s, d, det, t);
         accept_sure(
             ray,
             interval,

@@ -54,12 +54,11 @@
 //!   lost its digits to underflow; exact zeros, a ray through an edge or from the plane, are
 //!   among them) is solved again translated to the ray's origin and scaled by powers of two,
 //!   exactly, to a largest length and direction component of about one (rare; the prepared
-//!   test, which keeps no vertices, checks its two dot products instead and misses where they
+//!   test, which keeps no vertices, checks its dot products instead and misses where they
 //!   lost digits). A `t` that underflows to a subnormal or zero with a non-zero numerator is a
 //!   miss. So a triangle of size `1e-20` is hit like one of size `1`, and no hit is ever
 //!   reported from digits lost to underflow: `tests/extreme.rs` (10⁶ `f32` cases across the
-//!   whole exponent range, 10⁶ `f64` cases scaled across it) finds no wrong hit; the prepared
-//!   test's one `f32` wrong hit, a sliver 10¹⁴ long seen from 10³¹ away, is still open.
+//!   whole exponent range, 10⁶ `f64` cases scaled across it) finds no wrong hit.
 //! - **Division on hits only.** The tests reject on numerators compared with `det·t_min`,
 //!   `det·t_max` and `det`; the one division (`1/det`) is paid only by a hit.
 //! - **Re-asking agrees.** A hit at `T` is a hit on every interval that contains `T`, `[T, T]`
