@@ -808,19 +808,26 @@ pub trait Scalar: Arithmetic {
         sign: <Self::E3 as Exact>::Sign,
     ) -> Option<[Self::E3; 2]>;
 
-    /// Whether the prepared test's weight numerators
-    /// ([`Scalar::prepared_weights`]) lost no digits to underflow: floats: each stored edge
-    /// normal's dot products with `s` and `d` [`Scalar::dot_resolved`], and their products
-    /// with `det` and `t` zero or normal (a tiny direction makes `edge·d` subnormal while
-    /// `t·(edge·d)` is not). Where not, the prepared test misses. Fixed point: always.
+    /// Whether the prepared test's weight numerators `weights`
+    /// ([`Scalar::prepared_weights`], over `det`, with `t` the `t` numerator) decide the hit:
+    /// floats: each stored edge normal's dot products with `s` and `d`
+    /// [`Scalar::dot_resolved`], and their products with `det` and `t` zero or normal (a tiny
+    /// direction makes `edge·d` subnormal while `t·(edge·d)` is not); and the weight of `v0`,
+    /// `det − α − β`, not within its rounding bound of zero where that bound exceeds the band.
+    /// That bound, `4ε·Σ(|det|·Σ|eᵢsᵢ| + |t|·Σ|eᵢdᵢ|)` over both edge normals `e` (their
+    /// storage and the sums), is small next to the weights of `v1` and `v2`'s own heights, but
+    /// `v0`'s height `1/|a + b|` may be far larger (a sliver seen from far away): there the
+    /// smallest band, `16ε·|s|·|a + b|` in weights, is what it is compared with. Where not, the
+    /// prepared test misses. Fixed point: always.
     ///
     /// ```
     /// use isect::{Scalar, Vec3};
     ///
     /// let edge_normals = [Vec3::new(1.0f32, 0.0, 0.0), Vec3::new(0.0, 1.0, 0.0)];
     /// let s = Vec3::new(0.25, 0.5, 1.0);
-    /// assert!(f32::prepared_resolved(edge_normals, s, Vec3::new(0.0, 0.0, -1.0), 1.0, 1.0));
-    /// assert!(!f32::prepared_resolved(edge_normals, s, Vec3::new(1e-40, 0.0, -1e-30), 1e-30, 1.0));
+    /// let decided = |d, det, weights| f32::prepared_resolved(edge_normals, s, d, det, 1.0, weights);
+    /// assert!(decided(Vec3::new(0.0, 0.0, -1.0), 1.0, [0.25, 0.5]));
+    /// assert!(!decided(Vec3::new(1e-40, 0.0, -1e-30), 1e-30, [0.25e-30, 0.5e-30]));
     /// ```
     fn prepared_resolved(
         edges: [Vec3<Self::E1>; 2],
@@ -828,6 +835,7 @@ pub trait Scalar: Arithmetic {
         d: Vec3<Self::E1>,
         det: Self::E3,
         t: Self::E3,
+        weights: [Self::E3; 2],
     ) -> bool;
 
     /// Whether `value`, a dot product `a · b` (plus terms of full precision) as the kernels
@@ -1288,15 +1296,27 @@ macro_rules! impl_float {
                 d: Vec3<Self>,
                 det: Self,
                 t: Self,
+                [alpha, beta]: [Self; 2],
             ) -> bool {
                 let kept = |x: Self| x == 0.0 || x.abs() >= Self::MIN_POSITIVE;
-                edges.iter().all(|&e| {
+                let resolved = edges.iter().all(|&e| {
                     let (es, ed) = (e.dot(s), e.dot(d));
                     Self::dot_resolved(e, s, es)
                         && Self::dot_resolved(e, d, ed)
                         && kept(det * es)
                         && kept(t * ed)
-                })
+                });
+                let l1 = |e: Vec3<Self>, v: Vec3<Self>| {
+                    (e.x * v.x).abs() + (e.y * v.y).abs() + (e.z * v.z).abs()
+                };
+                let [a, b] = edges;
+                let terms = det.abs() * (l1(a, s) + l1(b, s)) + t.abs() * (l1(a, d) + l1(b, d));
+                let bound = 4.0 * <$t>::EPSILON * terms;
+                let band = 16.0 * <$t>::EPSILON * det.abs() * s.max_abs() * (a + b).max_abs();
+                let unsure = det - alpha - beta <= bound && bound > band;
+                resolved
+                    && !(unsure
+                        && !prepared_v0_weight_sure(edges, s, d, t / det, <$t>::EPSILON.into()))
             }
 
             #[inline]
@@ -1375,6 +1395,54 @@ macro_rules! impl_float {
             }
         }
     };
+}
+
+/// The weight of `v0` of a prepared triangle, `1 − a·p − b·p` at `p = s + t·d` (`t` the
+/// quotient), formed again from the stored edge normals `a`, `b`, in double-double (about
+/// 106 bits, from exact products by `fma`): whether it is positive beyond their storage's
+/// rounding, half a unit in the last place of each component of `a` and `b`, against which
+/// the sums' own rounding is negligible. Cold: only where the type's own sums could not tell.
+#[cfg(feature = "libm")]
+#[cold]
+#[inline(never)]
+fn prepared_v0_weight_sure<T: Arithmetic + Into<f64>>(
+    [a, b]: [Vec3<T>; 2],
+    s: Vec3<T>,
+    d: Vec3<T>,
+    t: T,
+    epsilon: f64,
+) -> bool {
+    // (sum, error) and (product, error), exactly.
+    let two_sum = |x: f64, y: f64| {
+        let sum = x + y;
+        let z = sum - x;
+        (sum, (x - (sum - z)) + (y - z))
+    };
+    let two_product = |x: f64, y: f64| {
+        let product = x * y;
+        (product, libm::fma(x, y, -product))
+    };
+    let wide = |v: Vec3<T>| -> [f64; 3] { [v.x.into(), v.y.into(), v.z.into()] };
+    let (a, b, s, d, t) = (wide(a), wide(b), wide(s), wide(d), t.into());
+    // p = s + t·d as (high, low) per component.
+    let p = [0, 1, 2].map(|i| {
+        let (td, td_error) = two_product(t, d[i]);
+        let (high, error) = two_sum(s[i], td);
+        (high, error + td_error)
+    });
+    // 1 − a·p − b·p, accumulated in double-double.
+    let (mut high, mut low) = (1.0, 0.0);
+    let mut magnitude = 0.0;
+    for e in [a, b] {
+        for (i, &(p_high, p_low)) in p.iter().enumerate() {
+            let (product, error) = two_product(-e[i], p_high);
+            let (sum, sum_error) = two_sum(high, product);
+            high = sum;
+            low += sum_error + error - e[i] * p_low;
+            magnitude += (e[i] * p_high).abs();
+        }
+    }
+    high + low > 0.6 * epsilon * magnitude
 }
 
 #[cfg(feature = "libm")]

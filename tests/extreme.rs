@@ -817,6 +817,16 @@ fn report(type_name: &str, kernels: &[Kernel]) -> usize {
             }
             wrong += c.wrong_hits + c.misses_in_domain + c.disagreements + c.requery_failures;
         }
+        // One line per kernel for `.ci/extreme-table`, which writes the README's table.
+        let sum = |f: fn(&Count) -> usize| kernel.counts.iter().map(f).sum::<usize>();
+        println!(
+            "table {type_name} {} {} {} {} {}",
+            kernel.name,
+            sum(|c| c.cases),
+            sum(|c| c.wrong_hits),
+            sum(|c| c.wrong_misses),
+            sum(|c| c.misses_in_domain)
+        );
     }
     wrong
 }

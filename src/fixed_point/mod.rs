@@ -894,6 +894,7 @@ macro_rules! fixed_scalar {
                 _: Vec3<Linear<$frac>>,
                 _: Cubic<$frac>,
                 _: Cubic<$frac>,
+                _: [Cubic<$frac>; 2],
             ) -> bool {
                 true
             }

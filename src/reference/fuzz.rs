@@ -337,13 +337,7 @@ fn prepared_case(
     let p = PreparedTriangle::from(t);
     let answer = (p.closest_hit(&ray, interval), p.any_hit(&ray, interval));
     let bound = f32::bound("edge_normal");
-    // Beyond the differential domain the prepared test's weights can cancel into a wrong hit
-    // (a sliver far from its origin): open, so only the differential domain is checked.
     let domain = in_domain::<f32>(&values);
-    let domain = Domain {
-        hits: domain.differential,
-        ..domain
-    };
     judge(
         &ray,
         interval,
@@ -354,6 +348,7 @@ fn prepared_case(
         domain,
         "edge_normal",
     )
+    .map_err(|e| format!("{e} on {t:?}"))
 }
 
 /// Fixed point: every kernel on one arbitrary case; overflow anywhere must be a miss.

@@ -73,7 +73,11 @@
 //! is never hit (a sliver whose condition number is beyond about 2¹⁵); `det = n·D` normal and
 //! finite; `n·D`, `n·s` and the weight numerators' `a·s`, `a·D`, `det·(a·s)`, `t·(a·D)` (and
 //! `b`'s) finite with every product zero or normal ([`Scalar::prepared_resolved`]: the query
-//! misses where one lost digits to underflow); a root normal or zero with a finite point.
+//! misses where one lost digits to underflow); a root normal or zero with a finite point. The
+//! weight of `v0`, `1 − α − β`, is formed from the other two, whose rounding its own height
+//! (on a sliver far longer than theirs) can magnify beyond the band when the ray comes from
+//! far away: where it is within that rounding of zero, it is formed again in double-double
+//! from the stored edge normals, and the query misses only if that cannot tell either.
 //! Edges of any representable length work. `tests/extreme.rs` finds no wrong hit and no wrong
 //! miss inside this domain (10⁶ `f32` cases across the exponent range, 10⁶ `f64` scaled across
 //! it).
@@ -388,7 +392,7 @@ impl<S: Scalar> PreparedTriangle<S> {
         // stored edge normals: sure unless one of their products underflowed.
         let t_sure = S::dot21_resolved(n, d, det)
             & S::dot21_resolved(n, s, t)
-            & S::prepared_resolved([self.alpha, self.beta], s, d, det, t);
+            & S::prepared_resolved([self.alpha, self.beta], s, d, det, t, [alpha, beta]);
         accept_sure(
             ray,
             interval,
