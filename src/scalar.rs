@@ -787,56 +787,33 @@ pub trait Scalar: Arithmetic {
 
     /// The two weights' numerators over `det` in the [prepared test](crate::triangle::edge_normal),
     /// the first tested first: `None` unless `0 ≤ α ≤ det`. Floats form
-    /// `det·(edge·s) + t·(edge·d)` of each stored scaled edge normal; fixed point, which stores
-    /// the edges themselves, the exact numerators `(d × edge)·s = edge·(s × d)`, with `sign`
-    /// folded in, from one cross product shared by both.
+    /// `det·(edge·s) + t·(edge·d)` of each stored scaled edge normal, and are `None` too where
+    /// those lost digits to underflow (each `edge·s`, `edge·d` [`Scalar::dot_resolved`], its
+    /// products with `det` and `t` zero or normal: a tiny direction makes `edge·d` subnormal
+    /// while `t·(edge·d)` is not), or where the weight of `v0`, `det − α − β`, is within its
+    /// rounding bound of zero, that bound exceeds the band (a `sliver`, whose `v0` is far from
+    /// the opposite edge, seen from far away: the rounding of the other two weights, magnified
+    /// by `v0`'s height), and the same weight formed again in double-double from the stored
+    /// edge normals cannot tell either. `plane` is `(det, t·det, sign)`.
+    /// Fixed point, which stores the edges themselves, forms the exact numerators
+    /// `(d × edge)·s = edge·(s × d)`, with `sign` folded in, from one cross product shared by
+    /// both.
     ///
     /// ```
     /// use isect::{Exact, Scalar, Vec3};
     ///
     /// let edge_normals = [Vec3::new(1.0, 0.0, 0.0), Vec3::new(0.0, 1.0, 0.0)];
     /// let (s, d) = (Vec3::new(0.25, 0.5, 1.0), Vec3::new(0.0, 0.0, -1.0));
-    /// let weights = f64::prepared_weights(edge_normals, s, d, 1.0, 1.0, f64::sign(false));
+    /// let weights = f64::prepared_weights(edge_normals, s, d, (1.0, 1.0, f64::sign(false)), false);
     /// assert_eq!(weights, Some([0.25, 0.5]));
     /// ```
     fn prepared_weights(
         edges: [Vec3<Self::E1>; 2],
         s: Vec3<Self::E1>,
         d: Vec3<Self::E1>,
-        det: Self::E3,
-        t: Self::E3,
-        sign: <Self::E3 as Exact>::Sign,
+        plane: (Self::E3, Self::E3, <Self::E3 as Exact>::Sign),
+        sliver: bool,
     ) -> Option<[Self::E3; 2]>;
-
-    /// Whether the prepared test's weight numerators `weights`
-    /// ([`Scalar::prepared_weights`], over `det`, with `t` the `t` numerator) decide the hit:
-    /// floats: each stored edge normal's dot products with `s` and `d`
-    /// [`Scalar::dot_resolved`], and their products with `det` and `t` zero or normal (a tiny
-    /// direction makes `edge·d` subnormal while `t·(edge·d)` is not); and the weight of `v0`,
-    /// `det − α − β`, not within its rounding bound of zero where that bound exceeds the band.
-    /// That bound, `4ε·Σ(|det|·Σ|eᵢsᵢ| + |t|·Σ|eᵢdᵢ|)` over both edge normals `e` (their
-    /// storage and the sums), is small next to the weights of `v1` and `v2`'s own heights, but
-    /// `v0`'s height `1/|a + b|` may be far larger (a sliver seen from far away): there the
-    /// smallest band, `16ε·|s|·|a + b|` in weights, is what it is compared with. Where not, the
-    /// prepared test misses. Fixed point: always.
-    ///
-    /// ```
-    /// use isect::{Scalar, Vec3};
-    ///
-    /// let edge_normals = [Vec3::new(1.0f32, 0.0, 0.0), Vec3::new(0.0, 1.0, 0.0)];
-    /// let s = Vec3::new(0.25, 0.5, 1.0);
-    /// let decided = |d, det, weights| f32::prepared_resolved(edge_normals, s, d, det, 1.0, weights);
-    /// assert!(decided(Vec3::new(0.0, 0.0, -1.0), 1.0, [0.25, 0.5]));
-    /// assert!(!decided(Vec3::new(1e-40, 0.0, -1e-30), 1e-30, [0.25e-30, 0.5e-30]));
-    /// ```
-    fn prepared_resolved(
-        edges: [Vec3<Self::E1>; 2],
-        s: Vec3<Self::E1>,
-        d: Vec3<Self::E1>,
-        det: Self::E3,
-        t: Self::E3,
-        weights: [Self::E3; 2],
-    ) -> bool;
 
     /// Whether `value`, a dot product `a · b` (plus terms of full precision) as the kernels
     /// form it, carries only relative rounding errors, so that its sign and its ratios are
@@ -1275,48 +1252,53 @@ macro_rules! impl_float {
 
             #[inline]
             fn prepared_weights(
-                [alpha, beta]: [Vec3<Self>; 2],
-                s: Vec3<Self>,
-                d: Vec3<Self>,
-                det: Self,
-                t: Self,
-                _: Self,
-            ) -> Option<[Self; 2]> {
-                let alpha = det * alpha.dot(s) + t * alpha.dot(d);
-                if !(alpha >= 0.0 && alpha <= det) {
-                    return None;
-                }
-                Some([alpha, det * beta.dot(s) + t * beta.dot(d)])
-            }
-
-            #[inline]
-            fn prepared_resolved(
                 edges: [Vec3<Self>; 2],
                 s: Vec3<Self>,
                 d: Vec3<Self>,
-                det: Self,
-                t: Self,
-                [alpha, beta]: [Self; 2],
-            ) -> bool {
-                let kept = |x: Self| x == 0.0 || x.abs() >= Self::MIN_POSITIVE;
-                let resolved = edges.iter().all(|&e| {
-                    let (es, ed) = (e.dot(s), e.dot(d));
-                    Self::dot_resolved(e, s, es)
-                        && Self::dot_resolved(e, d, ed)
-                        && kept(det * es)
-                        && kept(t * ed)
-                });
-                let l1 = |e: Vec3<Self>, v: Vec3<Self>| {
-                    (e.x * v.x).abs() + (e.y * v.y).abs() + (e.z * v.z).abs()
-                };
+                (det, t, _): (Self, Self, Self),
+                sliver: bool,
+            ) -> Option<[Self; 2]> {
                 let [a, b] = edges;
-                let terms = det.abs() * (l1(a, s) + l1(b, s)) + t.abs() * (l1(a, d) + l1(b, d));
-                let bound = 4.0 * <$t>::EPSILON * terms;
-                let band = 16.0 * <$t>::EPSILON * det.abs() * s.max_abs() * (a + b).max_abs();
-                let unsure = det - alpha - beta <= bound && bound > band;
-                resolved
-                    && !(unsure
-                        && !prepared_v0_weight_sure(edges, s, d, t / det, <$t>::EPSILON.into()))
+                let (a_s, a_d) = (a.dot(s), a.dot(d));
+                let alpha = det * a_s + t * a_d;
+                if !(alpha >= 0.0 && alpha <= det) {
+                    return None;
+                }
+                let (b_s, b_d) = (b.dot(s), b.dot(d));
+                let beta = det * b_s + t * b_d;
+                let w0 = det - alpha - beta;
+                if !(beta >= 0.0 && w0 >= 0.0) {
+                    // A miss, which the caller's own test finds.
+                    return Some([alpha, beta]);
+                }
+                // A hit: sure if no digit was lost to underflow (the dots large enough and
+                // `det`, `t` at least 2^-p, so that their products are normal; else in detail)...
+                const RESOLVED: $t = (<$t>::MIN_POSITIVE as f64 * (1u64 << 24) as f64) as $t;
+                let factor = 1.0 / (1u64 << <$t>::MANTISSA_DIGITS) as $t;
+                let small = |x: Self, limit: Self| x.abs() < limit;
+                let unsure = small(a_s, RESOLVED)
+                    | small(a_d, RESOLVED)
+                    | small(b_s, RESOLVED)
+                    | small(b_d, RESOLVED)
+                    | small(det, factor)
+                    | small(t, factor);
+                if unsure && !prepared_resolved(edges, s, d, det, t, [a_s, a_d, b_s, b_d]) {
+                    return None;
+                }
+                // ... and, on a sliver, if the weight of v0 is beyond its rounding bound: from
+                // above first, cheap (every product is at most |e|₁ times the largest
+                // component).
+                if !sliver {
+                    return Some([alpha, beta]);
+                }
+                let l1 = |v: Vec3<Self>| v.x.abs() + v.y.abs() + v.z.abs();
+                let rough = (l1(a) + l1(b)) * (det.abs() * s.max_abs() + t.abs() * d.max_abs());
+                if w0 > 4.0 * <$t>::EPSILON * rough {
+                    return Some([alpha, beta]);
+                }
+                let epsilon = <$t>::EPSILON.into();
+                prepared_v0_weight_decided(edges, s, d, det, t, w0, epsilon)
+                    .then_some([alpha, beta])
             }
 
             #[inline]
@@ -1397,19 +1379,73 @@ macro_rules! impl_float {
     };
 }
 
-/// The weight of `v0` of a prepared triangle, `1 − a·p − b·p` at `p = s + t·d` (`t` the
-/// quotient), formed again from the stored edge normals `a`, `b`, in double-double (about
-/// 106 bits, from exact products by `fma`): whether it is positive beyond their storage's
-/// rounding, half a unit in the last place of each component of `a` and `b`, against which
-/// the sums' own rounding is negligible. Cold: only where the type's own sums could not tell.
+/// Whether no digit of a prepared triangle's weight numerators was lost to underflow: its
+/// `dots` (`a·s`, `a·d`, `b·s`, `b·d`) [`Scalar::dot_resolved`], and their products with `det`
+/// and `t` zero or normal. Cold: a tiny value somewhere.
 #[cfg(feature = "libm")]
 #[cold]
 #[inline(never)]
-fn prepared_v0_weight_sure<T: Arithmetic + Into<f64>>(
+fn prepared_resolved<T: Scalar<E1 = T, E2 = T, E3 = T>>(
     [a, b]: [Vec3<T>; 2],
     s: Vec3<T>,
     d: Vec3<T>,
+    det: T,
     t: T,
+    [a_s, a_d, b_s, b_d]: [T; 4],
+) -> bool {
+    let kept = |x: T| x == T::ZERO || x.abs() >= T::MIN_POSITIVE;
+    T::dot_resolved(a, s, a_s)
+        && T::dot_resolved(a, d, a_d)
+        && T::dot_resolved(b, s, b_s)
+        && T::dot_resolved(b, d, b_d)
+        && kept(det * a_s)
+        && kept(t * a_d)
+        && kept(det * b_s)
+        && kept(t * b_d)
+}
+
+/// Whether a prepared triangle's weight of `v0`, `w0 = det − α − β`, within the rough bound of
+/// its rounding, is decided: its rounding bound `4ε·Σ(|det|·Σ|eᵢsᵢ| + |t|·Σ|eᵢdᵢ|)` (over both
+/// edge normals `e`: their storage and the sums) within the smallest band, `16ε·|s|·|a + b|`
+/// in weights (the band is relative to a length of at least `|s|`; `v0`'s height is
+/// `1/|a + b|`), or else the weight formed again in double-double positive beyond the storage
+/// alone. Cold: a weight that close to zero, or a sliver seen from far away.
+#[cfg(feature = "libm")]
+#[cold]
+#[inline(never)]
+fn prepared_v0_weight_decided<T: Arithmetic + Into<f64>>(
+    [a, b]: [Vec3<T>; 2],
+    s: Vec3<T>,
+    d: Vec3<T>,
+    det: T,
+    t: T,
+    w0: T,
+    epsilon: f64,
+) -> bool {
+    let wide = |v: Vec3<T>| -> [f64; 3] { [v.x.into(), v.y.into(), v.z.into()] };
+    let l1 =
+        |e: [f64; 3], v: [f64; 3]| (e[0] * v[0]).abs() + (e[1] * v[1]).abs() + (e[2] * v[2]).abs();
+    let max = |v: [f64; 3]| v[0].abs().max(v[1].abs()).max(v[2].abs());
+    let (a, b, s, d) = (wide(a), wide(b), wide(s), wide(d));
+    let (det, t, w0): (f64, f64, f64) = (det.into(), t.into(), w0.into());
+    let terms = det.abs() * (l1(a, s) + l1(b, s)) + t.abs() * (l1(a, d) + l1(b, d));
+    let bound = 4.0 * epsilon * terms;
+    let sum = [a[0] + b[0], a[1] + b[1], a[2] + b[2]];
+    let band = 16.0 * epsilon * det.abs() * max(s) * max(sum);
+    w0 > bound || bound <= band || v0_weight_positive([a, b], s, d, t / det, epsilon)
+}
+
+/// The weight of `v0` of a prepared triangle, `1 − a·p − b·p` at `p = s + t·d` (`t` the
+/// quotient), formed again from the stored edge normals `a`, `b`, in double-double (about
+/// 106 bits, from exact products by `fma`): whether it is positive beyond their storage's
+/// rounding, half a unit in the last place (`ε/2`) of each component of `a` and `b`, against
+/// which the sums' own rounding is negligible.
+#[cfg(feature = "libm")]
+fn v0_weight_positive(
+    [a, b]: [[f64; 3]; 2],
+    s: [f64; 3],
+    d: [f64; 3],
+    t: f64,
     epsilon: f64,
 ) -> bool {
     // (sum, error) and (product, error), exactly.
@@ -1422,24 +1458,27 @@ fn prepared_v0_weight_sure<T: Arithmetic + Into<f64>>(
         let product = x * y;
         (product, libm::fma(x, y, -product))
     };
-    let wide = |v: Vec3<T>| -> [f64; 3] { [v.x.into(), v.y.into(), v.z.into()] };
-    let (a, b, s, d, t) = (wide(a), wide(b), wide(s), wide(d), t.into());
     // p = s + t·d as (high, low) per component.
-    let p = [0, 1, 2].map(|i| {
-        let (td, td_error) = two_product(t, d[i]);
-        let (high, error) = two_sum(s[i], td);
+    let component = |s: f64, d: f64| {
+        let (td, td_error) = two_product(t, d);
+        let (high, error) = two_sum(s, td);
         (high, error + td_error)
-    });
+    };
+    let p = [
+        component(s[0], d[0]),
+        component(s[1], d[1]),
+        component(s[2], d[2]),
+    ];
     // 1 − a·p − b·p, accumulated in double-double.
     let (mut high, mut low) = (1.0, 0.0);
     let mut magnitude = 0.0;
     for e in [a, b] {
-        for (i, &(p_high, p_low)) in p.iter().enumerate() {
-            let (product, error) = two_product(-e[i], p_high);
+        for (&e, &(p_high, p_low)) in e.iter().zip(&p) {
+            let (product, error) = two_product(-e, p_high);
             let (sum, sum_error) = two_sum(high, product);
             high = sum;
-            low += sum_error + error - e[i] * p_low;
-            magnitude += (e[i] * p_high).abs();
+            low += sum_error + error - e * p_low;
+            magnitude += (e * p_high).abs();
         }
     }
     high + low > 0.6 * epsilon * magnitude

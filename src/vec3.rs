@@ -211,6 +211,10 @@ impl<T: Arithmetic> Vec3<T> {
 macro_rules! impl_const_float {
     ($t:ty) => {
         impl Vec3<$t> {
+            pub(crate) const fn const_add(self, rhs: Self) -> Self {
+                Self::new(self.x + rhs.x, self.y + rhs.y, self.z + rhs.z)
+            }
+
             pub(crate) const fn const_sub(self, rhs: Self) -> Self {
                 Self::new(self.x - rhs.x, self.y - rhs.y, self.z - rhs.z)
             }
@@ -242,14 +246,6 @@ macro_rules! impl_const_float {
 impl_const_float!(f32);
 #[cfg(feature = "libm")]
 impl_const_float!(f64);
-
-#[cfg(feature = "libm")]
-impl Vec3<f64> {
-    /// For the check of an `f32` prepared triangle against its `f64` precomputation.
-    pub(crate) const fn const_add(self, rhs: Self) -> Self {
-        Self::new(self.x + rhs.x, self.y + rhs.y, self.z + rhs.z)
-    }
-}
 
 impl<S: Scalar> Vec3<S> {
     /// Each component as the scalar's degree-one [`Scalar::E1`], exactly.

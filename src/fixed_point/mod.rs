@@ -866,7 +866,7 @@ macro_rules! fixed_scalar {
                 sign: bool,
             ) -> Option<[Cubic<$frac>; 2]> {
                 // (D × e2)·s = e2·(s × D) and (s × e1)·D = −e1·(s × D).
-                Self::prepared_weights([e2, -e1], s, d, det, Cubic(0), sign)
+                Self::prepared_weights([e2, -e1], s, d, (det, Cubic(0), sign), false)
             }
 
             #[inline(always)]
@@ -874,9 +874,8 @@ macro_rules! fixed_scalar {
                 [alpha, beta]: [Vec3<Linear<$frac>>; 2],
                 s: Vec3<Linear<$frac>>,
                 d: Vec3<Linear<$frac>>,
-                det: Cubic<$frac>,
-                _: Cubic<$frac>,
-                sign: bool,
+                (det, _, sign): (Cubic<$frac>, Cubic<$frac>, bool),
+                _: bool,
             ) -> Option<[Cubic<$frac>; 2]> {
                 // (d × edge)·s = edge·(s × d): one cross product for both.
                 let w = s.cross(d);
@@ -887,17 +886,6 @@ macro_rules! fixed_scalar {
                 Some([alpha, Self::dot21(w, beta).flip(sign)])
             }
 
-            #[inline]
-            fn prepared_resolved(
-                _: [Vec3<Linear<$frac>>; 2],
-                _: Vec3<Linear<$frac>>,
-                _: Vec3<Linear<$frac>>,
-                _: Cubic<$frac>,
-                _: Cubic<$frac>,
-                _: [Cubic<$frac>; 2],
-            ) -> bool {
-                true
-            }
 
         }
     };

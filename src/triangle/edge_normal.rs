@@ -137,6 +137,10 @@ pub struct PreparedTriangle<S: Scalar> {
     /// For the weight of `v2`: the scaled edge normal for floats, `−e1` for fixed point.
     beta: Vec3<S::E1>,
     culling: Culling,
+    /// Floats: `v0`'s height is over four times another's (`|a + b| < max(|a|, |b|)/4`), so
+    /// the rounding of the other weights, which `v0`'s is formed from, is magnified in it
+    /// ([`Scalar::prepared_weights`] then bounds it). In the padding: no larger.
+    sliver: bool,
 }
 
 #[cfg(feature = "libm")]
@@ -198,12 +202,17 @@ macro_rules! impl_prepare_here {
                 let (e1, e2) = (e1.const_scale(k), e2.const_scale(k));
                 let n = e1.const_cross(e2);
                 let inv = k / n.const_dot(n);
+                let alpha = e2.const_cross(n).const_scale(inv);
+                let beta = n.const_cross(e1).const_scale(inv);
+                let longest = alpha.const_max_abs().max(beta.const_max_abs());
                 Self {
                     v0,
                     normal: n,
-                    alpha: e2.const_cross(n).const_scale(inv),
-                    beta: n.const_cross(e1).const_scale(inv),
+                    alpha,
+                    beta,
                     culling: Culling::Off,
+                    // Not for NaN (a degenerate triangle, never hit).
+                    sliver: alpha.const_add(beta).const_max_abs() < longest / 4.0,
                 }
             }
         }
@@ -308,6 +317,7 @@ macro_rules! impl_prepare_exact {
                         alpha: zero,
                         beta: zero,
                         culling: Culling::Off,
+                        sliver: false,
                     };
                 }
                 let e1 = [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
@@ -323,6 +333,7 @@ macro_rules! impl_prepare_exact {
                     alpha: Vec3::new(Linear(e2[0]), Linear(e2[1]), Linear(e2[2])),
                     beta: Vec3::new(Linear(-e1[0]), Linear(-e1[1]), Linear(-e1[2])),
                     culling: Culling::Off,
+                    sliver: false,
                 }
             }
 
@@ -358,9 +369,9 @@ impl_prepare_exact!(Q16);
 impl_prepare_exact!(Q24);
 
 impl<S: Scalar> PreparedTriangle<S> {
-    /// [`PreparedTriangle::solve`], a miss where its `t` numerator, determinant or weight
-    /// numerators lost digits to underflow (floats; a ray that starts on its plane included):
-    /// it keeps no vertices to solve again at a safer scale.
+    /// [`PreparedTriangle::solve`], a miss where its `t` numerator or determinant lost digits to
+    /// underflow (floats; a ray that starts on its plane included; its weights are checked in
+    /// [`Scalar::prepared_weights`]): it keeps no vertices to solve again at a safer scale.
     #[inline]
     fn resolved(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<Candidate<S>> {
         self.solve(ray, interval).filter(Candidate::t_is_sure)
@@ -381,7 +392,8 @@ impl<S: Scalar> PreparedTriangle<S> {
             t,
             front_face,
         } = cross_plane(n, self.v0.exact(), self.culling, ray, interval)?;
-        let [alpha, beta] = S::prepared_weights([self.alpha, self.beta], s, d, det, t, sign)?;
+        let edges = [self.alpha, self.beta];
+        let [alpha, beta] = S::prepared_weights(edges, s, d, (det, t, sign), self.sliver)?;
         if !(beta >= zero && alpha + beta <= det) {
             return None;
         }
@@ -390,9 +402,7 @@ impl<S: Scalar> PreparedTriangle<S> {
         }
         // `t·det` and `det` are dot products with the stored normal, the weights of the
         // stored edge normals: sure unless one of their products underflowed.
-        let t_sure = S::dot21_resolved(n, d, det)
-            & S::dot21_resolved(n, s, t)
-            & S::prepared_resolved([self.alpha, self.beta], s, d, det, t, [alpha, beta]);
+        let t_sure = S::dot21_resolved(n, d, det) & S::dot21_resolved(n, s, t);
         accept_sure(
             ray,
             interval,
