@@ -863,6 +863,22 @@ pub trait Scalar: Arithmetic {
     /// ```
     fn sphere_resolved(f: Vec3<Self::E1>, d: Vec3<Self::E1>, quadratic: [Self::E2; 4]) -> bool;
 
+    /// Whether the sphere's discriminant test could have failed only because `a = D·D`, `r²` or
+    /// `a·r²` lost digits to underflow (floats: one of them below `2²⁴·MIN_POSITIVE`, as in
+    /// [`Scalar::sphere_resolved`]), so that the query must be solved again at a safe scale
+    /// rather than missed; fixed point: never.
+    ///
+    /// ```
+    /// use isect::Scalar;
+    ///
+    /// assert!(f32::discriminant_lost(1e24, 1e-48));
+    /// assert!(!f32::discriminant_lost(1.0, 1.0));
+    /// assert!(!f32::discriminant_lost(1e-20, 1e-5)); // 1e-25, above 2²⁴·MIN_POSITIVE
+    /// assert!(f32::discriminant_lost(1e-16, 1e-15)); // 1e-31, below it
+    /// assert!(f64::discriminant_lost(1e-160, 1e-160));
+    /// ```
+    fn discriminant_lost(a: Self::E2, r2: Self::E2) -> bool;
+
     /// Whether a quotient `t` kept its sign and digits: floats: `|t|` at least `MIN_POSITIVE`,
     /// or zero from a zero numerator (a quotient that underflowed to a subnormal or to `±0`
     /// has lost them, and `−0` would pass an interval that starts at zero). Fixed point:
@@ -1296,8 +1312,10 @@ macro_rules! impl_float {
                 if w0 > 4.0 * <$t>::EPSILON * rough {
                     return Some([alpha, beta]);
                 }
-                let epsilon = <$t>::EPSILON.into();
-                prepared_v0_weight_decided(edges, s, d, det, t, w0, epsilon)
+                // Dekker's split: 2^⌈p/2⌉ + 1.
+                let split = ((1u64 << <$t>::MANTISSA_DIGITS.div_ceil(2)) + 1) as $t;
+                let constants = (<$t>::EPSILON, split);
+                prepared_v0_weight_decided(edges, s, d, det, t, w0, constants)
                     .then_some([alpha, beta])
             }
 
@@ -1351,6 +1369,19 @@ macro_rules! impl_float {
                 };
                 let field = (x.to_bits() >> (<$t>::MANTISSA_DIGITS - 1)) as i32;
                 (<$t>::MAX_EXP - 1) - field + extra
+            }
+
+            #[inline]
+            fn discriminant_lost(a: Self, r2: Self) -> bool {
+                // Both at least √(2²⁴·MIN_POSITIVE) = 2^((24 + MIN_EXP − 1)/2), the common
+                // case: so is their product.
+                const EXPONENT: i32 = (24 + <$t>::MIN_EXP - 1) / 2 + <$t>::MAX_EXP - 1;
+                const HALF: $t =
+                    <$t>::from_bits((EXPONENT as $bits) << (<$t>::MANTISSA_DIGITS - 1));
+                if a >= HALF && r2 >= HALF {
+                    return false;
+                }
+                !(Self::value_resolved(a) & Self::value_resolved(r2) & Self::value_resolved(a * r2))
             }
 
             #[inline]
@@ -1408,80 +1439,87 @@ fn prepared_resolved<T: Scalar<E1 = T, E2 = T, E3 = T>>(
 /// its rounding, is decided: its rounding bound `4ε·Σ(|det|·Σ|eᵢsᵢ| + |t|·Σ|eᵢdᵢ|)` (over both
 /// edge normals `e`: their storage and the sums) within the smallest band, `16ε·|s|·|a + b|`
 /// in weights (the band is relative to a length of at least `|s|`; `v0`'s height is
-/// `1/|a + b|`), or else the weight formed again in double-double positive beyond the storage
-/// alone. Cold: a weight that close to zero, or a sliver seen from far away.
+/// `1/|a + b|`), or else the weight formed again in twice the type's precision positive beyond
+/// the storage alone. In the type itself (no wider type's code in the firmware); a bound that
+/// overflows decides nothing, a miss. Cold: a weight that close to zero, or a sliver seen from
+/// far away.
 #[cfg(feature = "libm")]
 #[cold]
 #[inline(never)]
-fn prepared_v0_weight_decided<T: Arithmetic + Into<f64>>(
+#[allow(clippy::too_many_arguments)]
+fn prepared_v0_weight_decided<T: Arithmetic>(
     [a, b]: [Vec3<T>; 2],
     s: Vec3<T>,
     d: Vec3<T>,
     det: T,
     t: T,
     w0: T,
-    epsilon: f64,
+    (epsilon, split): (T, T),
 ) -> bool {
-    let wide = |v: Vec3<T>| -> [f64; 3] { [v.x.into(), v.y.into(), v.z.into()] };
-    let l1 =
-        |e: [f64; 3], v: [f64; 3]| (e[0] * v[0]).abs() + (e[1] * v[1]).abs() + (e[2] * v[2]).abs();
-    let max = |v: [f64; 3]| v[0].abs().max(v[1].abs()).max(v[2].abs());
-    let (a, b, s, d) = (wide(a), wide(b), wide(s), wide(d));
-    let (det, t, w0): (f64, f64, f64) = (det.into(), t.into(), w0.into());
+    let l1 = |e: Vec3<T>, v: Vec3<T>| (e.x * v.x).abs() + (e.y * v.y).abs() + (e.z * v.z).abs();
     let terms = det.abs() * (l1(a, s) + l1(b, s)) + t.abs() * (l1(a, d) + l1(b, d));
-    let bound = 4.0 * epsilon * terms;
-    let sum = [a[0] + b[0], a[1] + b[1], a[2] + b[2]];
-    let band = 16.0 * epsilon * det.abs() * max(s) * max(sum);
-    w0 > bound || bound <= band || v0_weight_positive([a, b], s, d, t / det, epsilon)
+    let four = T::from_f64(4.0);
+    let bound = four * epsilon * terms;
+    let band = four * four * epsilon * det.abs() * s.max_abs() * (a + b).max_abs();
+    w0 > bound || bound <= band || v0_weight_positive([a, b], s, d, t / det, (epsilon, split))
 }
 
 /// The weight of `v0` of a prepared triangle, `1 − a·p − b·p` at `p = s + t·d` (`t` the
-/// quotient), formed again from the stored edge normals `a`, `b`, in double-double (about
-/// 106 bits, from exact products by `fma`): whether it is positive beyond their storage's
-/// rounding, half a unit in the last place (`ε/2`) of each component of `a` and `b`, against
-/// which the sums' own rounding is negligible.
+/// quotient), formed again from the stored edge normals `a`, `b` in twice the type's precision
+/// (Dekker's exact products by splitting at `split = 2^⌈p/2⌉ + 1`, and exact sums): whether it
+/// is positive beyond their storage's rounding, half a unit in the last place (`ε/2`) of each
+/// component of `a` and `b`, against which the sums' own rounding is negligible.
 #[cfg(feature = "libm")]
-fn v0_weight_positive(
-    [a, b]: [[f64; 3]; 2],
-    s: [f64; 3],
-    d: [f64; 3],
-    t: f64,
-    epsilon: f64,
+fn v0_weight_positive<T: Arithmetic>(
+    [a, b]: [Vec3<T>; 2],
+    s: Vec3<T>,
+    d: Vec3<T>,
+    t: T,
+    (epsilon, split): (T, T),
 ) -> bool {
-    // (sum, error) and (product, error), exactly.
-    let two_sum = |x: f64, y: f64| {
+    // (sum, error) and (product, error), exactly (Knuth; Dekker).
+    let two_sum = |x: T, y: T| {
         let sum = x + y;
         let z = sum - x;
         (sum, (x - (sum - z)) + (y - z))
     };
-    let two_product = |x: f64, y: f64| {
+    let halves = |x: T| {
+        let c = split * x;
+        let high = c - (c - x);
+        (high, x - high)
+    };
+    let two_product = |x: T, y: T| {
         let product = x * y;
-        (product, libm::fma(x, y, -product))
+        let ((xh, xl), (yh, yl)) = (halves(x), halves(y));
+        (
+            product,
+            xl * yl - (((product - xh * yh) - xl * yh) - xh * yl),
+        )
     };
     // p = s + t·d as (high, low) per component.
-    let component = |s: f64, d: f64| {
+    let component = |s: T, d: T| {
         let (td, td_error) = two_product(t, d);
         let (high, error) = two_sum(s, td);
         (high, error + td_error)
     };
     let p = [
-        component(s[0], d[0]),
-        component(s[1], d[1]),
-        component(s[2], d[2]),
+        component(s.x, d.x),
+        component(s.y, d.y),
+        component(s.z, d.z),
     ];
-    // 1 − a·p − b·p, accumulated in double-double.
-    let (mut high, mut low) = (1.0, 0.0);
-    let mut magnitude = 0.0;
+    // 1 − a·p − b·p, accumulated in twice the type's precision.
+    let (mut high, mut low) = (T::ONE, T::ZERO);
+    let mut magnitude = T::ZERO;
     for e in [a, b] {
-        for (&e, &(p_high, p_low)) in e.iter().zip(&p) {
+        for (e, &(p_high, p_low)) in [e.x, e.y, e.z].into_iter().zip(&p) {
             let (product, error) = two_product(-e, p_high);
             let (sum, sum_error) = two_sum(high, product);
             high = sum;
-            low += sum_error + error - e * p_low;
-            magnitude += (e * p_high).abs();
+            low = low + sum_error + error - e * p_low;
+            magnitude = magnitude + (e * p_high).abs();
         }
     }
-    high + low > 0.6 * epsilon * magnitude
+    high + low > T::from_f64(0.6) * epsilon * magnitude
 }
 
 #[cfg(feature = "libm")]

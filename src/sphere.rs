@@ -224,9 +224,8 @@ impl<S: Scalar> Sphere<S> {
         let Some(disc) = S::sphere_discriminant(f, d, r2, a, b, c) else {
             // Floats: a discriminant or `a·r²` lost to underflow is decided again at a safe
             // scale (step 5).
-            let resolved = S::sphere_resolved(f, d, [r2, a, b, c]);
-            return (rescue && !resolved).then_some(Equation {
-                resolved,
+            return (rescue && S::discriminant_lost(a, r2)).then_some(Equation {
+                resolved: false,
                 f,
                 d,
                 a,

@@ -751,6 +751,11 @@ macro_rules! fixed_scalar {
             }
 
             #[inline]
+            fn discriminant_lost(_: Quadratic<$frac>, _: Quadratic<$frac>) -> bool {
+                false
+            }
+
+            #[inline]
             fn dot_resolved(_: Vec3<Linear<$frac>>, _: Vec3<Linear<$frac>>, _: Quadratic<$frac>) -> bool {
                 true
             }

@@ -194,7 +194,13 @@ macro_rules! impl_prepare {
 macro_rules! impl_prepare_here {
     ($t:ty) => {
         impl PreparedTriangle<$t> {
-            const fn prepare_here(v0: Vec3<$t>, v1: Vec3<$t>, v2: Vec3<$t>) -> Self {
+            /// The weight of `v0` is `1 − α − β`, from the stored edge normals' sum, which on a
+            /// sliver is far shorter than either (by about the condition number): where that
+            /// sum, against the same vector formed directly from `v2 − v1`, keeps fewer than
+            /// eight bits, a distant ray would find the weight as 1 whatever its true value, so
+            /// the triangle prepares to one that is never hit (a zero normal), like a
+            /// degenerate one.
+            const fn prepare(v0: Vec3<$t>, v1: Vec3<$t>, v2: Vec3<$t>) -> Self {
                 // Edges scaled to a largest component of one, so that |n|², quartic in the
                 // lengths, neither underflows nor overflows.
                 let (e1, e2) = (v1.const_sub(v0), v2.const_sub(v0));
@@ -204,15 +210,23 @@ macro_rules! impl_prepare_here {
                 let inv = k / n.const_dot(n);
                 let alpha = e2.const_cross(n).const_scale(inv);
                 let beta = n.const_cross(e1).const_scale(inv);
+                // α + β, without the cancellation: (e2 − e1) × n, from v2 − v1.
+                let direct = v2
+                    .const_sub(v1)
+                    .const_scale(k)
+                    .const_cross(n)
+                    .const_scale(inv);
+                let error = alpha.const_add(beta).const_sub(direct).const_max_abs();
+                let kept = error <= direct.const_max_abs() / 256.0;
                 let longest = alpha.const_max_abs().max(beta.const_max_abs());
                 Self {
                     v0,
-                    normal: n,
+                    // Not for NaN (a degenerate triangle) either: never hit.
+                    normal: if kept { n } else { Vec3::new(0.0, 0.0, 0.0) },
                     alpha,
                     beta,
                     culling: Culling::Off,
-                    // Not for NaN (a degenerate triangle, never hit).
-                    sliver: alpha.const_add(beta).const_max_abs() < longest / 4.0,
+                    sliver: direct.const_max_abs() < longest / 4.0,
                 }
             }
         }
@@ -223,40 +237,6 @@ macro_rules! impl_prepare_here {
 impl_prepare_here!(f32);
 #[cfg(feature = "libm")]
 impl_prepare_here!(f64);
-
-#[cfg(feature = "libm")]
-impl PreparedTriangle<f64> {
-    const fn prepare(v0: Vec3<f64>, v1: Vec3<f64>, v2: Vec3<f64>) -> Self {
-        Self::prepare_here(v0, v1, v2)
-    }
-}
-
-#[cfg(feature = "libm")]
-impl PreparedTriangle<f32> {
-    /// The precomputation in `f32`, checked against the same in `f64`: the weight of `v0` is
-    /// `1 − α − β`, from the sum of the stored edge normals, which on a sliver is shorter than
-    /// either by about its condition number. Where that sum keeps fewer than eight bits in
-    /// `f32`, a distant ray would find the weight as 1 whatever its true value, so the
-    /// triangle prepares to one that is never hit (a zero normal), like a degenerate one.
-    const fn prepare(v0: Vec3<f32>, v1: Vec3<f32>, v2: Vec3<f32>) -> Self {
-        const fn wide(v: Vec3<f32>) -> Vec3<f64> {
-            Vec3::new(v.x as f64, v.y as f64, v.z as f64)
-        }
-        let here = Self::prepare_here(v0, v1, v2);
-        let reference = PreparedTriangle::<f64>::prepare_here(wide(v0), wide(v1), wide(v2));
-        let sum = reference.alpha.const_add(reference.beta);
-        let stored = wide(here.alpha).const_add(wide(here.beta));
-        let error = stored.const_sub(sum).const_max_abs();
-        if error <= sum.const_max_abs() / 256.0 {
-            here
-        } else {
-            Self {
-                normal: Vec3::new(0.0, 0.0, 0.0),
-                ..here
-            }
-        }
-    }
-}
 
 #[cfg(feature = "libm")]
 impl_prepare!(f32);
