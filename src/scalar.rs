@@ -793,8 +793,8 @@ pub trait Scalar: Arithmetic {
     /// while `t·(edge·d)` is not), or where the weight of `v0`, `det − α − β`, is within its
     /// rounding bound of zero, that bound exceeds the band (a `sliver`, whose `v0` is far from
     /// the opposite edge, seen from far away: the rounding of the other two weights, magnified
-    /// by `v0`'s height), and the same weight formed again in double-double from the stored
-    /// edge normals cannot tell either. `plane` is `(det, t·det, sign)`.
+    /// by `v0`'s height), and the same weight formed again in twice the type's precision from
+    /// the stored edge normals cannot tell either. `plane` is `(det, t·det, sign)`.
     /// Fixed point, which stores the edges themselves, forms the exact numerators
     /// `(d × edge)·s = edge·(s × d)`, with `sign` folded in, from one cross product shared by
     /// both.

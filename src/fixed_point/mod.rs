@@ -59,7 +59,7 @@
 //! | a determinant or edge numerator (`e2·(s × e1)`, …) | 3 | 3·2⁹¹ < 2⁹³ | `i128` |
 //! | a numerator against `det·t_max` (`t_max < 2³¹`) | 4 | 2¹²⁴ | `i128` |
 //! | the sphere's `b²`, `a·c` and their difference | 4 | 20·2¹¹⁸ < 2¹²³ | `i128` |
-//! | the sphere's `g(t) = a t² + 2b t + c` at an interval end (`|t| < 2³¹`) | 4 | 2¹²³ | `i128` |
+//! | the sphere's `g(t) = a t² + 2b t + c` at an interval end (`t` below 2³¹ in magnitude), and `4g` half a step beside it | 4 | 2¹²³, 2¹²⁵ | `i128` |
 //! | the plane's `n·O` with any normal | 2 | 3·2⁶⁰ | `i64` |
 //!
 //! so nothing overflows within the domain, and nothing wraps: the integer arithmetic of the

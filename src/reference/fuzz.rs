@@ -104,7 +104,7 @@ trait Fuzzed: Checked {
 }
 
 impl Fuzzed for f32 {
-    const EXPONENT: i32 = 20;
+    const EXPONENT: i32 = 24;
     const HIT_EXPONENT: i32 = 160;
     fn bound(kernel: &str) -> ErrorBound {
         bounds(kernel).0
@@ -112,7 +112,7 @@ impl Fuzzed for f32 {
 }
 
 impl Fuzzed for f64 {
-    const EXPONENT: i32 = 150;
+    const EXPONENT: i32 = 200;
     const HIT_EXPONENT: i32 = 230;
     fn bound(kernel: &str) -> ErrorBound {
         bounds(kernel).1

@@ -68,19 +68,19 @@
 //!
 //! In floats: the stored normal `n` (of the edges rescaled to a largest component of one) and
 //! edge normals `a`, `b` normal and finite, with their sum `a + b` (the weight of `v0`, which
-//! on a sliver is far shorter than either) keeping at least eight bits in the type: an `f32`
-//! triangle checks that against its `f64` precomputation and, where not, prepares to one that
-//! is never hit (a sliver whose condition number is beyond about 2¹⁵); `det = n·D` normal and
-//! finite; `n·D`, `n·s` and the weight numerators' `a·s`, `a·D`, `det·(a·s)`, `t·(a·D)` (and
-//! `b`'s) finite with every product zero or normal ([`Scalar::prepared_resolved`]: the query
-//! misses where one lost digits to underflow); a root normal or zero with a finite point. The
-//! weight of `v0`, `1 − α − β`, is formed from the other two, whose rounding its own height
-//! (on a sliver far longer than theirs) can magnify beyond the band when the ray comes from
-//! far away: where it is within that rounding of zero, it is formed again in double-double
-//! from the stored edge normals, and the query misses only if that cannot tell either.
-//! Edges of any representable length work. `tests/extreme.rs` finds no wrong hit and no wrong
-//! miss inside this domain (10⁶ `f32` cases across the exponent range, 10⁶ `f64` scaled across
-//! it).
+//! on a sliver is far shorter than either) keeping at least eight bits against the same vector
+//! formed directly from `v2 − v1` (where not, the triangle prepares to one that is never hit:
+//! in `f32` a sliver whose condition number is beyond about 2¹⁵, in `f64` about 2⁴⁴);
+//! `det = n·D` normal and finite; `n·D`, `n·s` and the weight numerators' `a·s`, `a·D`,
+//! `det·(a·s)`, `t·(a·D)` (and `b`'s) finite with every product zero or normal
+//! ([`Scalar::prepared_weights`]: the query misses where one lost digits to underflow); a root
+//! normal or zero with a finite point. The weight of `v0`, `1 − α − β`, is formed from the
+//! other two, whose rounding its own height (on a sliver far longer than theirs) can magnify
+//! beyond the band when the ray comes from far away: where it is within that rounding of zero,
+//! it is formed again in twice the type's precision from the stored edge normals, and the
+//! query misses only if that cannot tell either. Edges of any representable length work.
+//! `tests/extreme.rs` finds no wrong hit and no wrong miss inside this domain (10⁶ `f32` cases
+//! across the exponent range, 10⁶ `f64` scaled across it).
 
 use super::Culling;
 use super::sealed::{Candidate, Crossing, accept, accept_sure, cross_plane};
