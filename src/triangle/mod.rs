@@ -754,8 +754,12 @@ pub(crate) mod sealed {
             let [a, b] = self.weights;
             let [w1, w2] = [S::weight_by(a, inverse), S::weight_by(b, inverse)];
             let normal = S::unit2(self.normal)?;
-            let (w1, w2) = (w1.min(S::ONE), w2.min(S::ONE));
-            let w0 = (S::ONE - w1 - w2).max(S::ZERO);
+            // Plain compares: the weights are finite here (finite numerators over a finite,
+            // normal determinant), so the NaN-aware `min` and `max` would only cost.
+            let at_most_one = |w: S| if w > S::ONE { S::ONE } else { w };
+            let (w1, w2) = (at_most_one(w1), at_most_one(w2));
+            let w0 = S::ONE - w1 - w2;
+            let w0 = if w0 < S::ZERO { S::ZERO } else { w0 };
             Some(Hit {
                 t,
                 point,
