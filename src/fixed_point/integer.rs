@@ -303,8 +303,9 @@ pub(crate) fn quadratic_at(slope: i128, b: i64, c: i64, m: i32, frac: u32) -> i1
 }
 
 /// Whether a root of `g(t) = a t² + 2b t + c` (`a > 0`, real roots `t₁ ≤ t₂`; the exit `t₂`
-/// if `exit`) lies at or after a point `p`, from `2s(p)` and `4g(p)` ([`half_step`],
-/// [`below_zero`]; `g` formed only if the slope leaves it open): `t₁ ≥ p ⟺ g(p) ≥ 0 ∧
+/// if `exit`) lies at or after a point `p`, from `2s(p)` and `4g(p)` ([`half_step`]; `g`
+/// formed only if the slope leaves it open; at `−½` step, [`signs_below_zero`] reads the same
+/// signs without products): `t₁ ≥ p ⟺ g(p) ≥ 0 ∧
 /// s(p) ≤ 0`, `t₂ ≥ p ⟺ g(p) ≤ 0 ∨ s(p) ≤ 0`, for the halved slope `s(t) = a t + b`.
 #[inline]
 pub(crate) fn root_after(slope: i128, value: impl FnOnce() -> i128, exit: bool) -> bool {

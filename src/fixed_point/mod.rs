@@ -890,8 +890,6 @@ macro_rules! fixed_scalar {
                 }
                 Some([alpha, Self::dot21(w, beta).flip(sign)])
             }
-
-
         }
     };
 }
