@@ -13,6 +13,11 @@
 //!
 //! # Exit order
 //!
+//! 0. Floats, the common case: where `n·D` and `n·O + d` are both
+//!    [moderate](crate::Exact::moderate) (within `2^±60` for `f32`, `2^±480` for `f64`),
+//!    every check of steps 1 to 5 but the point's passes by itself, so the query is decided
+//!    by one division, the interval test on the rounded `t` and the point's finiteness (the
+//!    same answer the careful path gives there). Every other query takes steps 1 to 6.
 //! 1. `|n·D|` below `MIN_POSITIVE` (parallel, zero direction, zero normal, `NaN`) or not
 //!    finite (overflow, or `n` or `D` not finite): miss.
 //! 2. With `s = sign(n·D)`: `s·num < |n·D|·t_min` or `s·num > |n·D|·t_max`, `num = −(n·O + d)`:
@@ -171,7 +176,7 @@ impl<S: Scalar> Plane<S> {
         let num: S::E2 = -(n.dot(o) + self.offset.exact().into());
         let front_face = denom < S::E2::ZERO;
         let (num, den) = (num.negate_if(front_face), denom.negate_if(front_face));
-        if !(den >= S::E2::MIN_POSITIVE && den.is_finite()) {
+        if !den.is_positive_normal() {
             return None;
         }
         if !S::ratio_within2(num, den, interval) {
@@ -187,11 +192,63 @@ impl<S: Scalar> Plane<S> {
         (invalid == 0 && resolved).then_some((num, den, front_face))
     }
 
-    /// `(t, point, front_face)` of the hit, if any.
-    #[inline]
-    fn solve(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<(S, Vec3<S>, bool)> {
-        let (num, den, front_face) = self.crossing(ray, interval)?;
-        Self::at((num, den, front_face), ray, interval)
+    /// The hit, if any.
+    #[inline(always)]
+    fn hit(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<Hit<S>> {
+        match self.moderate(ray, interval) {
+            Some(decided) => decided.and_then(|found| self.hit_at(found)),
+            None => self.careful(ray, interval),
+        }
+    }
+
+    /// The [`Hit`] of `(t, point, front_face)`.
+    #[inline(always)]
+    fn hit_at(&self, (t, point, front_face): (S, Vec3<S>, bool)) -> Option<Hit<S>> {
+        Some(Hit {
+            t,
+            point,
+            // A finite normal with |n·D| > 0 is non-zero, so this always succeeds.
+            normal: S::unit2(self.normal.exact().lift())?,
+            front_face,
+            barycentric: None,
+        })
+    }
+
+    /// Steps 1 to 6 for every query (fixed point's only path), or for a float query the
+    /// moderate path left.
+    #[inline(always)]
+    fn careful(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<Hit<S>> {
+        let crossing = self.crossing(ray, interval)?;
+        let found = Self::at(crossing, ray, interval)?;
+        self.hit_at(found)
+    }
+
+    /// Floats, the common case (step 0): `n·D` and `n·O + d` both
+    /// [moderate](Exact::moderate), where every check of the careful path passes by itself
+    /// but the point's. Decided here with one division; `None` sends the query on to the
+    /// careful path (always, in fixed point).
+    #[inline(always)]
+    fn moderate(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<Option<(S, Vec3<S>, bool)>> {
+        if S::EXACT_HITS {
+            // Fixed point: its products are formed only inside the domain (step 1).
+            return None;
+        }
+        let n = self.normal.exact();
+        let denom: S::E2 = n.dot(ray.direction.exact());
+        let num: S::E2 = -(n.dot(ray.origin.exact()) + self.offset.exact().into());
+        if !Exact::moderate(denom, num, num) {
+            return None;
+        }
+        // Behind the origin, `t < 0 ≤ t_min`, is decided before dividing: a soft-float
+        // division costs more than the whole query otherwise.
+        // (Both moderate: their product is normal, with the sign of `t`.)
+        if num * denom < S::E4::ZERO && interval.min >= S::ZERO {
+            return Some(None);
+        }
+        let t = S::ratio2(num, denom);
+        let point = ray.at_exact(t);
+        let hit = interval.contains(t) && point.is_finite();
+        Some(hit.then_some((t, point, denom < S::E2::ZERO)))
     }
 
     /// The hit of a [`Plane::crossing`]: its one division.
@@ -212,19 +269,22 @@ impl<S: Scalar> Plane<S> {
 impl<S: Scalar> Shape<S> for Plane<S> {
     #[inline]
     fn closest_hit(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<Hit<S>> {
-        let (t, point, front_face) = self.solve(ray, interval)?;
-        Some(Hit {
-            t,
-            point,
-            // A finite normal with |n·D| > 0 is non-zero, so this always succeeds.
-            normal: S::unit2(self.normal.exact().lift())?,
-            front_face,
-            barycentric: None,
-        })
+        self.hit(ray, interval)
     }
 
     #[inline]
     fn any_hit(&self, ray: &Ray<S>, interval: Interval<S>) -> bool {
+        match self.moderate(ray, interval) {
+            Some(decided) => decided.is_some(),
+            None => self.careful_any_hit(ray, interval),
+        }
+    }
+}
+
+impl<S: Scalar> Plane<S> {
+    /// `any_hit` by steps 1 to 5.
+    #[inline(always)]
+    fn careful_any_hit(&self, ray: &Ray<S>, interval: Interval<S>) -> bool {
         // `t` rounded stays in the interval (its ends are representable), so only the point
         // can fail; where it surely fits, `closest_hit` hits without this dividing.
         let Some(crossing) = self.crossing(ray, interval) else {
@@ -243,6 +303,28 @@ mod tests {
 
     /// z = 2, facing +z, with a deliberately non-unit normal.
     const PLANE: Plane<f64> = Plane::new(Vec3::new(0.0, 0.0, 4.0), -8.0);
+
+    /// The moderate path and the careful one give the same bits where both apply: a plane
+    /// and origin scaled by 2^k (exactly) out of the moderate range report `t·2^k`; a ray
+    /// pointing away misses on both.
+    #[test]
+    fn moderate_and_careful_paths_agree_across_the_boundary() {
+        let pow2 = |k: i32| 2f32.powi(k);
+        let at = |k: i32, direction: [f32; 3]| {
+            let plane = Plane::new(Vec3::new(0.3f32, 1.0, -0.2), -2.0 * pow2(k));
+            let ray = Ray::new(Vec3::new(0.5, -1.0, 0.25) * pow2(k), Vec3::from(direction));
+            plane.closest_hit(&ray, Interval::FORWARD)
+        };
+        let unscaled = at(0, [0.1, 0.9, 0.3]).unwrap();
+        // n·O + d at 2^±62 and beyond is outside the moderate range.
+        for k in [-70, -61, -59, 59, 61, 70] {
+            let hit = at(k, [0.1, 0.9, 0.3]).unwrap();
+            assert_eq!(hit.t, unscaled.t * pow2(k), "k = {k}");
+            assert_eq!(hit.point, unscaled.point * pow2(k), "k = {k}");
+            assert_eq!(hit.normal, unscaled.normal);
+            assert_eq!(at(k, [0.1, -0.9, 0.3]), None, "k = {k}");
+        }
+    }
 
     fn ray(o: [f64; 3], d: [f64; 3]) -> Ray<f64> {
         Ray::new(o.into(), d.into())

@@ -77,6 +77,44 @@ pub trait Exact:
         a.is_finite() && b.is_finite() && c.is_finite()
     }
 
+    /// Whether `self` is at least [`Exact::MIN_POSITIVE`] and finite: for floats a positive
+    /// normal number, tested by one unsigned compare of the bits.
+    ///
+    /// ```
+    /// use isect::Exact;
+    ///
+    /// assert!(1e-30f32.is_positive_normal() && f32::MAX.is_positive_normal());
+    /// assert!(!1e-40f32.is_positive_normal() && !(-1.0f32).is_positive_normal());
+    /// assert!(!f32::INFINITY.is_positive_normal() && !f32::NAN.is_positive_normal());
+    /// ```
+    #[inline]
+    fn is_positive_normal(self) -> bool {
+        self >= Self::MIN_POSITIVE && self.is_finite()
+    }
+
+    /// Whether `|a|`, `|b|` and `|c|` lie in the fast paths' range `[2^−M, 2^M)` (`M` = 60 for
+    /// `f32`, 480 for `f64`): where a product or quotient of two such values, or of a few of
+    /// their products, is normal and finite, and a sum of such products has lost nothing to
+    /// underflow that its own rounding does not cover. The float kernels decide a query whose
+    /// few key values are moderate on a short path, and send the rest to their careful path.
+    /// `NaN`, zero and the infinities are not moderate; in fixed point nothing is (its exact
+    /// path is its only one).
+    ///
+    /// ```
+    /// use isect::Exact;
+    ///
+    /// assert!(f32::moderate(-3.0, 1e-17, 1e17));
+    /// assert!(!f32::moderate(1.0, 0.0, 1.0) && !f32::moderate(1.0, 1.0, 1e19));
+    /// assert!(!f64::moderate(1.0, f64::NAN, 1.0) && f64::moderate(1e70, 1e-70, 1.0));
+    /// // Two values: name one twice.
+    /// assert!(f32::moderate(2.0, 0.5, 0.5));
+    /// ```
+    #[inline]
+    fn moderate(a: Self, b: Self, c: Self) -> bool {
+        let _ = (a, b, c);
+        false
+    }
+
     /// A sign to fold into several values: `±1` for floats, which multiply by it (one
     /// instruction each, sharing one select), a flag for the integers, which negate.
     type Sign: Copy;
@@ -879,6 +917,23 @@ pub trait Scalar: Arithmetic {
     /// ```
     fn discriminant_lost(a: Self::E2, r2: Self::E2) -> bool;
 
+    /// Floats: whether a sphere's quarter discriminant `disc` is at least `128ε·scale`, with
+    /// `scale = a·(f·f + r²)` bounding every product it was formed from: then its roots are
+    /// apart by more than their rounding (so they come out in order), and the radial vector
+    /// `f + tD` at either is far from zero. The sphere's moderate path needs it; fixed point
+    /// never takes that path (`false`).
+    ///
+    /// ```
+    /// use isect::Scalar;
+    ///
+    /// assert!(f32::roots_apart(1e-3, 1.0) && !f32::roots_apart(1e-6, 1.0));
+    /// ```
+    #[inline]
+    fn roots_apart(disc: Self::E4, scale: Self::E4) -> bool {
+        let _ = (disc, scale);
+        false
+    }
+
     /// Whether a quotient `t` kept its sign and digits: floats: `|t|` at least `MIN_POSITIVE`,
     /// or zero from a zero numerator (a quotient that underflowed to a subnormal or to `±0`
     /// has lost them, and `−0` would pass an interval that starts at zero). Fixed point:
@@ -974,6 +1029,26 @@ macro_rules! impl_float {
             #[allow(clippy::eq_op)] // `x − x` is zero exactly when `x` is finite
             fn all_finite(a: Self, b: Self, c: Self) -> bool {
                 (a - a) + (b - b) + (c - c) == 0.0
+            }
+
+            #[inline]
+            fn is_positive_normal(self) -> bool {
+                // Negative values and NaN wrap to above the span.
+                const LOW: $bits = <$t>::MIN_POSITIVE.to_bits();
+                const SPAN: $bits = <$t>::INFINITY.to_bits() - LOW;
+                self.to_bits().wrapping_sub(LOW) < SPAN
+            }
+
+            #[inline]
+            fn moderate(a: Self, b: Self, c: Self) -> bool {
+                // On the magnitudes' bits, one unsigned compare each: below the range wraps
+                // to above it, and NaN's bits are above the infinity's.
+                const SHIFT: u32 = <$t>::MANTISSA_DIGITS - 1;
+                const M: $bits = <$t>::MAX_EXP as $bits * 15 / 32;
+                const LOW: $bits = (<$t>::MAX_EXP as $bits - 1 - M) << SHIFT;
+                const SPAN: $bits = (2 * M) << SHIFT;
+                let within = |x: Self| (x.to_bits() << 1 >> 1).wrapping_sub(LOW) < SPAN;
+                within(a) & within(b) & within(c)
             }
 
             type Sign = Self;
@@ -1382,6 +1457,11 @@ macro_rules! impl_float {
                     return false;
                 }
                 !(Self::value_resolved(a) & Self::value_resolved(r2) & Self::value_resolved(a * r2))
+            }
+
+            #[inline]
+            fn roots_apart(disc: Self, scale: Self) -> bool {
+                disc >= scale * (128.0 * <$t>::EPSILON)
             }
 
             #[inline]

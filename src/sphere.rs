@@ -20,6 +20,15 @@
 //!
 //! # Exit order
 //!
+//! 0. Floats, the common case, in the careful path's order with its checks proven away:
+//!    both roots behind the origin (step 2), or `Δ < 0` where `a` and `r²` are at least
+//!    `2^((24 + MIN_EXP − 1)/2)` (step 3: nothing lost to underflow), is a miss with no
+//!    square root and no division. A crossing with a positive radius, `a`, `r²` and
+//!    `f·f + r²` [moderate](crate::Exact::moderate) and `Δ ≥ 128ε·a·(f·f + r²)`
+//!    ([`Scalar::roots_apart`]: the rounded roots keep their order, which the sign of `b`
+//!    gives, and `f + tD` is far from zero) is decided by one square root and one division
+//!    per root tried, with the interval test on the rounded root and the point's finiteness.
+//!    Every other query takes steps 1 to 7.
 //! 1. Radius not positive (or `NaN`): miss.
 //! 2. Origin outside (`c > 0`) moving away (`b > 0`) with `interval.min ≥ 0`: both roots are
 //!    negative, miss. No square root, no division.
@@ -177,6 +186,21 @@ struct Root<S: Scalar> {
     radial: Vec3<S::E3>,
 }
 
+impl<S: Scalar> Root<S> {
+    /// The hit at this root.
+    #[inline(always)]
+    fn hit(self) -> Option<Hit<S>> {
+        Some(Hit {
+            t: self.t,
+            point: self.point,
+            // Normalised, not divided by r: unit length even where rounding moved the point.
+            normal: S::unit3(self.radial)?,
+            front_face: self.front_face,
+            barycentric: None,
+        })
+    }
+}
+
 impl<S: Scalar> Sphere<S> {
     /// The sphere, checked: finite values within [`Scalar::DOMAIN`] and a positive radius.
     ///
@@ -322,22 +346,99 @@ impl<S: Scalar> Sphere<S> {
     }
 }
 
+impl<S: Scalar> Sphere<S> {
+    /// Floats, the common case (step 0). A miss by step 2 or by `Δ < 0` is final here unless
+    /// `a·r²` may have lost digits to underflow ([`Scalar::discriminant_lost`]); a crossing
+    /// with `a`, `r²` and `f·f + r²` [moderate](Exact::moderate) and its roots
+    /// [apart](Scalar::roots_apart) is decided here too, where every check of the careful
+    /// path passes by itself but the point's and the root's underflow, and the order of the
+    /// roots is known from the sign of `b`: one square root, and one division per root tried.
+    /// `None` sends the query on to the careful path (always, in fixed point).
+    #[inline(always)]
+    fn moderate(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<Option<Root<S>>> {
+        if S::EXACT_HITS {
+            return None;
+        }
+        let zero = S::E2::ZERO;
+        let f = ray.origin.exact() - self.center.exact();
+        let d = ray.direction.exact();
+        let r = self.radius.exact();
+        let (a, r2, ff): (S::E2, S::E2, S::E2) = (d.length_squared(), r * r, f.length_squared());
+        let b: S::E2 = f.dot(d);
+        let c = ff - r2;
+        if b > zero && c > zero && interval.min >= S::ZERO {
+            return Some(None);
+        }
+        let disc: S::E4 = a * r2 - f.cross(d).length_squared();
+        if disc < S::E4::ZERO {
+            return (!S::discriminant_lost(a, r2)).then_some(None);
+        }
+        let reach = ff + r2;
+        let sure = r > S::E1::ZERO && Exact::moderate(a, r2, reach);
+        if !(sure && S::roots_apart(disc, a * reach)) {
+            return None;
+        }
+        let root = S::sqrt4(disc);
+        let approaching = b < zero;
+        let q = if approaching { root - b } else { -(b + root) };
+        let origin = ray.origin.exact().lift::<S::E2>().lift::<S::E3>();
+        let accept = |(num, den): (S::E2, S::E2), front_face: bool| {
+            let t_fine = S::fine_ratio2(num, den);
+            let t = S::round2(t_fine);
+            let point = (origin + d.scale(t_fine)).map(S::round3);
+            let ok = interval.contains(t)
+                && point.is_finite()
+                && S::quotient_resolved(t, num == S::E2::ZERO);
+            ok.then(|| Root {
+                t,
+                point,
+                front_face,
+                radial: S::along(f, d, t_fine, num, den),
+            })
+        };
+        let (near, far) = if approaching {
+            ((c, q), (q, a))
+        } else {
+            ((q, a), (c, q))
+        };
+        Some(accept(near, true).or_else(|| accept(far, false)))
+    }
+}
+
 impl<S: Scalar> Shape<S> for Sphere<S> {
     #[inline]
     fn closest_hit(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<Hit<S>> {
-        let root = self.root(ray, interval)?;
-        Some(Hit {
-            t: root.t,
-            point: root.point,
-            // Normalised, not divided by r: unit length even where rounding moved the point.
-            normal: S::unit3(root.radial)?,
-            front_face: root.front_face,
-            barycentric: None,
-        })
+        // Each path builds its own hit: merged, the roots would meet in memory.
+        match self.moderate(ray, interval) {
+            Some(decided) => decided.and_then(Root::hit),
+            None => self.careful_root(ray, interval).and_then(Root::hit),
+        }
     }
 
     #[inline]
     fn any_hit(&self, ray: &Ray<S>, interval: Interval<S>) -> bool {
+        match self.moderate(ray, interval) {
+            Some(decided) => decided.is_some(),
+            None => self.careful_any_hit(ray, interval),
+        }
+    }
+}
+
+impl<S: Scalar> Sphere<S> {
+    /// Steps 1 to 6 for every query (fixed point's only path), or for a float query the
+    /// moderate path left.
+    #[inline(always)]
+    fn careful_root(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<Root<S>> {
+        let equation = self.equation(ray, interval, true)?;
+        if !equation.resolved {
+            return self.rescaled(ray, interval);
+        }
+        self.solve(ray, interval, &equation)
+    }
+
+    /// `any_hit` by steps 1 to 6.
+    #[inline(always)]
+    fn careful_any_hit(&self, ray: &Ray<S>, interval: Interval<S>) -> bool {
         let Some(equation) = self.equation(ray, interval, true) else {
             return false;
         };
@@ -347,18 +448,6 @@ impl<S: Scalar> Shape<S> for Sphere<S> {
             None if !equation.resolved => self.rescaled(ray, interval).is_some(),
             None => self.solve(ray, interval, &equation).is_some(),
         }
-    }
-}
-
-impl<S: Scalar> Sphere<S> {
-    /// The accepted root, solved again at a safe scale where the quadratic lost digits.
-    #[inline(always)]
-    fn root(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<Root<S>> {
-        let equation = self.equation(ray, interval, true)?;
-        if !equation.resolved {
-            return self.rescaled(ray, interval);
-        }
-        self.solve(ray, interval, &equation)
     }
 
     /// The query again, centred on the sphere and scaled by powers of two (exactly) so that
@@ -400,6 +489,35 @@ mod tests {
     use crate::testing::{NON_FINITE, poisoned, query};
 
     const UNIT: Sphere<f64> = Sphere::new(Vec3::new(0.0, 0.0, 0.0), 1.0);
+
+    /// The moderate path and the careful one give the same bits where both apply: a query
+    /// scaled by 2^k (exactly) out of the moderate range and back reports `t·2^k`, its
+    /// point scaled and the same normal, entering and from inside.
+    #[test]
+    fn moderate_and_careful_paths_agree_across_the_boundary() {
+        let pow2 = |k: i32| 2f32.powi(k);
+        for (origin, direction) in [
+            ([0.0, 0.0, 0.0], [0.1, 0.05, -1.0]),
+            ([0.2, -0.1, -5.3], [0.3, 0.7, -0.2]),
+        ] {
+            let at = |k: i32| {
+                let sphere = Sphere::new(Vec3::new(0.0f32, 0.0, -5.0) * pow2(k), pow2(k));
+                let ray = Ray::new(Vec3::from(origin) * pow2(k), Vec3::from(direction));
+                sphere.closest_hit(&ray, Interval::FORWARD).unwrap()
+            };
+            let unscaled = at(0);
+            // |f| and r at 2^±40 leave the moderate range (`r²` beyond 2^±60).
+            for k in [-40, -31, -29, 29, 31, 40] {
+                let hit = at(k);
+                assert_eq!(hit.t, unscaled.t * pow2(k), "k = {k}");
+                assert_eq!(hit.point, unscaled.point * pow2(k), "k = {k}");
+                assert_eq!(
+                    (hit.normal, hit.front_face),
+                    (unscaled.normal, unscaled.front_face)
+                );
+            }
+        }
+    }
 
     fn ray(o: [f64; 3], d: [f64; 3]) -> Ray<f64> {
         Ray::new(o.into(), d.into())

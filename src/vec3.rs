@@ -143,7 +143,7 @@ impl<T: Arithmetic> Vec3<T> {
     #[inline]
     pub fn try_normalize(self) -> Option<Self> {
         let len2 = self.length_squared();
-        if len2 >= T::MIN_POSITIVE && len2.is_finite() {
+        if len2.is_positive_normal() {
             return Some(self / len2.sqrt());
         }
         // Rare: rescale so the largest component is one, then normalise that.

@@ -425,7 +425,7 @@ pub(crate) mod sealed {
         }
         let sign = E::sign(!front_face);
         let det = det.flip(sign);
-        (det >= E::MIN_POSITIVE && det.is_finite()).then_some((det, sign, front_face))
+        det.is_positive_normal().then_some((det, sign, front_face))
     }
 
     /// Where a ray crosses a triangle's plane `n·(X − v0) = 0`, as numerators over `det`.
