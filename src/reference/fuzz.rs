@@ -328,6 +328,7 @@ fn triangle_case<S: Fuzzed, M: TriangleTest>(
         in_domain::<S>(&values),
         name,
     )
+    .map_err(|e| format!("{e} on {t:?}"))
 }
 
 fn prepared_case(

@@ -2,10 +2,11 @@
 //!
 //! These functions answer the same questions as the kernels, independently of them: plain
 //! `[f64; 3]` arrays instead of [`Vec3`](crate::Vec3), the textbook formulas instead of the
-//! kernels' robust ones (the full quadratic formula for the sphere, Gaussian elimination with
-//! partial pivoting of the lecture's 3×3 system for the triangle), and every intermediate in
-//! double-double arithmetic (about 106 bits), so that their own rounding is far below that of
-//! the `f64` kernels they check. Inputs and outputs are `f64`; an `f32` input converts exactly.
+//! kernels' robust ones (the full quadratic formula for the sphere, Cramer's rule on the
+//! lecture's 3×3 system for the triangle), and every intermediate in double-double arithmetic
+//! (about 106 bits), so that their own rounding is far below that of the `f64` kernels they
+//! check. The triangle's determinant and numerators, whose signs decide its answer, are exact
+//! (floating-point expansions): its edge cross product can cancel in more than 106 bits. Inputs and outputs are `f64`; an `f32` input converts exactly.
 //!
 //! Each answer comes with a [`margin`](Outcome::margin): how far, relative to the scene's
 //! length scale, the ray is from changing the answer (grazing a silhouette, crossing an edge, a
@@ -38,11 +39,12 @@
 
 pub mod check;
 mod dd;
+mod expansion;
 #[cfg(all(feature = "arbitrary", feature = "fixed"))]
 pub mod fuzz;
 
 use dd::Dd;
-use std::vec::Vec;
+use expansion::{Exact3, Expansion, cross3, dot3, exact3, sub3};
 
 /// A ray and the interval of `t` it accepts.
 ///
@@ -379,49 +381,66 @@ pub fn ray_plane(query: &Query, normal: [f64; 3], offset: f64) -> Outcome {
     }
 }
 
-/// Solves the 3×3 system `columns · x = rhs` by Gaussian elimination with partial pivoting;
-/// `None` if it is singular.
-fn solve3(columns: [V; 3], rhs: V) -> Option<V> {
-    let mut m: Vec<[Dd; 4]> = (0..3)
-        .map(|row| [columns[0][row], columns[1][row], columns[2][row], rhs[row]])
-        .collect();
-    for col in 0..3 {
-        // The largest pivot; a `NaN` one (intermediates that overflowed) is never chosen
-        // over another, and a `NaN` or zero pivot makes the system unsolvable here.
-        let pivot = (col + 1..3).fold(col, |best, i| {
-            if m[i][col].abs() > m[best][col].abs() {
-                i
-            } else {
-                best
-            }
-        });
-        m.swap(col, pivot);
-        if m[col][col].is_zero() || !m[col][col].to_f64().is_finite() {
-            return None;
-        }
-        for row in col + 1..3 {
-            let factor = m[row][col] / m[col][col];
-            let pivot_row = m[col];
-            for (entry, &p) in m[row].iter_mut().zip(&pivot_row).skip(col) {
-                *entry = *entry - factor * p;
-            }
-        }
+/// Cramer's rule on the lecture's system `[e1, e2, −D]·(α, β, t) = s` with `e1 = v1 − v0`,
+/// `e2 = v2 − v0`, `s = O − v0`: `[n·D, α·n·D, β·n·D, γ·n·D, t·n·D]` with `n = e1 × e2` and
+/// `γ = 1 − α − β`, each with its exact sign. In double-double where every value is far from
+/// zero against its rounding (at most `2^-99` of its terms' magnitude: a few dozen operations of
+/// `2^-104` each), else in exact arithmetic, where `e1 × e2` may cancel in more than 106 bits
+/// (an `f32` coordinate mixing `1e-6` and `1e-43`). With them `n` itself, as accurate; `None`
+/// for a zero determinant or an intermediate that overflowed.
+fn cramer(vertices: [[f64; 3]; 3], query: &Query) -> (V, Option<[Dd; 5]>) {
+    let [v0, v1, v2] = vertices.map(v);
+    let (e1, e2, s, d) = (
+        sub(v1, v0),
+        sub(v2, v0),
+        sub(v(query.origin), v0),
+        v(query.direction),
+    );
+    let triple = |a: V, b: V, c: V| dot(a, cross(b, c));
+    let n = cross(e1, e2);
+    // n·D = −det[e1, e2, −D]; α·(n·D) = (s × e2)·D, β·(n·D) = (e1 × s)·D, t·(n·D) = −n·s.
+    let denom = dot(n, d);
+    let (alpha, beta) = (triple(d, s, e2), triple(d, e1, s));
+    let values = [denom, alpha, beta, denom - alpha - beta, -dot(n, s)];
+    let size = |x: V| norm(x).to_f64();
+    let (e1n, e2n, sn, dn) = (size(e1), size(e2), size(s), size(d));
+    let terms = [
+        e1n * e2n * dn,
+        sn * e2n * dn,
+        e1n * sn * dn,
+        0.0,
+        e1n * e2n * sn,
+    ];
+    let mut bounds = terms.map(|t| 2.0 * t * 2f64.powi(-99));
+    bounds[3] = bounds[0] + bounds[1] + bounds[2];
+    let clear = values
+        .iter()
+        .zip(bounds)
+        .all(|(x, bound)| x.to_f64().abs() > bound && bound.is_finite())
+        && size(n) > e1n * e2n * 2f64.powi(-98);
+    if clear {
+        return (n, Some(values));
     }
-    let mut x = [Dd::ZERO; 3];
-    for row in (0..3).rev() {
-        let mut acc = m[row][3];
-        for k in row + 1..3 {
-            acc = acc - m[row][k] * x[k];
-        }
-        x[row] = acc / m[row][row];
-    }
-    Some(x)
+    let [v0, v1, v2] = vertices.map(exact3);
+    let (e1, e2) = (sub3(&v1, &v0), sub3(&v2, &v0));
+    let (s, d) = (sub3(&exact3(query.origin), &v0), exact3(query.direction));
+    let triple = |a: &Exact3, b: &Exact3, c: &Exact3| dot3(a, &cross3(b, c));
+    let n = cross3(&e1, &e2);
+    let denom = dot3(&n, &d);
+    let (alpha, beta) = (triple(&d, &s, &e2), triple(&d, &e1, &s));
+    let gamma = &(&denom - &alpha) - &beta;
+    let t_num = -&dot3(&n, &s);
+    let exact = [denom, alpha, beta, gamma, t_num];
+    let usable = exact[0].signum() != 0 && exact.iter().all(Expansion::is_finite);
+    let n = [&n[0], &n[1], &n[2]].map(Expansion::to_dd);
+    (n, usable.then(|| exact.map(|x| x.to_dd())))
 }
 
 /// The hit of `query` on the triangle `vertices`, optionally culling its back face.
 ///
-/// Solves the lecture's system `[v1 − v0, v2 − v0, −D]·(α, β, t) = O − v0` and accepts
-/// `α, β ≥ 0`, `α + β ≤ 1`, `t` in the interval. Margin: the distance of the plane hit from the
+/// Solves the lecture's system `[v1 − v0, v2 − v0, −D]·(α, β, t) = O − v0` by Cramer's rule,
+/// the determinant and numerators exact, and accepts `α, β ≥ 0`, `α + β ≤ 1`, `t` in the
+/// interval. Margin: the distance of the plane hit from the
 /// triangle's boundary (inside: the nearest edge; outside: the farthest edge line it is beyond),
 /// and the root against the interval ends, both relative to the [`scale`](Outcome::scale) and
 /// multiplied by the cosine between ray and plane; with culling, also that cosine itself.
@@ -448,11 +467,9 @@ pub fn ray_triangle(query: &Query, vertices: [[f64; 3]; 3], cull_back: bool) -> 
         return INVALID;
     }
     let (v0, v1, v2) = (v(a), v(b), v(c));
-    let (e1, e2) = (sub(v1, v0), sub(v2, v0));
-    let s = sub(v(query.origin), v0);
-    let n = cross(e1, e2);
+    let (e1, e2, s) = (sub(v1, v0), sub(v2, v0), sub(v(query.origin), v0));
+    let (n, decisive) = cramer(vertices, query);
     let n_len = norm(n);
-    let denom = dot(n, d);
     let condition = (norm(e1) * norm(e2) / n_len).to_f64();
     let length = norm(s) + Dd::from(condition) * (norm(e1) + norm(e2));
     let on_boundary = Outcome {
@@ -463,19 +480,19 @@ pub fn ray_triangle(query: &Query, vertices: [[f64; 3]; 3], cull_back: bool) -> 
         invalid: false,
         end_gap: f64::INFINITY,
     };
-    if n_len.is_zero() || denom.is_zero() {
-        return on_boundary;
-    }
-    let Some([alpha, beta, t]) = solve3([e1, e2, d.map(|x| -x)], s) else {
+    let Some([denom, alpha, beta, gamma, t_num]) = decisive else {
         return on_boundary;
     };
-    let weights = [Dd::ONE - alpha - beta, alpha, beta];
+    let inside = [gamma, alpha, beta]
+        .iter()
+        .all(|&w| (w >= Dd::ZERO) == (denom > Dd::ZERO) || w.is_zero());
+    let weights = [gamma, alpha, beta].map(|w| w / denom);
+    let t = t_num / denom;
     let heights = [
         n_len / norm(sub(v2, v1)),
         n_len / norm(e2),
         n_len / norm(e1),
     ];
-    let inside = weights.iter().all(|&w| w >= Dd::ZERO);
     let distances = weights
         .iter()
         .zip(heights)
