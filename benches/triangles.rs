@@ -154,7 +154,7 @@ where
 
 /// One ray against `N` triangles and `N` rays against one triangle, batched and scalar: ray `j`
 /// meets the `N` triangles of its group of `N` (one of them aimed at), and so on.
-fn bench_batches<S: Float, const N: usize>() {
+fn bench_batches<S: Float, const N: usize>(table: &mut Vec<(String, String, f64, f64)>) {
     let interval = Interval::FORWARD;
     for (name, aim_inside) in [("hits", true), ("misses", false)] {
         let (tris, rays) = workload::<S>(7, aim_inside);
@@ -305,8 +305,54 @@ fn bench_batches<S: Float, const N: usize>() {
                 method,
                 ns,
             );
+            let case = if aim_inside {
+                "one aimed at"
+            } else {
+                "all missing"
+            };
+            let (kind, how) = method.rsplit_once(", ").unwrap_or((method, ""));
+            let key = format!("{kind}, {case}");
+            let column = format!("{} N = {N}", S::NAME);
+            match table.iter_mut().find(|r| r.0 == key && r.1 == column) {
+                Some(row) if how == "batch" => row.3 = ns,
+                _ => table.push((key, column, ns, f64::NAN)),
+            }
         }
     }
+}
+
+/// The batch rows as a Markdown table, `scalar → batch (ratio)` per column.
+fn batch_table(table: &[(String, String, f64, f64)]) -> String {
+    let mut columns: Vec<&str> = Vec::new();
+    let mut keys: Vec<&str> = Vec::new();
+    for (key, column, _, _) in table {
+        if !columns.contains(&column.as_str()) {
+            columns.push(column);
+        }
+        if !keys.contains(&key.as_str()) {
+            keys.push(key);
+        }
+    }
+    let mut out = format!(
+        "| ns per test: scalar → batch | {} |\n",
+        columns.join(" | ")
+    );
+    out += &format!("|---|{}\n", "---|".repeat(columns.len()));
+    for key in keys {
+        let cells: Vec<String> = columns
+            .iter()
+            .map(|c| {
+                table
+                    .iter()
+                    .find(|r| r.0 == key && r.1 == *c)
+                    .map_or(String::new(), |r| {
+                        format!("{:.1} → {:.1} ({:.1}×)", r.2, r.3, r.2 / r.3)
+                    })
+            })
+            .collect();
+        out += &format!("| {key} | {} |\n", cells.join(" | "));
+    }
+    out
 }
 
 fn main() {
@@ -314,7 +360,17 @@ fn main() {
     bench::<f64>();
     bench::<isect::fixed_point::Q16>();
     bench::<isect::fixed_point::Q24>();
-    bench_batches::<f32, 8>();
-    bench_batches::<f32, 16>();
-    bench_batches::<f64, 8>();
+    let mut table = Vec::new();
+    bench_batches::<f32, 8>(&mut table);
+    bench_batches::<f32, 16>(&mut table);
+    bench_batches::<f64, 8>(&mut table);
+    let table = batch_table(&table);
+    println!("\n{table}");
+    // `cargo bench --bench triangles -- --batches benches/batches.md` keeps the table.
+    let mut args = std::env::args().skip_while(|a| a != "--batches");
+    if let Some(path) = args.nth(1) {
+        let header =
+            "<!-- Written by `cargo bench --bench triangles -- --batches benches/batches.md`. -->";
+        std::fs::write(&path, format!("{header}\n\n{table}")).expect("the batch table is written");
+    }
 }

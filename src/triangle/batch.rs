@@ -3,14 +3,15 @@
 //!
 //! # Method
 //!
-//! The [`Cramer`] test, split in two passes. The first runs the test's whole rejection part
+//! The [`Cramer`](super::Cramer) test, split in two passes. The first runs the test's whole rejection part
 //! (orientation, culling, the determinant's precision, the interval, both edge tests) on every
 //! lane without a branch, each value in its own array, so that the compiler turns the loop into
 //! SIMD instructions for `f32` and `f64` (SSE2 on x86-64 gives four `f32` lanes, with no
 //! `unsafe` and no target feature). The operations are those of the scalar test in the same
 //! order, so a lane passes exactly when the scalar test would reach its acceptance step. The
-//! second pass runs the scalar [`Cramer`] test on the lanes that passed: the answers are the
-//! scalar test's answers, bit for bit, and a miss never divides.
+//! second pass computes a passing lane's values again (scalar; storing every lane's values in
+//! pass one slowed the `f64` misses by a third) and runs the scalar test's acceptance step on
+//! them: the answers are the scalar test's answers, bit for bit, and a miss never divides.
 //!
 //! The structure-of-arrays layout follows Wald et al., "Interactive Rendering with Coherent Ray
 //! Tracing" (*Computer Graphics Forum*, 2001), which tests four rays at once against one
@@ -18,13 +19,13 @@
 //!
 //! # Exit order
 //!
-//! Pass one never exits; pass two is [`Cramer`]'s order on each passing lane. [`TriangleBatch`]
+//! Pass one never exits; pass two is [`Cramer`](super::Cramer)'s order on each passing lane. [`TriangleBatch`]
 //! reports the hit with the smallest `t` over all lanes, ties going to the lower index, exactly
 //! the minimum of the scalar `closest_hit_with::<Cramer>` results.
 //!
 //! # Error bound
 //!
-//! [`Cramer`]'s: the answers are identical (checked by `tests/robustness.rs` on 2,000,000
+//! [`Cramer`](super::Cramer)'s: the answers are identical (checked by `tests/robustness.rs` on 2,000,000
 //! triangle–ray pairs per type in f32, f64 and Q16.16, a tenth of the vectors hostile). Speed: `cargo bench --bench
 //! triangles`, reported in the README.
 //!
@@ -32,8 +33,9 @@
 //! vectorise and pass one does the work the scalar test skips: for them the scalar test is the
 //! faster choice.
 
-use super::sealed::{Solve, closest_of, solve_resolved};
-use super::{Cramer, Culling, Triangle, cramer};
+use super::cramer::{self, Lane};
+use super::sealed::{Candidate, closest_of};
+use super::{Culling, Triangle};
 use crate::hit::Hit;
 use crate::interval::Interval;
 use crate::ray::Ray;
@@ -223,8 +225,8 @@ impl<S: Scalar, const N: usize> TriangleBatch<S, N> {
         })
     }
 
-    /// Pass one: bit `k` set if lane `k` may hit.
-    #[inline]
+    /// Pass one: lane `k` set if it may hit.
+    #[inline(always)]
     fn candidates(&self, ray: &Ray<S>, interval: Interval<S>) -> [bool; N] {
         let mut pass = [false; N];
         if !ray.admitted(interval) {
@@ -232,20 +234,37 @@ impl<S: Scalar, const N: usize> TriangleBatch<S, N> {
         }
         let (o, d) = (ray.origin.exact(), ray.direction.exact());
         for (k, lane) in pass.iter_mut().enumerate() {
-            // A lane outside the domain has zero edges; any in-domain `v0` keeps `s` in range.
-            let v0 = self.v0.get(k);
-            let v0 = if v0.in_domain() { v0.exact() } else { o };
-            *lane = cramer::passes(
-                self.normal.get(k),
-                self.e1.get(k),
-                self.e2.get(k),
-                o - v0,
-                d,
-                self.back_culled[k],
-                interval,
-            );
+            *lane = self.lane(k, o, d, interval).passes;
         }
         pass
+    }
+
+    /// Lane `k`'s [`Lane`] for the ray `o + tD`: in pass one for every lane, in pass two again
+    /// for a lane that passed (recomputing beats storing every lane's values in pass one,
+    /// which slowed the `f64` misses by a third).
+    #[inline(always)]
+    fn lane(&self, k: usize, o: Vec3<S::E1>, d: Vec3<S::E1>, interval: Interval<S>) -> Lane<S> {
+        // A lane outside the domain has zero edges; any in-domain `v0` keeps `s` in range.
+        let v0 = self.v0.get(k);
+        let v0 = if v0.in_domain() { v0.exact() } else { o };
+        cramer::lane(
+            self.normal.get(k),
+            self.e1.get(k),
+            self.e2.get(k),
+            o - v0,
+            d,
+            self.back_culled[k],
+            interval,
+        )
+    }
+
+    /// Pass two on lane `k`, which passed pass one: [`Lane::accept`].
+    #[inline(always)]
+    fn accept(&self, k: usize, ray: &Ray<S>, interval: Interval<S>) -> Option<Candidate<S>> {
+        let tri = self.get(k)?;
+        let (o, d) = (ray.origin.exact(), ray.direction.exact());
+        self.lane(k, o, d, interval)
+            .accept(&tri, self.normal.get(k), ray, interval)
     }
 
     /// The closest hit in `interval` and the index of its triangle; ties go to the lower
@@ -265,14 +284,11 @@ impl<S: Scalar, const N: usize> TriangleBatch<S, N> {
     /// ```
     pub fn closest_hit(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<(usize, Hit<S>)> {
         let pass = self.candidates(ray, interval);
-        let passed = (0..N)
+        let lanes = (0..N)
             .filter(|&k| pass[k])
             .filter_map(|k| Some((k, self.get(k)?)));
-        let solve = |tri: &Triangle<S>, interval| {
-            let fast = Cramer::solve(tri, ray, interval);
-            solve_resolved(tri, ray, interval, fast, Cramer::solve)
-        };
-        closest_of(passed, ray, interval, solve).map(|(hit, k)| (k, hit))
+        let accept = |k, _: &Triangle<S>, interval| self.accept(k, ray, interval);
+        closest_of(lanes, ray, interval, accept).map(|(hit, k)| (k, hit))
     }
 
     /// Whether any triangle is hit in `interval`: the same answer as any triangle's
@@ -296,10 +312,45 @@ impl<S: Scalar, const N: usize> TriangleBatch<S, N> {
             // hit: nothing to confirm.
             return pass.contains(&true);
         }
-        pass.iter().enumerate().any(|(k, p)| {
-            *p && self
-                .get(k)
-                .is_some_and(|tri| tri.any_hit_with::<Cramer>(ray, interval))
+        (0..N).any(|k| pass[k] && self.accept(k, ray, interval).is_some())
+    }
+}
+
+/// A triangle as [`RayBatch`] tests it: `v0`, its edges and their cross product, in the exact
+/// arithmetic.
+#[derive(Clone, Copy)]
+struct Edges<S: Scalar> {
+    v0: Vec3<S::E1>,
+    e1: Vec3<S::E1>,
+    e2: Vec3<S::E1>,
+    n: Vec3<S::E2>,
+    back_culled: bool,
+}
+
+impl<S: Scalar> Edges<S> {
+    /// A triangle that nothing hits.
+    const NONE: Self = Self {
+        v0: Vec3::ZERO,
+        e1: Vec3::ZERO,
+        e2: Vec3::ZERO,
+        n: Vec3::ZERO,
+        back_culled: false,
+    };
+
+    /// `triangle`'s, or `None` if a vertex is outside the domain.
+    #[inline(always)]
+    fn of(triangle: &Triangle<S>) -> Option<Self> {
+        let inside = triangle.v0.in_domain() & triangle.v1.in_domain() & triangle.v2.in_domain();
+        inside.then(|| {
+            let v0 = triangle.v0.exact();
+            let (e1, e2) = (triangle.v1.exact() - v0, triangle.v2.exact() - v0);
+            Self {
+                v0,
+                e1,
+                e2,
+                n: e1.cross(e2),
+                back_culled: triangle.culling == Culling::Back,
+            }
         })
     }
 }
@@ -432,34 +483,47 @@ impl<S: Scalar, const N: usize> RayBatch<S, N> {
     }
 
     /// Pass one against `triangle`.
-    #[inline]
-    fn candidates(&self, triangle: &Triangle<S>, interval: Interval<S>) -> [bool; N] {
+    /// Pass one: lane `k` set if it may hit `triangle`, whose [`Edges`] it returns.
+    #[inline(always)]
+    fn candidates(&self, triangle: &Triangle<S>, interval: Interval<S>) -> ([bool; N], Edges<S>) {
         let mut pass = [false; N];
-        let admitted = triangle.v0.in_domain()
-            & triangle.v1.in_domain()
-            & triangle.v2.in_domain()
-            & interval.min.in_range()
-            & interval.max.in_range();
-        if !admitted {
-            return pass;
-        }
-        let v0 = triangle.v0.exact();
-        let e1 = triangle.v1.exact() - v0;
-        let e2 = triangle.v2.exact() - v0;
-        let n = e1.cross(e2);
-        let back_culled = triangle.culling == Culling::Back;
+        let edges = Edges::of(triangle);
+        let admitted = edges.is_some() & interval.min.in_range() & interval.max.in_range();
+        let Some(edges) = edges.filter(|_| admitted) else {
+            return (pass, Edges::NONE);
+        };
         for (k, lane) in pass.iter_mut().enumerate() {
-            // A ray outside the domain becomes a zero direction from `v0`, which pass one
-            // rejects.
-            let (o, d) = (self.origin.get(k), self.direction.get(k));
-            let (s, d) = if o.in_domain() & d.in_domain() {
-                (o.exact() - v0, d.exact())
-            } else {
-                (Vec3::ZERO, Vec3::ZERO)
-            };
-            *lane = cramer::passes(n, e1, e2, s, d, back_culled, interval);
+            *lane = self.lane(k, &edges, interval).passes;
         }
-        pass
+        (pass, edges)
+    }
+
+    /// Lane `k`'s [`Lane`] on the triangle with `edges` (see [`TriangleBatch::lane`]).
+    #[inline(always)]
+    fn lane(&self, k: usize, edges: &Edges<S>, interval: Interval<S>) -> Lane<S> {
+        // A ray outside the domain becomes a zero direction from `v0`, which pass one rejects.
+        let (o, d) = (self.origin.get(k), self.direction.get(k));
+        let (s, d) = if o.in_domain() & d.in_domain() {
+            (o.exact() - edges.v0, d.exact())
+        } else {
+            (Vec3::ZERO, Vec3::ZERO)
+        };
+        let Edges { e1, e2, n, .. } = *edges;
+        cramer::lane(n, e1, e2, s, d, edges.back_culled, interval)
+    }
+
+    /// Pass two on lane `k`, which passed pass one: [`Lane::accept`].
+    #[inline(always)]
+    fn accept(
+        &self,
+        k: usize,
+        triangle: &Triangle<S>,
+        edges: &Edges<S>,
+        interval: Interval<S>,
+    ) -> Option<(Ray<S>, Candidate<S>)> {
+        let ray = self.get(k)?;
+        let lane = self.lane(k, edges, interval);
+        Some((ray, lane.accept(triangle, edges.n, &ray, interval)?))
     }
 
     /// Each ray's closest hit on `triangle` in `interval` (`None` past [`len`](Self::len)):
@@ -482,16 +546,15 @@ impl<S: Scalar, const N: usize> RayBatch<S, N> {
         triangle: &Triangle<S>,
         interval: Interval<S>,
     ) -> [Option<Hit<S>>; N] {
-        let pass = self.candidates(triangle, interval);
+        let (pass, edges) = self.candidates(triangle, interval);
         let mut hits = [None; N];
         // Zipped, not indexed: the compiler proves no index out of bounds, so no panic.
         for (k, (hit, passed)) in hits.iter_mut().zip(pass).enumerate() {
-            if !passed {
-                continue;
+            if passed {
+                *hit = self
+                    .accept(k, triangle, &edges, interval)
+                    .and_then(|(ray, candidate)| candidate.into_hit(&ray));
             }
-            *hit = self
-                .get(k)
-                .and_then(|ray| triangle.closest_hit_with::<Cramer>(&ray, interval));
         }
         hits
     }
@@ -511,17 +574,12 @@ impl<S: Scalar, const N: usize> RayBatch<S, N> {
     /// assert_eq!(rays.any_hits(&tri, Interval::FORWARD), [true, false]);
     /// ```
     pub fn any_hits(&self, triangle: &Triangle<S>, interval: Interval<S>) -> [bool; N] {
-        let pass = self.candidates(triangle, interval);
+        let (pass, edges) = self.candidates(triangle, interval);
         if S::EXACT_HITS {
             // As in `TriangleBatch::any_hit`: the pass decides.
             return core::array::from_fn(|k| pass[k] && k < self.len);
         }
-        core::array::from_fn(|k| {
-            pass[k]
-                && self
-                    .get(k)
-                    .is_some_and(|ray| triangle.any_hit_with::<Cramer>(&ray, interval))
-        })
+        core::array::from_fn(|k| pass[k] && self.accept(k, triangle, &edges, interval).is_some())
     }
 }
 

@@ -47,7 +47,7 @@
 //! The one the module [`triangle`](super) states for the numerator tests (*Domain*).
 
 use super::Triangle;
-use super::sealed::{Candidate, Crossing, Solve, accept, cross_plane, edges};
+use super::sealed::{Candidate, Crossing, Solve, accept, cross_plane, edges, solve_resolved};
 use crate::bound::ErrorBound;
 use crate::interval::Interval;
 use crate::ray::Ray;
@@ -114,15 +114,15 @@ impl Solve for Cramer {
     }
 }
 
-/// The same rejection tests without a branch, for the batch queries' vectorised pass: `true`
-/// exactly when [`Cramer`]'s `solve` reaches its acceptance step. The same operations in the
-/// same order for floats, so the two cannot disagree, and exact values in fixed point, whatever
-/// the order (`tests/robustness.rs` checks it). `n = e1 × e2`,
-/// `s = O − v0`, `d = D`, all within the domain (a batch zeroes a lane that is not, which this
-/// then rejects as degenerate).
+/// The same rejection tests without a branch, for the batch queries' vectorised pass:
+/// [`Lane::passes`] exactly when [`Cramer`]'s `solve` reaches its acceptance step, with the
+/// values it would accept there. The same operations in the same order for floats, so the two
+/// cannot disagree, and exact values in fixed point, whatever the order (`tests/robustness.rs`
+/// checks it). `n = e1 × e2`, `s = O − v0`, `d = D`, all within the domain (a batch zeroes a
+/// lane that is not, which this then rejects as degenerate).
 #[inline(always)]
 #[allow(clippy::too_many_arguments)] // the lanes' values, unpacked so they vectorise
-pub(super) fn passes<S: Scalar>(
+pub(super) fn lane<S: Scalar>(
     n: Vec3<S::E2>,
     e1: Vec3<S::E1>,
     e2: Vec3<S::E1>,
@@ -130,7 +130,7 @@ pub(super) fn passes<S: Scalar>(
     d: Vec3<S::E1>,
     back_culled: bool,
     interval: Interval<S>,
-) -> bool {
+) -> Lane<S> {
     let zero = S::E3::ZERO;
     let raw = -S::dot21(n, d);
     let front_face = raw > zero;
@@ -138,12 +138,50 @@ pub(super) fn passes<S: Scalar>(
     let det = raw.flip(sign);
     let t = S::dot21(n, s).flip(sign);
     let [alpha, beta] = S::cramer_numerators([e1, e2], s, d, sign);
-    (front_face | !back_culled)
+    let passes = (front_face | !back_culled)
         & (det >= S::E3::MIN_POSITIVE)
         & det.is_finite()
         & S::ratio_within3(t, det, interval)
         & (alpha >= zero)
         & (alpha <= det)
         & (beta >= zero)
-        & (alpha + beta <= det)
+        & (alpha + beta <= det);
+    Lane {
+        passes,
+        front_face,
+        det,
+        t,
+        weights: [alpha, beta],
+    }
+}
+
+/// One lane of the batches' first pass: whether [`Cramer`] reaches its acceptance step, and
+/// the values it reaches it with (the determinant's sign folded in), so that the second pass
+/// accepts without solving again.
+#[derive(Clone, Copy)]
+pub(super) struct Lane<S: Scalar> {
+    pub passes: bool,
+    pub front_face: bool,
+    pub det: S::E3,
+    pub t: S::E3,
+    pub weights: [S::E3; 2],
+}
+
+impl<S: Scalar> Lane<S> {
+    /// [`Cramer`]'s acceptance step on these values ([`accept`]), for the triangle `tri` with
+    /// edge cross product `n` in `interval`, solved again where its values are too small to
+    /// be sure of ([`solve_resolved`]): the scalar test's candidate, bit for bit, on a lane
+    /// that passes.
+    #[inline(always)]
+    pub fn accept(
+        &self,
+        tri: &Triangle<S>,
+        n: Vec3<S::E2>,
+        ray: &Ray<S>,
+        interval: Interval<S>,
+    ) -> Option<Candidate<S>> {
+        let (t, det) = (self.t, self.det);
+        let fast = accept(ray, interval, self.front_face, t, det, self.weights, n);
+        solve_resolved(tri, ray, interval, fast, Cramer::solve)
+    }
 }

@@ -671,7 +671,8 @@ pub(crate) mod sealed {
         })
     }
 
-    /// The closest hit over indexed `triangles` in `interval` and its index, by `solve`:
+    /// The closest hit over indexed `triangles` in `interval` and its index, by `solve` (of
+    /// the index, the triangle and the interval so far):
     /// each crossing found narrows the interval, and only the closest builds its full hit
     /// (weights, unit normal). On equal `t`, the earlier triangle.
     #[inline]
@@ -679,12 +680,12 @@ pub(crate) mod sealed {
         triangles: impl Iterator<Item = (usize, Triangle<S>)>,
         ray: &Ray<S>,
         interval: Interval<S>,
-        solve: impl Fn(&Triangle<S>, Interval<S>) -> Option<Candidate<S>>,
+        solve: impl Fn(usize, &Triangle<S>, Interval<S>) -> Option<Candidate<S>>,
     ) -> Option<(Hit<S>, usize)> {
         let mut interval = interval;
         let mut best = None;
         for (i, tri) in triangles {
-            if let Some(mut candidate) = solve(&tri, interval) {
+            if let Some(mut candidate) = solve(i, &tri, interval) {
                 let t = candidate.t(ray);
                 // Inside the narrowed interval, so never farther; a tie keeps the earlier.
                 if best.is_none() || t < interval.max {

@@ -218,7 +218,7 @@ impl<S: Scalar> WatertightRay<S> {
         triangles: impl Iterator<Item = (usize, Triangle<S>)>,
         interval: Interval<S>,
     ) -> Option<(Hit<S>, usize)> {
-        closest_of(triangles, &self.ray, interval, |tri, i| {
+        closest_of(triangles, &self.ray, interval, |_, tri, i| {
             self.resolved(tri, i)
         })
     }
