@@ -164,6 +164,7 @@
 #[cfg(any(feature = "reference", feature = "arbitrary"))]
 extern crate std;
 
+pub mod aabb;
 mod bound;
 mod error;
 #[cfg(feature = "fixed")]

@@ -975,6 +975,24 @@ pub trait Scalar: Arithmetic {
     /// ```
     fn scale_pow2(self, k: i32) -> Self;
 
+    /// A slab test's computed entry and exit `t`, moved outward by more than their rounding
+    /// (three roundings each: the inverse direction, the difference, the product) so that the
+    /// exact entry and exit lie between them: floats scale each away from zero by `8ε` of its
+    /// type and add `MIN_POSITIVE` to cover a product that underflowed; infinities and `NaN`
+    /// stay. Fixed point, whose slab test is exact, returns them unchanged.
+    ///
+    /// ```
+    /// use isect::Scalar;
+    ///
+    /// let (near, far) = f32::widened(1.0, 2.0);
+    /// assert!(near < 1.0 && far > 2.0 && far - 2.0 < 1e-5);
+    /// assert_eq!(f32::widened(f32::NEG_INFINITY, 0.0), (f32::NEG_INFINITY, f32::MIN_POSITIVE));
+    /// ```
+    #[inline]
+    fn widened(near: Self, far: Self) -> (Self, Self) {
+        (near, far)
+    }
+
     /// The `k` that brings the largest magnitude in `values` into `[1, 2)` by
     /// [`Scalar::scale_pow2`] (0 for zeros, infinities and `NaN`; fixed point: 0).
     ///
@@ -1415,6 +1433,17 @@ macro_rules! impl_float {
             fn value_resolved(v: Self) -> bool {
                 const RESOLVED: f64 = <$t>::MIN_POSITIVE as f64 * (1u64 << 24) as f64;
                 v.abs() >= RESOLVED as $t
+            }
+
+            #[inline]
+            fn widened(near: Self, far: Self) -> (Self, Self) {
+                // 1 ± 8ε (representable): more than the three roundings (a relative γ₃ each)
+                // and the rounding of this product, which only moves it further out.
+                const OUT: $t = 1.0 + 8.0 * <$t>::EPSILON;
+                const IN: $t = 1.0 - 8.0 * <$t>::EPSILON;
+                let near = near * if near > 0.0 { IN } else { OUT } - <$t>::MIN_POSITIVE;
+                let far = far * if far > 0.0 { OUT } else { IN } + <$t>::MIN_POSITIVE;
+                (near, far)
             }
 
             fn scale_pow2(self, k: i32) -> Self {

@@ -1,5 +1,6 @@
 //! The queries every shape answers.
 
+use crate::aabb::Aabb;
 use crate::hit::Hit;
 use crate::interval::Interval;
 use crate::ray::Ray;
@@ -28,4 +29,22 @@ pub trait Shape<S: Scalar> {
     /// normal (a square root and a division) and the barycentric weights; like `closest_hit`,
     /// it pays for no division or square root on a path that the kernel can reject without.
     fn any_hit(&self, ray: &Ray<S>, interval: Interval<S>) -> bool;
+
+    /// A box holding the exact shape (floats round its corners outward), for culling and
+    /// acceleration structures: a ray segment that misses it misses the exact shape. The
+    /// default, for unbounded shapes (planes, implicit surfaces) and shapes that keep no
+    /// vertices ([`PreparedTriangle`](crate::triangle::PreparedTriangle)), is all of space.
+    ///
+    /// ```
+    /// use isect::aabb::Aabb;
+    /// use isect::{Plane, Shape, Sphere, Vec3};
+    ///
+    /// let ball = Sphere::new(Vec3::new(1.0f32, 2.0, 3.0), 0.5);
+    /// assert!(ball.bounding_box().contains(Vec3::new(1.5, 2.0, 3.0)));
+    /// let floor = Plane::new(Vec3::new(0.0f32, 1.0, 0.0), 0.0);
+    /// assert_eq!(floor.bounding_box(), Aabb::everything());
+    /// ```
+    fn bounding_box(&self) -> Aabb<S> {
+        Aabb::everything()
+    }
 }

@@ -89,6 +89,7 @@
 //! finds no wrong hit and no wrong miss inside it over 10⁶ cases per type across the whole
 //! bit range.
 
+use crate::aabb::Aabb;
 use crate::bound::ErrorBound;
 use crate::error::{InputError, in_domain, vec_in_domain};
 use crate::hit::Hit;
@@ -406,6 +407,13 @@ impl<S: Scalar> Sphere<S> {
 }
 
 impl<S: Scalar> Shape<S> for Sphere<S> {
+    /// `center ± radius`, rounded outward.
+    #[inline]
+    fn bounding_box(&self) -> Aabb<S> {
+        let r = Vec3::new(self.radius, self.radius, self.radius);
+        Aabb::new(self.center - r, self.center + r).rounded_outward()
+    }
+
     #[inline]
     fn closest_hit(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<Hit<S>> {
         // Each path builds its own hit: merged, the roots would meet in memory.
@@ -489,6 +497,44 @@ mod tests {
     use crate::testing::{NON_FINITE, poisoned, query};
 
     const UNIT: Sphere<f64> = Sphere::new(Vec3::new(0.0, 0.0, 0.0), 1.0);
+
+    /// The box holds the exact sphere (`c ± r`, compared in `f64`, whose rounding is far
+    /// below the box's outward rounding) from subnormal to huge scales, on every axis.
+    #[test]
+    fn bounding_box_holds_the_exact_sphere_at_every_scale() {
+        let mut seed = 1u64;
+        let mut unit = || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        for k in (-149..=120).step_by(7) {
+            for _ in 0..50 {
+                let scale = 2f64.powi(k);
+                let c = [0; 3].map(|_| ((unit() - 0.5) * 8.0 * scale) as f32);
+                let r = ((unit() + 1e-3) * scale) as f32;
+                if !(r > 0.0) {
+                    continue;
+                }
+                let b = Sphere::new(Vec3::from(c), r).bounding_box();
+                for (i, c) in c.iter().enumerate() {
+                    let (lo, hi) = (
+                        [b.min.x, b.min.y, b.min.z][i],
+                        [b.max.x, b.max.y, b.max.z][i],
+                    );
+                    let (c, r) = (f64::from(*c), f64::from(r));
+                    assert!(
+                        f64::from(lo) <= c - r && c + r <= f64::from(hi),
+                        "{k}: {b:?}"
+                    );
+                }
+            }
+        }
+        // Near the top of the range the corners round out to infinity, never inward.
+        let big = Sphere::new(Vec3::new(f32::MAX, 0.0, 0.0), f32::MAX).bounding_box();
+        assert_eq!(big.max.x, f32::INFINITY);
+    }
 
     /// The moderate path and the careful one give the same bits where both apply: a query
     /// scaled by 2^k (exactly) out of the moderate range and back reports `t·2^k`, its

@@ -17,7 +17,8 @@
 //! ```
 
 use super::check::{Checked, Measures, check, hit_invariants};
-use super::{Outcome, Query, ray_plane, ray_sphere, ray_triangle};
+use super::{Outcome, Query, ray_box, ray_plane, ray_sphere, ray_triangle};
+use crate::aabb::{Aabb, SlabRay};
 use crate::bound::ErrorBound;
 use crate::hit::Hit;
 use crate::implicit::Implicit;
@@ -53,6 +54,8 @@ pub const TARGETS: &[&str] = &[
     "scene_any_hit",
     "implicit",
     "triangle_batch",
+    "aabb_f32",
+    "aabb_f64",
 ];
 
 /// Runs fuzz target `target` on `data`; `Err` describes the first failed check.
@@ -84,6 +87,8 @@ pub fn run(target: &str, data: &[u8]) -> Result<(), String> {
         "scene_closest_hit" | "scene_any_hit" => decode(u).map_or(Ok(()), scene_case),
         "implicit" => decode(u).map_or(Ok(()), implicit_case),
         "triangle_batch" => decode(u).map_or(Ok(()), batch_case),
+        "aabb_f32" => decode(u).map_or(Ok(()), box_case::<f32>),
+        "aabb_f64" => decode(u).map_or(Ok(()), box_case::<f64>),
         _ => Err(format!("no fuzz target {target}")),
     }
 }
@@ -352,7 +357,25 @@ fn prepared_case(
     .map_err(|e| format!("{e} on {t:?}"))
 }
 
-/// Fixed point: every kernel on one arbitrary case; overflow anywhere must be a miss.
+/// The slab test against the exact one: never a missed exact hit; in fixed point, inside the
+/// domain, the exact answer.
+fn box_case<S: Checked>((b, ray, interval): (Aabb<S>, Ray<S>, Interval<S>)) -> Result<(), String> {
+    let Some(truth) = ray_box(&query(&ray, interval), exact(b.min), exact(b.max)) else {
+        return Ok(());
+    };
+    let answer = b.hits(&SlabRay::new(&ray), interval);
+    let in_domain = b.min.in_domain() & b.max.in_domain() & ray.admitted(interval);
+    let exact_here = S::EXACT_HITS && in_domain;
+    if (truth && !answer) || (exact_here && answer != truth) {
+        return Err(format!(
+            "aabb: {answer} where the exact test says {truth}: {b:?} {ray:?} {interval:?}"
+        ));
+    }
+    Ok(())
+}
+
+/// Fixed point: every kernel on one arbitrary case; overflow anywhere must be a miss; the slab
+/// test on the sphere's and the triangle's boxes exact inside the domain.
 fn fixed<'a, S>(u: Unstructured<'a>) -> Result<(), String>
 where
     S: Checked + Arbitrary<'a>,
@@ -363,6 +386,9 @@ where
     else {
         return Ok(());
     };
+    for b in [s.bounding_box(), t.bounding_box()] {
+        box_case((b, ray, interval))?;
+    }
     let prepared = PreparedTriangle::from(t);
     let kernels: [(&str, Option<Hit<S>>, bool); 7] = [
         (

@@ -39,11 +39,13 @@
 
 pub mod check;
 mod dd;
+mod dyadic;
 mod expansion;
 #[cfg(all(feature = "arbitrary", feature = "fixed"))]
 pub mod fuzz;
 
 use dd::Dd;
+use dyadic::Dyadic;
 use expansion::{Exact3, Expansion, cross3, dot3, exact3, sub3};
 
 /// A ray and the interval of `t` it accepts.
@@ -379,6 +381,61 @@ pub fn ray_plane(query: &Query, normal: [f64; 3], offset: f64) -> Outcome {
         invalid: false,
         end_gap: end_gap(query, &[t]),
     }
+}
+
+/// Whether the segment of `query`'s ray over its interval meets the closed box from `min` to
+/// `max`, decided exactly over the whole `f64` range, subnormals included: each slab's entry
+/// and exit as numerators over `|D_i|`, compared by cross-multiplication in exact dyadic
+/// rationals. `None` for input with a `NaN` or an infinity other than the interval's ends,
+/// where no exact answer is asked of the kernels.
+///
+/// ```
+/// use isect::reference::{Query, ray_box};
+///
+/// let query = Query { origin: [0.5, 0.5, 3.0], direction: [0.0, 0.0, -2.0], t_min: 0.0, t_max: 1.0 };
+/// assert_eq!(ray_box(&query, [0.0; 3], [1.0; 3]), Some(true)); // enters at t = 1
+/// let short = Query { t_max: 0.99, ..query };
+/// assert_eq!(ray_box(&short, [0.0; 3], [1.0; 3]), Some(false));
+/// ```
+pub fn ray_box(query: &Query, min: [f64; 3], max: [f64; 3]) -> Option<bool> {
+    if [query.t_min, query.t_max].iter().any(|t| t.is_nan()) {
+        return None;
+    }
+    let exact = |x: f64| Dyadic::from_f64(x);
+    let at_most = |a: &Dyadic, b: &Dyadic| (b - a).signum() >= 0;
+    let zero = exact(0.0)?;
+    let mut axes = std::vec::Vec::with_capacity(3);
+    for i in 0..3 {
+        // Entry and exit numerators over |D_i|, folded by the sign of D_i.
+        let o = exact(query.origin[i])?;
+        let (lo, hi) = (&exact(min[i])? - &o, &exact(max[i])? - &o);
+        let d = query.direction[i];
+        axes.push(if d < 0.0 {
+            (-&hi, -&lo, exact(-d)?)
+        } else {
+            (lo, hi, exact(d)?)
+        });
+    }
+    let mut inside = query.t_min <= query.t_max;
+    for (near, far, speed) in &axes {
+        if speed.signum() == 0 {
+            inside &= at_most(near, &zero) && at_most(&zero, far);
+            continue;
+        }
+        // near/speed ≤ t_max and t_min ≤ far/speed; an infinite end bounds nothing.
+        if let Some(t_max) = exact(query.t_max) {
+            inside &= at_most(near, &(&t_max * speed));
+        }
+        if let Some(t_min) = exact(query.t_min) {
+            inside &= at_most(&(&t_min * speed), far);
+        }
+        for (other_near, _, other_speed) in &axes {
+            if other_speed.signum() != 0 {
+                inside &= at_most(&(other_near * speed), &(far * other_speed));
+            }
+        }
+    }
+    Some(inside)
 }
 
 /// Cramer's rule on the lecture's system `[e1, e2, −D]·(α, β, t) = s` with `e1 = v1 − v0`,

@@ -1,5 +1,6 @@
 //! Indexed triangle meshes over borrowed, `static`-able slices.
 
+use crate::aabb::Aabb;
 use crate::hit::Hit;
 use crate::interval::Interval;
 use crate::ray::Ray;
@@ -129,6 +130,12 @@ impl<S: Scalar> Mesh<'_, S> {
 }
 
 impl<S: Scalar> Shape<S> for Mesh<'_, S> {
+    /// The union of its triangles' boxes (vertices no triangle uses are left out).
+    fn bounding_box(&self) -> Aabb<S> {
+        self.triangles()
+            .fold(Aabb::empty(), |b, t| b.union(t.bounding_box()))
+    }
+
     #[inline]
     fn closest_hit(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<Hit<S>> {
         self.closest_hit_indexed(ray, interval).map(|(hit, _)| hit)

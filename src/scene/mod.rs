@@ -59,6 +59,7 @@ mod mesh;
 pub use buffer::SceneBuffer;
 pub use mesh::{IndexOutOfRange, Mesh};
 
+use crate::aabb::Aabb;
 use crate::hit::Hit;
 use crate::implicit::Implicit;
 use crate::interval::Interval;
@@ -114,6 +115,26 @@ impl<S: Scalar> Object<'_, S> {
                 .closest_hit_indexed(ray, interval)
                 .map(|(h, i)| (h, Some(i))),
             Object::Implicit(f) => plain(f.closest_hit(ray, interval)),
+        }
+    }
+
+    /// The object's [`Shape::bounding_box`].
+    ///
+    /// ```
+    /// use isect::scene::Object;
+    /// use isect::{Sphere, Vec3};
+    ///
+    /// let ball = Object::Sphere(Sphere::new(Vec3::ZERO, 1.0f32));
+    /// assert!(ball.bounding_box().contains(Vec3::new(0.0, 1.0, 0.0)));
+    /// ```
+    pub fn bounding_box(&self) -> Aabb<S> {
+        match self {
+            Object::Sphere(s) => s.bounding_box(),
+            Object::Plane(p) => p.bounding_box(),
+            Object::Triangle(t) => t.bounding_box(),
+            Object::Prepared(t) => t.bounding_box(),
+            Object::Mesh(m) => m.bounding_box(),
+            Object::Implicit(f) => f.bounding_box(),
         }
     }
 

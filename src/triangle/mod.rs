@@ -97,6 +97,7 @@ pub use moller_trumbore::MollerTrumbore;
 pub use projection::Projection;
 pub use watertight::{Watertight, WatertightRay};
 
+use crate::aabb::Aabb;
 use crate::error::{InputError, vec_in_domain};
 use crate::hit::Hit;
 use crate::interval::Interval;
@@ -300,6 +301,12 @@ impl<S: Scalar> Triangle<S> {
 }
 
 impl<S: Scalar> Shape<S> for Triangle<S> {
+    /// The box of the three vertices.
+    #[inline]
+    fn bounding_box(&self) -> Aabb<S> {
+        Aabb::from_points(&[self.v0, self.v1, self.v2])
+    }
+
     #[inline]
     fn closest_hit(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<Hit<S>> {
         self.closest_hit_with::<DefaultTest>(ray, interval)
@@ -776,6 +783,26 @@ pub(crate) mod sealed {
 mod tests {
     use super::*;
     use crate::testing::{consistent, poisoned};
+
+    #[test]
+    fn bounding_boxes_are_the_vertices_boxes() {
+        let t = Triangle::new(
+            Vec3::new(1.0, -2.0, 0.5),
+            Vec3::new(-1.0, 0.0, 0.0),
+            Vec3::new(0.0, 3.0, -4.0),
+        );
+        let b = t.bounding_box();
+        assert_eq!(
+            (b.min, b.max),
+            (Vec3::new(-1.0, -2.0, -4.0), Vec3::new(1.0, 3.0, 0.5))
+        );
+        let vertices = [t.v0, t.v1, t.v2, Vec3::new(9.0, 9.0, 9.0)];
+        // The fourth vertex is used by no triangle.
+        let mesh = crate::scene::Mesh::new(&vertices, &[[0, 1, 2]]).unwrap();
+        assert_eq!(mesh.bounding_box(), b);
+        let empty = crate::scene::Mesh::<f64>::new(&[], &[]).unwrap();
+        assert!(empty.bounding_box().is_empty());
+    }
 
     fn unit_triangle() -> Triangle<f64> {
         Triangle::new(

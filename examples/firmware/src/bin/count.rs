@@ -15,6 +15,7 @@ use core::arch::asm;
 use core::hint::black_box;
 #[cfg(target_arch = "arm")]
 use cortex_m_semihosting::{debug, hprintln};
+use isect::aabb::{Aabb, SlabRay};
 use isect::fixed_point::{Q16, Q24};
 use isect::triangle::{
     Cramer, MollerTrumbore, PreparedTriangle, Projection, Triangle, TriangleBatch, Watertight,
@@ -81,6 +82,13 @@ where
     for (case, r) in [("hit", ray(0.1, 0.05, -1.0)), ("miss", ray(0.5, 0.5, -1.0))] {
         measure(k, "sphere", case, || sphere.closest_hit(&r, i));
         measure(k, "sphere-any", case, || sphere.any_hit(&r, i));
+    }
+
+    // The slab test with a prepared ray, as a BVH traversal makes it per node.
+    let cube = black_box(Aabb::new(S::v(-1.0, -1.0, -6.0), S::v(1.0, 1.0, -4.0)));
+    for (case, r) in [("hit", ray(0.1, 0.05, -1.0)), ("miss", ray(0.5, 0.5, -1.0))] {
+        let slab = black_box(SlabRay::new(&r));
+        measure(k, "aabb", case, || cube.hits(&slab, i));
     }
 
     let plane = black_box(Plane::new(S::v(0.0, 1.0, 0.0), S::from_f64(1.0)));

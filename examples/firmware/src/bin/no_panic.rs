@@ -11,6 +11,7 @@
 
 use core::hint::black_box;
 use cortex_m_rt::entry;
+use isect::aabb::{Aabb, SlabRay};
 use isect::fixed_point::Q16;
 use isect::implicit::Implicit;
 use isect::scene::{Mesh, Object, Scene};
@@ -102,6 +103,9 @@ fn exercise<S: Scalar>(
     count(rays.get(black_box(3)).is_some());
     count(rays.closest_hits(&tri, interval)[black_box(1) & 3].is_some());
     count(rays.any_hits(&tri, interval)[black_box(2) & 3]);
+    let boxed = Aabb::new(v(x), v(x)).union(sphere.bounding_box());
+    count(boxed.hits(&SlabRay::new(&ray), interval));
+    count(boxed.include(v(x)).union(tri.bounding_box()).contains(v(x)));
     count(Ray::try_new(v(x), v(x)).is_ok());
     count(Sphere::try_new(v(x), x).is_ok());
     count(Plane::try_new(v(x), x).is_ok());
