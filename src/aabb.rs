@@ -249,15 +249,15 @@ impl<S: Scalar> Aabb<S> {
         // `a` replaced by `b` only where `b` is a number beyond it: `NaN` imposes nothing.
         let later = |a: S, b: S| if b > a { b } else { a };
         let earlier = |a: S, b: S| if b < a { b } else { a };
-        let (o, inv) = (ray.origin, ray.inverse);
-        let slab = |lo: S, hi: S, o: S, inv: S| {
+        let (on, of, inv) = (ray.near_origin, ray.far_origin, ray.inverse);
+        let slab = |lo: S, hi: S, on: S, of: S, inv: S| {
             // The near bound is the lower one when the direction is positive (Williams et al.).
             let (near, far) = if inv < S::ZERO { (hi, lo) } else { (lo, hi) };
-            ((near - o) * inv, (far - o) * inv)
+            ((near - on) * inv, (far - of) * inv)
         };
-        let (nx, fx) = slab(self.min.x, self.max.x, o.x, inv.x);
-        let (ny, fy) = slab(self.min.y, self.max.y, o.y, inv.y);
-        let (nz, fz) = slab(self.min.z, self.max.z, o.z, inv.z);
+        let (nx, fx) = slab(self.min.x, self.max.x, on.x, of.x, inv.x);
+        let (ny, fy) = slab(self.min.y, self.max.y, on.y, of.y, inv.y);
+        let (nz, fz) = slab(self.min.z, self.max.z, on.z, of.z, inv.z);
         let near = later(later(nx, ny), nz);
         let far = earlier(earlier(fx, fy), fz);
         let (near, far) = S::widened(near, far);
@@ -329,6 +329,10 @@ impl<S: Scalar> Aabb<S> {
 pub struct SlabRay<S> {
     origin: Vec3<S>,
     direction: Vec3<S>,
+    /// Floats: the origin moved by the padding towards each axis's near bound, and away from
+    /// its far bound (both the origin itself when not padded).
+    near_origin: Vec3<S>,
+    far_origin: Vec3<S>,
     /// Floats: `1/D_i`, infinite for a zero component, `NaN` (the slab not tested) where a
     /// non-zero component's inverse overflows. Fixed point: unused (zero).
     inverse: Vec3<S>,
@@ -346,6 +350,25 @@ impl<S: Scalar> SlabRay<S> {
     /// ```
     #[inline]
     pub fn new(ray: &Ray<S>) -> Self {
+        Self::padded(ray, S::ZERO)
+    }
+
+    /// `ray` prepared for boxes grown by `pad` on every side (floats; fixed point, whose
+    /// tests are exact, ignores it): for boxes whose contents a kernel may report slightly
+    /// outside them. The padding is folded into two origins, so it costs nothing per box;
+    /// their rounding takes up to `ε/2` of `|O| + pad` from it.
+    ///
+    /// ```
+    /// use isect::aabb::{Aabb, SlabRay};
+    /// use isect::{Interval, Ray, Vec3};
+    ///
+    /// let b = Aabb::new(Vec3::ZERO, Vec3::new(1.0f32, 1.0, 1.0));
+    /// let past = Ray::new(Vec3::new(1.01, -1.0, 0.5), Vec3::new(0.0, 1.0, 0.0));
+    /// assert!(!b.hits(&SlabRay::new(&past), Interval::FORWARD));
+    /// assert!(b.hits(&SlabRay::padded(&past, 0.02), Interval::FORWARD));
+    /// ```
+    #[inline]
+    pub fn padded(ray: &Ray<S>, pad: S) -> Self {
         let inverse = if S::EXACT_HITS {
             Vec3::ZERO
         } else {
@@ -361,9 +384,28 @@ impl<S: Scalar> SlabRay<S> {
             };
             ray.direction.map(invert)
         };
+        let (mut near_origin, mut far_origin) = (ray.origin, ray.origin);
+        if !S::EXACT_HITS {
+            // Towards the near bound: `+pad` where the near bound is `min` (a direction of
+            // positive sign), `−pad` where it is `max`.
+            let toward = |o: S, inv: S, by: S| if inv < S::ZERO { o - by } else { o + by };
+            let o = ray.origin;
+            near_origin = Vec3::new(
+                toward(o.x, inverse.x, pad),
+                toward(o.y, inverse.y, pad),
+                toward(o.z, inverse.z, pad),
+            );
+            far_origin = Vec3::new(
+                toward(o.x, inverse.x, -pad),
+                toward(o.y, inverse.y, -pad),
+                toward(o.z, inverse.z, -pad),
+            );
+        }
         Self {
             origin: ray.origin,
             direction: ray.direction,
+            near_origin,
+            far_origin,
             inverse,
         }
     }

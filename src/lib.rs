@@ -166,6 +166,7 @@ extern crate std;
 
 pub mod aabb;
 mod bound;
+pub mod bvh;
 mod error;
 #[cfg(feature = "fixed")]
 pub mod fixed_point;

@@ -204,7 +204,11 @@ impl<S: Scalar> WatertightRay<S> {
     /// [`WatertightRay::solve`], solved again at a safe scale where it needs to be
     /// ([`solve_resolved`]).
     #[inline]
-    fn resolved(&self, tri: &Triangle<S>, interval: Interval<S>) -> Option<Candidate<S>> {
+    pub(crate) fn resolved(
+        &self,
+        tri: &Triangle<S>,
+        interval: Interval<S>,
+    ) -> Option<Candidate<S>> {
         let fast = self.solve(tri, interval);
         solve_resolved(tri, &self.ray, interval, fast, |tri, ray, interval| {
             WatertightRay::new(ray)?.solve(tri, interval)

@@ -12,6 +12,7 @@
 use core::hint::black_box;
 use cortex_m_rt::entry;
 use isect::aabb::{Aabb, SlabRay};
+use isect::bvh::{Bvh, Node};
 use isect::fixed_point::Q16;
 use isect::implicit::Implicit;
 use isect::scene::{Mesh, Object, Scene};
@@ -74,6 +75,13 @@ fn exercise<S: Scalar>(
         count(mesh.closest_hit_indexed(&ray, interval).is_some());
         count(mesh.any_hit(&ray, interval));
         count(mesh.triangle(black_box(1)).is_some());
+        let mut nodes = [Node::EMPTY; 3];
+        let mut order = [0u32; 2];
+        let nodes = nodes.get_mut(..black_box(3)).unwrap_or(&mut []);
+        if let Ok(bvh) = Bvh::build(mesh, nodes, &mut order) {
+            count(bvh.closest_hit_indexed(&ray, interval).is_some());
+            count(bvh.any_hit(&ray, interval));
+        }
         let implicit = Implicit::new(f, x, black_box(16), black_box(16), x);
         count(implicit.closest_hit(&ray, interval).is_some());
         count(implicit.any_hit(&ray, interval));

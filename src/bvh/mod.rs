@@ -1,0 +1,429 @@
+//! A bounding volume hierarchy over a [`Mesh`]'s triangles, built without allocation into
+//! buffers the caller owns (or `static`s), traversed without recursion.
+//!
+//! # Method
+//!
+//! A binary tree of [`Aabb`]s ([`build`](mod@build): binned SAH, then median splits below a
+//! depth, so that no tree is deeper than [`MAX_DEPTH`]). A query walks it depth first with an
+//! explicit stack of `MAX_DEPTH` entries, the nearer child first, culling every node whose box
+//! the ray misses over the interval, which shrinks to the closest hit found so far
+//! (T. Kay and J. Kajiya, 1986; the slab test and its rounding in [`aabb`](crate::aabb)). The
+//! triangles are tested by the watertight test with one prepared ray per query, as
+//! [`Mesh`] tests them.
+//!
+//! # Exit order
+//!
+//! A query starts with the ray's preparation (its shear and inverse direction): a ray the
+//! watertight test cannot prepare (zero or non-finite direction) misses at once. Then per
+//! node the slab test, and per triangle the watertight test's own order; `any_hit` returns at
+//! the first accepted triangle.
+//!
+//! # Guarantee
+//!
+//! The answer is the one [`Mesh`] gives by testing every triangle, unless a triangle's
+//! reported `t` lies further from the ray's exact crossing with its plane than the boxes'
+//! padding along the ray. Fixed point's tests are exact, and so is its answer. In floats the
+//! boxes are padded by `16ε·(M + |O|)` (`M` the largest coordinate of the mesh's box, `|O|`
+//! the ray origin's), above the watertight test's rounding of the vertices relative to the
+//! origin (about `3ε·|v − O|`). The `t` a triangle reports carries the watertight test's error
+//! too: only slivers seen almost edge-on are beyond the padding. `tests/bvh.rs` measures it
+//! against `Mesh` on random and closed meshes in `f32`, `f64` and Q16.16.
+//!
+//! # Size
+//!
+//! `2n − 1` nodes for `n` triangles at most ([`Bvh::nodes_needed`]), each a box and two
+//! `u32` (32 bytes in `f32`), and `n` `u32` triangle indices.
+
+pub mod build;
+
+use crate::aabb::{Aabb, SlabRay};
+use crate::hit::Hit;
+use crate::interval::Interval;
+use crate::ray::Ray;
+use crate::scalar::Scalar;
+use crate::scene::Mesh;
+use crate::triangle::WatertightRay;
+
+/// The deepest a tree goes (the builder enforces it), and so the traversal stack's size.
+pub const MAX_DEPTH: usize = 64;
+
+/// A node: its box and either two children or a range of triangles.
+///
+/// ```
+/// use isect::bvh::Node;
+///
+/// assert_eq!(core::mem::size_of::<Node<f32>>(), 32);
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub struct Node<S> {
+    /// The box of every triangle below it.
+    pub bounds: Aabb<S>,
+    /// An inner node's first child (the second follows it), or a leaf's first entry in the
+    /// triangle order.
+    pub first: u32,
+    /// A leaf's number of triangles (at least one); zero for an inner node.
+    pub count: u32,
+}
+
+impl<S: Scalar> Node<S> {
+    /// A node with no box yet, for filling buffers (`[Node::EMPTY; N]`).
+    ///
+    /// ```
+    /// use isect::bvh::Node;
+    ///
+    /// static mut NODES: [Node<f32>; 7] = [Node::EMPTY; 7];
+    /// ```
+    pub const EMPTY: Self = Self {
+        bounds: Aabb::new(crate::vec3::Vec3::ZERO, crate::vec3::Vec3::ZERO),
+        first: 0,
+        count: 0,
+    };
+
+    fn leaf(first: u32, count: u32) -> Self {
+        Self {
+            bounds: Aabb::empty(),
+            first,
+            count,
+        }
+    }
+
+    fn inner(first: u32) -> Self {
+        Self {
+            bounds: Aabb::empty(),
+            first,
+            count: 0,
+        }
+    }
+}
+
+/// Why a [`Bvh`] could not be built.
+///
+/// ```
+/// use isect::bvh::{BuildError, Bvh, Node};
+/// use isect::scene::Mesh;
+/// use isect::Vec3;
+///
+/// let v = [Vec3::new(0.0f32, 0.0, 0.0), Vec3::new(1.0, 0.0, 0.0), Vec3::new(0.0, 1.0, 0.0)];
+/// let mesh = Mesh::new(&v, &[[0, 1, 2]]).unwrap();
+/// let mut nodes = [Node::EMPTY; 1];
+/// assert_eq!(Bvh::build(mesh, &mut nodes, &mut []).err(), Some(BuildError::TooShortOrder));
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub enum BuildError {
+    /// The node buffer holds fewer than [`Bvh::nodes_needed`] nodes.
+    TooFewNodes,
+    /// The order buffer holds fewer entries than the mesh has triangles.
+    TooShortOrder,
+    /// More triangles than a `u32` counts.
+    TooManyTriangles,
+}
+
+/// A mesh with its hierarchy: the mesh, the nodes (root first) and the triangle order the
+/// leaves index.
+///
+/// ```
+/// use isect::bvh::{Bvh, Node};
+/// use isect::scene::Mesh;
+/// use isect::{Interval, Ray, Vec3};
+///
+/// // A strip of 8 triangles along x.
+/// let vertices: Vec<Vec3<f32>> = (0..10)
+///     .map(|i| Vec3::new((i / 2) as f32, (i % 2) as f32, -2.0))
+///     .collect();
+/// let indices: Vec<[u16; 3]> = (0..8).map(|i| [i, i + 1, i + 2]).collect();
+/// let mesh = Mesh::new(&vertices, &indices).unwrap();
+/// let mut nodes = [Node::EMPTY; Bvh::<f32>::nodes_needed(8)];
+/// let mut order = [0u32; 8];
+/// let bvh = Bvh::build(mesh, &mut nodes, &mut order).unwrap();
+/// let ray = Ray::new(Vec3::new(2.25, 0.5, 0.0), Vec3::new(0.0, 0.0, -1.0));
+/// let (hit, triangle) = bvh.closest_hit_indexed(&ray, Interval::FORWARD).unwrap();
+/// assert_eq!(hit.t, 2.0);
+/// assert_eq!(Some((hit, triangle)), mesh.closest_hit_indexed(&ray, Interval::FORWARD));
+/// ```
+#[derive(Clone, Copy, Debug)]
+pub struct Bvh<'a, S> {
+    mesh: Mesh<'a, S>,
+    nodes: &'a [Node<S>],
+    order: &'a [u32],
+}
+
+impl<'a, S: Scalar> Bvh<'a, S> {
+    /// The nodes a tree over `triangles` triangles may need: `2·triangles − 1` (one for none).
+    ///
+    /// ```
+    /// use isect::bvh::Bvh;
+    ///
+    /// assert_eq!(Bvh::<f32>::nodes_needed(1000), 1999);
+    /// ```
+    pub const fn nodes_needed(triangles: usize) -> usize {
+        if triangles == 0 { 1 } else { 2 * triangles - 1 }
+    }
+
+    /// Builds the hierarchy of `mesh` into `nodes` (at least [`Bvh::nodes_needed`]) and
+    /// `order` (at least one entry per triangle). Deterministic: the same input gives the same
+    /// tree on every target.
+    ///
+    /// ```
+    /// use isect::bvh::{BuildError, Bvh, Node};
+    /// use isect::scene::Mesh;
+    /// use isect::Vec3;
+    ///
+    /// let v = [Vec3::new(0.0f32, 0.0, 0.0), Vec3::new(1.0, 0.0, 0.0), Vec3::new(0.0, 1.0, 0.0)];
+    /// let mesh = Mesh::new(&v, &[[0, 1, 2]]).unwrap();
+    /// let mut order = [0u32; 1];
+    /// assert_eq!(Bvh::build(mesh, &mut [], &mut order).err(), Some(BuildError::TooFewNodes));
+    /// ```
+    pub fn build(
+        mesh: Mesh<'a, S>,
+        nodes: &'a mut [Node<S>],
+        order: &'a mut [u32],
+    ) -> Result<Self, BuildError> {
+        let n = mesh.len();
+        if n > u32::MAX as usize / 2 {
+            return Err(BuildError::TooManyTriangles);
+        }
+        if nodes.len() < Self::nodes_needed(n) {
+            return Err(BuildError::TooFewNodes);
+        }
+        if order.len() < n {
+            return Err(BuildError::TooShortOrder);
+        }
+        let used = build::build(&mesh, nodes, order);
+        Ok(Self {
+            mesh,
+            nodes: nodes.get(..used).unwrap_or(&[]),
+            order: order.get(..n).unwrap_or(&[]),
+        })
+    }
+
+    /// A hierarchy built before (on the host, into `static`s, say): `nodes` and `order` as
+    /// [`Bvh::build`] left them for `mesh`.
+    ///
+    /// ```
+    /// use isect::bvh::{Bvh, Node};
+    /// use isect::scene::Mesh;
+    /// use isect::Vec3;
+    ///
+    /// let v = [Vec3::new(0.0f32, 0.0, 0.0), Vec3::new(1.0, 0.0, 0.0), Vec3::new(0.0, 1.0, 0.0)];
+    /// let mesh = Mesh::new(&v, &[[0, 1, 2]]).unwrap();
+    /// let (mut nodes, mut order) = ([Node::EMPTY; 1], [0u32; 1]);
+    /// let built = Bvh::build(mesh, &mut nodes, &mut order).unwrap();
+    /// let again = Bvh::from_parts(mesh, built.nodes(), built.order());
+    /// assert_eq!(again.nodes(), built.nodes());
+    /// ```
+    pub const fn from_parts(mesh: Mesh<'a, S>, nodes: &'a [Node<S>], order: &'a [u32]) -> Self {
+        Self { mesh, nodes, order }
+    }
+
+    /// The nodes, root first.
+    ///
+    /// ```
+    /// use isect::bvh::{Bvh, Node};
+    /// use isect::scene::Mesh;
+    /// use isect::Vec3;
+    ///
+    /// let mesh = Mesh::<f32>::new(&[], &[]).unwrap();
+    /// let (mut nodes, mut order) = ([Node::EMPTY; 1], [0u32; 0]);
+    /// assert!(Bvh::build(mesh, &mut nodes, &mut order).unwrap().nodes().is_empty());
+    /// ```
+    pub const fn nodes(&self) -> &'a [Node<S>] {
+        self.nodes
+    }
+
+    /// The triangle order the leaves index.
+    ///
+    /// ```
+    /// use isect::bvh::{Bvh, Node};
+    /// use isect::scene::Mesh;
+    /// use isect::Vec3;
+    ///
+    /// let v = [Vec3::new(0.0f32, 0.0, 0.0), Vec3::new(1.0, 0.0, 0.0), Vec3::new(0.0, 1.0, 0.0)];
+    /// let mesh = Mesh::new(&v, &[[0, 1, 2]]).unwrap();
+    /// let (mut nodes, mut order) = ([Node::EMPTY; 1], [7u32; 1]);
+    /// assert_eq!(Bvh::build(mesh, &mut nodes, &mut order).unwrap().order(), [0]);
+    /// ```
+    pub const fn order(&self) -> &'a [u32] {
+        self.order
+    }
+
+    /// The closest hit in `interval` and the index of its triangle in the mesh (on equal
+    /// `t`, the lower index, as [`Mesh::closest_hit_indexed`]).
+    ///
+    /// ```
+    /// use isect::bvh::{Bvh, Node};
+    /// use isect::scene::Mesh;
+    /// use isect::{Interval, Ray, Vec3};
+    ///
+    /// let v = [Vec3::new(0.0f32, 0.0, -1.0), Vec3::new(1.0, 0.0, -1.0), Vec3::new(0.0, 1.0, -1.0)];
+    /// let mesh = Mesh::new(&v, &[[0, 1, 2]]).unwrap();
+    /// let (mut nodes, mut order) = ([Node::EMPTY; 1], [0u32; 1]);
+    /// let bvh = Bvh::build(mesh, &mut nodes, &mut order).unwrap();
+    /// let ray = Ray::new(Vec3::new(0.25, 0.25, 0.0), Vec3::new(0.0, 0.0, -1.0));
+    /// assert_eq!(bvh.closest_hit_indexed(&ray, Interval::FORWARD).unwrap().1, 0);
+    /// ```
+    pub fn closest_hit_indexed(
+        &self,
+        ray: &Ray<S>,
+        interval: Interval<S>,
+    ) -> Option<(Hit<S>, usize)> {
+        let prepared = WatertightRay::new(ray)?;
+        let slab = self.slab_ray(ray);
+        let mut interval = interval;
+        let mut best = None;
+        self.walk(&slab, &mut interval, |tri, index, interval| {
+            let Some(mut candidate) = prepared.resolved(&tri, *interval) else {
+                return false;
+            };
+            let t = candidate.t(ray);
+            // Nearer, or as near with a lower index: the mesh's answer, whatever the order.
+            let better = match best {
+                None => true,
+                Some((_, b, best_t)) => t < best_t || (t == best_t && index < b),
+            };
+            if better {
+                // Fixed point tests the exact `t` against the interval: a triangle whose `t`
+                // rounds to this one's must still pass, one step above it.
+                let step = S::EXACT_HITS && t < S::INFINITY;
+                interval.max = if step { t + S::MIN_POSITIVE } else { t };
+                best = Some((candidate, index, t));
+            }
+            false
+        });
+        let (candidate, index, _) = best?;
+        Some((candidate.into_hit(ray)?, index))
+    }
+
+    /// Whether any triangle is hit in `interval`.
+    ///
+    /// ```
+    /// use isect::bvh::{Bvh, Node};
+    /// use isect::scene::Mesh;
+    /// use isect::{Interval, Ray, Vec3};
+    ///
+    /// let v = [Vec3::new(0.0f32, 0.0, -1.0), Vec3::new(1.0, 0.0, -1.0), Vec3::new(0.0, 1.0, -1.0)];
+    /// let mesh = Mesh::new(&v, &[[0, 1, 2]]).unwrap();
+    /// let (mut nodes, mut order) = ([Node::EMPTY; 1], [0u32; 1]);
+    /// let bvh = Bvh::build(mesh, &mut nodes, &mut order).unwrap();
+    /// let ray = Ray::new(Vec3::new(0.25, 0.25, 0.0), Vec3::new(0.0, 0.0, -1.0));
+    /// assert!(bvh.any_hit(&ray, Interval::FORWARD));
+    /// assert!(!bvh.any_hit(&ray, Interval::new(0.0, 0.5)));
+    /// ```
+    pub fn any_hit(&self, ray: &Ray<S>, interval: Interval<S>) -> bool {
+        let Some(prepared) = WatertightRay::new(ray) else {
+            return false;
+        };
+        let mut interval = interval;
+        let slab = self.slab_ray(ray);
+        self.walk(&slab, &mut interval, |tri, _, interval| {
+            prepared.resolved(&tri, *interval).is_some()
+        })
+    }
+
+    /// The ray prepared for this tree's boxes: floats padded by `16ε·(M + |O|)`, where the
+    /// watertight test's rounding of the vertices relative to the origin stays (module docs,
+    /// *Guarantee*).
+    fn slab_ray(&self, ray: &Ray<S>) -> SlabRay<S> {
+        if S::EXACT_HITS {
+            return SlabRay::new(ray);
+        }
+        let root = self.nodes.first().map_or(Aabb::empty(), |n| n.bounds);
+        let largest = |v: crate::vec3::Vec3<S>| {
+            let [x, y, z] = [v.x, v.y, v.z].map(S::abs);
+            let m = if y > x { y } else { x };
+            if z > m { z } else { m }
+        };
+        let (a, b, o) = (largest(root.min), largest(root.max), largest(ray.origin));
+        let reach = (if b > a { b } else { a }) + o;
+        // Scalar::widened moves `reach` up by 8ε·reach (and MIN_POSITIVE); the difference
+        // is exact (Sterbenz), twice it the padding.
+        let (_, up) = S::widened(reach, reach);
+        SlabRay::padded(ray, (up - reach) + (up - reach))
+    }
+
+    /// Depth first over the nodes the ray meets in `interval` (which `visit` may shrink),
+    /// nearer child first; `visit(triangle, index, interval)` returning `true` ends the walk
+    /// (and the walk returns `true`).
+    #[inline]
+    fn walk(
+        &self,
+        slab: &SlabRay<S>,
+        interval: &mut Interval<S>,
+        mut visit: impl FnMut(crate::triangle::Triangle<S>, usize, &mut Interval<S>) -> bool,
+    ) -> bool {
+        let direction = slab.ray().direction;
+        let mut stack = [0u32; MAX_DEPTH + 1];
+        let mut top = usize::from(!self.nodes.is_empty());
+        while let Some(&index) = top.checked_sub(1).and_then(|t| stack.get(t)) {
+            top -= 1;
+            let Some(node) = self.nodes.get(index as usize) else {
+                continue;
+            };
+            if !node.bounds.hits(slab, *interval) {
+                continue;
+            }
+            if node.count > 0 {
+                let range = node.first as usize..(node.first + node.count) as usize;
+                for &t in self.order.get(range).unwrap_or(&[]) {
+                    let Some(tri) = self.mesh.triangle(t as usize) else {
+                        continue;
+                    };
+                    if visit(tri, t as usize, interval) {
+                        return true;
+                    }
+                }
+                continue;
+            }
+            // The nearer child last on the stack: the one on the side the ray comes from,
+            // along the axis the children's centres differ most.
+            let (left, right) = (node.first, node.first + 1);
+            let centre = |i: u32| {
+                self.nodes
+                    .get(i as usize)
+                    .map_or(crate::vec3::Vec3::ZERO, |n| n.bounds.min + n.bounds.max)
+            };
+            let (a, b) = (centre(left), centre(right));
+            let gap = b - a;
+            let toward = gap.x * direction.x + gap.y * direction.y + gap.z * direction.z;
+            let (far, near) = if toward < S::ZERO {
+                (left, right)
+            } else {
+                (right, left)
+            };
+            if let [a, b, ..] = stack.get_mut(top..).unwrap_or(&mut []) {
+                (*a, *b) = (far, near);
+                top += 2;
+            }
+        }
+        false
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::vec3::Vec3;
+
+    #[test]
+    fn buffers_too_short_are_errors() {
+        let v = [
+            Vec3::new(0.0f32, 0.0, 0.0),
+            Vec3::new(1.0, 0.0, 0.0),
+            Vec3::new(0.0, 1.0, 0.0),
+        ];
+        let mesh = Mesh::new(&v, &[[0, 1, 2], [0, 2, 1]]).unwrap();
+        let mut nodes = [Node::EMPTY; 3];
+        let mut short = [0u32; 1];
+        assert_eq!(
+            Bvh::build(mesh, &mut nodes, &mut short).err(),
+            Some(BuildError::TooShortOrder)
+        );
+        let mut few = [Node::EMPTY; 2];
+        let mut order = [0u32; 2];
+        assert_eq!(
+            Bvh::build(mesh, &mut few, &mut order).err(),
+            Some(BuildError::TooFewNodes)
+        );
+    }
+}
