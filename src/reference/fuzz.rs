@@ -56,6 +56,7 @@ pub const TARGETS: &[&str] = &[
     "triangle_batch",
     "aabb_f32",
     "aabb_f64",
+    "bvh",
 ];
 
 /// Runs fuzz target `target` on `data`; `Err` describes the first failed check.
@@ -89,6 +90,7 @@ pub fn run(target: &str, data: &[u8]) -> Result<(), String> {
         "triangle_batch" => decode(u).map_or(Ok(()), batch_case),
         "aabb_f32" => decode(u).map_or(Ok(()), box_case::<f32>),
         "aabb_f64" => decode(u).map_or(Ok(()), box_case::<f64>),
+        "bvh" => decode(u).map_or(Ok(()), bvh_case),
         _ => Err(format!("no fuzz target {target}")),
     }
 }
@@ -370,6 +372,33 @@ fn box_case<S: Checked>((b, ray, interval): (Aabb<S>, Ray<S>, Interval<S>)) -> R
         return Err(format!(
             "aabb: {answer} where the exact test says {truth}: {b:?} {ray:?} {interval:?}"
         ));
+    }
+    Ok(())
+}
+
+/// A hierarchy over up to 64 arbitrary triangles gives the answers of testing every one.
+fn bvh_case(
+    (tris, rays, interval): (Vec<Triangle<f32>>, Vec<Ray<f32>>, Interval<f32>),
+) -> Result<(), String> {
+    use crate::bvh::{Bvh, Node};
+    use crate::scene::Mesh;
+    let tris = &tris[..tris.len().min(64)];
+    let vertices: Vec<Vec3<f32>> = tris.iter().flat_map(|t| [t.v0, t.v1, t.v2]).collect();
+    let indices: Vec<[u16; 3]> = (0..tris.len() as u16)
+        .map(|k| [3 * k, 3 * k + 1, 3 * k + 2])
+        .collect();
+    let mesh = Mesh::new(&vertices, &indices).map_err(|e| format!("{e}"))?;
+    let mut nodes = std::vec![Node::EMPTY; Bvh::<f32>::nodes_needed(tris.len())];
+    let mut order = std::vec![0u32; tris.len()];
+    let bvh = Bvh::build(mesh, &mut nodes, &mut order).map_err(|e| format!("{e:?}"))?;
+    for ray in rays.iter().take(8) {
+        let (got, want) = (
+            bvh.closest_hit_indexed(ray, interval),
+            mesh.closest_hit_indexed(ray, interval),
+        );
+        if got != want || bvh.any_hit(ray, interval) != want.is_some() {
+            return Err(format!("bvh {got:?}, every triangle {want:?}: {ray:?} {interval:?}"));
+        }
     }
     Ok(())
 }
