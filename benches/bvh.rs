@@ -10,101 +10,15 @@
 
 #[path = "support/timing.rs"]
 mod timing;
+#[path = "support/torus_knot.rs"]
+mod torus_knot;
 
 use isect::bvh::{Bvh, Node};
 use isect::scene::Mesh;
 use isect::{Interval, Ray, Shape, Vec3};
 use std::hint::black_box;
 use std::time::Instant;
-
-/// A tube of `rings × sides` quads (two triangles each) around the (2, 3) torus knot.
-fn torus_knot(rings: usize, sides: usize) -> (Vec<Vec3<f32>>, Vec<[u16; 3]>) {
-    use std::f64::consts::TAU;
-    let curve = |s: f64| {
-        let (p, q) = (2.0, 3.0);
-        let r = 2.0 + (q * s).cos();
-        [r * (p * s).cos(), r * (p * s).sin(), -(q * s).sin()]
-    };
-    let mut vertices = Vec::with_capacity(rings * sides);
-    for i in 0..rings {
-        let s = TAU * i as f64 / rings as f64;
-        let (a, b) = (curve(s), curve(s + 1e-4));
-        let t = [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
-        let norm = |v: [f64; 3]| {
-            let l = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
-            v.map(|x| x / l)
-        };
-        let t = norm(t);
-        let cross = |u: [f64; 3], v: [f64; 3]| {
-            [
-                u[1] * v[2] - u[2] * v[1],
-                u[2] * v[0] - u[0] * v[2],
-                u[0] * v[1] - u[1] * v[0],
-            ]
-        };
-        let n = norm(cross(t, [0.0, 0.0, 1.0]));
-        let m = cross(t, n);
-        for j in 0..sides {
-            let phi = TAU * j as f64 / sides as f64;
-            let (c, s) = (0.4 * phi.cos(), 0.4 * phi.sin());
-            let v = [0, 1, 2].map(|k| a[k] + c * n[k] + s * m[k]);
-            vertices.push(Vec3::new(v[0] as f32, v[1] as f32, v[2] as f32));
-        }
-    }
-    let id = |i: usize, j: usize| ((i % rings) * sides + j % sides) as u16;
-    let mut indices = Vec::with_capacity(2 * rings * sides);
-    for i in 0..rings {
-        for j in 0..sides {
-            let [a, b, c, d] = [id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)];
-            indices.push([a, b, c]);
-            indices.push([a, c, d]);
-        }
-    }
-    (vertices, indices)
-}
-
-struct Rng(u64);
-
-impl Rng {
-    fn unit(&mut self) -> f32 {
-        self.0 = self
-            .0
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        ((self.0 >> 40) as f32) / (1u64 << 24) as f32
-    }
-}
-
-const SIDE: usize = 256;
-
-fn camera_rays() -> Vec<Ray<f32>> {
-    let eye = Vec3::new(0.0, -9.0, 4.0);
-    (0..SIDE * SIDE)
-        .map(|k| {
-            let (x, y) = ((k % SIDE) as f32, (k / SIDE) as f32);
-            let (u, v) = (x / SIDE as f32 - 0.5, y / SIDE as f32 - 0.5);
-            let target = Vec3::new(7.0 * u, 0.0, -7.0 * v);
-            Ray::new(eye, target - eye)
-        })
-        .collect()
-}
-
-fn random_rays() -> Vec<Ray<f32>> {
-    let mut rng = Rng(7);
-    let mut point = |half: f32| {
-        Vec3::new(
-            (rng.unit() - 0.5) * 2.0 * half,
-            (rng.unit() - 0.5) * 2.0 * half,
-            (rng.unit() - 0.5) * half,
-        )
-    };
-    (0..SIDE * SIDE)
-        .map(|_| {
-            let (a, b) = (point(4.0), point(4.0));
-            Ray::new(a, b - a)
-        })
-        .collect()
-}
+use torus_knot::{camera_rays, random_rays, torus_knot};
 
 fn main() {
     let mut table = String::from(
@@ -113,6 +27,7 @@ fn main() {
     let interval = Interval::FORWARD;
     for (rings, sides) in [(64, 8), (320, 16), (1600, 32)] {
         let (vertices, indices) = torus_knot(rings, sides);
+        let vertices: Vec<Vec3<f32>> = vertices.into_iter().map(Vec3::from).collect();
         let mesh = Mesh::new(&vertices, &indices).unwrap();
         let n = mesh.len();
         let mut nodes = vec![Node::EMPTY; Bvh::<f32>::nodes_needed(n)];
@@ -126,6 +41,10 @@ fn main() {
         let bvh = Bvh::from_parts(mesh, &nodes[..used], &order);
         let bytes = (size_of_val(bvh.nodes()) + size_of_val(bvh.order())) as f64 / n as f64;
         for (name, rays) in [("camera", camera_rays()), ("random", random_rays())] {
+            let rays: Vec<Ray<f32>> = rays
+                .into_iter()
+                .map(|(o, d)| Ray::new(Vec3::from(o), Vec3::from(d)))
+                .collect();
             let tests = rays.len();
             let (closest, hits) = timing::per_test(tests, || {
                 rays.iter()

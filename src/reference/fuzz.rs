@@ -397,7 +397,9 @@ fn bvh_case(
             mesh.closest_hit_indexed(ray, interval),
         );
         if got != want || bvh.any_hit(ray, interval) != want.is_some() {
-            return Err(format!("bvh {got:?}, every triangle {want:?}: {ray:?} {interval:?}"));
+            return Err(format!(
+                "bvh {got:?}, every triangle {want:?}: {ray:?} {interval:?}"
+            ));
         }
     }
     Ok(())

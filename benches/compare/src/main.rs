@@ -1,7 +1,8 @@
 //! isect against parry3d (`Ball`, `HalfSpace`, `Triangle`: `cast_local_ray_and_get_normal`
 //! and `intersects_local_ray`) and a plain textbook implementation, on the same workloads in
 //! one run, in `f32` (parry3d) and `f64` (parry3d-f64): nanoseconds per test, isect's time
-//! over parry3d's, and hit/miss disagreements with the oracle outside the crate's band.
+//! over parry3d's, and hit/miss disagreements with the oracle outside the crate's band; and
+//! isect's BVH against parry3d's `TriMesh` on meshes of up to 100,000 triangles (`mesh.rs`).
 //!
 //! ```text
 //! cd benches/compare && cargo run --release > RESULTS.md
@@ -19,6 +20,7 @@
 #![allow(clippy::duplicate_mod)]
 
 mod double;
+mod mesh;
 mod single;
 #[path = "../../support/timing.rs"]
 mod timing;
@@ -46,6 +48,7 @@ fn main() {
     for _ in 0..runs {
         let mut rows = single::suite::run("f32");
         rows.extend(double::suite::run("f64"));
+        rows.extend(mesh::run());
         all.push(rows);
     }
     println!(
