@@ -203,7 +203,7 @@ impl<S: Scalar> WatertightRay<S> {
 
     /// [`WatertightRay::solve`], solved again at a safe scale where it needs to be
     /// ([`solve_resolved`]).
-    #[inline]
+    #[inline(always)]
     pub(crate) fn resolved(
         &self,
         tri: &Triangle<S>,

@@ -16,7 +16,9 @@ use core::hint::black_box;
 #[cfg(target_arch = "arm")]
 use cortex_m_semihosting::{debug, hprintln};
 use isect::aabb::{Aabb, SlabRay};
+use isect::bvh::{Bvh, Node};
 use isect::fixed_point::{Q16, Q24};
+use isect::scene::Mesh;
 use isect::triangle::{
     Cramer, MollerTrumbore, PreparedTriangle, Projection, Triangle, TriangleBatch, Watertight,
     WatertightRay,
@@ -165,12 +167,44 @@ fn measure2<T>(kind: &str, (test, suffix): (&str, &str), case: &str, run: impl F
     count_end();
 }
 
+// The knot of the `knot` binary: 1,024 triangles and their BVH as `static`s.
+#[allow(dead_code)]
+mod knot {
+    use super::{Aabb, Node, Q16, Vec3};
+    include!(concat!(env!("OUT_DIR"), "/knot.rs"));
+}
+
+/// One ray through the flash BVH of the knot, in `f32` and Q16.16: a hit near the middle of
+/// the frame and a miss beside the knot (rays of the `knot` binary's frame).
+fn bvh_knot() {
+    #[path = "../knot/frame.rs"]
+    #[allow(dead_code)] // the renderer is the `knot` binary's
+    mod frame;
+    let i = black_box(Interval::FORWARD);
+    if let Ok(mesh) = Mesh::new(&knot::VERTICES_F32, &knot::INDICES_F32) {
+        let bvh = black_box(Bvh::from_parts(mesh, &knot::NODES_F32, &knot::ORDER_F32));
+        for (case, (x, y)) in [("hit", (20, 12)), ("miss", (60, 30))] {
+            let r = black_box(frame::primary::<f32>(x, y));
+            measure("f32", "bvh-knot", case, || bvh.closest_hit_indexed(&r, i));
+        }
+    }
+    if let Ok(mesh) = Mesh::new(&knot::VERTICES_Q16, &knot::INDICES_Q16) {
+        let bvh = black_box(Bvh::from_parts(mesh, &knot::NODES_Q16, &knot::ORDER_Q16));
+        for (case, (x, y)) in [("hit", (20, 12)), ("miss", (60, 30))] {
+            let r = black_box(frame::primary::<Q16>(x, y));
+            let i = black_box(Interval::FORWARD);
+            measure("q16", "bvh-knot", case, || bvh.closest_hit_indexed(&r, i));
+        }
+    }
+}
+
 #[cfg_attr(target_arch = "arm", cortex_m_rt::entry)]
 #[cfg_attr(target_arch = "riscv32", riscv_rt::entry)]
 fn main() -> ! {
     suite::<f32>();
     suite::<Q16>();
     suite::<Q24>();
+    bvh_knot();
     hprintln!("done");
     debug::exit(debug::EXIT_SUCCESS);
     loop {
