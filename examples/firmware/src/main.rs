@@ -14,11 +14,12 @@
 #[macro_use]
 #[path = "../../demo/scene.rs"]
 mod scene;
+mod halt;
 #[path = "../../demo/shade.rs"]
 mod shade;
 
 use cortex_m_rt::entry;
-use cortex_m_semihosting::{debug, hprint, hprintln};
+use cortex_m_semihosting::{hprint, hprintln};
 use isect::fixed_point::Q16;
 use isect::scene::Scene;
 use isect::{Ray, Scalar, Vec3};
@@ -130,21 +131,5 @@ fn main() -> ! {
     );
     let q16_ok = report("Q16.16", &frame, q16_sum, EXPECTED_Q16);
     hprint!("");
-    debug::exit(if f32_ok && q16_ok && sqrt_ok {
-        debug::EXIT_SUCCESS
-    } else {
-        debug::EXIT_FAILURE
-    });
-    loop {
-        cortex_m::asm::wfi();
-    }
-}
-
-#[panic_handler]
-fn panic(_: &core::panic::PanicInfo) -> ! {
-    hprintln!("panic");
-    debug::exit(debug::EXIT_FAILURE);
-    loop {
-        cortex_m::asm::wfi();
-    }
+    halt::exit(f32_ok && q16_ok && sqrt_ok)
 }

@@ -13,9 +13,11 @@
 
 #[path = "../knot/frame.rs"]
 mod frame;
+#[path = "../halt.rs"]
+mod halt;
 
 use cortex_m_rt::entry;
-use cortex_m_semihosting::{debug, hprintln};
+use cortex_m_semihosting::hprintln;
 use isect::Vec3;
 use isect::aabb::Aabb;
 use isect::bvh::{Bvh, Node};
@@ -42,36 +44,15 @@ fn show(name: &str, frame: &[u8], got: u32, expected: u32) -> bool {
 #[entry]
 fn main() -> ! {
     let mut frame = [0u8; frame::WIDTH * frame::HEIGHT];
-    let mut ok = true;
-    if let Ok(mesh) = Mesh::new(&VERTICES_F32, &INDICES_F32) {
+    let f32_ok = Mesh::new(&VERTICES_F32, &INDICES_F32).is_ok_and(|mesh| {
         let bvh = Bvh::from_parts(mesh, &NODES_F32, &ORDER_F32);
         let got = frame::render(&bvh, &mut frame);
-        ok &= show("f32", &frame, got, EXPECTED_F32);
-    } else {
-        ok = false;
-    }
-    if let Ok(mesh) = Mesh::new(&VERTICES_Q16, &INDICES_Q16) {
+        show("f32", &frame, got, EXPECTED_F32)
+    });
+    let q16_ok = Mesh::new(&VERTICES_Q16, &INDICES_Q16).is_ok_and(|mesh| {
         let bvh = Bvh::from_parts(mesh, &NODES_Q16, &ORDER_Q16);
         let got = frame::render(&bvh, &mut frame);
-        ok &= show("q16", &frame, got, EXPECTED_Q16);
-    } else {
-        ok = false;
-    }
-    debug::exit(if ok {
-        debug::EXIT_SUCCESS
-    } else {
-        debug::EXIT_FAILURE
+        show("q16", &frame, got, EXPECTED_Q16)
     });
-    loop {
-        cortex_m::asm::wfi();
-    }
-}
-
-#[panic_handler]
-fn panic(_: &core::panic::PanicInfo) -> ! {
-    hprintln!("panic");
-    debug::exit(debug::EXIT_FAILURE);
-    loop {
-        cortex_m::asm::wfi();
-    }
+    halt::exit(f32_ok && q16_ok)
 }
