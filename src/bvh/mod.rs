@@ -3,8 +3,8 @@
 //!
 //! # Method
 //!
-//! A binary tree of [`Aabb`]s ([`build`](mod@build): binned SAH, then median splits below a
-//! depth, so that no tree is deeper than [`MAX_DEPTH`]). A query walks it depth first with an
+//! A binary tree of [`Aabb`]s ([`build`](mod@build): binned SAH, then halves below a depth, so
+//! that no tree is deeper than [`MAX_DEPTH`]). A query walks it depth first with an
 //! explicit stack of `MAX_DEPTH` entries, the nearer child first, culling every node whose box
 //! the ray misses over the interval, which shrinks to the closest hit found so far
 //! (T. Kay and J. Kajiya, 1986; the slab test and its rounding in [`aabb`](crate::aabb)). The
@@ -20,14 +20,20 @@
 //!
 //! # Guarantee
 //!
-//! The answer is the one [`Mesh`] gives by testing every triangle, unless a triangle's
-//! reported `t` lies further from the ray's exact crossing with its plane than the boxes'
-//! padding along the ray. Fixed point's tests are exact, and so is its answer. In floats the
-//! boxes are padded by `16ε·(M + |O|)` (`M` the largest coordinate of the mesh's box, `|O|`
-//! the ray origin's), above the watertight test's rounding of the vertices relative to the
-//! origin (about `3ε·|v − O|`). The `t` a triangle reports carries the watertight test's error
-//! too: only slivers seen almost edge-on are beyond the padding. `tests/bvh.rs` measures it
-//! against `Mesh` on random and closed meshes in `f32`, `f64` and Q16.16.
+//! Fixed point's tests are exact, and so is its answer: the one [`Mesh`] gives by testing
+//! every triangle (ties to the lower index there as here, the interval narrowed one step
+//! above the best `t` so that order does not matter).
+//!
+//! In floats the answer is `Mesh`'s wherever the watertight test accepts only rays that meet
+//! a triangle's box grown by the padding, and reports a `t` no further outside the box's
+//! slabs than the slab test's widening. The boxes are padded by `16ε·(M + |O|)` (`M` the
+//! largest coordinate of the mesh's box, `|O|` the ray origin's): above the test's rounding
+//! of the vertices relative to the origin, about `3ε·|v − O|`, by a rounding argument. The
+//! reported `t` of an extreme sliver (far origin, edge-on) can be off by more than the
+//! widening, and then the two answers may differ. `tests/bvh.rs` compares with `Mesh` on
+//! 190,000 rays per float type (slivers, closed meshes, grazing rays, scales from 1e-30 to
+//! 1e30 and 1e-200 to 1e200) and finds no difference; it finds none without the padding
+//! either, so the padding's need is argued, not yet demonstrated.
 //!
 //! # Size
 //!
