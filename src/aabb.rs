@@ -36,8 +36,8 @@
 //! # Error bound
 //!
 //! Measured by `tests/aabb.rs` against
-//! [`reference::ray_box`](crate::reference::ray_box) (exact decisions, floating-point
-//! expansions) on boxes and rays from `2^-140` to `2^120` in `f32`, `2^-1000` to `2^1000` in
+//! [`reference::ray_box`](crate::reference::ray_box) (exact decisions, on dyadic
+//! rationals) on boxes and rays from `2^-140` to `2^120` in `f32`, `2^-1000` to `2^1000` in
 //! `f64`, and the fixed-point domains. That test's output gives the figures:
 //! - floats: no exact hit is missed;
 //! - fixed point: no answer differs from the exact one.

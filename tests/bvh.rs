@@ -1,12 +1,14 @@
 //! The BVH against the mesh it indexes: `Bvh::closest_hit_indexed` and `Bvh::any_hit` must
 //! give `Mesh`'s answers (every triangle tested) on triangle soups of many sizes and scales,
 //! slivers included, and on closed meshes (a latitude–longitude sphere, a torus) with rays
-//! aimed at their vertices, edges and faces, in f32, f64 and Q16.16.
+//! aimed at their vertices, edges and faces, in f32, f64 and Q16.16, each on its interval and
+//! on the intervals that end exactly at the hit and hold only the hit.
 
 mod common;
 
 use common::{Float, Rng, add, exact, scale, sub, vec};
 use isect::bvh::{Bvh, Node};
+use isect::reference::{Query, ray_triangle};
 use isect::scene::Mesh;
 use isect::{Interval, Ray, Shape, Vec3};
 
@@ -101,6 +103,10 @@ struct Tally {
     rays: usize,
     hits: usize,
     differ: usize,
+    /// Differences where a triangle either side reports is within the watertight test's band
+    /// of its boundary (the oracle's margin): near-degenerate slivers whose reported `t` is
+    /// off by more than the slab test's widening, allowed by the module's *Guarantee*.
+    in_band: usize,
     first: Option<String>,
 }
 
@@ -149,16 +155,50 @@ fn compare<S: Float>(soup: &Soup, rng: &mut Rng, rays: usize, size: f64, tally: 
             Interval::new(S::round(0.0), S::round(rng.range(0.5, 1.5)))
         };
         let want = mesh.closest_hit_indexed(&ray, interval);
-        let got = bvh.closest_hit_indexed(&ray, interval);
-        let any = (bvh.any_hit(&ray, interval), mesh.any_hit(&ray, interval));
-        tally.rays += 1;
+        // Also the intervals that end exactly at the hit, and the one that is only the hit.
+        let mut intervals = vec![interval];
+        if let Some((hit, _)) = want {
+            intervals.extend([
+                Interval::new(interval.min, hit.t),
+                Interval::new(hit.t, hit.t),
+            ]);
+        }
         tally.hits += want.is_some() as usize;
-        if got != want || any.0 != any.1 {
-            tally.differ += 1;
-            if tally.first.is_none() {
-                tally.first = Some(format!(
-                    "{ray:?} {interval:?}: bvh {got:?} mesh {want:?} any {any:?}"
-                ));
+        for interval in intervals {
+            let want = mesh.closest_hit_indexed(&ray, interval);
+            let got = bvh.closest_hit_indexed(&ray, interval);
+            let any = (bvh.any_hit(&ray, interval), mesh.any_hit(&ray, interval));
+            tally.rays += 1;
+            if got != want || any.0 != any.1 {
+                // The watertight kernels' band, 16ε (fixed point: none, its answer is exact).
+                let band = if S::EXACT_HITS {
+                    0.0
+                } else {
+                    16.0 * S::EPSILON
+                };
+                let margin = |k: usize| {
+                    let tri = soup.indices[k].map(|i| exact(vertices[i as usize]));
+                    let q = Query {
+                        origin: exact(ray.origin),
+                        direction: exact(ray.direction),
+                        t_min: interval.min.into(),
+                        t_max: interval.max.into(),
+                    };
+                    ray_triangle(&q, tri, false).margin
+                };
+                let involved = [got.map(|g| g.1), want.map(|w| w.1)];
+                // A margin that is NaN (an invalid triangle) counts as in the band too.
+                let near_boundary = |k: usize| margin(k) < band || margin(k).is_nan();
+                if involved.iter().flatten().any(|&k| near_boundary(k)) {
+                    tally.in_band += 1;
+                    continue;
+                }
+                tally.differ += 1;
+                if tally.first.is_none() {
+                    tally.first = Some(format!(
+                        "{ray:?} {interval:?}: bvh {got:?} mesh {want:?} any {any:?}"
+                    ));
+                }
             }
         }
     }
@@ -177,24 +217,27 @@ fn run<S: Float>(seed: u64, scales: &[f64]) -> Tally {
         }
     }
     println!(
-        "{:<4} rays {:>7}  hits {:>7}  answers that differ from the mesh's {}",
+        "{:<4} queries {:>7}  rays that hit {:>7}  answers that differ from the mesh's {} (and {} in the band)",
         S::NAME,
         tally.rays,
         tally.hits,
-        tally.differ
+        tally.differ,
+        tally.in_band
     );
     tally
 }
 
 #[test]
 fn f32_gives_the_mesh_answer() {
-    let tally = run::<f32>(1, &[1.0, 1e-30, 1e30, 3e-5, 7e4]);
+    // Down to subnormal coordinates (1e-40) and up to 1e36.
+    let tally = run::<f32>(1, &[1.0, 1e-30, 1e30, 3e-5, 7e4, 1e-40, 1e36]);
     assert_eq!(tally.differ, 0, "{:?}", tally.first);
 }
 
 #[test]
 fn f64_gives_the_mesh_answer() {
-    let tally = run::<f64>(2, &[1.0, 1e-200, 1e200, 3e-5, 7e4]);
+    // Down to subnormal coordinates (1e-310) and up to 1e300.
+    let tally = run::<f64>(2, &[1.0, 1e-200, 1e200, 3e-5, 7e4, 1e-310, 1e300]);
     assert_eq!(tally.differ, 0, "{:?}", tally.first);
 }
 

@@ -21,18 +21,21 @@
 //! # Guarantee
 //!
 //! Fixed point's tests are exact, and so is its answer: the one [`Mesh`] gives by testing
-//! every triangle (ties to the lower index there as here, the interval narrowed one step
-//! above the best `t` so that order does not matter).
+//! every triangle. Ties go to the lower index here as there; the boxes are tested on the
+//! interval one step wider at each end ([`Bvh`]'s `box_interval`), because the watertight test
+//! accepts a `t` that rounds into the interval; the interval narrows to one step above the
+//! best `t`, so that the order of the walk does not matter.
 //!
 //! In floats the answer is `Mesh`'s wherever the watertight test accepts only rays that meet
 //! a triangle's box grown by the padding, and reports a `t` no further outside the box's
 //! slabs than the slab test's widening. The boxes are padded by `16ε·(M + |O|)` (`M` the
 //! largest coordinate of the mesh's box, `|O|` the ray origin's): above the test's rounding
-//! of the vertices relative to the origin, about `3ε·|v − O|`, by a rounding argument. The
-//! reported `t` of an extreme sliver (far origin, edge-on) can be off by more than the
-//! widening, and then the two answers may differ. `tests/bvh.rs` compares with `Mesh` on
-//! 190,000 rays per float type (slivers, closed meshes, grazing rays, scales from 1e-30 to
-//! 1e30 and 1e-200 to 1e200) and finds no difference; it finds none without the padding
+//! of the vertices relative to the origin, about `3ε·|v − O|`, by a rounding argument. A
+//! near-degenerate sliver's reported `t` can be off by more than the widening, and then the
+//! two answers may differ: only inside the kernel's band, where either answer is allowed.
+//! `tests/bvh.rs` compares with `Mesh` (slivers, closed meshes, grazing rays, intervals that
+//! end exactly at the hit, scales from subnormal to near the top of each type's range) and
+//! prints its counts: no difference outside the band. It finds none without the padding
 //! either, so the padding's need is argued, not yet demonstrated.
 //!
 //! # Size
@@ -348,6 +351,29 @@ impl<'a, S: Scalar> Bvh<'a, S> {
         SlabRay::padded(ray, (up - reach) + (up - reach))
     }
 
+    /// The interval a node's box is tested on: in fixed point one step wider at each end
+    /// than the query's, since the watertight test accepts a triangle whose `t` rounds into
+    /// the interval while its exact `t`, which the exact slab test sees, lies up to half a step
+    /// outside (floats: the slab test's own widening covers their rounding).
+    #[inline(always)]
+    fn box_interval(interval: Interval<S>) -> Interval<S> {
+        if !S::EXACT_HITS {
+            return interval;
+        }
+        let step = S::MIN_POSITIVE;
+        let min = if interval.min > -S::INFINITY {
+            interval.min - step
+        } else {
+            interval.min
+        };
+        let max = if interval.max < S::INFINITY {
+            interval.max + step
+        } else {
+            interval.max
+        };
+        Interval::new(min, max)
+    }
+
     /// Depth first over the nodes the ray meets in `interval` (which `visit` may shrink),
     /// nearer child first; `visit(triangle, index, interval)` returning `true` ends the walk
     /// (and the walk returns `true`).
@@ -366,7 +392,7 @@ impl<'a, S: Scalar> Bvh<'a, S> {
             let Some(node) = self.nodes.get(index as usize) else {
                 continue;
             };
-            if !node.bounds.hits(slab, *interval) {
+            if !node.bounds.hits(slab, Self::box_interval(*interval)) {
                 continue;
             }
             if node.count > 0 {

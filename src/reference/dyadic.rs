@@ -1,12 +1,13 @@
 //! Exact dyadic rationals `±m·2^e` with an arbitrary-precision integer `m`: every finite
 //! `f64` is one, and sums, differences and products of them stay exact over the whole exponent
-//! range, subnormals included, where [floating-point expansions](super::expansion) lose digits
+//! range, subnormals included, where floating-point expansions (Shewchuk 1997) lose digits
 //! to underflow (a product of `2^-1000` and `2^-100`).
 //!
 //! Schoolbook arithmetic on 32-bit limbs (D. E. Knuth, *The Art of Computer Programming*,
 //! vol. 2, §4.3.1): the oracle compares a few products of degree two per query, so speed does
 //! not matter.
 
+use super::dd::Dd;
 use core::cmp::Ordering;
 use core::ops::{Add, Mul, Neg, Sub};
 use std::vec;
@@ -51,6 +52,30 @@ impl Dyadic {
             (false, true) => -1,
             (false, false) => 1,
         }
+    }
+
+    /// The value to double-double precision, or `None` beyond `f64`'s range.
+    pub fn to_dd(&self) -> Option<Dd> {
+        let hi = self.approximate();
+        let rest = self - &Dyadic::from_f64(hi)?;
+        Some(Dd::from(hi) + Dd::from(rest.approximate()))
+    }
+
+    /// The value to within about two units of `f64`'s last place (infinite beyond its range):
+    /// its top 96 bits, rounded once, then scaled.
+    fn approximate(&self) -> f64 {
+        let len = self.magnitude.len();
+        let take = len.min(3);
+        let top = self.magnitude.get(len - take..).unwrap_or(&[]);
+        let m = top
+            .iter()
+            .rev()
+            .fold(0u128, |m, &limb| (m << 32) | u128::from(limb));
+        let shift = 32 * (len - take) as i32 + self.exponent;
+        // 2^shift as two factors, each a normal power (shift spans about ±2,200).
+        let half = shift / 2;
+        let value = m as f64 * 2f64.powi(half) * 2f64.powi(shift - half);
+        if self.negative { -value } else { value }
     }
 
     /// The magnitude shifted left by `bits`.
@@ -168,6 +193,37 @@ impl Mul for &Dyadic {
     }
 }
 
+/// A point or vector with exact coordinates.
+pub type Dyadic3 = [Dyadic; 3];
+
+/// Exact coordinates of `f64` ones; `None` if one is not finite.
+pub fn exact3(a: [f64; 3]) -> Option<Dyadic3> {
+    Some([
+        Dyadic::from_f64(a[0])?,
+        Dyadic::from_f64(a[1])?,
+        Dyadic::from_f64(a[2])?,
+    ])
+}
+
+/// `a − b`, exactly.
+pub fn sub3(a: &Dyadic3, b: &Dyadic3) -> Dyadic3 {
+    [&a[0] - &b[0], &a[1] - &b[1], &a[2] - &b[2]]
+}
+
+/// `a · b`, exactly.
+pub fn dot3(a: &Dyadic3, b: &Dyadic3) -> Dyadic {
+    &(&(&a[0] * &b[0]) + &(&a[1] * &b[1])) + &(&a[2] * &b[2])
+}
+
+/// `a × b`, exactly.
+pub fn cross3(a: &Dyadic3, b: &Dyadic3) -> Dyadic3 {
+    [
+        &(&a[1] * &b[2]) - &(&a[2] * &b[1]),
+        &(&a[2] * &b[0]) - &(&a[0] * &b[2]),
+        &(&a[0] * &b[1]) - &(&a[1] * &b[0]),
+    ]
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -197,5 +253,29 @@ mod tests {
         assert_eq!((&d(-1.5) + &d(1.5)).signum(), 0);
         assert_eq!(d(-0.0).signum(), 0);
         assert!(Dyadic::from_f64(f64::NAN).is_none());
+    }
+
+    #[test]
+    fn values_come_back_to_double_double_precision() {
+        // 1 + 2^-80: beyond f64, within double-double.
+        let x = &d(1.0) + &d(2f64.powi(-80));
+        let back = x.to_dd().unwrap() - Dd::from(1.0);
+        assert_eq!(back.to_f64(), 2f64.powi(-80));
+        // A product below f64's range, and one above it.
+        let tiny = d(f64::from_bits(1));
+        assert_eq!((&tiny * &d(0.5)).to_dd().unwrap().to_f64(), 0.0);
+        assert!((&d(f64::MAX) * &d(4.0)).to_dd().is_none());
+        assert_eq!(d(-3.5).to_dd().unwrap().to_f64(), -3.5);
+    }
+
+    #[test]
+    fn a_cross_product_of_mixed_scales_is_exact() {
+        // Two edges that differ only by 2^-140 in one coordinate of size one.
+        let e1 = [d(0.0), &d(1.0) + &d(2f64.powi(-140)), d(1.0)];
+        let e2 = exact3([0.0, 1.0, 1.0]).unwrap();
+        let n = cross3(&e1, &e2);
+        assert_eq!(n[0].to_dd().unwrap().to_f64(), 2f64.powi(-140));
+        assert_eq!(dot3(&n, &e2).signum(), 0);
+        assert_eq!(sub3(&e1, &e1).map(|x| x.signum()), [0; 3]);
     }
 }

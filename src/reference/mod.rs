@@ -6,7 +6,8 @@
 //! lecture's 3×3 system for the triangle), and every intermediate in double-double arithmetic
 //! (about 106 bits), so that their own rounding is far below that of the `f64` kernels they
 //! check. The triangle's determinant and numerators, whose signs decide its answer, are exact
-//! (floating-point expansions): its edge cross product can cancel in more than 106 bits. Inputs and outputs are `f64`; an `f32` input converts exactly.
+//! (dyadic rationals): its edge cross product can cancel in more than 106 bits. Inputs and
+//! outputs are `f64`; an `f32` input converts exactly.
 //!
 //! Each answer comes with a [`margin`](Outcome::margin): how far, relative to the scene's
 //! length scale, the ray is from changing the answer (grazing a silhouette, crossing an edge, a
@@ -40,13 +41,12 @@
 pub mod check;
 mod dd;
 mod dyadic;
-mod expansion;
 #[cfg(all(feature = "arbitrary", feature = "fixed"))]
 pub mod fuzz;
 
 use dd::Dd;
 use dyadic::Dyadic;
-use expansion::{Exact3, Expansion, cross3, dot3, exact3, sub3};
+use dyadic::{Dyadic3, cross3, dot3, exact3, sub3};
 
 /// A ray and the interval of `t` it accepts.
 ///
@@ -442,8 +442,8 @@ pub fn ray_box(query: &Query, min: [f64; 3], max: [f64; 3]) -> Option<bool> {
 /// `e2 = v2 − v0`, `s = O − v0`: `[n·D, α·n·D, β·n·D, γ·n·D, t·n·D]` with `n = e1 × e2` and
 /// `γ = 1 − α − β`, each with its exact sign. In double-double where every value is far from
 /// zero against its rounding (at most `2^-99` of its terms' magnitude: a few dozen operations of
-/// `2^-104` each), else in exact arithmetic, where `e1 × e2` may cancel in more than 106 bits
-/// (an `f32` coordinate mixing `1e-6` and `1e-43`). With them `n` itself, as accurate; `None`
+/// `2^-104` each), else in exact dyadic rationals, where `e1 × e2` may cancel in more than 106
+/// bits (an `f32` coordinate mixing `1e-6` and `1e-43`). With them `n` itself, as accurate; `None`
 /// for a zero determinant or an intermediate that overflowed.
 fn cramer(vertices: [[f64; 3]; 3], query: &Query) -> (V, Option<[Dd; 5]>) {
     let [v0, v1, v2] = vertices.map(v);
@@ -478,19 +478,28 @@ fn cramer(vertices: [[f64; 3]; 3], query: &Query) -> (V, Option<[Dd; 5]>) {
     if clear {
         return (n, Some(values));
     }
-    let [v0, v1, v2] = vertices.map(exact3);
-    let (e1, e2) = (sub3(&v1, &v0), sub3(&v2, &v0));
-    let (s, d) = (sub3(&exact3(query.origin), &v0), exact3(query.direction));
-    let triple = |a: &Exact3, b: &Exact3, c: &Exact3| dot3(a, &cross3(b, c));
-    let n = cross3(&e1, &e2);
-    let denom = dot3(&n, &d);
-    let (alpha, beta) = (triple(&d, &s, &e2), triple(&d, &e1, &s));
-    let gamma = &(&denom - &alpha) - &beta;
-    let t_num = -&dot3(&n, &s);
-    let exact = [denom, alpha, beta, gamma, t_num];
-    let usable = exact[0].signum() != 0 && exact.iter().all(Expansion::is_finite);
-    let n = [&n[0], &n[1], &n[2]].map(Expansion::to_dd);
-    (n, usable.then(|| exact.map(|x| x.to_dd())))
+    let exact = || -> Option<(V, [Dd; 5])> {
+        let [v0, v1, v2] = [vertices[0], vertices[1], vertices[2]].map(exact3);
+        let (v0, v1, v2) = (v0?, v1?, v2?);
+        let (e1, e2) = (sub3(&v1, &v0), sub3(&v2, &v0));
+        let (s, d) = (sub3(&exact3(query.origin)?, &v0), exact3(query.direction)?);
+        let triple = |a: &Dyadic3, b: &Dyadic3, c: &Dyadic3| dot3(a, &cross3(b, c));
+        let n = cross3(&e1, &e2);
+        let denom = dot3(&n, &d);
+        if denom.signum() == 0 {
+            return None;
+        }
+        let (alpha, beta) = (triple(&d, &s, &e2), triple(&d, &e1, &s));
+        let gamma = &(&denom - &alpha) - &beta;
+        let t_num = -&dot3(&n, &s);
+        let [a, b, c] = [&n[0], &n[1], &n[2]].map(|x| x.to_dd());
+        let [w, x, y, z, u] = [&denom, &alpha, &beta, &gamma, &t_num].map(|x| x.to_dd());
+        Some(([a?, b?, c?], [w?, x?, y?, z?, u?]))
+    };
+    match exact() {
+        Some((n, values)) => (n, Some(values)),
+        None => (n, None),
+    }
 }
 
 /// The hit of `query` on the triangle `vertices`, optionally culling its back face.
