@@ -707,6 +707,17 @@ pub trait Scalar: Arithmetic {
     /// ```
     fn sheared(shear: &Self::Shear, vertex: Vec3<Self::E1>) -> Vec3<Self::E1>;
 
+    /// The ray's direction `d` in the frame of [`Scalar::sheared`]: `+z` for floats, `d` itself
+    /// for fixed point. The watertight test's tie rule moves the origin across it.
+    ///
+    /// ```
+    /// use isect::{Scalar, Vec3};
+    ///
+    /// let d = Vec3::new(0.0, 3.0, -2.0);
+    /// assert_eq!(f32::sheared_direction(&f32::shear(d).unwrap(), d), Vec3::new(0.0, 0.0, 1.0));
+    /// ```
+    fn sheared_direction(shear: &Self::Shear, d: Vec3<Self::E1>) -> Vec3<Self::E1>;
+
     /// The watertight test's edge functions `[U, V, W]` of the [`Scalar::sheared`] vertices,
     /// for a ray with direction `d`: twice the signed areas of the sheared triangle for
     /// floats, `D·(C × B)`, `D·(A × C)`, `D·(B × A)` exactly for fixed point (the same values
@@ -1297,6 +1308,11 @@ macro_rules! impl_float {
             #[inline]
             fn sheared(shear: &Self::Shear, vertex: Vec3<Self>) -> Vec3<Self> {
                 shear.vertex(vertex)
+            }
+
+            #[inline]
+            fn sheared_direction(_: &Self::Shear, _: Vec3<Self>) -> Vec3<Self> {
+                Vec3::new(0.0, 0.0, 1.0)
             }
 
             #[inline]

@@ -231,7 +231,7 @@ fn nested_tetrahedron(ratio: f64) -> Mesh {
 }
 
 /// One method's answer to one ray over a set of triangles: how many report a hit.
-type Count<S> = dyn Fn(&Ray<S>, &[usize]) -> usize;
+type Count<S> = dyn Fn(&Ray<S>, Interval<S>, &[usize]) -> usize;
 
 /// What a ray was aimed at, from where.
 #[derive(Clone, Copy)]
@@ -275,10 +275,9 @@ fn method_counts<S: Float>(method: &str, triangles: &[Triangle<S>]) -> Box<Count
 where
     PreparedTriangle<S>: From<Triangle<S>>,
 {
-    let beyond = Interval::new(S::ZERO, S::INFINITY);
     let tris = triangles.to_vec();
-    fn by<S: Float, M: TriangleTest>(tris: Vec<Triangle<S>>, i: Interval<S>) -> Box<Count<S>> {
-        Box::new(move |ray, subset| {
+    fn by<S: Float, M: TriangleTest>(tris: Vec<Triangle<S>>) -> Box<Count<S>> {
+        Box::new(move |ray, i, subset| {
             subset
                 .iter()
                 .filter(|&&k| tris[k].any_hit_with::<M>(ray, i))
@@ -286,23 +285,23 @@ where
         })
     }
     match method {
-        "moller_trumbore" => by::<S, MollerTrumbore>(tris, beyond),
-        "cramer" => by::<S, Cramer>(tris, beyond),
-        "projection" => by::<S, Projection>(tris, beyond),
+        "moller_trumbore" => by::<S, MollerTrumbore>(tris),
+        "cramer" => by::<S, Cramer>(tris),
+        "projection" => by::<S, Projection>(tris),
         "edge_normal" => {
             let prepared: Vec<PreparedTriangle<S>> =
                 tris.into_iter().map(PreparedTriangle::from).collect();
-            Box::new(move |ray, subset| {
+            Box::new(move |ray, i, subset| {
                 subset
                     .iter()
-                    .filter(|&&k| prepared[k].any_hit(ray, beyond))
+                    .filter(|&&k| prepared[k].any_hit(ray, i))
                     .count()
             })
         }
-        "watertight" => Box::new(move |ray, subset| match WatertightRay::new(ray) {
+        "watertight" => Box::new(move |ray, i, subset| match WatertightRay::new(ray) {
             Some(prepared) => subset
                 .iter()
-                .filter(|&&k| prepared.any_hit(&tris[k], beyond))
+                .filter(|&&k| prepared.any_hit(&tris[k], i))
                 .count(),
             None => 0,
         }),
@@ -354,26 +353,53 @@ where
             let p = vertices[a] + (vertices[b] - vertices[a]) * lambda;
             let mut ring = rings[a].clone();
             ring.extend(&rings[b]);
+            // The two triangles on the edge are in both rings: count each once.
+            ring.sort_unstable();
+            ring.dedup();
             (p, ring)
         } else {
             let v = (rng.next_u64() % vertices.len() as u64) as usize;
             (vertices[v], rings[v].clone())
         };
-        let (kind, ray, subset) = match rng.next_u64() % 20 {
+        let beyond = Interval::new(S::ZERO, S::INFINITY);
+        let (kind, ray, interval, subset) = match rng.next_u64() % 20 {
             // A random direction may leave through any triangle.
-            0 => (Kind::Random, Ray::new(inside, vec(rng.unit_vector())), &all),
+            0 => (
+                Kind::Random,
+                Ray::new(inside, vec(rng.unit_vector())),
+                beyond,
+                &all,
+            ),
             1..=5 => {
-                // From outside, along the line through the centroid: it enters at `aim`.
+                // From outside, along the line through the centroid: it enters at `aim`, at
+                // `t = 1`, and leaves past `t = 1.1` on every mesh here (the chord through the
+                // centroid is longer than a tenth of `|out|`): only the entry is in the interval.
                 let out = scale(sub(exact(aim), centroid), rng.range(0.5, 3.0));
                 let origin = aim + vec(out);
-                (Kind::Outside, Ray::new(origin, aim - origin), &candidates)
+                let entry = Interval::new(S::ZERO, S::round(1.1));
+                (
+                    Kind::Outside,
+                    Ray::new(origin, aim - origin),
+                    entry,
+                    &candidates,
+                )
             }
             // From inside, a convex mesh is left once, at `aim`: only its ring can be hit.
-            _ if on_edge => (Kind::Edge, Ray::new(inside, aim - inside), &candidates),
-            _ => (Kind::Vertex, Ray::new(inside, aim - inside), &candidates),
+            _ if on_edge => (
+                Kind::Edge,
+                Ray::new(inside, aim - inside),
+                beyond,
+                &candidates,
+            ),
+            _ => (
+                Kind::Vertex,
+                Ray::new(inside, aim - inside),
+                beyond,
+                &candidates,
+            ),
         };
         for (tally, count) in tallies.iter_mut().zip(&counters) {
-            let n = count(&ray, subset);
+            let n = count(&ray, interval, subset);
             tally.rays += 1;
             tally.leaks[kind as usize] += usize::from(n == 0);
             tally.double_reports[kind as usize] += usize::from(n > 1);
@@ -444,6 +470,11 @@ where
             .total_leaks()
     };
     assert_eq!(leaks("watertight"), 0, "the watertight test leaked");
+    let watertight = &table.iter().find(|(m, _)| m == "watertight").unwrap().1;
+    assert_eq!(
+        watertight.double_reports, [0; 4],
+        "the watertight test reported a crossing twice"
+    );
     if S::FIXED {
         // Exact integer edge functions: the numerator tests are watertight by construction.
         assert_eq!(leaks("cramer"), 0, "the fixed-point Cramer test leaked");

@@ -816,6 +816,11 @@ macro_rules! fixed_scalar {
             }
 
             #[inline]
+            fn sheared_direction(_: &(), d: Vec3<Linear<$frac>>) -> Vec3<Linear<$frac>> {
+                d
+            }
+
+            #[inline]
             fn edge_functions(
                 _: &(),
                 d: Vec3<Linear<$frac>>,

@@ -34,7 +34,8 @@ impl core::error::Error for IndexOutOfRange {}
 ///
 /// A mesh is queried with the [watertight test](crate::triangle::Watertight), one
 /// [`WatertightRay`] per query: rays aimed at shared edges and vertices cannot slip between
-/// its triangles (see the leak test). Triangles wind counter-clockwise seen from their front.
+/// its triangles, and exactly one of the triangles that share an edge or a vertex takes a ray
+/// through it (see the leak test). Triangles wind counter-clockwise seen from their front.
 ///
 /// ```
 /// use isect::scene::Mesh;
@@ -51,11 +52,10 @@ impl core::error::Error for IndexOutOfRange {}
 ///     Err(_) => panic!("bad index"), // a compile-time error in a static
 /// };
 ///
-/// // Aimed exactly at the shared diagonal.
+/// // Aimed exactly at the shared diagonal: one triangle takes it.
 /// let ray = Ray::new(Vec3::new(0.5, 0.5, 1.0), Vec3::new(0.0, 0.0, -1.0));
 /// let (hit, triangle) = QUAD.closest_hit_indexed(&ray, Interval::FORWARD).unwrap();
-/// assert_eq!(hit.t, 1.0);
-/// assert!(triangle < 2);
+/// assert_eq!((hit.t, triangle), (1.0, 1));
 /// assert!(Mesh::new(&VERTICES, &[[0, 1, 4]]).is_err());
 /// ```
 #[derive(Clone, Copy, Debug)]

@@ -882,6 +882,7 @@ mod tests {
     #[test]
     fn edges_and_vertices_count() {
         let tri = unit_triangle();
+        let prepared = PreparedTriangle::from(tri);
         for (x, y) in [
             (0.0, 0.0),
             (1.0, 0.0),
@@ -890,10 +891,91 @@ mod tests {
             (0.0, 0.5),
             (0.5, 0.5),
         ] {
-            check(&tri, &down_at(x, y), Interval::FORWARD, true);
+            // The watertight test gives a boundary point to one triangle of those that share
+            // it (`watertight_claims_each_point_once`); the other tests to all of them.
+            let ray = down_at(x, y);
+            let i = Interval::FORWARD;
+            assert!(by::<MollerTrumbore>(&tri, &ray, i).is_some(), "{x} {y}");
+            assert!(by::<Cramer>(&tri, &ray, i).is_some(), "{x} {y}");
+            assert!(by::<Projection>(&tri, &ray, i).is_some(), "{x} {y}");
+            assert!(prepared.any_hit(&ray, i), "{x} {y}");
         }
         for (x, y) in [(-1e-12, 0.5), (0.5, -1e-12), (0.5, 0.5 + 1e-12), (1.5, 0.0)] {
             check(&tri, &down_at(x, y), Interval::FORWARD, false);
+        }
+    }
+
+    /// A hexagon of six triangles around the origin, crossed by rays in four directions at
+    /// its centre and on its spokes: the watertight test gives every such point to exactly one
+    /// triangle, whichever way the ray runs and however the triangles are wound.
+    fn claims_each_point_once<S: Scalar>(name: &str, unit: f64) {
+        let at = |x: f64, y: f64, z: f64| {
+            Vec3::new(
+                S::from_f64(x * unit),
+                S::from_f64(y * unit),
+                S::from_f64(z * unit),
+            )
+        };
+        const SPOKES: [[f64; 2]; 6] = [
+            [2.0, 0.0],
+            [1.0, 2.0],
+            [-1.0, 2.0],
+            [-2.0, 0.0],
+            [-1.0, -2.0],
+            [1.0, -2.0],
+        ];
+        let rim = SPOKES.map(|[x, y]| at(x, y, 0.0));
+        let centre = at(0.0, 0.0, 0.0);
+        for reversed in [false, true] {
+            let fan: [Triangle<S>; 6] = core::array::from_fn(|k| {
+                let (a, b) = (rim[k], rim[(k + 1) % 6]);
+                if reversed {
+                    Triangle::new(centre, b, a)
+                } else {
+                    Triangle::new(centre, a, b)
+                }
+            });
+            // The centre, then a point in the middle of each spoke and one a quarter along it.
+            let points: [(f64, f64); 13] = core::array::from_fn(|k| {
+                let [x, y] = SPOKES[k / 2 % 6];
+                match k {
+                    12 => (0.0, 0.0),
+                    _ if k % 2 == 0 => (x / 2.0, y / 2.0),
+                    _ => (x / 4.0, y / 4.0),
+                }
+            });
+            for (x, y) in points {
+                for (dx, dy, dz) in [
+                    (0.0, 0.0, -1.0),
+                    (0.0, 0.0, 1.0),
+                    (0.25, -0.5, -1.0),
+                    (-1.0, 0.5, 0.25),
+                ] {
+                    let target = at(x, y, 0.0);
+                    let direction = at(dx, dy, dz);
+                    let ray = Ray::new(target - direction, direction);
+                    let prepared = crate::triangle::WatertightRay::new(&ray).unwrap();
+                    let claims = fan
+                        .iter()
+                        .filter(|tri| prepared.any_hit(tri, Interval::FORWARD))
+                        .count();
+                    assert_eq!(
+                        claims, 1,
+                        "{name} ({x}, {y}) along ({dx}, {dy}, {dz}), reversed {reversed}"
+                    );
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn watertight_claims_each_point_once() {
+        claims_each_point_once::<f32>("f32", 1.0);
+        claims_each_point_once::<f64>("f64", 1e-3);
+        #[cfg(feature = "fixed")]
+        {
+            claims_each_point_once::<crate::fixed_point::Q16>("Q16", 1.0);
+            claims_each_point_once::<crate::fixed_point::Q24>("Q24", 16.0);
         }
     }
 

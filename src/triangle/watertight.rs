@@ -18,6 +18,17 @@
 //! [`Arithmetic::difference_of_products`] does that in every type, so a ray through a shared
 //! vertex or along an edge is decided by the exact sign wherever it is representable.
 //!
+//! **Ties.** A ray exactly through an edge or a vertex makes an edge function exactly zero, and
+//! a closed test would give the crossing to every triangle there. The test breaks the tie as if
+//! the ray's origin had moved by an infinitesimal `δ = (ε, ε², ε³)` (in the sheared frame for
+//! floats, in world space for fixed point): a zero edge function `d·(p × q)` takes the sign of
+//! `δ·((p − q) × d)`, the first non-zero component of `(p − q) × d`, which the triangle across
+//! the edge sees with the opposite sign. Of two triangles a ray crosses between, exactly one
+//! takes the crossing, and of the triangles around a vertex exactly one takes it, the
+//! half-open rule of rasterisers' top-left convention applied to the exact signs. The exception
+//! is a ray that only touches the surface (a silhouette edge or vertex), which both or none of
+//! the triangles there take: an even number, as a crossing count needs.
+//!
 //! The interval test compares `T = U·Az + V·Bz + W·Cz` with `det·t_min` and `det·t_max`; the one
 //! division per triangle is paid only by a hit. The per-ray part costs one division and lives
 //! in [`WatertightRay`], which a scene can build once and reuse for every triangle.
@@ -26,9 +37,10 @@
 //!
 //! Per ray ([`WatertightRay::new`]): a zero or non-finite direction is a miss for every
 //! triangle. Per triangle:
-//! 1. The edge functions have mixed signs (the ray passes outside an edge), or any is negative
-//!    under [`Culling::Back`](super::Culling::Back): miss.
-//! 2. `|det|` below `MIN_POSITIVE` or not finite (parallel ray, degenerate triangle): miss.
+//! 1. The edge functions have mixed signs (the ray passes outside an edge): miss. One is zero
+//!    and its tie is broken towards the other sign (cold path): miss.
+//! 2. `|det|` below `MIN_POSITIVE` or not finite (parallel ray, degenerate triangle), or
+//!    negative under [`Culling::Back`](super::Culling::Back): miss.
 //! 3. `T` outside `[det·t_min, det·t_max]`: miss.
 //! 4. Shared acceptance, one division.
 //!
@@ -82,6 +94,7 @@ use crate::scalar::{Exact, Scalar};
 #[cfg(feature = "libm")]
 use crate::vec3::Axis;
 use crate::vec3::Vec3;
+use core::ops::Mul;
 
 /// Woop, Benthin and Wald's watertight test (2013), with the per-ray work redone per query.
 ///
@@ -250,6 +263,10 @@ impl<S: Scalar> WatertightRay<S> {
         if negative && positive {
             return None;
         }
+        let sheared_d = S::sheared_direction(&self.shear, d);
+        if (u == zero || v == zero || w == zero) && !ties_agree(sheared_d, vertices, [u, v, w]) {
+            return None;
+        }
         let (det, sign, front_face) = orient(u + v + w, tri.culling)?;
         let t = S::sheared_depth(&self.shear, vertices, [u, v, w]).flip(sign);
         if !S::ratio_within3(t, det, interval) {
@@ -352,6 +369,44 @@ impl<T: Arithmetic> Shear<T> {
     pub(crate) fn depth([a, b, c]: [Vec3<T>; 3], [u, v, w]: [T; 3]) -> T {
         u * a.z + v * b.z + w * c.z
     }
+}
+
+/// The watertight test's tie rule: whether every edge function of `[U, V, W]` that is exactly
+/// zero takes the sign of the others once the origin moves by an infinitesimal
+/// `δ = (ε, ε², ε³)`. The vertices `[a, b, c]` are relative to the origin, in the frame where
+/// the ray's direction is `d`; their edge functions share a sign or are zero.
+///
+/// The edge `p → q` has the function `d·(p × q)` (`U` is `c → b`, `V` is `a → c`, `W` is
+/// `b → a`), which `δ` changes by `δ·((p − q) × d)`: its sign is that of the first non-zero
+/// component of `(p − q) × d`, exact in every type (for floats, `d = +z` and the components are
+/// differences of sheared coordinates). The triangle on the other side of the edge computes it
+/// from `q − p`, the opposite sign, so of two triangles that a ray crosses between, exactly one
+/// takes the crossing; and since every triangle sees the same `δ`, the triangles around a
+/// vertex give it to exactly one of them wherever they cover its neighbourhood once. All three
+/// zero is a degenerate projection, which misses whatever this returns.
+#[cold]
+#[inline(never)]
+fn ties_agree<E1, E2, E3>(d: Vec3<E1>, [a, b, c]: [Vec3<E1>; 3], [u, v, w]: [E3; 3]) -> bool
+where
+    E1: Exact + Mul<Output = E2>,
+    E2: Exact,
+    E3: Exact,
+{
+    let zero = E3::ZERO;
+    let positive = u > zero || v > zero || w > zero;
+    let moves_positive = |p: Vec3<E1>, q: Vec3<E1>| {
+        let n: Vec3<E2> = (p - q).cross(d);
+        let first = if n.x != E2::ZERO {
+            n.x
+        } else if n.y != E2::ZERO {
+            n.y
+        } else {
+            n.z
+        };
+        first > E2::ZERO
+    };
+    let agrees = |x: E3, p, q| x != zero || moves_positive(p, q) == positive;
+    agrees(u, c, b) && agrees(v, a, c) && agrees(w, b, a)
 }
 
 #[cfg(feature = "fixed")]
