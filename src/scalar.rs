@@ -681,6 +681,19 @@ pub trait Scalar: Arithmetic {
     /// ```
     fn unit3(v: Vec3<Self::E3>) -> Option<Vec3<Self>>;
 
+    /// `a × b` with each component's sign exact: the plain product for fixed point (exact
+    /// already), [`Arithmetic::difference_of_products`] per component for floats. The
+    /// watertight test's fallback for a sliver whose rounded cross product is zero.
+    ///
+    /// ```
+    /// use isect::{Scalar, Vec3};
+    ///
+    /// let (a, b) = (Vec3::new(1.0f32 + f32::EPSILON, 1.0, 0.0), Vec3::new(1.0, 1.0 - f32::EPSILON, 0.0));
+    /// assert_eq!(a.cross(b).z, 0.0);
+    /// assert!(f32::cross_resolved(a, b).z < 0.0);
+    /// ```
+    fn cross_resolved(a: Vec3<Self::E1>, b: Vec3<Self::E1>) -> Vec3<Self::E2>;
+
     /// The per-ray part of the [watertight test](crate::triangle::watertight): Woop et al.'s
     /// [`Shear`](crate::triangle::watertight::Shear) for floats, nothing for fixed point, whose
     /// edge functions are exact triple products.
@@ -1296,6 +1309,15 @@ macro_rules! impl_float {
             #[inline]
             fn unit3(v: Vec3<Self>) -> Option<Vec3<Self>> {
                 v.try_normalize()
+            }
+
+            #[inline]
+            fn cross_resolved(a: Vec3<Self>, b: Vec3<Self>) -> Vec3<Self> {
+                Vec3::new(
+                    Self::difference_of_products(a.y, b.z, a.z, b.y),
+                    Self::difference_of_products(a.z, b.x, a.x, b.z),
+                    Self::difference_of_products(a.x, b.y, a.y, b.x),
+                )
             }
 
             type Shear = crate::triangle::watertight::Shear<Self>;

@@ -12,223 +12,15 @@
 
 mod common;
 
+use common::meshes::*;
 use common::*;
 use isect::triangle::{
     Cramer, MollerTrumbore, PreparedTriangle, Projection, Triangle, TriangleTest, WatertightRay,
 };
 use isect::{Interval, Ray, Shape, Vec3};
-use std::collections::HashMap;
 
 /// Rays per mesh and type: 7 meshes make 1,050,000 per method and type.
 const RAYS: usize = 150_000;
-
-/// A closed, convex triangle mesh whose triangles wind counter-clockwise seen from outside.
-struct Mesh {
-    name: String,
-    vertices: Vec<[f64; 3]>,
-    triangles: Vec<[usize; 3]>,
-}
-
-impl Mesh {
-    fn new(name: &str, vertices: Vec<[f64; 3]>, mut triangles: Vec<[usize; 3]>) -> Self {
-        let centroid = scale(
-            vertices.iter().fold([0.0; 3], |a, &v| add(a, v)),
-            1.0 / vertices.len() as f64,
-        );
-        for t in &mut triangles {
-            let [a, b, c] = t.map(|i| vertices[i]);
-            let outward = dot(cross(sub(b, a), sub(c, a)), sub(a, centroid));
-            if outward < 0.0 {
-                t.swap(1, 2);
-            }
-        }
-        let mesh = Self {
-            name: name.into(),
-            vertices,
-            triangles,
-        };
-        mesh.assert_closed();
-        mesh
-    }
-
-    /// Every directed edge appears once, and its reverse once: a closed, oriented surface.
-    fn assert_closed(&self) {
-        let mut edges = HashMap::new();
-        for t in &self.triangles {
-            for k in 0..3 {
-                *edges.entry((t[k], t[(k + 1) % 3])).or_insert(0) += 1;
-            }
-        }
-        for (&(a, b), &n) in &edges {
-            assert_eq!(n, 1, "{}: edge {a}-{b} used {n} times", self.name);
-            assert_eq!(
-                edges.get(&(b, a)),
-                Some(&1),
-                "{}: edge {a}-{b} is open",
-                self.name
-            );
-        }
-    }
-
-    fn centroid(&self) -> [f64; 3] {
-        let sum = self.vertices.iter().fold([0.0; 3], |a, &v| add(a, v));
-        scale(sum, 1.0 / self.vertices.len() as f64)
-    }
-
-    /// The edges, each once.
-    fn edges(&self) -> Vec<(usize, usize)> {
-        let mut edges: Vec<_> = self
-            .triangles
-            .iter()
-            .flat_map(|t| (0..3).map(move |k| (t[k], t[(k + 1) % 3])))
-            .filter(|&(a, b)| a < b)
-            .collect();
-        edges.sort_unstable();
-        edges
-    }
-
-    /// The triangles around each vertex.
-    fn rings(&self) -> Vec<Vec<usize>> {
-        let mut rings = vec![Vec::new(); self.vertices.len()];
-        for (i, t) in self.triangles.iter().enumerate() {
-            for &v in t {
-                rings[v].push(i);
-            }
-        }
-        rings
-    }
-}
-
-const PHI: f64 = 1.618_033_988_749_895;
-
-fn icosphere(level: u32) -> Mesh {
-    let mut vertices: Vec<[f64; 3]> = [
-        [-1.0, PHI, 0.0],
-        [1.0, PHI, 0.0],
-        [-1.0, -PHI, 0.0],
-        [1.0, -PHI, 0.0],
-        [0.0, -1.0, PHI],
-        [0.0, 1.0, PHI],
-        [0.0, -1.0, -PHI],
-        [0.0, 1.0, -PHI],
-        [PHI, 0.0, -1.0],
-        [PHI, 0.0, 1.0],
-        [-PHI, 0.0, -1.0],
-        [-PHI, 0.0, 1.0],
-    ]
-    .map(|v| scale(v, 1.0 / norm(v)))
-    .to_vec();
-    let mut triangles = vec![
-        [0, 11, 5],
-        [0, 5, 1],
-        [0, 1, 7],
-        [0, 7, 10],
-        [0, 10, 11],
-        [1, 5, 9],
-        [5, 11, 4],
-        [11, 10, 2],
-        [10, 7, 6],
-        [7, 1, 8],
-        [3, 9, 4],
-        [3, 4, 2],
-        [3, 2, 6],
-        [3, 6, 8],
-        [3, 8, 9],
-        [4, 9, 5],
-        [2, 4, 11],
-        [6, 2, 10],
-        [8, 6, 7],
-        [9, 8, 1],
-    ];
-    for _ in 0..level {
-        let mut midpoints = HashMap::new();
-        let mut midpoint = |a: usize, b: usize, vertices: &mut Vec<[f64; 3]>| {
-            *midpoints.entry((a.min(b), a.max(b))).or_insert_with(|| {
-                let m = scale(add(vertices[a], vertices[b]), 0.5);
-                vertices.push(scale(m, 1.0 / norm(m)));
-                vertices.len() - 1
-            })
-        };
-        triangles = triangles
-            .iter()
-            .flat_map(|&[a, b, c]| {
-                let ab = midpoint(a, b, &mut vertices);
-                let bc = midpoint(b, c, &mut vertices);
-                let ca = midpoint(c, a, &mut vertices);
-                [[a, ab, ca], [b, bc, ab], [c, ca, bc], [ab, bc, ca]]
-            })
-            .collect();
-    }
-    Mesh::new(&format!("icosphere level {level}"), vertices, triangles)
-}
-
-fn cube() -> Mesh {
-    let vertices: Vec<[f64; 3]> = (0..8)
-        .map(|i| [i & 1, (i >> 1) & 1, (i >> 2) & 1].map(|b| if b == 1 { 1.0 } else { -1.0 }))
-        .collect();
-    let mut triangles = Vec::new();
-    for axis in 0..3 {
-        for side in 0..2 {
-            let corners: Vec<usize> = (0..8).filter(|i| (i >> axis) & 1 == side).collect();
-            // The four corners of a face, in order around it.
-            let [a, b, c, d] = [corners[0], corners[1], corners[3], corners[2]];
-            triangles.push([a, b, c]);
-            triangles.push([a, c, d]);
-        }
-    }
-    Mesh::new("cube", vertices, triangles)
-}
-
-/// Two fans of `n` thin triangles around the apexes of a double cone.
-fn double_cone(n: usize) -> Mesh {
-    let mut vertices = vec![[0.0, 0.0, 1.0], [0.0, 0.0, -1.0]];
-    let angle = |i: usize| 2.0 * std::f64::consts::PI * i as f64 / n as f64;
-    vertices.extend((0..n).map(|i| [angle(i).cos(), angle(i).sin(), 0.0]));
-    let rim = |i: usize| 2 + i % n;
-    let triangles = (0..n)
-        .flat_map(|i| [[0, rim(i), rim(i + 1)], [1, rim(i + 1), rim(i)]])
-        .collect();
-    Mesh::new(
-        &format!("double cone of {} thin triangles", 2 * n),
-        vertices,
-        triangles,
-    )
-}
-
-/// A tetrahedron with one face split around a triangle `ratio` its size, itself split around
-/// one `ratio²` its size: triangles of size 1, `ratio` and `ratio²` side by side.
-fn nested_tetrahedron(ratio: f64) -> Mesh {
-    let mut vertices = vec![
-        [1.0, 1.0, 1.0],
-        [1.0, -1.0, -1.0],
-        [-1.0, 1.0, -1.0],
-        [-1.0, -1.0, 1.0],
-    ];
-    let mut triangles = vec![[0, 2, 1], [0, 1, 3], [0, 3, 2]];
-    let mut outer = [1, 2, 3];
-    for _ in 0..2 {
-        let [a, b, c] = outer.map(|i| vertices[i]);
-        let centre = scale(add(add(a, b), c), 1.0 / 3.0);
-        let first = vertices.len();
-        for v in [a, b, c] {
-            vertices.push(add(centre, scale(sub(v, centre), ratio)));
-        }
-        let inner = [first, first + 1, first + 2];
-        for k in 0..3 {
-            let (o0, o1) = (outer[k], outer[(k + 1) % 3]);
-            let (i0, i1) = (inner[k], inner[(k + 1) % 3]);
-            triangles.push([o0, o1, i0]);
-            triangles.push([o1, i1, i0]);
-        }
-        outer = inner;
-    }
-    triangles.push(outer);
-    Mesh::new(
-        "tetrahedron with nested tiny triangles",
-        vertices,
-        triangles,
-    )
-}
 
 /// One method's answer to one ray over a set of triangles: how many report a hit.
 type Count<S> = dyn Fn(&Ray<S>, Interval<S>, &[usize]) -> usize;
@@ -508,4 +300,77 @@ fn leaks_q16() {
 #[test]
 fn leaks_q24() {
     check_table::<isect::fixed_point::Q24>(101);
+}
+
+/// Rays through fans of four triangles around a vertex, one of them a sliver whose angle at
+/// the vertex is `10⁻⁴` down to a tenth of the type's `ε`, aimed at the vertex from a random
+/// slant, within a random distance `r` of it and within `4ε·r` of the sliver's spokes.
+/// Every ray crosses the fan once: it must be taken by an odd number of triangles (more than
+/// one only where rounding folds the sliver over its neighbour). Before the watertight test
+/// fell back to an exact cross product for a sliver whose rounded one is zero, 29 of these
+/// `f32` rays and 22 of the `f64` ones passed through a hole.
+fn sliver_fans<S: Float>(seed: u64) {
+    let mut rng = Rng::new(seed);
+    let (mut holes, mut folds) = (0, 0);
+    const FANS: usize = 1_000_000;
+    let thinnest = S::EPSILON.log10() - 1.0;
+    for _ in 0..FANS {
+        let v = rng.in_ball(1.0);
+        let angle = rng.range(0.0, std::f64::consts::TAU);
+        let spoke = |a: f64, length: f64| {
+            add(
+                v,
+                scale([(angle + a).cos(), (angle + a).sin(), 0.0], length),
+            )
+        };
+        let sliver = 10f64.powf(rng.range(thinnest, -4.0));
+        let rim = [
+            spoke(0.0, rng.range(0.5, 2.0)),
+            spoke(sliver, rng.range(0.5, 2.0)),
+            spoke(2.0, rng.range(0.5, 2.0)),
+            spoke(4.0, rng.range(0.5, 2.0)),
+        ]
+        .map(vec::<S>);
+        let centre = vec::<S>(v);
+        let fan: [Triangle<S>; 4] =
+            std::array::from_fn(|k| Triangle::new(centre, rim[k], rim[(k + 1) % 4]));
+        let r = 10f64.powf(rng.range(-7.0, -1.0));
+        let along = [angle.cos(), angle.sin(), 0.0];
+        let across = [-angle.sin(), angle.cos(), 0.0];
+        let target = add(
+            add(v, scale(along, rng.range(-1.0, 1.0) * r)),
+            scale(across, rng.range(-4.0, 4.0) * r * S::EPSILON),
+        );
+        let d = [rng.range(-0.3, 0.3), rng.range(-0.3, 0.3), -1.0];
+        let ray = Ray::new(vec::<S>(sub(target, d)), vec::<S>(d));
+        let Some(prepared) = WatertightRay::new(&ray) else {
+            continue;
+        };
+        let claims = fan
+            .iter()
+            .filter(|tri| prepared.any_hit(tri, Interval::new(S::ZERO, S::INFINITY)))
+            .count();
+        holes += usize::from(claims % 2 == 0);
+        folds += usize::from(claims > 1);
+    }
+    println!(
+        "{}: {FANS} rays through sliver fans: {holes} with an even number of claims, {folds} taken by three triangles",
+        S::NAME
+    );
+    assert_eq!(
+        holes,
+        0,
+        "{}: a ray crossed a fan an even number of times",
+        S::NAME
+    );
+}
+
+#[test]
+fn sliver_fans_f32() {
+    sliver_fans::<f32>(111);
+}
+
+#[test]
+fn sliver_fans_f64() {
+    sliver_fans::<f64>(121);
 }

@@ -803,6 +803,14 @@ macro_rules! fixed_scalar {
                 Self::round_bits(product(a.x, b.x) + product(a.y, b.y) + product(a.z, b.z), $frac)
             }
 
+            #[inline]
+            fn cross_resolved(
+                a: Vec3<Linear<$frac>>,
+                b: Vec3<Linear<$frac>>,
+            ) -> Vec3<Quadratic<$frac>> {
+                a.cross(b)
+            }
+
             type Shear = ();
 
             #[inline]

@@ -707,6 +707,17 @@ pub(crate) mod sealed {
     }
 
     impl<S: Scalar> Candidate<S> {
+        /// Whether its exact `t` is at least zero: the numerator's sign where the division
+        /// waits ([`Scalar::EXACT_HITS`], whose interval test accepts an exact `t` half a step
+        /// below zero that rounds to it), `t` itself otherwise.
+        #[inline]
+        pub fn ahead(&self) -> bool {
+            match self.quotient {
+                Quotient::Divided { t, .. } => t >= S::ZERO,
+                Quotient::Pending { t, .. } => t >= S::E3::ZERO,
+            }
+        }
+
         /// Whether its `t` is sure ([`Sure`]): the prepared test, which keeps no vertices to
         /// scale, misses where it is not and trusts its weights.
         #[inline]

@@ -273,7 +273,13 @@ impl<S: Scalar> WatertightRay<S> {
             return None;
         }
         let v0 = tri.v0.exact();
-        let normal = (tri.v1.exact() - v0).cross(tri.v2.exact() - v0);
+        let (e1, e2) = (tri.v1.exact() - v0, tri.v2.exact() - v0);
+        let mut normal = e1.cross(e2);
+        if normal == Vec3::ZERO {
+            // A sliver thinner than the rounding of its world-space cross product, which the
+            // sheared edge functions still see: without a normal its hit would be a hole.
+            normal = S::cross_resolved(e1, e2);
+        }
         accept(
             &self.ray,
             interval,

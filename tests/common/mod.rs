@@ -10,6 +10,8 @@ use isect::reference::{Outcome, Query};
 use isect::{ErrorBound, Hit, Interval, Ray, Vec3};
 use std::fmt::Debug;
 
+pub mod meshes;
+
 /// Cases per distribution, type and routine.
 pub const CASES: usize = 100_000;
 
