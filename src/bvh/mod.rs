@@ -330,6 +330,133 @@ impl<'a, S: Scalar> Bvh<'a, S> {
         })
     }
 
+    /// Every hit in `interval` with the index of its triangle in the mesh, in the order the
+    /// walk meets them (not sorted), each crossing once as [`Mesh::for_each_hit`] reports it.
+    ///
+    /// ```
+    /// use isect::bvh::{Bvh, Node};
+    /// use isect::scene::Mesh;
+    /// use isect::{Interval, Ray, Vec3};
+    ///
+    /// let v = [1.0, 2.0].map(|z| [(0.0f32, 0.0), (1.0, 0.0), (0.0, 1.0)].map(|(x, y)| Vec3::new(x, y, -z)));
+    /// let vertices = v.concat();
+    /// let mesh = Mesh::new(&vertices, &[[0, 1, 2], [3, 4, 5]]).unwrap();
+    /// let (mut nodes, mut order) = ([Node::EMPTY; 3], [0u32; 2]);
+    /// let bvh = Bvh::build(mesh, &mut nodes, &mut order).unwrap();
+    /// let ray = Ray::new(Vec3::new(0.25, 0.25, 0.0), Vec3::new(0.0, 0.0, -1.0));
+    /// let mut sum = 0.0;
+    /// bvh.for_each_hit(&ray, Interval::FORWARD, |hit, _| sum += hit.t);
+    /// assert_eq!(sum, 3.0);
+    /// assert_eq!(bvh.hit_count(&ray, Interval::FORWARD), 2);
+    /// ```
+    pub fn for_each_hit(
+        &self,
+        ray: &Ray<S>,
+        interval: Interval<S>,
+        mut visit: impl FnMut(Hit<S>, usize),
+    ) {
+        let Some(prepared) = WatertightRay::new(ray) else {
+            return;
+        };
+        let mut interval = interval;
+        self.walk(
+            &self.slab_ray(ray),
+            &mut interval,
+            |tri, index, interval| {
+                if let Some(hit) = prepared.closest_hit(&tri, *interval) {
+                    visit(hit, index);
+                }
+                false
+            },
+        );
+    }
+
+    /// The nearest `N` hits in `interval`, sorted by `t` (then index), into `hits`, and how
+    /// many there were in all, as [`Mesh::all_hits`].
+    ///
+    /// ```
+    /// use isect::bvh::{Bvh, Node};
+    /// use isect::scene::Mesh;
+    /// use isect::{Interval, Ray, Vec3};
+    ///
+    /// let v = [2.0, 1.0].map(|z| [(0.0f32, 0.0), (1.0, 0.0), (0.0, 1.0)].map(|(x, y)| Vec3::new(x, y, -z)));
+    /// let vertices = v.concat();
+    /// let mesh = Mesh::new(&vertices, &[[0, 1, 2], [3, 4, 5]]).unwrap();
+    /// let (mut nodes, mut order) = ([Node::EMPTY; 3], [0u32; 2]);
+    /// let bvh = Bvh::build(mesh, &mut nodes, &mut order).unwrap();
+    /// let ray = Ray::new(Vec3::new(0.25, 0.25, 0.0), Vec3::new(0.0, 0.0, -1.0));
+    /// let mut hits = heapless::Vec::<_, 4>::new();
+    /// assert_eq!(bvh.all_hits(&ray, Interval::FORWARD, &mut hits), 2);
+    /// assert_eq!((hits[0].0.t, hits[0].1, hits[1].0.t, hits[1].1), (1.0, 1, 2.0, 0));
+    /// ```
+    #[cfg(feature = "heapless")]
+    pub fn all_hits<const N: usize>(
+        &self,
+        ray: &Ray<S>,
+        interval: Interval<S>,
+        hits: &mut heapless::Vec<(Hit<S>, usize), N>,
+    ) -> usize {
+        crate::scene::mesh::nearest_hits(hits, |visit| self.for_each_hit(ray, interval, visit))
+    }
+
+    /// The number of hits in `interval`, as [`Bvh::for_each_hit`] reports them, without
+    /// building them.
+    ///
+    /// ```
+    /// use isect::bvh::{Bvh, Node};
+    /// use isect::scene::Mesh;
+    /// use isect::{Interval, Ray, Vec3};
+    ///
+    /// let v = [Vec3::new(0.0f32, 0.0, -1.0), Vec3::new(1.0, 0.0, -1.0), Vec3::new(0.0, 1.0, -1.0)];
+    /// let mesh = Mesh::new(&v, &[[0, 1, 2]]).unwrap();
+    /// let (mut nodes, mut order) = ([Node::EMPTY; 1], [0u32; 1]);
+    /// let bvh = Bvh::build(mesh, &mut nodes, &mut order).unwrap();
+    /// let ray = Ray::new(Vec3::new(0.25, 0.25, 0.0), Vec3::new(0.0, 0.0, -1.0));
+    /// assert_eq!(bvh.hit_count(&ray, Interval::FORWARD), 1);
+    /// ```
+    pub fn hit_count(&self, ray: &Ray<S>, interval: Interval<S>) -> usize {
+        let Some(prepared) = WatertightRay::new(ray) else {
+            return 0;
+        };
+        let mut count = 0;
+        let mut interval = interval;
+        self.walk(&self.slab_ray(ray), &mut interval, |tri, _, interval| {
+            count += usize::from(prepared.resolved(&tri, *interval).is_some());
+            false
+        });
+        count
+    }
+
+    /// Whether `point` is inside the (closed) mesh, as [`Mesh::contains`] decides it.
+    ///
+    /// ```
+    /// use isect::bvh::{Bvh, Node};
+    /// use isect::scene::Mesh;
+    /// use isect::Vec3;
+    ///
+    /// let v = [(1.0f32, 0.0, 0.0), (-1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (0.0, -1.0, 0.0), (0.0, 0.0, 1.0), (0.0, 0.0, -1.0)];
+    /// let v = v.map(|(x, y, z)| Vec3::new(x, y, z));
+    /// let faces = [[0, 2, 4], [2, 1, 4], [1, 3, 4], [3, 0, 4], [2, 0, 5], [1, 2, 5], [3, 1, 5], [0, 3, 5]];
+    /// let mesh = Mesh::new(&v, &faces).unwrap();
+    /// let (mut nodes, mut order) = ([Node::EMPTY; Bvh::<f32>::nodes_needed(8)], [0u32; 8]);
+    /// let bvh = Bvh::build(mesh, &mut nodes, &mut order).unwrap();
+    /// assert!(bvh.contains(Vec3::ZERO));
+    /// assert!(!bvh.contains(Vec3::new(-2.0, 0.5, 0.0)));
+    /// ```
+    pub fn contains(&self, point: crate::vec3::Vec3<S>) -> bool {
+        let ray = crate::scene::mesh::probe(point);
+        let Some(prepared) = WatertightRay::new(&ray) else {
+            return false;
+        };
+        let mut odd = false;
+        let mut interval = Interval::FORWARD;
+        self.walk(&self.slab_ray(&ray), &mut interval, |tri, _, _| {
+            odd ^= crate::scene::mesh::crosses_ahead(&prepared, &tri);
+            false
+        });
+        odd
+    }
+
     /// The ray prepared for this tree's boxes: floats padded by `16ε·(M + |O|)`, where the
     /// watertight test's rounding of the vertices relative to the origin stays (module docs,
     /// *Guarantee*).

@@ -502,6 +502,49 @@ fn cramer(vertices: [[f64; 3]; 3], query: &Query) -> (V, Option<[Dd; 5]>) {
     }
 }
 
+/// The exact sign of `(b − a) × (c − a) · (p − a)`: `1` if `p` is on the side of the plane
+/// through `a`, `b`, `c` that its normal (counter-clockwise winding) points to, `-1` on the
+/// other side, `0` on the plane or for non-finite input. Decided in `f64` where the result
+/// clears Shewchuk's error bound for the orientation determinant (1997: `(7ε + 56ε²)` times
+/// its permanent), otherwise on exact dyadic rationals.
+///
+/// ```
+/// use isect::reference::orientation;
+///
+/// let [a, b, c] = [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]];
+/// assert_eq!(orientation(a, b, c, [0.3, 0.3, 1e-300]), 1);
+/// assert_eq!(orientation(a, b, c, [5.0, -7.0, 0.0]), 0);
+/// assert_eq!(orientation(a, b, c, [0.0, 0.0, -1.0]), -1);
+/// ```
+pub fn orientation(a: [f64; 3], b: [f64; 3], c: [f64; 3], p: [f64; 3]) -> i32 {
+    let d = |u: [f64; 3]| [u[0] - p[0], u[1] - p[1], u[2] - p[2]];
+    let (ad, bd, cd) = (d(a), d(b), d(c));
+    // det(a − p, b − p, c − p) is the orientation of p below the plane: the opposite sign.
+    let minor = |u: [f64; 3], v: [f64; 3], i: usize, j: usize| u[i] * v[j] - u[j] * v[i];
+    let perm =
+        |u: [f64; 3], v: [f64; 3], i: usize, j: usize| (u[i] * v[j]).abs() + (u[j] * v[i]).abs();
+    let det =
+        ad[0] * minor(bd, cd, 1, 2) + bd[0] * minor(cd, ad, 1, 2) + cd[0] * minor(ad, bd, 1, 2);
+    let permanent = ad[0].abs() * perm(bd, cd, 1, 2)
+        + bd[0].abs() * perm(cd, ad, 1, 2)
+        + cd[0].abs() * perm(ad, bd, 1, 2);
+    let epsilon = f64::EPSILON / 2.0;
+    let bound = (7.0 * epsilon + 56.0 * epsilon * epsilon) * permanent;
+    if det.is_finite() && permanent.is_finite() && det.abs() > bound && bound > f64::MIN_POSITIVE {
+        return -(det.signum() as i32);
+    }
+    let (Some(a), Some(b), Some(c), Some(p)) = (
+        dyadic::exact3(a),
+        dyadic::exact3(b),
+        dyadic::exact3(c),
+        dyadic::exact3(p),
+    ) else {
+        return 0;
+    };
+    let n = dyadic::cross3(&dyadic::sub3(&b, &a), &dyadic::sub3(&c, &a));
+    dyadic::dot3(&n, &dyadic::sub3(&p, &a)).signum()
+}
+
 /// The hit of `query` on the triangle `vertices`, optionally culling its back face.
 ///
 /// Solves the lecture's system `[v1 − v0, v2 − v0, −D]·(α, β, t) = O − v0` by Cramer's rule,

@@ -117,6 +117,132 @@ impl<S: Scalar> Mesh<'_, S> {
         (0..self.len()).filter_map(|i| self.triangle(i))
     }
 
+    /// Every hit in `interval` with the index of its triangle, in index order. A ray through
+    /// an edge or a vertex the triangles share is reported once, by one triangle (the
+    /// watertight test's tie rule); one that only touches the surface there, by an even number.
+    ///
+    /// ```
+    /// use isect::scene::Mesh;
+    /// use isect::{Interval, Ray, Vec3};
+    ///
+    /// // Two parallel squares, one triangle each side of the diagonal.
+    /// let v = [-1.0, 1.0].map(|z| [(0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0)].map(|(x, y)| Vec3::new(x, y, z)));
+    /// let vertices = [v[0], v[1]].concat();
+    /// let mesh = Mesh::new(&vertices, &[[0, 1, 2], [0, 2, 3], [4, 5, 6], [4, 6, 7]]).unwrap();
+    /// // Down through both diagonals: one triangle of each square.
+    /// let ray = Ray::new(Vec3::new(0.5f32, 0.5, 2.0), Vec3::new(0.0, 0.0, -1.0));
+    /// let mut t = Vec::new();
+    /// mesh.for_each_hit(&ray, Interval::FORWARD, |hit, _| t.push(hit.t));
+    /// t.sort_by(f32::total_cmp);
+    /// assert_eq!(t, [1.0, 3.0]);
+    /// assert_eq!(mesh.hit_count(&ray, Interval::FORWARD), 2);
+    /// ```
+    pub fn for_each_hit(
+        &self,
+        ray: &Ray<S>,
+        interval: Interval<S>,
+        mut visit: impl FnMut(Hit<S>, usize),
+    ) {
+        let Some(prepared) = WatertightRay::new(ray) else {
+            return;
+        };
+        for (i, tri) in self.triangles().enumerate() {
+            if let Some(hit) = prepared.closest_hit(&tri, interval) {
+                visit(hit, i);
+            }
+        }
+    }
+
+    /// The nearest `N` hits in `interval` with their triangles' indices, sorted by `t` (on
+    /// equal `t`, by index), into `hits` (cleared first). Returns how many hits there were in
+    /// all: more than `N` says that the farthest were left out, which a query from the last
+    /// one's `t` on finds.
+    ///
+    /// ```
+    /// use isect::scene::Mesh;
+    /// use isect::{Interval, Ray, Vec3};
+    ///
+    /// // Three parallel triangles.
+    /// let v = [3.0, 1.0, 2.0].map(|z| [(0.0f32, 0.0), (1.0, 0.0), (0.0, 1.0)].map(|(x, y)| Vec3::new(x, y, -z)));
+    /// let vertices = v.concat();
+    /// let mesh = Mesh::new(&vertices, &[[0, 1, 2], [3, 4, 5], [6, 7, 8]]).unwrap();
+    /// let ray = Ray::new(Vec3::new(0.25, 0.25, 0.0), Vec3::new(0.0, 0.0, -1.0));
+    /// let mut hits = heapless::Vec::<_, 2>::new();
+    /// assert_eq!(mesh.all_hits(&ray, Interval::FORWARD, &mut hits), 3);
+    /// let found: Vec<_> = hits.iter().map(|(hit, i)| (hit.t, *i)).collect();
+    /// assert_eq!(found, [(1.0, 1), (2.0, 2)]);
+    /// ```
+    #[cfg(feature = "heapless")]
+    pub fn all_hits<const N: usize>(
+        &self,
+        ray: &Ray<S>,
+        interval: Interval<S>,
+        hits: &mut heapless::Vec<(Hit<S>, usize), N>,
+    ) -> usize {
+        nearest_hits(hits, |visit| self.for_each_hit(ray, interval, visit))
+    }
+
+    /// The number of hits in `interval`, counted as [`Mesh::for_each_hit`] reports them,
+    /// without building them (no division).
+    ///
+    /// ```
+    /// use isect::scene::Mesh;
+    /// use isect::{Interval, Ray, Vec3};
+    ///
+    /// // A square of four triangles around its centre.
+    /// let v = [(0.0f32, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0), (0.5, 0.5)].map(|(x, y)| Vec3::new(x, y, 0.0));
+    /// let square = Mesh::new(&v, &[[0, 1, 4], [1, 2, 4], [2, 3, 4], [3, 0, 4]]).unwrap();
+    /// // Exactly through the shared centre, along the shared edges, inside: once each.
+    /// for (x, y) in [(0.5, 0.5), (0.25, 0.25), (0.75, 0.75), (0.5, 0.25)] {
+    ///     let ray = Ray::new(Vec3::new(x, y, 1.0), Vec3::new(0.0, 0.0, -1.0));
+    ///     assert_eq!(square.hit_count(&ray, Interval::FORWARD), 1);
+    /// }
+    /// ```
+    pub fn hit_count(&self, ray: &Ray<S>, interval: Interval<S>) -> usize {
+        WatertightRay::new(ray).map_or(0, |prepared| {
+            self.triangles()
+                .filter(|tri| prepared.any_hit(tri, interval))
+                .count()
+        })
+    }
+
+    /// Whether `point` is inside the mesh, by the parity of the crossings of the ray from it
+    /// along `+x` at exact `t ≥ 0` (as [`Mesh::hit_count`] counts them, save that a crossing
+    /// whose `t` only rounds to zero is left out). The mesh must be closed (every edge shared
+    /// by two triangles, as a watertight solid's is); its winding does not matter. Exact in
+    /// fixed point within [`Scalar::DOMAIN`], a point on the surface excepted, which may be
+    /// either.
+    /// Floats: exact for the mesh with its vertices rounded relative to `point` (the
+    /// watertight test's frame), so right wherever `point` is farther than the rounding of
+    /// those differences from the surface; `tests/contains.rs` measures how far.
+    ///
+    /// ```
+    /// use isect::scene::Mesh;
+    /// use isect::Vec3;
+    ///
+    /// // An octahedron, |x| + |y| + |z| ≤ 1.
+    /// let v = [(1.0f32, 0.0, 0.0), (-1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (0.0, -1.0, 0.0), (0.0, 0.0, 1.0), (0.0, 0.0, -1.0)];
+    /// let v = v.map(|(x, y, z)| Vec3::new(x, y, z));
+    /// let faces = [[0, 2, 4], [2, 1, 4], [1, 3, 4], [3, 0, 4], [2, 0, 5], [1, 2, 5], [3, 1, 5], [0, 3, 5]];
+    /// let solid = Mesh::new(&v, &faces).unwrap();
+    /// assert!(solid.contains(Vec3::new(0.1, 0.2, 0.3)));
+    /// // Their rays leave exactly through a vertex and through an edge: counted once.
+    /// assert!(solid.contains(Vec3::ZERO));
+    /// assert!(solid.contains(Vec3::new(0.0, 0.25, 0.0)));
+    /// // This one crosses two edges.
+    /// assert!(!solid.contains(Vec3::new(-2.0, 0.5, 0.0)));
+    /// assert!(!solid.contains(Vec3::new(0.0, 0.0, 2.0)));
+    /// ```
+    pub fn contains(&self, point: Vec3<S>) -> bool {
+        WatertightRay::new(&probe(point)).is_some_and(|prepared| {
+            self.triangles()
+                .filter(|tri| crosses_ahead(&prepared, tri))
+                .count()
+                % 2
+                == 1
+        })
+    }
+
     /// The closest hit in `interval` and the index of the triangle it is on. Each triangle
     /// crossed narrows the interval, and only the closest builds its full hit (weights and
     /// unit normal); on equal `t`, the earlier triangle.
@@ -127,6 +253,59 @@ impl<S: Scalar> Mesh<'_, S> {
     ) -> Option<(Hit<S>, usize)> {
         WatertightRay::new(ray)?.closest_of(self.triangles().enumerate(), interval)
     }
+}
+
+/// The ray [`Mesh::contains`] and [`Bvh::contains`](crate::bvh::Bvh::contains) count
+/// crossings along: from `point` along `+x`, whose shear is exact for floats.
+#[inline]
+pub(crate) fn probe<S: Scalar>(point: Vec3<S>) -> Ray<S> {
+    Ray::new(point, Vec3::new(S::ONE, S::ZERO, S::ZERO))
+}
+
+/// Whether the ray [`probe`] crosses `tri` at an exact `t ≥ 0`: a crossing in `[0, ∞)` whose
+/// exact `t` is not below zero (fixed point's interval test takes one half a step below).
+#[inline]
+pub(crate) fn crosses_ahead<S: Scalar>(prepared: &WatertightRay<S>, tri: &Triangle<S>) -> bool {
+    prepared
+        .resolved(tri, Interval::FORWARD)
+        .is_some_and(|candidate| candidate.ahead())
+}
+
+/// `all_hits` over any walk that offers every hit to `visit`: `hits` cleared, then kept to the
+/// nearest ([`keep_nearest`]); returns how many hits were offered.
+#[cfg(feature = "heapless")]
+pub(crate) fn nearest_hits<S: Scalar, const N: usize>(
+    hits: &mut heapless::Vec<(Hit<S>, usize), N>,
+    walk: impl FnOnce(&mut dyn FnMut(Hit<S>, usize)),
+) -> usize {
+    hits.clear();
+    let mut count = 0;
+    walk(&mut |hit, i| {
+        count += 1;
+        keep_nearest(hits, hit, i);
+    });
+    count
+}
+
+/// Keeps `hits` sorted by `t` (then by index) with the nearest of all offered: `hit` goes in
+/// its place, and when `hits` is full the farthest is dropped (which may be `hit`). One pass:
+/// the entry in hand swaps with each later one, so the farthest is in hand at the end.
+#[cfg(feature = "heapless")]
+fn keep_nearest<S: Scalar, const N: usize>(
+    hits: &mut heapless::Vec<(Hit<S>, usize), N>,
+    hit: Hit<S>,
+    index: usize,
+) {
+    let later =
+        |a: &(Hit<S>, usize), b: &(Hit<S>, usize)| a.0.t > b.0.t || (a.0.t == b.0.t && a.1 > b.1);
+    let mut in_hand = (hit, index);
+    for slot in hits.iter_mut() {
+        if later(slot, &in_hand) {
+            core::mem::swap(slot, &mut in_hand);
+        }
+    }
+    // Full: the farthest of them all is dropped.
+    let _ = hits.push(in_hand);
 }
 
 impl<S: Scalar> Shape<S> for Mesh<'_, S> {

@@ -53,7 +53,7 @@
 
 #[cfg(feature = "heapless")]
 mod buffer;
-mod mesh;
+pub(crate) mod mesh;
 
 #[cfg(feature = "heapless")]
 pub use buffer::SceneBuffer;

@@ -75,12 +75,21 @@ fn exercise<S: Scalar>(
         count(mesh.closest_hit_indexed(&ray, interval).is_some());
         count(mesh.any_hit(&ray, interval));
         count(mesh.triangle(black_box(1)).is_some());
+        count(mesh.contains(v(x)));
+        count(mesh.hit_count(&ray, interval) > black_box(1));
+        mesh.for_each_hit(&ray, interval, |hit, i| count(hit.t > x && i > 0));
+        let mut all = heapless::Vec::<_, 2>::new();
+        count(mesh.all_hits(&ray, interval, &mut all) > all.len());
         let mut nodes = [Node::EMPTY; 3];
         let mut order = [0u32; 2];
         let nodes = nodes.get_mut(..black_box(3)).unwrap_or(&mut []);
         if let Ok(bvh) = Bvh::build(mesh, nodes, &mut order) {
             count(bvh.closest_hit_indexed(&ray, interval).is_some());
             count(bvh.any_hit(&ray, interval));
+            count(bvh.contains(v(x)));
+            count(bvh.hit_count(&ray, interval) > black_box(1));
+            bvh.for_each_hit(&ray, interval, |hit, i| count(hit.t > x && i > 0));
+            count(bvh.all_hits(&ray, interval, &mut all) > all.len());
         }
         let implicit = Implicit::new(f, x, black_box(16), black_box(16), x);
         count(implicit.closest_hit(&ray, interval).is_some());
