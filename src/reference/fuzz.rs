@@ -401,6 +401,23 @@ fn bvh_case(
                 "bvh {got:?}, every triangle {want:?}: {ray:?} {interval:?}"
             ));
         }
+        // Every hit, their count and the parity test agree with the mesh's, whatever the
+        // order of the walk.
+        let (mut from_bvh, mut from_mesh) = (Vec::new(), Vec::new());
+        bvh.for_each_hit(ray, interval, |hit, i| from_bvh.push((hit.t.to_bits(), i)));
+        mesh.for_each_hit(ray, interval, |hit, i| from_mesh.push((hit.t.to_bits(), i)));
+        from_bvh.sort_unstable();
+        from_mesh.sort_unstable();
+        let counts = (bvh.hit_count(ray, interval), mesh.hit_count(ray, interval));
+        if from_bvh != from_mesh || counts != (from_mesh.len(), from_mesh.len()) {
+            return Err(format!(
+                "bvh hits {from_bvh:?} ({}), every triangle {from_mesh:?} ({}): {ray:?} {interval:?}",
+                counts.0, counts.1
+            ));
+        }
+        if bvh.contains(ray.origin) != mesh.contains(ray.origin) {
+            return Err(format!("contains({:?}) differs", ray.origin));
+        }
     }
     Ok(())
 }
