@@ -201,6 +201,26 @@ impl<S: Scalar> Aabb<S> {
         !(self.min.x <= self.max.x && self.min.y <= self.max.y && self.min.z <= self.max.z)
     }
 
+    /// The largest magnitude of a coordinate in the box (zero for an empty box): the length
+    /// scale [`Hit::spawn`](crate::Hit::spawn) asks for.
+    ///
+    /// ```
+    /// use isect::Vec3;
+    /// use isect::aabb::Aabb;
+    ///
+    /// let b = Aabb::new(Vec3::new(-3.0f32, 0.0, 1.0), Vec3::new(2.0, 5.0, 2.0));
+    /// assert_eq!(b.reach(), 5.0);
+    /// assert_eq!(Aabb::<f32>::empty().reach(), 0.0);
+    /// ```
+    #[inline]
+    pub fn reach(&self) -> S {
+        if self.is_empty() {
+            return S::ZERO;
+        }
+        let (a, b) = (self.min.max_abs(), self.max.max_abs());
+        if b > a { b } else { a }
+    }
+
     /// Whether `point` is inside the closed box.
     ///
     /// ```

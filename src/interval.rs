@@ -37,8 +37,9 @@ impl<T> Interval<T> {
 impl<T: Arithmetic> Interval<T> {
     /// `[0, +∞]`: the origin and everything in front of it.
     ///
-    /// A secondary ray that starts on a surface hits that surface at `t = 0` here; start such
-    /// rays with a small positive `min`.
+    /// A secondary ray that starts on a surface may hit that surface at `t = 0` here; start
+    /// such rays with [`Hit::spawn`](crate::Hit::spawn), which moves the origin off the surface
+    /// by the kernels' error bounds and gives the interval to use.
     pub const FORWARD: Self = Self::new(T::ZERO, T::INFINITY);
 
     /// `true` if `min ≤ t ≤ max`; `false` when `t` or an end is `NaN`.

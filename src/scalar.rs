@@ -1017,6 +1017,24 @@ pub trait Scalar: Arithmetic {
         (near, far)
     }
 
+    /// How far [`Hit::spawn`](crate::Hit::spawn) moves a secondary ray's origin off the
+    /// surface, for a query of length scale `scale` (largest coordinate magnitudes of the
+    /// scene, the incoming ray's origin and `t·D`) and an incoming direction whose largest
+    /// component is `direction`. Floats: `K·ε·scale + K·MIN_POSITIVE`, `K` = 128 for `f32` and
+    /// 2,048 for `f64`, over twice `√3·(t + band)` of the largest bounds of their kernels (40ε
+    /// and 512ε, band 16ε): the reported point is within `√3·t·scale` of the surface, and the
+    /// spawned ray starts more than its kernels' band from it. Fixed point: `2·(⌈|D|⌉ + 2)`
+    /// steps, over the point's rounding (`t` to half a step, times `|D|`, and the point's own
+    /// half step) and the offset's.
+    ///
+    /// ```
+    /// use isect::Scalar;
+    ///
+    /// assert!(f32::spawn_offset(1.0, 1.0) > 100.0 * f32::EPSILON);
+    /// assert!(f32::spawn_offset(1.0, 1.0) < 1e-4);
+    /// ```
+    fn spawn_offset(scale: Self, direction: Self) -> Self;
+
     /// The `k` that brings the largest magnitude in `values` into `[1, 2)` by
     /// [`Scalar::scale_pow2`] (0 for zeros, infinities and `NaN`; fixed point: 0).
     ///
@@ -1471,6 +1489,16 @@ macro_rules! impl_float {
             fn value_resolved(v: Self) -> bool {
                 const RESOLVED: f64 = <$t>::MIN_POSITIVE as f64 * (1u64 << 24) as f64;
                 v.abs() >= RESOLVED as $t
+            }
+
+            #[inline]
+            fn spawn_offset(scale: Self, _: Self) -> Self {
+                const K: $t = if <$t>::MANTISSA_DIGITS > 24 {
+                    2048.0
+                } else {
+                    128.0
+                };
+                scale * (K * <$t>::EPSILON) + K * <$t>::MIN_POSITIVE
             }
 
             #[inline]

@@ -33,10 +33,7 @@ pub fn shade<S: Scalar>(
     ray: &Ray<S>,
     shadow_rays: &mut u32,
 ) -> u8 {
-    // Start secondary rays clear of the surface: 10⁻³, or four steps of a coarse fixed point.
-    let four_steps = S::MIN_POSITIVE + S::MIN_POSITIVE + S::MIN_POSITIVE + S::MIN_POSITIVE;
-    let near = S::from_f64(1e-3).max(four_steps);
-    let Some(hit) = scene.closest_hit(ray, Interval::new(near, S::from_f64(100.0))) else {
+    let Some(hit) = scene.closest_hit(ray, Interval::new(S::ZERO, S::from_f64(100.0))) else {
         return 0;
     };
     let hit = hit.hit;
@@ -45,9 +42,11 @@ pub fn shade<S: Scalar>(
     } else {
         -hit.normal
     };
-    let to_light = Ray::through(hit.point, light);
+    // The shadow ray leaves the surface by the kernels' own error bounds (no epsilon): the
+    // scene lies within 10 units of the origin.
+    let (to_light, clear) = hit.spawn(ray, S::from_f64(10.0), light - hit.point);
     *shadow_rays += 1;
-    let blocked = scene.any_hit(&to_light, Interval::new(near, S::ONE));
+    let blocked = scene.any_hit(&to_light, Interval::new(clear.min, S::ONE));
     let distance = to_light.direction.length().to_f64();
     let lambert = if distance > 0.0 {
         normal.dot(to_light.direction).to_f64() / distance

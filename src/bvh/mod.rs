@@ -465,13 +465,7 @@ impl<'a, S: Scalar> Bvh<'a, S> {
             return SlabRay::new(ray);
         }
         let root = self.nodes.first().map_or(Aabb::empty(), |n| n.bounds);
-        let largest = |v: crate::vec3::Vec3<S>| {
-            let [x, y, z] = [v.x, v.y, v.z].map(S::abs);
-            let m = if y > x { y } else { x };
-            if z > m { z } else { m }
-        };
-        let (a, b, o) = (largest(root.min), largest(root.max), largest(ray.origin));
-        let reach = (if b > a { b } else { a }) + o;
+        let reach = root.reach() + ray.origin.max_abs();
         // Scalar::widened moves `reach` up by 8ε·reach (and MIN_POSITIVE); the difference
         // is exact (Sterbenz), twice it the padding.
         let (_, up) = S::widened(reach, reach);

@@ -804,6 +804,12 @@ macro_rules! fixed_scalar {
             }
 
             #[inline]
+            fn spawn_offset(_: Self, direction: Self) -> Self {
+                let whole = (direction.to_bits().max(0) >> $frac) + 1;
+                Self::from_bits(2 * (whole.min(1 << 20) + 2))
+            }
+
+            #[inline]
             fn cross_resolved(
                 a: Vec3<Linear<$frac>>,
                 b: Vec3<Linear<$frac>>,

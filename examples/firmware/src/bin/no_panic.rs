@@ -69,6 +69,10 @@ fn exercise<S: Scalar>(
         count(w.any_hit(&tri, interval));
     }
     count(prepared.closest_hit(&ray, interval).is_some());
+    if let Some(hit) = sphere.closest_hit(&ray, interval) {
+        let (spawned, clear) = hit.spawn(&ray, black_box(x), v(x));
+        count(sphere.any_hit(&spawned, clear));
+    }
     count(prepared.any_hit(&ray, interval));
     let faces = [[0u16, 1, 2], [black_box(0), black_box(2), black_box(1)]];
     if let Ok(mesh) = Mesh::new(vertices, &faces) {

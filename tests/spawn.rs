@@ -1,0 +1,246 @@
+//! `Hit::spawn`: a secondary ray from a hit never hits the primitive it leaves at the spawn
+//! point, in every type and at every scale.
+//!
+//! Primary rays hit a closed mesh (through its BVH) or a sphere, at scene scales across the
+//! type's range; each hit spawns rays in random directions on both sides of the surface and in
+//! grazing ones. A spawned ray must miss its own triangle (in the watertight test, as the BVH
+//! runs it, and in the default Cramer test); from a sphere, it must miss it going out and hit
+//! its far side going in. The same rays started at the hit point itself, the naive spawn,
+//! re-hit often: the test can fail.
+
+mod common;
+
+#[path = "../benches/support/torus_knot.rs"]
+#[allow(dead_code)]
+mod torus_knot;
+
+use common::meshes::icosphere;
+use common::*;
+use isect::bvh::{Bvh, Node};
+use isect::reference::{Query, ray_sphere};
+use isect::scene::Mesh;
+use isect::triangle::WatertightRay;
+use isect::{Interval, Ray, Shape, Sphere, Vec3};
+
+/// Primary hits per type, half on meshes and half on spheres; each spawns two rays.
+const HITS: usize = 500_000;
+
+#[derive(Default)]
+struct Tally {
+    spawned: usize,
+    rehits: usize,
+    naive_rehits: usize,
+    far_side_missed: usize,
+}
+
+/// A direction leaving the surface with normal `n` on a random side: uniform, or grazing.
+fn leave(rng: &mut Rng, n: [f64; 3]) -> [f64; 3] {
+    let d = rng.unit_vector();
+    if rng.chance(0.5) {
+        return d;
+    }
+    // Within 10⁻¹ to 10⁻⁶ radians of the tangent plane.
+    let along = dot(d, n);
+    let tangent = sub(d, scale(n, along));
+    let tilt = rng.log_range(1e-6, 0.1) * if along < 0.0 { -1.0 } else { 1.0 };
+    add(scale(tangent, 1.0 / norm(tangent)), scale(n, tilt))
+}
+
+/// The scene scales a type is tested at.
+fn scene_scale<S: Float>(rng: &mut Rng) -> f64 {
+    if S::FIXED {
+        S::UNIT * rng.range(0.5, 2.0)
+    } else {
+        let e = S::SCALE_EXPONENT;
+        10f64.powf(rng.range(-e, e))
+    }
+}
+
+/// A mesh's vertices and indices.
+type Indexed = (Vec<[f64; 3]>, Vec<[u16; 3]>);
+
+fn meshes() -> Vec<Indexed> {
+    let sphere = icosphere(3);
+    let (knot_vertices, knot_indices) = torus_knot::torus_knot(64, 16);
+    vec![
+        (
+            sphere.vertices,
+            sphere
+                .triangles
+                .iter()
+                .map(|t| t.map(|i| i as u16))
+                .collect(),
+        ),
+        (
+            knot_vertices
+                .iter()
+                .map(|v| v.map(|x| f64::from(x) / 3.5))
+                .collect(),
+            knot_indices,
+        ),
+    ]
+}
+
+fn spawn_from_meshes<S: Float>(rng: &mut Rng, tally: &mut Tally) {
+    let shapes = meshes();
+    let per_scale = 5_000;
+    let mut hits = 0;
+    while hits < HITS / 2 {
+        let (vertices, indices) = &shapes[(hits / per_scale) % shapes.len()];
+        let unit = scene_scale::<S>(rng);
+        let vertices: Vec<Vec3<S>> = vertices.iter().map(|&v| vec(scale(v, unit))).collect();
+        let mesh = Mesh::new(&vertices, indices).unwrap();
+        let mut nodes = vec![Node::EMPTY; Bvh::<S>::nodes_needed(indices.len())];
+        let mut order = vec![0u32; indices.len()];
+        let bvh = Bvh::build(mesh, &mut nodes, &mut order).unwrap();
+        let reach = bvh.nodes()[0].bounds.reach();
+        let mut found = 0;
+        while found < per_scale {
+            let k = (rng.next_u64() % indices.len() as u64) as usize;
+            let tri = mesh.triangle(k).unwrap();
+            let (u, v) = (rng.range(0.05, 0.45), rng.range(0.05, 0.45));
+            let target = add(
+                exact(tri.v0),
+                add(
+                    scale(sub(exact(tri.v1), exact(tri.v0)), u),
+                    scale(sub(exact(tri.v2), exact(tri.v0)), v),
+                ),
+            );
+            let origin = scale(rng.unit_vector(), 2.5 * unit);
+            let (d, _) = S::aim(rng, sub(target, origin), 1.0);
+            let ray = Ray::new(vec::<S>(origin), vec::<S>(d));
+            let Some((hit, index)) = bvh.closest_hit_indexed(&ray, Interval::FORWARD) else {
+                continue;
+            };
+            found += 1;
+            let own = mesh.triangle(index).unwrap();
+            for _ in 0..2 {
+                let direction = vec::<S>(leave(rng, exact(hit.normal)));
+                if direction == Vec3::ZERO {
+                    continue;
+                }
+                let (spawned, interval) = hit.spawn(&ray, reach, direction);
+                tally.spawned += 1;
+                let watertight = WatertightRay::new(&spawned)
+                    .is_some_and(|prepared| prepared.any_hit(&own, interval));
+                if watertight || own.any_hit(&spawned, interval) {
+                    tally.rehits += 1;
+                    panic!(
+                        "{}: the ray spawned at {:?} along {direction:?} re-hit triangle {index} (scale {unit:e})",
+                        S::NAME,
+                        hit.point
+                    );
+                }
+                let naive = Ray::new(hit.point, direction);
+                let naive_hit = WatertightRay::new(&naive)
+                    .is_some_and(|prepared| prepared.any_hit(&own, Interval::FORWARD));
+                tally.naive_rehits += usize::from(naive_hit);
+            }
+        }
+        hits += found;
+    }
+}
+
+fn spawn_from_spheres<S: Float>(rng: &mut Rng, tally: &mut Tally) {
+    let mut hits = 0;
+    while hits < HITS / 2 {
+        let unit = scene_scale::<S>(rng);
+        let centre = rng.in_ball(unit);
+        let radius = unit * rng.log_range(0.01, 1.0);
+        let sphere = Sphere::new(vec::<S>(centre), S::round(radius));
+        let reach = sphere.bounding_box().reach();
+        let origin = add(centre, scale(rng.unit_vector(), 3.0 * unit));
+        let target = add(centre, rng.in_ball(0.9 * radius));
+        let (d, _) = S::aim(rng, sub(target, origin), 1.0);
+        let ray = Ray::new(vec::<S>(origin), vec::<S>(d));
+        let Some(hit) = sphere.closest_hit(&ray, Interval::FORWARD) else {
+            continue;
+        };
+        hits += 1;
+        let n = exact(hit.normal);
+        for _ in 0..2 {
+            let d = leave(rng, n);
+            let inward = dot(d, n) < 0.0;
+            let direction = vec::<S>(d);
+            let (spawned, interval) = hit.spawn(&ray, reach, direction);
+            tally.spawned += 1;
+            let naive = Ray::new(hit.point, direction);
+            // A re-hit is one much nearer than the exact first hit of the spawned ray (the far
+            // side going in; none going out, or a real one where the ray, nearly tangent,
+            // turns back into the sphere past the normal's rounding).
+            let exact_t = |r: &Ray<S>, i: Interval<S>| {
+                let query = Query {
+                    origin: exact(r.origin),
+                    direction: exact(r.direction),
+                    t_min: i.min.to_f64(),
+                    t_max: i.max.to_f64(),
+                };
+                ray_sphere(&query, exact(sphere.center), sphere.radius.to_f64())
+                    .hit
+                    .map(|h| h.t)
+            };
+            let premature = |h: Option<isect::Hit<S>>, r: &Ray<S>, i: Interval<S>| {
+                h.is_some_and(|h| exact_t(r, i).is_none_or(|t| h.t.to_f64() < 0.5 * t))
+            };
+            let naive_hit = sphere.closest_hit(&naive, Interval::FORWARD);
+            tally.naive_rehits += usize::from(premature(naive_hit, &naive, Interval::FORWARD));
+            let again = sphere.closest_hit(&spawned, interval);
+            // Going in, steeper than a tenth of a radian: the far side is over a tenth of a
+            // radius away, far outside any kernel's band.
+            if inward && dot(d, n) < -0.1 && again.is_none() {
+                tally.far_side_missed += 1;
+            }
+            let rehit = premature(again, &spawned, interval);
+            if rehit {
+                tally.rehits += 1;
+                panic!(
+                    "{}: the ray spawned at {:?} along {direction:?} re-hit its sphere {sphere:?}: {again:?}",
+                    S::NAME,
+                    hit.point
+                );
+            }
+        }
+    }
+}
+
+fn spawn<S: Float>(seed: u64) {
+    let mut rng = Rng::new(seed);
+    let mut tally = Tally::default();
+    spawn_from_meshes::<S>(&mut rng, &mut tally);
+    spawn_from_spheres::<S>(&mut rng, &mut tally);
+    println!(
+        "{}: {} rays spawned from {HITS} hits: {} re-hit their primitive ({} started at the hit point itself did); {} missed the sphere's far side",
+        S::NAME,
+        tally.spawned,
+        tally.rehits,
+        tally.naive_rehits,
+        tally.far_side_missed
+    );
+    assert!(tally.spawned >= 1_000_000);
+    assert_eq!(tally.rehits, 0);
+    assert_eq!(
+        tally.far_side_missed,
+        0,
+        "{}: a spawned ray missed the far side",
+        S::NAME
+    );
+    assert!(
+        tally.naive_rehits > 0,
+        "the naive spawn never re-hit: the test is too easy"
+    );
+}
+
+#[test]
+fn spawn_f32() {
+    spawn::<f32>(201);
+}
+
+#[test]
+fn spawn_f64() {
+    spawn::<f64>(211);
+}
+
+#[test]
+fn spawn_q16() {
+    spawn::<isect::fixed_point::Q16>(221);
+}
