@@ -374,3 +374,95 @@ fn sliver_fans_f32() {
 fn sliver_fans_f64() {
     sliver_fans::<f64>(121);
 }
+
+/// The same kinds of rays through a BVH over each whole mesh, the leak test's seven and a cube
+/// of 101,568 grid triangles: every ray crosses once (from inside; from outside, on an interval
+/// that ends before it leaves), so `Bvh::hit_count` must be exactly one.
+fn through_bvh<S: Float>(seed: u64) {
+    use isect::bvh::{Bvh, Node};
+    let meshes = [
+        icosphere(0),
+        icosphere(1),
+        icosphere(2),
+        icosphere(3),
+        cube(),
+        double_cone(1000),
+        nested_tetrahedron(if S::FIXED { 0.05 } else { 1e-3 }),
+        grid_cube(92),
+    ];
+    let per_mesh = 1_000_000 / meshes.len() + 1;
+    let mut rng = Rng::new(seed);
+    let (mut rays, mut leaks, mut doubles) = (0usize, 0usize, 0usize);
+    for mesh in &meshes {
+        let unit = S::UNIT;
+        let vertices: Vec<Vec3<S>> = mesh.vertices.iter().map(|&v| vec(scale(v, unit))).collect();
+        let indices: Vec<[u16; 3]> = mesh.triangles.iter().map(|t| t.map(|i| i as u16)).collect();
+        let plain = isect::scene::Mesh::new(&vertices, &indices).unwrap();
+        let mut nodes = vec![Node::EMPTY; Bvh::<S>::nodes_needed(indices.len())];
+        let mut order = vec![0u32; indices.len()];
+        let bvh = Bvh::build(plain, &mut nodes, &mut order).unwrap();
+        let edges = mesh.edges();
+        let centroid = scale(mesh.centroid(), unit);
+        let (mut mesh_leaks, mut mesh_doubles) = (0, 0);
+        for _ in 0..per_mesh {
+            let inside = vec::<S>(add(centroid, rng.in_ball(0.2 * unit)));
+            let aim = if rng.chance(0.6) {
+                let (a, b) = edges[(rng.next_u64() % edges.len() as u64) as usize];
+                let lambda = if rng.chance(0.2) {
+                    S::round(0.5)
+                } else {
+                    S::round(rng.range(0.01, 0.99))
+                };
+                vertices[a] + (vertices[b] - vertices[a]) * lambda
+            } else {
+                vertices[(rng.next_u64() % vertices.len() as u64) as usize]
+            };
+            let (ray, interval) = if rng.chance(0.25) {
+                let out = scale(sub(exact(aim), centroid), rng.range(0.5, 3.0));
+                let origin = aim + vec(out);
+                (
+                    Ray::new(origin, aim - origin),
+                    Interval::new(S::ZERO, S::round(1.1)),
+                )
+            } else {
+                (
+                    Ray::new(inside, aim - inside),
+                    Interval::new(S::ZERO, S::INFINITY),
+                )
+            };
+            let n = bvh.hit_count(&ray, interval);
+            rays += 1;
+            mesh_leaks += usize::from(n == 0);
+            mesh_doubles += usize::from(n > 1);
+        }
+        println!(
+            "{} {:<40} through its BVH: rays {per_mesh:>7}  leaks {mesh_leaks}  double reports {mesh_doubles}",
+            S::NAME,
+            mesh.name
+        );
+        leaks += mesh_leaks;
+        doubles += mesh_doubles;
+    }
+    assert!(rays >= 1_000_000);
+    assert_eq!(
+        (leaks, doubles),
+        (0, 0),
+        "{}: leaks and double reports through the BVH",
+        S::NAME
+    );
+}
+
+#[test]
+fn through_bvh_f32() {
+    through_bvh::<f32>(231);
+}
+
+#[test]
+fn through_bvh_f64() {
+    through_bvh::<f64>(241);
+}
+
+#[test]
+fn through_bvh_q16() {
+    through_bvh::<isect::fixed_point::Q16>(251);
+}

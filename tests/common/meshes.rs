@@ -211,3 +211,48 @@ pub fn nested_tetrahedron(ratio: f64) -> Mesh {
         triangles,
     )
 }
+
+/// The cube `[-1, 1]³` with each face split into `n × n` squares of two triangles (the diagonal
+/// alternating from square to square): `12n²` triangles, coplanar in large groups, whose
+/// vertices lie on a grid.
+pub fn grid_cube(n: usize) -> Mesh {
+    let mut index = HashMap::new();
+    let mut vertices = Vec::new();
+    let mut id = |p: [i64; 3], vertices: &mut Vec<[f64; 3]>| {
+        *index.entry(p).or_insert_with(|| {
+            vertices.push(p.map(|c| 2.0 * c as f64 / n as f64 - 1.0));
+            vertices.len() - 1
+        })
+    };
+    let n_i = n as i64;
+    let mut triangles = Vec::new();
+    for axis in 0..3 {
+        for side in [0, n_i] {
+            for i in 0..n_i {
+                for j in 0..n_i {
+                    let at = |a: i64, b: i64| {
+                        let mut p = [0; 3];
+                        p[axis] = side;
+                        p[(axis + 1) % 3] = a;
+                        p[(axis + 2) % 3] = b;
+                        p
+                    };
+                    let [a, b, c, d] = [at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)]
+                        .map(|p| id(p, &mut vertices));
+                    if (i + j) % 2 == 0 {
+                        triangles.push([a, b, c]);
+                        triangles.push([a, c, d]);
+                    } else {
+                        triangles.push([a, b, d]);
+                        triangles.push([b, c, d]);
+                    }
+                }
+            }
+        }
+    }
+    Mesh::new(
+        &format!("cube of {} grid triangles", triangles.len()),
+        vertices,
+        triangles,
+    )
+}
