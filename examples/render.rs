@@ -1,10 +1,13 @@
 //! Traces the demo scene (two spheres, a floor plane, a triangle-mesh pyramid) from its
 //! `static` scene, with Lambert shading and hard shadows from any-hit rays; writes a greyscale
 //! PNG and prints an ASCII preview, the rays traced, the time and the rays per second.
+//! `--scene knot` traces a closed torus knot of 102,400 triangles through a BVH built at start
+//! instead, over a floor, with shadow rays spawned from each hit (`Hit::spawn`).
 //!
 //! ```text
-//! cargo run --release --example render -- [--type f32|f64|q16|q24] [--width N] [--height N]
-//!                                         [--output FILE.png] [--checksum]
+//! cargo run --release --example render -- [--scene demo|knot] [--type f32|f64|q16|q24]
+//!                                         [--width N] [--height N] [--output FILE.png]
+//!                                         [--checksum]
 //! ```
 //!
 //! `--checksum` prints only the frame's FNV-1a checksum, which the firmware compares with its
@@ -15,6 +18,9 @@
 mod scene;
 #[path = "demo/shade.rs"]
 mod shade;
+#[path = "../benches/support/torus_knot.rs"]
+#[allow(dead_code)]
+mod torus_knot;
 
 use isect::Scalar;
 use isect::fixed_point::{Q16, Q24};
@@ -59,6 +65,73 @@ fn render<S: Scalar>(
         shadow_rays,
         seconds: start.elapsed().as_secs_f64(),
     }
+}
+
+/// The knot scene: a torus knot of 102,400 triangles through its BVH, on a floor, lit by a point
+/// light with shadows from spawned rays. Returns the frame and the BVH's build time.
+fn render_knot<S: Scalar>(width: usize, height: usize, aspect: f64) -> (Frame, f64) {
+    use isect::bvh::{Bvh, Node};
+    use isect::scene::Mesh;
+    use isect::{Interval, Plane, Ray, Shape, Vec3};
+    let c = |x: f64| S::from_f64(x);
+    let v = |x: f64, y: f64, z: f64| Vec3::new(c(x), c(y), c(z));
+    let (points, indices) = torus_knot::torus_knot(1600, 32);
+    let vertices: Vec<Vec3<S>> = points
+        .iter()
+        .map(|p| v(f64::from(p[0]), f64::from(p[1]), f64::from(p[2])))
+        .collect();
+    let mesh = Mesh::new(&vertices, &indices).expect("the knot's indices are in range");
+    let mut nodes = vec![Node::EMPTY; Bvh::<S>::nodes_needed(mesh.len())];
+    let mut order = vec![0u32; mesh.len()];
+    let start = Instant::now();
+    let bvh = Bvh::build(mesh, &mut nodes, &mut order).expect("buffers of the sizes asked for");
+    let build = start.elapsed().as_secs_f64();
+    let floor = Plane::new(v(0.0, 0.0, 1.0), c(1.6));
+    let (eye, light) = (v(0.0, -9.0, 4.5), v(5.0, -6.0, 9.0));
+    let reach = c(10.0);
+    let far = Interval::new(S::ZERO, c(100.0));
+    let start = Instant::now();
+    let (mut pixels, mut shadow_rays) = (Vec::with_capacity(width * height), 0);
+    for j in 0..height {
+        for i in 0..width {
+            let x = (i as f64 + 0.5) / width as f64 * 2.0 - 1.0;
+            let y = 1.0 - (j as f64 + 0.5) / height as f64 * 2.0;
+            let wide = width as f64 / height as f64 / aspect;
+            // Looking at the knot's centre, down by a quarter.
+            let ray = Ray::new(eye, v(x * wide * 0.45, 1.0, y * 0.45 - 0.45));
+            let on_knot = bvh.closest_hit_indexed(&ray, far).map(|(hit, _)| hit);
+            let on_floor = floor.closest_hit(&ray, far);
+            let hit = match (on_knot, on_floor) {
+                (Some(k), Some(f)) => Some(if f.t < k.t { f } else { k }),
+                (k, f) => k.or(f),
+            };
+            let Some(hit) = hit else {
+                pixels.push(0);
+                continue;
+            };
+            let (to_light, clear) = hit.spawn(&ray, reach, light - hit.point);
+            shadow_rays += 1;
+            let segment = Interval::new(clear.min, S::ONE);
+            let blocked = bvh.any_hit(&to_light, segment) || floor.any_hit(&to_light, segment);
+            let normal = if hit.front_face {
+                hit.normal
+            } else {
+                -hit.normal
+            };
+            let distance = to_light.direction.length().to_f64();
+            let lambert = normal.dot(to_light.direction).to_f64() / distance;
+            let lit = if blocked { 0.0 } else { lambert.max(0.0) };
+            pixels.push((1.0 + 254.0 * (0.08 + 0.92 * lit)) as u8);
+        }
+    }
+    let frame = Frame {
+        width,
+        height,
+        pixels,
+        shadow_rays,
+        seconds: start.elapsed().as_secs_f64(),
+    };
+    (frame, build)
 }
 
 /// A greyscale PNG with stored (uncompressed) deflate blocks: no encoder dependency.
@@ -132,7 +205,7 @@ fn preview(frame: &Frame) {
 
 fn usage() -> ! {
     eprintln!(
-        "usage: render [--type f32|f64|q16|q24] [--width N] [--height N] [--output FILE.png] [--checksum]"
+        "usage: render [--scene demo|knot] [--type f32|f64|q16|q24] [--width N] [--height N] [--output FILE.png] [--checksum]"
     );
     std::process::exit(2);
 }
@@ -141,10 +214,12 @@ fn main() {
     let mut args = std::env::args().skip(1);
     let (mut ty, mut width, mut height) = (String::from("f32"), 320, 240);
     let (mut output, mut only_checksum) = (String::from("render.png"), false);
+    let mut scene = String::from("demo");
     while let Some(flag) = args.next() {
         let mut value = || args.next().unwrap_or_else(|| usage());
         match flag.as_str() {
             "--type" => ty = value(),
+            "--scene" => scene = value(),
             "--width" => width = value().parse().unwrap_or_else(|_| usage()),
             "--height" => height = value().parse().unwrap_or_else(|_| usage()),
             "--output" => output = value(),
@@ -157,8 +232,19 @@ fn main() {
     }
     // Square pixels for the picture; the checksum frame matches the firmware's 2:1 cells.
     let aspect = if only_checksum { 2.0 } else { 1.0 };
-    let frame = match ty.as_str() {
-        "f32" => render(
+    let mut build = None;
+    let frame = match (scene.as_str(), ty.as_str()) {
+        ("knot", ty) => {
+            let (frame, seconds) = match ty {
+                "f32" => render_knot::<f32>(width, height, aspect),
+                "f64" => render_knot::<f64>(width, height, aspect),
+                "q16" => render_knot::<Q16>(width, height, aspect),
+                _ => usage(),
+            };
+            build = Some(seconds);
+            frame
+        }
+        ("demo", "f32") => render(
             &scene_f32::SCENE,
             scene_f32::LIGHT,
             scene_f32::primary,
@@ -166,7 +252,7 @@ fn main() {
             height,
             aspect,
         ),
-        "f64" => render(
+        ("demo", "f64") => render(
             &scene_f64::SCENE,
             scene_f64::LIGHT,
             scene_f64::primary,
@@ -174,7 +260,7 @@ fn main() {
             height,
             aspect,
         ),
-        "q16" => render(
+        ("demo", "q16") => render(
             &scene_q16::SCENE,
             scene_q16::LIGHT,
             scene_q16::primary,
@@ -182,7 +268,7 @@ fn main() {
             height,
             aspect,
         ),
-        "q24" => render(
+        ("demo", "q24") => render(
             &scene_q24::SCENE,
             scene_q24::LIGHT,
             scene_q24::primary,
@@ -203,6 +289,12 @@ fn main() {
     });
     let primary = width * height;
     let rays = primary as u64 + u64::from(frame.shadow_rays);
+    if let Some(seconds) = build {
+        println!(
+            "{ty}: BVH over 102,400 triangles built in {:.1} ms",
+            seconds * 1e3
+        );
+    }
     println!(
         "{ty}: {rays} rays ({primary} primary, {} shadow) in {:.1} ms, {:.2} Mrays/s; wrote {output}",
         frame.shadow_rays,
