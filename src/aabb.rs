@@ -256,16 +256,35 @@ impl<S: Scalar> Aabb<S> {
     /// ```
     #[inline]
     pub fn hits(&self, ray: &SlabRay<S>, interval: Interval<S>) -> bool {
+        self.entry(ray, interval).is_some()
+    }
+
+    /// [`Aabb::hits`], with where the ray may enter the box: for floats the widened entry `t`
+    /// clamped to `interval.min` (at most the exact entry, so a hit beyond a nearer one found
+    /// already is beyond it too); for fixed point `interval.min` itself.
+    ///
+    /// ```
+    /// use isect::aabb::{Aabb, SlabRay};
+    /// use isect::{Interval, Ray, Vec3};
+    ///
+    /// let b = Aabb::new(Vec3::new(2.0f32, -1.0, -1.0), Vec3::new(3.0, 1.0, 1.0));
+    /// let ray = SlabRay::new(&Ray::new(Vec3::ZERO, Vec3::new(1.0, 0.0, 0.0)));
+    /// let entry = b.entry(&ray, Interval::FORWARD).unwrap();
+    /// assert!(entry <= 2.0 && entry > 1.999);
+    /// assert_eq!(b.entry(&ray, Interval::new(0.0, 1.0)), None);
+    /// ```
+    #[inline]
+    pub fn entry(&self, ray: &SlabRay<S>, interval: Interval<S>) -> Option<S> {
         if S::EXACT_HITS {
-            self.hits_exactly(ray, interval)
+            self.hits_exactly(ray, interval).then_some(interval.min)
         } else {
-            self.hits_widened(ray, interval)
+            self.entry_widened(ray, interval)
         }
     }
 
     /// The float test: slab ends by the inverse direction, `NaN` ignored, then widened.
     #[inline(always)]
-    fn hits_widened(&self, ray: &SlabRay<S>, interval: Interval<S>) -> bool {
+    fn entry_widened(&self, ray: &SlabRay<S>, interval: Interval<S>) -> Option<S> {
         // `a` replaced by `b` only where `b` is a number beyond it: `NaN` imposes nothing.
         let later = |a: S, b: S| if b > a { b } else { a };
         let earlier = |a: S, b: S| if b < a { b } else { a };
@@ -281,7 +300,8 @@ impl<S: Scalar> Aabb<S> {
         let near = later(later(nx, ny), nz);
         let far = earlier(earlier(fx, fy), fz);
         let (near, far) = S::widened(near, far);
-        later(interval.min, near) <= earlier(interval.max, far)
+        let enter = later(interval.min, near);
+        (enter <= earlier(interval.max, far)).then_some(enter)
     }
 
     /// The fixed-point test: every lower bound of `t` (each slab's entry, `t_min`) at most every

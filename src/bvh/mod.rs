@@ -497,7 +497,9 @@ impl<'a, S: Scalar> Bvh<'a, S> {
 
     /// Depth first over the nodes the ray meets in `interval` (which `visit` may shrink),
     /// nearer child first; `visit(triangle, index, interval)` returning `true` ends the walk
-    /// (and the walk returns `true`).
+    /// (and the walk returns `true`). A node's children are tested when it is reached, and
+    /// stacked with where the ray enters them ([`Aabb::entry`]): one that the ray enters past
+    /// the end of the interval, as a nearer hit has shrunk it, is passed over unopened.
     #[inline]
     fn walk(
         &self,
@@ -505,17 +507,32 @@ impl<'a, S: Scalar> Bvh<'a, S> {
         interval: &mut Interval<S>,
         mut visit: impl FnMut(crate::triangle::Triangle<S>, usize, &mut Interval<S>) -> bool,
     ) -> bool {
-        let direction = slab.ray().direction;
-        let mut stack = [0u32; MAX_DEPTH + 1];
-        let mut top = usize::from(!self.nodes.is_empty());
-        while let Some(&index) = top.checked_sub(1).and_then(|t| stack.get(t)) {
+        let entry = |i: u32, interval: &Interval<S>| {
+            self.nodes
+                .get(i as usize)
+                .and_then(|n| n.bounds.entry(slab, Self::box_interval(*interval)))
+        };
+        let Some(root) = entry(0, interval) else {
+            return false;
+        };
+        // At most one child waits per level, and the node in hand: the depth bound plus one.
+        let mut stack = [(0u32, S::ZERO); MAX_DEPTH + 1];
+        let mut top = 0;
+        let push = |stack: &mut [(u32, S)], top: &mut usize, item: (u32, S)| {
+            if let Some(slot) = stack.get_mut(*top) {
+                *slot = item;
+                *top += 1;
+            }
+        };
+        push(&mut stack, &mut top, (0, root));
+        while let Some(&(index, enters)) = top.checked_sub(1).and_then(|t| stack.get(t)) {
             top -= 1;
+            if enters > interval.max {
+                continue;
+            }
             let Some(node) = self.nodes.get(index as usize) else {
                 continue;
             };
-            if !node.bounds.hits(slab, Self::box_interval(*interval)) {
-                continue;
-            }
             if node.count > 0 {
                 let range = node.first as usize..(node.first + node.count) as usize;
                 for &t in self.order.get(range).unwrap_or(&[]) {
@@ -528,25 +545,21 @@ impl<'a, S: Scalar> Bvh<'a, S> {
                 }
                 continue;
             }
-            // The nearer child last on the stack: the one on the side the ray comes from,
-            // along the axis the children's centres differ most.
+            // The nearer child last on the stack; on equal entries, the left one.
             let (left, right) = (node.first, node.first + 1);
-            let centre = |i: u32| {
-                self.nodes
-                    .get(i as usize)
-                    .map_or(crate::vec3::Vec3::ZERO, |n| n.bounds.min + n.bounds.max)
-            };
-            let (a, b) = (centre(left), centre(right));
-            let gap = b - a;
-            let toward = gap.x * direction.x + gap.y * direction.y + gap.z * direction.z;
-            let (far, near) = if toward < S::ZERO {
-                (left, right)
-            } else {
-                (right, left)
-            };
-            if let [a, b, ..] = stack.get_mut(top..).unwrap_or(&mut []) {
-                (*a, *b) = (far, near);
-                top += 2;
+            match (entry(left, interval), entry(right, interval)) {
+                (Some(l), Some(r)) => {
+                    let (far, near) = if r < l {
+                        ((left, l), (right, r))
+                    } else {
+                        ((right, r), (left, l))
+                    };
+                    push(&mut stack, &mut top, far);
+                    push(&mut stack, &mut top, near);
+                }
+                (Some(l), None) => push(&mut stack, &mut top, (left, l)),
+                (None, Some(r)) => push(&mut stack, &mut top, (right, r)),
+                (None, None) => {}
             }
         }
         false
