@@ -5,6 +5,7 @@
 mod common;
 
 use common::*;
+use isect::bvh::{Node, SceneBvh};
 use isect::reference::{Query, ray_plane, ray_sphere, ray_triangle};
 use isect::scene::{Mesh, Object, Scene};
 use isect::triangle::{PreparedTriangle, Triangle};
@@ -171,6 +172,9 @@ where
         let built = random_scene::<S>(&mut rng);
         let objects = built.objects();
         let scene = Scene::new(&objects);
+        let mut nodes = vec![Node::EMPTY; SceneBvh::<S>::nodes_needed(objects.len())];
+        let mut order = vec![0u32; objects.len()];
+        let bvh = SceneBvh::build(scene, &mut nodes, &mut order).unwrap();
         for _ in 0..RAYS_PER_SCENE {
             let origin = rng.in_cube(20.0);
             let target = rng.in_cube(10.0);
@@ -182,6 +186,12 @@ where
             };
             let got = scene.closest_hit(&ray, interval);
             assert_eq!(scene.any_hit(&ray, interval), got.is_some());
+            assert_eq!(bvh.closest_hit(&ray, interval), got, "the scene's BVH");
+            assert_eq!(
+                bvh.any_hit(&ray, interval),
+                got.is_some(),
+                "the scene's BVH"
+            );
             // any_hit stops at the first object hit: how many it tested.
             let first = objects
                 .iter()
@@ -406,4 +416,62 @@ fn an_implicit_surface_behind_the_first_hit_is_still_found() {
         checked == 2000 && shell_hits > 200,
         "{shell_hits} shell hits"
     );
+}
+
+/// A scene of 3,000 spheres and triangles (and two planes, outside the tree) at random, in
+/// every type: `SceneBvh` gives `Scene`'s answers, bit for bit, on 20,000 rays.
+fn large_scene<S: Float>(seed: u64)
+where
+    PreparedTriangle<S>: From<Triangle<S>>,
+{
+    let mut rng = Rng::new(seed);
+    let unit = S::UNIT;
+    let mut objects: Vec<Object<'_, S>> = (0..3_000)
+        .map(|_| {
+            let c = rng.in_cube(10.0 * unit);
+            if rng.chance(0.5) {
+                Object::Sphere(Sphere::new(vec(c), S::round(rng.range(0.05, 0.5) * unit)))
+            } else {
+                let p = |rng: &mut Rng| vec::<S>(add(c, rng.in_ball(0.5 * unit)));
+                Object::Triangle(Triangle::new(p(&mut rng), p(&mut rng), p(&mut rng)))
+            }
+        })
+        .collect();
+    objects.insert(
+        17,
+        Object::Plane(Plane::new(vec([0.0, 1.0, 0.0]), S::round(12.0 * unit))),
+    );
+    objects.push(Object::Plane(Plane::new(
+        vec([1.0, 0.0, 0.0]),
+        S::round(-12.0 * unit),
+    )));
+    let scene = Scene::new(&objects);
+    let mut nodes = vec![Node::EMPTY; SceneBvh::<S>::nodes_needed(objects.len())];
+    let mut order = vec![0u32; objects.len()];
+    let bvh = SceneBvh::build(scene, &mut nodes, &mut order).unwrap();
+    let mut hits = 0;
+    for _ in 0..20_000 {
+        let origin = rng.in_cube(15.0 * unit);
+        let target = rng.in_cube(10.0 * unit);
+        let (d, _) = S::aim(&mut rng, sub(target, origin), 1.0);
+        let ray = Ray::new(vec(origin), vec(d));
+        let interval = Interval::FORWARD;
+        let want = scene.closest_hit(&ray, interval);
+        assert_eq!(
+            bvh.closest_hit(&ray, interval),
+            want,
+            "{}: {ray:?}",
+            S::NAME
+        );
+        assert_eq!(bvh.any_hit(&ray, interval), want.is_some());
+        hits += usize::from(want.is_some());
+    }
+    assert!(hits > 5_000, "{}: only {hits} hits", S::NAME);
+}
+
+#[test]
+fn scene_bvh_answers_as_the_scene() {
+    large_scene::<f32>(261);
+    large_scene::<f64>(262);
+    large_scene::<isect::fixed_point::Q16>(263);
 }

@@ -2,7 +2,7 @@
 //!
 //! # Method
 //!
-//! Top-down, on the triangles' centroids, with the surface area heuristic (J. D. MacDonald and
+//! Top-down, on the primitives' box centres, with the surface area heuristic (J. D. MacDonald and
 //! K. S. Booth, "Heuristics for Ray Tracing Using Space Subdivision", *The Visual Computer* 6,
 //! 1990) evaluated at the borders of 12 bins along the widest centroid axis (I. Wald, "On fast
 //! Construction of SAH-based Bounding Volume Hierarchies", *IEEE Symposium on Interactive Ray
@@ -17,8 +17,6 @@
 use super::{MAX_DEPTH, Node};
 use crate::aabb::Aabb;
 use crate::scalar::Scalar;
-use crate::scene::Mesh;
-use crate::shape::Shape;
 
 /// Levels split by the heuristic; below them, every range is halved, so
 /// `SAH_DEPTH + 32` levels hold any `u32` count of triangles.
@@ -29,18 +27,16 @@ pub const LEAF_SIZE: usize = 4;
 
 const BINS: usize = 12;
 
-/// A triangle's box and centroid in `f64`, for the heuristic.
-fn bounds_f64<S: Scalar>(mesh: &Mesh<'_, S>, index: u32) -> ([f64; 3], [f64; 3]) {
-    let b = mesh
-        .triangle(index as usize)
-        .map_or(Aabb::empty(), |t| t.bounding_box());
+/// A primitive's box in `f64`, for the heuristic.
+fn bounds_f64<S: Scalar>(bounds: &impl Fn(u32) -> Aabb<S>, index: u32) -> ([f64; 3], [f64; 3]) {
+    let b = bounds(index);
     let lo = [b.min.x, b.min.y, b.min.z].map(|x| x.to_f64());
     let hi = [b.max.x, b.max.y, b.max.z].map(|x| x.to_f64());
     (lo, hi)
 }
 
-fn centroid<S: Scalar>(mesh: &Mesh<'_, S>, index: u32, axis: usize) -> f64 {
-    let (lo, hi) = bounds_f64(mesh, index);
+fn centroid<S: Scalar>(bounds: &impl Fn(u32) -> Aabb<S>, index: u32, axis: usize) -> f64 {
+    let (lo, hi) = bounds_f64(bounds, index);
     // `min`: in range where the compiler can see it.
     let axis = axis.min(2);
     0.5 * lo[axis] + 0.5 * hi[axis]
@@ -75,9 +71,13 @@ impl Bin {
     }
 }
 
-/// Where to split `order`'s triangles: the axis and the number that go left, or `None` for a
-/// leaf. `order` is partitioned (or ordered) accordingly.
-fn split<S: Scalar>(mesh: &Mesh<'_, S>, order: &mut [u32], depth: usize) -> Option<usize> {
+/// Where to split `order`'s primitives: the number that go left, or `None` for a leaf.
+/// `order` is partitioned (or ordered) accordingly.
+fn split<S: Scalar>(
+    bounds: &impl Fn(u32) -> Aabb<S>,
+    order: &mut [u32],
+    depth: usize,
+) -> Option<usize> {
     let count = order.len();
     if count <= LEAF_SIZE || depth >= MAX_DEPTH {
         return None;
@@ -86,7 +86,7 @@ fn split<S: Scalar>(mesh: &Mesh<'_, S>, order: &mut [u32], depth: usize) -> Opti
     let mut hi = [f64::NEG_INFINITY; 3];
     for &t in order.iter() {
         for (axis, (lo, hi)) in lo.iter_mut().zip(hi.iter_mut()).enumerate() {
-            let c = centroid(mesh, t, axis);
+            let c = centroid(bounds, t, axis);
             *lo = lo.min(c);
             *hi = hi.max(c);
         }
@@ -108,12 +108,12 @@ fn split<S: Scalar>(mesh: &Mesh<'_, S>, order: &mut [u32], depth: usize) -> Opti
         return Some(count / 2);
     }
     let bin_of = |t: u32| {
-        let k = (centroid(mesh, t, axis) - low) / width * BINS as f64;
+        let k = (centroid(bounds, t, axis) - low) / width * BINS as f64;
         (k as usize).min(BINS - 1)
     };
     let mut bins = [Bin::EMPTY; BINS];
     for &t in order.iter() {
-        bins[bin_of(t)].add(bounds_f64(mesh, t), 1);
+        bins[bin_of(t)].add(bounds_f64(bounds, t), 1);
     }
     // The cost of each border: the area-weighted counts on either side.
     let mut right = [Bin::EMPTY; BINS];
@@ -150,19 +150,18 @@ fn split<S: Scalar>(mesh: &Mesh<'_, S>, order: &mut [u32], depth: usize) -> Opti
     Some(first_right)
 }
 
-/// Builds the hierarchy of `mesh` into `nodes` and `order` (each at least as long as
-/// [`Bvh::nodes_needed`](super::Bvh::nodes_needed) and the triangle count); the number of
+/// Builds the hierarchy of the `n` primitives that `order` lists (their indices, each with
+/// its box `bounds(index)`) into `nodes` (at least
+/// [`Bvh::nodes_needed`](super::Bvh::nodes_needed)`(n)`), reordering `order`; the number of
 /// nodes used. Every access is checked, so no input panics: a buffer too short leaves
 /// ranges unsplit (the caller checks the lengths first).
 pub(super) fn build<S: Scalar>(
-    mesh: &Mesh<'_, S>,
+    n: usize,
+    bounds: impl Fn(u32) -> Aabb<S>,
     nodes: &mut [Node<S>],
     order: &mut [u32],
 ) -> usize {
-    let n = mesh.len().min(order.len());
-    for (i, slot) in order.iter_mut().enumerate().take(n) {
-        *slot = i as u32;
-    }
+    let n = n.min(order.len());
     let Some(root) = nodes.first_mut().filter(|_| n > 0) else {
         return 0;
     };
@@ -182,7 +181,7 @@ pub(super) fn build<S: Scalar>(
             continue;
         };
         let room = used + 2 <= nodes.len() && top + 2 <= stack.len();
-        let Some(left) = split(mesh, range, depth).filter(|_| room) else {
+        let Some(left) = split(&bounds, range, depth).filter(|_| room) else {
             continue;
         };
         let children = [
@@ -208,11 +207,10 @@ pub(super) fn build<S: Scalar>(
         };
         let bounds = if node.count > 0 {
             let range = node.first as usize..(node.first + node.count) as usize;
-            let triangles = order.get(range).unwrap_or(&[]);
-            triangles.iter().fold(Aabb::empty(), |b, &t| {
-                let tri = mesh.triangle(t as usize);
-                b.union(tri.map_or(Aabb::empty(), |t| t.bounding_box()))
-            })
+            let primitives = order.get(range).unwrap_or(&[]);
+            primitives
+                .iter()
+                .fold(Aabb::empty(), |b, &p| b.union(bounds(p)))
         } else {
             let child = node.first as usize;
             let bounds = |i: usize| nodes.get(i).map_or(Aabb::empty(), |n| n.bounds);

@@ -44,6 +44,9 @@
 //! `u32` (32 bytes in `f32`), and `n` `u32` triangle indices.
 
 pub mod build;
+mod objects;
+
+pub use objects::SceneBvh;
 
 use crate::aabb::{Aabb, SlabRay};
 use crate::hit::Hit;
@@ -51,6 +54,7 @@ use crate::interval::Interval;
 use crate::ray::Ray;
 use crate::scalar::Scalar;
 use crate::scene::Mesh;
+use crate::shape::Shape;
 use crate::triangle::WatertightRay;
 
 /// The deepest a tree goes (the builder enforces it), and so the traversal stack's size.
@@ -199,7 +203,14 @@ impl<'a, S: Scalar> Bvh<'a, S> {
         if order.len() < n {
             return Err(BuildError::TooShortOrder);
         }
-        let used = build::build(&mesh, nodes, order);
+        for (i, slot) in order.iter_mut().enumerate().take(n) {
+            *slot = i as u32;
+        }
+        let bounds = |t: u32| {
+            mesh.triangle(t as usize)
+                .map_or(Aabb::empty(), |t| t.bounding_box())
+        };
+        let used = build::build(n, bounds, nodes, order);
         Ok(Self {
             mesh,
             nodes: nodes.get(..used).unwrap_or(&[]),
@@ -457,49 +468,12 @@ impl<'a, S: Scalar> Bvh<'a, S> {
         odd
     }
 
-    /// The ray prepared for this tree's boxes: floats padded by `16ε·(M + |O|)`, where the
-    /// watertight test's rounding of the vertices relative to the origin stays (module docs,
-    /// *Guarantee*).
+    /// The ray prepared for this tree's boxes ([`slab_ray`]).
     fn slab_ray(&self, ray: &Ray<S>) -> SlabRay<S> {
-        if S::EXACT_HITS {
-            return SlabRay::new(ray);
-        }
-        let root = self.nodes.first().map_or(Aabb::empty(), |n| n.bounds);
-        let reach = root.reach() + ray.origin.max_abs();
-        // Scalar::widened moves `reach` up by 8ε·reach (and MIN_POSITIVE); the difference
-        // is exact (Sterbenz), twice it the padding.
-        let (_, up) = S::widened(reach, reach);
-        SlabRay::padded(ray, (up - reach) + (up - reach))
+        slab_ray(self.nodes, ray)
     }
 
-    /// The interval a node's box is tested on: in fixed point one step wider at each end
-    /// than the query's, since the watertight test accepts a triangle whose `t` rounds into
-    /// the interval while its exact `t`, which the exact slab test sees, lies up to half a step
-    /// outside (floats: the slab test's own widening covers their rounding).
-    #[inline(always)]
-    fn box_interval(interval: Interval<S>) -> Interval<S> {
-        if !S::EXACT_HITS {
-            return interval;
-        }
-        let step = S::MIN_POSITIVE;
-        let min = if interval.min > -S::INFINITY {
-            interval.min - step
-        } else {
-            interval.min
-        };
-        let max = if interval.max < S::INFINITY {
-            interval.max + step
-        } else {
-            interval.max
-        };
-        Interval::new(min, max)
-    }
-
-    /// Depth first over the nodes the ray meets in `interval` (which `visit` may shrink),
-    /// nearer child first; `visit(triangle, index, interval)` returning `true` ends the walk
-    /// (and the walk returns `true`). A node's children are tested when it is reached, and
-    /// stacked with where the ray enters them ([`Aabb::entry`]): one that the ray enters past
-    /// the end of the interval, as a nearer hit has shrunk it, is passed over unopened.
+    /// [`walk`] over the mesh's triangles: `visit(triangle, index, interval)`.
     #[inline]
     fn walk(
         &self,
@@ -507,63 +481,118 @@ impl<'a, S: Scalar> Bvh<'a, S> {
         interval: &mut Interval<S>,
         mut visit: impl FnMut(crate::triangle::Triangle<S>, usize, &mut Interval<S>) -> bool,
     ) -> bool {
-        let entry = |i: u32, interval: &Interval<S>| {
-            self.nodes
-                .get(i as usize)
-                .and_then(|n| n.bounds.entry(slab, Self::box_interval(*interval)))
-        };
-        let Some(root) = entry(0, interval) else {
-            return false;
-        };
-        // At most one child waits per level, and the node in hand: the depth bound plus one.
-        let mut stack = [(0u32, S::ZERO); MAX_DEPTH + 1];
-        let mut top = 0;
-        let push = |stack: &mut [(u32, S)], top: &mut usize, item: (u32, S)| {
-            if let Some(slot) = stack.get_mut(*top) {
-                *slot = item;
-                *top += 1;
-            }
-        };
-        push(&mut stack, &mut top, (0, root));
-        while let Some(&(index, enters)) = top.checked_sub(1).and_then(|t| stack.get(t)) {
-            top -= 1;
-            if enters > interval.max {
-                continue;
-            }
-            let Some(node) = self.nodes.get(index as usize) else {
-                continue;
-            };
-            if node.count > 0 {
-                let range = node.first as usize..(node.first + node.count) as usize;
-                for &t in self.order.get(range).unwrap_or(&[]) {
-                    let Some(tri) = self.mesh.triangle(t as usize) else {
-                        continue;
-                    };
-                    if visit(tri, t as usize, interval) {
-                        return true;
-                    }
-                }
-                continue;
-            }
-            // The nearer child last on the stack; on equal entries, the left one.
-            let (left, right) = (node.first, node.first + 1);
-            match (entry(left, interval), entry(right, interval)) {
-                (Some(l), Some(r)) => {
-                    let (far, near) = if r < l {
-                        ((left, l), (right, r))
-                    } else {
-                        ((right, r), (left, l))
-                    };
-                    push(&mut stack, &mut top, far);
-                    push(&mut stack, &mut top, near);
-                }
-                (Some(l), None) => push(&mut stack, &mut top, (left, l)),
-                (None, Some(r)) => push(&mut stack, &mut top, (right, r)),
-                (None, None) => {}
-            }
-        }
-        false
+        walk(self.nodes, self.order, slab, interval, |t, interval| {
+            self.mesh
+                .triangle(t as usize)
+                .is_some_and(|tri| visit(tri, t as usize, interval))
+        })
     }
+}
+
+/// The ray prepared for the boxes of the tree `nodes`: floats padded by `16ε·(M + |O|)`, where
+/// the watertight test's rounding of the vertices relative to the origin stays (module docs,
+/// *Guarantee*).
+fn slab_ray<S: Scalar>(nodes: &[Node<S>], ray: &Ray<S>) -> SlabRay<S> {
+    if S::EXACT_HITS {
+        return SlabRay::new(ray);
+    }
+    let root = nodes.first().map_or(Aabb::empty(), |n| n.bounds);
+    let reach = root.reach() + ray.origin.max_abs();
+    // Scalar::widened moves `reach` up by 8ε·reach (and MIN_POSITIVE); the difference
+    // is exact (Sterbenz), twice it the padding.
+    let (_, up) = S::widened(reach, reach);
+    SlabRay::padded(ray, (up - reach) + (up - reach))
+}
+
+/// The interval a node's box is tested on: in fixed point one step wider at each end
+/// than the query's, since the watertight test accepts a triangle whose `t` rounds into
+/// the interval while its exact `t`, which the exact slab test sees, lies up to half a step
+/// outside (floats: the slab test's own widening covers their rounding).
+#[inline(always)]
+fn box_interval<S: Scalar>(interval: Interval<S>) -> Interval<S> {
+    if !S::EXACT_HITS {
+        return interval;
+    }
+    let step = S::MIN_POSITIVE;
+    let min = if interval.min > -S::INFINITY {
+        interval.min - step
+    } else {
+        interval.min
+    };
+    let max = if interval.max < S::INFINITY {
+        interval.max + step
+    } else {
+        interval.max
+    };
+    Interval::new(min, max)
+}
+
+/// Depth first over the nodes of `nodes` the ray meets in `interval` (which `visit` may
+/// shrink), nearer child first; `visit(primitive, interval)` for each primitive of a leaf
+/// met (`order`'s entries), returning `true`, ends the walk (and the walk returns `true`). A node's children are tested when it is reached, and
+/// stacked with where the ray enters them ([`Aabb::entry`]): one that the ray enters past
+/// the end of the interval, as a nearer hit has shrunk it, is passed over unopened.
+#[inline]
+fn walk<S: Scalar>(
+    nodes: &[Node<S>],
+    order: &[u32],
+    slab: &SlabRay<S>,
+    interval: &mut Interval<S>,
+    mut visit: impl FnMut(u32, &mut Interval<S>) -> bool,
+) -> bool {
+    let entry = |i: u32, interval: &Interval<S>| {
+        nodes
+            .get(i as usize)
+            .and_then(|n| n.bounds.entry(slab, box_interval(*interval)))
+    };
+    let Some(root) = entry(0, interval) else {
+        return false;
+    };
+    // At most one child waits per level, and the node in hand: the depth bound plus one.
+    let mut stack = [(0u32, S::ZERO); MAX_DEPTH + 1];
+    let mut top = 0;
+    let push = |stack: &mut [(u32, S)], top: &mut usize, item: (u32, S)| {
+        if let Some(slot) = stack.get_mut(*top) {
+            *slot = item;
+            *top += 1;
+        }
+    };
+    push(&mut stack, &mut top, (0, root));
+    while let Some(&(index, enters)) = top.checked_sub(1).and_then(|t| stack.get(t)) {
+        top -= 1;
+        if enters > interval.max {
+            continue;
+        }
+        let Some(node) = nodes.get(index as usize) else {
+            continue;
+        };
+        if node.count > 0 {
+            let range = node.first as usize..(node.first + node.count) as usize;
+            for &t in order.get(range).unwrap_or(&[]) {
+                if visit(t, interval) {
+                    return true;
+                }
+            }
+            continue;
+        }
+        // The nearer child last on the stack; on equal entries, the left one.
+        let (left, right) = (node.first, node.first + 1);
+        match (entry(left, interval), entry(right, interval)) {
+            (Some(l), Some(r)) => {
+                let (far, near) = if r < l {
+                    ((left, l), (right, r))
+                } else {
+                    ((right, r), (left, l))
+                };
+                push(&mut stack, &mut top, far);
+                push(&mut stack, &mut top, near);
+            }
+            (Some(l), None) => push(&mut stack, &mut top, (left, l)),
+            (None, Some(r)) => push(&mut stack, &mut top, (right, r)),
+            (None, None) => {}
+        }
+    }
+    false
 }
 
 #[cfg(test)]

@@ -104,7 +104,11 @@ pub enum Object<'a, S: Scalar> {
 impl<S: Scalar> Object<'_, S> {
     /// The closest hit on this object, with the mesh triangle it is on.
     #[inline]
-    fn closest_hit(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<(Hit<S>, Option<usize>)> {
+    pub(crate) fn closest_hit(
+        &self,
+        ray: &Ray<S>,
+        interval: Interval<S>,
+    ) -> Option<(Hit<S>, Option<usize>)> {
         let plain = |hit: Option<Hit<S>>| hit.map(|h| (h, None));
         match self {
             Object::Sphere(s) => plain(s.closest_hit(ray, interval)),
@@ -138,8 +142,9 @@ impl<S: Scalar> Object<'_, S> {
         }
     }
 
+    /// Whether this object is hit in `interval`.
     #[inline]
-    fn any_hit(&self, ray: &Ray<S>, interval: Interval<S>) -> bool {
+    pub(crate) fn any_hit(&self, ray: &Ray<S>, interval: Interval<S>) -> bool {
         match self {
             Object::Sphere(s) => s.any_hit(ray, interval),
             Object::Plane(p) => p.any_hit(ray, interval),

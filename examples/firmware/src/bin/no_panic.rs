@@ -12,7 +12,7 @@
 use core::hint::black_box;
 use cortex_m_rt::entry;
 use isect::aabb::{Aabb, SlabRay};
-use isect::bvh::{Bvh, Node};
+use isect::bvh::{Bvh, Node, SceneBvh};
 use isect::fixed_point::Q16;
 use isect::implicit::Implicit;
 use isect::scene::{Mesh, Object, Scene};
@@ -109,6 +109,13 @@ fn exercise<S: Scalar>(
         let scene = Scene::new(&objects);
         count(scene.closest_hit(&ray, interval).is_some());
         count(scene.any_hit(&ray, interval));
+        let mut nodes = [Node::EMPTY; 11];
+        let mut order = [0u32; 6];
+        let nodes = nodes.get_mut(..black_box(11)).unwrap_or(&mut []);
+        if let Ok(tree) = SceneBvh::build(scene, nodes, &mut order) {
+            count(tree.closest_hit(&ray, interval).is_some());
+            count(tree.any_hit(&ray, interval));
+        }
     }
     let mut batch: TriangleBatch<S, 4> = TriangleBatch::new();
     for _ in 0..black_box(5) {
