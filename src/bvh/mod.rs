@@ -5,11 +5,13 @@
 //!
 //! A binary tree of [`Aabb`]s ([`build`](mod@build): binned SAH, then halves below a depth, so
 //! that no tree is deeper than [`MAX_DEPTH`]). A query walks it depth first with an
-//! explicit stack of `MAX_DEPTH` entries, the nearer child first, culling every node whose box
-//! the ray misses over the interval, which shrinks to the closest hit found so far
-//! (T. Kay and J. Kajiya, 1986; the slab test and its rounding in [`aabb`](crate::aabb)). The
-//! triangles are tested by the watertight test with one prepared ray per query, as
-//! [`Mesh`] tests them.
+//! explicit stack of `MAX_DEPTH + 1` entries: a node's two children are slab-tested when it is
+//! reached and stacked with where the ray enters them, the nearer on top; a node the ray
+//! enters past the interval, which shrinks to the closest hit found so far, is dropped when it
+//! comes off the stack (T. Kay and J. Kajiya, 1986; the slab test and its rounding in
+//! [`aabb`](crate::aabb)). The triangles are tested by the watertight test with one prepared
+//! ray per query, as [`Mesh`] tests them. [`SceneBvh`] builds and walks the same tree over a
+//! scene's objects.
 //!
 //! # Exit order
 //!
