@@ -109,6 +109,32 @@ const METHODS: [&str; 5] = [
     "watertight",
 ];
 
+/// What an aimed ray is aimed at: a point on the edge `a–b`, interpolated in the tested type,
+/// or the vertex `v`.
+enum Target<S> {
+    Edge(Vec3<S>, usize, usize),
+    Vertex(usize),
+}
+
+/// An edge point (six times in ten; its middle one time in five) or a vertex, at random.
+fn aim_target<S: Float>(
+    rng: &mut Rng,
+    edges: &[(usize, usize)],
+    vertices: &[Vec3<S>],
+) -> Target<S> {
+    if rng.chance(0.6) {
+        let (a, b) = edges[(rng.next_u64() % edges.len() as u64) as usize];
+        let lambda = if rng.chance(0.2) {
+            S::round(0.5)
+        } else {
+            S::round(rng.range(0.01, 0.99))
+        };
+        Target::Edge(vertices[a] + (vertices[b] - vertices[a]) * lambda, a, b)
+    } else {
+        Target::Vertex((rng.next_u64() % vertices.len() as u64) as usize)
+    }
+}
+
 /// Runs every method on the same rays through `mesh`; returns the tallies in `METHODS` order.
 fn shoot<S: Float>(mesh: &Mesh, seed: u64) -> Vec<Leaks>
 where
@@ -134,24 +160,18 @@ where
     let mut tallies: Vec<Leaks> = METHODS.iter().map(|_| Leaks::default()).collect();
     for _ in 0..RAYS {
         let inside = vec::<S>(add(centroid, rng.in_ball(0.2 * unit)));
-        let on_edge = rng.chance(0.6);
-        let (aim, candidates): (Vec3<S>, Vec<usize>) = if on_edge {
-            let (a, b) = edges[(rng.next_u64() % edges.len() as u64) as usize];
-            let lambda = if rng.chance(0.2) {
-                S::round(0.5)
-            } else {
-                S::round(rng.range(0.01, 0.99))
-            };
-            let p = vertices[a] + (vertices[b] - vertices[a]) * lambda;
-            let mut ring = rings[a].clone();
-            ring.extend(&rings[b]);
-            // The two triangles on the edge are in both rings: count each once.
-            ring.sort_unstable();
-            ring.dedup();
-            (p, ring)
-        } else {
-            let v = (rng.next_u64() % vertices.len() as u64) as usize;
-            (vertices[v], rings[v].clone())
+        let target = aim_target(&mut rng, &edges, &vertices);
+        let on_edge = matches!(target, Target::Edge(..));
+        let (aim, candidates): (Vec3<S>, Vec<usize>) = match target {
+            Target::Edge(p, a, b) => {
+                let mut ring = rings[a].clone();
+                ring.extend(&rings[b]);
+                // The two triangles on the edge are in both rings: count each once.
+                ring.sort_unstable();
+                ring.dedup();
+                (p, ring)
+            }
+            Target::Vertex(v) => (vertices[v], rings[v].clone()),
         };
         let beyond = Interval::new(S::ZERO, S::INFINITY);
         let (kind, ray, interval, subset) = match rng.next_u64() % 20 {
@@ -406,16 +426,9 @@ fn through_bvh<S: Float>(seed: u64) {
         let (mut mesh_leaks, mut mesh_doubles) = (0, 0);
         for _ in 0..per_mesh {
             let inside = vec::<S>(add(centroid, rng.in_ball(0.2 * unit)));
-            let aim = if rng.chance(0.6) {
-                let (a, b) = edges[(rng.next_u64() % edges.len() as u64) as usize];
-                let lambda = if rng.chance(0.2) {
-                    S::round(0.5)
-                } else {
-                    S::round(rng.range(0.01, 0.99))
-                };
-                vertices[a] + (vertices[b] - vertices[a]) * lambda
-            } else {
-                vertices[(rng.next_u64() % vertices.len() as u64) as usize]
+            let aim = match aim_target(&mut rng, &edges, &vertices) {
+                Target::Edge(p, ..) => p,
+                Target::Vertex(v) => vertices[v],
             };
             let (ray, interval) = if rng.chance(0.25) {
                 let out = scale(sub(exact(aim), centroid), rng.range(0.5, 3.0));

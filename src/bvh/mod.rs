@@ -196,15 +196,7 @@ impl<'a, S: Scalar> Bvh<'a, S> {
         order: &'a mut [u32],
     ) -> Result<Self, BuildError> {
         let n = mesh.len();
-        if n > u32::MAX as usize / 2 {
-            return Err(BuildError::TooManyTriangles);
-        }
-        if nodes.len() < Self::nodes_needed(n) {
-            return Err(BuildError::TooFewNodes);
-        }
-        if order.len() < n {
-            return Err(BuildError::TooShortOrder);
-        }
+        check_buffers::<S>(n, nodes.len(), order.len())?;
         for (i, slot) in order.iter_mut().enumerate().take(n) {
             *slot = i as u32;
         }
@@ -488,6 +480,19 @@ impl<'a, S: Scalar> Bvh<'a, S> {
                 .triangle(t as usize)
                 .is_some_and(|tri| visit(tri, t as usize, interval))
         })
+    }
+}
+
+/// Whether buffers of `nodes` nodes and `order` entries hold a tree over `n` primitives.
+fn check_buffers<S: Scalar>(n: usize, nodes: usize, order: usize) -> Result<(), BuildError> {
+    if n > u32::MAX as usize / 2 {
+        Err(BuildError::TooManyTriangles)
+    } else if nodes < Bvh::<S>::nodes_needed(n) {
+        Err(BuildError::TooFewNodes)
+    } else if order < n {
+        Err(BuildError::TooShortOrder)
+    } else {
+        Ok(())
     }
 }
 

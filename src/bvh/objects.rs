@@ -3,7 +3,7 @@
 //! Objects without a finite box (planes, and implicit surfaces, which do not state one) are
 //! kept out of the tree and tested on every query.
 
-use super::{BuildError, Bvh, Node, build, slab_ray, walk};
+use super::{BuildError, Bvh, Node, build, check_buffers, slab_ray, walk};
 use crate::aabb::Aabb;
 use crate::interval::Interval;
 use crate::ray::Ray;
@@ -55,7 +55,9 @@ impl<'a, S: Scalar> SceneBvh<'a, S> {
 
     /// Builds the hierarchy of `scene`'s bounded objects into `nodes` (at least
     /// [`SceneBvh::nodes_needed`]) and `order` (at least one entry per object), with the
-    /// depth bound and the guarantees of [`Bvh::build`].
+    /// depth bound and the guarantees of [`Bvh::build`]. The builder asks for an object's box
+    /// each time it weighs it (no allocation keeps them), and a mesh object's box is a scan of
+    /// its triangles: give a large mesh a [`Bvh`] of its own and the scene a few objects.
     ///
     /// ```
     /// use isect::bvh::{BuildError, Node, SceneBvh};
@@ -74,15 +76,7 @@ impl<'a, S: Scalar> SceneBvh<'a, S> {
     ) -> Result<Self, BuildError> {
         let objects = scene.objects();
         let n = objects.len();
-        if n > u32::MAX as usize / 2 {
-            return Err(BuildError::TooManyTriangles);
-        }
-        if nodes.len() < Self::nodes_needed(n) {
-            return Err(BuildError::TooFewNodes);
-        }
-        if order.len() < n {
-            return Err(BuildError::TooShortOrder);
-        }
+        check_buffers::<S>(n, nodes.len(), order.len())?;
         let bounds = |i: u32| {
             objects
                 .get(i as usize)
