@@ -275,9 +275,10 @@ impl<S: Scalar> WatertightRay<S> {
         let v0 = tri.v0.exact();
         let (e1, e2) = (tri.v1.exact() - v0, tri.v2.exact() - v0);
         let mut normal = e1.cross(e2);
-        if normal == Vec3::ZERO {
-            // A sliver thinner than the rounding of its world-space cross product, which the
-            // sheared edge functions still see: without a normal its hit would be a hole.
+        if !S::EXACT_HITS && normal == Vec3::ZERO {
+            // A float sliver thinner than the rounding of its world-space cross product, which
+            // the sheared edge functions still see: without a normal its hit would be a hole.
+            // (Fixed point's cross product is exact already.)
             normal = S::cross_resolved(e1, e2);
         }
         accept(
