@@ -28,7 +28,7 @@ fn main() {
     for (rings, sides) in [(64, 8), (320, 16), (1600, 32)] {
         let (vertices, indices) = torus_knot(rings, sides);
         let vertices: Vec<Vec3<f32>> = vertices.into_iter().map(Vec3::from).collect();
-        let mesh = Mesh::new(&vertices, &indices).unwrap();
+        let mesh = Mesh::try_new(&vertices, &indices).unwrap();
         let n = mesh.len();
         let mut nodes = vec![Node::EMPTY; Bvh::<f32>::nodes_needed(n)];
         let mut order = vec![0u32; n];

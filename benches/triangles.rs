@@ -88,7 +88,7 @@ where
         let prepared: Vec<PreparedTriangle<S>> = tris.iter().map(|&t| t.into()).collect();
         let shear: Vec<_> = rays
             .iter()
-            .map(|r| WatertightRay::new(r).unwrap())
+            .map(|r| WatertightRay::try_new(r).unwrap())
             .collect();
         let i = Interval::FORWARD;
         for full in [true, false] {
@@ -207,7 +207,7 @@ fn bench_batches<S: Float, const N: usize>(table: &mut Vec<(String, String, f64,
                         .enumerate()
                         .filter(|(j, r)| {
                             black_box(&batches[j / N])
-                                .closest_hit(r, interval)
+                                .closest_hit_indexed(r, interval)
                                 .is_some()
                         })
                         .count()

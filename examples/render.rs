@@ -80,7 +80,7 @@ fn render_knot<S: Scalar>(width: usize, height: usize, aspect: f64) -> (Frame, f
         .iter()
         .map(|p| v(f64::from(p[0]), f64::from(p[1]), f64::from(p[2])))
         .collect();
-    let mesh = Mesh::new(&vertices, &indices).expect("the knot's indices are in range");
+    let mesh = Mesh::try_new(&vertices, &indices).expect("the knot's indices are in range");
     let mut nodes = vec![Node::EMPTY; Bvh::<S>::nodes_needed(mesh.len())];
     let mut order = vec![0u32; mesh.len()];
     let start = Instant::now();

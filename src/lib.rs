@@ -161,7 +161,7 @@
 // Every rejection is written `!(accept)`, so that a NaN anywhere rejects.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
-#[cfg(any(feature = "reference", feature = "arbitrary"))]
+#[cfg(any(test, feature = "reference", feature = "arbitrary"))]
 extern crate std;
 
 pub mod aabb;
@@ -172,6 +172,7 @@ mod error;
 pub mod fixed_point;
 mod hit;
 pub mod implicit;
+pub mod interop;
 mod interval;
 mod ray;
 mod shape;
@@ -199,7 +200,7 @@ pub use scalar::{Arithmetic, Exact, Scalar};
 pub use shape::Shape;
 pub use sphere::Sphere;
 pub use triangle::Triangle;
-pub use vec3::Vec3;
+pub use vec3::{Axis, Vec3};
 
 /// The README's examples, run as doctests.
 #[cfg(doctest)]

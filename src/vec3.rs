@@ -1,7 +1,9 @@
 //! Three-component vectors: the crate's one home for vector arithmetic.
 
 use crate::scalar::{Arithmetic, Exact, Scalar};
-use core::ops::{Add, Div, Mul, Neg, Sub};
+use core::ops::{
+    Add, AddAssign, Div, DivAssign, Index, IndexMut, Mul, MulAssign, Neg, Sub, SubAssign,
+};
 
 /// A point or direction in 3D.
 ///
@@ -14,10 +16,24 @@ use core::ops::{Add, Div, Mul, Neg, Sub};
 /// assert_eq!((x + y).length_squared(), 2.0);
 /// ```
 ///
-/// With the `mint` feature it converts both ways with `mint::Vector3` and `mint::Point3`
-/// (`From`), and implements `mint::IntoMint`, so glam, nalgebra and cgmath vectors pass in with
-/// `.into()`.
+/// It converts both ways with `[T; 3]` and `(T, T, T)`, is indexed by [`Axis`] (an index that
+/// cannot be out of range), and is `#[repr(C)]`: three components in order, no padding, so a
+/// loader's flat `[f32]` buffer is a `[Vec3<f32>]` in place (feature `bytemuck`). The features
+/// `glam`, `nalgebra` and `mint` convert it both ways with those crates' vectors
+/// ([`interop`](crate::interop)).
+///
+/// ```
+/// use isect::{Axis, Vec3};
+///
+/// let mut v = Vec3::from([1.0f32, 2.0, 3.0]);
+/// v += Vec3::from((1.0, 1.0, 1.0));
+/// v *= 2.0;
+/// v[Axis::Z] = 0.0;
+/// assert_eq!(<[f32; 3]>::from(v), [4.0, 6.0, 0.0]);
+/// assert_eq!(0.5 * v, Vec3::new(2.0, 3.0, 0.0));
+/// ```
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[repr(C)]
 #[cfg_attr(feature = "arbitrary", derive(arbitrary::Arbitrary))]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct Vec3<T> {
@@ -156,17 +172,35 @@ impl<T: Arithmetic> Vec3<T> {
     }
 }
 
-#[cfg(feature = "libm")]
-/// A coordinate axis, for the tests that work in a projection of space.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub(crate) enum Axis {
+/// A coordinate axis: what [`Vec3`] is indexed by.
+///
+/// ```
+/// use isect::{Axis, Vec3};
+///
+/// let v = Vec3::new(1, 2, 3);
+/// assert_eq!(Axis::ALL.map(|axis| v[axis]), [1, 2, 3]);
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub enum Axis {
+    /// The first component.
     X,
+    /// The second component.
     Y,
+    /// The third component.
     Z,
 }
 
-#[cfg(feature = "libm")]
 impl Axis {
+    /// The three axes in order.
+    ///
+    /// ```
+    /// use isect::Axis;
+    ///
+    /// assert_eq!(Axis::ALL, [Axis::X, Axis::Y, Axis::Z]);
+    /// ```
+    pub const ALL: [Axis; 3] = [Axis::X, Axis::Y, Axis::Z];
+
     /// The next axis in the cyclic order x → y → z → x.
     #[inline]
     pub(crate) const fn next(self) -> Self {
@@ -178,18 +212,31 @@ impl Axis {
     }
 }
 
-#[cfg(feature = "libm")]
-impl<T: Arithmetic> Vec3<T> {
-    /// The component along `axis`.
+impl<T> Index<Axis> for Vec3<T> {
+    type Output = T;
     #[inline]
-    pub(crate) fn get(self, axis: Axis) -> T {
+    fn index(&self, axis: Axis) -> &T {
         match axis {
-            Axis::X => self.x,
-            Axis::Y => self.y,
-            Axis::Z => self.z,
+            Axis::X => &self.x,
+            Axis::Y => &self.y,
+            Axis::Z => &self.z,
         }
     }
+}
 
+impl<T> IndexMut<Axis> for Vec3<T> {
+    #[inline]
+    fn index_mut(&mut self, axis: Axis) -> &mut T {
+        match axis {
+            Axis::X => &mut self.x,
+            Axis::Y => &mut self.y,
+            Axis::Z => &mut self.z,
+        }
+    }
+}
+
+#[cfg(feature = "libm")]
+impl<T: Arithmetic> Vec3<T> {
     /// The axis of the largest absolute component (the first one on ties).
     #[inline]
     pub(crate) fn dominant_axis(self) -> Axis {
@@ -281,6 +328,20 @@ impl<T> From<Vec3<T>> for [T; 3] {
     }
 }
 
+impl<T> From<(T, T, T)> for Vec3<T> {
+    #[inline]
+    fn from((x, y, z): (T, T, T)) -> Self {
+        Self::new(x, y, z)
+    }
+}
+
+impl<T> From<Vec3<T>> for (T, T, T) {
+    #[inline]
+    fn from(v: Vec3<T>) -> Self {
+        (v.x, v.y, v.z)
+    }
+}
+
 impl<T: Exact> Add for Vec3<T> {
     type Output = Self;
     #[inline]
@@ -321,51 +382,52 @@ impl<T: Arithmetic> Div<T> for Vec3<T> {
     }
 }
 
-/// `mint` conversions (feature `mint`), so that glam, nalgebra and cgmath vectors pass
-/// straight in and hits come straight back.
-///
-/// ```
-/// use isect::Vec3;
-///
-/// let v: Vec3<f32> = mint::Vector3 { x: 1.0, y: 2.0, z: 3.0 }.into();
-/// assert_eq!(v, Vec3::new(1.0, 2.0, 3.0));
-/// let p: mint::Point3<f32> = v.into();
-/// assert_eq!((p.x, p.y, p.z), (1.0, 2.0, 3.0));
-/// ```
-#[cfg(feature = "mint")]
-mod mint_conversions {
-    use super::Vec3;
-
-    /// Both directions between `Vec3` and one of mint's three-component types.
-    macro_rules! both_ways {
-        ($mint:ident) => {
-            impl<T> From<mint::$mint<T>> for Vec3<T> {
-                #[inline]
-                fn from(v: mint::$mint<T>) -> Self {
-                    Self::new(v.x, v.y, v.z)
-                }
-            }
-
-            impl<T> From<Vec3<T>> for mint::$mint<T> {
-                #[inline]
-                fn from(v: Vec3<T>) -> Self {
-                    Self {
-                        x: v.x,
-                        y: v.y,
-                        z: v.z,
-                    }
-                }
-            }
-        };
-    }
-
-    both_ways!(Vector3);
-    both_ways!(Point3);
-
-    impl<T> mint::IntoMint for Vec3<T> {
-        type MintType = mint::Vector3<T>;
+impl<T: Exact> AddAssign for Vec3<T> {
+    #[inline]
+    fn add_assign(&mut self, rhs: Self) {
+        *self = *self + rhs;
     }
 }
+
+impl<T: Exact> SubAssign for Vec3<T> {
+    #[inline]
+    fn sub_assign(&mut self, rhs: Self) {
+        *self = *self - rhs;
+    }
+}
+
+impl<T: Arithmetic> MulAssign<T> for Vec3<T> {
+    #[inline]
+    fn mul_assign(&mut self, s: T) {
+        *self = *self * s;
+    }
+}
+
+impl<T: Arithmetic> DivAssign<T> for Vec3<T> {
+    #[inline]
+    fn div_assign(&mut self, s: T) {
+        *self = *self / s;
+    }
+}
+
+/// `s * v` for a concrete scalar type (a generic `impl<T> Mul<Vec3<T>> for T` is not allowed
+/// by Rust's orphan rules): the same as `v * s`.
+macro_rules! scalar_times_vector {
+    ($($t:ty),*) => {$(
+        impl core::ops::Mul<$crate::vec3::Vec3<$t>> for $t {
+            type Output = $crate::vec3::Vec3<$t>;
+            #[inline]
+            fn mul(self, v: $crate::vec3::Vec3<$t>) -> $crate::vec3::Vec3<$t> {
+                v * self
+            }
+        }
+    )*};
+}
+#[allow(unused_imports)] // used only with the `fixed` feature
+pub(crate) use scalar_times_vector;
+
+#[cfg(feature = "libm")]
+scalar_times_vector!(f32, f64);
 
 #[cfg(test)]
 mod tests {
@@ -420,7 +482,7 @@ mod tests {
     fn axes_and_dominant_axis() {
         let v = Vec3::new(1.0f64, -3.0, 2.0);
         assert_eq!(v.dominant_axis(), Axis::Y);
-        assert_eq!(v.get(Axis::Y.next()), 2.0);
+        assert_eq!(v[Axis::Y.next()], 2.0);
         assert_eq!(Vec3::new(0.0f32, 0.0, -0.5).dominant_axis(), Axis::Z);
         assert_eq!(Vec3::splat(1.0f32).dominant_axis(), Axis::X);
         assert_eq!(Axis::Z.next(), Axis::X);

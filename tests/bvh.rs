@@ -112,7 +112,7 @@ struct Tally {
 
 fn compare<S: Float>(soup: &Soup, rng: &mut Rng, rays: usize, size: f64, tally: &mut Tally) {
     let vertices: Vec<Vec3<S>> = soup.vertices.iter().map(|&v| vec::<S>(v)).collect();
-    let mesh = Mesh::new(&vertices, &soup.indices).unwrap();
+    let mesh = Mesh::try_new(&vertices, &soup.indices).unwrap();
     let n = mesh.len();
     let mut nodes = vec![Node::EMPTY; Bvh::<S>::nodes_needed(n)];
     let mut order = vec![0u32; n];

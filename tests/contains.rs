@@ -186,7 +186,7 @@ struct Tally {
 }
 
 fn check_mesh<S: Float>(name: &str, mesh: &Rounded<S>, seed: u64) -> Tally {
-    let isect_mesh = Mesh::new(&mesh.vertices, &mesh.indices).unwrap();
+    let isect_mesh = Mesh::try_new(&mesh.vertices, &mesh.indices).unwrap();
     let (mut nodes, mut order) = buffers::<S>(mesh.indices.len());
     let bvh = Bvh::build(isect_mesh, &mut nodes, &mut order).unwrap();
     let mut rng = Rng::new(seed);
@@ -308,7 +308,7 @@ fn aimed_parity<S: Float>(seed: u64) {
     let mut rng = Rng::new(seed);
     let (mut rays, mut wrong, mut widest, mut at_origin) = (0usize, 0usize, 0.0f64, 0usize);
     for (name, mesh) in meshes::<S>().iter().skip(1) {
-        let isect_mesh = Mesh::new(&mesh.vertices, &mesh.indices).unwrap();
+        let isect_mesh = Mesh::try_new(&mesh.vertices, &mesh.indices).unwrap();
         let (mut nodes, mut order) = buffers::<S>(mesh.indices.len());
         let bvh = Bvh::build(isect_mesh, &mut nodes, &mut order).unwrap();
         for _ in 0..POINTS {
@@ -386,7 +386,7 @@ fn aimed_parity_q16() {
 #[test]
 fn all_hits_are_the_nearest_sorted() {
     let (_, mesh) = meshes::<f32>().into_iter().nth(2).unwrap();
-    let isect_mesh = Mesh::new(&mesh.vertices, &mesh.indices).unwrap();
+    let isect_mesh = Mesh::try_new(&mesh.vertices, &mesh.indices).unwrap();
     let (mut nodes, mut order) = buffers::<f32>(mesh.indices.len());
     let bvh = Bvh::build(isect_mesh, &mut nodes, &mut order).unwrap();
     let mut rng = Rng::new(191);

@@ -90,13 +90,15 @@ where
                     .count()
             })
         }
-        "watertight" => Box::new(move |ray, i, subset| match WatertightRay::new(ray) {
-            Some(prepared) => subset
-                .iter()
-                .filter(|&&k| prepared.any_hit(&tris[k], i))
-                .count(),
-            None => 0,
-        }),
+        "watertight" => Box::new(
+            move |ray, i, subset| match WatertightRay::try_new(ray).ok() {
+                Some(prepared) => subset
+                    .iter()
+                    .filter(|&&k| prepared.any_hit(&tris[k], i))
+                    .count(),
+                None => 0,
+            },
+        ),
         _ => unreachable!(),
     }
 }
@@ -363,7 +365,7 @@ fn sliver_fans<S: Float>(seed: u64) {
         );
         let d = [rng.range(-0.3, 0.3), rng.range(-0.3, 0.3), -1.0];
         let ray = Ray::new(vec::<S>(sub(target, d)), vec::<S>(d));
-        let Some(prepared) = WatertightRay::new(&ray) else {
+        let Some(prepared) = WatertightRay::try_new(&ray).ok() else {
             continue;
         };
         let claims = fan
@@ -417,7 +419,7 @@ fn through_bvh<S: Float>(seed: u64) {
         let unit = S::UNIT;
         let vertices: Vec<Vec3<S>> = mesh.vertices.iter().map(|&v| vec(scale(v, unit))).collect();
         let indices: Vec<[u16; 3]> = mesh.triangles.iter().map(|t| t.map(|i| i as u16)).collect();
-        let plain = isect::scene::Mesh::new(&vertices, &indices).unwrap();
+        let plain = isect::scene::Mesh::try_new(&vertices, &indices).unwrap();
         let mut nodes = vec![Node::EMPTY; Bvh::<S>::nodes_needed(indices.len())];
         let mut order = vec![0u32; indices.len()];
         let bvh = Bvh::build(plain, &mut nodes, &mut order).unwrap();

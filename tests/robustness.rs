@@ -277,8 +277,8 @@ fn batches_equal_the_scalar_test<S: Wild>(seed: u64) {
             }
         }
         assert_eq!(
-            batch.closest_hit(&ray, interval),
-            expected,
+            batch.closest_hit_indexed(&ray, interval),
+            expected.map(|(k, hit)| (hit, k)),
             "{ray:?} {tris:?}"
         );
         assert_eq!(batch.any_hit(&ray, interval), expected.is_some());

@@ -110,7 +110,7 @@ impl<S: Float> Built<S> {
                 3 => Object::Prepared(prepared.next().unwrap()),
                 4 => {
                     let (v, f) = meshes.next().unwrap();
-                    Object::Mesh(Mesh::new(v, f).unwrap())
+                    Object::Mesh(Mesh::try_new(v, f).unwrap())
                 }
                 _ => object,
             })
@@ -281,7 +281,7 @@ fn every_shape_hit_picks_the_nearest_and_ties_go_to_the_first() {
         Vec3::new(0.0, 1.0, -12.0),
     ];
     static FACES: [[u16; 3]; 1] = [[0, 1, 2]];
-    let mesh = Mesh::new(&VERTICES, &FACES).unwrap();
+    let mesh = Mesh::try_new(&VERTICES, &FACES).unwrap();
     let tri = Triangle::new(
         Vec3::new(-1.0, -1.0, -8.0),
         Vec3::new(1.0, -1.0, -8.0),
@@ -323,7 +323,7 @@ fn an_empty_scene_hits_nothing() {
 fn mesh_triangle_indices_name_the_triangle_that_was_hit() {
     let (v, f) = octahedron([0.0, 0.0, 0.0], 2.0);
     let vertices: Vec<Vec3<f64>> = v.into_iter().map(vec).collect();
-    let mesh = Mesh::new(&vertices, &f).unwrap();
+    let mesh = Mesh::try_new(&vertices, &f).unwrap();
     let mut rng = Rng::new(5);
     let mut hits = 0;
     for _ in 0..10_000 {
@@ -334,7 +334,8 @@ fn mesh_triangle_indices_name_the_triangle_that_was_hit() {
             .expect("closed mesh, origin inside");
         let alone = mesh.triangle(k).unwrap();
         assert_eq!(
-            isect::triangle::WatertightRay::new(&ray)
+            isect::triangle::WatertightRay::try_new(&ray)
+                .ok()
                 .unwrap()
                 .closest_hit(&alone, Interval::FORWARD),
             Some(hit)

@@ -89,7 +89,7 @@ fn spawn_from_meshes<S: Float>(rng: &mut Rng, tally: &mut Tally) {
         let (vertices, indices) = &shapes[(hits / per_scale) % shapes.len()];
         let unit = scene_scale::<S>(rng);
         let vertices: Vec<Vec3<S>> = vertices.iter().map(|&v| vec(scale(v, unit))).collect();
-        let mesh = Mesh::new(&vertices, indices).unwrap();
+        let mesh = Mesh::try_new(&vertices, indices).unwrap();
         let mut nodes = vec![Node::EMPTY; Bvh::<S>::nodes_needed(indices.len())];
         let mut order = vec![0u32; indices.len()];
         let bvh = Bvh::build(mesh, &mut nodes, &mut order).unwrap();
@@ -121,7 +121,8 @@ fn spawn_from_meshes<S: Float>(rng: &mut Rng, tally: &mut Tally) {
                 }
                 let (spawned, interval) = hit.spawn(&ray, reach, direction);
                 tally.spawned += 1;
-                let watertight = WatertightRay::new(&spawned)
+                let watertight = WatertightRay::try_new(&spawned)
+                    .ok()
                     .is_some_and(|prepared| prepared.any_hit(&own, interval));
                 if watertight || own.any_hit(&spawned, interval) {
                     tally.rehits += 1;
@@ -132,7 +133,8 @@ fn spawn_from_meshes<S: Float>(rng: &mut Rng, tally: &mut Tally) {
                     );
                 }
                 let naive = Ray::new(hit.point, direction);
-                let naive_hit = WatertightRay::new(&naive)
+                let naive_hit = WatertightRay::try_new(&naive)
+                    .ok()
                     .is_some_and(|prepared| prepared.any_hit(&own, Interval::FORWARD));
                 tally.naive_rehits += usize::from(naive_hit);
             }

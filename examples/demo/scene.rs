@@ -34,10 +34,11 @@ macro_rules! demo_scene {
                 [0, 2, 1],
                 [0, 3, 2],
             ];
-            static PYRAMID: Mesh<'static, $t> = match Mesh::new(&PYRAMID_VERTICES, &PYRAMID_FACES) {
-                Ok(mesh) => mesh,
-                Err(_) => panic!("bad pyramid index"),
-            };
+            static PYRAMID: Mesh<'static, $t> =
+                match Mesh::try_new(&PYRAMID_VERTICES, &PYRAMID_FACES) {
+                    Ok(mesh) => mesh,
+                    Err(_) => panic!("bad pyramid index"),
+                };
 
             /// The scene.
             pub static SCENE: Scene<'static, $t> = Scene::new(&[

@@ -59,7 +59,7 @@ fn knot<S: Source>(suffix: &str, out: &mut String) {
             )
         })
         .collect();
-    let mesh = Mesh::new(&vertices, &indices).expect("the knot's indices are in range");
+    let mesh = Mesh::try_new(&vertices, &indices).expect("the knot's indices are in range");
     let n = mesh.len();
     let mut nodes = vec![Node::EMPTY; Bvh::<S>::nodes_needed(n)];
     let mut order = vec![0u32; n];

@@ -120,7 +120,7 @@ impl<S: Scalar> Node<S> {
 /// use isect::Vec3;
 ///
 /// let v = [Vec3::new(0.0f32, 0.0, 0.0), Vec3::new(1.0, 0.0, 0.0), Vec3::new(0.0, 1.0, 0.0)];
-/// let mesh = Mesh::new(&v, &[[0, 1, 2]]).unwrap();
+/// let mesh = Mesh::try_new(&v, &[[0, 1, 2]]).unwrap();
 /// let mut nodes = [Node::EMPTY; 1];
 /// assert_eq!(Bvh::build(mesh, &mut nodes, &mut []).err(), Some(BuildError::TooShortOrder));
 /// ```
@@ -148,7 +148,7 @@ pub enum BuildError {
 ///     .map(|i| Vec3::new((i / 2) as f32, (i % 2) as f32, -2.0))
 ///     .collect();
 /// let indices: Vec<[u16; 3]> = (0..8).map(|i| [i, i + 1, i + 2]).collect();
-/// let mesh = Mesh::new(&vertices, &indices).unwrap();
+/// let mesh = Mesh::try_new(&vertices, &indices).unwrap();
 /// let mut nodes = [Node::EMPTY; Bvh::<f32>::nodes_needed(8)];
 /// let mut order = [0u32; 8];
 /// let bvh = Bvh::build(mesh, &mut nodes, &mut order).unwrap();
@@ -186,7 +186,7 @@ impl<'a, S: Scalar> Bvh<'a, S> {
     /// use isect::Vec3;
     ///
     /// let v = [Vec3::new(0.0f32, 0.0, 0.0), Vec3::new(1.0, 0.0, 0.0), Vec3::new(0.0, 1.0, 0.0)];
-    /// let mesh = Mesh::new(&v, &[[0, 1, 2]]).unwrap();
+    /// let mesh = Mesh::try_new(&v, &[[0, 1, 2]]).unwrap();
     /// let mut order = [0u32; 1];
     /// assert_eq!(Bvh::build(mesh, &mut [], &mut order).err(), Some(BuildError::TooFewNodes));
     /// ```
@@ -221,7 +221,7 @@ impl<'a, S: Scalar> Bvh<'a, S> {
     /// use isect::Vec3;
     ///
     /// let v = [Vec3::new(0.0f32, 0.0, 0.0), Vec3::new(1.0, 0.0, 0.0), Vec3::new(0.0, 1.0, 0.0)];
-    /// let mesh = Mesh::new(&v, &[[0, 1, 2]]).unwrap();
+    /// let mesh = Mesh::try_new(&v, &[[0, 1, 2]]).unwrap();
     /// let (mut nodes, mut order) = ([Node::EMPTY; 1], [0u32; 1]);
     /// let built = Bvh::build(mesh, &mut nodes, &mut order).unwrap();
     /// let again = Bvh::from_parts(mesh, built.nodes(), built.order());
@@ -238,7 +238,7 @@ impl<'a, S: Scalar> Bvh<'a, S> {
     /// use isect::scene::Mesh;
     /// use isect::Vec3;
     ///
-    /// let mesh = Mesh::<f32>::new(&[], &[]).unwrap();
+    /// let mesh = Mesh::<f32>::try_new(&[], &[]).unwrap();
     /// let (mut nodes, mut order) = ([Node::EMPTY; 1], [0u32; 0]);
     /// assert!(Bvh::build(mesh, &mut nodes, &mut order).unwrap().nodes().is_empty());
     /// ```
@@ -254,7 +254,7 @@ impl<'a, S: Scalar> Bvh<'a, S> {
     /// use isect::Vec3;
     ///
     /// let v = [Vec3::new(0.0f32, 0.0, 0.0), Vec3::new(1.0, 0.0, 0.0), Vec3::new(0.0, 1.0, 0.0)];
-    /// let mesh = Mesh::new(&v, &[[0, 1, 2]]).unwrap();
+    /// let mesh = Mesh::try_new(&v, &[[0, 1, 2]]).unwrap();
     /// let (mut nodes, mut order) = ([Node::EMPTY; 1], [7u32; 1]);
     /// assert_eq!(Bvh::build(mesh, &mut nodes, &mut order).unwrap().order(), [0]);
     /// ```
@@ -271,7 +271,7 @@ impl<'a, S: Scalar> Bvh<'a, S> {
     /// use isect::{Interval, Ray, Vec3};
     ///
     /// let v = [Vec3::new(0.0f32, 0.0, -1.0), Vec3::new(1.0, 0.0, -1.0), Vec3::new(0.0, 1.0, -1.0)];
-    /// let mesh = Mesh::new(&v, &[[0, 1, 2]]).unwrap();
+    /// let mesh = Mesh::try_new(&v, &[[0, 1, 2]]).unwrap();
     /// let (mut nodes, mut order) = ([Node::EMPTY; 1], [0u32; 1]);
     /// let bvh = Bvh::build(mesh, &mut nodes, &mut order).unwrap();
     /// let ray = Ray::new(Vec3::new(0.25, 0.25, 0.0), Vec3::new(0.0, 0.0, -1.0));
@@ -282,7 +282,7 @@ impl<'a, S: Scalar> Bvh<'a, S> {
         ray: &Ray<S>,
         interval: Interval<S>,
     ) -> Option<(Hit<S>, usize)> {
-        let prepared = WatertightRay::new(ray)?;
+        let prepared = WatertightRay::prepare(ray)?;
         let slab = self.slab_ray(ray);
         let mut interval = interval;
         let mut best = None;
@@ -317,7 +317,7 @@ impl<'a, S: Scalar> Bvh<'a, S> {
     /// use isect::{Interval, Ray, Vec3};
     ///
     /// let v = [Vec3::new(0.0f32, 0.0, -1.0), Vec3::new(1.0, 0.0, -1.0), Vec3::new(0.0, 1.0, -1.0)];
-    /// let mesh = Mesh::new(&v, &[[0, 1, 2]]).unwrap();
+    /// let mesh = Mesh::try_new(&v, &[[0, 1, 2]]).unwrap();
     /// let (mut nodes, mut order) = ([Node::EMPTY; 1], [0u32; 1]);
     /// let bvh = Bvh::build(mesh, &mut nodes, &mut order).unwrap();
     /// let ray = Ray::new(Vec3::new(0.25, 0.25, 0.0), Vec3::new(0.0, 0.0, -1.0));
@@ -325,7 +325,7 @@ impl<'a, S: Scalar> Bvh<'a, S> {
     /// assert!(!bvh.any_hit(&ray, Interval::new(0.0, 0.5)));
     /// ```
     pub fn any_hit(&self, ray: &Ray<S>, interval: Interval<S>) -> bool {
-        let Some(prepared) = WatertightRay::new(ray) else {
+        let Some(prepared) = WatertightRay::prepare(ray) else {
             return false;
         };
         let mut interval = interval;
@@ -345,7 +345,7 @@ impl<'a, S: Scalar> Bvh<'a, S> {
     ///
     /// let v = [1.0, 2.0].map(|z| [(0.0f32, 0.0), (1.0, 0.0), (0.0, 1.0)].map(|(x, y)| Vec3::new(x, y, -z)));
     /// let vertices = v.concat();
-    /// let mesh = Mesh::new(&vertices, &[[0, 1, 2], [3, 4, 5]]).unwrap();
+    /// let mesh = Mesh::try_new(&vertices, &[[0, 1, 2], [3, 4, 5]]).unwrap();
     /// let (mut nodes, mut order) = ([Node::EMPTY; 3], [0u32; 2]);
     /// let bvh = Bvh::build(mesh, &mut nodes, &mut order).unwrap();
     /// let ray = Ray::new(Vec3::new(0.25, 0.25, 0.0), Vec3::new(0.0, 0.0, -1.0));
@@ -360,7 +360,7 @@ impl<'a, S: Scalar> Bvh<'a, S> {
         interval: Interval<S>,
         mut visit: impl FnMut(Hit<S>, usize),
     ) {
-        let Some(prepared) = WatertightRay::new(ray) else {
+        let Some(prepared) = WatertightRay::prepare(ray) else {
             return;
         };
         let mut interval = interval;
@@ -386,7 +386,7 @@ impl<'a, S: Scalar> Bvh<'a, S> {
     ///
     /// let v = [2.0, 1.0].map(|z| [(0.0f32, 0.0), (1.0, 0.0), (0.0, 1.0)].map(|(x, y)| Vec3::new(x, y, -z)));
     /// let vertices = v.concat();
-    /// let mesh = Mesh::new(&vertices, &[[0, 1, 2], [3, 4, 5]]).unwrap();
+    /// let mesh = Mesh::try_new(&vertices, &[[0, 1, 2], [3, 4, 5]]).unwrap();
     /// let (mut nodes, mut order) = ([Node::EMPTY; 3], [0u32; 2]);
     /// let bvh = Bvh::build(mesh, &mut nodes, &mut order).unwrap();
     /// let ray = Ray::new(Vec3::new(0.25, 0.25, 0.0), Vec3::new(0.0, 0.0, -1.0));
@@ -413,14 +413,14 @@ impl<'a, S: Scalar> Bvh<'a, S> {
     /// use isect::{Interval, Ray, Vec3};
     ///
     /// let v = [Vec3::new(0.0f32, 0.0, -1.0), Vec3::new(1.0, 0.0, -1.0), Vec3::new(0.0, 1.0, -1.0)];
-    /// let mesh = Mesh::new(&v, &[[0, 1, 2]]).unwrap();
+    /// let mesh = Mesh::try_new(&v, &[[0, 1, 2]]).unwrap();
     /// let (mut nodes, mut order) = ([Node::EMPTY; 1], [0u32; 1]);
     /// let bvh = Bvh::build(mesh, &mut nodes, &mut order).unwrap();
     /// let ray = Ray::new(Vec3::new(0.25, 0.25, 0.0), Vec3::new(0.0, 0.0, -1.0));
     /// assert_eq!(bvh.hit_count(&ray, Interval::FORWARD), 1);
     /// ```
     pub fn hit_count(&self, ray: &Ray<S>, interval: Interval<S>) -> usize {
-        let Some(prepared) = WatertightRay::new(ray) else {
+        let Some(prepared) = WatertightRay::prepare(ray) else {
             return 0;
         };
         let mut count = 0;
@@ -442,7 +442,7 @@ impl<'a, S: Scalar> Bvh<'a, S> {
     /// let v = [(1.0f32, 0.0, 0.0), (-1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (0.0, -1.0, 0.0), (0.0, 0.0, 1.0), (0.0, 0.0, -1.0)];
     /// let v = v.map(|(x, y, z)| Vec3::new(x, y, z));
     /// let faces = [[0, 2, 4], [2, 1, 4], [1, 3, 4], [3, 0, 4], [2, 0, 5], [1, 2, 5], [3, 1, 5], [0, 3, 5]];
-    /// let mesh = Mesh::new(&v, &faces).unwrap();
+    /// let mesh = Mesh::try_new(&v, &faces).unwrap();
     /// let (mut nodes, mut order) = ([Node::EMPTY; Bvh::<f32>::nodes_needed(8)], [0u32; 8]);
     /// let bvh = Bvh::build(mesh, &mut nodes, &mut order).unwrap();
     /// assert!(bvh.contains(Vec3::ZERO));
@@ -450,7 +450,7 @@ impl<'a, S: Scalar> Bvh<'a, S> {
     /// ```
     pub fn contains(&self, point: crate::vec3::Vec3<S>) -> bool {
         let ray = crate::scene::mesh::probe(point);
-        let Some(prepared) = WatertightRay::new(&ray) else {
+        let Some(prepared) = WatertightRay::prepare(&ray) else {
             return false;
         };
         let mut odd = false;
@@ -614,7 +614,7 @@ mod tests {
             Vec3::new(1.0, 0.0, 0.0),
             Vec3::new(0.0, 1.0, 0.0),
         ];
-        let mesh = Mesh::new(&v, &[[0, 1, 2], [0, 2, 1]]).unwrap();
+        let mesh = Mesh::try_new(&v, &[[0, 1, 2], [0, 2, 1]]).unwrap();
         let mut nodes = [Node::EMPTY; 3];
         let mut short = [0u32; 1];
         assert_eq!(

@@ -208,6 +208,7 @@ macro_rules! fixed_scalar {
     (
         $(#[$doc:meta])*
         $narrow:ident($n:ty),
+        literal: $literal:ident,
         frac: $frac:expr,
         domain_bits: $domain_bits:expr,
     ) => {
@@ -247,21 +248,40 @@ macro_rules! fixed_scalar {
             }
 
             /// The nearest value (ties to even); `None` if `x` is not finite or out of range.
+            /// A `const fn`, so decimals can be written in a `static`: see the
+            #[doc = concat!("[`", stringify!($literal), "!`](crate::", stringify!($literal), ") macro.")]
             ///
-            #[doc = concat!("```\nuse isect::fixed_point::", stringify!($narrow), " as Q;\n\n", "assert_eq!(Q::from_f64(0.5).unwrap().to_f64(), 0.5);\nassert_eq!(Q::from_f64(f64::NAN), None);\nassert_eq!(Q::from_f64(1e12), None);\n", "```")]
+            #[doc = concat!("```\nuse isect::fixed_point::", stringify!($narrow), " as Q;\n\n", "assert_eq!(Q::from_f64(0.5).unwrap().to_f64(), 0.5);\nassert_eq!(Q::from_f64(f64::NAN), None);\nassert_eq!(Q::from_f64(1e12), None);\nconst HALF: Option<Q> = Q::from_f64(0.5);\nassert_eq!(HALF, Q::from_f64(0.5));\n", "```")]
             #[inline]
-            pub fn from_f64(x: f64) -> Option<Self> {
-                let v = Self::lift(<$n>::checked_from_num(x));
-                v.is_valid().then_some(v)
+            pub const fn from_f64(x: f64) -> Option<Self> {
+                // Scaling by a power of two is exact (or overflows to infinity, out of range).
+                let scaled = x * (1u64 << $frac) as f64;
+                // Also false for NaN; the bound keeps the cast below exact.
+                if !(scaled.abs() < 2147483648.0) {
+                    return None;
+                }
+                let whole = scaled as i64; // towards zero, exact
+                let rest = scaled - whole as f64; // exact: both within 2³¹ of each other
+                let away = if rest < 0.0 { -1 } else { 1 };
+                let rest = rest.abs();
+                let bits = if rest > 0.5 || (rest == 0.5 && whole % 2 != 0) {
+                    whole + away
+                } else {
+                    whole
+                };
+                if bits > i32::MAX as i64 || bits <= i32::MIN as i64 {
+                    return None;
+                }
+                Some(Self::from_bits(bits as i32))
             }
 
             /// The nearest value (ties to even); `None` if `x` is not finite or out of range.
+            /// A `const fn`, as [`Self::from_f64`].
             ///
             #[doc = concat!("```\nuse isect::fixed_point::", stringify!($narrow), " as Q;\n\n", "assert_eq!(Q::from_f32(-2.25).unwrap().to_f32(), -2.25);\nassert_eq!(Q::from_f32(f32::INFINITY), None);\n", "```")]
             #[inline]
-            pub fn from_f32(x: f32) -> Option<Self> {
-                let v = Self::lift(<$n>::checked_from_num(x));
-                v.is_valid().then_some(v)
+            pub const fn from_f32(x: f32) -> Option<Self> {
+                Self::from_f64(x as f64)
             }
 
             /// The exact value; `NaN` for [`Self::INVALID`].
@@ -331,6 +351,36 @@ macro_rules! fixed_scalar {
                 x.to_f64()
             }
         }
+
+        /// The same bits: `fixed`'s value is this type's, except its `MIN`, which is
+        /// [`Self::INVALID`] here.
+        ///
+        #[doc = concat!("```\nuse isect::fixed_point::", stringify!($narrow), " as Q;\nuse fixed::types::", stringify!($n), ";\n\n", "let q = Q::from(", stringify!($n), "::from_num(1.5));\nassert_eq!(q.to_f64(), 1.5);\nassert_eq!(", stringify!($n), "::from(q), 1.5);\nassert!(!Q::from(", stringify!($n), "::MIN).is_valid());\n", "```")]
+        impl From<$n> for $narrow {
+            #[inline]
+            fn from(x: $n) -> Self {
+                Self(x)
+            }
+        }
+
+        /// The same bits; [`Self::INVALID`] becomes `fixed`'s `MIN`.
+        impl From<$narrow> for $n {
+            #[inline]
+            fn from(x: $narrow) -> Self {
+                x.0
+            }
+        }
+
+        /// The exact decimal value (as `fixed` writes it), or `invalid`.
+        ///
+        #[doc = concat!("```\nuse isect::fixed_point::", stringify!($narrow), " as Q;\n\n", "assert_eq!(Q::from_f64(-2.25).unwrap().to_string(), \"-2.25\");\nassert_eq!(Q::INVALID.to_string(), \"invalid\");\n", "```")]
+        impl fmt::Display for $narrow {
+            fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+                fmt::Debug::fmt(self, f)
+            }
+        }
+
+        crate::vec3::scalar_times_vector!($narrow);
 
         impl Mul for $narrow {
             type Output = Self;
@@ -934,6 +984,7 @@ fixed_scalar! {
     /// assert!(!(big + big).is_valid());
     /// ```
     Q16(I16F16),
+    literal: q16,
     frac: 16,
     domain_bits: 13,
 }
@@ -955,8 +1006,52 @@ fixed_scalar! {
     /// assert_eq!(floor.closest_hit(&ray, Interval::FORWARD).unwrap().t.to_f64(), 100_000.0);
     /// ```
     Q24(I24F8),
+    literal: q24,
     frac: 8,
     domain_bits: 20,
+}
+
+/// A [`Q16`] constant written as a decimal, rounded to nearest (ties to even) at compile time:
+/// usable in a `static`, and a value out of range is a compile error, never a run-time panic.
+///
+/// ```
+/// use isect::{Sphere, Vec3, q16};
+/// use isect::fixed_point::Q16;
+///
+/// static BALL: Sphere<Q16> = Sphere::new(Vec3::new(q16!(0.5), q16!(-1.25), q16!(-3.0)), q16!(0.75));
+/// assert_eq!(BALL.radius.to_f64(), 0.75);
+/// assert_eq!(q16!(0.1).to_bits(), 6554); // 0.1 · 2¹⁶ = 6553.6
+/// ```
+#[macro_export]
+macro_rules! q16 {
+    ($x:expr) => {
+        const {
+            match $crate::fixed_point::Q16::from_f64($x) {
+                Some(q) => q,
+                None => panic!("outside Q16.16's range"),
+            }
+        }
+    };
+}
+
+/// A [`Q24`] constant written as a decimal, as [`q16!`](crate::q16).
+///
+/// ```
+/// use isect::q24;
+///
+/// assert_eq!(q24!(-2.5).to_f64(), -2.5);
+/// assert_eq!(q24!(0.001).to_bits(), 0); // below half a step of 1/256
+/// ```
+#[macro_export]
+macro_rules! q24 {
+    ($x:expr) => {
+        const {
+            match $crate::fixed_point::Q24::from_f64($x) {
+                Some(q) => q,
+                None => panic!("outside Q24.8's range"),
+            }
+        }
+    };
 }
 
 #[cfg(test)]
@@ -965,6 +1060,50 @@ mod tests {
 
     fn q(x: f64) -> Q16 {
         Q16::from_f64(x).unwrap()
+    }
+
+    /// The `const` conversion against `fixed`'s own rounding: ties, halves of a step, the
+    /// range's ends and bit patterns of every exponent.
+    #[test]
+    fn the_const_conversion_rounds_as_fixed_does() {
+        let mut values = std::vec![
+            0.0,
+            -0.0,
+            0.5,
+            f64::NAN,
+            f64::INFINITY,
+            -f64::INFINITY,
+            1e-300
+        ];
+        for bits in [
+            -2i64,
+            -1,
+            0,
+            1,
+            2,
+            i32::MAX as i64,
+            i32::MIN as i64,
+            i32::MIN as i64 + 1,
+        ] {
+            for quarter in -3..=3 {
+                values.push((bits as f64 + quarter as f64 / 4.0) / 65536.0);
+                values.push((bits as f64 + quarter as f64 / 4.0) / 256.0);
+            }
+        }
+        let mut state = 0x9e37_79b9_7f4a_7c15u64;
+        for _ in 0..200_000 {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            values.push(f64::from_bits(state));
+            values.push((state as i64 >> 20) as f64 / 131072.0);
+        }
+        for x in values {
+            let fixed16 = I16F16::checked_from_num(x).filter(|v| *v != I16F16::MIN);
+            assert_eq!(Q16::from_f64(x).map(|q| q.0), fixed16, "{x:e}");
+            let fixed24 = I24F8::checked_from_num(x).filter(|v| *v != I24F8::MIN);
+            assert_eq!(Q24::from_f64(x).map(|q| q.0), fixed24, "{x:e}");
+        }
     }
 
     #[test]

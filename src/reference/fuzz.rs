@@ -387,7 +387,7 @@ fn bvh_case(
     let indices: Vec<[u16; 3]> = (0..tris.len() as u16)
         .map(|k| [3 * k, 3 * k + 1, 3 * k + 2])
         .collect();
-    let mesh = Mesh::new(&vertices, &indices).map_err(|e| format!("{e}"))?;
+    let mesh = Mesh::try_new(&vertices, &indices).map_err(|e| format!("{e}"))?;
     let mut nodes = std::vec![Node::EMPTY; Bvh::<f32>::nodes_needed(tris.len())];
     let mut order = std::vec![0u32; tris.len()];
     let bvh = Bvh::build(mesh, &mut nodes, &mut order).map_err(|e| format!("{e:?}"))?;
@@ -587,7 +587,9 @@ fn batch_case(
                 }
             }
         }
-        let got = batch.closest_hit(ray, interval);
+        let got = batch
+            .closest_hit_indexed(ray, interval)
+            .map(|(hit, k)| (k, hit));
         if got != expected {
             return Err(format!("batch closest hit {got:?}, scalar {expected:?}"));
         }

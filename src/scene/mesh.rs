@@ -30,7 +30,8 @@ impl fmt::Display for IndexOutOfRange {
 impl core::error::Error for IndexOutOfRange {}
 
 /// Triangles given as a vertex slice and an index slice, both borrowed, so both can live in
-/// flash.
+/// flash or stay in a loader's buffers. Indices are `u16` (up to 65,536 vertices, half the
+/// flash) or `u32`.
 ///
 /// A mesh is queried with the [watertight test](crate::triangle::Watertight), one
 /// [`WatertightRay`] per query: rays aimed at shared edges and vertices cannot slip between
@@ -47,7 +48,7 @@ impl core::error::Error for IndexOutOfRange {}
 ///     Vec3::new(1.0, 1.0, 0.0),
 ///     Vec3::new(0.0, 1.0, 0.0),
 /// ];
-/// static QUAD: Mesh<'static, f32> = match Mesh::new(&VERTICES, &[[0, 1, 2], [0, 2, 3]]) {
+/// static QUAD: Mesh<'static, f32> = match Mesh::try_new(&VERTICES, &[[0, 1, 2], [0, 2, 3]]) {
 ///     Ok(mesh) => mesh,
 ///     Err(_) => panic!("bad index"), // a compile-time error in a static
 /// };
@@ -56,36 +57,149 @@ impl core::error::Error for IndexOutOfRange {}
 /// let ray = Ray::new(Vec3::new(0.5, 0.5, 1.0), Vec3::new(0.0, 0.0, -1.0));
 /// let (hit, triangle) = QUAD.closest_hit_indexed(&ray, Interval::FORWARD).unwrap();
 /// assert_eq!((hit.t, triangle), (1.0, 1));
-/// assert!(Mesh::new(&VERTICES, &[[0, 1, 4]]).is_err());
+/// assert!(Mesh::try_new(&VERTICES, &[[0, 1, 4]]).is_err());
 /// ```
 #[derive(Clone, Copy, Debug)]
 pub struct Mesh<'a, S> {
     vertices: &'a [Vec3<S>],
-    indices: &'a [[u16; 3]],
+    indices: Indices<'a>,
     culling: Culling,
 }
 
-impl<'a, S> Mesh<'a, S> {
-    /// A mesh hit from both sides; `Err` names the first triangle with an index past the last
-    /// vertex. Indices are `u16`: up to 65,536 vertices.
-    pub const fn new(
-        vertices: &'a [Vec3<S>],
-        indices: &'a [[u16; 3]],
-    ) -> Result<Self, IndexOutOfRange> {
+/// A mesh's index slice, in either width.
+#[derive(Clone, Copy, Debug)]
+enum Indices<'a> {
+    Narrow(&'a [[u16; 3]]),
+    Wide(&'a [[u32; 3]]),
+}
+
+impl Indices<'_> {
+    #[inline]
+    const fn len(&self) -> usize {
+        match self {
+            Indices::Narrow(i) => i.len(),
+            Indices::Wide(i) => i.len(),
+        }
+    }
+
+    /// Triangle `i`'s three vertex indices.
+    #[inline]
+    fn get(&self, i: usize) -> Option<[usize; 3]> {
+        match self {
+            Indices::Narrow(t) => t.get(i).map(|t| t.map(usize::from)),
+            Indices::Wide(t) => t.get(i).map(|t| t.map(|k| k as usize)),
+        }
+    }
+}
+
+/// The first triangle of `indices` with an index of `vertices` or more.
+macro_rules! first_out_of_range {
+    ($indices:expr, $vertices:expr) => {{
+        let (indices, n) = ($indices, $vertices);
         let mut triangle = 0;
+        let mut bad = None;
         while triangle < indices.len() {
             let [a, b, c] = indices[triangle];
-            let n = vertices.len();
             if a as usize >= n || b as usize >= n || c as usize >= n {
-                return Err(IndexOutOfRange { triangle });
+                bad = Some(IndexOutOfRange { triangle });
+                break;
             }
             triangle += 1;
         }
-        Ok(Self {
+        bad
+    }};
+}
+
+impl<'a, S> Mesh<'a, S> {
+    /// A mesh hit from both sides, over `u16` indices, unchecked: a triangle with an index
+    /// past the last vertex is not part of the mesh (no query meets it).
+    /// [`Mesh::try_new`] refuses such a mesh instead.
+    ///
+    /// ```
+    /// use isect::scene::Mesh;
+    /// use isect::Vec3;
+    ///
+    /// let v = [Vec3::new(0.0f32, 0.0, 0.0), Vec3::new(1.0, 0.0, 0.0), Vec3::new(0.0, 1.0, 0.0)];
+    /// let mesh = Mesh::new(&v, &[[0, 1, 2], [0, 1, 3]]);
+    /// assert!(mesh.triangle(0).is_some() && mesh.triangle(1).is_none());
+    /// ```
+    pub const fn new(vertices: &'a [Vec3<S>], indices: &'a [[u16; 3]]) -> Self {
+        Self {
             vertices,
-            indices,
+            indices: Indices::Narrow(indices),
             culling: Culling::Off,
-        })
+        }
+    }
+
+    /// [`Mesh::new`] over `u32` indices, as loaders give them.
+    ///
+    /// ```
+    /// use isect::scene::Mesh;
+    /// use isect::Vec3;
+    ///
+    /// let v = [Vec3::new(0.0f32, 0.0, 0.0), Vec3::new(1.0, 0.0, 0.0), Vec3::new(0.0, 1.0, 0.0)];
+    /// assert_eq!(Mesh::new_u32(&v, &[[0, 1, 2]]).len(), 1);
+    /// ```
+    pub const fn new_u32(vertices: &'a [Vec3<S>], indices: &'a [[u32; 3]]) -> Self {
+        Self {
+            vertices,
+            indices: Indices::Wide(indices),
+            culling: Culling::Off,
+        }
+    }
+
+    /// A mesh hit from both sides, over `u16` indices; `Err` names the first triangle with an
+    /// index past the last vertex. A `const fn`: in a `static`, a bad index is a compile error.
+    ///
+    /// ```
+    /// use isect::scene::Mesh;
+    /// use isect::Vec3;
+    ///
+    /// let v = [Vec3::new(0.0f32, 0.0, 0.0), Vec3::new(1.0, 0.0, 0.0), Vec3::new(0.0, 1.0, 0.0)];
+    /// assert!(Mesh::try_new(&v, &[[0, 1, 2]]).is_ok());
+    /// assert_eq!(Mesh::try_new(&v, &[[0, 1, 2], [0, 1, 3]]).unwrap_err().triangle, 1);
+    /// ```
+    pub const fn try_new(
+        vertices: &'a [Vec3<S>],
+        indices: &'a [[u16; 3]],
+    ) -> Result<Self, IndexOutOfRange> {
+        match first_out_of_range!(indices, vertices.len()) {
+            Some(bad) => Err(bad),
+            None => Ok(Self::new(vertices, indices)),
+        }
+    }
+
+    /// [`Mesh::try_new`] over `u32` indices.
+    ///
+    /// ```
+    /// use isect::scene::Mesh;
+    /// use isect::Vec3;
+    ///
+    /// let v = [Vec3::new(0.0f32, 0.0, 0.0), Vec3::new(1.0, 0.0, 0.0), Vec3::new(0.0, 1.0, 0.0)];
+    /// assert!(Mesh::try_new_u32(&v, &[[0, 1, 2]]).is_ok());
+    /// assert!(Mesh::try_new_u32(&v, &[[0, 1, u32::MAX]]).is_err());
+    /// ```
+    pub const fn try_new_u32(
+        vertices: &'a [Vec3<S>],
+        indices: &'a [[u32; 3]],
+    ) -> Result<Self, IndexOutOfRange> {
+        match first_out_of_range!(indices, vertices.len()) {
+            Some(bad) => Err(bad),
+            None => Ok(Self::new_u32(vertices, indices)),
+        }
+    }
+
+    /// The vertices, as given.
+    ///
+    /// ```
+    /// use isect::scene::Mesh;
+    /// use isect::Vec3;
+    ///
+    /// let v = [Vec3::new(0.0f32, 0.0, 0.0), Vec3::new(1.0, 0.0, 0.0), Vec3::new(0.0, 1.0, 0.0)];
+    /// assert_eq!(Mesh::new(&v, &[[0, 1, 2]]).vertices(), v);
+    /// ```
+    pub const fn vertices(&self) -> &'a [Vec3<S>] {
+        self.vertices
     }
 
     /// The same mesh with another culling mode.
@@ -100,7 +214,7 @@ impl<'a, S> Mesh<'a, S> {
 
     /// `true` if the mesh has no triangles.
     pub const fn is_empty(&self) -> bool {
-        self.indices.is_empty()
+        self.indices.len() == 0
     }
 }
 
@@ -108,8 +222,8 @@ impl<S: Scalar> Mesh<'_, S> {
     /// Triangle `i`, or `None` past the last.
     #[inline]
     pub fn triangle(&self, i: usize) -> Option<Triangle<S>> {
-        let [a, b, c] = *self.indices.get(i)?;
-        let v = |k: u16| self.vertices.get(usize::from(k)).copied();
+        let [a, b, c] = self.indices.get(i)?;
+        let v = |k: usize| self.vertices.get(k).copied();
         Some(Triangle::new(v(a)?, v(b)?, v(c)?).with_culling(self.culling))
     }
 
@@ -128,7 +242,7 @@ impl<S: Scalar> Mesh<'_, S> {
     /// // Two parallel squares, one triangle each side of the diagonal.
     /// let v = [-1.0, 1.0].map(|z| [(0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0)].map(|(x, y)| Vec3::new(x, y, z)));
     /// let vertices = [v[0], v[1]].concat();
-    /// let mesh = Mesh::new(&vertices, &[[0, 1, 2], [0, 2, 3], [4, 5, 6], [4, 6, 7]]).unwrap();
+    /// let mesh = Mesh::try_new(&vertices, &[[0, 1, 2], [0, 2, 3], [4, 5, 6], [4, 6, 7]]).unwrap();
     /// // Down through both diagonals: one triangle of each square.
     /// let ray = Ray::new(Vec3::new(0.5f32, 0.5, 2.0), Vec3::new(0.0, 0.0, -1.0));
     /// let mut t = Vec::new();
@@ -143,7 +257,7 @@ impl<S: Scalar> Mesh<'_, S> {
         interval: Interval<S>,
         mut visit: impl FnMut(Hit<S>, usize),
     ) {
-        let Some(prepared) = WatertightRay::new(ray) else {
+        let Some(prepared) = WatertightRay::prepare(ray) else {
             return;
         };
         for (i, tri) in self.triangles().enumerate() {
@@ -165,7 +279,7 @@ impl<S: Scalar> Mesh<'_, S> {
     /// // Three parallel triangles.
     /// let v = [3.0, 1.0, 2.0].map(|z| [(0.0f32, 0.0), (1.0, 0.0), (0.0, 1.0)].map(|(x, y)| Vec3::new(x, y, -z)));
     /// let vertices = v.concat();
-    /// let mesh = Mesh::new(&vertices, &[[0, 1, 2], [3, 4, 5], [6, 7, 8]]).unwrap();
+    /// let mesh = Mesh::try_new(&vertices, &[[0, 1, 2], [3, 4, 5], [6, 7, 8]]).unwrap();
     /// let ray = Ray::new(Vec3::new(0.25, 0.25, 0.0), Vec3::new(0.0, 0.0, -1.0));
     /// let mut hits = heapless::Vec::<_, 2>::new();
     /// assert_eq!(mesh.all_hits(&ray, Interval::FORWARD, &mut hits), 3);
@@ -191,7 +305,7 @@ impl<S: Scalar> Mesh<'_, S> {
     ///
     /// // A square of four triangles around its centre.
     /// let v = [(0.0f32, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0), (0.5, 0.5)].map(|(x, y)| Vec3::new(x, y, 0.0));
-    /// let square = Mesh::new(&v, &[[0, 1, 4], [1, 2, 4], [2, 3, 4], [3, 0, 4]]).unwrap();
+    /// let square = Mesh::try_new(&v, &[[0, 1, 4], [1, 2, 4], [2, 3, 4], [3, 0, 4]]).unwrap();
     /// // Exactly through the shared centre, along the shared edges, inside: once each.
     /// for (x, y) in [(0.5, 0.5), (0.25, 0.25), (0.75, 0.75), (0.5, 0.25)] {
     ///     let ray = Ray::new(Vec3::new(x, y, 1.0), Vec3::new(0.0, 0.0, -1.0));
@@ -199,7 +313,7 @@ impl<S: Scalar> Mesh<'_, S> {
     /// }
     /// ```
     pub fn hit_count(&self, ray: &Ray<S>, interval: Interval<S>) -> usize {
-        WatertightRay::new(ray).map_or(0, |prepared| {
+        WatertightRay::prepare(ray).map_or(0, |prepared| {
             self.triangles()
                 .filter(|tri| prepared.any_hit(tri, interval))
                 .count()
@@ -224,7 +338,7 @@ impl<S: Scalar> Mesh<'_, S> {
     /// let v = [(1.0f32, 0.0, 0.0), (-1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (0.0, -1.0, 0.0), (0.0, 0.0, 1.0), (0.0, 0.0, -1.0)];
     /// let v = v.map(|(x, y, z)| Vec3::new(x, y, z));
     /// let faces = [[0, 2, 4], [2, 1, 4], [1, 3, 4], [3, 0, 4], [2, 0, 5], [1, 2, 5], [3, 1, 5], [0, 3, 5]];
-    /// let solid = Mesh::new(&v, &faces).unwrap();
+    /// let solid = Mesh::try_new(&v, &faces).unwrap();
     /// assert!(solid.contains(Vec3::new(0.1, 0.2, 0.3)));
     /// // Their rays leave exactly through a vertex and through an edge: counted once.
     /// assert!(solid.contains(Vec3::ZERO));
@@ -234,7 +348,7 @@ impl<S: Scalar> Mesh<'_, S> {
     /// assert!(!solid.contains(Vec3::new(0.0, 0.0, 2.0)));
     /// ```
     pub fn contains(&self, point: Vec3<S>) -> bool {
-        WatertightRay::new(&probe(point)).is_some_and(|prepared| {
+        WatertightRay::prepare(&probe(point)).is_some_and(|prepared| {
             self.triangles()
                 .filter(|tri| crosses_ahead(&prepared, tri))
                 .count()
@@ -251,7 +365,7 @@ impl<S: Scalar> Mesh<'_, S> {
         ray: &Ray<S>,
         interval: Interval<S>,
     ) -> Option<(Hit<S>, usize)> {
-        WatertightRay::new(ray)?.closest_of(self.triangles().enumerate(), interval)
+        WatertightRay::prepare(ray)?.closest_of(self.triangles().enumerate(), interval)
     }
 }
 
@@ -322,6 +436,7 @@ impl<S: Scalar> Shape<S> for Mesh<'_, S> {
 
     #[inline]
     fn any_hit(&self, ray: &Ray<S>, interval: Interval<S>) -> bool {
-        WatertightRay::new(ray).is_some_and(|p| self.triangles().any(|t| p.any_hit(&t, interval)))
+        WatertightRay::prepare(ray)
+            .is_some_and(|p| self.triangles().any(|t| p.any_hit(&t, interval)))
     }
 }

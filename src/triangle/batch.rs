@@ -89,8 +89,8 @@ impl<T: Copy, const N: usize> Lanes<T, N> {
 ///     assert!(batch.push(tri).is_ok());
 /// }
 /// let ray = Ray::new(Vec3::ZERO, Vec3::new(0.0, 0.0, -1.0));
-/// let (index, hit) = batch.closest_hit(&ray, Interval::FORWARD).unwrap();
-/// assert_eq!((index, hit.t), (1, 1.0));
+/// let (hit, index) = batch.closest_hit_indexed(&ray, Interval::FORWARD).unwrap();
+/// assert_eq!((hit.t, index), (1.0, 1));
 /// assert!(batch.any_hit(&ray, Interval::new(0.0, 1.5)));
 /// assert!(!batch.any_hit(&ray, Interval::new(0.0, 0.5)));
 /// ```
@@ -267,8 +267,9 @@ impl<S: Scalar, const N: usize> TriangleBatch<S, N> {
             .accept(&tri, self.normal.get(k), ray, interval)
     }
 
-    /// The closest hit in `interval` and the index of its triangle; ties go to the lower
-    /// index. The same answer as the smallest `t` of each triangle's
+    /// The closest hit in `interval` and the index of its triangle (as
+    /// [`Mesh::closest_hit_indexed`](crate::scene::Mesh::closest_hit_indexed)); ties go to the
+    /// lower index. The same answer as the smallest `t` of each triangle's
     /// `closest_hit_with::<Cramer>`, but only the closest builds its full hit.
     ///
     /// ```
@@ -279,16 +280,21 @@ impl<S: Scalar, const N: usize> TriangleBatch<S, N> {
     /// let mut batch: TriangleBatch<f32, 4> = TriangleBatch::new();
     /// batch.push(tri).unwrap();
     /// let ray = Ray::new(Vec3::new(0.2, 0.2, 0.0), Vec3::new(0.0, 0.0, -1.0));
-    /// let (index, hit) = batch.closest_hit(&ray, Interval::FORWARD).unwrap();
-    /// assert_eq!((index, hit.t), (0, 1.0));
+    /// let (hit, index) = batch.closest_hit_indexed(&ray, Interval::FORWARD).unwrap();
+    /// assert_eq!((hit.t, index), (1.0, 0));
     /// ```
-    pub fn closest_hit(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<(usize, Hit<S>)> {
+    #[must_use]
+    pub fn closest_hit_indexed(
+        &self,
+        ray: &Ray<S>,
+        interval: Interval<S>,
+    ) -> Option<(Hit<S>, usize)> {
         let pass = self.candidates(ray, interval);
         let lanes = (0..N)
             .filter(|&k| pass[k])
             .filter_map(|k| Some((k, self.get(k)?)));
         let accept = |k, _: &Triangle<S>, interval| self.accept(k, ray, interval);
-        closest_of(lanes, ray, interval, accept).map(|(hit, k)| (k, hit))
+        closest_of(lanes, ray, interval, accept)
     }
 
     /// Whether any triangle is hit in `interval`: the same answer as any triangle's
@@ -620,7 +626,7 @@ mod tests {
     fn empty_lanes_never_hit() {
         let batch: TriangleBatch<f32, 4> = TriangleBatch::new();
         let ray = Ray::new(Vec3::ZERO, Vec3::new(0.0, 0.0, 1.0));
-        assert_eq!(batch.closest_hit(&ray, Interval::FORWARD), None);
+        assert_eq!(batch.closest_hit_indexed(&ray, Interval::FORWARD), None);
         assert!(!batch.any_hit(&ray, Interval::FORWARD));
         let rays: RayBatch<f32, 4> = RayBatch::new();
         let tri = Triangle::new(
@@ -638,7 +644,10 @@ mod tests {
         // An edge and a vertex count, as in the scalar test.
         for (x, y) in [(0.5, 0.0), (0.0, 0.0), (0.5, 0.5)] {
             assert_eq!(
-                batch.closest_hit(&down(x, y), Interval::FORWARD).unwrap().0,
+                batch
+                    .closest_hit_indexed(&down(x, y), Interval::FORWARD)
+                    .unwrap()
+                    .1,
                 0
             );
         }
@@ -658,9 +667,9 @@ mod tests {
         }
         assert_eq!(
             batch
-                .closest_hit(&down(0.1, 0.1), Interval::FORWARD)
+                .closest_hit_indexed(&down(0.1, 0.1), Interval::FORWARD)
                 .unwrap()
-                .0,
+                .1,
             0
         );
     }

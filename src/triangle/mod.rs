@@ -809,9 +809,9 @@ mod tests {
         );
         let vertices = [t.v0, t.v1, t.v2, Vec3::new(9.0, 9.0, 9.0)];
         // The fourth vertex is used by no triangle.
-        let mesh = crate::scene::Mesh::new(&vertices, &[[0, 1, 2]]).unwrap();
+        let mesh = crate::scene::Mesh::try_new(&vertices, &[[0, 1, 2]]).unwrap();
         assert_eq!(mesh.bounding_box(), b);
-        let empty = crate::scene::Mesh::<f64>::new(&[], &[]).unwrap();
+        let empty = crate::scene::Mesh::<f64>::try_new(&[], &[]).unwrap();
         assert!(empty.bounding_box().is_empty());
     }
 
@@ -965,7 +965,7 @@ mod tests {
                     let target = at(x, y, 0.0);
                     let direction = at(dx, dy, dz);
                     let ray = Ray::new(target - direction, direction);
-                    let prepared = crate::triangle::WatertightRay::new(&ray).unwrap();
+                    let prepared = crate::triangle::WatertightRay::try_new(&ray).unwrap();
                     let claims = fan
                         .iter()
                         .filter(|tri| prepared.any_hit(tri, Interval::FORWARD))
@@ -1127,7 +1127,7 @@ mod tests {
             // The last repeats the first: a tie whenever that one is the closest.
             let indices: [[u16; 3]; 8] =
                 core::array::from_fn(|k| [k as u16 % 7, k as u16 % 7 + 1, (k as u16 % 7 + 4) % 12]);
-            let mesh = Mesh::new(&vertices, &indices).unwrap();
+            let mesh = Mesh::try_new(&vertices, &indices).unwrap();
             let mut batch: TriangleBatch<S, 8> = TriangleBatch::new();
             for k in 0..8 {
                 assert!(batch.push(mesh.triangle(k).unwrap()).is_ok());
@@ -1146,7 +1146,7 @@ mod tests {
                 }
                 best
             };
-            let prepared = WatertightRay::new(&ray).unwrap();
+            let prepared = WatertightRay::try_new(&ray).unwrap();
             let scan = first_closest(
                 &mut (0..8).map(|k| prepared.closest_hit(&mesh.triangle(k).unwrap(), interval)),
             );
@@ -1158,7 +1158,7 @@ mod tests {
                     .unwrap()
                     .closest_hit_with::<Cramer>(&ray, interval)
             }));
-            assert_eq!(batch.closest_hit(&ray, interval), scan.map(|(h, k)| (k, h)));
+            assert_eq!(batch.closest_hit_indexed(&ray, interval), scan);
         }
         assert!(hits > 150, "{hits} of 400 rays hit");
     }

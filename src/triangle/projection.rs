@@ -146,7 +146,7 @@ pub(crate) fn project<T: Arithmetic>(
 ) -> Option<([T; 2], T)> {
     let k = n.dominant_axis();
     let (i, j) = (k.next(), k.next().next());
-    let m = n.get(k);
+    let m = n[k];
     let (m, m_sign) = if m < T::ZERO {
         (-m, -T::ONE)
     } else {
@@ -155,10 +155,10 @@ pub(crate) fn project<T: Arithmetic>(
     if !(m >= T::MIN_POSITIVE) {
         return None;
     }
-    let alpha = (p.get(i) * e2.get(j) - p.get(j) * e2.get(i)) * m_sign;
+    let alpha = (p[i] * e2[j] - p[j] * e2[i]) * m_sign;
     if !(alpha >= T::ZERO && alpha <= m) {
         return None;
     }
-    let beta = (e1.get(i) * p.get(j) - e1.get(j) * p.get(i)) * m_sign;
+    let beta = (e1[i] * p[j] - e1[j] * p[i]) * m_sign;
     Some(([alpha, beta], m))
 }

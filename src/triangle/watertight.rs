@@ -35,7 +35,7 @@
 //!
 //! # Exit order
 //!
-//! Per ray ([`WatertightRay::new`]): a zero or non-finite direction is a miss for every
+//! Per ray ([`WatertightRay::try_new`]): a zero or non-finite direction is a miss for every
 //! triangle. Per triangle:
 //! 1. The edge functions have mixed signs (the ray passes outside an edge): miss. One is zero
 //!    and its tie is broken towards the other sign (cold path): miss.
@@ -85,6 +85,7 @@
 use super::Triangle;
 use super::sealed::{Candidate, Solve, accept, admitted, closest_of, orient, solve_resolved};
 use crate::bound::ErrorBound;
+use crate::error::InputError;
 use crate::hit::Hit;
 use crate::interval::Interval;
 use crate::ray::Ray;
@@ -140,13 +141,13 @@ pub const ERROR_BOUND_Q24: ErrorBound = ErrorBound::in_units(1.0 / 256.0, 1.0, 1
 /// use isect::{Interval, Ray, Vec3};
 ///
 /// let ray = Ray::new(Vec3::new(0.25f32, 0.25, 1.0), Vec3::new(0.0, 0.0, -1.0));
-/// let prepared = WatertightRay::new(&ray).unwrap();
+/// let prepared = WatertightRay::try_new(&ray).unwrap();
 /// let tri = Triangle::new(Vec3::ZERO, Vec3::new(1.0, 0.0, 0.0), Vec3::new(0.0, 1.0, 0.0));
 /// let hit = prepared.closest_hit(&tri, Interval::FORWARD).unwrap();
 /// assert_eq!((hit.t, hit.barycentric), (1.0, Some([0.5, 0.25, 0.25])));
 ///
 /// // A zero direction cannot be prepared: it hits nothing.
-/// assert!(WatertightRay::new(&Ray::new(Vec3::ZERO, Vec3::<f32>::ZERO)).is_none());
+/// assert!(WatertightRay::try_new(&Ray::new(Vec3::ZERO, Vec3::<f32>::ZERO)).is_err());
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct WatertightRay<S: Scalar> {
@@ -155,21 +156,31 @@ pub struct WatertightRay<S: Scalar> {
 }
 
 impl<S: Scalar> WatertightRay<S> {
-    /// Prepares `ray`; `None` if its direction is zero or not finite, which no triangle hits.
+    /// Prepares `ray`; `Err` if its direction is zero or not finite, which no triangle hits.
     ///
     /// ```
-    /// use isect::triangle::Triangle;
-    /// use isect::{Interval, Ray, Vec3};
-    ///
-    /// let tri = Triangle::new(Vec3::new(0.0f32, 0.0, 0.0), Vec3::new(1.0, 0.0, 0.0), Vec3::new(0.0, 1.0, 0.0));
-    /// let down = Ray::new(Vec3::new(0.25, 0.25, 1.0), Vec3::new(0.0, 0.0, -1.0));
     /// use isect::triangle::WatertightRay;
+    /// use isect::{InputError, Ray, Vec3};
     ///
-    /// assert!(WatertightRay::new(&down).is_some());
-    /// assert!(WatertightRay::new(&Ray::new(Vec3::ZERO, Vec3::<f32>::ZERO)).is_none());
+    /// let down = Ray::new(Vec3::new(0.25f32, 0.25, 1.0), Vec3::new(0.0, 0.0, -1.0));
+    /// assert!(WatertightRay::try_new(&down).is_ok());
+    /// let zero = Ray::new(Vec3::ZERO, Vec3::<f32>::ZERO);
+    /// assert_eq!(WatertightRay::try_new(&zero), Err(InputError::Zero));
+    /// let nan = Ray::new(Vec3::ZERO, Vec3::new(f32::NAN, 0.0, 1.0));
+    /// assert_eq!(WatertightRay::try_new(&nan), Err(InputError::NotFinite));
     /// ```
     #[inline]
-    pub fn new(ray: &Ray<S>) -> Option<Self> {
+    pub fn try_new(ray: &Ray<S>) -> Result<Self, InputError> {
+        Self::prepare(ray).ok_or(if ray.direction.is_finite() {
+            InputError::Zero
+        } else {
+            InputError::NotFinite
+        })
+    }
+
+    /// [`WatertightRay::try_new`] without the reason.
+    #[inline]
+    pub(crate) fn prepare(ray: &Ray<S>) -> Option<Self> {
         Some(Self {
             ray: *ray,
             shear: S::shear(ray.direction)?,
@@ -186,7 +197,7 @@ impl<S: Scalar> WatertightRay<S> {
     /// let down = Ray::new(Vec3::new(0.25, 0.25, 1.0), Vec3::new(0.0, 0.0, -1.0));
     /// use isect::triangle::WatertightRay;
     ///
-    /// let prepared = WatertightRay::new(&down).unwrap();
+    /// let prepared = WatertightRay::try_new(&down).unwrap();
     /// let hit = prepared.closest_hit(&tri, Interval::FORWARD).unwrap();
     /// assert_eq!((hit.t, hit.barycentric), (1.0, Some([0.5, 0.25, 0.25])));
     /// ```
@@ -205,7 +216,7 @@ impl<S: Scalar> WatertightRay<S> {
     /// let down = Ray::new(Vec3::new(0.25, 0.25, 1.0), Vec3::new(0.0, 0.0, -1.0));
     /// use isect::triangle::WatertightRay;
     ///
-    /// let prepared = WatertightRay::new(&down).unwrap();
+    /// let prepared = WatertightRay::try_new(&down).unwrap();
     /// assert!(prepared.any_hit(&tri, Interval::FORWARD));
     /// assert!(!prepared.any_hit(&tri, Interval::new(2.0, 3.0)));
     /// ```
@@ -224,7 +235,7 @@ impl<S: Scalar> WatertightRay<S> {
     ) -> Option<Candidate<S>> {
         let fast = self.solve(tri, interval);
         solve_resolved(tri, &self.ray, interval, fast, |tri, ray, interval| {
-            WatertightRay::new(ray)?.solve(tri, interval)
+            WatertightRay::prepare(ray)?.solve(tri, interval)
         })
     }
 
@@ -325,16 +336,16 @@ impl<T: Arithmetic> Shear<T> {
             return None;
         }
         let kz = d.dominant_axis();
-        let (kx, ky) = if d.get(kz) < T::ZERO {
+        let (kx, ky) = if d[kz] < T::ZERO {
             (kz.next().next(), kz.next())
         } else {
             (kz.next(), kz.next().next())
         };
-        let dz = d.get(kz);
+        let dz = d[kz];
         if !(dz.abs() >= T::MIN_POSITIVE) {
             return None;
         }
-        let [sx, sy, sz] = T::quotients([d.get(kx), d.get(ky), T::ONE], dz);
+        let [sx, sy, sz] = T::quotients([d[kx], d[ky], T::ONE], dz);
         Some(Self {
             kx,
             ky,
@@ -346,10 +357,10 @@ impl<T: Arithmetic> Shear<T> {
     /// A vertex relative to the origin, sheared: `(x, y, z)` with the ray along `+z`.
     #[inline]
     pub(crate) fn vertex(&self, p: Vec3<T>) -> Vec3<T> {
-        let z = p.get(self.kz);
+        let z = p[self.kz];
         Vec3::new(
-            p.get(self.kx) - self.factors.x * z,
-            p.get(self.ky) - self.factors.y * z,
+            p[self.kx] - self.factors.x * z,
+            p[self.ky] - self.factors.y * z,
             self.factors.z * z,
         )
     }
@@ -444,6 +455,6 @@ impl Solve for Watertight {
         ray: &Ray<S>,
         interval: Interval<S>,
     ) -> Option<Candidate<S>> {
-        WatertightRay::new(ray)?.solve(tri, interval)
+        WatertightRay::prepare(ray)?.solve(tri, interval)
     }
 }

@@ -30,7 +30,7 @@ pub fn run() -> Vec<Row> {
     for (rings, sides) in [(64, 8), (320, 16), (1600, 32)] {
         let (points, indices) = torus_knot(rings, sides);
         let vertices: Vec<Vec3<f32>> = points.iter().map(|&p| Vec3::from(p)).collect();
-        let mesh = Mesh::new(&vertices, &indices).unwrap();
+        let mesh = Mesh::try_new(&vertices, &indices).unwrap();
         let n = mesh.len();
         let mut nodes = vec![Node::EMPTY; Bvh::<f32>::nodes_needed(n)];
         let mut order = vec![0u32; n];

@@ -301,7 +301,7 @@ pub fn run(ty: &str) -> Vec<Row> {
             .collect();
         let rays: Vec<(Triangle<S>, Option<WatertightRay<S>>)> = cases
             .iter()
-            .map(|&(t, r)| (t, WatertightRay::new(&r)))
+            .map(|&(t, r)| (t, WatertightRay::try_new(&r).ok()))
             .collect();
         let truth = cases
             .iter()

@@ -148,7 +148,7 @@ where
             measure2(k, name("watertight"), case, || {
                 tri.closest_hit_with::<Watertight>(&r, i)
             });
-            let sheared = black_box(WatertightRay::new(&r));
+            let sheared = black_box(WatertightRay::try_new(&r).ok());
             measure2(k, name("watertight-ray"), case, || {
                 sheared.map(|w| w.closest_hit(&tri, i))
             });
@@ -181,14 +181,14 @@ fn bvh_knot() {
     #[allow(dead_code)] // the renderer is the `knot` binary's
     mod frame;
     let i = black_box(Interval::FORWARD);
-    if let Ok(mesh) = Mesh::new(&knot::VERTICES_F32, &knot::INDICES_F32) {
+    if let Ok(mesh) = Mesh::try_new(&knot::VERTICES_F32, &knot::INDICES_F32) {
         let bvh = black_box(Bvh::from_parts(mesh, &knot::NODES_F32, &knot::ORDER_F32));
         for (case, (x, y)) in [("hit", (20, 12)), ("miss", (60, 30))] {
             let r = black_box(frame::primary::<f32>(x, y));
             measure("f32", "bvh-knot", case, || bvh.closest_hit_indexed(&r, i));
         }
     }
-    if let Ok(mesh) = Mesh::new(&knot::VERTICES_Q16, &knot::INDICES_Q16) {
+    if let Ok(mesh) = Mesh::try_new(&knot::VERTICES_Q16, &knot::INDICES_Q16) {
         let bvh = black_box(Bvh::from_parts(mesh, &knot::NODES_Q16, &knot::ORDER_Q16));
         for (case, (x, y)) in [("hit", (20, 12)), ("miss", (60, 30))] {
             let r = black_box(frame::primary::<Q16>(x, y));

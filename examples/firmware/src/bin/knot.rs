@@ -44,12 +44,12 @@ fn show(name: &str, frame: &[u8], got: u32, expected: u32) -> bool {
 #[entry]
 fn main() -> ! {
     let mut frame = [0u8; frame::WIDTH * frame::HEIGHT];
-    let f32_ok = Mesh::new(&VERTICES_F32, &INDICES_F32).is_ok_and(|mesh| {
+    let f32_ok = Mesh::try_new(&VERTICES_F32, &INDICES_F32).is_ok_and(|mesh| {
         let bvh = Bvh::from_parts(mesh, &NODES_F32, &ORDER_F32);
         let got = frame::render(&bvh, &mut frame);
         show("f32", &frame, got, EXPECTED_F32)
     });
-    let q16_ok = Mesh::new(&VERTICES_Q16, &INDICES_Q16).is_ok_and(|mesh| {
+    let q16_ok = Mesh::try_new(&VERTICES_Q16, &INDICES_Q16).is_ok_and(|mesh| {
         let bvh = Bvh::from_parts(mesh, &NODES_Q16, &ORDER_Q16);
         let got = frame::render(&bvh, &mut frame);
         show("q16", &frame, got, EXPECTED_Q16)

@@ -64,7 +64,7 @@ fn exercise<S: Scalar>(
     count(tri.any_hit_with::<Projection>(&ray, interval));
     count(tri.closest_hit_with::<Watertight>(&ray, interval).is_some());
     count(tri.any_hit_with::<Watertight>(&ray, interval));
-    if let Some(w) = WatertightRay::new(&ray) {
+    if let Ok(w) = WatertightRay::try_new(&ray) {
         count(w.closest_hit(&tri, interval).is_some());
         count(w.any_hit(&tri, interval));
     }
@@ -74,8 +74,18 @@ fn exercise<S: Scalar>(
         count(sphere.any_hit(&spawned, clear));
     }
     count(prepared.any_hit(&ray, interval));
+    // Unchecked and u32 meshes: a bad index is a missing triangle, not a panic.
+    let wide = [[0u32, 1, 2], [black_box(0), black_box(7), black_box(1)]];
+    let unchecked = Mesh::new_u32(vertices, &wide);
+    count(unchecked.closest_hit_indexed(&ray, interval).is_some());
+    count(unchecked.contains(v(x)));
+    let mut point = v(x);
+    let axis = black_box(isect::Axis::Y);
+    point[axis] = point[axis] + x;
+    point += v(x);
+    count(Mesh::try_new_u32(vertices, &wide).is_ok() && point.x > x);
     let faces = [[0u16, 1, 2], [black_box(0), black_box(2), black_box(1)]];
-    if let Ok(mesh) = Mesh::new(vertices, &faces) {
+    if let Ok(mesh) = Mesh::try_new(vertices, &faces) {
         count(mesh.closest_hit_indexed(&ray, interval).is_some());
         count(mesh.any_hit(&ray, interval));
         count(mesh.triangle(black_box(1)).is_some());
@@ -122,7 +132,7 @@ fn exercise<S: Scalar>(
         count(batch.push(Triangle::new(v(x), v(x), v(x))).is_ok());
     }
     count(batch.get(black_box(2)).is_some());
-    count(batch.closest_hit(&ray, interval).is_some());
+    count(batch.closest_hit_indexed(&ray, interval).is_some());
     count(batch.any_hit(&ray, interval));
     let mut rays: RayBatch<S, 4> = RayBatch::new();
     for _ in 0..black_box(5) {
