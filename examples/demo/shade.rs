@@ -15,14 +15,20 @@ pub const fn c64(x: f64) -> f64 {
     x
 }
 
-/// To Q16.16, rounding to nearest.
+/// To Q16.16, rounding to nearest (`INVALID` out of range).
 pub const fn cq16(x: f64) -> Q16 {
-    Q16::from_bits((x * 65536.0 + if x < 0.0 { -0.5 } else { 0.5 }) as i32)
+    match Q16::from_f64(x) {
+        Some(q) => q,
+        None => Q16::INVALID,
+    }
 }
 
-/// To Q24.8, rounding to nearest.
+/// To Q24.8, rounding to nearest (`INVALID` out of range).
 pub const fn cq24(x: f64) -> Q24 {
-    Q24::from_bits((x * 256.0 + if x < 0.0 { -0.5 } else { 0.5 }) as i32)
+    match Q24::from_f64(x) {
+        Some(q) => q,
+        None => Q24::INVALID,
+    }
 }
 
 /// The brightness of the first surface `ray` meets, `1..=255`, or `0` for the sky: Lambert

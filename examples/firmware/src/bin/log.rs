@@ -15,8 +15,22 @@ use cortex_m_rt::entry;
 use cortex_m_semihosting::debug;
 use defmt_semihosting as _;
 use isect::fixed_point::Q16;
+use isect::scene::{Object, Scene};
 use isect::triangle::Triangle;
-use isect::{Interval, Ray, Shape, Sphere, Vec3};
+use isect::{Interval, Plane, Ray, Shape, Sphere, Vec3, q16};
+
+/// A Q16.16 scene as firmware writes one: decimal literals, rounded when the crate is
+/// compiled (a value out of range would be a compile error), in flash.
+static ROOM: Scene<'static, Q16> = Scene::new(&[
+    Object::Sphere(Sphere::new(
+        Vec3::new(q16!(0.25), q16!(-0.5), q16!(-5.5)),
+        q16!(1.5),
+    )),
+    Object::Plane(Plane::new(
+        Vec3::new(q16!(0.0), q16!(1.0), q16!(0.0)),
+        q16!(2.25),
+    )),
+]);
 
 #[entry]
 fn main() -> ! {
@@ -34,16 +48,17 @@ fn main() -> ! {
     defmt::println!("triangle {}", tri);
     defmt::println!("hit {}", tri.closest_hit(&ray, Interval::new(0.0, 10.0)));
 
-    let q = |x: i32| Q16::from_int(x);
-    let fixed = Ray::new(Vec3::new(q(0), q(0), q(0)), Vec3::new(q(0), q(0), q(-1)));
-    let fixed_ball = Sphere::new(Vec3::new(q(0), q(0), q(-5)), q(1));
+    let fixed = Ray::new(
+        Vec3::new(q16!(0.25), q16!(-0.5), q16!(0.0)),
+        Vec3::new(q16!(0.0), q16!(0.0), q16!(-1.0)),
+    );
     defmt::println!(
-        "Q16.16 hit {}",
-        fixed_ball.closest_hit(&fixed, Interval::FORWARD)
+        "Q16.16 scene hit {}",
+        ROOM.closest_hit(&fixed, Interval::FORWARD)
     );
     defmt::println!(
         "rejected {}",
-        Sphere::try_new(Vec3::new(q(0), q(0), q(0)), q(-1))
+        Sphere::try_new(Vec3::new(q16!(0.0), q16!(0.0), q16!(0.0)), q16!(-1.0))
     );
     defmt::println!("done");
     debug::exit(debug::EXIT_SUCCESS);
