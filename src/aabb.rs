@@ -471,7 +471,7 @@ impl<S: Scalar> SlabRay<S> {
     }
 }
 
-#[cfg(test)]
+#[cfg(all(test, feature = "libm"))] // the tests compare with floats
 mod tests {
     use super::*;
 

@@ -311,7 +311,7 @@ impl<S: Scalar> Shape<S> for Implicit<S> {
     }
 }
 
-#[cfg(test)]
+#[cfg(all(test, feature = "libm"))] // the tests compare with floats
 mod tests {
     use super::*;
     use crate::testing::query;

@@ -176,7 +176,7 @@ pub mod interop;
 mod interval;
 mod ray;
 mod shape;
-#[cfg(test)]
+#[cfg(all(test, feature = "libm"))] // the tests compare with floats
 mod testing;
 mod vec3;
 

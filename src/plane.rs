@@ -296,7 +296,7 @@ impl<S: Scalar> Plane<S> {
     }
 }
 
-#[cfg(test)]
+#[cfg(all(test, feature = "libm"))] // the tests compare with floats
 mod tests {
     use super::*;
     use crate::testing::{NON_FINITE, poisoned, query};

@@ -198,12 +198,14 @@ pub trait Arithmetic: Exact + Mul<Output = Self> + Div<Output = Self> {
     /// infinities and values out of range (where the inherent `Q16::from_f64` returns `None`).
     ///
     /// ```
+    /// # #[cfg(feature = "fixed")] {
     /// use isect::Arithmetic;
     /// use isect::fixed_point::Q16;
     ///
     /// assert_eq!(<f32 as Arithmetic>::from_f64(0.1), 0.1f32);
     /// assert_eq!(<Q16 as Arithmetic>::from_f64(0.5), Q16::from_bits(1 << 15));
     /// assert!(!<Q16 as Arithmetic>::from_f64(1e9).is_valid());
+    /// # }
     /// ```
     fn from_f64(x: f64) -> Self;
 
@@ -561,6 +563,7 @@ pub trait Scalar: Arithmetic {
     /// nor a division; floats return `None` and test each rounded root instead.
     ///
     /// ```
+    /// # #[cfg(feature = "fixed")] {
     /// use isect::fixed_point::{Quadratic, Q16};
     /// use isect::{Interval, Scalar};
     ///
@@ -576,6 +579,7 @@ pub trait Scalar: Arithmetic {
     /// let step = Q16::from_bits(1);
     /// let near = |m: Q16, n: Q16| Q16::roots_within(a, b, c, Interval::new(m, n));
     /// assert_eq!(near(Q16::from_int(0), Q16::from_int(1) - step), Some([false, false]));
+    /// # }
     /// ```
     fn roots_within(
         a: Self::E2,
@@ -1702,7 +1706,7 @@ impl_float!(f32, u32, crate::sqrt::sqrt_f32, difference_of_products_f32);
 #[cfg(feature = "libm")]
 impl_float!(f64, u64, libm::sqrt, difference_of_products_f64);
 
-#[cfg(test)]
+#[cfg(all(test, feature = "libm"))] // the tests compare with floats
 mod tests {
     use super::*;
 

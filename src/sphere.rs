@@ -491,7 +491,7 @@ impl<S: Scalar> Sphere<S> {
     }
 }
 
-#[cfg(test)]
+#[cfg(all(test, feature = "libm"))] // the tests compare with floats
 mod tests {
     use super::*;
     use crate::testing::{NON_FINITE, poisoned, query};

@@ -202,6 +202,7 @@ impl Axis {
     pub const ALL: [Axis; 3] = [Axis::X, Axis::Y, Axis::Z];
 
     /// The next axis in the cyclic order x → y → z → x.
+    #[cfg(feature = "libm")]
     #[inline]
     pub(crate) const fn next(self) -> Self {
         match self {
@@ -412,6 +413,7 @@ impl<T: Arithmetic> DivAssign<T> for Vec3<T> {
 
 /// `s * v` for a concrete scalar type (a generic `impl<T> Mul<Vec3<T>> for T` is not allowed
 /// by Rust's orphan rules): the same as `v * s`.
+#[allow(unused_macros)] // neither `libm` nor `fixed`: no scalar to invoke it for
 macro_rules! scalar_times_vector {
     ($($t:ty),*) => {$(
         impl core::ops::Mul<$crate::vec3::Vec3<$t>> for $t {
@@ -429,7 +431,7 @@ pub(crate) use scalar_times_vector;
 #[cfg(feature = "libm")]
 scalar_times_vector!(f32, f64);
 
-#[cfg(test)]
+#[cfg(all(test, feature = "libm"))] // the tests compare with floats
 mod tests {
     use super::*;
 

@@ -9,6 +9,12 @@ use std::path::Path;
 #[test]
 fn the_kept_corpus_passes_every_check() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("fuzz");
+    // The published package leaves `fuzz/` out (it is a crate of its own, and its corpus is
+    // megabytes): there is nothing to replay. In the repository every target must have files.
+    if !root.join("Cargo.toml").exists() {
+        println!("no fuzz/ directory (a packaged crate): nothing to replay");
+        return;
+    }
     let mut total = 0;
     for target in TARGETS {
         let mut files = 0;

@@ -602,7 +602,7 @@ fn walk<S: Scalar>(
     false
 }
 
-#[cfg(test)]
+#[cfg(all(test, feature = "libm"))] // the tests compare with floats
 mod tests {
     use super::*;
     use crate::vec3::Vec3;

@@ -1054,13 +1054,10 @@ macro_rules! q24 {
     };
 }
 
+/// Tests that need no float arithmetic, so that a build without `libm` runs them too.
 #[cfg(test)]
-mod tests {
+mod conversion_tests {
     use super::*;
-
-    fn q(x: f64) -> Q16 {
-        Q16::from_f64(x).unwrap()
-    }
 
     /// The `const` conversion against `fixed`'s own rounding: ties, halves of a step, the
     /// range's ends and bit patterns of every exponent.
@@ -1104,6 +1101,15 @@ mod tests {
             let fixed24 = I24F8::checked_from_num(x).filter(|v| *v != I24F8::MIN);
             assert_eq!(Q24::from_f64(x).map(|q| q.0), fixed24, "{x:e}");
         }
+    }
+}
+
+#[cfg(all(test, feature = "libm"))] // the tests compare with floats
+mod tests {
+    use super::*;
+
+    fn q(x: f64) -> Q16 {
+        Q16::from_f64(x).unwrap()
     }
 
     #[test]

@@ -589,7 +589,7 @@ impl<S: Scalar, const N: usize> RayBatch<S, N> {
     }
 }
 
-#[cfg(test)]
+#[cfg(all(test, feature = "libm"))] // the tests compare with floats
 mod tests {
     use super::*;
 

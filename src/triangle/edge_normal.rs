@@ -407,7 +407,7 @@ impl<S: Scalar> Shape<S> for PreparedTriangle<S> {
     }
 }
 
-#[cfg(test)]
+#[cfg(all(test, feature = "libm"))] // the tests compare with floats
 mod tests {
     use super::*;
     use crate::triangle::Triangle;

@@ -790,7 +790,7 @@ pub(crate) mod sealed {
     }
 }
 
-#[cfg(test)]
+#[cfg(all(test, feature = "libm"))] // the tests compare with floats
 mod tests {
     use super::*;
     use crate::testing::{consistent, poisoned};
