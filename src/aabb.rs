@@ -95,6 +95,7 @@ impl<S: Scalar> Aabb<S> {
     /// assert_eq!(empty.include(Vec3::ZERO), Aabb::new(Vec3::ZERO, Vec3::ZERO));
     /// ```
     #[inline]
+    #[must_use]
     pub fn empty() -> Self {
         let (far, near) = (S::INFINITY, -S::INFINITY);
         Self::new(Vec3::new(far, far, far), Vec3::new(near, near, near))
@@ -109,6 +110,7 @@ impl<S: Scalar> Aabb<S> {
     /// assert!(Aabb::<f32>::everything().contains(Vec3::new(1e38, -1e38, 0.0)));
     /// ```
     #[inline]
+    #[must_use]
     pub fn everything() -> Self {
         Self::empty().into_inverted()
     }
@@ -213,6 +215,7 @@ impl<S: Scalar> Aabb<S> {
     /// assert_eq!(Aabb::<f32>::empty().reach(), 0.0);
     /// ```
     #[inline]
+    #[must_use]
     pub fn reach(&self) -> S {
         if self.is_empty() {
             return S::ZERO;
@@ -232,6 +235,7 @@ impl<S: Scalar> Aabb<S> {
     /// assert!(!b.contains(Vec3::new(1.0, 0.0, 1.5)));
     /// ```
     #[inline]
+    #[must_use]
     pub fn contains(&self, point: Vec3<S>) -> bool {
         let inside = |lo: S, x: S, hi: S| lo <= x && x <= hi;
         inside(self.min.x, point.x, self.max.x)
@@ -255,6 +259,7 @@ impl<S: Scalar> Aabb<S> {
     /// assert!(!b.hits(&above, Interval::FORWARD));
     /// ```
     #[inline]
+    #[must_use]
     pub fn hits(&self, ray: &SlabRay<S>, interval: Interval<S>) -> bool {
         self.entry(ray, interval).is_some()
     }
@@ -274,6 +279,7 @@ impl<S: Scalar> Aabb<S> {
     /// assert_eq!(b.entry(&ray, Interval::new(0.0, 1.0)), None);
     /// ```
     #[inline]
+    #[must_use]
     pub fn entry(&self, ray: &SlabRay<S>, interval: Interval<S>) -> Option<S> {
         if S::EXACT_HITS {
             self.hits_exactly(ray, interval).then_some(interval.min)

@@ -48,6 +48,7 @@ impl ErrorBound {
     /// let b = ErrorBound::in_units(0.5, 16.0, 4.0, 2.0, 0.0);
     /// assert_eq!((b.band, b.t, b.normal, b.weights), (8.0, 2.0, 1.0, 0.0));
     /// ```
+    #[must_use]
     pub const fn in_units(unit: f64, band: f64, t: f64, normal: f64, weights: f64) -> Self {
         Self {
             band: band * unit,

@@ -19,6 +19,7 @@ use core::fmt;
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
+#[non_exhaustive]
 pub enum InputError {
     /// A value is `NaN`, infinite, or a fixed-point `INVALID`.
     NotFinite,

@@ -63,6 +63,7 @@ impl<S: Scalar> Hit<S> {
     /// assert!(ball.closest_hit(&inside, interval).unwrap().t > 0.5);
     /// ```
     #[inline]
+    #[must_use]
     pub fn spawn(&self, incoming: &Ray<S>, reach: S, direction: Vec3<S>) -> (Ray<S>, Interval<S>) {
         let d = incoming.direction.max_abs();
         let scale = reach.abs() + incoming.origin.max_abs() + self.t.abs() * d;

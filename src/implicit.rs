@@ -2,7 +2,7 @@
 //!
 //! # Method
 //!
-//! The lecture's rule for implicit surfaces: substitute the ray into `f` and search for the
+//! [The lecture](crate#the-lecture)'s rule for implicit surfaces: substitute the ray into `f` and search for the
 //! first root of `g(t) = f(O + tD)`. The search runs over `[t_min, t_max]` clipped to
 //! `[−reach, reach]`, sampling its ends and the points of a grid fixed on the ray,
 //! `t = reach·k/steps` (so `steps` equal steps over `[0, reach]`, as many below zero), that lie
@@ -12,8 +12,8 @@
 //! variant of regula falsi
 //! (Dowell and Jarratt, "A modified regula falsi method for computing the root of an
 //! equation", *BIT* 11, 1971) refines within the bracket, falling back to bisection whenever
-//! an iterate would leave it, for at most `iterations` evaluations. Every query evaluates `f`
-//! at most `steps + 1 + iterations` times on an interval within `[0, reach]` (up to `steps`
+//! an iterate would leave it, for at most `refinements` evaluations. Every query evaluates `f`
+//! at most `steps + 1 + refinements` times on an interval within `[0, reach]` (up to `steps`
 //! more for one reaching below zero), and 6 more for a normal by central differences (none
 //! with a gradient given), and always terminates; the grid is exact in fixed point for any
 //! step count.
@@ -29,7 +29,7 @@
 //! - Two roots within one step cancel: a thin shell or a ray that enters and leaves within a
 //!   step is missed. Use more steps, or a smaller `reach`.
 //! - Roots beyond `reach`, or of a `g` that is `NaN` at the step ends, are not seen.
-//! - A root that `iterations` evaluations do not close in on (the bracket still has
+//! - A root that `refinements` evaluations do not close in on (the bracket still has
 //!   representable values of `t` inside), or next to which `g` is not finite, is not reported:
 //!   a miss rather than an imprecise hit.
 //!
@@ -61,14 +61,14 @@ use crate::vec3::Vec3;
 /// `Copy` and can sit in a `static` scene.
 ///
 /// ```
-/// use isect::implicit::Implicit;
+/// use isect::implicit::{Implicit, Search};
 /// use isect::{Interval, Ray, Shape, Vec3};
 ///
 /// // A unit sphere at the origin: f = |X|² − 1, negative inside.
 /// fn ball(p: Vec3<f64>) -> f64 {
 ///     p.length_squared() - 1.0
 /// }
-/// static BALL: Implicit<f64> = Implicit::new(ball, 10.0, 64, 60, 1e-6);
+/// static BALL: Implicit<f64> = Implicit::new(ball, Search { reach: 10.0, steps: 64, refinements: 60 }, 1e-6);
 ///
 /// let ray = Ray::new(Vec3::new(0.0, 0.0, -3.0), Vec3::new(0.0, 0.0, 1.0));
 /// let hit = BALL.closest_hit(&ray, Interval::FORWARD).unwrap();
@@ -79,36 +79,60 @@ use crate::vec3::Vec3;
 pub struct Implicit<S> {
     f: fn(Vec3<S>) -> S,
     gradient: Option<fn(Vec3<S>) -> Vec3<S>>,
-    reach: S,
-    steps: u32,
-    iterations: u32,
+    search: Search<S>,
     h: S,
 }
 
+/// How far and how hard a ray is searched for an [`Implicit`] surface: up to `t = reach`, in
+/// `steps` equal steps, then at most `refinements` more evaluations to close in on the first
+/// sign change. Named fields, so that the two counts cannot be swapped.
+///
+/// ```
+/// use isect::implicit::Search;
+///
+/// let search = Search { reach: 5.0f32, steps: 16, refinements: 30 };
+/// assert_eq!(search.steps + search.refinements, 46);
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub struct Search<S> {
+    /// The largest `t` searched (in units of the direction).
+    pub reach: S,
+    /// The number of equal steps up to `reach`.
+    pub steps: u32,
+    /// At most this many evaluations refine a bracketed root.
+    pub refinements: u32,
+}
+
+/// The search and step, not the function.
+#[cfg(feature = "defmt")]
+impl<S: defmt::Format> defmt::Format for Implicit<S> {
+    fn format(&self, f: defmt::Formatter<'_>) {
+        defmt::write!(f, "Implicit {{ search: {}, h: {} }}", self.search, self.h)
+    }
+}
+
 impl<S> Implicit<S> {
-    /// The surface `f = 0`, searched up to `t = reach` in `steps` steps and refined with at
-    /// most `iterations` more evaluations; its normal is estimated by central differences of
-    /// step `h` (in the units of `X`).
+    /// The surface `f = 0`, searched as `search` says; its normal is estimated by central
+    /// differences of step `h` (in the units of `X`).
     ///
     /// ```
-    /// use isect::implicit::Implicit;
+    /// use isect::implicit::{Implicit, Search};
     /// use isect::{Interval, Ray, Shape, Vec3};
     ///
     /// // The plane z = 1 as an implicit surface: found by marching and refining.
-    /// let wall = Implicit::new(|p: Vec3<f32>| p.z - 1.0, 5.0, 16, 30, 1e-3);
+    /// let wall = Implicit::new(|p: Vec3<f32>| p.z - 1.0, Search { reach: 5.0, steps: 16, refinements: 30 }, 1e-3);
     /// let ray = Ray::new(Vec3::ZERO, Vec3::new(0.0, 0.0, 1.0));
     /// let hit = wall.closest_hit(&ray, Interval::FORWARD).unwrap();
     /// assert!((hit.t - 1.0).abs() < 1e-6);
     /// // Beyond `reach` it is not searched.
     /// assert!(!wall.any_hit(&Ray::new(Vec3::new(0.0, 0.0, -10.0), ray.direction), Interval::FORWARD));
     /// ```
-    pub const fn new(f: fn(Vec3<S>) -> S, reach: S, steps: u32, iterations: u32, h: S) -> Self {
+    pub const fn new(f: fn(Vec3<S>) -> S, search: Search<S>, h: S) -> Self {
         Self {
             f,
             gradient: None,
-            reach,
-            steps,
-            iterations,
+            search,
             h,
         }
     }
@@ -120,27 +144,21 @@ impl<S: Scalar> Implicit<S> {
     /// every hit, would be lost).
     ///
     /// ```
-    /// use isect::implicit::Implicit;
+    /// use isect::implicit::{Implicit, Search};
     /// use isect::{InputError, Vec3};
     ///
     /// let f = |p: Vec3<f32>| p.z - 1.0;
-    /// assert!(Implicit::try_new(f, 5.0, 16, 30, 1e-3).is_ok());
-    /// assert_eq!(Implicit::try_new(f, 5.0, 16, 30, 0.0).err(), Some(InputError::NonPositiveStep));
-    /// assert_eq!(Implicit::try_new(f, 5.0, 0, 30, 1e-3).err(), Some(InputError::NonPositiveStep));
-    /// assert_eq!(Implicit::try_new(f, f32::NAN, 16, 30, 1e-3).err(), Some(InputError::NotFinite));
+    /// assert!(Implicit::try_new(f, Search { reach: 5.0, steps: 16, refinements: 30 }, 1e-3).is_ok());
+    /// assert_eq!(Implicit::try_new(f, Search { reach: 5.0, steps: 16, refinements: 30 }, 0.0).err(), Some(InputError::NonPositiveStep));
+    /// assert_eq!(Implicit::try_new(f, Search { reach: 5.0, steps: 0, refinements: 30 }, 1e-3).err(), Some(InputError::NonPositiveStep));
+    /// assert_eq!(Implicit::try_new(f, Search { reach: f32::NAN, steps: 16, refinements: 30 }, 1e-3).err(), Some(InputError::NotFinite));
     /// ```
-    pub fn try_new(
-        f: fn(Vec3<S>) -> S,
-        reach: S,
-        steps: u32,
-        iterations: u32,
-        h: S,
-    ) -> Result<Self, InputError> {
-        let (reach, h) = (in_domain(reach)?, in_domain(h)?);
-        if !(reach > S::ZERO && h > S::ZERO && steps > 0) {
+    pub fn try_new(f: fn(Vec3<S>) -> S, search: Search<S>, h: S) -> Result<Self, InputError> {
+        let (reach, h) = (in_domain(search.reach)?, in_domain(h)?);
+        if !(reach > S::ZERO && h > S::ZERO && search.steps > 0) {
             return Err(InputError::NonPositiveStep);
         }
-        Ok(Self::new(f, reach, steps, iterations, h))
+        Ok(Self::new(f, Search { reach, ..search }, h))
     }
 }
 
@@ -148,7 +166,7 @@ impl<S: Copy> Implicit<S> {
     /// The same surface with an exact gradient for its normals.
     ///
     /// ```
-    /// use isect::implicit::Implicit;
+    /// use isect::implicit::{Implicit, Search};
     /// use isect::{Interval, Ray, Shape, Vec3};
     ///
     /// fn ball(p: Vec3<f64>) -> f64 {
@@ -157,10 +175,11 @@ impl<S: Copy> Implicit<S> {
     /// fn gradient(p: Vec3<f64>) -> Vec3<f64> {
     ///     p * 2.0
     /// }
-    /// let exact = Implicit::new(ball, 10.0, 64, 60, 1e-6).with_gradient(gradient);
+    /// let exact = Implicit::new(ball, Search { reach: 10.0, steps: 64, refinements: 60 }, 1e-6).with_gradient(gradient);
     /// let ray = Ray::new(Vec3::new(0.0, 0.0, -3.0), Vec3::new(0.0, 0.0, 1.0));
     /// assert_eq!(exact.closest_hit(&ray, Interval::FORWARD).unwrap().normal, Vec3::new(0.0, 0.0, -1.0));
     /// ```
+    #[must_use]
     pub const fn with_gradient(self, gradient: fn(Vec3<S>) -> Vec3<S>) -> Self {
         Self {
             gradient: Some(gradient),
@@ -187,10 +206,10 @@ impl<S: Scalar> Implicit<S> {
     /// a narrower interval (a scene's, shrunk to its closest hit so far) sees the same
     /// brackets inside it and finds the same first root.
     fn bracket(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<[S; 4]> {
-        let reach = self.reach;
+        let reach = self.search.reach;
         let lo = interval.min.max(-reach);
         let hi = interval.max.min(reach);
-        let n = self.steps.min(i32::MAX as u32 / 2);
+        let n = self.search.steps.min(i32::MAX as u32 / 2);
         if !(lo <= hi && lo.is_finite() && hi.is_finite() && n > 0 && reach > S::ZERO) {
             return None;
         }
@@ -233,7 +252,7 @@ impl<S: Scalar> Implicit<S> {
     fn refine(&self, ray: &Ray<S>, [mut a, mut b, mut ga, mut gb]: [S; 4]) -> Option<S> {
         let two = S::ONE + S::ONE;
         let mut side = 0i8;
-        for _ in 0..self.iterations {
+        for _ in 0..self.search.refinements {
             if gb == S::ZERO {
                 return Some(b);
             }
@@ -314,6 +333,13 @@ impl<S: Scalar> Shape<S> for Implicit<S> {
 #[cfg(all(test, feature = "libm"))] // the tests compare with floats
 mod tests {
     use super::*;
+
+    /// The search most tests use: 200 steps to `t = 50`, 80 refinements.
+    const SEARCH: Search<f64> = Search {
+        reach: 50.0,
+        steps: 200,
+        refinements: 80,
+    };
     use crate::testing::query;
     use crate::{Plane, Sphere};
 
@@ -335,8 +361,8 @@ mod tests {
     fn matches_the_analytic_sphere_and_plane() {
         let sphere = Sphere::new(Vec3::new(0.5, -0.25, 4.0), 1.5);
         let plane = Plane::new(Vec3::new(0.0, 1.0, 0.0), 1.0);
-        let implicit_ball = Implicit::new(ball, 50.0, 200, 80, 1e-6);
-        let implicit_floor = Implicit::new(floor, 50.0, 200, 80, 1e-6);
+        let implicit_ball = Implicit::new(ball, SEARCH, 1e-6);
+        let implicit_floor = Implicit::new(floor, SEARCH, 1e-6);
         let mut checked = 0;
         for i in 0..400 {
             let a = i as f64 * 0.1;
@@ -378,13 +404,21 @@ mod tests {
 
     #[test]
     fn interval_and_reach_bound_the_search() {
-        let ball = Implicit::new(ball, 50.0, 200, 80, 1e-6);
+        let ball = Implicit::new(ball, SEARCH, 1e-6);
         let ray = Ray::new(Vec3::new(0.5, -0.25, 0.0), Vec3::new(0.0, 0.0, 1.0));
         assert!((query(&ball, &ray, Interval::FORWARD).unwrap().t - 2.5).abs() < 1e-12);
         let far = query(&ball, &ray, Interval::new(3.0, 10.0)).unwrap();
         assert!((far.t - 5.5).abs() < 1e-12 && !far.front_face);
         assert!(query(&ball, &ray, Interval::new(0.0, 2.4)).is_none());
-        let short = Implicit::new(super::tests::ball, 2.0, 200, 80, 1e-6);
+        let short = Implicit::new(
+            super::tests::ball,
+            Search {
+                reach: 2.0,
+                steps: 200,
+                refinements: 80,
+            },
+            1e-6,
+        );
         assert!(query(&short, &ray, Interval::FORWARD).is_none());
         assert!(query(&ball, &ray, Interval::new(f64::NAN, 1.0)).is_none());
     }
@@ -392,9 +426,25 @@ mod tests {
     #[test]
     fn a_shell_thinner_than_a_step_is_missed_as_documented() {
         let ray = Ray::new(Vec3::new(0.0, 0.0, -3.0), Vec3::new(0.0, 0.0, 1.0));
-        let coarse = Implicit::new(shell, 10.3, 10, 80, 1e-6);
+        let coarse = Implicit::new(
+            shell,
+            Search {
+                reach: 10.3,
+                steps: 10,
+                refinements: 80,
+            },
+            1e-6,
+        );
         assert!(query(&coarse, &ray, Interval::FORWARD).is_none());
-        let fine = Implicit::new(shell, 10.0, 20_000, 80, 1e-7);
+        let fine = Implicit::new(
+            shell,
+            Search {
+                reach: 10.0,
+                steps: 20_000,
+                refinements: 80,
+            },
+            1e-7,
+        );
         let hit = query(&fine, &ray, Interval::FORWARD).unwrap();
         assert!((hit.t - 1.999).abs() < 1e-9, "{}", hit.t);
     }
@@ -408,12 +458,20 @@ mod tests {
             Vec3::ZERO
         }
         let ray = Ray::new(Vec3::new(0.5, -0.25, 0.0), Vec3::new(0.0, 0.0, 1.0));
-        let exact = Implicit::new(ball, 50.0, 100, 80, 1e-6).with_gradient(gradient);
+        let surface = Implicit::new(
+            ball,
+            Search {
+                steps: 100,
+                ..SEARCH
+            },
+            1e-6,
+        );
+        let exact = surface.with_gradient(gradient);
         assert_eq!(
             query(&exact, &ray, Interval::FORWARD).unwrap().normal,
             Vec3::new(0.0, 0.0, -1.0)
         );
-        let broken = Implicit::new(ball, 50.0, 100, 80, 1e-6).with_gradient(flat);
+        let broken = surface.with_gradient(flat);
         assert!(query(&broken, &ray, Interval::FORWARD).is_none());
     }
 
@@ -429,7 +487,15 @@ mod tests {
         fn ball(p: Vec3<Q16>) -> Q16 {
             p.length_squared() - Q16::from_int(4)
         }
-        let surface = Implicit::new(ball, Q16::from_int(20), 100, 40, Q16::from_bits(1 << 8));
+        let surface = Implicit::new(
+            ball,
+            Search {
+                reach: Q16::from_int(20),
+                steps: 100,
+                refinements: 40,
+            },
+            Q16::from_bits(1 << 8),
+        );
         let mut hits = 0;
         for i in 0..200 {
             let a = i as f64 * 0.03 - 3.0;
@@ -463,7 +529,15 @@ mod tests {
             let r = p.length();
             (r - 1.0) * (r - 1.01)
         }
-        let surface = Implicit::new(thin, 20.0, 800, 80, 1e-6);
+        let surface = Implicit::new(
+            thin,
+            Search {
+                reach: 20.0,
+                steps: 800,
+                refinements: 80,
+            },
+            1e-6,
+        );
         let (mut hits, mut narrowed) = (0, 0);
         for i in 0..400 {
             let a = i as f64 * 0.0157;
@@ -511,7 +585,15 @@ mod tests {
             Vec3::new(<Q16 as Exact>::ZERO, <Q16 as Exact>::ZERO, one),
         );
         for steps in [16, 40_000, 100_000] {
-            let surface = Implicit::new(wall, Q16::from_int(10), steps, 40, Q16::from_bits(1 << 8));
+            let surface = Implicit::new(
+                wall,
+                Search {
+                    reach: Q16::from_int(10),
+                    steps,
+                    refinements: 40,
+                },
+                Q16::from_bits(1 << 8),
+            );
             let hit = surface.closest_hit(&ray, Interval::FORWARD);
             assert_eq!(hit.map(|h| h.t), Some(Q16::from_int(3)), "{steps} steps");
         }

@@ -44,6 +44,7 @@ impl<T: Arithmetic> Interval<T> {
 
     /// `true` if `min ≤ t ≤ max`; `false` when `t` or an end is `NaN`.
     #[inline]
+    #[must_use]
     pub fn contains(&self, t: T) -> bool {
         self.min <= t && t <= self.max
     }

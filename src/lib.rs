@@ -124,8 +124,17 @@
 //! broken invariant (non-finite field, `t` outside the interval, non-unit normal) or any
 //! disagreement with the oracle outside your stated [`ErrorBound`]. A fuzz target is then a
 //! few lines: decode a shape, a ray and an interval with `arbitrary`, ask the oracle, ask your
-//! routine, call `check`. The README has a complete target; [`reference::fuzz`] holds the
-//! crate's own.
+//! routine, call `check`. The README has a complete target; [`reference::fuzz`] (which also
+//! needs `fixed`) holds the crate's own.
+//!
+//! # The lecture
+//!
+//! The crate grew from S. Krupiński, *Lecture 21: Geometry 2*, Computer Graphics (CO19-320322),
+//! Spring 2019: the ray `R(t) = A + tD` on `[t_min, t_max]`, the sphere's quadratic, the
+//! implicit plane, the triangle's barycentric system with its two methods (project to 2D, or
+//! edge normals) and implicit surfaces. "The lecture" in these docs is that text. Where the
+//! kernels depart from it (a sign slip in its sphere discriminant, a unit direction it assumes,
+//! the cancellation in its edge normals), the kernel's documentation says so.
 //!
 //! # Features
 //!
@@ -140,13 +149,13 @@
 //! - `fixed`: the fixed-point scalars [`fixed_point::Q16`] (Q16.16) and [`fixed_point::Q24`]
 //!   (Q24.8), on the `fixed` crate.
 //! - `heapless`: [`scene::SceneBuffer`], a scene with its capacity in its type.
-//! - `mint`: conversions between [`Vec3`] and `mint::Vector3`/`mint::Point3`, the types glam,
-//!   nalgebra and cgmath exchange.
+//! - `glam`, `nalgebra`, `mint`, `bytemuck`: conversions between [`Vec3`] and those crates'
+//!   vectors, and `Pod` for loader buffers in place ([`interop`]).
 //! - `defmt`: `defmt::Format` for the value types, shapes, hits and errors, for firmware that
 //!   logs with defmt.
 //! - `reference`: the `f64` test oracle, which uses `std`.
-//! - `arbitrary`: `Arbitrary` for the value types and shapes (uses `std`); with `reference`,
-//!   [`reference::fuzz`], the bodies of the crate's fuzz targets.
+//! - `arbitrary`: `Arbitrary` for the value types and shapes (uses `std`); with `reference`
+//!   and `fixed`, [`reference::fuzz`], the bodies of the crate's fuzz targets.
 #![no_std]
 // The one exception is the `hardware-sqrt` instruction in `sqrt`.
 #![deny(unsafe_code)]

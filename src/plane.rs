@@ -2,7 +2,7 @@
 //!
 //! # Method
 //!
-//! The plane is the lecture's implicit form `n·X + d = 0`, `n = (a, b, c)`. Substituting
+//! The plane is [the lecture](crate#the-lecture)'s implicit form `n·X + d = 0`, `n = (a, b, c)`. Substituting
 //! `R(t) = O + tD` gives `t = −(n·O + d) / (n·D)`. The normal need not be unit length: the
 //! quotient does not depend on its scale.
 //!

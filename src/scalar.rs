@@ -136,6 +136,7 @@ pub trait Exact:
     /// let minus = f32::sign(true);
     /// assert_eq!((2.5f32.flip(minus), 2.5f32.flip(f32::sign(false))), (-2.5, 2.5));
     /// ```
+    #[must_use]
     fn flip(self, sign: Self::Sign) -> Self;
 
     /// `-self` if `negate`, else `self`.
@@ -147,6 +148,7 @@ pub trait Exact:
     /// assert_eq!(2.5f32.negate_if(false), 2.5);
     /// ```
     #[inline]
+    #[must_use]
     fn negate_if(self, negate: bool) -> Self {
         if negate { -self } else { self }
     }
@@ -179,6 +181,7 @@ pub trait Arithmetic: Exact + Mul<Output = Self> + Div<Output = Self> {
     /// assert_eq!(Arithmetic::sqrt(6.25f64), 2.5);
     /// assert!(Arithmetic::sqrt(-1.0f32).is_nan());
     /// ```
+    #[must_use]
     fn sqrt(self) -> Self;
 
     /// `a·b − c·d` with about one rounding instead of three, so that its sign is the sign of
@@ -238,6 +241,7 @@ pub trait Arithmetic: Exact + Mul<Output = Self> + Div<Output = Self> {
     ///
     /// assert_eq!(<f64 as Arithmetic>::fraction_of(10.0, 3, 4), 7.5);
     /// ```
+    #[must_use]
     fn fraction_of(self, k: i32, n: u32) -> Self;
 
     /// `[a/d, b/d, c/d]`. Floats multiply by the reciprocal (one division); fixed point divides
@@ -264,6 +268,7 @@ pub trait Arithmetic: Exact + Mul<Output = Self> + Div<Output = Self> {
     /// assert_eq!(Arithmetic::abs(-3.5f32), 3.5);
     /// ```
     #[inline]
+    #[must_use]
     fn abs(self) -> Self {
         if self < Self::ZERO { -self } else { self }
     }
@@ -278,6 +283,7 @@ pub trait Arithmetic: Exact + Mul<Output = Self> + Div<Output = Self> {
     /// ```
     #[inline]
     #[allow(clippy::eq_op)] // `self != self` is the generic NaN test
+    #[must_use]
     fn min(self, other: Self) -> Self {
         if other < self || self != self {
             other
@@ -296,6 +302,7 @@ pub trait Arithmetic: Exact + Mul<Output = Self> + Div<Output = Self> {
     /// ```
     #[inline]
     #[allow(clippy::eq_op)] // `self != self` is the generic NaN test
+    #[must_use]
     fn max(self, other: Self) -> Self {
         if other > self || self != self {
             other
@@ -317,7 +324,10 @@ pub trait Arithmetic: Exact + Mul<Output = Self> + Div<Output = Self> {
 /// assert_eq!(f32::ratio2(x * x, 1.0), 2.25);
 /// assert_eq!(<f32 as Arithmetic>::sqrt(2.25), 1.5);
 /// ```
-pub trait Scalar: Arithmetic {
+///
+/// Scalars are plain values, `Send` and `Sync`, so that shapes and scenes over any of them can
+/// be `static`s and be shared.
+pub trait Scalar: Arithmetic + Send + Sync {
     /// Values of degree one: inputs and their differences.
     type E1: Exact + Mul<Self::E1, Output = Self::E2>;
     /// Products of two values.
@@ -851,7 +861,7 @@ pub trait Scalar: Arithmetic {
         sign: <Self::E3 as Exact>::Sign,
     ) -> [Self::E3; 2];
 
-    /// The two weights' numerators over `det` in the [prepared test](crate::triangle::edge_normal),
+    /// The two weights' numerators over `det` in the [prepared test](crate::triangle::prepared),
     /// the first tested first: `None` unless `0 ≤ α ≤ det`. Floats form
     /// `det·(edge·s) + t·(edge·d)` of each stored scaled edge normal, and are `None` too where
     /// those lost digits to underflow (each `edge·s`, `edge·d` [`Scalar::dot_resolved`], its
@@ -880,6 +890,22 @@ pub trait Scalar: Arithmetic {
         plane: (Self::E3, Self::E3, <Self::E3 as Exact>::Sign),
         sliver: bool,
     ) -> Option<[Self::E3; 2]>;
+
+    /// The triangle `v0, v1, v2` prepared in this type: what the generic
+    /// [`PreparedTriangle::new`](crate::triangle::PreparedTriangle::new) calls, each type's
+    /// `const fn` `PreparedTriangle::const_new`.
+    ///
+    /// ```
+    /// use isect::{Scalar, Vec3};
+    ///
+    /// let tri = f32::prepare_triangle(Vec3::ZERO, Vec3::new(1.0, 0.0, 0.0), Vec3::new(0.0, 1.0, 0.0));
+    /// assert_eq!(tri.v0(), Vec3::ZERO);
+    /// ```
+    fn prepare_triangle(
+        v0: Vec3<Self>,
+        v1: Vec3<Self>,
+        v2: Vec3<Self>,
+    ) -> crate::triangle::PreparedTriangle<Self>;
 
     /// Whether `value`, a dot product `a · b` (plus terms of full precision) as the kernels
     /// form it, carries only relative rounding errors, so that its sign and its ratios are
@@ -1001,6 +1027,7 @@ pub trait Scalar: Arithmetic {
     /// assert_eq!(1e-30f32.scale_pow2(100), 1e-30 * 2f32.powi(100));
     /// assert_eq!(f32::MIN_POSITIVE.scale_pow2(200), 2f32.powi(74));
     /// ```
+    #[must_use]
     fn scale_pow2(self, k: i32) -> Self;
 
     /// A slab test's computed entry and exit `t`, moved outward by more than their rounding
@@ -1417,6 +1444,14 @@ macro_rules! impl_float {
                     return None;
                 }
                 Some([alpha, s.cross(e1).dot(d).flip(sign)])
+            }
+
+            fn prepare_triangle(
+                v0: Vec3<Self>,
+                v1: Vec3<Self>,
+                v2: Vec3<Self>,
+            ) -> crate::triangle::PreparedTriangle<Self> {
+                crate::triangle::PreparedTriangle::<$t>::const_new(v0, v1, v2)
             }
 
             #[inline]

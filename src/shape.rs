@@ -23,11 +23,13 @@ use crate::scalar::Scalar;
 /// ```
 pub trait Shape<S: Scalar> {
     /// The hit with the smallest `t` in `interval`, with its point and normal.
+    #[must_use]
     fn closest_hit(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<Hit<S>>;
 
     /// Whether any hit lies in `interval`: the occlusion test for shadow rays. It skips the
     /// normal (a square root and a division) and the barycentric weights; like `closest_hit`,
     /// it pays for no division or square root on a path that the kernel can reject without.
+    #[must_use]
     fn any_hit(&self, ray: &Ray<S>, interval: Interval<S>) -> bool;
 
     /// A box holding the exact shape (floats round its corners outward), for culling and
@@ -44,6 +46,7 @@ pub trait Shape<S: Scalar> {
     /// let floor = Plane::new(Vec3::new(0.0f32, 1.0, 0.0), 0.0);
     /// assert_eq!(floor.bounding_box(), Aabb::everything());
     /// ```
+    #[must_use]
     fn bounding_box(&self) -> Aabb<S> {
         Aabb::everything()
     }

@@ -3,7 +3,7 @@
 //! # Method
 //!
 //! Substituting `R(t) = O + tD` into `|X − C|² = r²` gives `a t² + 2b t + c = 0` with
-//! `f = O − C`, `a = D·D`, `b = f·D` and `c = f·f − r²`. The lecture this crate grew from writes
+//! `f = O − C`, `a = D·D`, `b = f·D` and `c = f·f − r²`. [The lecture](crate#the-lecture) this crate grew from writes
 //! the quadratic with `a = 1` (it assumes `|D| = 1`) and its discriminant as
 //! `4[(A−C)·D]² − 4(A−C)² + r²`, with the sign of `r²` and the factor 4 on it slipped; the
 //! correct quarter-discriminant is `b² − ac`.

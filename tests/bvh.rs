@@ -184,7 +184,7 @@ fn compare<S: Float>(soup: &Soup, rng: &mut Rng, rays: usize, size: f64, tally: 
                         t_min: interval.min.into(),
                         t_max: interval.max.into(),
                     };
-                    ray_triangle(&q, tri, false).margin
+                    ray_triangle(&q, tri, isect::triangle::Culling::Off).margin
                 };
                 let involved = [got.map(|g| g.1), want.map(|w| w.1)];
                 // A margin that is NaN (an invalid triangle) counts as in the band too.

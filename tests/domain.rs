@@ -127,8 +127,8 @@ where
         let (u, v) = (rng.range(-0.2, 1.2), rng.range(-0.2, 1.2));
         let aim = add(a, add(scale(sub(b, a), u), scale(sub(c, a), v)));
         let case = corner_ray::<S>(&mut rng, aim, d);
-        let outcome = ray_triangle(&case.query(), [a, b, c], false);
-        let (closest, any) = if name == "edge_normal" {
+        let outcome = ray_triangle(&case.query(), [a, b, c], isect::triangle::Culling::Off);
+        let (closest, any) = if name == "prepared" {
             let p = PreparedTriangle::from(tri);
             (
                 p.closest_hit(&case.ray, case.interval),
@@ -169,7 +169,7 @@ fn q16_corners() {
     triangles::<Q16, Cramer>("cramer", 94, triangle::cramer::ERROR_BOUND_Q16);
     triangles::<Q16, Projection>("projection", 95, triangle::projection::ERROR_BOUND_Q16);
     triangles::<Q16, Watertight>("watertight", 96, triangle::watertight::ERROR_BOUND_Q16);
-    triangles::<Q16, Cramer>("edge_normal", 97, triangle::edge_normal::ERROR_BOUND_Q16);
+    triangles::<Q16, Cramer>("prepared", 97, triangle::prepared::ERROR_BOUND_Q16);
 }
 
 #[test]
@@ -191,14 +191,9 @@ fn q24_corners() {
     };
     triangles::<Q24, Watertight>("watertight", 106, long_directions);
     // A prepared Q24 triangle keeps its edge normals, of size 1/length, to 32 fractional
-    // bits: its precision holds for triangles up to about 2¹² units (see edge_normal.rs).
+    // bits: its precision holds for triangles up to about 2¹² units (see triangle/prepared.rs).
     let small = 4096.0;
-    triangles_within::<Q24, Cramer>(
-        "edge_normal",
-        107,
-        triangle::edge_normal::ERROR_BOUND_Q24,
-        small,
-    );
+    triangles_within::<Q24, Cramer>("prepared", 107, triangle::prepared::ERROR_BOUND_Q24, small);
 }
 
 #[test]

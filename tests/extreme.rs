@@ -412,7 +412,7 @@ fn watertight_domain(lim: &Limits, o: [f64; 3], d: [f64; 3], v: [[f64; 3]; 3], t
         && lim.root(t, o, d)
 }
 
-/// The prepared (edge-normal) test's float domain ([`PreparedTriangle`]'s module): its stored
+/// The prepared triangle's float domain ([`PreparedTriangle`]'s module): its stored
 /// normal `n` (of the edges scaled to a largest component of one) and edge normals `a`, `b`
 /// zero or normal and finite, their sum `a + b` (the weight of `v0`) keeping at least eight
 /// bits beside them; `det = n·D` normal, `n·D`, `n·s` and the weight numerators'
@@ -494,7 +494,11 @@ fn triangle_of<S: Float>(raw: &Raw) -> Triangle<S> {
 }
 
 fn triangle_outcome<S: Float>(q: &Query, tri: &Triangle<S>) -> Outcome {
-    ray_triangle(q, [tri.v0, tri.v1, tri.v2].map(exact), false)
+    ray_triangle(
+        q,
+        [tri.v0, tri.v1, tri.v2].map(exact),
+        isect::triangle::Culling::Off,
+    )
 }
 
 fn by<M: TriangleTest, S: Float>(
@@ -521,7 +525,7 @@ const NAMES: [&str; 7] = [
     "moller_trumbore",
     "projection",
     "watertight",
-    "edge_normal",
+    "prepared",
 ];
 
 fn kernels_on<S: Float>(sphere: Sphere<S>, plane: Plane<S>, tri: Triangle<S>) -> [Box<Run<S>>; 7]
@@ -576,7 +580,7 @@ macro_rules! bounds {
             tr::moller_trumbore::$name,
             tr::projection::$name,
             tr::watertight::$name,
-            tr::edge_normal::$name,
+            tr::prepared::$name,
         ]
     }};
 }
@@ -688,7 +692,7 @@ fn f64_scaled_across_the_exponent_range() {
         let plane = Plane::new(vec(n), d);
         let plane_out = ray_plane(&q, normal, offset);
         let tri = Triangle::new(vec(points[0]), vec(points[1]), vec(points[2]));
-        let tri_out = ray_triangle(&q, unit.points, false);
+        let tri_out = ray_triangle(&q, unit.points, isect::triangle::Culling::Off);
         let outcomes = per_kernel([&sphere_out, &plane_out, &tri_out]);
         // The domains from the unit case, its quantities scaled by the case's exponents.
         let limits = Limits {

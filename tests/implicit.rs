@@ -4,7 +4,7 @@
 mod common;
 
 use common::*;
-use isect::implicit::Implicit;
+use isect::implicit::{Implicit, Search};
 use isect::{Interval, Ray, Shape, Vec3};
 
 const R: f64 = 2.0;
@@ -56,8 +56,24 @@ fn oracle(o: [f64; 3], d: [f64; 3], reach: f64) -> Option<(f64, f64)> {
 fn torus_against_a_dense_f64_search() {
     let reach = 20.0;
     let steps = 400;
-    let surface = Implicit::new(torus, reach, steps, 80, 1e-6);
-    let surface32 = Implicit::new(torus32, reach as f32, steps, 80, 1e-3);
+    let surface = Implicit::new(
+        torus,
+        Search {
+            reach,
+            steps,
+            refinements: 80,
+        },
+        1e-6,
+    );
+    let surface32 = Implicit::new(
+        torus32,
+        Search {
+            reach: reach as f32,
+            steps,
+            refinements: 80,
+        },
+        1e-3,
+    );
     let step = reach / steps as f64;
     let mut rng = Rng::new(121);
     let (mut hits, mut grazing, mut checked) = (0, 0, 0);

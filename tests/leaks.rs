@@ -80,7 +80,7 @@ where
         "moller_trumbore" => by::<S, MollerTrumbore>(tris),
         "cramer" => by::<S, Cramer>(tris),
         "projection" => by::<S, Projection>(tris),
-        "edge_normal" => {
+        "prepared" => {
             let prepared: Vec<PreparedTriangle<S>> =
                 tris.into_iter().map(PreparedTriangle::from).collect();
             Box::new(move |ray, i, subset| {
@@ -107,7 +107,7 @@ const METHODS: [&str; 5] = [
     "moller_trumbore",
     "cramer",
     "projection",
-    "edge_normal",
+    "prepared",
     "watertight",
 ];
 

@@ -167,7 +167,7 @@ where
             ("projection", by::<S, Projection>(&tri, &case)),
             ("watertight", by::<S, Watertight>(&tri, &case)),
             (
-                "edge_normal",
+                "prepared",
                 (
                     prepared.closest_hit(ray, interval),
                     prepared.any_hit(ray, interval),

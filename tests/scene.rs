@@ -106,13 +106,16 @@ impl<S: Float> Built<S> {
         self.kinds
             .iter()
             .zip(&self.plain)
-            .map(|(&kind, &object)| match kind {
-                3 => Object::Prepared(prepared.next().unwrap()),
-                4 => {
+            .enumerate()
+            .map(|(k, (&kind, object))| match (kind, object) {
+                (3, _) => Object::PreparedTriangle(prepared.next().unwrap()),
+                (4, _) => {
                     let (v, f) = meshes.next().unwrap();
                     Object::Mesh(Mesh::try_new(v, f).unwrap())
                 }
-                _ => object,
+                // Every other sphere as a shape of the user's own.
+                (_, Object::Sphere(s)) if k % 2 == 0 => Object::Custom(s),
+                _ => *object,
             })
             .collect()
     }
@@ -128,9 +131,11 @@ fn per_object<S: Float>(
         Object::Sphere(s) => s.closest_hit(ray, i).map(|h| (h, None)),
         Object::Plane(p) => p.closest_hit(ray, i).map(|h| (h, None)),
         Object::Triangle(t) => t.closest_hit(ray, i).map(|h| (h, None)),
-        Object::Prepared(t) => t.closest_hit(ray, i).map(|h| (h, None)),
+        Object::PreparedTriangle(t) => t.closest_hit(ray, i).map(|h| (h, None)),
         Object::Mesh(m) => m.closest_hit_indexed(ray, i).map(|(h, k)| (h, Some(k))),
         Object::Implicit(f) => f.closest_hit(ray, i).map(|h| (h, None)),
+        Object::Custom(c) => c.closest_hit(ray, i).map(|h| (h, None)),
+        _ => unreachable!("a kind of object this test does not know"),
     }
 }
 
@@ -142,7 +147,11 @@ fn reference<S: Float>(
     q: &Query,
 ) -> Vec<(Option<f64>, f64)> {
     let tri = |t: Triangle<S>| {
-        let out = ray_triangle(q, [t.v0, t.v1, t.v2].map(exact), false);
+        let out = ray_triangle(
+            q,
+            [t.v0, t.v1, t.v2].map(exact),
+            isect::triangle::Culling::Off,
+        );
         (out.hit.map(|h| h.t), out.margin)
     };
     match o {
@@ -155,9 +164,9 @@ fn reference<S: Float>(
             vec![(out.hit.map(|h| h.t), out.margin)]
         }
         Object::Triangle(t) => vec![tri(*t)],
-        Object::Prepared(_) => vec![tri(source.expect("a prepared triangle has a source"))],
+        Object::PreparedTriangle(_) => vec![tri(source.expect("a prepared triangle has a source"))],
         Object::Mesh(m) => (0..m.len()).map(|k| tri(m.triangle(k).unwrap())).collect(),
-        Object::Implicit(_) => unreachable!("random scenes hold no implicit surfaces"),
+        _ => unreachable!("random scenes hold no implicit or custom surfaces"),
     }
 }
 
@@ -220,7 +229,14 @@ where
             let mut unclear = false;
             let mut sources = built.sources.iter();
             for (k, o) in objects.iter().enumerate() {
-                let source = matches!(o, Object::Prepared(_)).then(|| *sources.next().unwrap());
+                let source =
+                    matches!(o, Object::PreparedTriangle(_)).then(|| *sources.next().unwrap());
+                // A custom object is the sphere it was made from.
+                let o = if matches!(o, Object::Custom(_)) {
+                    &built.plain[k]
+                } else {
+                    o
+                };
                 for (t, margin) in reference(o, source, &q) {
                     unclear |= margin.is_nan() || margin < band;
                     if let Some(t) = t {
@@ -292,7 +308,7 @@ fn every_shape_hit_picks_the_nearest_and_ties_go_to_the_first() {
         Object::Mesh(mesh),
         ball(-20.0),
         Object::Triangle(tri),
-        Object::Prepared(&prepared),
+        Object::PreparedTriangle(&prepared),
         Object::Plane(Plane::new(Vec3::new(0.0, 0.0, 1.0), 30.0)),
         ball(-5.0),
     ];
@@ -368,7 +384,7 @@ fn sizes_per_object_kind() {
 /// interval, the shell's thin sign change was lost on the shrunk one, 428 times in 2,000 rays.)
 #[test]
 fn an_implicit_surface_behind_the_first_hit_is_still_found() {
-    use isect::implicit::Implicit;
+    use isect::implicit::{Implicit, Search};
     fn shell(p: Vec3<f64>) -> f64 {
         // Between radii 1 and 1.01, thinner than a step of 20/800.
         let r = p.length();
@@ -376,7 +392,15 @@ fn an_implicit_surface_behind_the_first_hit_is_still_found() {
     }
     let objects = [
         Object::Plane(Plane::new(Vec3::new(0.0, 0.0, 1.0), 5.0)),
-        Object::Implicit(Implicit::new(shell, 20.0, 800, 80, 1e-6)),
+        Object::Implicit(Implicit::new(
+            shell,
+            Search {
+                reach: 20.0,
+                steps: 800,
+                refinements: 80,
+            },
+            1e-6,
+        )),
     ];
     let scene = Scene::new(&objects);
     let mut rng = Rng::new(404);

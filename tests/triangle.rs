@@ -7,7 +7,7 @@ use isect::fixed_point::{Q16, Q24};
 use isect::reference::ray_triangle;
 use isect::triangle::{
     Cramer, Culling, MollerTrumbore, PreparedTriangle, Projection, Triangle, TriangleTest,
-    Watertight, cramer, edge_normal, moller_trumbore, projection, watertight,
+    Watertight, cramer, moller_trumbore, prepared, projection, watertight,
 };
 use isect::{ErrorBound, Hit, Shape, Vec3};
 
@@ -189,7 +189,7 @@ fn check<S: Float>(
     for _ in 0..CASES {
         let (tri, case) = generate::<S>(&mut rng, dist);
         let vertices = [tri.v0, tri.v1, tri.v2].map(exact);
-        let outcome = ray_triangle(&case.query(), vertices, tri.culling == Culling::Back);
+        let outcome = ray_triangle(&case.query(), vertices, tri.culling);
         let (closest, any) = kernel(&tri, &case);
         let describe = || format!("{tri:?} {:?} {:?}", case.ray, case.interval);
         tally.check(
@@ -231,12 +231,12 @@ const PROJECTION: Method = Method {
     bound_q24: projection::ERROR_BOUND_Q24,
 };
 
-const EDGE_NORMAL: Method = Method {
-    name: "edge_normal",
-    bound_f32: edge_normal::ERROR_BOUND_F32,
-    bound_f64: edge_normal::ERROR_BOUND_F64,
-    bound_q16: edge_normal::ERROR_BOUND_Q16,
-    bound_q24: edge_normal::ERROR_BOUND_Q24,
+const PREPARED: Method = Method {
+    name: "prepared",
+    bound_f32: prepared::ERROR_BOUND_F32,
+    bound_f64: prepared::ERROR_BOUND_F64,
+    bound_q16: prepared::ERROR_BOUND_Q16,
+    bound_q24: prepared::ERROR_BOUND_Q24,
 };
 
 const WATERTIGHT: Method = Method {
@@ -315,20 +315,20 @@ differential! {
     watertight_f64_near_plane: f64, crate_kernel::<f64, Watertight>, WATERTIGHT, NearPlane, 55;
     watertight_f64_grazing: f64, crate_kernel::<f64, Watertight>, WATERTIGHT, Grazing, 56;
     watertight_f64_scaled: f64, crate_kernel::<f64, Watertight>, WATERTIGHT, Scaled, 57;
-    edge_normal_f32_uniform: f32, prepared_kernel::<f32>, EDGE_NORMAL, Uniform, 41;
-    edge_normal_f32_thin: f32, prepared_kernel::<f32>, EDGE_NORMAL, Thin, 42;
-    edge_normal_f32_tiny: f32, prepared_kernel::<f32>, EDGE_NORMAL, Tiny, 43;
-    edge_normal_f32_edges: f32, prepared_kernel::<f32>, EDGE_NORMAL, Edges, 44;
-    edge_normal_f32_near_plane: f32, prepared_kernel::<f32>, EDGE_NORMAL, NearPlane, 45;
-    edge_normal_f32_grazing: f32, prepared_kernel::<f32>, EDGE_NORMAL, Grazing, 46;
-    edge_normal_f32_scaled: f32, prepared_kernel::<f32>, EDGE_NORMAL, Scaled, 47;
-    edge_normal_f64_uniform: f64, prepared_kernel::<f64>, EDGE_NORMAL, Uniform, 51;
-    edge_normal_f64_thin: f64, prepared_kernel::<f64>, EDGE_NORMAL, Thin, 52;
-    edge_normal_f64_tiny: f64, prepared_kernel::<f64>, EDGE_NORMAL, Tiny, 53;
-    edge_normal_f64_edges: f64, prepared_kernel::<f64>, EDGE_NORMAL, Edges, 54;
-    edge_normal_f64_near_plane: f64, prepared_kernel::<f64>, EDGE_NORMAL, NearPlane, 55;
-    edge_normal_f64_grazing: f64, prepared_kernel::<f64>, EDGE_NORMAL, Grazing, 56;
-    edge_normal_f64_scaled: f64, prepared_kernel::<f64>, EDGE_NORMAL, Scaled, 57;
+    prepared_f32_uniform: f32, prepared_kernel::<f32>, PREPARED, Uniform, 41;
+    prepared_f32_thin: f32, prepared_kernel::<f32>, PREPARED, Thin, 42;
+    prepared_f32_tiny: f32, prepared_kernel::<f32>, PREPARED, Tiny, 43;
+    prepared_f32_edges: f32, prepared_kernel::<f32>, PREPARED, Edges, 44;
+    prepared_f32_near_plane: f32, prepared_kernel::<f32>, PREPARED, NearPlane, 45;
+    prepared_f32_grazing: f32, prepared_kernel::<f32>, PREPARED, Grazing, 46;
+    prepared_f32_scaled: f32, prepared_kernel::<f32>, PREPARED, Scaled, 47;
+    prepared_f64_uniform: f64, prepared_kernel::<f64>, PREPARED, Uniform, 51;
+    prepared_f64_thin: f64, prepared_kernel::<f64>, PREPARED, Thin, 52;
+    prepared_f64_tiny: f64, prepared_kernel::<f64>, PREPARED, Tiny, 53;
+    prepared_f64_edges: f64, prepared_kernel::<f64>, PREPARED, Edges, 54;
+    prepared_f64_near_plane: f64, prepared_kernel::<f64>, PREPARED, NearPlane, 55;
+    prepared_f64_grazing: f64, prepared_kernel::<f64>, PREPARED, Grazing, 56;
+    prepared_f64_scaled: f64, prepared_kernel::<f64>, PREPARED, Scaled, 57;
     mt_q16_uniform: Q16, crate_kernel::<Q16, MollerTrumbore>, MOLLER_TRUMBORE, Uniform, 141;
     mt_q16_thin: Q16, crate_kernel::<Q16, MollerTrumbore>, MOLLER_TRUMBORE, Thin, 142;
     mt_q16_tiny: Q16, crate_kernel::<Q16, MollerTrumbore>, MOLLER_TRUMBORE, Tiny, 143;
@@ -377,18 +377,18 @@ differential! {
     watertight_q24_edges: Q24, crate_kernel::<Q24, Watertight>, WATERTIGHT, Edges, 154;
     watertight_q24_near_plane: Q24, crate_kernel::<Q24, Watertight>, WATERTIGHT, NearPlane, 155;
     watertight_q24_grazing: Q24, crate_kernel::<Q24, Watertight>, WATERTIGHT, Grazing, 156;
-    edge_normal_q16_uniform: Q16, prepared_kernel::<Q16>, EDGE_NORMAL, Uniform, 141;
-    edge_normal_q16_thin: Q16, prepared_kernel::<Q16>, EDGE_NORMAL, Thin, 142;
-    edge_normal_q16_tiny: Q16, prepared_kernel::<Q16>, EDGE_NORMAL, Tiny, 143;
-    edge_normal_q16_edges: Q16, prepared_kernel::<Q16>, EDGE_NORMAL, Edges, 144;
-    edge_normal_q16_near_plane: Q16, prepared_kernel::<Q16>, EDGE_NORMAL, NearPlane, 145;
-    edge_normal_q16_grazing: Q16, prepared_kernel::<Q16>, EDGE_NORMAL, Grazing, 146;
-    edge_normal_q24_uniform: Q24, prepared_kernel::<Q24>, EDGE_NORMAL, Uniform, 151;
-    edge_normal_q24_thin: Q24, prepared_kernel::<Q24>, EDGE_NORMAL, Thin, 152;
-    edge_normal_q24_tiny: Q24, prepared_kernel::<Q24>, EDGE_NORMAL, Tiny, 153;
-    edge_normal_q24_edges: Q24, prepared_kernel::<Q24>, EDGE_NORMAL, Edges, 154;
-    edge_normal_q24_near_plane: Q24, prepared_kernel::<Q24>, EDGE_NORMAL, NearPlane, 155;
-    edge_normal_q24_grazing: Q24, prepared_kernel::<Q24>, EDGE_NORMAL, Grazing, 156;
+    prepared_q16_uniform: Q16, prepared_kernel::<Q16>, PREPARED, Uniform, 141;
+    prepared_q16_thin: Q16, prepared_kernel::<Q16>, PREPARED, Thin, 142;
+    prepared_q16_tiny: Q16, prepared_kernel::<Q16>, PREPARED, Tiny, 143;
+    prepared_q16_edges: Q16, prepared_kernel::<Q16>, PREPARED, Edges, 144;
+    prepared_q16_near_plane: Q16, prepared_kernel::<Q16>, PREPARED, NearPlane, 145;
+    prepared_q16_grazing: Q16, prepared_kernel::<Q16>, PREPARED, Grazing, 146;
+    prepared_q24_uniform: Q24, prepared_kernel::<Q24>, PREPARED, Uniform, 151;
+    prepared_q24_thin: Q24, prepared_kernel::<Q24>, PREPARED, Thin, 152;
+    prepared_q24_tiny: Q24, prepared_kernel::<Q24>, PREPARED, Tiny, 153;
+    prepared_q24_edges: Q24, prepared_kernel::<Q24>, PREPARED, Edges, 154;
+    prepared_q24_near_plane: Q24, prepared_kernel::<Q24>, PREPARED, NearPlane, 155;
+    prepared_q24_grazing: Q24, prepared_kernel::<Q24>, PREPARED, Grazing, 156;
 }
 
 /// Möller and Trumbore's published code: `|det| < 1e-6` is a miss, then divisions.

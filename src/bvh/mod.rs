@@ -126,6 +126,7 @@ impl<S: Scalar> Node<S> {
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
+#[non_exhaustive]
 pub enum BuildError {
     /// The node buffer holds fewer than [`Bvh::nodes_needed`] nodes.
     TooFewNodes,
@@ -172,6 +173,7 @@ impl<'a, S: Scalar> Bvh<'a, S> {
     ///
     /// assert_eq!(Bvh::<f32>::nodes_needed(1000), 1999);
     /// ```
+    #[must_use]
     pub const fn nodes_needed(triangles: usize) -> usize {
         if triangles == 0 { 1 } else { 2 * triangles - 1 }
     }
@@ -227,6 +229,7 @@ impl<'a, S: Scalar> Bvh<'a, S> {
     /// let again = Bvh::from_parts(mesh, built.nodes(), built.order());
     /// assert_eq!(again.nodes(), built.nodes());
     /// ```
+    #[must_use]
     pub const fn from_parts(mesh: Mesh<'a, S>, nodes: &'a [Node<S>], order: &'a [u32]) -> Self {
         Self { mesh, nodes, order }
     }
@@ -242,6 +245,7 @@ impl<'a, S: Scalar> Bvh<'a, S> {
     /// let (mut nodes, mut order) = ([Node::EMPTY; 1], [0u32; 0]);
     /// assert!(Bvh::build(mesh, &mut nodes, &mut order).unwrap().nodes().is_empty());
     /// ```
+    #[must_use]
     pub const fn nodes(&self) -> &'a [Node<S>] {
         self.nodes
     }
@@ -258,6 +262,7 @@ impl<'a, S: Scalar> Bvh<'a, S> {
     /// let (mut nodes, mut order) = ([Node::EMPTY; 1], [7u32; 1]);
     /// assert_eq!(Bvh::build(mesh, &mut nodes, &mut order).unwrap().order(), [0]);
     /// ```
+    #[must_use]
     pub const fn order(&self) -> &'a [u32] {
         self.order
     }
@@ -277,6 +282,7 @@ impl<'a, S: Scalar> Bvh<'a, S> {
     /// let ray = Ray::new(Vec3::new(0.25, 0.25, 0.0), Vec3::new(0.0, 0.0, -1.0));
     /// assert_eq!(bvh.closest_hit_indexed(&ray, Interval::FORWARD).unwrap().1, 0);
     /// ```
+    #[must_use]
     pub fn closest_hit_indexed(
         &self,
         ray: &Ray<S>,
@@ -324,6 +330,7 @@ impl<'a, S: Scalar> Bvh<'a, S> {
     /// assert!(bvh.any_hit(&ray, Interval::FORWARD));
     /// assert!(!bvh.any_hit(&ray, Interval::new(0.0, 0.5)));
     /// ```
+    #[must_use]
     pub fn any_hit(&self, ray: &Ray<S>, interval: Interval<S>) -> bool {
         let Some(prepared) = WatertightRay::prepare(ray) else {
             return false;
@@ -419,6 +426,7 @@ impl<'a, S: Scalar> Bvh<'a, S> {
     /// let ray = Ray::new(Vec3::new(0.25, 0.25, 0.0), Vec3::new(0.0, 0.0, -1.0));
     /// assert_eq!(bvh.hit_count(&ray, Interval::FORWARD), 1);
     /// ```
+    #[must_use]
     pub fn hit_count(&self, ray: &Ray<S>, interval: Interval<S>) -> usize {
         let Some(prepared) = WatertightRay::prepare(ray) else {
             return 0;
@@ -448,6 +456,7 @@ impl<'a, S: Scalar> Bvh<'a, S> {
     /// assert!(bvh.contains(Vec3::ZERO));
     /// assert!(!bvh.contains(Vec3::new(-2.0, 0.5, 0.0)));
     /// ```
+    #[must_use]
     pub fn contains(&self, point: crate::vec3::Vec3<S>) -> bool {
         let ray = crate::scene::mesh::probe(point);
         let Some(prepared) = WatertightRay::prepare(&ray) else {

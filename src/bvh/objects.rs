@@ -49,6 +49,7 @@ impl<'a, S: Scalar> SceneBvh<'a, S> {
     ///
     /// assert_eq!(SceneBvh::<f32>::nodes_needed(10), 19);
     /// ```
+    #[must_use]
     pub const fn nodes_needed(objects: usize) -> usize {
         Bvh::<S>::nodes_needed(objects)
     }
@@ -124,6 +125,7 @@ impl<'a, S: Scalar> SceneBvh<'a, S> {
     /// let bvh = SceneBvh::build(Scene::new(&objects), &mut nodes, &mut order).unwrap();
     /// assert_eq!(bvh.scene().objects().len(), 1);
     /// ```
+    #[must_use]
     pub const fn scene(&self) -> Scene<'a, S> {
         self.scene
     }
@@ -142,6 +144,7 @@ impl<'a, S: Scalar> SceneBvh<'a, S> {
     /// let found = bvh.closest_hit(&ray, Interval::FORWARD).unwrap();
     /// assert_eq!((found.object, found.hit.t), (0, 2.0));
     /// ```
+    #[must_use]
     pub fn closest_hit(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<SceneHit<S>> {
         let objects = self.scene.objects();
         let mut interval = interval;
@@ -196,6 +199,7 @@ impl<'a, S: Scalar> SceneBvh<'a, S> {
     /// assert!(bvh.any_hit(&ray, Interval::FORWARD));
     /// assert!(!bvh.any_hit(&ray, Interval::new(0.0, 1.5)));
     /// ```
+    #[must_use]
     pub fn any_hit(&self, ray: &Ray<S>, interval: Interval<S>) -> bool {
         let objects = self.scene.objects();
         let hits = |object: u32, interval: &mut Interval<S>| {

@@ -363,7 +363,7 @@ macro_rules! fixed_scalar {
             }
         }
 
-        /// The same bits; [`Self::INVALID`] becomes `fixed`'s `MIN`.
+        /// The same bits; `INVALID` becomes `fixed`'s `MIN`.
         impl From<$narrow> for $n {
             #[inline]
             fn from(x: $narrow) -> Self {
@@ -941,6 +941,14 @@ macro_rules! fixed_scalar {
             ) -> Option<[Cubic<$frac>; 2]> {
                 // (D × e2)·s = e2·(s × D) and (s × e1)·D = −e1·(s × D).
                 Self::prepared_weights([e2, -e1], s, d, (det, Cubic(0), sign), false)
+            }
+
+            fn prepare_triangle(
+                v0: Vec3<Self>,
+                v1: Vec3<Self>,
+                v2: Vec3<Self>,
+            ) -> crate::triangle::PreparedTriangle<Self> {
+                crate::triangle::PreparedTriangle::<$narrow>::const_new(v0, v1, v2)
             }
 
             #[inline(always)]

@@ -282,6 +282,7 @@ pub fn front_face_matches<S: Checked>(ray: &Ray<S>, hit: &Hit<S>) -> Result<(), 
 /// // The root t = 4 is on the interval's end.
 /// assert_eq!(band_margin::<f32>(&outcome), 0.0);
 /// ```
+#[must_use]
 pub fn band_margin<S: Checked>(outcome: &Outcome) -> f64 {
     let mut margin = if S::FIXED {
         outcome.margin * outcome.scale

@@ -21,7 +21,7 @@ use super::{Outcome, Query, ray_box, ray_plane, ray_sphere, ray_triangle};
 use crate::aabb::{Aabb, SlabRay};
 use crate::bound::ErrorBound;
 use crate::hit::Hit;
-use crate::implicit::Implicit;
+use crate::implicit::{Implicit, Search};
 use crate::interval::Interval;
 use crate::plane::{self, Plane};
 use crate::ray::Ray;
@@ -47,7 +47,7 @@ pub const TARGETS: &[&str] = &[
     "triangle_moller_trumbore",
     "triangle_projection",
     "triangle_watertight",
-    "triangle_edge_normal",
+    "triangle_prepared",
     "fixed_q16",
     "fixed_q24",
     "scene_closest_hit",
@@ -82,7 +82,7 @@ pub fn run(target: &str, data: &[u8]) -> Result<(), String> {
         }
         "triangle_projection" => decode(u).map_or(Ok(()), triangle_case::<f32, Projection>),
         "triangle_watertight" => decode(u).map_or(Ok(()), triangle_case::<f32, Watertight>),
-        "triangle_edge_normal" => decode(u).map_or(Ok(()), prepared_case),
+        "triangle_prepared" => decode(u).map_or(Ok(()), prepared_case),
         "fixed_q16" => fixed::<crate::fixed_point::Q16>(u),
         "fixed_q24" => fixed::<crate::fixed_point::Q24>(u),
         "scene_closest_hit" | "scene_any_hit" => decode(u).map_or(Ok(()), scene_case),
@@ -127,7 +127,7 @@ impl Fuzzed for f64 {
 }
 
 fn bounds(kernel: &str) -> (ErrorBound, ErrorBound) {
-    use triangle::{cramer, edge_normal, moller_trumbore, projection, watertight};
+    use triangle::{cramer, moller_trumbore, prepared, projection, watertight};
     match kernel {
         "sphere" => (sphere::ERROR_BOUND_F32, sphere::ERROR_BOUND_F64),
         "plane" => (plane::ERROR_BOUND_F32, plane::ERROR_BOUND_F64),
@@ -137,7 +137,7 @@ fn bounds(kernel: &str) -> (ErrorBound, ErrorBound) {
         ),
         "projection" => (projection::ERROR_BOUND_F32, projection::ERROR_BOUND_F64),
         "watertight" => (watertight::ERROR_BOUND_F32, watertight::ERROR_BOUND_F64),
-        "edge_normal" => (edge_normal::ERROR_BOUND_F32, edge_normal::ERROR_BOUND_F64),
+        "prepared" => (prepared::ERROR_BOUND_F32, prepared::ERROR_BOUND_F64),
         _ => (cramer::ERROR_BOUND_F32, cramer::ERROR_BOUND_F64),
     }
 }
@@ -297,7 +297,7 @@ fn triangle_outcome<S: Checked>(
     let outcome = ray_triangle(
         &query(ray, interval),
         [t.v0, t.v1, t.v2].map(exact),
-        t.culling == triangle::Culling::Back,
+        t.culling,
     );
     let mut values = ray_values(ray, interval);
     for v in [t.v0, t.v1, t.v2] {
@@ -344,7 +344,7 @@ fn prepared_case(
     let (outcome, values) = triangle_outcome(&t, &ray, interval);
     let p = PreparedTriangle::from(t);
     let answer = (p.closest_hit(&ray, interval), p.any_hit(&ray, interval));
-    let bound = f32::bound("edge_normal");
+    let bound = f32::bound("prepared");
     let domain = in_domain::<f32>(&values);
     judge(
         &ray,
@@ -354,7 +354,7 @@ fn prepared_case(
         triangle_measures(&t),
         bound,
         domain,
-        "edge_normal",
+        "prepared",
     )
     .map_err(|e| format!("{e} on {t:?}"))
 }
@@ -470,7 +470,7 @@ where
             t.any_hit_with::<Watertight>(&ray, interval),
         ),
         (
-            "edge_normal",
+            "prepared",
             prepared.closest_hit(&ray, interval),
             prepared.any_hit(&ray, interval),
         ),
@@ -546,7 +546,15 @@ fn implicit_case(
     }
     // The unit sphere, searched with a reach and a step count from the input.
     let reach = s.radius.abs().min(1e6);
-    let implicit = Implicit::new(ball, reach, u32::from(steps % 64) + 1, 60, 1e-6);
+    let implicit = Implicit::new(
+        ball,
+        Search {
+            reach,
+            steps: u32::from(steps % 64) + 1,
+            refinements: 60,
+        },
+        1e-6,
+    );
     let closest = implicit.closest_hit(&ray, interval);
     if implicit.any_hit(&ray, interval) != closest.is_some() {
         return Err("implicit: any_hit disagrees with closest_hit".into());

@@ -44,6 +44,7 @@ mod dyadic;
 #[cfg(all(feature = "arbitrary", feature = "fixed"))]
 pub mod fuzz;
 
+use crate::triangle::Culling;
 use dd::Dd;
 use dyadic::Dyadic;
 use dyadic::{Dyadic3, cross3, dot3, exact3, sub3};
@@ -117,6 +118,7 @@ impl Outcome {
     /// assert!(ray_sphere(&query, [0.0, 0.0, -5.0], -1.0).must_miss());
     /// assert!(!ray_sphere(&query, [0.0, 0.0, -5.0], 1.0).must_miss());
     /// ```
+    #[must_use]
     pub fn must_miss(&self) -> bool {
         self.invalid
     }
@@ -254,6 +256,7 @@ const INVALID: Outcome = Outcome {
 /// let outcome = ray_sphere(&query, [0.0, 0.0, -5.0], 1.0);
 /// assert_eq!(outcome.hit.unwrap().t, 4.0);
 /// ```
+#[must_use]
 pub fn ray_sphere(query: &Query, center: [f64; 3], radius: f64) -> Outcome {
     if !finite(&[query.origin, query.direction, center], &[radius]) || !(radius > 0.0) {
         return INVALID;
@@ -338,6 +341,7 @@ pub fn ray_sphere(query: &Query, center: [f64; 3], radius: f64) -> Outcome {
 /// let level = Query { direction: [1.0, 0.0, 0.0], ..query };
 /// assert_eq!(ray_plane(&level, [0.0, 1.0, 0.0], 0.0).margin, 0.0);
 /// ```
+#[must_use]
 pub fn ray_plane(query: &Query, normal: [f64; 3], offset: f64) -> Outcome {
     if !finite(&[query.origin, query.direction, normal], &[offset]) {
         return INVALID;
@@ -397,6 +401,7 @@ pub fn ray_plane(query: &Query, normal: [f64; 3], offset: f64) -> Outcome {
 /// let short = Query { t_max: 0.99, ..query };
 /// assert_eq!(ray_box(&short, [0.0; 3], [1.0; 3]), Some(false));
 /// ```
+#[must_use]
 pub fn ray_box(query: &Query, min: [f64; 3], max: [f64; 3]) -> Option<bool> {
     if [query.t_min, query.t_max].iter().any(|t| t.is_nan()) {
         return None;
@@ -438,7 +443,7 @@ pub fn ray_box(query: &Query, min: [f64; 3], max: [f64; 3]) -> Option<bool> {
     Some(inside)
 }
 
-/// Cramer's rule on the lecture's system `[e1, e2, −D]·(α, β, t) = s` with `e1 = v1 − v0`,
+/// Cramer's rule on [the lecture](crate#the-lecture)'s system `[e1, e2, −D]·(α, β, t) = s` with `e1 = v1 − v0`,
 /// `e2 = v2 − v0`, `s = O − v0`: `[n·D, α·n·D, β·n·D, γ·n·D, t·n·D]` with `n = e1 × e2` and
 /// `γ = 1 − α − β`, each with its exact sign. In double-double where every value is far from
 /// zero against its rounding (at most `2^-99` of its terms' magnitude: a few dozen operations of
@@ -516,6 +521,7 @@ fn cramer(vertices: [[f64; 3]; 3], query: &Query) -> (V, Option<[Dd; 5]>) {
 /// assert_eq!(orientation(a, b, c, [5.0, -7.0, 0.0]), 0);
 /// assert_eq!(orientation(a, b, c, [0.0, 0.0, -1.0]), -1);
 /// ```
+#[must_use]
 pub fn orientation(a: [f64; 3], b: [f64; 3], c: [f64; 3], p: [f64; 3]) -> i32 {
     let d = |u: [f64; 3]| [u[0] - p[0], u[1] - p[1], u[2] - p[2]];
     let (ad, bd, cd) = (d(a), d(b), d(c));
@@ -556,16 +562,18 @@ pub fn orientation(a: [f64; 3], b: [f64; 3], c: [f64; 3], p: [f64; 3]) -> i32 {
 ///
 /// ```
 /// use isect::reference::{Query, ray_triangle};
+/// use isect::triangle::Culling;
 ///
 /// let query = Query { origin: [0.25, 0.25, 1.0], direction: [0.0, 0.0, -1.0], t_min: 0.0, t_max: 10.0 };
 /// let tri = [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]];
-/// let hit = ray_triangle(&query, tri, false).hit.unwrap();
+/// let hit = ray_triangle(&query, tri, Culling::Off).hit.unwrap();
 /// assert_eq!((hit.t, hit.barycentric), (1.0, Some([0.5, 0.25, 0.25])));
 /// // From below, with culling: a miss.
 /// let below = Query { origin: [0.25, 0.25, -1.0], direction: [0.0, 0.0, 1.0], ..query };
-/// assert!(ray_triangle(&below, tri, true).hit.is_none());
+/// assert!(ray_triangle(&below, tri, Culling::Back).hit.is_none());
 /// ```
-pub fn ray_triangle(query: &Query, vertices: [[f64; 3]; 3], cull_back: bool) -> Outcome {
+pub fn ray_triangle(query: &Query, vertices: [[f64; 3]; 3], culling: Culling) -> Outcome {
+    let cull_back = culling == Culling::Back;
     let [a, b, c] = vertices;
     if !finite(&[query.origin, query.direction, a, b, c], &[]) {
         return INVALID;
@@ -685,7 +693,7 @@ mod tests {
     fn triangle_weights_and_margins() {
         let tri = [[0.0, 0.0, 0.0], [4.0, 0.0, 0.0], [0.0, 4.0, 0.0]];
         let q = query([1.0, 1.0, 2.0], [0.0, 0.0, -1.0]);
-        let outcome = ray_triangle(&q, tri, false);
+        let outcome = ray_triangle(&q, tri, Culling::Off);
         let hit = outcome.hit.unwrap();
         assert_eq!(hit.t, 2.0);
         assert_eq!(hit.barycentric, Some([0.5, 0.25, 0.25]));
@@ -695,13 +703,13 @@ mod tests {
             "{}",
             outcome.margin
         );
-        assert!(ray_triangle(&q, tri, true).hit.is_some());
+        assert!(ray_triangle(&q, tri, Culling::Back).hit.is_some());
         let up = query([1.0, 1.0, -2.0], [0.0, 0.0, 1.0]);
-        assert!(ray_triangle(&up, tri, true).hit.is_none());
-        assert!(!ray_triangle(&up, tri, false).hit.unwrap().front_face);
+        assert!(ray_triangle(&up, tri, Culling::Back).hit.is_none());
+        assert!(!ray_triangle(&up, tri, Culling::Off).hit.unwrap().front_face);
         let degenerate = [[0.0; 3], [1.0, 1.0, 0.0], [2.0, 2.0, 0.0]];
-        assert_eq!(ray_triangle(&q, degenerate, false).margin, 0.0);
-        let nan = ray_triangle(&query([f64::NAN; 3], [0.0, 0.0, 1.0]), tri, false);
+        assert_eq!(ray_triangle(&q, degenerate, Culling::Off).margin, 0.0);
+        let nan = ray_triangle(&query([f64::NAN; 3], [0.0, 0.0, 1.0]), tri, Culling::Off);
         assert!(nan.hit.is_none() && nan.margin == f64::INFINITY);
     }
 
@@ -711,7 +719,7 @@ mod tests {
     fn overflowing_triangles_do_not_panic() {
         let q = query([0.0; 3], [0.0, 0.0, 1.0]);
         let tri = [[0.0, 1e292, 0.0], [0.0, 0.0, -1.0], [1.0, -f64::MAX, 0.0]];
-        let outcome = ray_triangle(&q, tri, false);
+        let outcome = ray_triangle(&q, tri, Culling::Off);
         assert!(
             outcome.hit.is_none() || !(outcome.margin > 0.0),
             "{outcome:?}"
@@ -721,6 +729,6 @@ mod tests {
             [0.0, f64::MAX, 0.0],
             [-f64::MAX, -f64::MAX, 1.0],
         ];
-        let _ = ray_triangle(&q, huge, true);
+        let _ = ray_triangle(&q, huge, Culling::Back);
     }
 }

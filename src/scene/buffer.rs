@@ -27,6 +27,7 @@ pub struct SceneBuffer<'a, S: Scalar, const N: usize> {
 
 impl<'a, S: Scalar, const N: usize> SceneBuffer<'a, S, N> {
     /// An empty buffer.
+    #[must_use]
     pub const fn new() -> Self {
         Self {
             objects: heapless::Vec::new(),

@@ -12,6 +12,8 @@ use core::fmt;
 
 /// A mesh's index that names no vertex: the mesh is refused when it is built.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+#[non_exhaustive]
 pub struct IndexOutOfRange {
     /// The first triangle with a bad index.
     pub triangle: usize,
@@ -140,6 +142,7 @@ impl<'a, S> Mesh<'a, S> {
     /// let v = [Vec3::new(0.0f32, 0.0, 0.0), Vec3::new(1.0, 0.0, 0.0), Vec3::new(0.0, 1.0, 0.0)];
     /// assert_eq!(Mesh::new_u32(&v, &[[0, 1, 2]]).len(), 1);
     /// ```
+    #[must_use]
     pub const fn new_u32(vertices: &'a [Vec3<S>], indices: &'a [[u32; 3]]) -> Self {
         Self {
             vertices,
@@ -198,29 +201,48 @@ impl<'a, S> Mesh<'a, S> {
     /// let v = [Vec3::new(0.0f32, 0.0, 0.0), Vec3::new(1.0, 0.0, 0.0), Vec3::new(0.0, 1.0, 0.0)];
     /// assert_eq!(Mesh::new(&v, &[[0, 1, 2]]).vertices(), v);
     /// ```
+    #[must_use]
     pub const fn vertices(&self) -> &'a [Vec3<S>] {
         self.vertices
     }
 
     /// The same mesh with another culling mode.
+    #[must_use]
     pub const fn with_culling(self, culling: Culling) -> Self {
         Self { culling, ..self }
     }
 
     /// The number of triangles.
+    #[must_use]
     pub const fn len(&self) -> usize {
         self.indices.len()
     }
 
     /// `true` if the mesh has no triangles.
+    #[must_use]
     pub const fn is_empty(&self) -> bool {
         self.indices.len() == 0
+    }
+}
+
+/// The mesh's size and culling, not its contents.
+#[cfg(feature = "defmt")]
+impl<S> defmt::Format for Mesh<'_, S> {
+    fn format(&self, f: defmt::Formatter<'_>) {
+        defmt::write!(
+            f,
+            "Mesh {{ vertices: {}, triangles: {}, culling: {} }}",
+            self.vertices.len(),
+            self.indices.len(),
+            self.culling
+        )
     }
 }
 
 impl<S: Scalar> Mesh<'_, S> {
     /// Triangle `i`, or `None` past the last.
     #[inline]
+    #[must_use]
     pub fn triangle(&self, i: usize) -> Option<Triangle<S>> {
         let [a, b, c] = self.indices.get(i)?;
         let v = |k: usize| self.vertices.get(k).copied();
@@ -312,6 +334,7 @@ impl<S: Scalar> Mesh<'_, S> {
     ///     assert_eq!(square.hit_count(&ray, Interval::FORWARD), 1);
     /// }
     /// ```
+    #[must_use]
     pub fn hit_count(&self, ray: &Ray<S>, interval: Interval<S>) -> usize {
         WatertightRay::prepare(ray).map_or(0, |prepared| {
             self.triangles()
@@ -347,6 +370,7 @@ impl<S: Scalar> Mesh<'_, S> {
     /// assert!(!solid.contains(Vec3::new(-2.0, 0.5, 0.0)));
     /// assert!(!solid.contains(Vec3::new(0.0, 0.0, 2.0)));
     /// ```
+    #[must_use]
     pub fn contains(&self, point: Vec3<S>) -> bool {
         WatertightRay::prepare(&probe(point)).is_some_and(|prepared| {
             self.triangles()
@@ -360,6 +384,7 @@ impl<S: Scalar> Mesh<'_, S> {
     /// The closest hit in `interval` and the index of the triangle it is on. Each triangle
     /// crossed narrows the interval, and only the closest builds its full hit (weights and
     /// unit normal); on equal `t`, the earlier triangle.
+    #[must_use]
     pub fn closest_hit_indexed(
         &self,
         ray: &Ray<S>,

@@ -69,6 +69,7 @@ use crate::scalar::Scalar;
 use crate::shape::Shape;
 use crate::sphere::Sphere;
 use crate::triangle::{PreparedTriangle, Triangle};
+use core::fmt;
 
 /// One shape of a scene.
 ///
@@ -84,7 +85,8 @@ use crate::triangle::{PreparedTriangle, Triangle};
 /// let ray = Ray::new(Vec3::ZERO, Vec3::new(0.0, 0.0, -1.0));
 /// assert!(matches!(SCENE.objects()[1], Object::Sphere(_)));
 /// ```
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy)]
+#[non_exhaustive]
 pub enum Object<'a, S: Scalar> {
     /// A sphere.
     Sphere(Sphere<S>),
@@ -92,13 +94,72 @@ pub enum Object<'a, S: Scalar> {
     Plane(Plane<S>),
     /// A triangle, tested with [`DefaultTest`](crate::triangle::DefaultTest).
     Triangle(Triangle<S>),
-    /// A prepared triangle (edge-normal test), borrowed: a prepared fixed-point triangle is
+    /// A [`PreparedTriangle`] ([the lecture](crate#the-lecture)'s edge-normal test), borrowed: a prepared fixed-point triangle is
     /// 160 bytes, and every `Object` is as large as its largest kind.
-    Prepared(&'a PreparedTriangle<S>),
+    PreparedTriangle(&'a PreparedTriangle<S>),
     /// An indexed mesh (watertight test).
     Mesh(Mesh<'a, S>),
     /// An implicit surface.
     Implicit(Implicit<S>),
+    /// A shape of your own, borrowed. `Sync`, so that a scene holding it can be a `static`.
+    ///
+    /// ```
+    /// use isect::scene::{Object, Scene};
+    /// use isect::{Hit, Interval, Ray, Shape, Vec3};
+    ///
+    /// /// The plane `z = -2`, hit from the front only.
+    /// struct Wall;
+    /// impl Shape<f32> for Wall {
+    ///     fn closest_hit(&self, ray: &Ray<f32>, interval: Interval<f32>) -> Option<Hit<f32>> {
+    ///         let t = (-2.0 - ray.origin.z) / ray.direction.z;
+    ///         (ray.direction.z < 0.0 && interval.contains(t)).then(|| Hit {
+    ///             t,
+    ///             point: ray.at(t),
+    ///             normal: Vec3::new(0.0, 0.0, 1.0),
+    ///             front_face: true,
+    ///             barycentric: None,
+    ///         })
+    ///     }
+    ///     fn any_hit(&self, ray: &Ray<f32>, interval: Interval<f32>) -> bool {
+    ///         self.closest_hit(ray, interval).is_some()
+    ///     }
+    /// }
+    ///
+    /// static SCENE: Scene<'static, f32> = Scene::new(&[Object::Custom(&Wall)]);
+    /// let ray = Ray::new(Vec3::ZERO, Vec3::new(0.0, 0.0, -1.0));
+    /// assert_eq!(SCENE.closest_hit(&ray, Interval::FORWARD).unwrap().hit.t, 2.0);
+    /// ```
+    Custom(&'a (dyn Shape<S> + Sync)),
+}
+
+impl<S: Scalar> fmt::Debug for Object<'_, S> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Object::Sphere(s) => f.debug_tuple("Sphere").field(s).finish(),
+            Object::Plane(p) => f.debug_tuple("Plane").field(p).finish(),
+            Object::Triangle(t) => f.debug_tuple("Triangle").field(t).finish(),
+            Object::PreparedTriangle(t) => f.debug_tuple("PreparedTriangle").field(t).finish(),
+            Object::Mesh(m) => f.debug_tuple("Mesh").field(m).finish(),
+            Object::Implicit(i) => f.debug_tuple("Implicit").field(i).finish(),
+            Object::Custom(_) => f.write_str("Custom(..)"),
+        }
+    }
+}
+
+/// The variant and its value (a mesh by its size, a custom shape by name only).
+#[cfg(feature = "defmt")]
+impl<S: Scalar + defmt::Format> defmt::Format for Object<'_, S> {
+    fn format(&self, f: defmt::Formatter<'_>) {
+        match self {
+            Object::Sphere(s) => defmt::write!(f, "Sphere({})", s),
+            Object::Plane(p) => defmt::write!(f, "Plane({})", p),
+            Object::Triangle(t) => defmt::write!(f, "Triangle({})", t),
+            Object::PreparedTriangle(t) => defmt::write!(f, "PreparedTriangle({})", t),
+            Object::Mesh(m) => defmt::write!(f, "Mesh({})", m),
+            Object::Implicit(i) => defmt::write!(f, "Implicit({})", i),
+            Object::Custom(_) => defmt::write!(f, "Custom(..)"),
+        }
+    }
 }
 
 impl<S: Scalar> Object<'_, S> {
@@ -114,11 +175,12 @@ impl<S: Scalar> Object<'_, S> {
             Object::Sphere(s) => plain(s.closest_hit(ray, interval)),
             Object::Plane(p) => plain(p.closest_hit(ray, interval)),
             Object::Triangle(t) => plain(t.closest_hit(ray, interval)),
-            Object::Prepared(t) => plain(t.closest_hit(ray, interval)),
+            Object::PreparedTriangle(t) => plain(t.closest_hit(ray, interval)),
             Object::Mesh(m) => m
                 .closest_hit_indexed(ray, interval)
                 .map(|(h, i)| (h, Some(i))),
             Object::Implicit(f) => plain(f.closest_hit(ray, interval)),
+            Object::Custom(c) => plain(c.closest_hit(ray, interval)),
         }
     }
 
@@ -131,14 +193,16 @@ impl<S: Scalar> Object<'_, S> {
     /// let ball = Object::Sphere(Sphere::new(Vec3::ZERO, 1.0f32));
     /// assert!(ball.bounding_box().contains(Vec3::new(0.0, 1.0, 0.0)));
     /// ```
+    #[must_use]
     pub fn bounding_box(&self) -> Aabb<S> {
         match self {
             Object::Sphere(s) => s.bounding_box(),
             Object::Plane(p) => p.bounding_box(),
             Object::Triangle(t) => t.bounding_box(),
-            Object::Prepared(t) => t.bounding_box(),
+            Object::PreparedTriangle(t) => t.bounding_box(),
             Object::Mesh(m) => m.bounding_box(),
             Object::Implicit(f) => f.bounding_box(),
+            Object::Custom(c) => c.bounding_box(),
         }
     }
 
@@ -149,9 +213,10 @@ impl<S: Scalar> Object<'_, S> {
             Object::Sphere(s) => s.any_hit(ray, interval),
             Object::Plane(p) => p.any_hit(ray, interval),
             Object::Triangle(t) => t.any_hit(ray, interval),
-            Object::Prepared(t) => t.any_hit(ray, interval),
+            Object::PreparedTriangle(t) => t.any_hit(ray, interval),
             Object::Mesh(m) => m.any_hit(ray, interval),
             Object::Implicit(f) => f.any_hit(ray, interval),
+            Object::Custom(c) => c.any_hit(ray, interval),
         }
     }
 }
@@ -234,6 +299,7 @@ impl<'a, S: Scalar> Scene<'a, S> {
     /// let ray = Ray::new(Vec3::ZERO, Vec3::new(0.0, 0.0, -1.0));
     /// assert!(matches!(SCENE.objects()[0], Object::Plane(_)));
     /// ```
+    #[must_use]
     pub const fn objects(&self) -> &'a [Object<'a, S>] {
         self.objects
     }
@@ -256,6 +322,7 @@ impl<'a, S: Scalar> Scene<'a, S> {
     /// assert_eq!(SCENE.closest_hit(&down, Interval::FORWARD).unwrap().object, 0);
     /// assert_eq!(SCENE.closest_hit(&ray, Interval::FORWARD).unwrap().object, 1);
     /// ```
+    #[must_use]
     pub fn closest_hit(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<SceneHit<S>> {
         let mut interval = interval;
         let mut best: Option<SceneHit<S>> = None;
@@ -289,6 +356,7 @@ impl<'a, S: Scalar> Scene<'a, S> {
     /// assert!(SCENE.any_hit(&ray, Interval::FORWARD));
     /// assert!(!SCENE.any_hit(&ray, Interval::new(0.0, 2.5)));
     /// ```
+    #[must_use]
     pub fn any_hit(&self, ray: &Ray<S>, interval: Interval<S>) -> bool {
         self.objects.iter().any(|o| o.any_hit(ray, interval))
     }

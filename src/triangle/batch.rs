@@ -311,6 +311,7 @@ impl<S: Scalar, const N: usize> TriangleBatch<S, N> {
     /// assert!(batch.any_hit(&ray, Interval::FORWARD));
     /// assert!(!batch.any_hit(&ray, Interval::new(0.0, 0.5)));
     /// ```
+    #[must_use]
     pub fn any_hit(&self, ray: &Ray<S>, interval: Interval<S>) -> bool {
         let pass = self.candidates(ray, interval);
         if S::EXACT_HITS {
@@ -547,6 +548,7 @@ impl<S: Scalar, const N: usize> RayBatch<S, N> {
     /// assert_eq!(hits[0].unwrap().t, 1.0);
     /// assert_eq!(hits[1], None);
     /// ```
+    #[must_use]
     pub fn closest_hits(
         &self,
         triangle: &Triangle<S>,
@@ -579,6 +581,7 @@ impl<S: Scalar, const N: usize> RayBatch<S, N> {
     /// rays.push(Ray::new(Vec3::new(5.0, 5.0, 0.0), Vec3::new(0.0, 0.0, -1.0))).unwrap();
     /// assert_eq!(rays.any_hits(&tri, Interval::FORWARD), [true, false]);
     /// ```
+    #[must_use]
     pub fn any_hits(&self, triangle: &Triangle<S>, interval: Interval<S>) -> [bool; N] {
         let (pass, edges) = self.candidates(triangle, interval);
         if S::EXACT_HITS {

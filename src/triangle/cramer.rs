@@ -1,4 +1,4 @@
-//! The lecture's barycentric solve by Cramer's rule, in its early-exit order.
+//! [The lecture](crate#the-lecture)'s barycentric solve by Cramer's rule, in its early-exit order.
 //!
 //! # Method
 //!

@@ -2,7 +2,7 @@
 //!
 //! | test | source | per-triangle data | notes |
 //! |------|--------|-------------------|-------|
-//! | [`Cramer`] | the lecture's 3×3 solve | vertices | `t` first, then `α`, then `β`; **the default** |
+//! | [`Cramer`] | [the lecture](crate#the-lecture)'s 3×3 solve | vertices | `t` first, then `α`, then `β`; **the default** |
 //! | [`MollerTrumbore`] | Möller and Trumbore 1997 | vertices | `u`, then `v`, then `t` |
 //! | [`Projection`] | Badouel 1990, the lecture's first method | vertices | divides before its edge tests |
 //! | [`PreparedTriangle`] | the lecture's edge normals; Havel and Herout 2010 | 52 bytes (f32), `const` | no cross products per query |
@@ -85,15 +85,15 @@
 
 pub mod batch;
 pub mod cramer;
-pub mod edge_normal;
 pub mod moller_trumbore;
+pub mod prepared;
 pub mod projection;
 pub mod watertight;
 
 pub use batch::{RayBatch, TriangleBatch};
 pub use cramer::Cramer;
-pub use edge_normal::PreparedTriangle;
 pub use moller_trumbore::MollerTrumbore;
+pub use prepared::PreparedTriangle;
 pub use projection::Projection;
 pub use watertight::{Watertight, WatertightRay};
 
@@ -202,6 +202,7 @@ impl<S: Copy> Triangle<S> {
     /// assert_eq!(tri.with_culling(Culling::Back).culling, Culling::Back);
     /// ```
     #[inline]
+    #[must_use]
     pub const fn with_culling(self, culling: Culling) -> Self {
         Self { culling, ..self }
     }
@@ -262,6 +263,7 @@ impl<S: Scalar> Triangle<S> {
     /// assert_eq!(hit.barycentric, Some([0.5, 0.25, 0.25]));
     /// ```
     #[inline(always)]
+    #[must_use]
     pub fn closest_hit_with<M: TriangleTest>(
         &self,
         ray: &Ray<S>,
@@ -284,6 +286,7 @@ impl<S: Scalar> Triangle<S> {
     /// assert!(!tri.any_hit_with::<MollerTrumbore>(&down, Interval::new(2.0, 3.0)));
     /// ```
     #[inline(always)]
+    #[must_use]
     pub fn any_hit_with<M: TriangleTest>(&self, ray: &Ray<S>, interval: Interval<S>) -> bool {
         self.candidate_with::<M>(ray, interval).is_some()
     }
@@ -868,7 +871,7 @@ mod tests {
             ("projection", by::<Projection>(tri, ray, interval)),
             ("watertight", by::<Watertight>(tri, ray, interval)),
             (
-                "edge_normal",
+                "prepared",
                 consistent(
                     prepared.closest_hit(ray, interval),
                     prepared.any_hit(ray, interval),

@@ -1,4 +1,4 @@
-//! The lecture's first method: meet the plane, project to 2D, test the point there.
+//! [The lecture](crate#the-lecture)'s first method: meet the plane, project to 2D, test the point there.
 //!
 //! # Method
 //!

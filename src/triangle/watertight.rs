@@ -202,6 +202,7 @@ impl<S: Scalar> WatertightRay<S> {
     /// assert_eq!((hit.t, hit.barycentric), (1.0, Some([0.5, 0.25, 0.25])));
     /// ```
     #[inline]
+    #[must_use]
     pub fn closest_hit(&self, tri: &Triangle<S>, interval: Interval<S>) -> Option<Hit<S>> {
         self.resolved(tri, interval)?.into_hit(&self.ray)
     }
@@ -221,6 +222,7 @@ impl<S: Scalar> WatertightRay<S> {
     /// assert!(!prepared.any_hit(&tri, Interval::new(2.0, 3.0)));
     /// ```
     #[inline]
+    #[must_use]
     pub fn any_hit(&self, tri: &Triangle<S>, interval: Interval<S>) -> bool {
         self.resolved(tri, interval).is_some()
     }

@@ -306,7 +306,7 @@ pub fn run(ty: &str) -> Vec<Row> {
         let truth = cases
             .iter()
             .map(|(t, ray)| {
-                let o = ray_triangle(&query(ray), [t.v0, t.v1, t.v2].map(e), false);
+                let o = ray_triangle(&query(ray), [t.v0, t.v1, t.v2].map(e), isect::triangle::Culling::Off);
                 (o.margin >= BAND).then_some(o.hit.is_some())
             })
             .collect();
@@ -334,7 +334,7 @@ pub fn run(ty: &str) -> Vec<Row> {
         );
         table.add(
             "closest",
-            "isect prepared edge normals",
+            "isect prepared triangle",
             &prepared,
             |(t, r)| t.closest_hit(r, INTERVAL).is_some(),
         );
@@ -359,7 +359,7 @@ pub fn run(ty: &str) -> Vec<Row> {
         table.add("any", "isect watertight, prepared ray", &rays, |(t, r)| {
             r.is_some_and(|r| r.any_hit(t, INTERVAL))
         });
-        table.add("any", "isect prepared edge normals", &prepared, |(t, r)| {
+        table.add("any", "isect prepared triangle", &prepared, |(t, r)| {
             t.any_hit(r, INTERVAL)
         });
         table.time(&mut rows);

@@ -152,7 +152,7 @@ where
             measure2(k, name("watertight-ray"), case, || {
                 sheared.map(|w| w.closest_hit(&tri, i))
             });
-            measure2(k, name("edge-normal"), case, || prepared.closest_hit(&r, i));
+            measure2(k, name("prepared"), case, || prepared.closest_hit(&r, i));
             measure2(k, name("batch-of-8-any"), case, || batch.any_hit(&r, i));
         }
     }

@@ -14,7 +14,7 @@ use cortex_m_rt::entry;
 use isect::aabb::{Aabb, SlabRay};
 use isect::bvh::{Bvh, Node, SceneBvh};
 use isect::fixed_point::Q16;
-use isect::implicit::Implicit;
+use isect::implicit::{Implicit, Search};
 use isect::scene::{Mesh, Object, Scene};
 use isect::triangle::{
     Cramer, MollerTrumbore, PreparedTriangle, Projection, RayBatch, Triangle, TriangleBatch,
@@ -105,14 +105,22 @@ fn exercise<S: Scalar>(
             bvh.for_each_hit(&ray, interval, |hit, i| count(hit.t > x && i > 0));
             count(bvh.all_hits(&ray, interval, &mut all) > all.len());
         }
-        let implicit = Implicit::new(f, x, black_box(16), black_box(16), x);
+        let implicit = Implicit::new(
+            f,
+            Search {
+                reach: x,
+                steps: black_box(16),
+                refinements: black_box(16),
+            },
+            x,
+        );
         count(implicit.closest_hit(&ray, interval).is_some());
         count(implicit.any_hit(&ray, interval));
         let objects = [
             Object::Sphere(sphere),
             Object::Plane(plane),
             Object::Triangle(tri),
-            Object::Prepared(&prepared),
+            Object::PreparedTriangle(&prepared),
             Object::Mesh(mesh),
             Object::Implicit(implicit),
         ];
@@ -148,7 +156,18 @@ fn exercise<S: Scalar>(
     count(Sphere::try_new(v(x), x).is_ok());
     count(Plane::try_new(v(x), x).is_ok());
     count(Triangle::try_new(v(x), v(x), v(x)).is_ok());
-    count(Implicit::try_new(f, x, black_box(8), black_box(8), x).is_ok());
+    count(
+        Implicit::try_new(
+            f,
+            Search {
+                reach: x,
+                steps: black_box(8),
+                refinements: black_box(8),
+            },
+            x,
+        )
+        .is_ok(),
+    );
     hits
 }
 
@@ -156,7 +175,7 @@ fn exercise<S: Scalar>(
 fn main() -> ! {
     let f = black_box(0.5f32);
     let vertices_f32 = [v(f), v(f), v(f)];
-    let prepared_f32 = PreparedTriangle::<f32>::new(v(f), v(f), v(f));
+    let prepared_f32 = PreparedTriangle::new(v(f), v(f), v(f));
     let q = Q16::from_bits(black_box(32768));
     let vertices_q16 = [v(q), v(q), v(q)];
     let prepared_q16 = PreparedTriangle::from(Triangle::new(v(q), v(q), v(q)));

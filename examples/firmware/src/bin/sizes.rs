@@ -57,7 +57,7 @@ fn query(x: S) -> bool {
         let t = isect::triangle::Triangle::new(v(x), v(x), v(x));
         hit |= black_box(t.closest_hit_with::<isect::triangle::Watertight>(&ray, i)).is_some();
     }
-    #[cfg(feature = "kernel-edge-normal")]
+    #[cfg(feature = "kernel-prepared")]
     {
         let t = isect::triangle::Triangle::new(v(x), v(x), v(x));
         hit |= black_box(isect::triangle::PreparedTriangle::from(t).closest_hit(&ray, i)).is_some();

@@ -1,4 +1,4 @@
-//! The lecture's second method: a prepared triangle whose edge normals give the barycentric
+//! [The lecture](crate#the-lecture)'s second method: a prepared triangle whose edge normals give the barycentric
 //! weights as dot products.
 //!
 //! # Method
@@ -109,13 +109,13 @@ pub const ERROR_BOUND_Q16: ErrorBound = ErrorBound::in_units(1.0 / 65536.0, 1.0,
 #[cfg(feature = "fixed")]
 pub const ERROR_BOUND_Q24: ErrorBound = ErrorBound::in_units(1.0 / 256.0, 1.0, 1.0, 2.0, 2.0);
 
-/// A triangle prepared for the edge-normal test.
+/// A triangle prepared for the prepared test.
 ///
 /// ```
 /// use isect::triangle::PreparedTriangle;
 /// use isect::{Interval, Ray, Shape, Vec3};
 ///
-/// static TRI: PreparedTriangle<f32> = PreparedTriangle::<f32>::new(
+/// static TRI: PreparedTriangle<f32> = PreparedTriangle::<f32>::const_new(
 ///     Vec3::new(0.0, 0.0, 0.0),
 ///     Vec3::new(2.0, 0.0, 0.0),
 ///     Vec3::new(0.0, 2.0, 0.0),
@@ -147,43 +147,21 @@ pub struct PreparedTriangle<S: Scalar> {
 macro_rules! impl_prepare {
     ($t:ty) => {
         impl PreparedTriangle<$t> {
-            /// Prepares the triangle `v0, v1, v2`, hit from both sides. A degenerate triangle
-            /// prepares to one that is never hit.
+            /// [`PreparedTriangle::new`] as a `const fn`, for a `static`.
             ///
             /// ```
             /// use isect::triangle::PreparedTriangle;
             /// use isect::{Interval, Ray, Shape, Vec3};
             ///
             /// static TRI: PreparedTriangle<f32> =
-            ///     PreparedTriangle::<f32>::new(Vec3::new(0.0, 0.0, 0.0), Vec3::new(1.0, 0.0, 0.0), Vec3::new(0.0, 1.0, 0.0));
+            ///     PreparedTriangle::<f32>::const_new(Vec3::new(0.0, 0.0, 0.0), Vec3::new(1.0, 0.0, 0.0), Vec3::new(0.0, 1.0, 0.0));
             /// let down = Ray::new(Vec3::new(0.25, 0.25, 1.0), Vec3::new(0.0, 0.0, -1.0));
             /// assert_eq!(TRI.closest_hit(&down, Interval::FORWARD).unwrap().t, 1.0);
-            /// let flat = PreparedTriangle::<f32>::new(Vec3::ZERO, Vec3::new(1.0f32, 1.0, 1.0), Vec3::new(2.0, 2.0, 2.0));
+            /// let flat = PreparedTriangle::new(Vec3::ZERO, Vec3::new(1.0f32, 1.0, 1.0), Vec3::new(2.0, 2.0, 2.0));
             /// assert!(!flat.any_hit(&down, Interval::FORWARD));
             /// ```
-            pub const fn new(v0: Vec3<$t>, v1: Vec3<$t>, v2: Vec3<$t>) -> Self {
+            pub const fn const_new(v0: Vec3<$t>, v1: Vec3<$t>, v2: Vec3<$t>) -> Self {
                 Self::prepare(v0, v1, v2)
-            }
-
-            /// The same triangle with another culling mode.
-            ///
-            /// ```
-            /// use isect::triangle::{Culling, PreparedTriangle};
-            /// use isect::{Interval, Ray, Shape, Vec3};
-            ///
-            /// let tri = PreparedTriangle::<f32>::new(Vec3::new(0.0f32, 0.0, 0.0), Vec3::new(1.0, 0.0, 0.0), Vec3::new(0.0, 1.0, 0.0));
-            /// let up = Ray::new(Vec3::new(0.25, 0.25, -1.0), Vec3::new(0.0, 0.0, 1.0));
-            /// assert!(tri.any_hit(&up, Interval::FORWARD));
-            /// assert!(!tri.with_culling(Culling::Back).any_hit(&up, Interval::FORWARD));
-            /// ```
-            pub const fn with_culling(self, culling: Culling) -> Self {
-                Self { culling, ..self }
-            }
-        }
-
-        impl From<super::Triangle<$t>> for PreparedTriangle<$t> {
-            fn from(tri: super::Triangle<$t>) -> Self {
-                Self::new(tri.v0, tri.v1, tri.v2).with_culling(tri.culling)
             }
         }
     };
@@ -253,8 +231,8 @@ impl_prepare!(f64);
 macro_rules! impl_prepare_exact {
     ($t:ident) => {
         impl PreparedTriangle<crate::fixed_point::$t> {
-            /// Prepares the triangle `v0, v1, v2`, hit from both sides. A degenerate triangle,
-            /// or one with a vertex outside the domain, prepares to one that is never hit.
+            /// [`PreparedTriangle::new`] as a `const fn`, for a `static`. A triangle with a
+            /// vertex outside the domain prepares to one that is never hit.
             ///
             /// ```
             #[doc = concat!("use isect::fixed_point::", stringify!($t), ";")]
@@ -264,13 +242,13 @@ macro_rules! impl_prepare_exact {
             #[doc = concat!("const fn v(x: i32, y: i32, z: i32) -> Vec3<", stringify!($t), "> {")]
             #[doc = concat!("    Vec3::new(", stringify!($t), "::from_int(x), ", stringify!($t), "::from_int(y), ", stringify!($t), "::from_int(z))")]
             /// }
-            #[doc = concat!("static TRI: PreparedTriangle<", stringify!($t), "> = PreparedTriangle::<", stringify!($t), ">::new(v(0, 0, 0), v(2, 0, 0), v(0, 2, 0));")]
+            #[doc = concat!("static TRI: PreparedTriangle<", stringify!($t), "> = PreparedTriangle::<", stringify!($t), ">::const_new(v(0, 0, 0), v(2, 0, 0), v(0, 2, 0));")]
             /// let down = Ray::new(v(1, 0, 1), v(0, 0, -1));
             /// assert_eq!(TRI.closest_hit(&down, Interval::FORWARD).unwrap().t.to_f64(), 1.0);
-            #[doc = concat!("let far = PreparedTriangle::<", stringify!($t), ">::new(v(0, 0, 0), v(1 << 22, 0, 0), v(0, 2, 0));")]
+                        /// let far = PreparedTriangle::new(v(0, 0, 0), v(1 << 22, 0, 0), v(0, 2, 0));
             /// assert!(!far.any_hit(&down, Interval::FORWARD));
             /// ```
-            pub const fn new(
+            pub const fn const_new(
                 v0: Vec3<crate::fixed_point::$t>,
                 v1: Vec3<crate::fixed_point::$t>,
                 v2: Vec3<crate::fixed_point::$t>,
@@ -316,31 +294,27 @@ macro_rules! impl_prepare_exact {
                     sliver: false,
                 }
             }
-
-            /// The same triangle with another culling mode.
-            ///
-            /// ```
-            #[doc = concat!("use isect::fixed_point::", stringify!($t), ";")]
-            /// use isect::triangle::{Culling, PreparedTriangle};
-            /// use isect::{Interval, Ray, Shape, Vec3};
-            ///
-            #[doc = concat!("let v = |x, y, z| Vec3::new(", stringify!($t), "::from_int(x), ", stringify!($t), "::from_int(y), ", stringify!($t), "::from_int(z));")]
-            #[doc = concat!("let tri = PreparedTriangle::<", stringify!($t), ">::new(v(0, 0, 0), v(1, 0, 0), v(0, 1, 0));")]
-            /// let up = Ray::new(v(0, 0, -1), v(0, 0, 1));
-            /// assert!(tri.any_hit(&up, Interval::FORWARD));
-            /// assert!(!tri.with_culling(Culling::Back).any_hit(&up, Interval::FORWARD));
-            /// ```
-            pub const fn with_culling(self, culling: Culling) -> Self {
-                Self { culling, ..self }
-            }
-        }
-
-        impl From<super::Triangle<crate::fixed_point::$t>> for PreparedTriangle<crate::fixed_point::$t> {
-            fn from(tri: super::Triangle<crate::fixed_point::$t>) -> Self {
-                Self::new(tri.v0, tri.v1, tri.v2).with_culling(tri.culling)
-            }
         }
     };
+}
+
+impl<S: Scalar> From<super::Triangle<S>> for PreparedTriangle<S> {
+    fn from(tri: super::Triangle<S>) -> Self {
+        Self::new(tri.v0, tri.v1, tri.v2).with_culling(tri.culling)
+    }
+}
+
+/// The first vertex and the culling; the prepared vectors are of no use in a log.
+#[cfg(feature = "defmt")]
+impl<S: Scalar + defmt::Format> defmt::Format for PreparedTriangle<S> {
+    fn format(&self, f: defmt::Formatter<'_>) {
+        defmt::write!(
+            f,
+            "PreparedTriangle {{ v0: {}, culling: {} }}",
+            self.v0,
+            self.culling
+        )
+    }
 }
 
 #[cfg(feature = "fixed")]
@@ -349,6 +323,53 @@ impl_prepare_exact!(Q16);
 impl_prepare_exact!(Q24);
 
 impl<S: Scalar> PreparedTriangle<S> {
+    /// Prepares the triangle `v0, v1, v2`, hit from both sides. A degenerate triangle
+    /// prepares to one that is never hit. In a `static`, use the type's `const fn`
+    /// `PreparedTriangle::<T>::const_new`.
+    ///
+    /// ```
+    /// use isect::triangle::PreparedTriangle;
+    /// use isect::{Interval, Ray, Shape, Vec3};
+    ///
+    /// let tri = PreparedTriangle::new(Vec3::new(0.0f32, 0.0, 0.0), Vec3::new(1.0, 0.0, 0.0), Vec3::new(0.0, 1.0, 0.0));
+    /// let down = Ray::new(Vec3::new(0.25, 0.25, 1.0), Vec3::new(0.0, 0.0, -1.0));
+    /// assert_eq!(tri.closest_hit(&down, Interval::FORWARD).unwrap().t, 1.0);
+    /// ```
+    #[must_use]
+    pub fn new(v0: Vec3<S>, v1: Vec3<S>, v2: Vec3<S>) -> Self {
+        S::prepare_triangle(v0, v1, v2)
+    }
+
+    /// The same triangle with another culling mode.
+    ///
+    /// ```
+    /// use isect::triangle::{Culling, PreparedTriangle};
+    /// use isect::{Interval, Ray, Shape, Vec3};
+    ///
+    /// let tri = PreparedTriangle::new(Vec3::new(0.0f32, 0.0, 0.0), Vec3::new(1.0, 0.0, 0.0), Vec3::new(0.0, 1.0, 0.0));
+    /// let up = Ray::new(Vec3::new(0.25, 0.25, -1.0), Vec3::new(0.0, 0.0, 1.0));
+    /// assert!(tri.any_hit(&up, Interval::FORWARD));
+    /// assert!(!tri.with_culling(Culling::Back).any_hit(&up, Interval::FORWARD));
+    /// ```
+    #[must_use]
+    pub const fn with_culling(self, culling: Culling) -> Self {
+        Self { culling, ..self }
+    }
+
+    /// The first vertex, the one prepared triangle keeps.
+    ///
+    /// ```
+    /// use isect::triangle::PreparedTriangle;
+    /// use isect::Vec3;
+    ///
+    /// let tri = PreparedTriangle::new(Vec3::new(1.0f32, 0.0, 0.0), Vec3::new(2.0, 0.0, 0.0), Vec3::new(1.0, 1.0, 0.0));
+    /// assert_eq!(tri.v0(), Vec3::new(1.0, 0.0, 0.0));
+    /// ```
+    #[must_use]
+    pub const fn v0(&self) -> Vec3<S> {
+        self.v0
+    }
+
     /// [`PreparedTriangle::solve`], a miss where its `t` numerator or determinant lost digits to
     /// underflow (floats; a ray that starts on its plane included; its weights are checked in
     /// [`Scalar::prepared_weights`]): it keeps no vertices to solve again at a safer scale.
@@ -444,9 +465,9 @@ mod tests {
         let p = Vec3::new(1.0f32, 1.0, 1.0);
         let ray = Ray::new(Vec3::new(1.0, 1.0, 3.0), Vec3::new(0.0, 0.0, -1.0));
         for tri in [
-            PreparedTriangle::<f32>::new(p, p, p),
-            PreparedTriangle::<f32>::new(Vec3::ZERO, p, p * 2.0),
-            PreparedTriangle::<f32>::new(Vec3::ZERO, Vec3::ZERO, p),
+            PreparedTriangle::new(p, p, p),
+            PreparedTriangle::new(Vec3::ZERO, p, p * 2.0),
+            PreparedTriangle::new(Vec3::ZERO, Vec3::ZERO, p),
         ] {
             assert_eq!(tri.closest_hit(&ray, Interval::FORWARD), None);
             assert!(!tri.any_hit(&ray, Interval::FORWARD));
