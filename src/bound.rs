@@ -58,3 +58,62 @@ impl ErrorBound {
         }
     }
 }
+
+/// A kernel whose error has been measured in the scalar type `S`, against the
+/// [`reference`](mod@crate::reference) oracle: one implementation per kernel and type, written
+/// once in the kernel's file. A test or fuzz body that asks for the bound of a kernel or a type
+/// that has none does not compile.
+///
+/// The kernels are the triangle tests' marker types ([`Cramer`](crate::triangle::Cramer), ...)
+/// and the shapes themselves ([`Sphere<S>`](crate::Sphere), [`Plane<S>`](crate::Plane),
+/// [`PreparedTriangle<S>`](crate::triangle::PreparedTriangle)).
+///
+/// ```
+/// use isect::triangle::Cramer;
+/// use isect::{ErrorBound, Measured, Sphere};
+///
+/// fn band<K: Measured<f32>>() -> f64 {
+///     K::ERROR_BOUND.band
+/// }
+/// assert_eq!(<Sphere<f32> as Measured<f32>>::NAME, "sphere");
+/// assert_eq!(band::<Cramer>(), 16.0 * f32::EPSILON as f64);
+/// ```
+pub trait Measured<S> {
+    /// The kernel's name, as tests, fuzz targets and reports print it.
+    const NAME: &'static str;
+    /// Its measured error, with the band it holds outside of.
+    const ERROR_BOUND: ErrorBound;
+}
+
+/// A kernel's [`Measured`] figures in every type, in multiples of the type's unit (`ε` for the
+/// floats, the step for fixed point): `[band, t, normal, weights]` each. `shape K` measures
+/// `K<S>`, `test K` the marker type `K`.
+macro_rules! measured {
+    (shape $kernel:ident, $($rest:tt)*) => {
+        $crate::bound::measured!(@all
+            $kernel<f32>, $kernel<f64>,
+            $kernel<$crate::fixed_point::Q16>, $kernel<$crate::fixed_point::Q24>, $($rest)*);
+    };
+    (test $kernel:ident, $($rest:tt)*) => {
+        $crate::bound::measured!(@all $kernel, $kernel, $kernel, $kernel, $($rest)*);
+    };
+    (@all $f32k:ty, $f64k:ty, $q16k:ty, $q24k:ty, $name:literal,
+        f32: $f32:tt, f64: $f64:tt, Q16: $q16:tt, Q24: $q24:tt $(,)?) => {
+        #[cfg(feature = "libm")]
+        $crate::bound::measured!(@one $f32k, f32, $name, f32::EPSILON as f64, $f32);
+        #[cfg(feature = "libm")]
+        $crate::bound::measured!(@one $f64k, f64, $name, f64::EPSILON, $f64);
+        #[cfg(feature = "fixed")]
+        $crate::bound::measured!(@one $q16k, $crate::fixed_point::Q16, $name, 1.0 / 65536.0, $q16);
+        #[cfg(feature = "fixed")]
+        $crate::bound::measured!(@one $q24k, $crate::fixed_point::Q24, $name, 1.0 / 256.0, $q24);
+    };
+    (@one $kernel:ty, $t:ty, $name:literal, $unit:expr, [$band:expr, $tt:expr, $n:expr, $w:expr]) => {
+        impl $crate::bound::Measured<$t> for $kernel {
+            const NAME: &'static str = $name;
+            const ERROR_BOUND: $crate::bound::ErrorBound =
+                $crate::bound::ErrorBound::in_units($unit, $band, $tt, $n, $w);
+        }
+    };
+}
+pub(crate) use measured;

@@ -75,7 +75,8 @@
 //! ## Accuracy and domains
 //!
 //! Each kernel module states its method, its exit order and its measured [`ErrorBound`] per
-//! type (for example [`sphere::ERROR_BOUND_F32`]), measured by the differential tests against
+//! type, held once as the kernel's [`Measured`] implementation (for example
+//! `<Sphere<f32> as Measured<f32>>::ERROR_BOUND`), measured by the differential tests against
 //! [`reference`](mod@reference) outside a narrow band around hit/miss boundaries. Inside the
 //! band (a ray grazing a silhouette, a hit on an edge) the answer may go either way; outside it,
 //! hit or miss is always right. Each module also states its domain: where the products stay in
@@ -199,7 +200,7 @@ pub mod sphere;
 pub mod sqrt;
 pub mod triangle;
 
-pub use bound::ErrorBound;
+pub use bound::{ErrorBound, Measured};
 pub use error::InputError;
 pub use hit::Hit;
 pub use interval::Interval;

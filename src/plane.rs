@@ -43,7 +43,7 @@
 //!
 //! Measured by `tests/plane.rs` against [`reference::ray_plane`](crate::reference::ray_plane) on 500,000
 //! cases per type (uniform, grazing: down to the type's precision from parallel, origins on the
-//! plane, far: 10 to 10⁴ units out, scaled), in the relative units of [`ErrorBound`]:
+//! plane, far: 10 to 10⁴ units out, scaled), in the relative units of [`ErrorBound`](crate::ErrorBound):
 //!
 //! | type | band | widest hit/miss disagreement | t: measured, bound | normal: measured, bound |
 //! |------|------|------------------------------|--------------------|-------------------------|
@@ -62,7 +62,6 @@
 //! [`Scalar::DOMAIN`], normal, offset and interval valid; none there either, over 10⁶ cases
 //! per type across the whole bit range.
 
-use crate::bound::ErrorBound;
 use crate::error::{InputError, in_domain, nonzero_in_domain};
 use crate::hit::Hit;
 use crate::interval::Interval;
@@ -99,22 +98,10 @@ pub struct Plane<S> {
     pub offset: S,
 }
 
-/// Measured error of the `f32` kernel, with the band it holds outside of.
-pub const ERROR_BOUND_F32: ErrorBound =
-    ErrorBound::in_units(f32::EPSILON as f64, 16.0, 2.0, 2.0, 0.0);
-
-/// Measured error of the `f64` kernel, with the band it holds outside of.
-pub const ERROR_BOUND_F64: ErrorBound = ErrorBound::in_units(f64::EPSILON, 16.0, 2.0, 2.0, 0.0);
-
-/// Measured error of the [`Q16`](crate::fixed_point::Q16) kernel, in absolute units (see
-/// [`ErrorBound`]), with the band it holds outside of.
-#[cfg(feature = "fixed")]
-pub const ERROR_BOUND_Q16: ErrorBound = ErrorBound::in_units(1.0 / 65536.0, 2.0, 1.0, 2.0, 0.0);
-
-/// Measured error of the [`Q24`](crate::fixed_point::Q24) kernel, in absolute units (see
-/// [`ErrorBound`]), with the band it holds outside of.
-#[cfg(feature = "fixed")]
-pub const ERROR_BOUND_Q24: ErrorBound = ErrorBound::in_units(1.0 / 256.0, 2.0, 1.0, 2.0, 0.0);
+// The measured error bounds ([`Measured`](crate::Measured)): `[band, t, normal, weights]` in
+// units of the type's ε or step.
+crate::bound::measured!(shape Plane, "plane",
+    f32: [16.0, 2.0, 2.0, 0.0], f64: [16.0, 2.0, 2.0, 0.0], Q16: [2.0, 1.0, 2.0, 0.0], Q24: [2.0, 1.0, 2.0, 0.0]);
 
 impl<S> Plane<S> {
     /// The plane `normal · X + offset = 0`.

@@ -55,7 +55,7 @@
 //! Measured by `tests/sphere.rs` against [`reference::ray_sphere`](crate::reference::ray_sphere) on
 //! 500,000 cases per type (uniform, far: 10 to 10⁴ radii, grazing: down to the type's precision
 //! from the silhouette, origins on or inside the surface, scaled by 10^±6 (f32) or 10^±60
-//! (f64); 400,000 unscaled for the fixed-point types), in the relative units of [`ErrorBound`];
+//! (f64); 400,000 unscaled for the fixed-point types), in the relative units of [`ErrorBound`](crate::ErrorBound);
 //! ε is the type's machine epsilon, a step the fixed-point type's.
 //!
 //! | type | band | widest hit/miss disagreement | t: measured, bound | normal: measured, bound |
@@ -90,7 +90,6 @@
 //! bit range.
 
 use crate::aabb::Aabb;
-use crate::bound::ErrorBound;
 use crate::error::{InputError, in_domain, vec_in_domain};
 use crate::hit::Hit;
 use crate::interval::Interval;
@@ -145,22 +144,10 @@ impl<S> Sphere<S> {
     }
 }
 
-/// Measured error of the `f32` kernel, with the band it holds outside of.
-pub const ERROR_BOUND_F32: ErrorBound =
-    ErrorBound::in_units(f32::EPSILON as f64, 16.0, 4.0, 2.0, 0.0);
-
-/// Measured error of the `f64` kernel, with the band it holds outside of.
-pub const ERROR_BOUND_F64: ErrorBound = ErrorBound::in_units(f64::EPSILON, 16.0, 4.0, 2.0, 0.0);
-
-/// Measured error of the [`Q16`](crate::fixed_point::Q16) kernel, in absolute units (see
-/// [`ErrorBound`]), with the band it holds outside of.
-#[cfg(feature = "fixed")]
-pub const ERROR_BOUND_Q16: ErrorBound = ErrorBound::in_units(1.0 / 65536.0, 1e-6, 1.0, 2.0, 0.0);
-
-/// Measured error of the [`Q24`](crate::fixed_point::Q24) kernel, in absolute units (see
-/// [`ErrorBound`]), with the band it holds outside of.
-#[cfg(feature = "fixed")]
-pub const ERROR_BOUND_Q24: ErrorBound = ErrorBound::in_units(1.0 / 256.0, 1e-6, 1.0, 2.0, 0.0);
+// The measured error bounds ([`Measured`](crate::Measured)): `[band, t, normal, weights]` in
+// units of the type's ε or step.
+crate::bound::measured!(shape Sphere, "sphere",
+    f32: [16.0, 4.0, 2.0, 0.0], f64: [16.0, 4.0, 2.0, 0.0], Q16: [1e-6, 1.0, 2.0, 0.0], Q24: [1e-6, 1.0, 2.0, 0.0]);
 
 /// A query's quadratic `a t² + 2b t + c` with `f = O − C` and `D`, its quarter discriminant
 /// `disc ≥ 0`, and which of its roots lie in the interval where the type decides that exactly.

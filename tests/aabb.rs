@@ -127,12 +127,7 @@ fn run<S: Float>(exponents: (i32, i32), seed: u64) -> Tally {
             (t_min, t_max)
         };
         let interval = Interval::new(S::round(t_min), S::round(t_max));
-        let query = Query {
-            origin: exact(ray.origin),
-            direction: exact(ray.direction),
-            t_min: interval.min.into(),
-            t_max: interval.max.into(),
-        };
+        let query = Query::from((ray, interval));
         let Some(truth) = ray_box(&query, lo, hi) else {
             continue;
         };

@@ -178,12 +178,7 @@ fn compare<S: Float>(soup: &Soup, rng: &mut Rng, rays: usize, size: f64, tally: 
                 };
                 let margin = |k: usize| {
                     let tri = soup.indices[k].map(|i| exact(vertices[i as usize]));
-                    let q = Query {
-                        origin: exact(ray.origin),
-                        direction: exact(ray.direction),
-                        t_min: interval.min.into(),
-                        t_max: interval.max.into(),
-                    };
+                    let q = Query::from((ray, interval));
                     ray_triangle(&q, tri, isect::triangle::Culling::Off).margin
                 };
                 let involved = [got.map(|g| g.1), want.map(|w| w.1)];

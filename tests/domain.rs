@@ -9,10 +9,8 @@ mod common;
 use common::*;
 use isect::fixed_point::{Q16, Q24};
 use isect::reference::{ray_plane, ray_sphere, ray_triangle};
-use isect::triangle::{
-    Cramer, MollerTrumbore, PreparedTriangle, Projection, Triangle, TriangleTest, Watertight,
-};
-use isect::{ErrorBound, InputError, Plane, Ray, Scalar, Shape, Sphere, plane, sphere, triangle};
+use isect::triangle::{Cramer, MollerTrumbore, PreparedTriangle, Projection, Triangle, Watertight};
+use isect::{ErrorBound, InputError, Measured, Plane, Ray, Scalar, Shape, Sphere};
 
 const CORNER_CASES: usize = 100_000;
 
@@ -104,18 +102,13 @@ fn planes<S: Float>(seed: u64, bound: ErrorBound) {
     tally.finish();
 }
 
-fn triangles<S: Float, M: TriangleTest>(name: &str, seed: u64, bound: ErrorBound)
-where
-    PreparedTriangle<S>: From<Triangle<S>>,
-{
-    triangles_within::<S, M>(name, seed, bound, domain::<S>());
+fn triangles<S: Float, K: TriangleKernel<S>>(seed: u64) {
+    triangles_within::<S, K>(seed, K::ERROR_BOUND, domain::<S>());
 }
 
 /// The triangle corners of `[−d, d]`, for a test whose precision holds on a smaller domain.
-fn triangles_within<S: Float, M: TriangleTest>(name: &str, seed: u64, bound: ErrorBound, d: f64)
-where
-    PreparedTriangle<S>: From<Triangle<S>>,
-{
+fn triangles_within<S: Float, K: TriangleKernel<S>>(seed: u64, bound: ErrorBound, d: f64) {
+    let name = K::NAME;
     let mut rng = Rng::new(seed);
     let mut tally = Tally::new::<S>(name, "Corners", bound).allow_band(0.5);
     for _ in 0..CORNER_CASES {
@@ -128,20 +121,7 @@ where
         let aim = add(a, add(scale(sub(b, a), u), scale(sub(c, a), v)));
         let case = corner_ray::<S>(&mut rng, aim, d);
         let outcome = ray_triangle(&case.query(), [a, b, c], isect::triangle::Culling::Off);
-        let (closest, any) = if name == "prepared" {
-            let p = PreparedTriangle::from(tri);
-            (
-                p.closest_hit(&case.ray, case.interval),
-                p.any_hit(&case.ray, case.interval),
-            )
-        } else {
-            (
-                tri.closest_hit_with::<M>(&case.ray, case.interval),
-                tri.any_hit_with::<M>(&case.ray, case.interval),
-            )
-        };
-        let twice_area = norm(cross(sub(b, a), sub(c, a)));
-        let heights = [sub(c, b), sub(c, a), sub(b, a)].map(|e| twice_area / norm(e));
+        let (closest, any) = K::answer(&tri, &case.ray, case.interval);
         let describe = || format!("{tri:?} {:?}", case.ray);
         tally
             .check(
@@ -149,7 +129,7 @@ where
                 closest,
                 any,
                 &outcome,
-                Measures::Triangle { heights },
+                Measures::triangle(&tri),
                 &describe,
             )
             .unwrap_or_else(|e| panic!("{e}"));
@@ -159,41 +139,37 @@ where
 
 #[test]
 fn q16_corners() {
-    spheres::<Q16>(91, sphere::ERROR_BOUND_Q16);
-    planes::<Q16>(92, plane::ERROR_BOUND_Q16);
-    triangles::<Q16, MollerTrumbore>(
-        "moller_trumbore",
-        93,
-        triangle::moller_trumbore::ERROR_BOUND_Q16,
-    );
-    triangles::<Q16, Cramer>("cramer", 94, triangle::cramer::ERROR_BOUND_Q16);
-    triangles::<Q16, Projection>("projection", 95, triangle::projection::ERROR_BOUND_Q16);
-    triangles::<Q16, Watertight>("watertight", 96, triangle::watertight::ERROR_BOUND_Q16);
-    triangles::<Q16, Cramer>("prepared", 97, triangle::prepared::ERROR_BOUND_Q16);
+    spheres::<Q16>(91, Sphere::<Q16>::ERROR_BOUND);
+    planes::<Q16>(92, Plane::<Q16>::ERROR_BOUND);
+    triangles::<Q16, MollerTrumbore>(93);
+    triangles::<Q16, Cramer>(94);
+    triangles::<Q16, Projection>(95);
+    triangles::<Q16, Watertight>(96);
+    triangles::<Q16, PreparedTriangle<Q16>>(97);
 }
 
 #[test]
 fn q24_corners() {
-    spheres::<Q24>(101, sphere::ERROR_BOUND_Q24);
-    planes::<Q24>(102, plane::ERROR_BOUND_Q24);
-    triangles::<Q24, MollerTrumbore>(
-        "moller_trumbore",
-        103,
-        triangle::moller_trumbore::ERROR_BOUND_Q24,
-    );
-    triangles::<Q24, Cramer>("cramer", 104, triangle::cramer::ERROR_BOUND_Q24);
-    triangles::<Q24, Projection>("projection", 105, triangle::projection::ERROR_BOUND_Q24);
+    spheres::<Q24>(101, Sphere::<Q24>::ERROR_BOUND);
+    planes::<Q24>(102, Plane::<Q24>::ERROR_BOUND);
+    triangles::<Q24, MollerTrumbore>(103);
+    triangles::<Q24, Cramer>(104);
+    triangles::<Q24, Projection>(105);
     // The watertight test's per-ray shear is a quotient kept to Q96.32's 32 fractional bits:
     // with directions of domain size (not the unit length the docs ask for) its t errs more.
     let long_directions = ErrorBound {
         t: 13.0 / 256.0,
-        ..triangle::watertight::ERROR_BOUND_Q24
+        ..<Watertight as Measured<Q24>>::ERROR_BOUND
     };
-    triangles::<Q24, Watertight>("watertight", 106, long_directions);
+    triangles_within::<Q24, Watertight>(106, long_directions, domain::<Q24>());
     // A prepared Q24 triangle keeps its edge normals, of size 1/length, to 32 fractional
     // bits: its precision holds for triangles up to about 2¹² units (see triangle/prepared.rs).
     let small = 4096.0;
-    triangles_within::<Q24, Cramer>("prepared", 107, triangle::prepared::ERROR_BOUND_Q24, small);
+    triangles_within::<Q24, PreparedTriangle<Q24>>(
+        107,
+        PreparedTriangle::<Q24>::ERROR_BOUND,
+        small,
+    );
 }
 
 #[test]

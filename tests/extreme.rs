@@ -27,7 +27,7 @@ use isect::reference::{Outcome, Query, ray_plane, ray_sphere, ray_triangle};
 use isect::triangle::{
     Cramer, MollerTrumbore, PreparedTriangle, Projection, Triangle, TriangleTest, Watertight,
 };
-use isect::{ErrorBound, Hit, Interval, Plane, Ray, Shape, Sphere, Vec3};
+use isect::{ErrorBound, Hit, Interval, Measured, Plane, Ray, Shape, Sphere, Vec3};
 
 const CASES: usize = 1_000_000;
 
@@ -453,7 +453,7 @@ fn prepared_domain(lim: &Limits, o: [f64; 3], d: [f64; 3], v: [[f64; 3]; 3], t: 
         && lim.root(t, o, d)
 }
 
-/// Whether a case lies in each kernel's float domain ([`NAMES`]' order), for the oracle's
+/// Whether a case lies in each kernel's float domain ([`measured!`]'s order), for the oracle's
 /// root `t` (`NaN` without one).
 #[allow(clippy::too_many_arguments)]
 fn float_domains(
@@ -516,17 +516,29 @@ fn shape<S: Float, T: Shape<S>>(s: T) -> impl Fn(&Ray<S>, Interval<S>) -> (Optio
     move |ray, i| (s.closest_hit(ray, i), s.any_hit(ray, i))
 }
 
-/// The kernels in one order, with their names: the sphere, the plane, and the five triangle
-/// tests on `tri`.
-const NAMES: [&str; 7] = [
-    "sphere",
-    "plane",
-    "cramer",
-    "moller_trumbore",
-    "projection",
-    "watertight",
-    "prepared",
-];
+/// Each kernel's name and measured bound in type `$t` ([`Measured`]), in one order: the
+/// sphere, the plane, and the five triangle tests on `tri`.
+macro_rules! measured {
+    ($t:ty) => {{
+        fn of<K: Measured<$t>>() -> (&'static str, ErrorBound) {
+            (K::NAME, K::ERROR_BOUND)
+        }
+        [
+            of::<Sphere<$t>>(),
+            of::<Plane<$t>>(),
+            of::<Cramer>(),
+            of::<MollerTrumbore>(),
+            of::<Projection>(),
+            of::<Watertight>(),
+            of::<PreparedTriangle<$t>>(),
+        ]
+    }};
+}
+
+/// The kernels' names, in [`measured!`]'s order (the same in every type).
+fn kernel_names() -> [&'static str; 7] {
+    measured!(f64).map(|(name, _)| name)
+}
 
 fn kernels_on<S: Float>(sphere: Sphere<S>, plane: Plane<S>, tri: Triangle<S>) -> [Box<Run<S>>; 7]
 where
@@ -543,7 +555,7 @@ where
     ]
 }
 
-/// The sphere's, the plane's and the triangle's outcome, one per kernel in [`NAMES`]' order.
+/// The sphere's, the plane's and the triangle's outcome, one per kernel in [`measured!`]'s order.
 fn per_kernel([sphere, plane, tri]: [&Outcome; 3]) -> [&Outcome; 7] {
     [sphere, plane, tri, tri, tri, tri, tri]
 }
@@ -568,28 +580,10 @@ fn tally_case<S: Float>(
     }
 }
 
-/// Each kernel's `ErrorBound` constant named `$name` (`ERROR_BOUND_F32`, ...), in [`NAMES`]'
-/// order.
-macro_rules! bounds {
-    ($name:ident) => {{
-        use isect::{plane, sphere, triangle as tr};
-        [
-            sphere::$name,
-            plane::$name,
-            tr::cramer::$name,
-            tr::moller_trumbore::$name,
-            tr::projection::$name,
-            tr::watertight::$name,
-            tr::prepared::$name,
-        ]
-    }};
-}
-
-/// A tally per kernel, each with its band for the type (`bounds` in [`NAMES`]' order).
-fn tallies(bounds: [ErrorBound; 7]) -> Vec<Kernel> {
-    NAMES
+/// A tally per kernel, each with its band for the type (in [`measured!`]'s order).
+fn tallies(bounds: [(&'static str, ErrorBound); 7]) -> Vec<Kernel> {
+    bounds
         .into_iter()
-        .zip(bounds)
         .map(|(name, bound)| Kernel {
             name,
             band: bound.band,
@@ -599,7 +593,7 @@ fn tallies(bounds: [ErrorBound; 7]) -> Vec<Kernel> {
 }
 
 fn run_all(seed: u64, cases: usize) -> Vec<Kernel> {
-    let mut kernels = tallies(bounds!(ERROR_BOUND_F32));
+    let mut kernels = tallies(measured!(f32));
     let mut rng = Rng::new(seed);
     for k in 0..cases {
         let family = [Family::Scaled, Family::Mixed, Family::Wild][k % 3];
@@ -649,7 +643,7 @@ fn f32_across_the_exponent_range() {
 #[test]
 fn f64_scaled_across_the_exponent_range() {
     use isect::Scalar;
-    let mut kernels = tallies(bounds!(ERROR_BOUND_F64));
+    let mut kernels = tallies(measured!(f64));
     let mut rng = Rng::new(0x5eed_0064);
     let mut skipped = 0;
     let exponent = |rng: &mut Rng| (rng.next_u64() % 2098) as i32 - 1074;
@@ -754,7 +748,10 @@ fn draw_fixed<S: Float>(rng: &mut Rng, family: Family) -> Raw {
 /// Every kernel in a fixed-point type on 10⁶ cases across its whole bit range, checked against
 /// the oracle (exact there: the type's values convert exactly and its range is small); the
 /// same counts and assertions as for `f32`.
-fn fixed_across_the_bit_range<S: Float>(seed: u64, bounds: [ErrorBound; 7]) -> Vec<Kernel>
+fn fixed_across_the_bit_range<S: Float>(
+    seed: u64,
+    bounds: [(&'static str, ErrorBound); 7],
+) -> Vec<Kernel>
 where
     PreparedTriangle<S>: From<Triangle<S>>,
 {
@@ -836,7 +833,7 @@ fn report(type_name: &str, kernels: &[Kernel]) -> usize {
 }
 
 /// Runs [`fixed_across_the_bit_range`] and asserts as the `f32` test does.
-fn fixed_test<S: Float>(seed: u64, bounds: [ErrorBound; 7])
+fn fixed_test<S: Float>(seed: u64, bounds: [(&'static str, ErrorBound); 7])
 where
     PreparedTriangle<S>: From<Triangle<S>>,
 {
@@ -852,12 +849,12 @@ where
 
 #[test]
 fn q16_across_the_bit_range() {
-    fixed_test::<isect::fixed_point::Q16>(0x5eed_0016, bounds!(ERROR_BOUND_Q16));
+    fixed_test::<isect::fixed_point::Q16>(0x5eed_0016, measured!(isect::fixed_point::Q16));
 }
 
 #[test]
 fn q24_across_the_bit_range() {
-    fixed_test::<isect::fixed_point::Q24>(0x5eed_0024, bounds!(ERROR_BOUND_Q24));
+    fixed_test::<isect::fixed_point::Q24>(0x5eed_0024, measured!(isect::fixed_point::Q24));
 }
 
 /// At ordinary scales, 10⁵ cases per type: a hit at `t = T` is also a hit on `[T, T]`, on
@@ -871,7 +868,8 @@ fn requery_at_ordinary_scales() {
         PreparedTriangle<S>: From<Triangle<S>>,
     {
         let mut rng = Rng::new(seed);
-        let mut out: Vec<(&'static str, usize, usize)> = NAMES.iter().map(|n| (*n, 0, 0)).collect();
+        let mut out: Vec<(&'static str, usize, usize)> =
+            kernel_names().iter().map(|n| (*n, 0, 0)).collect();
         for _ in 0..100_000 {
             let raw = unit_case(&mut rng);
             let u = S::UNIT;

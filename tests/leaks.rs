@@ -15,9 +15,9 @@ mod common;
 use common::meshes::*;
 use common::*;
 use isect::triangle::{
-    Cramer, MollerTrumbore, PreparedTriangle, Projection, Triangle, TriangleTest, WatertightRay,
+    Cramer, MollerTrumbore, PreparedTriangle, Projection, Triangle, Watertight, WatertightRay,
 };
-use isect::{Interval, Ray, Shape, Vec3};
+use isect::{Interval, Measured, Ray, Vec3};
 
 /// Rays per mesh and type: 7 meshes make 1,050,000 per method and type.
 const RAYS: usize = 150_000;
@@ -63,53 +63,53 @@ impl Leaks {
     }
 }
 
-fn method_counts<S: Float>(method: &str, triangles: &[Triangle<S>]) -> Box<Count<S>>
-where
-    PreparedTriangle<S>: From<Triangle<S>>,
-{
-    let tris = triangles.to_vec();
-    fn by<S: Float, M: TriangleTest>(tris: Vec<Triangle<S>>) -> Box<Count<S>> {
-        Box::new(move |ray, i, subset| {
-            subset
-                .iter()
-                .filter(|&&k| tris[k].any_hit_with::<M>(ray, i))
-                .count()
-        })
-    }
-    match method {
-        "moller_trumbore" => by::<S, MollerTrumbore>(tris),
-        "cramer" => by::<S, Cramer>(tris),
-        "projection" => by::<S, Projection>(tris),
-        "prepared" => {
-            let prepared: Vec<PreparedTriangle<S>> =
-                tris.into_iter().map(PreparedTriangle::from).collect();
-            Box::new(move |ray, i, subset| {
-                subset
-                    .iter()
-                    .filter(|&&k| prepared[k].any_hit(ray, i))
-                    .count()
-            })
-        }
-        "watertight" => Box::new(
-            move |ray, i, subset| match WatertightRay::try_new(ray).ok() {
-                Some(prepared) => subset
-                    .iter()
-                    .filter(|&&k| prepared.any_hit(&tris[k], i))
-                    .count(),
-                None => 0,
-            },
-        ),
-        _ => unreachable!(),
-    }
+/// Every triangle test's counter of hits over a subset of `triangles`, with its name
+/// ([`Measured::NAME`]). One implementation per type, so that each test's name and kernel
+/// come from the same type.
+trait Counters: Float {
+    fn counters(triangles: &[Triangle<Self>]) -> Vec<(&'static str, Box<Count<Self>>)>;
 }
 
-const METHODS: [&str; 5] = [
-    "moller_trumbore",
-    "cramer",
-    "projection",
-    "prepared",
-    "watertight",
-];
+/// A counter from a kernel's any-hit answers.
+fn by<S: Float, K: TriangleKernel<S>>(tris: Vec<Triangle<S>>) -> (&'static str, Box<Count<S>>) {
+    let count = move |ray: &Ray<S>, i: Interval<S>, subset: &[usize]| {
+        subset
+            .iter()
+            .filter(|&&k| K::answer(&tris[k], ray, i).1)
+            .count()
+    };
+    (K::NAME, Box::new(count))
+}
+
+macro_rules! counters {
+    ($($t:ty),*) => {$(
+        impl Counters for $t {
+            fn counters(triangles: &[Triangle<$t>]) -> Vec<(&'static str, Box<Count<$t>>)> {
+                let tris = triangles.to_vec();
+                let watertight = tris.clone();
+                vec![
+                    by::<$t, MollerTrumbore>(tris.clone()),
+                    by::<$t, Cramer>(tris.clone()),
+                    by::<$t, Projection>(tris.clone()),
+                    by::<$t, PreparedTriangle<$t>>(tris),
+                    // The watertight test as meshes run it: one prepared ray for all.
+                    (
+                        <Watertight as Measured<$t>>::NAME,
+                        Box::new(move |ray, i, subset| match WatertightRay::try_new(ray) {
+                            Ok(prepared) => subset
+                                .iter()
+                                .filter(|&&k| prepared.any_hit(&watertight[k], i))
+                                .count(),
+                            Err(_) => 0,
+                        }),
+                    ),
+                ]
+            }
+        }
+    )*};
+}
+
+counters!(f32, f64, isect::fixed_point::Q16, isect::fixed_point::Q24);
 
 /// What an aimed ray is aimed at: a point on the edge `a–b`, interpolated in the tested type,
 /// or the vertex `v`.
@@ -137,11 +137,9 @@ fn aim_target<S: Float>(
     }
 }
 
-/// Runs every method on the same rays through `mesh`; returns the tallies in `METHODS` order.
-fn shoot<S: Float>(mesh: &Mesh, seed: u64) -> Vec<Leaks>
-where
-    PreparedTriangle<S>: From<Triangle<S>>,
-{
+/// Runs every method on the same rays through `mesh`; returns the tallies in
+/// [`Counters::counters`]' order, with the names.
+fn shoot<S: Counters>(mesh: &Mesh, seed: u64) -> Vec<(&'static str, Leaks)> {
     // Meshes at the type's scene scale, so a coarse fixed-point format sees as many steps.
     let unit = S::UNIT;
     let vertices: Vec<Vec3<S>> = mesh.vertices.iter().map(|&v| vec(scale(v, unit))).collect();
@@ -150,16 +148,13 @@ where
         .iter()
         .map(|t| Triangle::new(vertices[t[0]], vertices[t[1]], vertices[t[2]]))
         .collect();
-    let counters: Vec<_> = METHODS
-        .iter()
-        .map(|m| method_counts(m, &triangles))
-        .collect();
+    let counters = S::counters(&triangles);
     let edges = mesh.edges();
     let rings = mesh.rings();
     let all: Vec<usize> = (0..triangles.len()).collect();
     let centroid = scale(mesh.centroid(), S::UNIT);
     let mut rng = Rng::new(seed);
-    let mut tallies: Vec<Leaks> = METHODS.iter().map(|_| Leaks::default()).collect();
+    let mut tallies: Vec<Leaks> = counters.iter().map(|_| Leaks::default()).collect();
     for _ in 0..RAYS {
         let inside = vec::<S>(add(centroid, rng.in_ball(0.2 * unit)));
         let target = aim_target(&mut rng, &edges, &vertices);
@@ -212,20 +207,21 @@ where
                 &candidates,
             ),
         };
-        for (tally, count) in tallies.iter_mut().zip(&counters) {
+        for (tally, (_, count)) in tallies.iter_mut().zip(&counters) {
             let n = count(&ray, interval, subset);
             tally.rays += 1;
             tally.leaks[kind as usize] += usize::from(n == 0);
             tally.double_reports[kind as usize] += usize::from(n > 1);
         }
     }
-    tallies
+    counters
+        .iter()
+        .map(|(name, _)| *name)
+        .zip(tallies)
+        .collect()
 }
 
-fn leak_table<S: Float>(seed: u64) -> Vec<(String, Leaks)>
-where
-    PreparedTriangle<S>: From<Triangle<S>>,
-{
+fn leak_table<S: Counters>(seed: u64) -> Vec<(String, Leaks)> {
     let meshes = [
         icosphere(0),
         icosphere(1),
@@ -237,10 +233,16 @@ where
         // would round to degenerate triangles, which no test reports as hit.
         nested_tetrahedron(if S::FIXED { 0.05 } else { 1e-3 }),
     ];
-    let mut totals: Vec<Leaks> = METHODS.iter().map(|_| Leaks::default()).collect();
+    let mut totals: Vec<(String, Leaks)> = Vec::new();
     for (k, mesh) in meshes.iter().enumerate() {
         let tallies = shoot::<S>(mesh, seed + k as u64);
-        for (method, (total, t)) in METHODS.iter().zip(totals.iter_mut().zip(&tallies)) {
+        if totals.is_empty() {
+            totals = tallies
+                .iter()
+                .map(|(name, _)| (name.to_string(), Leaks::default()))
+                .collect();
+        }
+        for ((method, t), (_, total)) in tallies.iter().zip(totals.iter_mut()) {
             println!(
                 "{} {:<40} {:<16} rays {:>7}  leaks {:>6}",
                 S::NAME,
@@ -252,13 +254,10 @@ where
             total.add(t);
         }
     }
-    METHODS.iter().map(|m| m.to_string()).zip(totals).collect()
+    totals
 }
 
-fn check_table<S: Float>(seed: u64)
-where
-    PreparedTriangle<S>: From<Triangle<S>>,
-{
+fn check_table<S: Counters>(seed: u64) {
     let table = leak_table::<S>(seed);
     for (method, t) in &table {
         let by_kind: Vec<String> = (0..4)

@@ -5,7 +5,7 @@ mod common;
 use common::*;
 use isect::fixed_point::{Q16, Q24};
 use isect::reference::ray_plane;
-use isect::{ErrorBound, Plane, Shape, plane};
+use isect::{ErrorBound, Measured, Plane, Shape};
 
 #[derive(Clone, Copy, Debug)]
 enum Distribution {
@@ -101,22 +101,22 @@ macro_rules! differential {
 }
 
 differential! {
-    f32_uniform: f32, Uniform, 21, plane::ERROR_BOUND_F32;
-    f32_grazing: f32, Grazing, 22, plane::ERROR_BOUND_F32;
-    f32_on_plane: f32, OnPlane, 23, plane::ERROR_BOUND_F32;
-    f32_far: f32, Far, 24, plane::ERROR_BOUND_F32;
-    f32_scaled: f32, Scaled, 25, plane::ERROR_BOUND_F32;
-    f64_uniform: f64, Uniform, 31, plane::ERROR_BOUND_F64;
-    f64_grazing: f64, Grazing, 32, plane::ERROR_BOUND_F64;
-    f64_on_plane: f64, OnPlane, 33, plane::ERROR_BOUND_F64;
-    f64_far: f64, Far, 34, plane::ERROR_BOUND_F64;
-    f64_scaled: f64, Scaled, 35, plane::ERROR_BOUND_F64;
-    q16_uniform: Q16, Uniform, 36, plane::ERROR_BOUND_Q16;
-    q16_grazing: Q16, Grazing, 37, plane::ERROR_BOUND_Q16;
-    q16_on_plane: Q16, OnPlane, 38, plane::ERROR_BOUND_Q16;
-    q16_far: Q16, Far, 39, plane::ERROR_BOUND_Q16;
-    q24_uniform: Q24, Uniform, 46, plane::ERROR_BOUND_Q24;
-    q24_grazing: Q24, Grazing, 47, plane::ERROR_BOUND_Q24;
-    q24_on_plane: Q24, OnPlane, 48, plane::ERROR_BOUND_Q24;
-    q24_far: Q24, Far, 49, plane::ERROR_BOUND_Q24;
+    f32_uniform: f32, Uniform, 21, Plane::<f32>::ERROR_BOUND;
+    f32_grazing: f32, Grazing, 22, Plane::<f32>::ERROR_BOUND;
+    f32_on_plane: f32, OnPlane, 23, Plane::<f32>::ERROR_BOUND;
+    f32_far: f32, Far, 24, Plane::<f32>::ERROR_BOUND;
+    f32_scaled: f32, Scaled, 25, Plane::<f32>::ERROR_BOUND;
+    f64_uniform: f64, Uniform, 31, Plane::<f64>::ERROR_BOUND;
+    f64_grazing: f64, Grazing, 32, Plane::<f64>::ERROR_BOUND;
+    f64_on_plane: f64, OnPlane, 33, Plane::<f64>::ERROR_BOUND;
+    f64_far: f64, Far, 34, Plane::<f64>::ERROR_BOUND;
+    f64_scaled: f64, Scaled, 35, Plane::<f64>::ERROR_BOUND;
+    q16_uniform: Q16, Uniform, 36, Plane::<Q16>::ERROR_BOUND;
+    q16_grazing: Q16, Grazing, 37, Plane::<Q16>::ERROR_BOUND;
+    q16_on_plane: Q16, OnPlane, 38, Plane::<Q16>::ERROR_BOUND;
+    q16_far: Q16, Far, 39, Plane::<Q16>::ERROR_BOUND;
+    q24_uniform: Q24, Uniform, 46, Plane::<Q24>::ERROR_BOUND;
+    q24_grazing: Q24, Grazing, 47, Plane::<Q24>::ERROR_BOUND;
+    q24_on_plane: Q24, OnPlane, 48, Plane::<Q24>::ERROR_BOUND;
+    q24_far: Q24, Far, 49, Plane::<Q24>::ERROR_BOUND;
 }

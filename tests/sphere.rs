@@ -5,7 +5,7 @@ mod common;
 use common::*;
 use isect::fixed_point::{Q16, Q24};
 use isect::reference::ray_sphere;
-use isect::{ErrorBound, Hit, Interval, Shape, Sphere, Vec3, sphere};
+use isect::{ErrorBound, Hit, Interval, Measured, Shape, Sphere, Vec3};
 
 #[derive(Clone, Copy, Debug)]
 enum Distribution {
@@ -130,24 +130,24 @@ macro_rules! differential {
 }
 
 differential! {
-    f32_uniform: f32, Uniform, 1, sphere::ERROR_BOUND_F32;
-    f32_far: f32, Far, 2, sphere::ERROR_BOUND_F32;
-    f32_grazing: f32, Grazing, 3, sphere::ERROR_BOUND_F32;
-    f32_inside: f32, Inside, 4, sphere::ERROR_BOUND_F32;
-    f32_scaled: f32, Scaled, 5, sphere::ERROR_BOUND_F32;
-    f64_uniform: f64, Uniform, 11, sphere::ERROR_BOUND_F64;
-    f64_far: f64, Far, 12, sphere::ERROR_BOUND_F64;
-    f64_grazing: f64, Grazing, 13, sphere::ERROR_BOUND_F64;
-    f64_inside: f64, Inside, 14, sphere::ERROR_BOUND_F64;
-    f64_scaled: f64, Scaled, 15, sphere::ERROR_BOUND_F64;
-    q16_uniform: Q16, Uniform, 16, sphere::ERROR_BOUND_Q16;
-    q16_far: Q16, Far, 17, sphere::ERROR_BOUND_Q16;
-    q16_grazing: Q16, Grazing, 18, sphere::ERROR_BOUND_Q16;
-    q16_inside: Q16, Inside, 19, sphere::ERROR_BOUND_Q16;
-    q24_uniform: Q24, Uniform, 26, sphere::ERROR_BOUND_Q24;
-    q24_far: Q24, Far, 27, sphere::ERROR_BOUND_Q24;
-    q24_grazing: Q24, Grazing, 28, sphere::ERROR_BOUND_Q24;
-    q24_inside: Q24, Inside, 29, sphere::ERROR_BOUND_Q24;
+    f32_uniform: f32, Uniform, 1, Sphere::<f32>::ERROR_BOUND;
+    f32_far: f32, Far, 2, Sphere::<f32>::ERROR_BOUND;
+    f32_grazing: f32, Grazing, 3, Sphere::<f32>::ERROR_BOUND;
+    f32_inside: f32, Inside, 4, Sphere::<f32>::ERROR_BOUND;
+    f32_scaled: f32, Scaled, 5, Sphere::<f32>::ERROR_BOUND;
+    f64_uniform: f64, Uniform, 11, Sphere::<f64>::ERROR_BOUND;
+    f64_far: f64, Far, 12, Sphere::<f64>::ERROR_BOUND;
+    f64_grazing: f64, Grazing, 13, Sphere::<f64>::ERROR_BOUND;
+    f64_inside: f64, Inside, 14, Sphere::<f64>::ERROR_BOUND;
+    f64_scaled: f64, Scaled, 15, Sphere::<f64>::ERROR_BOUND;
+    q16_uniform: Q16, Uniform, 16, Sphere::<Q16>::ERROR_BOUND;
+    q16_far: Q16, Far, 17, Sphere::<Q16>::ERROR_BOUND;
+    q16_grazing: Q16, Grazing, 18, Sphere::<Q16>::ERROR_BOUND;
+    q16_inside: Q16, Inside, 19, Sphere::<Q16>::ERROR_BOUND;
+    q24_uniform: Q24, Uniform, 26, Sphere::<Q24>::ERROR_BOUND;
+    q24_far: Q24, Far, 27, Sphere::<Q24>::ERROR_BOUND;
+    q24_grazing: Q24, Grazing, 28, Sphere::<Q24>::ERROR_BOUND;
+    q24_inside: Q24, Inside, 29, Sphere::<Q24>::ERROR_BOUND;
 }
 
 /// The first root in the interval of `a t² + 2b t + c = 0`, by the school formula, as an f32
@@ -201,7 +201,7 @@ fn naive_kernel(sphere: &Sphere<f32>, case: &Case<f32>) -> (Option<Hit<f32>>, bo
 
 /// Runs the harness on `kernel` and returns its failure message, if it failed.
 fn failure(dist: Distribution, kernel: Kernel<f32>) -> Option<String> {
-    check::<f32>(dist, 1, sphere::ERROR_BOUND_F32, kernel).err()
+    check::<f32>(dist, 1, Sphere::<f32>::ERROR_BOUND, kernel).err()
 }
 
 #[test]

@@ -6,10 +6,9 @@ use common::*;
 use isect::fixed_point::{Q16, Q24};
 use isect::reference::ray_triangle;
 use isect::triangle::{
-    Cramer, Culling, MollerTrumbore, PreparedTriangle, Projection, Triangle, TriangleTest,
-    Watertight, cramer, moller_trumbore, prepared, projection, watertight,
+    Cramer, Culling, MollerTrumbore, PreparedTriangle, Projection, Triangle, Watertight,
 };
-use isect::{ErrorBound, Hit, Shape, Vec3};
+use isect::{Hit, Measured, Vec3};
 
 #[derive(Clone, Copy, Debug)]
 enum Distribution {
@@ -120,72 +119,32 @@ fn generate<S: Float>(rng: &mut Rng, dist: Distribution) -> (Triangle<S>, Case<S
     (tri, Case::new(s(origin), direction, t_min, t_max))
 }
 
-/// Heights of the triangle over the edges opposite each vertex.
-fn heights<S: Float>(tri: &Triangle<S>) -> [f64; 3] {
-    let [a, b, c] = [tri.v0, tri.v1, tri.v2].map(exact);
-    let twice_area = norm(cross(sub(b, a), sub(c, a)));
-    [sub(c, b), sub(c, a), sub(b, a)].map(|e| twice_area / norm(e))
-}
-
-struct Method {
-    name: &'static str,
-    bound_f32: ErrorBound,
-    bound_f64: ErrorBound,
-    bound_q16: ErrorBound,
-    bound_q24: ErrorBound,
-}
-
-impl Method {
-    fn bound<S: Float>(&self) -> ErrorBound {
-        match S::NAME {
-            "f32" => self.bound_f32,
-            "f64" => self.bound_f64,
-            "q16" => self.bound_q16,
-            _ => self.bound_q24,
-        }
-    }
-}
-
 /// A triangle kernel under test: `(closest_hit, any_hit)` for one case.
 type Kernel<S> = fn(&Triangle<S>, &Case<S>) -> (Option<Hit<S>>, bool);
 
-fn crate_kernel<S: Float, M: TriangleTest>(
+/// A kernel's answers as a [`Kernel`].
+fn kernel<S: Float, K: TriangleKernel<S>>(
     tri: &Triangle<S>,
     case: &Case<S>,
 ) -> (Option<Hit<S>>, bool) {
-    (
-        tri.closest_hit_with::<M>(&case.ray, case.interval),
-        tri.any_hit_with::<M>(&case.ray, case.interval),
-    )
-}
-
-fn prepared_kernel<S: Float>(tri: &Triangle<S>, case: &Case<S>) -> (Option<Hit<S>>, bool)
-where
-    PreparedTriangle<S>: From<Triangle<S>>,
-{
-    let prepared = PreparedTriangle::from(*tri);
-    (
-        prepared.closest_hit(&case.ray, case.interval),
-        prepared.any_hit(&case.ray, case.interval),
-    )
+    K::answer(tri, &case.ray, case.interval)
 }
 
 /// Checks `kernel` on one distribution: the first failure, if any.
-fn check<S: Float>(
-    method: Method,
+fn check<S: Float, K: Measured<S>>(
     dist: Distribution,
     seed: u64,
     kernel: Kernel<S>,
 ) -> Result<(), String> {
     let mut rng = Rng::new(seed);
-    let bound = method.bound::<S>();
+    let bound = K::ERROR_BOUND;
     let share = match dist {
         // Fixed point's band is absolute: a tiny triangle is mostly band.
         Distribution::Tiny if S::FIXED => 0.5,
         Distribution::Uniform | Distribution::Scaled | Distribution::Tiny => 0.05,
         _ => 0.75,
     };
-    let mut tally = Tally::new::<S>(method.name, &format!("{dist:?}"), bound).allow_band(share);
+    let mut tally = Tally::new::<S>(K::NAME, &format!("{dist:?}"), bound).allow_band(share);
     for _ in 0..CASES {
         let (tri, case) = generate::<S>(&mut rng, dist);
         let vertices = [tri.v0, tri.v1, tri.v2].map(exact);
@@ -197,9 +156,7 @@ fn check<S: Float>(
             closest,
             any,
             &outcome,
-            Measures::Triangle {
-                heights: heights(&tri),
-            },
+            Measures::triangle(&tri),
             &describe,
         )?;
     }
@@ -207,51 +164,11 @@ fn check<S: Float>(
     Ok(())
 }
 
-const MOLLER_TRUMBORE: Method = Method {
-    name: "moller_trumbore",
-    bound_f32: moller_trumbore::ERROR_BOUND_F32,
-    bound_f64: moller_trumbore::ERROR_BOUND_F64,
-    bound_q16: moller_trumbore::ERROR_BOUND_Q16,
-    bound_q24: moller_trumbore::ERROR_BOUND_Q24,
-};
-
-const CRAMER: Method = Method {
-    name: "cramer",
-    bound_f32: cramer::ERROR_BOUND_F32,
-    bound_f64: cramer::ERROR_BOUND_F64,
-    bound_q16: cramer::ERROR_BOUND_Q16,
-    bound_q24: cramer::ERROR_BOUND_Q24,
-};
-
-const PROJECTION: Method = Method {
-    name: "projection",
-    bound_f32: projection::ERROR_BOUND_F32,
-    bound_f64: projection::ERROR_BOUND_F64,
-    bound_q16: projection::ERROR_BOUND_Q16,
-    bound_q24: projection::ERROR_BOUND_Q24,
-};
-
-const PREPARED: Method = Method {
-    name: "prepared",
-    bound_f32: prepared::ERROR_BOUND_F32,
-    bound_f64: prepared::ERROR_BOUND_F64,
-    bound_q16: prepared::ERROR_BOUND_Q16,
-    bound_q24: prepared::ERROR_BOUND_Q24,
-};
-
-const WATERTIGHT: Method = Method {
-    name: "watertight",
-    bound_f32: watertight::ERROR_BOUND_F32,
-    bound_f64: watertight::ERROR_BOUND_F64,
-    bound_q16: watertight::ERROR_BOUND_Q16,
-    bound_q24: watertight::ERROR_BOUND_Q24,
-};
-
 macro_rules! differential {
-    ($($name:ident: $t:ty, $kernel:expr, $method:ident, $dist:ident, $seed:expr;)*) => {$(
+    ($($name:ident: $t:ty, $kernel:expr, $method:ty, $dist:ident, $seed:expr;)*) => {$(
         #[test]
         fn $name() {
-            if let Err(e) = check::<$t>($method, Distribution::$dist, $seed, $kernel) {
+            if let Err(e) = check::<$t, $method>(Distribution::$dist, $seed, $kernel) {
                 panic!("{e}");
             }
         }
@@ -259,136 +176,136 @@ macro_rules! differential {
 }
 
 differential! {
-    mt_f32_uniform: f32, crate_kernel::<f32, MollerTrumbore>, MOLLER_TRUMBORE, Uniform, 41;
-    mt_f32_thin: f32, crate_kernel::<f32, MollerTrumbore>, MOLLER_TRUMBORE, Thin, 42;
-    mt_f32_tiny: f32, crate_kernel::<f32, MollerTrumbore>, MOLLER_TRUMBORE, Tiny, 43;
-    mt_f32_edges: f32, crate_kernel::<f32, MollerTrumbore>, MOLLER_TRUMBORE, Edges, 44;
-    mt_f32_near_plane: f32, crate_kernel::<f32, MollerTrumbore>, MOLLER_TRUMBORE, NearPlane, 45;
-    mt_f32_grazing: f32, crate_kernel::<f32, MollerTrumbore>, MOLLER_TRUMBORE, Grazing, 46;
-    mt_f32_scaled: f32, crate_kernel::<f32, MollerTrumbore>, MOLLER_TRUMBORE, Scaled, 47;
-    mt_f64_uniform: f64, crate_kernel::<f64, MollerTrumbore>, MOLLER_TRUMBORE, Uniform, 51;
-    mt_f64_thin: f64, crate_kernel::<f64, MollerTrumbore>, MOLLER_TRUMBORE, Thin, 52;
-    mt_f64_tiny: f64, crate_kernel::<f64, MollerTrumbore>, MOLLER_TRUMBORE, Tiny, 53;
-    mt_f64_edges: f64, crate_kernel::<f64, MollerTrumbore>, MOLLER_TRUMBORE, Edges, 54;
-    mt_f64_near_plane: f64, crate_kernel::<f64, MollerTrumbore>, MOLLER_TRUMBORE, NearPlane, 55;
-    mt_f64_grazing: f64, crate_kernel::<f64, MollerTrumbore>, MOLLER_TRUMBORE, Grazing, 56;
-    mt_f64_scaled: f64, crate_kernel::<f64, MollerTrumbore>, MOLLER_TRUMBORE, Scaled, 57;
-    cramer_f32_uniform: f32, crate_kernel::<f32, Cramer>, CRAMER, Uniform, 41;
-    cramer_f32_thin: f32, crate_kernel::<f32, Cramer>, CRAMER, Thin, 42;
-    cramer_f32_tiny: f32, crate_kernel::<f32, Cramer>, CRAMER, Tiny, 43;
-    cramer_f32_edges: f32, crate_kernel::<f32, Cramer>, CRAMER, Edges, 44;
-    cramer_f32_near_plane: f32, crate_kernel::<f32, Cramer>, CRAMER, NearPlane, 45;
-    cramer_f32_grazing: f32, crate_kernel::<f32, Cramer>, CRAMER, Grazing, 46;
-    cramer_f32_scaled: f32, crate_kernel::<f32, Cramer>, CRAMER, Scaled, 47;
-    cramer_f64_uniform: f64, crate_kernel::<f64, Cramer>, CRAMER, Uniform, 51;
-    cramer_f64_thin: f64, crate_kernel::<f64, Cramer>, CRAMER, Thin, 52;
-    cramer_f64_tiny: f64, crate_kernel::<f64, Cramer>, CRAMER, Tiny, 53;
-    cramer_f64_edges: f64, crate_kernel::<f64, Cramer>, CRAMER, Edges, 54;
-    cramer_f64_near_plane: f64, crate_kernel::<f64, Cramer>, CRAMER, NearPlane, 55;
-    cramer_f64_grazing: f64, crate_kernel::<f64, Cramer>, CRAMER, Grazing, 56;
-    cramer_f64_scaled: f64, crate_kernel::<f64, Cramer>, CRAMER, Scaled, 57;
-    projection_f32_uniform: f32, crate_kernel::<f32, Projection>, PROJECTION, Uniform, 41;
-    projection_f32_thin: f32, crate_kernel::<f32, Projection>, PROJECTION, Thin, 42;
-    projection_f32_tiny: f32, crate_kernel::<f32, Projection>, PROJECTION, Tiny, 43;
-    projection_f32_edges: f32, crate_kernel::<f32, Projection>, PROJECTION, Edges, 44;
-    projection_f32_near_plane: f32, crate_kernel::<f32, Projection>, PROJECTION, NearPlane, 45;
-    projection_f32_grazing: f32, crate_kernel::<f32, Projection>, PROJECTION, Grazing, 46;
-    projection_f32_scaled: f32, crate_kernel::<f32, Projection>, PROJECTION, Scaled, 47;
-    projection_f64_uniform: f64, crate_kernel::<f64, Projection>, PROJECTION, Uniform, 51;
-    projection_f64_thin: f64, crate_kernel::<f64, Projection>, PROJECTION, Thin, 52;
-    projection_f64_tiny: f64, crate_kernel::<f64, Projection>, PROJECTION, Tiny, 53;
-    projection_f64_edges: f64, crate_kernel::<f64, Projection>, PROJECTION, Edges, 54;
-    projection_f64_near_plane: f64, crate_kernel::<f64, Projection>, PROJECTION, NearPlane, 55;
-    projection_f64_grazing: f64, crate_kernel::<f64, Projection>, PROJECTION, Grazing, 56;
-    projection_f64_scaled: f64, crate_kernel::<f64, Projection>, PROJECTION, Scaled, 57;
-    watertight_f32_uniform: f32, crate_kernel::<f32, Watertight>, WATERTIGHT, Uniform, 41;
-    watertight_f32_thin: f32, crate_kernel::<f32, Watertight>, WATERTIGHT, Thin, 42;
-    watertight_f32_tiny: f32, crate_kernel::<f32, Watertight>, WATERTIGHT, Tiny, 43;
-    watertight_f32_edges: f32, crate_kernel::<f32, Watertight>, WATERTIGHT, Edges, 44;
-    watertight_f32_near_plane: f32, crate_kernel::<f32, Watertight>, WATERTIGHT, NearPlane, 45;
-    watertight_f32_grazing: f32, crate_kernel::<f32, Watertight>, WATERTIGHT, Grazing, 46;
-    watertight_f32_scaled: f32, crate_kernel::<f32, Watertight>, WATERTIGHT, Scaled, 47;
-    watertight_f64_uniform: f64, crate_kernel::<f64, Watertight>, WATERTIGHT, Uniform, 51;
-    watertight_f64_thin: f64, crate_kernel::<f64, Watertight>, WATERTIGHT, Thin, 52;
-    watertight_f64_tiny: f64, crate_kernel::<f64, Watertight>, WATERTIGHT, Tiny, 53;
-    watertight_f64_edges: f64, crate_kernel::<f64, Watertight>, WATERTIGHT, Edges, 54;
-    watertight_f64_near_plane: f64, crate_kernel::<f64, Watertight>, WATERTIGHT, NearPlane, 55;
-    watertight_f64_grazing: f64, crate_kernel::<f64, Watertight>, WATERTIGHT, Grazing, 56;
-    watertight_f64_scaled: f64, crate_kernel::<f64, Watertight>, WATERTIGHT, Scaled, 57;
-    prepared_f32_uniform: f32, prepared_kernel::<f32>, PREPARED, Uniform, 41;
-    prepared_f32_thin: f32, prepared_kernel::<f32>, PREPARED, Thin, 42;
-    prepared_f32_tiny: f32, prepared_kernel::<f32>, PREPARED, Tiny, 43;
-    prepared_f32_edges: f32, prepared_kernel::<f32>, PREPARED, Edges, 44;
-    prepared_f32_near_plane: f32, prepared_kernel::<f32>, PREPARED, NearPlane, 45;
-    prepared_f32_grazing: f32, prepared_kernel::<f32>, PREPARED, Grazing, 46;
-    prepared_f32_scaled: f32, prepared_kernel::<f32>, PREPARED, Scaled, 47;
-    prepared_f64_uniform: f64, prepared_kernel::<f64>, PREPARED, Uniform, 51;
-    prepared_f64_thin: f64, prepared_kernel::<f64>, PREPARED, Thin, 52;
-    prepared_f64_tiny: f64, prepared_kernel::<f64>, PREPARED, Tiny, 53;
-    prepared_f64_edges: f64, prepared_kernel::<f64>, PREPARED, Edges, 54;
-    prepared_f64_near_plane: f64, prepared_kernel::<f64>, PREPARED, NearPlane, 55;
-    prepared_f64_grazing: f64, prepared_kernel::<f64>, PREPARED, Grazing, 56;
-    prepared_f64_scaled: f64, prepared_kernel::<f64>, PREPARED, Scaled, 57;
-    mt_q16_uniform: Q16, crate_kernel::<Q16, MollerTrumbore>, MOLLER_TRUMBORE, Uniform, 141;
-    mt_q16_thin: Q16, crate_kernel::<Q16, MollerTrumbore>, MOLLER_TRUMBORE, Thin, 142;
-    mt_q16_tiny: Q16, crate_kernel::<Q16, MollerTrumbore>, MOLLER_TRUMBORE, Tiny, 143;
-    mt_q16_edges: Q16, crate_kernel::<Q16, MollerTrumbore>, MOLLER_TRUMBORE, Edges, 144;
-    mt_q16_near_plane: Q16, crate_kernel::<Q16, MollerTrumbore>, MOLLER_TRUMBORE, NearPlane, 145;
-    mt_q16_grazing: Q16, crate_kernel::<Q16, MollerTrumbore>, MOLLER_TRUMBORE, Grazing, 146;
-    mt_q24_uniform: Q24, crate_kernel::<Q24, MollerTrumbore>, MOLLER_TRUMBORE, Uniform, 151;
-    mt_q24_thin: Q24, crate_kernel::<Q24, MollerTrumbore>, MOLLER_TRUMBORE, Thin, 152;
-    mt_q24_tiny: Q24, crate_kernel::<Q24, MollerTrumbore>, MOLLER_TRUMBORE, Tiny, 153;
-    mt_q24_edges: Q24, crate_kernel::<Q24, MollerTrumbore>, MOLLER_TRUMBORE, Edges, 154;
-    mt_q24_near_plane: Q24, crate_kernel::<Q24, MollerTrumbore>, MOLLER_TRUMBORE, NearPlane, 155;
-    mt_q24_grazing: Q24, crate_kernel::<Q24, MollerTrumbore>, MOLLER_TRUMBORE, Grazing, 156;
-    cramer_q16_uniform: Q16, crate_kernel::<Q16, Cramer>, CRAMER, Uniform, 141;
-    cramer_q16_thin: Q16, crate_kernel::<Q16, Cramer>, CRAMER, Thin, 142;
-    cramer_q16_tiny: Q16, crate_kernel::<Q16, Cramer>, CRAMER, Tiny, 143;
-    cramer_q16_edges: Q16, crate_kernel::<Q16, Cramer>, CRAMER, Edges, 144;
-    cramer_q16_near_plane: Q16, crate_kernel::<Q16, Cramer>, CRAMER, NearPlane, 145;
-    cramer_q16_grazing: Q16, crate_kernel::<Q16, Cramer>, CRAMER, Grazing, 146;
-    cramer_q24_uniform: Q24, crate_kernel::<Q24, Cramer>, CRAMER, Uniform, 151;
-    cramer_q24_thin: Q24, crate_kernel::<Q24, Cramer>, CRAMER, Thin, 152;
-    cramer_q24_tiny: Q24, crate_kernel::<Q24, Cramer>, CRAMER, Tiny, 153;
-    cramer_q24_edges: Q24, crate_kernel::<Q24, Cramer>, CRAMER, Edges, 154;
-    cramer_q24_near_plane: Q24, crate_kernel::<Q24, Cramer>, CRAMER, NearPlane, 155;
-    cramer_q24_grazing: Q24, crate_kernel::<Q24, Cramer>, CRAMER, Grazing, 156;
-    projection_q16_uniform: Q16, crate_kernel::<Q16, Projection>, PROJECTION, Uniform, 141;
-    projection_q16_thin: Q16, crate_kernel::<Q16, Projection>, PROJECTION, Thin, 142;
-    projection_q16_tiny: Q16, crate_kernel::<Q16, Projection>, PROJECTION, Tiny, 143;
-    projection_q16_edges: Q16, crate_kernel::<Q16, Projection>, PROJECTION, Edges, 144;
-    projection_q16_near_plane: Q16, crate_kernel::<Q16, Projection>, PROJECTION, NearPlane, 145;
-    projection_q16_grazing: Q16, crate_kernel::<Q16, Projection>, PROJECTION, Grazing, 146;
-    projection_q24_uniform: Q24, crate_kernel::<Q24, Projection>, PROJECTION, Uniform, 151;
-    projection_q24_thin: Q24, crate_kernel::<Q24, Projection>, PROJECTION, Thin, 152;
-    projection_q24_tiny: Q24, crate_kernel::<Q24, Projection>, PROJECTION, Tiny, 153;
-    projection_q24_edges: Q24, crate_kernel::<Q24, Projection>, PROJECTION, Edges, 154;
-    projection_q24_near_plane: Q24, crate_kernel::<Q24, Projection>, PROJECTION, NearPlane, 155;
-    projection_q24_grazing: Q24, crate_kernel::<Q24, Projection>, PROJECTION, Grazing, 156;
-    watertight_q16_uniform: Q16, crate_kernel::<Q16, Watertight>, WATERTIGHT, Uniform, 141;
-    watertight_q16_thin: Q16, crate_kernel::<Q16, Watertight>, WATERTIGHT, Thin, 142;
-    watertight_q16_tiny: Q16, crate_kernel::<Q16, Watertight>, WATERTIGHT, Tiny, 143;
-    watertight_q16_edges: Q16, crate_kernel::<Q16, Watertight>, WATERTIGHT, Edges, 144;
-    watertight_q16_near_plane: Q16, crate_kernel::<Q16, Watertight>, WATERTIGHT, NearPlane, 145;
-    watertight_q16_grazing: Q16, crate_kernel::<Q16, Watertight>, WATERTIGHT, Grazing, 146;
-    watertight_q24_uniform: Q24, crate_kernel::<Q24, Watertight>, WATERTIGHT, Uniform, 151;
-    watertight_q24_thin: Q24, crate_kernel::<Q24, Watertight>, WATERTIGHT, Thin, 152;
-    watertight_q24_tiny: Q24, crate_kernel::<Q24, Watertight>, WATERTIGHT, Tiny, 153;
-    watertight_q24_edges: Q24, crate_kernel::<Q24, Watertight>, WATERTIGHT, Edges, 154;
-    watertight_q24_near_plane: Q24, crate_kernel::<Q24, Watertight>, WATERTIGHT, NearPlane, 155;
-    watertight_q24_grazing: Q24, crate_kernel::<Q24, Watertight>, WATERTIGHT, Grazing, 156;
-    prepared_q16_uniform: Q16, prepared_kernel::<Q16>, PREPARED, Uniform, 141;
-    prepared_q16_thin: Q16, prepared_kernel::<Q16>, PREPARED, Thin, 142;
-    prepared_q16_tiny: Q16, prepared_kernel::<Q16>, PREPARED, Tiny, 143;
-    prepared_q16_edges: Q16, prepared_kernel::<Q16>, PREPARED, Edges, 144;
-    prepared_q16_near_plane: Q16, prepared_kernel::<Q16>, PREPARED, NearPlane, 145;
-    prepared_q16_grazing: Q16, prepared_kernel::<Q16>, PREPARED, Grazing, 146;
-    prepared_q24_uniform: Q24, prepared_kernel::<Q24>, PREPARED, Uniform, 151;
-    prepared_q24_thin: Q24, prepared_kernel::<Q24>, PREPARED, Thin, 152;
-    prepared_q24_tiny: Q24, prepared_kernel::<Q24>, PREPARED, Tiny, 153;
-    prepared_q24_edges: Q24, prepared_kernel::<Q24>, PREPARED, Edges, 154;
-    prepared_q24_near_plane: Q24, prepared_kernel::<Q24>, PREPARED, NearPlane, 155;
-    prepared_q24_grazing: Q24, prepared_kernel::<Q24>, PREPARED, Grazing, 156;
+    mt_f32_uniform: f32, kernel::<f32, MollerTrumbore>, MollerTrumbore, Uniform, 41;
+    mt_f32_thin: f32, kernel::<f32, MollerTrumbore>, MollerTrumbore, Thin, 42;
+    mt_f32_tiny: f32, kernel::<f32, MollerTrumbore>, MollerTrumbore, Tiny, 43;
+    mt_f32_edges: f32, kernel::<f32, MollerTrumbore>, MollerTrumbore, Edges, 44;
+    mt_f32_near_plane: f32, kernel::<f32, MollerTrumbore>, MollerTrumbore, NearPlane, 45;
+    mt_f32_grazing: f32, kernel::<f32, MollerTrumbore>, MollerTrumbore, Grazing, 46;
+    mt_f32_scaled: f32, kernel::<f32, MollerTrumbore>, MollerTrumbore, Scaled, 47;
+    mt_f64_uniform: f64, kernel::<f64, MollerTrumbore>, MollerTrumbore, Uniform, 51;
+    mt_f64_thin: f64, kernel::<f64, MollerTrumbore>, MollerTrumbore, Thin, 52;
+    mt_f64_tiny: f64, kernel::<f64, MollerTrumbore>, MollerTrumbore, Tiny, 53;
+    mt_f64_edges: f64, kernel::<f64, MollerTrumbore>, MollerTrumbore, Edges, 54;
+    mt_f64_near_plane: f64, kernel::<f64, MollerTrumbore>, MollerTrumbore, NearPlane, 55;
+    mt_f64_grazing: f64, kernel::<f64, MollerTrumbore>, MollerTrumbore, Grazing, 56;
+    mt_f64_scaled: f64, kernel::<f64, MollerTrumbore>, MollerTrumbore, Scaled, 57;
+    cramer_f32_uniform: f32, kernel::<f32, Cramer>, Cramer, Uniform, 41;
+    cramer_f32_thin: f32, kernel::<f32, Cramer>, Cramer, Thin, 42;
+    cramer_f32_tiny: f32, kernel::<f32, Cramer>, Cramer, Tiny, 43;
+    cramer_f32_edges: f32, kernel::<f32, Cramer>, Cramer, Edges, 44;
+    cramer_f32_near_plane: f32, kernel::<f32, Cramer>, Cramer, NearPlane, 45;
+    cramer_f32_grazing: f32, kernel::<f32, Cramer>, Cramer, Grazing, 46;
+    cramer_f32_scaled: f32, kernel::<f32, Cramer>, Cramer, Scaled, 47;
+    cramer_f64_uniform: f64, kernel::<f64, Cramer>, Cramer, Uniform, 51;
+    cramer_f64_thin: f64, kernel::<f64, Cramer>, Cramer, Thin, 52;
+    cramer_f64_tiny: f64, kernel::<f64, Cramer>, Cramer, Tiny, 53;
+    cramer_f64_edges: f64, kernel::<f64, Cramer>, Cramer, Edges, 54;
+    cramer_f64_near_plane: f64, kernel::<f64, Cramer>, Cramer, NearPlane, 55;
+    cramer_f64_grazing: f64, kernel::<f64, Cramer>, Cramer, Grazing, 56;
+    cramer_f64_scaled: f64, kernel::<f64, Cramer>, Cramer, Scaled, 57;
+    projection_f32_uniform: f32, kernel::<f32, Projection>, Projection, Uniform, 41;
+    projection_f32_thin: f32, kernel::<f32, Projection>, Projection, Thin, 42;
+    projection_f32_tiny: f32, kernel::<f32, Projection>, Projection, Tiny, 43;
+    projection_f32_edges: f32, kernel::<f32, Projection>, Projection, Edges, 44;
+    projection_f32_near_plane: f32, kernel::<f32, Projection>, Projection, NearPlane, 45;
+    projection_f32_grazing: f32, kernel::<f32, Projection>, Projection, Grazing, 46;
+    projection_f32_scaled: f32, kernel::<f32, Projection>, Projection, Scaled, 47;
+    projection_f64_uniform: f64, kernel::<f64, Projection>, Projection, Uniform, 51;
+    projection_f64_thin: f64, kernel::<f64, Projection>, Projection, Thin, 52;
+    projection_f64_tiny: f64, kernel::<f64, Projection>, Projection, Tiny, 53;
+    projection_f64_edges: f64, kernel::<f64, Projection>, Projection, Edges, 54;
+    projection_f64_near_plane: f64, kernel::<f64, Projection>, Projection, NearPlane, 55;
+    projection_f64_grazing: f64, kernel::<f64, Projection>, Projection, Grazing, 56;
+    projection_f64_scaled: f64, kernel::<f64, Projection>, Projection, Scaled, 57;
+    watertight_f32_uniform: f32, kernel::<f32, Watertight>, Watertight, Uniform, 41;
+    watertight_f32_thin: f32, kernel::<f32, Watertight>, Watertight, Thin, 42;
+    watertight_f32_tiny: f32, kernel::<f32, Watertight>, Watertight, Tiny, 43;
+    watertight_f32_edges: f32, kernel::<f32, Watertight>, Watertight, Edges, 44;
+    watertight_f32_near_plane: f32, kernel::<f32, Watertight>, Watertight, NearPlane, 45;
+    watertight_f32_grazing: f32, kernel::<f32, Watertight>, Watertight, Grazing, 46;
+    watertight_f32_scaled: f32, kernel::<f32, Watertight>, Watertight, Scaled, 47;
+    watertight_f64_uniform: f64, kernel::<f64, Watertight>, Watertight, Uniform, 51;
+    watertight_f64_thin: f64, kernel::<f64, Watertight>, Watertight, Thin, 52;
+    watertight_f64_tiny: f64, kernel::<f64, Watertight>, Watertight, Tiny, 53;
+    watertight_f64_edges: f64, kernel::<f64, Watertight>, Watertight, Edges, 54;
+    watertight_f64_near_plane: f64, kernel::<f64, Watertight>, Watertight, NearPlane, 55;
+    watertight_f64_grazing: f64, kernel::<f64, Watertight>, Watertight, Grazing, 56;
+    watertight_f64_scaled: f64, kernel::<f64, Watertight>, Watertight, Scaled, 57;
+    prepared_f32_uniform: f32, kernel::<f32, PreparedTriangle<f32>>, PreparedTriangle<f32>, Uniform, 41;
+    prepared_f32_thin: f32, kernel::<f32, PreparedTriangle<f32>>, PreparedTriangle<f32>, Thin, 42;
+    prepared_f32_tiny: f32, kernel::<f32, PreparedTriangle<f32>>, PreparedTriangle<f32>, Tiny, 43;
+    prepared_f32_edges: f32, kernel::<f32, PreparedTriangle<f32>>, PreparedTriangle<f32>, Edges, 44;
+    prepared_f32_near_plane: f32, kernel::<f32, PreparedTriangle<f32>>, PreparedTriangle<f32>, NearPlane, 45;
+    prepared_f32_grazing: f32, kernel::<f32, PreparedTriangle<f32>>, PreparedTriangle<f32>, Grazing, 46;
+    prepared_f32_scaled: f32, kernel::<f32, PreparedTriangle<f32>>, PreparedTriangle<f32>, Scaled, 47;
+    prepared_f64_uniform: f64, kernel::<f64, PreparedTriangle<f64>>, PreparedTriangle<f64>, Uniform, 51;
+    prepared_f64_thin: f64, kernel::<f64, PreparedTriangle<f64>>, PreparedTriangle<f64>, Thin, 52;
+    prepared_f64_tiny: f64, kernel::<f64, PreparedTriangle<f64>>, PreparedTriangle<f64>, Tiny, 53;
+    prepared_f64_edges: f64, kernel::<f64, PreparedTriangle<f64>>, PreparedTriangle<f64>, Edges, 54;
+    prepared_f64_near_plane: f64, kernel::<f64, PreparedTriangle<f64>>, PreparedTriangle<f64>, NearPlane, 55;
+    prepared_f64_grazing: f64, kernel::<f64, PreparedTriangle<f64>>, PreparedTriangle<f64>, Grazing, 56;
+    prepared_f64_scaled: f64, kernel::<f64, PreparedTriangle<f64>>, PreparedTriangle<f64>, Scaled, 57;
+    mt_q16_uniform: Q16, kernel::<Q16, MollerTrumbore>, MollerTrumbore, Uniform, 141;
+    mt_q16_thin: Q16, kernel::<Q16, MollerTrumbore>, MollerTrumbore, Thin, 142;
+    mt_q16_tiny: Q16, kernel::<Q16, MollerTrumbore>, MollerTrumbore, Tiny, 143;
+    mt_q16_edges: Q16, kernel::<Q16, MollerTrumbore>, MollerTrumbore, Edges, 144;
+    mt_q16_near_plane: Q16, kernel::<Q16, MollerTrumbore>, MollerTrumbore, NearPlane, 145;
+    mt_q16_grazing: Q16, kernel::<Q16, MollerTrumbore>, MollerTrumbore, Grazing, 146;
+    mt_q24_uniform: Q24, kernel::<Q24, MollerTrumbore>, MollerTrumbore, Uniform, 151;
+    mt_q24_thin: Q24, kernel::<Q24, MollerTrumbore>, MollerTrumbore, Thin, 152;
+    mt_q24_tiny: Q24, kernel::<Q24, MollerTrumbore>, MollerTrumbore, Tiny, 153;
+    mt_q24_edges: Q24, kernel::<Q24, MollerTrumbore>, MollerTrumbore, Edges, 154;
+    mt_q24_near_plane: Q24, kernel::<Q24, MollerTrumbore>, MollerTrumbore, NearPlane, 155;
+    mt_q24_grazing: Q24, kernel::<Q24, MollerTrumbore>, MollerTrumbore, Grazing, 156;
+    cramer_q16_uniform: Q16, kernel::<Q16, Cramer>, Cramer, Uniform, 141;
+    cramer_q16_thin: Q16, kernel::<Q16, Cramer>, Cramer, Thin, 142;
+    cramer_q16_tiny: Q16, kernel::<Q16, Cramer>, Cramer, Tiny, 143;
+    cramer_q16_edges: Q16, kernel::<Q16, Cramer>, Cramer, Edges, 144;
+    cramer_q16_near_plane: Q16, kernel::<Q16, Cramer>, Cramer, NearPlane, 145;
+    cramer_q16_grazing: Q16, kernel::<Q16, Cramer>, Cramer, Grazing, 146;
+    cramer_q24_uniform: Q24, kernel::<Q24, Cramer>, Cramer, Uniform, 151;
+    cramer_q24_thin: Q24, kernel::<Q24, Cramer>, Cramer, Thin, 152;
+    cramer_q24_tiny: Q24, kernel::<Q24, Cramer>, Cramer, Tiny, 153;
+    cramer_q24_edges: Q24, kernel::<Q24, Cramer>, Cramer, Edges, 154;
+    cramer_q24_near_plane: Q24, kernel::<Q24, Cramer>, Cramer, NearPlane, 155;
+    cramer_q24_grazing: Q24, kernel::<Q24, Cramer>, Cramer, Grazing, 156;
+    projection_q16_uniform: Q16, kernel::<Q16, Projection>, Projection, Uniform, 141;
+    projection_q16_thin: Q16, kernel::<Q16, Projection>, Projection, Thin, 142;
+    projection_q16_tiny: Q16, kernel::<Q16, Projection>, Projection, Tiny, 143;
+    projection_q16_edges: Q16, kernel::<Q16, Projection>, Projection, Edges, 144;
+    projection_q16_near_plane: Q16, kernel::<Q16, Projection>, Projection, NearPlane, 145;
+    projection_q16_grazing: Q16, kernel::<Q16, Projection>, Projection, Grazing, 146;
+    projection_q24_uniform: Q24, kernel::<Q24, Projection>, Projection, Uniform, 151;
+    projection_q24_thin: Q24, kernel::<Q24, Projection>, Projection, Thin, 152;
+    projection_q24_tiny: Q24, kernel::<Q24, Projection>, Projection, Tiny, 153;
+    projection_q24_edges: Q24, kernel::<Q24, Projection>, Projection, Edges, 154;
+    projection_q24_near_plane: Q24, kernel::<Q24, Projection>, Projection, NearPlane, 155;
+    projection_q24_grazing: Q24, kernel::<Q24, Projection>, Projection, Grazing, 156;
+    watertight_q16_uniform: Q16, kernel::<Q16, Watertight>, Watertight, Uniform, 141;
+    watertight_q16_thin: Q16, kernel::<Q16, Watertight>, Watertight, Thin, 142;
+    watertight_q16_tiny: Q16, kernel::<Q16, Watertight>, Watertight, Tiny, 143;
+    watertight_q16_edges: Q16, kernel::<Q16, Watertight>, Watertight, Edges, 144;
+    watertight_q16_near_plane: Q16, kernel::<Q16, Watertight>, Watertight, NearPlane, 145;
+    watertight_q16_grazing: Q16, kernel::<Q16, Watertight>, Watertight, Grazing, 146;
+    watertight_q24_uniform: Q24, kernel::<Q24, Watertight>, Watertight, Uniform, 151;
+    watertight_q24_thin: Q24, kernel::<Q24, Watertight>, Watertight, Thin, 152;
+    watertight_q24_tiny: Q24, kernel::<Q24, Watertight>, Watertight, Tiny, 153;
+    watertight_q24_edges: Q24, kernel::<Q24, Watertight>, Watertight, Edges, 154;
+    watertight_q24_near_plane: Q24, kernel::<Q24, Watertight>, Watertight, NearPlane, 155;
+    watertight_q24_grazing: Q24, kernel::<Q24, Watertight>, Watertight, Grazing, 156;
+    prepared_q16_uniform: Q16, kernel::<Q16, PreparedTriangle<Q16>>, PreparedTriangle<Q16>, Uniform, 141;
+    prepared_q16_thin: Q16, kernel::<Q16, PreparedTriangle<Q16>>, PreparedTriangle<Q16>, Thin, 142;
+    prepared_q16_tiny: Q16, kernel::<Q16, PreparedTriangle<Q16>>, PreparedTriangle<Q16>, Tiny, 143;
+    prepared_q16_edges: Q16, kernel::<Q16, PreparedTriangle<Q16>>, PreparedTriangle<Q16>, Edges, 144;
+    prepared_q16_near_plane: Q16, kernel::<Q16, PreparedTriangle<Q16>>, PreparedTriangle<Q16>, NearPlane, 145;
+    prepared_q16_grazing: Q16, kernel::<Q16, PreparedTriangle<Q16>>, PreparedTriangle<Q16>, Grazing, 146;
+    prepared_q24_uniform: Q24, kernel::<Q24, PreparedTriangle<Q24>>, PreparedTriangle<Q24>, Uniform, 151;
+    prepared_q24_thin: Q24, kernel::<Q24, PreparedTriangle<Q24>>, PreparedTriangle<Q24>, Thin, 152;
+    prepared_q24_tiny: Q24, kernel::<Q24, PreparedTriangle<Q24>>, PreparedTriangle<Q24>, Tiny, 153;
+    prepared_q24_edges: Q24, kernel::<Q24, PreparedTriangle<Q24>>, PreparedTriangle<Q24>, Edges, 154;
+    prepared_q24_near_plane: Q24, kernel::<Q24, PreparedTriangle<Q24>>, PreparedTriangle<Q24>, NearPlane, 155;
+    prepared_q24_grazing: Q24, kernel::<Q24, PreparedTriangle<Q24>>, PreparedTriangle<Q24>, Grazing, 156;
 }
 
 /// Möller and Trumbore's published code: `|det| < 1e-6` is a miss, then divisions.
@@ -421,12 +338,7 @@ fn published_moller_trumbore(tri: &Triangle<f32>, case: &Case<f32>) -> (Option<H
 
 #[test]
 fn the_harness_rejects_an_absolute_determinant_epsilon_on_tiny_triangles() {
-    let result = check::<f32>(
-        MOLLER_TRUMBORE,
-        Distribution::Tiny,
-        43,
-        published_moller_trumbore,
-    );
+    let result = check::<f32, MollerTrumbore>(Distribution::Tiny, 43, published_moller_trumbore);
     let message = result.expect_err("the dropped triangles went unnoticed");
     assert!(message.contains("hit/miss disagrees"), "{message}");
 }

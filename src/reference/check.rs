@@ -2,8 +2,8 @@
 //! differential tests and fuzz targets run, public so that other crates can run them on their
 //! own routines.
 //!
-//! [`check`] takes a routine's answer (closest hit and any-hit) and the oracle's [`Outcome`] for
-//! the same query, and fails with a message if:
+//! [`check`] takes a routine's [`Answer`] (closest hit and any-hit) and the oracle's
+//! [`Outcome`] for the same query, and fails with a [`Failure`] that names the wrong side if:
 //! - `any_hit` disagrees with `closest_hit`;
 //! - a hit has a non-finite field, a `t` outside the interval, a normal that is not unit
 //!   length, or barycentric weights outside `[0, 1]` or not summing to one;
@@ -15,24 +15,19 @@
 //!   tell).
 //!
 //! ```
-//! use isect::reference::check::{Measures, check};
-//! use isect::reference::ray_sphere;
-//! use isect::{Interval, Ray, Shape, Sphere, Vec3, sphere};
+//! use isect::reference::check::{Answer, Measures, check};
+//! use isect::reference::{Query, ray_sphere};
+//! use isect::{Interval, Measured, Ray, Shape, Sphere, Vec3};
 //!
 //! let ball = Sphere::new(Vec3::new(0.0f32, 0.0, -4.0), 1.0);
 //! let ray = Ray::new(Vec3::ZERO, Vec3::new(0.1, 0.0, -1.0));
 //! let interval = Interval::FORWARD;
 //! // Your routine here; this one is the crate's.
 //! let (closest, any) = (ball.closest_hit(&ray, interval), ball.any_hit(&ray, interval));
-//! let query = isect::reference::Query {
-//!     origin: [0.0; 3],
-//!     direction: [0.1, 0.0, -1.0].map(|x: f32| x.into()),
-//!     t_min: 0.0,
-//!     t_max: f64::INFINITY,
-//! };
-//! let outcome = ray_sphere(&query, [0.0, 0.0, -4.0], 1.0);
+//! let outcome = ray_sphere(&Query::from((ray, interval)), [0.0, 0.0, -4.0], 1.0);
+//! let answer = Answer { ray, interval, closest, any };
 //! let shape = Measures::Sphere { radius: 1.0 };
-//! let verdict = check(&ray, interval, closest, any, &outcome, shape, &sphere::ERROR_BOUND_F32);
+//! let verdict = check(&answer, &outcome, shape, &Sphere::<f32>::ERROR_BOUND);
 //! assert!(verdict.unwrap().errors.is_some());
 //! ```
 
@@ -42,6 +37,7 @@ use crate::hit::Hit;
 use crate::interval::Interval;
 use crate::ray::Ray;
 use crate::scalar::Scalar;
+use crate::triangle::Triangle;
 use crate::vec3::Vec3;
 use std::format;
 use std::string::{String, ToString};
@@ -107,17 +103,18 @@ impl Checked for crate::fixed_point::Q24 {
 /// What the error measures need to know of the shape.
 ///
 /// ```
-/// use isect::reference::check::{Measures, check};
+/// use isect::reference::check::{Answer, Measures, check};
 /// use isect::reference::{Query, ray_sphere};
-/// use isect::{Interval, Ray, Shape, Sphere, Vec3, sphere};
+/// use isect::{Interval, Measured, Ray, Shape, Sphere, Vec3};
 ///
 /// let ray = Ray::new(Vec3::ZERO, Vec3::new(0.0f32, 0.0, -1.0));
 /// let ball = Sphere::new(Vec3::new(0.0, 0.0, -5.0), 1.0);
 /// let query = Query { origin: [0.0; 3], direction: [0.0, 0.0, -1.0], t_min: 0.0, t_max: f64::INFINITY };
 /// let outcome = ray_sphere(&query, [0.0, 0.0, -5.0], 1.0);
 /// let hit = ball.closest_hit(&ray, Interval::FORWARD);
-/// let verdict = check(&ray, Interval::FORWARD, hit, hit.is_some(), &outcome,
-///     Measures::Sphere { radius: 1.0 }, &sphere::ERROR_BOUND_F32).unwrap();
+/// let answer = Answer { ray, interval: Interval::FORWARD, closest: hit, any: hit.is_some() };
+/// let shape = Measures::Sphere { radius: 1.0 };
+/// let verdict = check(&answer, &outcome, shape, &Sphere::<f32>::ERROR_BOUND).unwrap();
 /// assert!(!verdict.in_band);
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -137,21 +134,47 @@ pub enum Measures {
     },
 }
 
+impl Measures {
+    /// The measures of `triangle`: its heights over the edges opposite each vertex, in `f64`
+    /// (infinite or `NaN` for a degenerate one, which no check of weights then passes).
+    ///
+    /// ```
+    /// use isect::reference::check::Measures;
+    /// use isect::triangle::Triangle;
+    /// use isect::Vec3;
+    ///
+    /// let tri = Triangle::new(Vec3::ZERO, Vec3::new(2.0f32, 0.0, 0.0), Vec3::new(0.0, 2.0, 0.0));
+    /// let Measures::Triangle { heights } = Measures::triangle(&tri) else { unreachable!() };
+    /// assert_eq!(heights[1], 2.0); // v1 over the edge v0–v2
+    /// ```
+    pub fn triangle<S: Checked>(triangle: &Triangle<S>) -> Self {
+        let [a, b, c] = [triangle.v0, triangle.v1, triangle.v2].map(exact);
+        let (e1, e2) = (sub(b, a), sub(c, a));
+        let n = cross(e1, e2);
+        let twice_area = dot(n, n).sqrt();
+        let length = |e: [f64; 3]| dot(e, e).sqrt();
+        Measures::Triangle {
+            heights: [sub(c, b), e2, e1].map(|e| twice_area / length(e)),
+        }
+    }
+}
+
 /// The errors of one hit that both the routine and the oracle reported, in the units of
 /// [`ErrorBound`].
 ///
 /// ```
-/// use isect::reference::check::{Measures, check};
+/// use isect::reference::check::{Answer, Measures, check};
 /// use isect::reference::{Query, ray_sphere};
-/// use isect::{Interval, Ray, Shape, Sphere, Vec3, sphere};
+/// use isect::{Interval, Measured, Ray, Shape, Sphere, Vec3};
 ///
 /// let ray = Ray::new(Vec3::ZERO, Vec3::new(0.0f32, 0.0, -1.0));
 /// let ball = Sphere::new(Vec3::new(0.0, 0.0, -5.0), 1.0);
 /// let query = Query { origin: [0.0; 3], direction: [0.0, 0.0, -1.0], t_min: 0.0, t_max: f64::INFINITY };
 /// let outcome = ray_sphere(&query, [0.0, 0.0, -5.0], 1.0);
 /// let hit = ball.closest_hit(&ray, Interval::FORWARD);
-/// let verdict = check(&ray, Interval::FORWARD, hit, hit.is_some(), &outcome,
-///     Measures::Sphere { radius: 1.0 }, &sphere::ERROR_BOUND_F32).unwrap();
+/// let answer = Answer { ray, interval: Interval::FORWARD, closest: hit, any: hit.is_some() };
+/// let shape = Measures::Sphere { radius: 1.0 };
+/// let verdict = check(&answer, &outcome, shape, &Sphere::<f32>::ERROR_BOUND).unwrap();
 /// // An exact hit: no error at all.
 /// assert_eq!(verdict.errors.unwrap().t, 0.0);
 /// ```
@@ -168,17 +191,18 @@ pub struct Errors {
 /// A passed check: where the case lay, and the errors if both reported a hit outside the band.
 ///
 /// ```
-/// use isect::reference::check::{Measures, check};
+/// use isect::reference::check::{Answer, Measures, check};
 /// use isect::reference::{Query, ray_sphere};
-/// use isect::{Interval, Ray, Shape, Sphere, Vec3, sphere};
+/// use isect::{Interval, Measured, Ray, Shape, Sphere, Vec3};
 ///
 /// let ray = Ray::new(Vec3::ZERO, Vec3::new(0.0f32, 0.0, -1.0));
 /// let ball = Sphere::new(Vec3::new(0.0, 0.0, -5.0), 1.0);
 /// let query = Query { origin: [0.0; 3], direction: [0.0, 0.0, -1.0], t_min: 0.0, t_max: f64::INFINITY };
 /// let outcome = ray_sphere(&query, [0.0, 0.0, -5.0], 1.0);
 /// let hit = ball.closest_hit(&ray, Interval::FORWARD);
-/// let verdict = check(&ray, Interval::FORWARD, hit, hit.is_some(), &outcome,
-///     Measures::Sphere { radius: 1.0 }, &sphere::ERROR_BOUND_F32).unwrap();
+/// let answer = Answer { ray, interval: Interval::FORWARD, closest: hit, any: hit.is_some() };
+/// let shape = Measures::Sphere { radius: 1.0 };
+/// let verdict = check(&answer, &outcome, shape, &Sphere::<f32>::ERROR_BOUND).unwrap();
 /// assert!(!verdict.in_band && !verdict.disagreed);
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -202,8 +226,20 @@ fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
     a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 }
 
+fn sub(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
+}
+
+fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
+
 fn distance(a: [f64; 3], b: [f64; 3]) -> f64 {
-    let d = [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
+    let d = sub(a, b);
     dot(d, d).sqrt()
 }
 
@@ -301,37 +337,127 @@ pub fn band_margin<S: Checked>(outcome: &Outcome) -> f64 {
     margin
 }
 
-/// Judges one answer of a routine against the oracle's `outcome` for the same query.
+/// A routine's answer to one query, as [`check`] judges it: the query (`ray`, `interval`) and
+/// what the routine said (`closest`, from its `closest_hit`, and `any`, from its `any_hit`).
+#[derive(Clone, Copy, Debug)]
+pub struct Answer<S> {
+    /// The query's ray.
+    pub ray: Ray<S>,
+    /// The query's interval.
+    pub interval: Interval<S>,
+    /// The routine's closest hit.
+    pub closest: Option<Hit<S>>,
+    /// The routine's any-hit answer.
+    pub any: bool,
+}
+
+/// Why [`check`] failed an answer, naming the side that is wrong: the routine against itself
+/// (`AnyHitDisagrees`, `InvalidHit`), or the routine against the oracle (the others), outside
+/// the band where both are to be trusted.
+#[derive(Clone, Debug, PartialEq)]
+#[non_exhaustive]
+pub enum Failure {
+    /// The routine's `any_hit` (`any`) disagrees with its own `closest_hit`.
+    AnyHitDisagrees {
+        /// What `any_hit` said.
+        any: bool,
+    },
+    /// The routine's hit breaks an invariant: a non-finite field, a `t` outside the interval,
+    /// a normal not of unit length, weights outside `[0, 1]`, or a front-face flag against the
+    /// sign of `normal · direction`.
+    InvalidHit(String),
+    /// The routine reports a hit where the oracle says a miss, `margin` from any boundary.
+    HitWhereOracleMisses {
+        /// The oracle's margin.
+        margin: f64,
+    },
+    /// The routine misses where the oracle says a hit, `margin` from any boundary.
+    MissWhereOracleHits {
+        /// The oracle's margin.
+        margin: f64,
+    },
+    /// The routine's front-face flag (`routine`) is not the oracle's.
+    FrontFace {
+        /// The routine's flag.
+        routine: bool,
+    },
+    /// One of the hit's errors against the oracle's hit is above the bound.
+    AboveBound {
+        /// Which: `"t"`, `"normal"` or `"weights"`.
+        measure: &'static str,
+        /// The error, in the units of [`ErrorBound`].
+        error: f64,
+        /// The bound.
+        bound: f64,
+    },
+}
+
+impl core::fmt::Display for Failure {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        match self {
+            Failure::AnyHitDisagrees { any } => {
+                write!(f, "any_hit = {any} disagrees with closest_hit")
+            }
+            Failure::InvalidHit(what) => write!(f, "invalid hit: {what}"),
+            Failure::HitWhereOracleMisses { margin } => write!(
+                f,
+                "hit/miss disagrees: the routine hits where the oracle misses, at margin {margin:e}"
+            ),
+            Failure::MissWhereOracleHits { margin } => write!(
+                f,
+                "hit/miss disagrees: the routine misses where the oracle hits, at margin {margin:e}"
+            ),
+            Failure::FrontFace { routine } => {
+                write!(f, "front_face disagrees: the routine says {routine}")
+            }
+            Failure::AboveBound {
+                measure,
+                error,
+                bound,
+            } => write!(f, "{measure} error {error:e} above bound {bound:e}"),
+        }
+    }
+}
+
+impl std::error::Error for Failure {}
+
+/// Judges a routine's `answer` against the oracle's `outcome` for the same query, with the
+/// measures of the `shape` and the routine's `bound`.
 ///
 /// ```
-/// use isect::reference::check::{Measures, check};
+/// use isect::reference::check::{Answer, Failure, Measures, check};
 /// use isect::reference::{Query, ray_sphere};
-/// use isect::{Interval, Ray, Shape, Sphere, Vec3, sphere};
+/// use isect::{Interval, Measured, Ray, Shape, Sphere, Vec3};
 ///
-/// let ray = Ray::new(Vec3::ZERO, Vec3::new(0.0f32, 0.0, -1.0));
+/// let (ray, interval) = (Ray::new(Vec3::ZERO, Vec3::new(0.0f32, 0.0, -1.0)), Interval::FORWARD);
 /// let ball = Sphere::new(Vec3::new(0.0, 0.0, -5.0), 1.0);
-/// let query = Query { origin: [0.0; 3], direction: [0.0, 0.0, -1.0], t_min: 0.0, t_max: f64::INFINITY };
-/// let outcome = ray_sphere(&query, [0.0, 0.0, -5.0], 1.0);
-/// let hit = ball.closest_hit(&ray, Interval::FORWARD);
-/// let shape = Measures::Sphere { radius: 1.0 };
-/// assert!(check(&ray, Interval::FORWARD, hit, hit.is_some(), &outcome, shape, &sphere::ERROR_BOUND_F32).is_ok());
-/// // A routine that misses this clear hit fails the check.
-/// assert!(check(&ray, Interval::FORWARD, None, false, &outcome, shape, &sphere::ERROR_BOUND_F32).is_err());
+/// let outcome = ray_sphere(&Query::from((ray, interval)), [0.0, 0.0, -5.0], 1.0);
+/// let closest = ball.closest_hit(&ray, interval);
+/// let answer = Answer { ray, interval, closest, any: closest.is_some() };
+/// let (shape, bound) = (Measures::Sphere { radius: 1.0 }, Sphere::<f32>::ERROR_BOUND);
+/// assert!(check(&answer, &outcome, shape, &bound).is_ok());
+/// // A routine that misses this clear hit fails the check, and the error says so.
+/// let missed = Answer { closest: None, any: false, ..answer };
+/// let failure = check(&missed, &outcome, shape, &bound).unwrap_err();
+/// assert!(matches!(failure, Failure::MissWhereOracleHits { .. }));
 /// ```
 pub fn check<S: Checked>(
-    ray: &Ray<S>,
-    interval: Interval<S>,
-    closest: Option<Hit<S>>,
-    any: bool,
+    answer: &Answer<S>,
     outcome: &Outcome,
     shape: Measures,
     bound: &ErrorBound,
-) -> Result<Verdict, String> {
+) -> Result<Verdict, Failure> {
+    let Answer {
+        ray,
+        interval,
+        closest,
+        any,
+    } = *answer;
     if any != closest.is_some() {
-        return Err(format!("any_hit = {any} disagrees with closest_hit"));
+        return Err(Failure::AnyHitDisagrees { any });
     }
     if let Some(hit) = &closest {
-        hit_invariants(interval, hit)?;
+        hit_invariants(interval, hit).map_err(Failure::InvalidHit)?;
     }
     let margin = band_margin::<S>(outcome);
     let disagreed = closest.is_some() != outcome.hit.is_some();
@@ -354,28 +480,37 @@ pub fn check<S: Checked>(
             });
         }
         (Some(h), Some(r)) => (h, r),
-        _ => return Err(format!("hit/miss disagrees at margin {:e}", outcome.margin)),
+        (Some(_), None) => {
+            return Err(Failure::HitWhereOracleMisses {
+                margin: outcome.margin,
+            });
+        }
+        (None, Some(_)) => {
+            return Err(Failure::MissWhereOracleHits {
+                margin: outcome.margin,
+            });
+        }
     };
     if hit.front_face != reference.front_face {
-        return Err("front_face disagrees".to_string());
+        return Err(Failure::FrontFace {
+            routine: hit.front_face,
+        });
     }
     // Outside the band only: there the normal is as accurate as its bound says.
-    front_face_matches(ray, hit)?;
-    let errors = errors(ray, hit, reference, outcome, shape);
-    if !(errors.t <= bound.t) {
-        return Err(format!("t error {:e} above bound {:e}", errors.t, bound.t));
-    }
-    if !(errors.normal <= bound.normal) {
-        return Err(format!(
-            "normal error {:e} above bound {:e}",
-            errors.normal, bound.normal
-        ));
-    }
-    if !(errors.weights <= bound.weights) {
-        return Err(format!(
-            "weight error {:e} above bound {:e}",
-            errors.weights, bound.weights
-        ));
+    front_face_matches(&ray, hit).map_err(Failure::InvalidHit)?;
+    let errors = errors(&ray, hit, reference, outcome, shape);
+    for (measure, error, bound) in [
+        ("t", errors.t, bound.t),
+        ("normal", errors.normal, bound.normal),
+        ("weights", errors.weights, bound.weights),
+    ] {
+        if !(error <= bound) {
+            return Err(Failure::AboveBound {
+                measure,
+                error,
+                bound,
+            });
+        }
     }
     Ok(Verdict {
         margin,

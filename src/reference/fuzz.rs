@@ -16,18 +16,18 @@
 //! }
 //! ```
 
-use super::check::{Checked, Measures, check, hit_invariants};
+use super::check::{Answer, Checked, Measures, check, hit_invariants};
 use super::{Outcome, Query, ray_box, ray_plane, ray_sphere, ray_triangle};
 use crate::aabb::{Aabb, SlabRay};
-use crate::bound::ErrorBound;
+use crate::bound::{ErrorBound, Measured};
 use crate::hit::Hit;
 use crate::implicit::{Implicit, Search};
 use crate::interval::Interval;
-use crate::plane::{self, Plane};
+use crate::plane::Plane;
 use crate::ray::Ray;
 use crate::scene::{Object, Scene};
 use crate::shape::Shape;
-use crate::sphere::{self, Sphere};
+use crate::sphere::Sphere;
 use crate::triangle::{
     self, Cramer, MollerTrumbore, PreparedTriangle, Projection, Triangle, TriangleTest, Watertight,
 };
@@ -107,52 +107,20 @@ fn decode<'a, T: Arbitrary<'a>>(u: Unstructured<'a>) -> Option<T> {
 trait Fuzzed: Checked {
     const EXPONENT: i32;
     const HIT_EXPONENT: i32;
-    fn bound(kernel: &str) -> ErrorBound;
 }
 
 impl Fuzzed for f32 {
     const EXPONENT: i32 = 24;
     const HIT_EXPONENT: i32 = 160;
-    fn bound(kernel: &str) -> ErrorBound {
-        bounds(kernel).0
-    }
 }
 
 impl Fuzzed for f64 {
     const EXPONENT: i32 = 200;
     const HIT_EXPONENT: i32 = 230;
-    fn bound(kernel: &str) -> ErrorBound {
-        bounds(kernel).1
-    }
-}
-
-fn bounds(kernel: &str) -> (ErrorBound, ErrorBound) {
-    use triangle::{cramer, moller_trumbore, prepared, projection, watertight};
-    match kernel {
-        "sphere" => (sphere::ERROR_BOUND_F32, sphere::ERROR_BOUND_F64),
-        "plane" => (plane::ERROR_BOUND_F32, plane::ERROR_BOUND_F64),
-        "moller_trumbore" => (
-            moller_trumbore::ERROR_BOUND_F32,
-            moller_trumbore::ERROR_BOUND_F64,
-        ),
-        "projection" => (projection::ERROR_BOUND_F32, projection::ERROR_BOUND_F64),
-        "watertight" => (watertight::ERROR_BOUND_F32, watertight::ERROR_BOUND_F64),
-        "prepared" => (prepared::ERROR_BOUND_F32, prepared::ERROR_BOUND_F64),
-        _ => (cramer::ERROR_BOUND_F32, cramer::ERROR_BOUND_F64),
-    }
 }
 
 fn exact<S: Checked>(v: Vec3<S>) -> [f64; 3] {
     [v.x.into(), v.y.into(), v.z.into()]
-}
-
-fn query<S: Checked>(ray: &Ray<S>, interval: Interval<S>) -> Query {
-    Query {
-        origin: exact(ray.origin),
-        direction: exact(ray.direction),
-        t_min: interval.min.into(),
-        t_max: interval.max.into(),
-    }
 }
 
 /// Whether every value lies in the type's differential domain (interval ends may be
@@ -213,7 +181,13 @@ fn judge<S: Checked>(
             "{what}: a hit on input every routine must miss: {ray:?} {interval:?}"
         ));
     }
-    check(ray, interval, answer.0, answer.1, outcome, shape, &bound)
+    let answer = Answer {
+        ray: *ray,
+        interval,
+        closest: answer.0,
+        any: answer.1,
+    };
+    check(&answer, outcome, shape, &bound)
         .map(|_| ())
         .map_err(|e| format!("{what}: {e} for {ray:?} {interval:?}"))
 }
@@ -232,8 +206,15 @@ fn ray_values<S: Checked>(ray: &Ray<S>, interval: Interval<S>) -> Vec<f64> {
 
 fn sphere_case<S: Fuzzed>(
     (s, ray, interval): (Sphere<S>, Ray<S>, Interval<S>),
-) -> Result<(), String> {
-    let outcome = ray_sphere(&query(&ray, interval), exact(s.center), s.radius.into());
+) -> Result<(), String>
+where
+    Sphere<S>: Measured<S>,
+{
+    let outcome = ray_sphere(
+        &Query::from((ray, interval)),
+        exact(s.center),
+        s.radius.into(),
+    );
     let mut values = ray_values(&ray, interval);
     values.extend(exact(s.center));
     values.push(s.radius.into());
@@ -247,16 +228,21 @@ fn sphere_case<S: Fuzzed>(
         answer,
         &outcome,
         shape,
-        S::bound("sphere"),
+        Sphere::<S>::ERROR_BOUND,
         in_domain::<S>(&values),
-        "sphere",
+        Sphere::<S>::NAME,
     )
 }
 
-fn plane_case<S: Fuzzed>(
-    (p, ray, interval): (Plane<S>, Ray<S>, Interval<S>),
-) -> Result<(), String> {
-    let outcome = ray_plane(&query(&ray, interval), exact(p.normal), p.offset.into());
+fn plane_case<S: Fuzzed>((p, ray, interval): (Plane<S>, Ray<S>, Interval<S>)) -> Result<(), String>
+where
+    Plane<S>: Measured<S>,
+{
+    let outcome = ray_plane(
+        &Query::from((ray, interval)),
+        exact(p.normal),
+        p.offset.into(),
+    );
     let mut values = ray_values(&ray, interval);
     values.extend(exact(p.normal));
     values.push(p.offset.into());
@@ -267,26 +253,10 @@ fn plane_case<S: Fuzzed>(
         answer,
         &outcome,
         Measures::Plane,
-        S::bound("plane"),
+        Plane::<S>::ERROR_BOUND,
         in_domain::<S>(&values),
-        "plane",
+        Plane::<S>::NAME,
     )
-}
-
-fn triangle_measures<S: Checked>(t: &Triangle<S>) -> Measures {
-    let [a, b, c] = [t.v0, t.v1, t.v2].map(exact);
-    let sub = |p: [f64; 3], q: [f64; 3]| [p[0] - q[0], p[1] - q[1], p[2] - q[2]];
-    let len = |p: [f64; 3]| (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]).sqrt();
-    let (e1, e2) = (sub(b, a), sub(c, a));
-    let n = [
-        e1[1] * e2[2] - e1[2] * e2[1],
-        e1[2] * e2[0] - e1[0] * e2[2],
-        e1[0] * e2[1] - e1[1] * e2[0],
-    ];
-    let twice_area = len(n);
-    Measures::Triangle {
-        heights: [sub(c, b), e2, e1].map(|e| twice_area / len(e)),
-    }
 }
 
 fn triangle_outcome<S: Checked>(
@@ -295,7 +265,7 @@ fn triangle_outcome<S: Checked>(
     interval: Interval<S>,
 ) -> (Outcome, Vec<f64>) {
     let outcome = ray_triangle(
-        &query(ray, interval),
+        &Query::from((*ray, interval)),
         [t.v0, t.v1, t.v2].map(exact),
         t.culling,
     );
@@ -306,17 +276,7 @@ fn triangle_outcome<S: Checked>(
     (outcome, values)
 }
 
-fn method_name<M: TriangleTest>() -> &'static str {
-    let full = core::any::type_name::<M>();
-    match full.rsplit("::").next().unwrap_or(full) {
-        "MollerTrumbore" => "moller_trumbore",
-        "Projection" => "projection",
-        "Watertight" => "watertight",
-        _ => "cramer",
-    }
-}
-
-fn triangle_case<S: Fuzzed, M: TriangleTest>(
+fn triangle_case<S: Fuzzed, M: TriangleTest + Measured<S>>(
     (t, ray, interval): (Triangle<S>, Ray<S>, Interval<S>),
 ) -> Result<(), String> {
     let (outcome, values) = triangle_outcome(&t, &ray, interval);
@@ -324,16 +284,15 @@ fn triangle_case<S: Fuzzed, M: TriangleTest>(
         t.closest_hit_with::<M>(&ray, interval),
         t.any_hit_with::<M>(&ray, interval),
     );
-    let name = method_name::<M>();
     judge(
         &ray,
         interval,
         answer,
         &outcome,
-        triangle_measures(&t),
-        S::bound(name),
+        Measures::triangle(&t),
+        M::ERROR_BOUND,
         in_domain::<S>(&values),
-        name,
+        M::NAME,
     )
     .map_err(|e| format!("{e} on {t:?}"))
 }
@@ -344,17 +303,15 @@ fn prepared_case(
     let (outcome, values) = triangle_outcome(&t, &ray, interval);
     let p = PreparedTriangle::from(t);
     let answer = (p.closest_hit(&ray, interval), p.any_hit(&ray, interval));
-    let bound = f32::bound("prepared");
-    let domain = in_domain::<f32>(&values);
     judge(
         &ray,
         interval,
         answer,
         &outcome,
-        triangle_measures(&t),
-        bound,
-        domain,
-        "prepared",
+        Measures::triangle(&t),
+        PreparedTriangle::<f32>::ERROR_BOUND,
+        in_domain::<f32>(&values),
+        PreparedTriangle::<f32>::NAME,
     )
     .map_err(|e| format!("{e} on {t:?}"))
 }
@@ -362,7 +319,7 @@ fn prepared_case(
 /// The slab test against the exact one: never a missed exact hit; in fixed point, inside the
 /// domain, the exact answer.
 fn box_case<S: Checked>((b, ray, interval): (Aabb<S>, Ray<S>, Interval<S>)) -> Result<(), String> {
-    let Some(truth) = ray_box(&query(&ray, interval), exact(b.min), exact(b.max)) else {
+    let Some(truth) = ray_box(&Query::from((ray, interval)), exact(b.min), exact(b.max)) else {
         return Ok(());
     };
     let answer = b.hits(&SlabRay::new(&ray), interval);

@@ -44,7 +44,10 @@ mod dyadic;
 #[cfg(all(feature = "arbitrary", feature = "fixed"))]
 pub mod fuzz;
 
+use crate::interval::Interval;
+use crate::ray::Ray;
 use crate::triangle::Culling;
+use crate::vec3::Vec3;
 use dd::Dd;
 use dyadic::Dyadic;
 use dyadic::{Dyadic3, cross3, dot3, exact3, sub3};
@@ -67,6 +70,28 @@ pub struct Query {
     pub t_min: f64,
     /// Largest accepted `t` (inclusive).
     pub t_max: f64,
+}
+
+/// The query of `ray` on `interval`, exactly in `f64`.
+///
+/// ```
+/// use isect::reference::Query;
+/// use isect::{Interval, Ray, Vec3};
+///
+/// let ray = Ray::new(Vec3::new(1.0f32, 2.0, 3.0), Vec3::new(0.0, 0.0, -1.0));
+/// let query = Query::from((ray, Interval::new(0.0, 10.0)));
+/// assert_eq!((query.origin, query.t_max), ([1.0, 2.0, 3.0], 10.0));
+/// ```
+impl<S: check::Checked> From<(Ray<S>, Interval<S>)> for Query {
+    fn from((ray, interval): (Ray<S>, Interval<S>)) -> Self {
+        let exact = |v: Vec3<S>| [v.x.into(), v.y.into(), v.z.into()];
+        Query {
+            origin: exact(ray.origin),
+            direction: exact(ray.direction),
+            t_min: interval.min.into(),
+            t_max: interval.max.into(),
+        }
+    }
 }
 
 /// The oracle's answer to one query.

@@ -32,7 +32,7 @@
 //! Measured by `tests/triangle.rs` against [`reference::ray_triangle`](crate::reference::ray_triangle) on
 //! 700,000 cases per type (uniform, slivers, tiny, on and near edges and vertices, origins near
 //! the plane, grazing, scaled; a quarter with back-face culling), in the relative units of
-//! [`ErrorBound`]:
+//! [`ErrorBound`](crate::ErrorBound):
 //!
 //! | type | band | widest disagreement | t: measured, bound | normal | weights |
 //! |------|------|---------------------|--------------------|--------|---------|
@@ -51,7 +51,6 @@
 
 use super::Triangle;
 use super::sealed::{Candidate, Solve, accept, edges, orient};
-use crate::bound::ErrorBound;
 use crate::interval::Interval;
 use crate::ray::Ray;
 use crate::scalar::{Exact, Scalar};
@@ -73,22 +72,10 @@ use crate::scalar::{Exact, Scalar};
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct MollerTrumbore;
 
-/// Measured error of the `f32` test, with the band it holds outside of.
-pub const ERROR_BOUND_F32: ErrorBound =
-    ErrorBound::in_units(f32::EPSILON as f64, 16.0, 40.0, 2.0, 12.0);
-
-/// Measured error of the `f64` test, with the band it holds outside of.
-pub const ERROR_BOUND_F64: ErrorBound = ErrorBound::in_units(f64::EPSILON, 16.0, 512.0, 2.0, 16.0);
-
-/// Measured error of the [`Q16`](crate::fixed_point::Q16) kernel, in absolute units (see
-/// [`ErrorBound`]), with the band it holds outside of.
-#[cfg(feature = "fixed")]
-pub const ERROR_BOUND_Q16: ErrorBound = ErrorBound::in_units(1.0 / 65536.0, 1.0, 1.0, 2.0, 2.0);
-
-/// Measured error of the [`Q24`](crate::fixed_point::Q24) kernel, in absolute units (see
-/// [`ErrorBound`]), with the band it holds outside of.
-#[cfg(feature = "fixed")]
-pub const ERROR_BOUND_Q24: ErrorBound = ErrorBound::in_units(1.0 / 256.0, 1.0, 1.0, 2.0, 2.0);
+// The measured error bounds ([`Measured`](crate::Measured)): `[band, t, normal, weights]` in
+// units of the type's ε or step.
+crate::bound::measured!(test MollerTrumbore, "moller_trumbore",
+    f32: [16.0, 40.0, 2.0, 12.0], f64: [16.0, 512.0, 2.0, 16.0], Q16: [1.0, 1.0, 2.0, 2.0], Q24: [1.0, 1.0, 2.0, 2.0]);
 
 impl Solve for MollerTrumbore {
     #[inline(always)]

@@ -28,7 +28,7 @@
 //! # Error bound
 //!
 //! Measured by `tests/triangle.rs` on the same 700,000 cases per type as the other tests, in
-//! the relative units of [`ErrorBound`]:
+//! the relative units of [`ErrorBound`](crate::ErrorBound):
 //!
 //! | type | band | widest disagreement | t: measured, bound | normal | weights |
 //! |------|------|---------------------|--------------------|--------|---------|
@@ -51,7 +51,6 @@
 
 use super::Triangle;
 use super::sealed::{Candidate, Crossing, Solve, accept, cross_plane, edges, sure_by};
-use crate::bound::ErrorBound;
 use crate::interval::Interval;
 use crate::ray::Ray;
 use crate::scalar::{Exact, Scalar};
@@ -75,22 +74,10 @@ use crate::{scalar::Arithmetic, vec3::Vec3};
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct Projection;
 
-/// Measured error of the `f32` test, with the band it holds outside of.
-pub const ERROR_BOUND_F32: ErrorBound =
-    ErrorBound::in_units(f32::EPSILON as f64, 16.0, 4.0, 2.0, 4.0);
-
-/// Measured error of the `f64` test, with the band it holds outside of.
-pub const ERROR_BOUND_F64: ErrorBound = ErrorBound::in_units(f64::EPSILON, 16.0, 4.0, 2.0, 4.0);
-
-/// Measured error of the [`Q16`](crate::fixed_point::Q16) kernel, in absolute units (see
-/// [`ErrorBound`]), with the band it holds outside of.
-#[cfg(feature = "fixed")]
-pub const ERROR_BOUND_Q16: ErrorBound = ErrorBound::in_units(1.0 / 65536.0, 1.0, 1.0, 2.0, 2.0);
-
-/// Measured error of the [`Q24`](crate::fixed_point::Q24) kernel, in absolute units (see
-/// [`ErrorBound`]), with the band it holds outside of.
-#[cfg(feature = "fixed")]
-pub const ERROR_BOUND_Q24: ErrorBound = ErrorBound::in_units(1.0 / 256.0, 1.0, 1.0, 2.0, 2.0);
+// The measured error bounds ([`Measured`](crate::Measured)): `[band, t, normal, weights]` in
+// units of the type's ε or step.
+crate::bound::measured!(test Projection, "projection",
+    f32: [16.0, 4.0, 2.0, 4.0], f64: [16.0, 4.0, 2.0, 4.0], Q16: [1.0, 1.0, 2.0, 2.0], Q24: [1.0, 1.0, 2.0, 2.0]);
 
 impl Solve for Projection {
     #[inline(always)]

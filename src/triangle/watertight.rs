@@ -47,7 +47,7 @@
 //! # Error bound
 //!
 //! Measured by `tests/triangle.rs` on the same 700,000 cases per type as the other tests, in
-//! the relative units of [`ErrorBound`]:
+//! the relative units of [`ErrorBound`](crate::ErrorBound):
 //!
 //! | type | band | widest disagreement | t: measured, bound | normal | weights |
 //! |------|------|---------------------|--------------------|--------|---------|
@@ -84,7 +84,6 @@
 
 use super::Triangle;
 use super::sealed::{Candidate, Solve, accept, admitted, closest_of, orient, solve_resolved};
-use crate::bound::ErrorBound;
 use crate::error::InputError;
 use crate::hit::Hit;
 use crate::interval::Interval;
@@ -116,22 +115,10 @@ use core::ops::Mul;
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct Watertight;
 
-/// Measured error of the `f32` test, with the band it holds outside of.
-pub const ERROR_BOUND_F32: ErrorBound =
-    ErrorBound::in_units(f32::EPSILON as f64, 16.0, 10.0, 2.0, 4.0);
-
-/// Measured error of the `f64` test, with the band it holds outside of.
-pub const ERROR_BOUND_F64: ErrorBound = ErrorBound::in_units(f64::EPSILON, 16.0, 160.0, 2.0, 4.0);
-
-/// Measured error of the [`Q16`](crate::fixed_point::Q16) kernel, in absolute units (see
-/// [`ErrorBound`]), with the band it holds outside of.
-#[cfg(feature = "fixed")]
-pub const ERROR_BOUND_Q16: ErrorBound = ErrorBound::in_units(1.0 / 65536.0, 1.0, 1.0, 2.0, 2.0);
-
-/// Measured error of the [`Q24`](crate::fixed_point::Q24) kernel, in absolute units (see
-/// [`ErrorBound`]), with the band it holds outside of.
-#[cfg(feature = "fixed")]
-pub const ERROR_BOUND_Q24: ErrorBound = ErrorBound::in_units(1.0 / 256.0, 1.0, 1.0, 2.0, 2.0);
+// The measured error bounds ([`Measured`](crate::Measured)): `[band, t, normal, weights]` in
+// units of the type's ε or step.
+crate::bound::measured!(test Watertight, "watertight",
+    f32: [16.0, 10.0, 2.0, 4.0], f64: [16.0, 160.0, 2.0, 4.0], Q16: [1.0, 1.0, 2.0, 2.0], Q24: [1.0, 1.0, 2.0, 2.0]);
 
 /// A ray prepared for the watertight test: its origin and direction, and the per-ray part of the
 /// test in the scalar type's form ([`Scalar::Shear`]).

@@ -4,10 +4,11 @@
 #![allow(dead_code, unused_imports)] // each test file uses a different part
 #![allow(clippy::neg_cmp_op_on_partial_ord)] // `!(x <= bound)` fails on NaN too
 
-use isect::reference::check::{Checked, check};
+use isect::reference::check::{Answer, Checked, check};
 pub use isect::reference::check::{Measures, hit_invariants};
 use isect::reference::{Outcome, Query};
-use isect::{ErrorBound, Hit, Interval, Ray, Vec3};
+use isect::triangle::{Cramer, MollerTrumbore, PreparedTriangle, Projection, Triangle, Watertight};
+use isect::{ErrorBound, Hit, Interval, Measured, Ray, Shape, Vec3};
 use std::fmt::Debug;
 
 pub mod meshes;
@@ -229,12 +230,7 @@ impl<S: Float> Case<S> {
 
     /// The same query for the oracle, converted exactly.
     pub fn query(&self) -> Query {
-        Query {
-            origin: exact(self.ray.origin),
-            direction: exact(self.ray.direction),
-            t_min: self.interval.min.into(),
-            t_max: self.interval.max.into(),
-        }
+        Query::from((self.ray, self.interval))
     }
 }
 
@@ -303,16 +299,13 @@ impl Tally {
     ) -> Result<(), String> {
         self.cases += 1;
         self.hits += usize::from(closest.is_some());
-        let verdict = check(
-            &case.ray,
-            case.interval,
+        let answer = Answer {
+            ray: case.ray,
+            interval: case.interval,
             closest,
             any,
-            outcome,
-            shape,
-            &self.bound,
-        )
-        .map_err(|what| {
+        };
+        let verdict = check(&answer, outcome, shape, &self.bound).map_err(|what| {
             format!(
                 "{}: {what}\n  case: {}\n  got: {closest:?}\n  reference: {outcome:?}",
                 self.label,
@@ -365,5 +358,46 @@ impl Tally {
             "{}: band holds {share} > {limit} of the cases",
             self.label
         );
+    }
+}
+
+/// A triangle kernel as the tests run it: its measured bound ([`Measured`]) and its two
+/// answers for a triangle and a case. A kernel or type without a bound does not compile.
+pub trait TriangleKernel<S: Float>: Measured<S> {
+    fn answer(tri: &Triangle<S>, ray: &Ray<S>, interval: Interval<S>) -> (Option<Hit<S>>, bool);
+}
+
+macro_rules! triangle_tests {
+    ($($test:ty),*) => {$(
+        impl<S: Float> TriangleKernel<S> for $test
+        where
+            $test: Measured<S>,
+        {
+            fn answer(
+                tri: &Triangle<S>,
+                ray: &Ray<S>,
+                interval: Interval<S>,
+            ) -> (Option<Hit<S>>, bool) {
+                (
+                    tri.closest_hit_with::<$test>(ray, interval),
+                    tri.any_hit_with::<$test>(ray, interval),
+                )
+            }
+        }
+    )*};
+}
+
+triangle_tests!(Cramer, MollerTrumbore, Projection, Watertight);
+
+impl<S: Float> TriangleKernel<S> for PreparedTriangle<S>
+where
+    PreparedTriangle<S>: Measured<S>,
+{
+    fn answer(tri: &Triangle<S>, ray: &Ray<S>, interval: Interval<S>) -> (Option<Hit<S>>, bool) {
+        let prepared = PreparedTriangle::from(*tri);
+        (
+            prepared.closest_hit(ray, interval),
+            prepared.any_hit(ray, interval),
+        )
     }
 }
