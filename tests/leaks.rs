@@ -67,6 +67,10 @@ impl Leaks {
 /// ([`Measured::NAME`]). One implementation per type, so that each test's name and kernel
 /// come from the same type.
 trait Counters: Float {
+    /// The names of the tests the checks single out.
+    const WATERTIGHT: &'static str;
+    const CRAMER: &'static str;
+    const MOLLER_TRUMBORE: &'static str;
     fn counters(triangles: &[Triangle<Self>]) -> Vec<(&'static str, Box<Count<Self>>)>;
 }
 
@@ -84,6 +88,9 @@ fn by<S: Float, K: TriangleKernel<S>>(tris: Vec<Triangle<S>>) -> (&'static str, 
 macro_rules! counters {
     ($($t:ty),*) => {$(
         impl Counters for $t {
+            const WATERTIGHT: &'static str = <Watertight as Measured<$t>>::NAME;
+            const CRAMER: &'static str = <Cramer as Measured<$t>>::NAME;
+            const MOLLER_TRUMBORE: &'static str = <MollerTrumbore as Measured<$t>>::NAME;
             fn counters(triangles: &[Triangle<$t>]) -> Vec<(&'static str, Box<Count<$t>>)> {
                 let tris = triangles.to_vec();
                 let watertight = tris.clone();
@@ -282,17 +289,17 @@ fn check_table<S: Counters>(seed: u64) {
             .1
             .total_leaks()
     };
-    assert_eq!(leaks("watertight"), 0, "the watertight test leaked");
-    let watertight = &table.iter().find(|(m, _)| m == "watertight").unwrap().1;
+    assert_eq!(leaks(S::WATERTIGHT), 0, "the watertight test leaked");
+    let watertight = &table.iter().find(|(m, _)| m == S::WATERTIGHT).unwrap().1;
     assert_eq!(
         watertight.double_reports, [0; 4],
         "the watertight test reported a crossing twice"
     );
     if S::FIXED {
         // Exact integer edge functions: the numerator tests are watertight by construction.
-        assert_eq!(leaks("cramer"), 0, "the fixed-point Cramer test leaked");
+        assert_eq!(leaks(S::CRAMER), 0, "the fixed-point Cramer test leaked");
         assert_eq!(
-            leaks("moller_trumbore"),
+            leaks(S::MOLLER_TRUMBORE),
             0,
             "the fixed-point Möller–Trumbore test leaked"
         );

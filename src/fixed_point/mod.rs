@@ -86,6 +86,7 @@
 
 mod exact;
 pub(crate) mod integer;
+mod prepared;
 
 pub use integer::Reciprocal;
 

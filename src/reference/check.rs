@@ -339,6 +339,16 @@ pub fn band_margin<S: Checked>(outcome: &Outcome) -> f64 {
 
 /// A routine's answer to one query, as [`check`] judges it: the query (`ray`, `interval`) and
 /// what the routine said (`closest`, from its `closest_hit`, and `any`, from its `any_hit`).
+///
+/// ```
+/// use isect::reference::check::Answer;
+/// use isect::{Interval, Ray, Shape, Sphere, Vec3};
+///
+/// let (ray, interval) = (Ray::new(Vec3::ZERO, Vec3::new(0.0f32, 0.0, -1.0)), Interval::FORWARD);
+/// let ball = Sphere::new(Vec3::new(0.0, 0.0, -5.0), 1.0);
+/// let answer = Answer { ray, interval, closest: ball.closest_hit(&ray, interval), any: ball.any_hit(&ray, interval) };
+/// assert_eq!(answer.closest.map(|h| h.t), Some(4.0));
+/// ```
 #[derive(Clone, Copy, Debug)]
 pub struct Answer<S> {
     /// The query's ray.
@@ -354,6 +364,13 @@ pub struct Answer<S> {
 /// Why [`check`] failed an answer, naming the side that is wrong: the routine against itself
 /// (`AnyHitDisagrees`, `InvalidHit`), or the routine against the oracle (the others), outside
 /// the band where both are to be trusted.
+///
+/// ```
+/// use isect::reference::check::Failure;
+///
+/// let failure = Failure::HitWhereOracleMisses { margin: 0.5 };
+/// assert!(failure.to_string().starts_with("hit/miss disagrees: the routine hits"));
+/// ```
 #[derive(Clone, Debug, PartialEq)]
 #[non_exhaustive]
 pub enum Failure {

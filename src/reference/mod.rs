@@ -1,7 +1,7 @@
 //! The test oracle: every query written the plain textbook way, in high precision.
 //!
 //! These functions answer the same questions as the kernels, independently of them: plain
-//! `[f64; 3]` arrays instead of [`Vec3`](crate::Vec3), the textbook formulas instead of the
+//! `[f64; 3]` arrays instead of [`Vec3`], the textbook formulas instead of the
 //! kernels' robust ones (the full quadratic formula for the sphere, Cramer's rule on the
 //! lecture's 3×3 system for the triangle), and every intermediate in double-double arithmetic
 //! (about 106 bits), so that their own rounding is far below that of the `f64` kernels they

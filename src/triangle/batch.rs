@@ -33,9 +33,9 @@
 //! vectorise and pass one does the work the scalar test skips: for them the scalar test is the
 //! faster choice.
 
+use super::common::{Candidate, closest_of};
+use super::common::{Culling, Triangle};
 use super::cramer::{self, Lane};
-use super::sealed::{Candidate, closest_of};
-use super::{Culling, Triangle};
 use crate::hit::Hit;
 use crate::interval::Interval;
 use crate::ray::Ray;

@@ -46,8 +46,8 @@
 //!
 //! The one the module [`triangle`](super) states for the numerator tests (*Domain*).
 
-use super::Triangle;
-use super::sealed::{Candidate, Crossing, Solve, accept, cross_plane, edges, solve_resolved};
+use super::common::Triangle;
+use super::common::{Candidate, Crossing, Solve, accept, cross_plane, edges, solve_resolved};
 use crate::interval::Interval;
 use crate::ray::Ray;
 use crate::scalar::{Exact, Scalar};

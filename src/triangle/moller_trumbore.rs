@@ -49,8 +49,8 @@
 //! determinant is cubic in the lengths: f32 handles lengths of about 1e-13 to 1e12 when all
 //! are alike. Outside it the query is a miss.
 
-use super::Triangle;
-use super::sealed::{Candidate, Solve, accept, edges, orient};
+use super::common::Triangle;
+use super::common::{Candidate, Solve, accept, edges, orient};
 use crate::interval::Interval;
 use crate::ray::Ray;
 use crate::scalar::{Exact, Scalar};

@@ -82,8 +82,8 @@
 //! `tests/extreme.rs` finds no wrong hit and no wrong miss inside this domain (10⁶ `f32` cases
 //! across the exponent range, 10⁶ `f64` scaled across it).
 
-use super::Culling;
-use super::sealed::{Candidate, Crossing, accept, accept_sure, cross_plane};
+use super::common::Culling;
+use super::common::{Candidate, Crossing, accept, accept_sure, cross_plane};
 use crate::hit::Hit;
 use crate::interval::Interval;
 use crate::ray::Ray;
@@ -208,85 +208,8 @@ impl_prepare!(f32);
 #[cfg(feature = "libm")]
 impl_prepare!(f64);
 
-/// Fixed point keeps the exact integers: `n = e1 × e2` (three `i64`), `e2` and `−e1`, and per
-/// query the weights' numerators are the exact edge numerators `(D × e2)·s` and `(D × −e1)·s`
-/// over the same determinant `−n·D` (see [`Scalar::prepared_weights`]): the lecture's edge
-/// normals `(e2 × n)/|n|²` dotted with `P − v0` are these numerators over `det`, but as
-/// integers they would be of degree five. The domain is checked once, here: a triangle with a
-/// vertex outside [`Scalar::DOMAIN`] prepares to one that is never hit.
-#[cfg(feature = "fixed")]
-macro_rules! impl_prepare_exact {
-    ($t:ident) => {
-        impl PreparedTriangle<crate::fixed_point::$t> {
-            /// [`PreparedTriangle::new`] as a `const fn`, for a `static`. A triangle with a
-            /// vertex outside the domain prepares to one that is never hit.
-            ///
-            /// ```
-            #[doc = concat!("use isect::fixed_point::", stringify!($t), ";")]
-            /// use isect::triangle::PreparedTriangle;
-            /// use isect::{Interval, Ray, Shape, Vec3};
-            ///
-            #[doc = concat!("const fn v(x: i32, y: i32, z: i32) -> Vec3<", stringify!($t), "> {")]
-            #[doc = concat!("    Vec3::new(", stringify!($t), "::from_int(x), ", stringify!($t), "::from_int(y), ", stringify!($t), "::from_int(z))")]
-            /// }
-            #[doc = concat!("static TRI: PreparedTriangle<", stringify!($t), "> = PreparedTriangle::<", stringify!($t), ">::const_new(v(0, 0, 0), v(2, 0, 0), v(0, 2, 0));")]
-            /// let down = Ray::new(v(1, 0, 1), v(0, 0, -1));
-            /// assert_eq!(TRI.closest_hit(&down, Interval::FORWARD).unwrap().t.to_f64(), 1.0);
-                        /// let far = PreparedTriangle::new(v(0, 0, 0), v(1 << 22, 0, 0), v(0, 2, 0));
-            /// assert!(!far.any_hit(&down, Interval::FORWARD));
-            /// ```
-            pub const fn const_new(
-                v0: Vec3<crate::fixed_point::$t>,
-                v1: Vec3<crate::fixed_point::$t>,
-                v2: Vec3<crate::fixed_point::$t>,
-            ) -> Self {
-                use crate::fixed_point::{$t, Linear, Quadratic};
-                const fn bits(v: Vec3<$t>) -> [i32; 3] {
-                    [v.x.to_bits(), v.y.to_bits(), v.z.to_bits()]
-                }
-                let (a, b, c) = (bits(v0), bits(v1), bits(v2));
-                // The domain is [−H, H) with H = DOMAIN + one step, as `Scalar::outside_domain`.
-                let h = <$t as Scalar>::DOMAIN.to_bits() as i64 + 1;
-                let mut k = 0;
-                let mut inside = true;
-                while k < 3 {
-                    let (x, y, z) = (a[k] as i64, b[k] as i64, c[k] as i64);
-                    inside &= -h <= x && x < h && -h <= y && y < h && -h <= z && z < h;
-                    k += 1;
-                }
-                if !inside {
-                    let zero = Vec3::new(Linear(0), Linear(0), Linear(0));
-                    return Self {
-                        v0: Vec3::new($t::ZERO, $t::ZERO, $t::ZERO),
-                        normal: Vec3::new(Quadratic(0), Quadratic(0), Quadratic(0)),
-                        alpha: zero,
-                        beta: zero,
-                        culling: Culling::Off,
-                        sliver: false,
-                    };
-                }
-                let e1 = [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
-                let e2 = [c[0] - a[0], c[1] - a[1], c[2] - a[2]];
-                let n = [
-                    e1[1] as i64 * e2[2] as i64 - e1[2] as i64 * e2[1] as i64,
-                    e1[2] as i64 * e2[0] as i64 - e1[0] as i64 * e2[2] as i64,
-                    e1[0] as i64 * e2[1] as i64 - e1[1] as i64 * e2[0] as i64,
-                ];
-                Self {
-                    v0,
-                    normal: Vec3::new(Quadratic(n[0]), Quadratic(n[1]), Quadratic(n[2])),
-                    alpha: Vec3::new(Linear(e2[0]), Linear(e2[1]), Linear(e2[2])),
-                    beta: Vec3::new(Linear(-e1[0]), Linear(-e1[1]), Linear(-e1[2])),
-                    culling: Culling::Off,
-                    sliver: false,
-                }
-            }
-        }
-    };
-}
-
-impl<S: Scalar> From<super::Triangle<S>> for PreparedTriangle<S> {
-    fn from(tri: super::Triangle<S>) -> Self {
+impl<S: Scalar> From<super::common::Triangle<S>> for PreparedTriangle<S> {
+    fn from(tri: super::common::Triangle<S>) -> Self {
         Self::new(tri.v0, tri.v1, tri.v2).with_culling(tri.culling)
     }
 }
@@ -304,12 +227,25 @@ impl<S: Scalar + defmt::Format> defmt::Format for PreparedTriangle<S> {
     }
 }
 
-#[cfg(feature = "fixed")]
-impl_prepare_exact!(Q16);
-#[cfg(feature = "fixed")]
-impl_prepare_exact!(Q24);
-
 impl<S: Scalar> PreparedTriangle<S> {
+    /// A prepared triangle from its stored parts, hit from both sides: for a scalar type's own
+    /// preparation (fixed point's, in its module).
+    pub(crate) const fn from_parts(
+        v0: Vec3<S>,
+        normal: Vec3<S::E2>,
+        [alpha, beta]: [Vec3<S::E1>; 2],
+        sliver: bool,
+    ) -> Self {
+        Self {
+            v0,
+            normal,
+            alpha,
+            beta,
+            culling: Culling::Off,
+            sliver,
+        }
+    }
+
     /// Prepares the triangle `v0, v1, v2`, hit from both sides. A degenerate triangle
     /// prepares to one that is never hit. In a `static`, use the type's `const fn`
     /// `PreparedTriangle::<T>::const_new`.

@@ -49,8 +49,8 @@
 //! The one the module [`triangle`](super) states for the numerator tests (*Domain*). In fixed
 //! point: vertices, origin and direction within [`Scalar::DOMAIN`].
 
-use super::Triangle;
-use super::sealed::{Candidate, Crossing, Solve, accept, cross_plane, edges, sure_by};
+use super::common::Triangle;
+use super::common::{Candidate, Crossing, Solve, accept, cross_plane, edges, sure_by};
 use crate::interval::Interval;
 use crate::ray::Ray;
 use crate::scalar::{Exact, Scalar};

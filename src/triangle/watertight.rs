@@ -82,8 +82,8 @@
 //! across it; a factor of two from `MIN_POSITIVE` and sixteen from `MAX`). In fixed point:
 //! vertices, origin and direction within [`Scalar::DOMAIN`].
 
-use super::Triangle;
-use super::sealed::{Candidate, Solve, accept, admitted, closest_of, orient, solve_resolved};
+use super::common::Triangle;
+use super::common::{Candidate, Solve, accept, admitted, closest_of, orient, solve_resolved};
 use crate::error::InputError;
 use crate::hit::Hit;
 use crate::interval::Interval;
