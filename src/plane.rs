@@ -45,10 +45,14 @@
 //! cases per type (uniform, grazing: down to the type's precision from parallel, origins on the
 //! plane, far: 10 to 10⁴ units out, scaled), in the relative units of [`ErrorBound`](crate::ErrorBound):
 //!
-//! | type | band | widest hit/miss disagreement | t: measured, bound | normal: measured, bound |
-//! |------|------|------------------------------|--------------------|-------------------------|
-//! | f32  | 16ε  | 0.38ε                        | 1.0ε, 2ε           | 1.2ε, 2ε                |
-//! | f64  | 16ε  | 0.44ε                        | 1.1ε, 2ε           | 1.4ε, 2ε                |
+//! | type | band | t | normal |
+//! |------|------|---|--------|
+//! | f32 | 16ε | 2ε | 2ε |
+//! | f64 | 16ε | 2ε | 2ε |
+//!
+//! These are the bounds the tests hold the kernel to (its [`Measured`](crate::Measured)
+//! implementation, below); the widest errors measured in `f32` and `f64` are in the README's
+//! accuracy table, which `.ci/accuracy-table` writes from this test's output.
 //!
 //! # Domain
 //!

@@ -58,11 +58,15 @@
 //! (f64); 400,000 unscaled for the fixed-point types), in the relative units of [`ErrorBound`](crate::ErrorBound);
 //! ε is the type's machine epsilon, a step the fixed-point type's.
 //!
-//! | type | band | widest hit/miss disagreement | t: measured, bound | normal: measured, bound |
-//! |------|------|------------------------------|--------------------|-------------------------|
-//! | f32  | 16ε  | 0.43ε                        | 2.5ε, 4ε           | 1.3ε, 2ε                |
-//! | f64  | 16ε  | 0.39ε                        | 2.4ε, 4ε           | 1.4ε, 2ε                |
-//! | Q16, Q24 | 10⁻⁶ steps | 0                      | 0.5, 1 step        | 0.9, 2 steps            |
+//! | type | band | t | normal |
+//! |------|------|---|--------|
+//! | f32 | 16ε | 4ε | 2ε |
+//! | f64 | 16ε | 4ε | 2ε |
+//! | Q16, Q24 | 10⁻⁶ steps | 1 step (measured 0.5) | 2 steps (measured 0.9) |
+//!
+//! These are the bounds the tests hold the kernel to (its [`Measured`](crate::Measured)
+//! implementation, below); the widest errors measured in `f32` and `f64` are in the README's
+//! accuracy table, which `.ci/accuracy-table` writes from this test's output.
 //!
 //! Fixed point reports the exact root rounded to the nearest step (ties up) and decides hit or
 //! miss exactly on that `t`, including intervals that end on or next to a root

@@ -37,10 +37,14 @@
 //! Measured by `tests/triangle.rs` on the same 700,000 cases per type as
 //! [`MollerTrumbore`](super::MollerTrumbore), in the relative units of [`ErrorBound`](crate::ErrorBound):
 //!
-//! | type | band | widest disagreement | t: measured, bound | normal | weights |
-//! |------|------|---------------------|--------------------|--------|---------|
-//! | f32  | 16ε  | 6.3ε                | 1.9ε, 4ε           | 1.1ε, 2ε | 6.6ε, 12ε |
-//! | f64  | 16ε  | 1.0ε                | 1.9ε, 4ε           | 1.2ε, 2ε | 10.3ε, 16ε |
+//! | type | band | t | normal | weights |
+//! |------|------|---|--------|---------|
+//! | f32 | 16ε | 4ε | 2ε | 12ε |
+//! | f64 | 16ε | 4ε | 2ε | 16ε |
+//!
+//! These are the bounds the tests hold the kernel to (its [`Measured`](crate::Measured)
+//! implementation, below); the widest errors measured in `f32` and `f64` are in the README's
+//! accuracy table, which `.ci/accuracy-table` writes from this test's output.
 //!
 //! # Domain
 //!

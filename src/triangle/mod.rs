@@ -10,28 +10,27 @@
 //!
 //! # Choosing a test
 //!
-//! Measured on this crate's test machine (x86-64; `cargo test` for the errors and leaks,
-//! `cargo bench --bench triangles` for the times, f32, one query per (ray, triangle) pair) and on
-//! a Cortex-M4F under QEMU (`.ci/count-instructions`, executed instructions, exact):
+//! The figures live in one place each, written from the tests, benches and reports that
+//! measure them: each test's error bound is its [`Measured`](crate::Measured) implementation;
+//! the README's tables give the differential tests' widest errors, the leaks through closed
+//! meshes (`.ci/leak-table`), host times against parry3d (`benches/compare/RESULTS.md`), and
+//! executed instructions and flash on the Cortex-M0 and M4F (`.ci/count-instructions`,
+//! `.ci/size-report`). In short:
 //!
-//! | test | `t` error | widest hit/miss disagreement | leaks in 1,050,000 rays | ns miss / hit | M4F instructions miss / hit |
-//! |------|-----------|------------------------------|-------------------------|---------------|-----------------------------|
-//! | Cramer | 1.9ε | 6.3ε | 98,972 (9.4 %) | 12.1 / 28.0 | 133 / 262 |
-//! | MollerTrumbore | 25.4ε | 6.3ε | 89,243 (8.5 %) | 10.0 / 28.6 | 115 / 262 |
-//! | Projection | 1.7ε | 1.0ε | 64,515 (6.1 %) | 32.9 / 34.4 | 195 / 297 |
-//! | PreparedTriangle | 1.9ε | 1.0ε | 108,228 (10.3 %) | 11.3 / 24.8 | 107 / 210 |
-//! | Watertight | 5.6ε | 0.39ε | 0 | 31.0 / 42.1 | 234 / 414 |
-//! | Watertight, ray prepared once | 5.6ε | 0.39ε | 0 | 25.0 / 34.2 | 153 / 333 |
+//! | test | leaks through shared edges (floats) | `t` error | cost |
+//! |------|-------------------------------------|-----------|------|
+//! | Cramer | yes | accurate (the normal is shared by numerator and determinant) | no division on a miss |
+//! | MollerTrumbore | yes | an order of magnitude above Cramer's on slivers | rejects an edge miss soonest |
+//! | Projection | yes | accurate | divides before its edge tests |
+//! | PreparedTriangle | yes | accurate | the fewest operations per query; 52 bytes per triangle |
+//! | Watertight | **none** (and each crossing is claimed once) | accurate | the most per miss; one division per ray with a [`WatertightRay`] |
 //!
-//! Host times move with code layout (the same Cramer miss path has measured 11 to 22 ns from one
-//! build to the next); the instruction counts do not. The times are from before the projection
-//! and watertight tests took their fixed-point form, which reordered their float code (same
-//! operations, M4F counts above from after).
+//! In fixed point every test decides on exact integers and none leaks.
 //!
-//! [`DefaultTest`] is [`Cramer`]: the same hit cost as Möller–Trumbore, with the accurate `t` of
-//! the tests that share the plane normal between numerator and determinant (in f64 its worst
-//! `t` error is 1.9ε against Möller–Trumbore's 250ε), and no division on a miss; Möller–Trumbore
-//! rejects an edge miss about 15 % sooner. Leaks only matter where triangles share edges: a
+//! [`DefaultTest`] is [`Cramer`]: about the hit cost of Möller–Trumbore, with the accurate `t`
+//! of the tests that share the plane normal between numerator and determinant (compare their
+//! [`Measured`](crate::Measured) bounds), and no division on a miss; Möller–Trumbore rejects an
+//! edge miss a little sooner. Leaks only matter where triangles share edges: a
 //! mesh wants [`Watertight`] with one [`WatertightRay`] per ray, which no other test matches for
 //! leaks or hit/miss accuracy but which costs more per miss, and one division per ray.
 //! Firmware that can spend 52 bytes of flash per triangle gets the fastest test,

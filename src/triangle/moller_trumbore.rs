@@ -34,10 +34,14 @@
 //! the plane, grazing, scaled; a quarter with back-face culling), in the relative units of
 //! [`ErrorBound`](crate::ErrorBound):
 //!
-//! | type | band | widest disagreement | t: measured, bound | normal | weights |
-//! |------|------|---------------------|--------------------|--------|---------|
-//! | f32  | 16ε  | 6.3ε                | 25.4ε, 40ε         | 1.1ε, 2ε | 6.6ε, 12ε |
-//! | f64  | 16ε  | 1.0ε                | 250.6ε, 512ε       | 1.2ε, 2ε | 10.3ε, 16ε |
+//! | type | band | t | normal | weights |
+//! |------|------|---|--------|---------|
+//! | f32 | 16ε | 40ε | 2ε | 12ε |
+//! | f64 | 16ε | 512ε | 2ε | 16ε |
+//!
+//! These are the bounds the tests hold the kernel to (its [`Measured`](crate::Measured)
+//! implementation, below); the widest errors measured in `f32` and `f64` are in the README's
+//! accuracy table, which `.ci/accuracy-table` writes from this test's output.
 //!
 //! Its `t` is markedly less accurate than [`Cramer`](super::Cramer)'s on slivers: `t = e2·(s ×
 //! e1) / e1·(D × e2)` takes numerator and determinant from different cross products, whose

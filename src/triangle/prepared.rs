@@ -51,10 +51,14 @@
 //! the relative units of [`ErrorBound`](crate::ErrorBound); the rounding of the precomputed edge normals is part
 //! of it:
 //!
-//! | type | band | widest disagreement | t: measured, bound | normal | weights |
-//! |------|------|---------------------|--------------------|--------|---------|
-//! | f32  | 16ε  | 1.0ε                | 1.9ε, 4ε           | 1.1ε, 2ε | 9.5ε, 16ε |
-//! | f64  | 16ε  | 0.99ε               | 2.1ε, 4ε           | 1.3ε, 2ε | 9.1ε, 16ε |
+//! | type | band | t | normal | weights |
+//! |------|------|---|--------|---------|
+//! | f32 | 16ε | 4ε | 2ε | 16ε |
+//! | f64 | 16ε | 4ε | 2ε | 16ε |
+//!
+//! These are the bounds the tests hold the kernel to (its [`Measured`](crate::Measured)
+//! implementation, below); the widest errors measured in `f32` and `f64` are in the README's
+//! accuracy table, which `.ci/accuracy-table` writes from this test's output.
 //!
 //! The edge normals are the lecture's vectors, but computed as `(e2 × n)/|n|²` and
 //! `(n × e1)/|n|²`: on slivers the lecture's `e1 − (e1·e2/|e2|²)·e2` subtracts nearly equal

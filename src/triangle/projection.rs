@@ -30,10 +30,14 @@
 //! Measured by `tests/triangle.rs` on the same 700,000 cases per type as the other tests, in
 //! the relative units of [`ErrorBound`](crate::ErrorBound):
 //!
-//! | type | band | widest disagreement | t: measured, bound | normal | weights |
-//! |------|------|---------------------|--------------------|--------|---------|
-//! | f32  | 16ε  | 1.0ε                | 1.7ε, 4ε           | 1.1ε, 2ε | 1.9ε, 4ε |
-//! | f64  | 16ε  | 0.81ε               | 1.8ε, 4ε           | 1.2ε, 2ε | 1.7ε, 4ε |
+//! | type | band | t | normal | weights |
+//! |------|------|---|--------|---------|
+//! | f32 | 16ε | 4ε | 2ε | 4ε |
+//! | f64 | 16ε | 4ε | 2ε | 4ε |
+//!
+//! These are the bounds the tests hold the kernel to (its [`Measured`](crate::Measured)
+//! implementation, below); the widest errors measured in `f32` and `f64` are in the README's
+//! accuracy table, which `.ci/accuracy-table` writes from this test's output.
 //!
 //! # Fixed point
 //!

@@ -49,10 +49,14 @@
 //! Measured by `tests/triangle.rs` on the same 700,000 cases per type as the other tests, in
 //! the relative units of [`ErrorBound`](crate::ErrorBound):
 //!
-//! | type | band | widest disagreement | t: measured, bound | normal | weights |
-//! |------|------|---------------------|--------------------|--------|---------|
-//! | f32  | 16ε  | 0.39ε               | 5.6ε, 10ε          | 1.1ε, 2ε | 1.8ε, 4ε |
-//! | f64  | 16ε  | 0.38ε               | 94.4ε, 160ε        | 1.2ε, 2ε | 1.9ε, 4ε |
+//! | type | band | t | normal | weights |
+//! |------|------|---|--------|---------|
+//! | f32 | 16ε | 10ε | 2ε | 4ε |
+//! | f64 | 16ε | 160ε | 2ε | 4ε |
+//!
+//! These are the bounds the tests hold the kernel to (its [`Measured`](crate::Measured)
+//! implementation, below); the widest errors measured in `f32` and `f64` are in the README's
+//! accuracy table, which `.ci/accuracy-table` writes from this test's output.
 //!
 //! Its hit/miss decisions are the most accurate of the five tests; its `t` on slivers, like
 //! Möller–Trumbore's, takes numerator and determinant from different sums.
