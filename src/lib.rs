@@ -49,8 +49,8 @@
 //! | [`fixed_point::Q24`] | the same for worlds kilometres across | step 2⁻⁸, below ±1,048,576 | as `Q16` |
 //!
 //! Every kernel is generic over [`Scalar`], so a scene written for one type is written for all;
-//! only the literals change (`q16!(0.5)` in a `static`, `Q16::from_f32` at run time). On a Cortex-M4F, use `f32` with
-//! `hardware-sqrt`.
+//! only the literals change (`q16!(0.5)` in a `static`, `Q16::from_f32` at run time). On a
+//! Cortex-M4F, use `f32` with `hardware-sqrt`.
 //!
 //! **On a Cortex-M0** (no FPU, no 64-bit multiply, no divide) or an FPU-less RISC-V core, use
 //! `Q16`, or `Q24` for worlds of kilometres (the same cost but for the sphere's full hit):
