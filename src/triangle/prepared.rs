@@ -234,6 +234,7 @@ impl<S: Scalar + defmt::Format> defmt::Format for PreparedTriangle<S> {
 impl<S: Scalar> PreparedTriangle<S> {
     /// A prepared triangle from its stored parts, hit from both sides: for a scalar type's own
     /// preparation (fixed point's, in its module).
+    #[cfg(feature = "fixed")]
     pub(crate) const fn from_parts(
         v0: Vec3<S>,
         normal: Vec3<S::E2>,
