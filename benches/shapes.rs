@@ -29,7 +29,17 @@ fn time(pass: impl FnMut() -> usize) -> (f64, usize) {
     timing::per_test(PAIRS, pass)
 }
 
-fn report<S: Float>(shape: &str, workload: &str, query: &str, (ns, hits): (f64, usize)) {
+/// One figure: type, shape, workload, query and nanoseconds per test.
+type Figure = (&'static str, &'static str, &'static str, &'static str, f64);
+
+fn report<S: Float>(
+    figures: &mut Vec<Figure>,
+    shape: &'static str,
+    workload: &'static str,
+    query: &'static str,
+    (ns, hits): (f64, usize),
+) {
+    figures.push((S::NAME, shape, workload, query, ns));
     println!(
         "{:<4} {:<7} {:<7} {:<12} {:>7.2} ns/test  ({:.0} % hits)",
         S::NAME,
@@ -41,7 +51,7 @@ fn report<S: Float>(shape: &str, workload: &str, query: &str, (ns, hits): (f64, 
     );
 }
 
-fn bench<S: Float>() {
+fn bench<S: Float>(figures: &mut Vec<Figure>) {
     let i = Interval::FORWARD;
     for (workload, aim) in [("hits", true), ("misses", false)] {
         let mut rng = Rng::new(if aim { 11 } else { 12 });
@@ -77,34 +87,75 @@ fn bench<S: Float>() {
                 .filter(|(s, r)| black_box(s).closest_hit(r, i).is_some())
                 .count()
         });
-        report::<S>("sphere", workload, "closest_hit", closest);
+        report::<S>(figures, "sphere", workload, "closest_hit", closest);
         let any = time(|| {
             spheres
                 .iter()
                 .filter(|(s, r)| black_box(s).any_hit(r, i))
                 .count()
         });
-        report::<S>("sphere", workload, "any_hit", any);
+        report::<S>(figures, "sphere", workload, "any_hit", any);
         let closest = time(|| {
             planes
                 .iter()
                 .filter(|(p, r)| black_box(p).closest_hit(r, i).is_some())
                 .count()
         });
-        report::<S>("plane", workload, "closest_hit", closest);
+        report::<S>(figures, "plane", workload, "closest_hit", closest);
         let any = time(|| {
             planes
                 .iter()
                 .filter(|(p, r)| black_box(p).any_hit(r, i))
                 .count()
         });
-        report::<S>("plane", workload, "any_hit", any);
+        report::<S>(figures, "plane", workload, "any_hit", any);
     }
 }
 
+/// The figures as a table: a row per shape and workload, `closest / any` per type.
+fn table(figures: &[Figure]) -> String {
+    let ns = |ty: &str, shape: &str, workload: &str, query: &str| {
+        figures
+            .iter()
+            .find(|f| f.0 == ty && f.1 == shape && f.2 == workload && f.3 == query)
+            .map_or(f64::NAN, |f| f.4)
+    };
+    let short = |x: f64| {
+        if x >= 100.0 {
+            format!("{x:.0}")
+        } else {
+            format!("{x:.1}")
+        }
+    };
+    let mut table = String::from(
+        "| shape, workload | f32 closest / any | f64 closest / any | Q16.16 closest / any | Q24.8 closest / any |\n|---|---|---|---|---|\n",
+    );
+    for shape in ["sphere", "plane"] {
+        for workload in ["hits", "misses"] {
+            table += &format!("| {shape}, {workload} |");
+            for ty in ["f32", "f64", "q16", "q24"] {
+                let closest = ns(ty, shape, workload, "closest_hit");
+                let any = ns(ty, shape, workload, "any_hit");
+                table += &format!(" {} / {} |", short(closest), short(any));
+            }
+            table += "\n";
+        }
+    }
+    table
+}
+
 fn main() {
-    bench::<f32>();
-    bench::<f64>();
-    bench::<isect::fixed_point::Q16>();
-    bench::<isect::fixed_point::Q24>();
+    let mut figures = Vec::new();
+    bench::<f32>(&mut figures);
+    bench::<f64>(&mut figures);
+    bench::<isect::fixed_point::Q16>(&mut figures);
+    bench::<isect::fixed_point::Q24>(&mut figures);
+    let table = table(&figures);
+    println!("\n{table}");
+    // `cargo bench --bench shapes -- --md benches/shapes.md` keeps the table.
+    let mut args = std::env::args().skip_while(|a| a != "--md");
+    if let Some(path) = args.nth(1) {
+        let header = "<!-- Written by `cargo bench --bench shapes -- --md benches/shapes.md`: ns per test, one run. -->";
+        std::fs::write(&path, format!("{header}\n\n{table}")).expect("the table is written");
+    }
 }

@@ -79,7 +79,10 @@ fn by<S: Float, M: TriangleTest>(tris: &[Triangle<S>], rays: &[Ray<S>], full: bo
     tris.iter().zip(rays).filter(|&p| hit(p)).count()
 }
 
-fn bench<S: Float>()
+/// One figure: type, workload, query, test and nanoseconds per test.
+type Figure = (&'static str, &'static str, &'static str, &'static str, f64);
+
+fn bench<S: Float>(figures: &mut Vec<Figure>)
 where
     PreparedTriangle<S>: From<Triangle<S>>,
 {
@@ -138,6 +141,7 @@ where
             ];
             for (method, mut pass) in rows {
                 let (ns, hits) = time(&mut pass);
+                figures.push((S::NAME, name, query, method, ns));
                 println!(
                     "{:<4} {:<7} {:<12} {:<17} {:>6.2} ns/test  ({:.0} % hits)",
                     S::NAME,
@@ -355,11 +359,57 @@ fn batch_table(table: &[(String, String, f64, f64)]) -> String {
     out
 }
 
+/// The closest-hit figures as a table: a row per test, `miss / hit` per type.
+fn test_table(figures: &[Figure]) -> String {
+    let tests = [
+        ("Cramer", "Cramer"),
+        ("MollerTrumbore", "Möller–Trumbore"),
+        ("Projection", "projection"),
+        ("PreparedTriangle", "prepared triangle"),
+        ("Watertight", "watertight"),
+        ("WatertightRay", "watertight, ray prepared once"),
+    ];
+    let ns = |ty: &str, workload: &str, test: &str| {
+        figures
+            .iter()
+            .find(|f| f.0 == ty && f.1 == workload && f.2 == "closest_hit" && f.3 == test)
+            .map_or(f64::NAN, |f| f.4)
+    };
+    let short = |x: f64| {
+        if x >= 100.0 {
+            format!("{x:.0}")
+        } else {
+            format!("{x:.1}")
+        }
+    };
+    let mut table = String::from(
+        "| test | f32 miss / hit | f64 miss / hit | Q16.16 miss / hit | Q24.8 miss / hit |\n|---|---|---|---|---|\n",
+    );
+    for (test, label) in tests {
+        table += &format!("| {label} |");
+        for ty in ["f32", "f64", "q16", "q24"] {
+            let (miss, hit) = (ns(ty, "misses", test), ns(ty, "hits", test));
+            table += &format!(" {} / {} |", short(miss), short(hit));
+        }
+        table += "\n";
+    }
+    table
+}
+
 fn main() {
-    bench::<f32>();
-    bench::<f64>();
-    bench::<isect::fixed_point::Q16>();
-    bench::<isect::fixed_point::Q24>();
+    let mut figures = Vec::new();
+    bench::<f32>(&mut figures);
+    bench::<f64>(&mut figures);
+    bench::<isect::fixed_point::Q16>(&mut figures);
+    bench::<isect::fixed_point::Q24>(&mut figures);
+    let tests = test_table(&figures);
+    println!("\n{tests}");
+    // `cargo bench --bench triangles -- --md benches/triangles.md` keeps the table.
+    let mut args = std::env::args().skip_while(|a| a != "--md");
+    if let Some(path) = args.nth(1) {
+        let header = "<!-- Written by `cargo bench --bench triangles -- --md benches/triangles.md`: closest_hit, ns per test, one run. -->";
+        std::fs::write(&path, format!("{header}\n\n{tests}")).expect("the table is written");
+    }
     let mut table = Vec::new();
     bench_batches::<f32, 8>(&mut table);
     bench_batches::<f32, 16>(&mut table);
