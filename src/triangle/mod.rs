@@ -22,7 +22,7 @@
 //! | Cramer | yes | accurate (the normal is shared by numerator and determinant) | no division on a miss |
 //! | MollerTrumbore | yes | an order of magnitude above Cramer's on slivers | rejects an edge miss soonest |
 //! | Projection | yes | accurate | divides before its edge tests |
-//! | PreparedTriangle | yes | accurate | the fewest operations per query; 52 bytes per triangle |
+//! | PreparedTriangle | yes | accurate | no cross product per query: the fewest instructions on the Cortex-M0 and in fixed point, not on an FPU; 52 bytes per triangle |
 //! | Watertight | **none** (and each crossing is claimed once) | accurate | the most per miss; one division per ray with a [`WatertightRay`] |
 //!
 //! In fixed point every test decides on exact integers and none leaks.
@@ -33,8 +33,9 @@
 //! edge miss a little sooner. Leaks only matter where triangles share edges: a
 //! mesh wants [`Watertight`] with one [`WatertightRay`] per ray, which no other test matches for
 //! leaks or hit/miss accuracy but which costs more per miss, and one division per ray.
-//! Firmware that can spend 52 bytes of flash per triangle gets the fastest test,
-//! [`PreparedTriangle`]. One ray against many triangles on a desktop CPU: [`TriangleBatch`].
+//! Firmware without an FPU that can spend 52 bytes of flash per triangle executes the fewest
+//! instructions with [`PreparedTriangle`] (the README's counts); with an FPU, Cramer's are fewer.
+//! One ray against many triangles on a desktop CPU: [`TriangleBatch`].
 //!
 //! Every test answers the same question with the same conventions, so they can be swapped
 //! freely:
