@@ -8,6 +8,8 @@
 //! cargo bench --bench bvh [-- --md benches/bvh.md]
 //! ```
 
+#[path = "support/tables.rs"]
+mod tables;
 #[path = "support/timing.rs"]
 mod timing;
 #[path = "support/torus_knot.rs"]
@@ -73,10 +75,10 @@ fn main() {
             );
         }
     }
-    println!("\n{table}");
-    let mut args = std::env::args().skip_while(|a| a != "--md");
-    if let Some(path) = args.nth(1) {
-        let header = "<!-- Written by `cargo bench --bench bvh -- --md benches/bvh.md`. -->";
-        std::fs::write(&path, format!("{header}\n\n{table}")).expect("the table is written");
-    }
+    tables::keep(
+        "--md",
+        "cargo bench --bench bvh -- --md benches/bvh.md",
+        "",
+        &table,
+    );
 }

@@ -11,6 +11,8 @@
 
 #[path = "../tests/common/mod.rs"]
 mod common;
+#[path = "support/tables.rs"]
+mod tables;
 #[path = "support/timing.rs"]
 mod timing;
 
@@ -120,13 +122,6 @@ fn table(figures: &[Figure]) -> String {
             .find(|f| f.0 == ty && f.1 == shape && f.2 == workload && f.3 == query)
             .map_or(f64::NAN, |f| f.4)
     };
-    let short = |x: f64| {
-        if x >= 100.0 {
-            format!("{x:.0}")
-        } else {
-            format!("{x:.1}")
-        }
-    };
     let mut table = String::from(
         "| shape, workload | f32 closest / any | f64 closest / any | Q16.16 closest / any | Q24.8 closest / any |\n|---|---|---|---|---|\n",
     );
@@ -136,7 +131,7 @@ fn table(figures: &[Figure]) -> String {
             for ty in ["f32", "f64", "q16", "q24"] {
                 let closest = ns(ty, shape, workload, "closest_hit");
                 let any = ns(ty, shape, workload, "any_hit");
-                table += &format!(" {} / {} |", short(closest), short(any));
+                table += &format!(" {} / {} |", tables::ns(closest), tables::ns(any));
             }
             table += "\n";
         }
@@ -150,12 +145,10 @@ fn main() {
     bench::<f64>(&mut figures);
     bench::<isect::fixed_point::Q16>(&mut figures);
     bench::<isect::fixed_point::Q24>(&mut figures);
-    let table = table(&figures);
-    println!("\n{table}");
-    // `cargo bench --bench shapes -- --md benches/shapes.md` keeps the table.
-    let mut args = std::env::args().skip_while(|a| a != "--md");
-    if let Some(path) = args.nth(1) {
-        let header = "<!-- Written by `cargo bench --bench shapes -- --md benches/shapes.md`: ns per test, one run. -->";
-        std::fs::write(&path, format!("{header}\n\n{table}")).expect("the table is written");
-    }
+    tables::keep(
+        "--md",
+        "cargo bench --bench shapes -- --md benches/shapes.md",
+        ": ns per test, one run",
+        &table(&figures),
+    );
 }

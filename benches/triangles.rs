@@ -16,6 +16,8 @@
 
 #[path = "../tests/common/mod.rs"]
 mod common;
+#[path = "support/tables.rs"]
+mod tables;
 #[path = "support/timing.rs"]
 mod timing;
 
@@ -375,13 +377,6 @@ fn test_table(figures: &[Figure]) -> String {
             .find(|f| f.0 == ty && f.1 == workload && f.2 == "closest_hit" && f.3 == test)
             .map_or(f64::NAN, |f| f.4)
     };
-    let short = |x: f64| {
-        if x >= 100.0 {
-            format!("{x:.0}")
-        } else {
-            format!("{x:.1}")
-        }
-    };
     let mut table = String::from(
         "| test | f32 miss / hit | f64 miss / hit | Q16.16 miss / hit | Q24.8 miss / hit |\n|---|---|---|---|---|\n",
     );
@@ -389,7 +384,7 @@ fn test_table(figures: &[Figure]) -> String {
         table += &format!("| {label} |");
         for ty in ["f32", "f64", "q16", "q24"] {
             let (miss, hit) = (ns(ty, "misses", test), ns(ty, "hits", test));
-            table += &format!(" {} / {} |", short(miss), short(hit));
+            table += &format!(" {} / {} |", tables::ns(miss), tables::ns(hit));
         }
         table += "\n";
     }
@@ -402,25 +397,20 @@ fn main() {
     bench::<f64>(&mut figures);
     bench::<isect::fixed_point::Q16>(&mut figures);
     bench::<isect::fixed_point::Q24>(&mut figures);
-    let tests = test_table(&figures);
-    println!("\n{tests}");
-    // `cargo bench --bench triangles -- --md benches/triangles.md` keeps the table.
-    let mut args = std::env::args().skip_while(|a| a != "--md");
-    if let Some(path) = args.nth(1) {
-        let header = "<!-- Written by `cargo bench --bench triangles -- --md benches/triangles.md`: closest_hit, ns per test, one run. -->";
-        std::fs::write(&path, format!("{header}\n\n{tests}")).expect("the table is written");
-    }
+    tables::keep(
+        "--md",
+        "cargo bench --bench triangles -- --md benches/triangles.md",
+        ": closest_hit, ns per test, one run",
+        &test_table(&figures),
+    );
     let mut table = Vec::new();
     bench_batches::<f32, 8>(&mut table);
     bench_batches::<f32, 16>(&mut table);
     bench_batches::<f64, 8>(&mut table);
-    let table = batch_table(&table);
-    println!("\n{table}");
-    // `cargo bench --bench triangles -- --batches benches/batches.md` keeps the table.
-    let mut args = std::env::args().skip_while(|a| a != "--batches");
-    if let Some(path) = args.nth(1) {
-        let header =
-            "<!-- Written by `cargo bench --bench triangles -- --batches benches/batches.md`. -->";
-        std::fs::write(&path, format!("{header}\n\n{table}")).expect("the batch table is written");
-    }
+    tables::keep(
+        "--batches",
+        "cargo bench --bench triangles -- --batches benches/batches.md",
+        "",
+        &batch_table(&table),
+    );
 }
