@@ -34,6 +34,8 @@ pub enum InputError {
     Degenerate,
     /// An implicit surface's reach, step count or difference step is not positive.
     NonPositiveStep,
+    /// A box's `min` exceeds its `max` on an axis.
+    Empty,
 }
 
 impl fmt::Display for InputError {
@@ -45,6 +47,7 @@ impl fmt::Display for InputError {
             InputError::Zero => "a direction or normal is zero",
             InputError::Degenerate => "the triangle is degenerate",
             InputError::NonPositiveStep => "a reach, step count or step is not positive",
+            InputError::Empty => "the box is empty: min above max on an axis",
         })
     }
 }

@@ -177,6 +177,7 @@ extern crate std;
 pub mod aabb;
 mod bound;
 pub mod bvh;
+pub mod cuboid;
 mod error;
 #[cfg(feature = "fixed")]
 pub mod fixed_point;

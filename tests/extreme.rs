@@ -22,8 +22,9 @@
 mod common;
 
 use common::*;
+use isect::cuboid::Cuboid;
 use isect::reference::check::band_margin;
-use isect::reference::{Outcome, Query, ray_plane, ray_sphere, ray_triangle};
+use isect::reference::{Outcome, Query, ray_cuboid, ray_plane, ray_sphere, ray_triangle};
 use isect::triangle::{
     Cramer, MollerTrumbore, PreparedTriangle, Projection, Triangle, TriangleTest, Watertight,
 };
@@ -344,6 +345,27 @@ fn plane_domain(lim: &Limits, o: [f64; 3], d: [f64; 3], n: [f64; 3], off: f64, t
         && lim.root(t, o, d)
 }
 
+/// The box's float domain: for each axis the ray is not parallel to, a finite inverse
+/// direction, finite differences `min_i − O_i` and `max_i − O_i`, and slab ends (the
+/// differences over `D_i`) zero from a zero difference, normal, or clearly beyond the largest
+/// value; and a root normal or zero with a finite point.
+fn cuboid_domain(lim: &Limits, o: [f64; 3], d: [f64; 3], b: [[f64; 3]; 2], t: f64) -> bool {
+    let inverse = (0, -1, 0);
+    (0..3).all(|i| {
+        if d[i] == 0.0 {
+            return true;
+        }
+        let ends = [b[0][i] - o[i], b[1][i] - o[i]];
+        let beyond = |x: f64| lim.exponent(x, T) > lim.max.log2() + 4.0;
+        lim.finite(1.0 / d[i], inverse)
+            && ends.iter().all(|&e| lim.finite(e, L))
+            && ends.iter().all(|&e| {
+                e == 0.0
+                    || (lim.normal(e / d[i], T) && (lim.finite(e / d[i], T) || beyond(e / d[i])))
+            })
+    }) && lim.root(t, o, d)
+}
+
 /// A triangle test's float domain: the edges and `s = O − v0` finite, their cross products and
 /// triple products with each other and `D` (`n = e1 × e2`, `p = D × e2`, `q = s × e1`, `n·D`,
 /// `n·s`, `s·p`, `D·q`) finite, each of their products zero or normal, the determinant `n·D`
@@ -463,8 +485,9 @@ fn float_domains(
     (c, r): ([f64; 3], f64),
     (n, off): ([f64; 3], f64),
     v: [[f64; 3]; 3],
-    t: [f64; 3],
-) -> [bool; 7] {
+    b: [[f64; 3]; 2],
+    t: [f64; 4],
+) -> [bool; 8] {
     let tri = triangle_domain(lim, o, d, v, t[2]);
     [
         sphere_domain(lim, o, d, c, r, t[0]),
@@ -474,12 +497,13 @@ fn float_domains(
         tri,
         watertight_domain(lim, o, d, v, t[2]),
         prepared_domain(lim, o, d, v, t[2]),
+        cuboid_domain(lim, o, d, b, t[3]),
     ]
 }
 
 /// The oracle's root of each outcome (`NaN` without a hit).
-fn roots(outcomes: &[&Outcome; 7]) -> [f64; 3] {
-    [0, 1, 2].map(|k| outcomes[k].hit.map_or(f64::NAN, |h| h.t))
+fn roots(outcomes: &[&Outcome; 8]) -> [f64; 4] {
+    [0, 1, 2, 7].map(|k| outcomes[k].hit.map_or(f64::NAN, |h| h.t))
 }
 
 struct Kernel {
@@ -517,7 +541,7 @@ fn shape<S: Float, T: Shape<S>>(s: T) -> impl Fn(&Ray<S>, Interval<S>) -> (Optio
 }
 
 /// Each kernel's name and measured bound in type `$t` ([`Measured`]), in one order: the
-/// sphere, the plane, and the five triangle tests on `tri`.
+/// sphere, the plane, the five triangle tests on `tri`, and the box.
 macro_rules! measured {
     ($t:ty) => {{
         fn of<K: Measured<$t>>() -> (&'static str, ErrorBound) {
@@ -531,16 +555,17 @@ macro_rules! measured {
             of::<Projection>(),
             of::<Watertight>(),
             of::<PreparedTriangle<$t>>(),
+            of::<Cuboid<$t>>(),
         ]
     }};
 }
 
 /// The kernels' names, in [`measured!`]'s order (the same in every type).
-fn kernel_names() -> [&'static str; 7] {
+fn kernel_names() -> [&'static str; 8] {
     measured!(f64).map(|(name, _)| name)
 }
 
-fn kernels_on<S: Float>(sphere: Sphere<S>, plane: Plane<S>, tri: Triangle<S>) -> [Box<Run<S>>; 7]
+fn kernels_on<S: Float>((sphere, plane, tri, cuboid): Shapes<S>) -> [Box<Run<S>>; 8]
 where
     PreparedTriangle<S>: From<Triangle<S>>,
 {
@@ -552,12 +577,26 @@ where
         Box::new(by::<Projection, S>(tri)),
         Box::new(by::<Watertight, S>(tri)),
         Box::new(shape(PreparedTriangle::from(tri))),
+        Box::new(shape(cuboid)),
     ]
 }
 
-/// The sphere's, the plane's and the triangle's outcome, one per kernel in [`measured!`]'s order.
-fn per_kernel([sphere, plane, tri]: [&Outcome; 3]) -> [&Outcome; 7] {
-    [sphere, plane, tri, tri, tri, tri, tri]
+/// The sphere's, the plane's, the triangle's and the box's outcome, one per kernel in
+/// [`measured!`]'s order.
+fn per_kernel([sphere, plane, tri, cuboid]: [&Outcome; 4]) -> [&Outcome; 8] {
+    [sphere, plane, tri, tri, tri, tri, tri, cuboid]
+}
+
+/// One case's shapes: a sphere, a plane, a triangle and a box.
+type Shapes<S> = (Sphere<S>, Plane<S>, Triangle<S>, Cuboid<S>);
+
+/// The box spanned by the case's first two points.
+fn cuboid_of(points: &[[f64; 3]; 3]) -> [[f64; 3]; 2] {
+    let [a, b, _] = *points;
+    [
+        [0, 1, 2].map(|i| a[i].min(b[i])),
+        [0, 1, 2].map(|i| a[i].max(b[i])),
+    ]
 }
 
 /// Runs every kernel on one case and tallies each in its family's `slot`.
@@ -565,14 +604,14 @@ fn tally_case<S: Float>(
     kernels: &mut [Kernel],
     slot: usize,
     case: &Case<S>,
-    (sphere, plane, tri): (Sphere<S>, Plane<S>, Triangle<S>),
-    outcomes: [&Outcome; 7],
-    domains: [bool; 7],
+    shapes: Shapes<S>,
+    outcomes: [&Outcome; 8],
+    domains: [bool; 8],
 ) where
     PreparedTriangle<S>: From<Triangle<S>>,
 {
-    let runs = kernels_on(sphere, plane, tri).into_iter().zip(outcomes);
-    let shape = || format!("{sphere:?} {plane:?} {tri:?}");
+    let runs = kernels_on(shapes).into_iter().zip(outcomes);
+    let shape = || format!("{shapes:?}");
     for ((kernel, (run, outcome)), in_domain) in kernels.iter_mut().zip(runs).zip(domains) {
         let band = kernel.band;
         let count = &mut kernel.counts[slot];
@@ -581,7 +620,7 @@ fn tally_case<S: Float>(
 }
 
 /// A tally per kernel, each with its band for the type (in [`measured!`]'s order).
-fn tallies(bounds: [(&'static str, ErrorBound); 7]) -> Vec<Kernel> {
+fn tallies(bounds: [(&'static str, ErrorBound); 8]) -> Vec<Kernel> {
     bounds
         .into_iter()
         .map(|(name, bound)| Kernel {
@@ -609,7 +648,10 @@ fn run_all(seed: u64, cases: usize) -> Vec<Kernel> {
         let plane_out = ray_plane(&q, exact(plane.normal), plane.offset.into());
         let tri = triangle_of::<f32>(&raw);
         let tri_out = triangle_outcome(&q, &tri);
-        let outcomes = per_kernel([&sphere_out, &plane_out, &tri_out]);
+        let [lo, hi] = cuboid_of(&raw.points);
+        let cuboid = Cuboid::new(vec(lo), vec(hi));
+        let cuboid_out = ray_cuboid(&q, exact(cuboid.min), exact(cuboid.max));
+        let outcomes = per_kernel([&sphere_out, &plane_out, &tri_out, &cuboid_out]);
         let domains = float_domains(
             &Limits::of::<f32>(),
             exact(case.ray.origin),
@@ -617,9 +659,10 @@ fn run_all(seed: u64, cases: usize) -> Vec<Kernel> {
             (exact(sphere.center), sphere.radius.into()),
             (exact(plane.normal), plane.offset.into()),
             [tri.v0, tri.v1, tri.v2].map(exact),
+            [cuboid.min, cuboid.max].map(exact),
             roots(&outcomes),
         );
-        let shapes = (sphere, plane, tri);
+        let shapes = (sphere, plane, tri, cuboid);
         tally_case(&mut kernels, k % 3, &case, shapes, outcomes, domains);
     }
     kernels
@@ -687,7 +730,11 @@ fn f64_scaled_across_the_exponent_range() {
         let plane_out = ray_plane(&q, normal, offset);
         let tri = Triangle::new(vec(points[0]), vec(points[1]), vec(points[2]));
         let tri_out = ray_triangle(&q, unit.points, isect::triangle::Culling::Off);
-        let outcomes = per_kernel([&sphere_out, &plane_out, &tri_out]);
+        let [lo, hi] = cuboid_of(&points);
+        let cuboid = Cuboid::new(vec(lo), vec(hi));
+        let unit_box = cuboid_of(&unit.points);
+        let cuboid_out = ray_cuboid(&q, unit_box[0], unit_box[1]);
+        let outcomes = per_kernel([&sphere_out, &plane_out, &tri_out, &cuboid_out]);
         // The domains from the unit case, its quantities scaled by the case's exponents.
         let limits = Limits {
             scale: (a, b, c),
@@ -700,13 +747,14 @@ fn f64_scaled_across_the_exponent_range() {
             (unit.points[0], unit.length),
             (normal, offset),
             unit.points,
+            unit_box,
             roots(&outcomes),
         );
         tally_case(
             &mut kernels,
             0,
             &case,
-            (sphere, plane, tri),
+            (sphere, plane, tri, cuboid),
             outcomes,
             domains,
         );
@@ -750,7 +798,7 @@ fn draw_fixed<S: Float>(rng: &mut Rng, family: Family) -> Raw {
 /// same counts and assertions as for `f32`.
 fn fixed_across_the_bit_range<S: Float>(
     seed: u64,
-    bounds: [(&'static str, ErrorBound); 7],
+    bounds: [(&'static str, ErrorBound); 8],
 ) -> Vec<Kernel>
 where
     PreparedTriangle<S>: From<Triangle<S>>,
@@ -770,7 +818,10 @@ where
         let plane_out = ray_plane(&q, exact(plane.normal), plane.offset.into());
         let tri = triangle_of::<S>(&raw);
         let tri_out = triangle_outcome(&q, &tri);
-        let outcomes = per_kernel([&sphere_out, &plane_out, &tri_out]);
+        let [lo, hi] = cuboid_of(&raw.points);
+        let cuboid = Cuboid::new(vec::<S>(lo), vec(hi));
+        let cuboid_out = ray_cuboid(&q, exact(cuboid.min), exact(cuboid.max));
+        let outcomes = per_kernel([&sphere_out, &plane_out, &tri_out, &cuboid_out]);
         // The fixed-point domain: coordinates, direction and radius within `DOMAIN`, the
         // plane's coefficients and the interval valid.
         let inside =
@@ -785,9 +836,12 @@ where
             .into_iter()
             .all(valid);
         let tri_in = inside(tri.v0) && inside(tri.v1) && inside(tri.v2);
-        let domains =
-            [sphere_in, plane_in, tri_in, tri_in, tri_in, tri_in, tri_in].map(|d| d && ray_in);
-        let shapes = (sphere, plane, tri);
+        let cuboid_in = inside(cuboid.min) && inside(cuboid.max);
+        let domains = [
+            sphere_in, plane_in, tri_in, tri_in, tri_in, tri_in, tri_in, cuboid_in,
+        ]
+        .map(|d| d && ray_in);
+        let shapes = (sphere, plane, tri, cuboid);
         tally_case(&mut kernels, k % 3, &case, shapes, outcomes, domains);
     }
     kernels
@@ -833,7 +887,7 @@ fn report(type_name: &str, kernels: &[Kernel]) -> usize {
 }
 
 /// Runs [`fixed_across_the_bit_range`] and asserts as the `f32` test does.
-fn fixed_test<S: Float>(seed: u64, bounds: [(&'static str, ErrorBound); 7])
+fn fixed_test<S: Float>(seed: u64, bounds: [(&'static str, ErrorBound); 8])
 where
     PreparedTriangle<S>: From<Triangle<S>>,
 {
@@ -890,7 +944,9 @@ fn requery_at_ordinary_scales() {
                 vec(s3(raw.points[1])),
                 vec(s3(raw.points[2])),
             );
-            let runs = kernels_on(sphere, plane, tri);
+            let [lo, hi] = cuboid_of(&raw.points.map(s3));
+            let cuboid = Cuboid::new(vec(lo), vec(hi));
+            let runs = kernels_on((sphere, plane, tri, cuboid));
             for (slot, run) in out.iter_mut().zip(runs) {
                 if let Some(hit) = run(&case.ray, case.interval).0 {
                     slot.1 += 1;

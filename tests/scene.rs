@@ -6,7 +6,8 @@ mod common;
 
 use common::*;
 use isect::bvh::{Node, SceneBvh};
-use isect::reference::{Query, ray_plane, ray_sphere, ray_triangle};
+use isect::cuboid::Cuboid;
+use isect::reference::{Query, ray_cuboid, ray_plane, ray_sphere, ray_triangle};
 use isect::scene::{Mesh, Object, Scene};
 use isect::triangle::{PreparedTriangle, Triangle};
 use isect::{Hit, Interval, Plane, Ray, Shape, Sphere, Vec3};
@@ -64,7 +65,7 @@ where
         prepared: Vec::new(),
     };
     for _ in 0..n {
-        let kind = rng.next_u64() % 5;
+        let kind = rng.next_u64() % 6;
         let c = rng.in_cube(10.0);
         let object = match kind {
             0 => Object::Sphere(Sphere::new(vec(c), S::round(rng.range(0.3, 3.0)))),
@@ -83,6 +84,10 @@ where
                     // A placeholder: prepared triangles are borrowed once the storage stops moving.
                     Object::Triangle(tri)
                 }
+            }
+            5 => {
+                let half = [0; 3].map(|_| rng.range(0.1, 2.0));
+                Object::Cuboid(Cuboid::new(vec(sub(c, half)), vec(add(c, half))))
             }
             _ => {
                 let (v, f) = octahedron(c, rng.range(0.5, 3.0));
@@ -130,6 +135,7 @@ fn per_object<S: Float>(
     match o {
         Object::Sphere(s) => s.closest_hit(ray, i).map(|h| (h, None)),
         Object::Plane(p) => p.closest_hit(ray, i).map(|h| (h, None)),
+        Object::Cuboid(c) => c.closest_hit(ray, i).map(|h| (h, None)),
         Object::Triangle(t) => t.closest_hit(ray, i).map(|h| (h, None)),
         Object::PreparedTriangle(t) => t.closest_hit(ray, i).map(|h| (h, None)),
         Object::Mesh(m) => m.closest_hit_indexed(ray, i).map(|(h, k)| (h, Some(k))),
@@ -161,6 +167,10 @@ fn reference<S: Float>(
         }
         Object::Plane(p) => {
             let out = ray_plane(q, exact(p.normal), p.offset.into());
+            vec![(out.hit.map(|h| h.t), out.margin)]
+        }
+        Object::Cuboid(c) => {
+            let out = ray_cuboid(q, exact(c.min), exact(c.max));
             vec![(out.hit.map(|h| h.t), out.margin)]
         }
         Object::Triangle(t) => vec![tri(*t)],

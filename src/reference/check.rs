@@ -127,6 +127,8 @@ pub enum Measures {
     },
     /// A plane.
     Plane,
+    /// A box ([`Cuboid`](crate::cuboid::Cuboid)): its normal is exact, its weights none.
+    Cuboid,
     /// A triangle, with its heights over the edges opposite each vertex (for the weights).
     Triangle {
         /// Heights over the edges opposite `v0`, `v1`, `v2`.

@@ -468,6 +468,176 @@ pub fn ray_box(query: &Query, min: [f64; 3], max: [f64; 3]) -> Option<bool> {
     Some(inside)
 }
 
+/// One axis of a box query: the slab's near and far ends as numerators over `speed = |D_i|`
+/// (exact), their `t` (double-double), and whether the near end is the `max` face.
+struct Slab {
+    near: Dyadic,
+    far: Dyadic,
+    speed: Dyadic,
+    t_near: Dd,
+    t_far: Dd,
+    speed_dd: Dd,
+    near_is_max: bool,
+}
+
+/// The first hit of `query` on the solid box from `min` to `max` (closed faces, edges and
+/// corners included): the entry face at the largest near slab end `t_in` if it is in the
+/// interval, else the exit face at the smallest far end `t_out`; a hit only if
+/// `t_in ≤ t_out` and the origin is inside every slab the ray is parallel to.
+///
+/// Every decision is exact, on dyadic rationals (the slab ends compared by
+/// cross-multiplication, as in [`ray_box`]); `t` is the decisive end in double-double. Margin,
+/// relative to `L = |O − C| + |h|` (`C` the centre, `h` the half extents): two slab ends
+/// `t_a`, `t_b` on axes of speeds `|D_a|`, `|D_b|` are `|t_a − t_b| / (L/|D_a| + L/|D_b|)`
+/// apart (an end's distance along its axis is at most `L`), taken between `t_in` and `t_out`
+/// (an edge or corner grazed) and between the hit's end and the next of its kind (an edge
+/// hit, where the face changes); a parallel slab's origin distance from its bounds over `L`;
+/// each end's distance from the interval's finite ends times its axis's speed, over `L`.
+/// An empty box (`min > max` on an axis) is input every routine must miss.
+///
+/// ```
+/// use isect::reference::{Query, ray_cuboid};
+///
+/// let query = Query { origin: [0.5, 0.5, 3.0], direction: [0.0, 0.0, -2.0], t_min: 0.0, t_max: f64::INFINITY };
+/// let hit = ray_cuboid(&query, [0.0; 3], [1.0; 3]).hit.unwrap();
+/// assert_eq!((hit.t, hit.normal, hit.front_face), (1.0, [0.0, 0.0, 1.0], true));
+/// // Along the edge x = 1, y = 1: a hit on the boundary.
+/// let edge = Query { origin: [1.0, 1.0, 3.0], ..query };
+/// let outcome = ray_cuboid(&edge, [0.0; 3], [1.0; 3]);
+/// assert!(outcome.hit.is_some() && outcome.margin == 0.0);
+/// ```
+#[must_use]
+pub fn ray_cuboid(query: &Query, min: [f64; 3], max: [f64; 3]) -> Outcome {
+    let ends_valid = !query.t_min.is_nan() && !query.t_max.is_nan();
+    let empty = (0..3).any(|i| !(min[i] <= max[i]));
+    if !finite(&[query.origin, query.direction, min, max], &[])
+        || query.direction == [0.0; 3]
+        || !ends_valid
+        || empty
+    {
+        return INVALID;
+    }
+    let exact = |x: f64| Dyadic::from_f64(x).expect("finite");
+    let at_most = |a: &Dyadic, b: &Dyadic| (b - a).signum() >= 0;
+    let dd = |x: &Dyadic| x.to_dd().unwrap_or(Dd::from(f64::NAN));
+    let center = sub(v(min), scale(sub(v(min), v(max)), Dd::from(0.5)));
+    let half = scale(sub(v(max), v(min)), Dd::from(0.5));
+    let length = norm(sub(v(query.origin), center)) + norm(half);
+    let mut margin = f64::INFINITY;
+    let mut inside = true;
+    let mut slabs: std::vec::Vec<(usize, Slab)> = std::vec::Vec::new();
+    for i in 0..3 {
+        let o = exact(query.origin[i]);
+        let (below, above) = (&exact(min[i]) - &o, &exact(max[i]) - &o);
+        let d = query.direction[i];
+        if d == 0.0 {
+            inside &= below.signum() <= 0 && above.signum() >= 0;
+            let nearest = dd(&below).abs().to_f64().min(dd(&above).abs().to_f64());
+            margin = margin.min(nearest / length.to_f64());
+            continue;
+        }
+        let (near, far, speed) = if d < 0.0 {
+            (-&above, -&below, exact(-d))
+        } else {
+            (below, above, exact(d))
+        };
+        let speed_dd = Dd::from(d.abs());
+        slabs.push((
+            i,
+            Slab {
+                t_near: dd(&near) / speed_dd,
+                t_far: dd(&far) / speed_dd,
+                near,
+                far,
+                speed,
+                speed_dd,
+                near_is_max: d < 0.0,
+            },
+        ));
+    }
+    // The entry: the latest near end; the exit: the earliest far end (exact comparisons).
+    let later = |a: &Slab, b: &Slab| !at_most(&(&a.near * &b.speed), &(&b.near * &a.speed));
+    let earlier = |a: &Slab, b: &Slab| !at_most(&(&b.far * &a.speed), &(&a.far * &b.speed));
+    let mut entry = 0;
+    let mut exit = 0;
+    for k in 1..slabs.len() {
+        if later(&slabs[k].1, &slabs[entry].1) {
+            entry = k;
+        }
+        if earlier(&slabs[k].1, &slabs[exit].1) {
+            exit = k;
+        }
+    }
+    let (n, f) = (&slabs[entry].1, &slabs[exit].1);
+    let meets = inside && at_most(&(&n.near * &f.speed), &(&f.far * &n.speed));
+    let gap = |ta: Dd, sa: Dd, tb: Dd, sb: Dd| {
+        ((ta - tb).abs() * sa * sb / (length * (sa + sb))).to_f64()
+    };
+    margin = margin.min(gap(n.t_near, n.speed_dd, f.t_far, f.speed_dd));
+    let within = |num: &Dyadic, speed: &Dyadic| {
+        let above_min = Dyadic::from_f64(query.t_min).is_none_or(|t| at_most(&(&t * speed), num));
+        let below_max = Dyadic::from_f64(query.t_max).is_none_or(|t| at_most(num, &(&t * speed)));
+        // An infinite end bounds only on its own side.
+        let min_ok = query.t_min != f64::INFINITY && above_min;
+        let max_ok = query.t_max != f64::NEG_INFINITY && below_max;
+        min_ok && max_ok
+    };
+    let pick = if !meets {
+        None
+    } else if within(&n.near, &n.speed) {
+        Some((entry, true))
+    } else if within(&f.far, &f.speed) {
+        Some((exit, false))
+    } else {
+        None
+    };
+    let mut end_gap_value = f64::INFINITY;
+    if meets {
+        for (t, speed) in [(n.t_near, n.speed_dd), (f.t_far, f.speed_dd)] {
+            margin = margin.min(end_margin(query, &[t], speed, length));
+        }
+        end_gap_value = end_gap(query, &[n.t_near, f.t_far]);
+    }
+    let hit = pick.map(|(k, front_face)| {
+        let (axis, slab) = (&slabs[k].0, &slabs[k].1);
+        let (t, on_max) = if front_face {
+            (slab.t_near, slab.near_is_max)
+        } else {
+            (slab.t_far, !slab.near_is_max)
+        };
+        // The face changes where another slab's end of the same kind comes as close.
+        for (j, (_, other)) in slabs.iter().enumerate() {
+            if j != k {
+                let t_other = if front_face {
+                    other.t_near
+                } else {
+                    other.t_far
+                };
+                margin = margin.min(gap(t, slab.speed_dd, t_other, other.speed_dd));
+            }
+        }
+        let mut point = out(add(v(query.origin), scale(v(query.direction), t)));
+        point[*axis] = if on_max { max[*axis] } else { min[*axis] };
+        let mut normal = [0.0; 3];
+        normal[*axis] = if on_max { 1.0 } else { -1.0 };
+        RefHit {
+            t: t.to_f64(),
+            point,
+            normal,
+            front_face,
+            barycentric: None,
+        }
+    });
+    Outcome {
+        hit,
+        margin,
+        scale: length.to_f64(),
+        condition: 1.0,
+        invalid: false,
+        end_gap: end_gap_value,
+    }
+}
+
 /// Cramer's rule on [the lecture](crate#the-lecture)'s system `[e1, e2, −D]·(α, β, t) = s` with `e1 = v1 − v0`,
 /// `e2 = v2 − v0`, `s = O − v0`: `[n·D, α·n·D, β·n·D, γ·n·D, t·n·D]` with `n = e1 × e2` and
 /// `γ = 1 − α − β`, each with its exact sign. In double-double where every value is far from

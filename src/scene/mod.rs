@@ -60,6 +60,7 @@ pub use buffer::SceneBuffer;
 pub use mesh::{IndexOutOfRange, Mesh};
 
 use crate::aabb::Aabb;
+use crate::cuboid::Cuboid;
 use crate::hit::Hit;
 use crate::implicit::Implicit;
 use crate::interval::Interval;
@@ -92,6 +93,8 @@ pub enum Object<'a, S: Scalar> {
     Sphere(Sphere<S>),
     /// A plane.
     Plane(Plane<S>),
+    /// A box ([`Cuboid`]).
+    Cuboid(Cuboid<S>),
     /// A triangle, tested with [`DefaultTest`](crate::triangle::DefaultTest).
     Triangle(Triangle<S>),
     /// A [`PreparedTriangle`] ([the lecture](crate#the-lecture)'s edge-normal test), borrowed: a prepared fixed-point triangle is
@@ -137,6 +140,7 @@ impl<S: Scalar> fmt::Debug for Object<'_, S> {
         match self {
             Object::Sphere(s) => f.debug_tuple("Sphere").field(s).finish(),
             Object::Plane(p) => f.debug_tuple("Plane").field(p).finish(),
+            Object::Cuboid(c) => f.debug_tuple("Cuboid").field(c).finish(),
             Object::Triangle(t) => f.debug_tuple("Triangle").field(t).finish(),
             Object::PreparedTriangle(t) => f.debug_tuple("PreparedTriangle").field(t).finish(),
             Object::Mesh(m) => f.debug_tuple("Mesh").field(m).finish(),
@@ -153,6 +157,7 @@ impl<S: Scalar + defmt::Format> defmt::Format for Object<'_, S> {
         match self {
             Object::Sphere(s) => defmt::write!(f, "Sphere({})", s),
             Object::Plane(p) => defmt::write!(f, "Plane({})", p),
+            Object::Cuboid(c) => defmt::write!(f, "Cuboid({})", c),
             Object::Triangle(t) => defmt::write!(f, "Triangle({})", t),
             Object::PreparedTriangle(t) => defmt::write!(f, "PreparedTriangle({})", t),
             Object::Mesh(m) => defmt::write!(f, "Mesh({})", m),
@@ -174,6 +179,7 @@ impl<S: Scalar> Object<'_, S> {
         match self {
             Object::Sphere(s) => plain(s.closest_hit(ray, interval)),
             Object::Plane(p) => plain(p.closest_hit(ray, interval)),
+            Object::Cuboid(c) => plain(c.closest_hit(ray, interval)),
             Object::Triangle(t) => plain(t.closest_hit(ray, interval)),
             Object::PreparedTriangle(t) => plain(t.closest_hit(ray, interval)),
             Object::Mesh(m) => m
@@ -198,6 +204,7 @@ impl<S: Scalar> Object<'_, S> {
         match self {
             Object::Sphere(s) => s.bounding_box(),
             Object::Plane(p) => p.bounding_box(),
+            Object::Cuboid(c) => c.bounding_box(),
             Object::Triangle(t) => t.bounding_box(),
             Object::PreparedTriangle(t) => t.bounding_box(),
             Object::Mesh(m) => m.bounding_box(),
@@ -212,6 +219,7 @@ impl<S: Scalar> Object<'_, S> {
         match self {
             Object::Sphere(s) => s.any_hit(ray, interval),
             Object::Plane(p) => p.any_hit(ray, interval),
+            Object::Cuboid(c) => c.any_hit(ray, interval),
             Object::Triangle(t) => t.any_hit(ray, interval),
             Object::PreparedTriangle(t) => t.any_hit(ray, interval),
             Object::Mesh(m) => m.any_hit(ray, interval),
