@@ -269,10 +269,54 @@ impl<S> Cuboid<S> {
     }
 }
 
+/// One axis of the float test: the `t` of the slab's near and far end (`∓∞` for a ray
+/// parallel to it), whether they are in the domain (and a parallel ray inside the slab), and
+/// whether the direction is negative (the near end on the `max` face).
+struct Slab<S> {
+    near: S,
+    far: S,
+    valid: bool,
+    negative: bool,
+}
+
+impl<S: Scalar> Slab<S> {
+    /// The slab of one axis, from `below = min − O`, `above = max − O` and `d`; `ordered` is
+    /// `min ≤ max`.
+    #[inline(always)]
+    fn new(ordered: bool, below: S, above: S, d: S) -> Self {
+        let inverse = S::ONE / d;
+        let (t_below, t_above) = (below * inverse, above * inverse);
+        // Plain comparisons (not `min`, whose `NaN` rule costs instructions): the ends are
+        // numbers wherever they are used.
+        let (near, far) = if t_above < t_below {
+            (t_above, t_below)
+        } else {
+            (t_below, t_above)
+        };
+        // A slab end is trusted if it kept its digits: normal or infinite, or zero from a zero
+        // difference. A `NaN` or infinite direction, or a subnormal one (whose inverse
+        // overflows), is out.
+        let kept = |t: S, num: S| (num == S::ZERO) | !(t.abs() < S::MIN_POSITIVE);
+        let sloped =
+            Exact::all_finite(inverse, d, S::ZERO) & kept(t_below, below) & kept(t_above, above);
+        // A difference of floats is zero only between equal values, so its sign is exact.
+        let parallel = d == S::ZERO;
+        let inside = (below <= S::ZERO) & (S::ZERO <= above);
+        let finite = Exact::all_finite(below, above, S::ZERO);
+        Slab {
+            near: if parallel { -S::INFINITY } else { near },
+            far: if parallel { S::INFINITY } else { far },
+            valid: ordered & finite & if parallel { inside } else { sloped },
+            negative: d < S::ZERO,
+        }
+    }
+}
+
 /// The first crossing in the interval: its `t` (fixed point: as `num/den`, `den > 0`, not yet
-/// divided), its face and whether it is the entry.
+/// divided) and point (floats), its face and whether it is the entry.
 struct Crossing<S: Scalar> {
     t: S,
+    point: Vec3<S>,
     num: S::E2,
     den: S::E2,
     face: Face,
@@ -334,7 +378,7 @@ impl<S: Scalar> Cuboid<S> {
             let t = S::ratio2(crossing.num, crossing.den);
             (t, self.on_face(ray.at_exact(t), face))
         } else {
-            (crossing.t, self.on_face(ray.at(crossing.t), face))
+            (crossing.t, crossing.point)
         };
         // Floats checked both in `crossing`; fixed point's point is within the box's domain
         // plus half a step of `t` times the direction, far inside the range.
@@ -348,16 +392,22 @@ impl<S: Scalar> Cuboid<S> {
         (t.is_finite() && point.is_finite()).then_some((hit, face))
     }
 
-    /// `point` with its coordinate on `face`'s axis set to the face's own.
+    /// `point` with its coordinate on `face`'s axis set to the face's own (by selects, not by
+    /// indexing: no branch on the axis).
     #[inline(always)]
-    fn on_face(&self, mut point: Vec3<S>, face: Face) -> Vec3<S> {
-        let axis = face.axis();
-        point[axis] = if face.is_max() {
-            self.max[axis]
-        } else {
-            self.min[axis]
+    fn on_face(&self, point: Vec3<S>, face: Face) -> Vec3<S> {
+        let (axis, max) = (face.axis(), face.is_max());
+        let snap = |on: Axis, p: S, lo: S, hi: S| match (axis == on, max) {
+            (false, _) => p,
+            (true, false) => lo,
+            (true, true) => hi,
         };
-        point
+        let (lo, hi) = (self.min, self.max);
+        Vec3::new(
+            snap(Axis::X, point.x, lo.x, hi.x),
+            snap(Axis::Y, point.y, lo.y, hi.y),
+            snap(Axis::Z, point.z, lo.z, hi.z),
+        )
     }
 
     #[inline(always)]
@@ -369,51 +419,40 @@ impl<S: Scalar> Cuboid<S> {
         }
     }
 
-    /// The float decision: slab ends by the inverse direction, compared as rounded.
+    /// The float decision: slab ends by the inverse direction, compared as rounded. Written
+    /// with selects, not a branch per axis (they compile to conditional moves and `minss`):
+    /// a ray's axes are as unpredictable as its direction.
     #[inline(always)]
     fn float_crossing(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<Crossing<S>> {
-        let ahead = interval.min >= S::ZERO;
-        // A slab end is trusted if it kept its digits: normal or infinite, or zero from a zero
-        // difference.
-        let resolved = |t: S, num: S| num == S::ZERO || !(t.abs() < S::MIN_POSITIVE);
-        let (mut t_in, mut t_out) = (-S::INFINITY, S::INFINITY);
-        let (mut entry, mut exit) = (Face::MinX, Face::MinX);
-        let mut valid = true;
-        for axis in Axis::ALL {
-            let (lo, hi) = (self.min[axis], self.max[axis]);
-            let (o, d) = (ray.origin[axis], ray.direction[axis]);
-            // Step 1 (a `NaN` direction also ends here).
-            if ahead && ((o < lo && !(d > S::ZERO)) || (o > hi && !(d < S::ZERO))) {
-                return None;
+        let (o, d) = (ray.origin, ray.direction);
+        let (below, above) = (self.min - o, self.max - o);
+        // Step 1, one test for the three axes (a `NaN` direction also ends here).
+        let away = |below: S, above: S, d: S| {
+            u8::from(((S::ZERO < below) & !(d > S::ZERO)) | ((above < S::ZERO) & !(d < S::ZERO)))
+        };
+        let leaving =
+            away(below.x, above.x, d.x) | away(below.y, above.y, d.y) | away(below.z, above.z, d.z);
+        if (leaving != 0) & (interval.min >= S::ZERO) {
+            return None;
+        }
+        let (lo, hi) = (self.min, self.max);
+        let x = Slab::new(lo.x <= hi.x, below.x, above.x, d.x);
+        let y = Slab::new(lo.y <= hi.y, below.y, above.y, d.y);
+        let z = Slab::new(lo.z <= hi.z, below.z, above.z, d.z);
+        // The latest near end and the earliest far end, with their faces (the first on ties):
+        // entering on the `max` face where the direction is negative, leaving on it where it
+        // is positive.
+        let (mut t_in, mut entry) = (x.near, Face::new(Axis::X, x.negative));
+        let (mut t_out, mut exit) = (x.far, Face::new(Axis::X, !x.negative));
+        for (axis, slab) in [(Axis::Y, &y), (Axis::Z, &z)] {
+            if slab.near > t_in {
+                (t_in, entry) = (slab.near, Face::new(axis, slab.negative));
             }
-            // A difference of floats is zero only between equal values, so its sign is exact.
-            let (below, above) = (lo - o, hi - o);
-            valid &= lo <= hi;
-            if d == S::ZERO {
-                valid &= Exact::all_finite(below, above, d) && below <= S::ZERO && S::ZERO <= above;
-                continue;
-            }
-            let inverse = S::ONE / d;
-            let positive = d > S::ZERO;
-            let (a, b) = if positive {
-                (below, above)
-            } else {
-                (above, below)
-            };
-            let (ta, tb) = (a * inverse, b * inverse);
-            // An infinite direction has a zero inverse, a subnormal one an infinite inverse.
-            valid &= Exact::all_finite(a, b, inverse) && inverse != S::ZERO;
-            valid &= resolved(ta, a) && resolved(tb, b);
-            if ta > t_in {
-                t_in = ta;
-                entry = Face::new(axis, !positive);
-            }
-            if tb < t_out {
-                t_out = tb;
-                exit = Face::new(axis, positive);
+            if slab.far < t_out {
+                (t_out, exit) = (slab.far, Face::new(axis, !slab.negative));
             }
         }
-        if !(valid && t_in <= t_out) {
+        if !(x.valid & y.valid & z.valid & (t_in <= t_out)) {
             return None;
         }
         let (t, face, front_face) = if interval.contains(t_in) {
@@ -426,6 +465,7 @@ impl<S: Scalar> Cuboid<S> {
         let point = self.on_face(ray.at(t), face);
         (t.is_finite() && point.is_finite()).then_some(Crossing {
             t,
+            point,
             num: S::E2::ZERO,
             den: S::E2::ZERO,
             face,
@@ -496,6 +536,7 @@ impl<S: Scalar> Cuboid<S> {
             if S::ratio_within2(num, den, interval) {
                 return Some(Crossing {
                     t: S::ZERO,
+                    point: Vec3::ZERO,
                     num,
                     den,
                     face,

@@ -17,9 +17,10 @@
 //! ```
 
 use super::check::{Answer, Checked, Measures, check, hit_invariants};
-use super::{Outcome, Query, ray_box, ray_plane, ray_sphere, ray_triangle};
+use super::{Outcome, Query, ray_box, ray_cuboid, ray_plane, ray_sphere, ray_triangle};
 use crate::aabb::{Aabb, SlabRay};
 use crate::bound::{ErrorBound, Measured};
+use crate::cuboid::Cuboid;
 use crate::hit::Hit;
 use crate::implicit::{Implicit, Search};
 use crate::interval::Interval;
@@ -43,6 +44,8 @@ pub const TARGETS: &[&str] = &[
     "sphere_f64",
     "plane_f32",
     "plane_f64",
+    "cuboid_f32",
+    "cuboid_f64",
     "triangle_cramer",
     "triangle_moller_trumbore",
     "triangle_projection",
@@ -76,6 +79,8 @@ pub fn run(target: &str, data: &[u8]) -> Result<(), String> {
         "sphere_f64" => decode(u).map_or(Ok(()), sphere_case::<f64>),
         "plane_f32" => decode(u).map_or(Ok(()), plane_case::<f32>),
         "plane_f64" => decode(u).map_or(Ok(()), plane_case::<f64>),
+        "cuboid_f32" => decode(u).map_or(Ok(()), cuboid_case::<f32>),
+        "cuboid_f64" => decode(u).map_or(Ok(()), cuboid_case::<f64>),
         "triangle_cramer" => decode(u).map_or(Ok(()), triangle_case::<f32, Cramer>),
         "triangle_moller_trumbore" => {
             decode(u).map_or(Ok(()), triangle_case::<f32, MollerTrumbore>)
@@ -259,6 +264,30 @@ where
     )
 }
 
+fn cuboid_case<S: Fuzzed>(
+    (b, ray, interval): (Cuboid<S>, Ray<S>, Interval<S>),
+) -> Result<(), String>
+where
+    Cuboid<S>: Measured<S>,
+{
+    let outcome = ray_cuboid(&Query::from((ray, interval)), exact(b.min), exact(b.max));
+    let mut values = ray_values(&ray, interval);
+    values.extend(exact(b.min));
+    values.extend(exact(b.max));
+    let answer = (b.closest_hit(&ray, interval), b.any_hit(&ray, interval));
+    judge(
+        &ray,
+        interval,
+        answer,
+        &outcome,
+        Measures::Cuboid,
+        Cuboid::<S>::ERROR_BOUND,
+        in_domain::<S>(&values),
+        Cuboid::<S>::NAME,
+    )
+    .map_err(|e| format!("{e} on {b:?}"))
+}
+
 fn triangle_outcome<S: Checked>(
     t: &Triangle<S>,
     ray: &Ray<S>,
@@ -380,11 +409,13 @@ fn bvh_case(
 }
 
 /// Fixed point: every kernel on one arbitrary case; overflow anywhere must be a miss; the slab
-/// test on the sphere's and the triangle's boxes exact inside the domain.
+/// test on the sphere's and the triangle's boxes exact inside the domain, and the box shape on
+/// the triangle's box against the oracle (exact decisions inside the domain).
 fn fixed<'a, S>(u: Unstructured<'a>) -> Result<(), String>
 where
     S: Checked + Arbitrary<'a>,
     PreparedTriangle<S>: From<Triangle<S>>,
+    Cuboid<S>: Measured<S>,
 {
     let Some((s, p, t, ray, interval)) =
         decode::<(Sphere<S>, Plane<S>, Triangle<S>, Ray<S>, Interval<S>)>(u)
@@ -394,8 +425,10 @@ where
     for b in [s.bounding_box(), t.bounding_box()] {
         box_case((b, ray, interval))?;
     }
+    let solid = Cuboid::new(t.bounding_box().min, t.bounding_box().max);
+    fixed_cuboid(&solid, &ray, interval)?;
     let prepared = PreparedTriangle::from(t);
-    let kernels: [(&str, Option<Hit<S>>, bool); 7] = [
+    let kernels: [(&str, Option<Hit<S>>, bool); 8] = [
         (
             "sphere",
             s.closest_hit(&ray, interval),
@@ -431,6 +464,11 @@ where
             prepared.closest_hit(&ray, interval),
             prepared.any_hit(&ray, interval),
         ),
+        (
+            "cuboid",
+            solid.closest_hit(&ray, interval),
+            solid.any_hit(&ray, interval),
+        ),
     ];
     for (name, closest, any) in kernels {
         if any != closest.is_some() {
@@ -443,12 +481,44 @@ where
     Ok(())
 }
 
-/// A small scene of arbitrary spheres, planes and triangles.
+/// The fixed-point box against the oracle: inside the domain, hit or miss exactly its answer
+/// and the face's normal, `t` within half a step (its rounding) outside the oracle's band.
+fn fixed_cuboid<S: Checked>(
+    b: &Cuboid<S>,
+    ray: &Ray<S>,
+    interval: Interval<S>,
+) -> Result<(), String>
+where
+    Cuboid<S>: Measured<S>,
+{
+    let in_domain = b.min.in_domain() & b.max.in_domain() & ray.admitted(interval);
+    if !in_domain {
+        return Ok(());
+    }
+    let outcome = ray_cuboid(&Query::from((*ray, interval)), exact(b.min), exact(b.max));
+    let answer = Answer {
+        ray: *ray,
+        interval,
+        closest: b.closest_hit(ray, interval),
+        any: b.any_hit(ray, interval),
+    };
+    check(
+        &answer,
+        &outcome,
+        Measures::Cuboid,
+        &Cuboid::<S>::ERROR_BOUND,
+    )
+    .map(|_| ())
+    .map_err(|e| format!("cuboid: {e} for {b:?} {ray:?} {interval:?}"))
+}
+
+/// A small scene of arbitrary spheres, planes, triangles and boxes.
 #[derive(Arbitrary, Debug)]
 enum SceneObject {
     Sphere(Sphere<f32>),
     Plane(Plane<f32>),
     Triangle(Triangle<f32>),
+    Cuboid(Cuboid<f32>),
 }
 
 fn scene_case(
@@ -461,6 +531,7 @@ fn scene_case(
             SceneObject::Sphere(s) => Object::Sphere(s),
             SceneObject::Plane(p) => Object::Plane(p),
             SceneObject::Triangle(t) => Object::Triangle(t),
+            SceneObject::Cuboid(c) => Object::Cuboid(c),
         })
         .collect();
     let scene = Scene::new(&objects);
@@ -475,6 +546,7 @@ fn scene_case(
             Object::Sphere(s) => s.closest_hit(&ray, interval),
             Object::Plane(p) => p.closest_hit(&ray, interval),
             Object::Triangle(t) => t.closest_hit(&ray, interval),
+            Object::Cuboid(c) => c.closest_hit(&ray, interval),
             _ => None,
         };
         if let Some(h) = hit {

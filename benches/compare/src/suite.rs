@@ -6,14 +6,15 @@
 
 use super::{S, parry};
 use crate::{Row, timing};
-use isect::reference::{Query, ray_plane, ray_sphere, ray_triangle};
+use isect::cuboid::Cuboid;
+use isect::reference::{Query, ray_cuboid, ray_plane, ray_sphere, ray_triangle};
 use isect::triangle::{
     Cramer, MollerTrumbore, PreparedTriangle, Projection, Triangle, Watertight, WatertightRay,
 };
 use isect::{Interval, Plane, Ray, Shape, Sphere, Vec3};
 use parry::math::Vector;
 use parry::query::{Ray as PRay, RayCast};
-use parry::shape::{Ball, HalfSpace, Triangle as PTriangle};
+use parry::shape::{Ball, Cuboid as PCuboid, HalfSpace, Triangle as PTriangle};
 use std::hint::black_box;
 
 const PAIRS: usize = 4096;
@@ -265,6 +266,61 @@ pub fn run(ty: &str) -> Vec<Row> {
 
         table.time(&mut rows);
 
+        // Boxes of half extents 0.5 to 3, rays from outside aimed inside them for hits.
+        let cases: Vec<(Vec3<S>, Vec3<S>, Ray<S>)> = (0..PAIRS)
+            .map(|_| {
+                let c = rng.v(10.0);
+                let h = Vec3::new(
+                    rng.range(0.5, 3.0),
+                    rng.range(0.5, 3.0),
+                    rng.range(0.5, 3.0),
+                );
+                let o = c + rng.v(20.0) * 1.5;
+                let target = if aim {
+                    c + Vec3::new(
+                        h.x * rng.range(-0.9, 0.9),
+                        h.y * rng.range(-0.9, 0.9),
+                        h.z * rng.range(-0.9, 0.9),
+                    )
+                } else {
+                    c + rng.v(12.0)
+                };
+                (c, h, Ray::new(o, target - o))
+            })
+            .collect();
+        let boxes: Vec<(Cuboid<S>, Ray<S>)> = cases
+            .iter()
+            .map(|&(c, h, ray)| (Cuboid::centered(c, h), ray))
+            .collect();
+        let cuboids: Vec<(PCuboid, PRay)> = cases
+            .iter()
+            .map(|&(c, h, ray)| {
+                (
+                    PCuboid::new(p(h)),
+                    PRay::new(p(ray.origin - c), p(ray.direction)),
+                )
+            })
+            .collect();
+        let truth = boxes
+            .iter()
+            .map(|(b, ray)| {
+                let o = ray_cuboid(&query(ray), e(b.min), e(b.max));
+                (o.margin >= BAND).then_some(o.hit.is_some())
+            })
+            .collect();
+        let mut table = Table::new(label("box"), truth);
+        table.add("closest", "parry3d", &cuboids, |(b, r)| {
+            b.cast_local_ray_and_get_normal(r, MAX, true).is_some()
+        });
+        table.add("closest", "isect", &boxes, |(b, r)| {
+            b.closest_hit(r, INTERVAL).is_some()
+        });
+        table.add("any", "parry3d", &cuboids, |(b, r)| {
+            b.intersects_local_ray(r, MAX)
+        });
+        table.add("any", "isect", &boxes, |(b, r)| b.any_hit(r, INTERVAL));
+        table.time(&mut rows);
+
         // Triangles, each ray through a point of its plane, inside the triangle for hits.
         let cases: Vec<(Triangle<S>, Ray<S>)> = (0..PAIRS)
             .map(|_| {
@@ -306,7 +362,11 @@ pub fn run(ty: &str) -> Vec<Row> {
         let truth = cases
             .iter()
             .map(|(t, ray)| {
-                let o = ray_triangle(&query(ray), [t.v0, t.v1, t.v2].map(e), isect::triangle::Culling::Off);
+                let o = ray_triangle(
+                    &query(ray),
+                    [t.v0, t.v1, t.v2].map(e),
+                    isect::triangle::Culling::Off,
+                );
                 (o.margin >= BAND).then_some(o.hit.is_some())
             })
             .collect();
@@ -332,12 +392,9 @@ pub fn run(ty: &str) -> Vec<Row> {
             &rays,
             |(t, r)| r.is_some_and(|r| r.closest_hit(t, INTERVAL).is_some()),
         );
-        table.add(
-            "closest",
-            "isect prepared triangle",
-            &prepared,
-            |(t, r)| t.closest_hit(r, INTERVAL).is_some(),
-        );
+        table.add("closest", "isect prepared triangle", &prepared, |(t, r)| {
+            t.closest_hit(r, INTERVAL).is_some()
+        });
         table.add("closest", "textbook", &cases, |(t, r)| {
             textbook_triangle(t, r).is_some()
         });

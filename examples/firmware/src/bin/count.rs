@@ -17,6 +17,7 @@ use core::hint::black_box;
 use cortex_m_semihosting::{debug, hprintln};
 use isect::aabb::{Aabb, SlabRay};
 use isect::bvh::{Bvh, Node};
+use isect::cuboid::Cuboid;
 use isect::fixed_point::{Q16, Q24};
 use isect::scene::Mesh;
 use isect::triangle::{
@@ -91,6 +92,12 @@ where
     for (case, r) in [("hit", ray(0.1, 0.05, -1.0)), ("miss", ray(0.5, 0.5, -1.0))] {
         let slab = black_box(SlabRay::new(&r));
         measure(k, "aabb", case, || cube.hits(&slab, i));
+    }
+
+    let solid = black_box(Cuboid::new(S::v(-1.0, -1.0, -6.0), S::v(1.0, 1.0, -4.0)));
+    for (case, r) in [("hit", ray(0.1, 0.05, -1.0)), ("miss", ray(0.5, 0.5, -1.0))] {
+        measure(k, "cuboid", case, || solid.closest_hit(&r, i));
+        measure(k, "cuboid-any", case, || solid.any_hit(&r, i));
     }
 
     let plane = black_box(Plane::new(S::v(0.0, 1.0, 0.0), S::from_f64(1.0)));

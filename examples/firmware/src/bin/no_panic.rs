@@ -13,6 +13,7 @@ use core::hint::black_box;
 use cortex_m_rt::entry;
 use isect::aabb::{Aabb, SlabRay};
 use isect::bvh::{Bvh, Node, SceneBvh};
+use isect::cuboid::Cuboid;
 use isect::fixed_point::Q16;
 use isect::implicit::{Implicit, Search};
 use isect::scene::{Mesh, Object, Scene};
@@ -51,6 +52,10 @@ fn exercise<S: Scalar>(
     let plane = Plane::new(v(x), x);
     count(plane.closest_hit(&ray, interval).is_some());
     count(plane.any_hit(&ray, interval));
+    let cuboid = Cuboid::new(v(x), v(x));
+    count(cuboid.closest_hit(&ray, interval).is_some());
+    count(cuboid.closest_hit_face(&ray, interval).is_some());
+    count(cuboid.any_hit(&ray, interval));
     count(tri.closest_hit(&ray, interval).is_some());
     count(tri.any_hit(&ray, interval));
     count(
@@ -119,6 +124,7 @@ fn exercise<S: Scalar>(
         let objects = [
             Object::Sphere(sphere),
             Object::Plane(plane),
+            Object::Cuboid(cuboid),
             Object::Triangle(tri),
             Object::PreparedTriangle(&prepared),
             Object::Mesh(mesh),
@@ -127,9 +133,9 @@ fn exercise<S: Scalar>(
         let scene = Scene::new(&objects);
         count(scene.closest_hit(&ray, interval).is_some());
         count(scene.any_hit(&ray, interval));
-        let mut nodes = [Node::EMPTY; 11];
-        let mut order = [0u32; 6];
-        let nodes = nodes.get_mut(..black_box(11)).unwrap_or(&mut []);
+        let mut nodes = [Node::EMPTY; 13];
+        let mut order = [0u32; 7];
+        let nodes = nodes.get_mut(..black_box(13)).unwrap_or(&mut []);
         if let Ok(tree) = SceneBvh::build(scene, nodes, &mut order) {
             count(tree.closest_hit(&ray, interval).is_some());
             count(tree.any_hit(&ray, interval));
@@ -155,6 +161,7 @@ fn exercise<S: Scalar>(
     count(Ray::try_new(v(x), v(x)).is_ok());
     count(Sphere::try_new(v(x), x).is_ok());
     count(Plane::try_new(v(x), x).is_ok());
+    count(Cuboid::try_new(v(x), v(x)).is_ok());
     count(Triangle::try_new(v(x), v(x), v(x)).is_ok());
     count(
         Implicit::try_new(

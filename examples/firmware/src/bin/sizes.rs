@@ -37,6 +37,11 @@ fn query(x: S) -> bool {
     {
         hit |= black_box(Plane::new(v(x), x).closest_hit(&ray, i)).is_some();
     }
+    #[cfg(feature = "kernel-cuboid")]
+    {
+        let b = isect::cuboid::Cuboid::new(v(x), v(x));
+        hit |= black_box(b.closest_hit(&ray, i)).is_some();
+    }
     #[cfg(feature = "kernel-cramer")]
     {
         let t = isect::triangle::Triangle::new(v(x), v(x), v(x));
