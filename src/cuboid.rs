@@ -31,17 +31,24 @@
 //!
 //! # Exit order
 //!
-//! 1. An interval starting at `t ≥ 0` with the origin outside a slab and the direction not
-//!    towards it: miss, before any division (about half of all misses of random rays).
-//!    Fixed point, which decides on `t` rounded to the step, first checks that the slab ends
-//!    more than half a step before `t = 0` (two products).
-//! 2. Fixed point: any input outside [`Scalar::DOMAIN`] or an invalid interval end: miss.
-//! 3. Per axis, floats: one division (the inverse direction) and two products; fixed point:
-//!    the cross-multiplied comparisons with the best entry and exit so far. Then the ray
-//!    outside a slab it is parallel to, or `t_in > t_out`: miss.
-//! 4. `t_in` in the interval: the entry face; else `t_out`: the exit face; else miss. Floats
-//!    then reject a `t` or point that is not finite. Fixed point's `any_hit` returns here,
-//!    without a division; `closest_hit` divides once for `t`.
+//! 1. Fixed point: any input outside [`Scalar::DOMAIN`] or an invalid interval end: miss.
+//! 2. An interval starting at `t ≥ 0` with the origin outside a slab and the direction not
+//!    towards it: miss, before any division (most misses of random rays). Fixed point, which
+//!    decides on `t` rounded to the step, first checks that the slab ends more than half a
+//!    step before `t = 0` (two products).
+//! 3. Floats, the common case: no direction component zero; three divisions (the inverse
+//!    direction) and six products give the slab ends; if all six are finite and the entry
+//!    and exit `t` are at least [`MIN_POSITIVE`](crate::Exact::MIN_POSITIVE) in magnitude
+//!    (checked once, on the results: a `NaN`, an infinity, an overflow or an underflow
+//!    anywhere shows there), the query is decided here: `t_in > t_out` or an empty box is a
+//!    miss. Every other float query takes step 4.
+//! 4. Per axis, floats: each slab end checked for the digits it kept, a slab the ray is
+//!    parallel to by the origin's coordinate; fixed point: the cross-multiplied comparisons
+//!    with the best entry and exit so far. The ray outside a slab it is parallel to, or
+//!    `t_in > t_out`: miss.
+//! 5. `t_in` in the interval: the entry face; else `t_out`: the exit face; else miss. Floats
+//!    then reject a `t` or a point `O + tD` that is not finite. Fixed point's `any_hit`
+//!    returns here, without a division; `closest_hit` divides once for `t`.
 //!
 //! There is no square root: the normal is an axis.
 //!
@@ -73,7 +80,7 @@
 //! differences `min_i − O_i` and `max_i − O_i`, and slab ends `(min_i − O_i)/D_i`,
 //! `(max_i − O_i)/D_i` that are normal, zero from a zero difference, or beyond the largest
 //! value (an overflow only moves a slab end where no `t` can reach); a finite hit `t` and
-//! point. Outside it the query is a miss, never a wrong or non-finite hit: `tests/extreme.rs`
+//! `O + tD`. Outside it the query is a miss, never a wrong or non-finite hit: `tests/extreme.rs`
 //! checks 10⁶ `f32` cases across the whole exponent range and 10⁶ `f64` cases scaled across
 //! it, with no wrong hit and no wrong miss inside the domain (by a factor of two from
 //! `MIN_POSITIVE` and sixteen from `MAX`). Fixed point: corners, origin and direction within
@@ -246,9 +253,10 @@ impl Face {
     #[inline]
     #[must_use]
     pub fn normal<S: Arithmetic>(self) -> Vec3<S> {
-        let mut n = Vec3::new(S::ZERO, S::ZERO, S::ZERO);
-        n[self.axis()] = if self.is_max() { S::ONE } else { -S::ONE };
-        n
+        // Selects, not an indexed store: no branch on the face.
+        let sign = if self.is_max() { S::ONE } else { -S::ONE };
+        let on = |axis: Axis| if self.axis() == axis { sign } else { S::ZERO };
+        Vec3::new(on(Axis::X), on(Axis::Y), on(Axis::Z))
     }
 }
 
@@ -312,11 +320,43 @@ impl<S: Scalar> Slab<S> {
     }
 }
 
+/// A float query's entry and exit: the latest near slab end and the earliest far one, each
+/// with its face (the first axis on ties).
+struct Bounds<S> {
+    t_in: S,
+    entry: Face,
+    t_out: S,
+    exit: Face,
+}
+
+impl<S: Scalar> Bounds<S> {
+    /// From each axis's near and far end and the sign of its direction: entering on the `max`
+    /// face where the direction is negative, leaving on it where it is positive.
+    #[inline(always)]
+    fn of(axes: [(Axis, S, S, bool); 3]) -> Self {
+        let [(axis, near, far, negative), rest @ ..] = axes;
+        let mut bounds = Bounds {
+            t_in: near,
+            entry: Face::new(axis, negative),
+            t_out: far,
+            exit: Face::new(axis, !negative),
+        };
+        for (axis, near, far, negative) in rest {
+            if near > bounds.t_in {
+                (bounds.t_in, bounds.entry) = (near, Face::new(axis, negative));
+            }
+            if far < bounds.t_out {
+                (bounds.t_out, bounds.exit) = (far, Face::new(axis, !negative));
+            }
+        }
+        bounds
+    }
+}
+
 /// The first crossing in the interval: its `t` (fixed point: as `num/den`, `den > 0`, not yet
-/// divided) and point (floats), its face and whether it is the entry.
+/// divided), its face and whether it is the entry.
 struct Crossing<S: Scalar> {
     t: S,
-    point: Vec3<S>,
     num: S::E2,
     den: S::E2,
     face: Face,
@@ -378,10 +418,11 @@ impl<S: Scalar> Cuboid<S> {
             let t = S::ratio2(crossing.num, crossing.den);
             (t, self.on_face(ray.at_exact(t), face))
         } else {
-            (crossing.t, crossing.point)
+            (crossing.t, self.on_face(ray.at(crossing.t), face))
         };
-        // Floats checked both in `crossing`; fixed point's point is within the box's domain
-        // plus half a step of `t` times the direction, far inside the range.
+        // Floats checked `t` and `O + tD` in `crossing` (the face's coordinate, snapped, is
+        // the box's); fixed point's point is within the box's domain plus half a step of `t`
+        // times the direction, far inside the range.
         let hit = Hit {
             t,
             point,
@@ -389,7 +430,8 @@ impl<S: Scalar> Cuboid<S> {
             front_face,
             barycentric: None,
         };
-        (t.is_finite() && point.is_finite()).then_some((hit, face))
+        let representable = !S::EXACT_HITS || (t.is_finite() && point.is_finite());
+        representable.then_some((hit, face))
     }
 
     /// `point` with its coordinate on `face`'s axis set to the face's own (by selects, not by
@@ -397,10 +439,9 @@ impl<S: Scalar> Cuboid<S> {
     #[inline(always)]
     fn on_face(&self, point: Vec3<S>, face: Face) -> Vec3<S> {
         let (axis, max) = (face.axis(), face.is_max());
-        let snap = |on: Axis, p: S, lo: S, hi: S| match (axis == on, max) {
-            (false, _) => p,
-            (true, false) => lo,
-            (true, true) => hi,
+        let snap = |on: Axis, p: S, lo: S, hi: S| {
+            let bound = if max { hi } else { lo };
+            if axis == on { bound } else { p }
         };
         let (lo, hi) = (self.min, self.max);
         Vec3::new(
@@ -413,48 +454,20 @@ impl<S: Scalar> Cuboid<S> {
     #[inline(always)]
     fn crossing(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<Crossing<S>> {
         if S::EXACT_HITS {
-            self.exact_crossing(ray, interval)
-        } else {
-            self.float_crossing(ray, interval)
+            return self.exact_crossing(ray, interval);
         }
-    }
-
-    /// The float decision: slab ends by the inverse direction, compared as rounded. Written
-    /// with selects, not a branch per axis (they compile to conditional moves and `minss`):
-    /// a ray's axes are as unpredictable as its direction.
-    #[inline(always)]
-    fn float_crossing(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<Crossing<S>> {
-        let (o, d) = (ray.origin, ray.direction);
-        let (below, above) = (self.min - o, self.max - o);
-        // Step 1, one test for the three axes (a `NaN` direction also ends here).
-        let away = |below: S, above: S, d: S| {
-            u8::from(((S::ZERO < below) & !(d > S::ZERO)) | ((above < S::ZERO) & !(d < S::ZERO)))
+        if self.leaving(ray, interval) {
+            return None;
+        }
+        let Bounds {
+            t_in,
+            entry,
+            t_out,
+            exit,
+        } = match self.moderate(ray) {
+            Some(decided) => decided?,
+            None => self.careful(ray)?,
         };
-        let leaving =
-            away(below.x, above.x, d.x) | away(below.y, above.y, d.y) | away(below.z, above.z, d.z);
-        if (leaving != 0) & (interval.min >= S::ZERO) {
-            return None;
-        }
-        let (lo, hi) = (self.min, self.max);
-        let x = Slab::new(lo.x <= hi.x, below.x, above.x, d.x);
-        let y = Slab::new(lo.y <= hi.y, below.y, above.y, d.y);
-        let z = Slab::new(lo.z <= hi.z, below.z, above.z, d.z);
-        // The latest near end and the earliest far end, with their faces (the first on ties):
-        // entering on the `max` face where the direction is negative, leaving on it where it
-        // is positive.
-        let (mut t_in, mut entry) = (x.near, Face::new(Axis::X, x.negative));
-        let (mut t_out, mut exit) = (x.far, Face::new(Axis::X, !x.negative));
-        for (axis, slab) in [(Axis::Y, &y), (Axis::Z, &z)] {
-            if slab.near > t_in {
-                (t_in, entry) = (slab.near, Face::new(axis, slab.negative));
-            }
-            if slab.far < t_out {
-                (t_out, exit) = (slab.far, Face::new(axis, !slab.negative));
-            }
-        }
-        if !(x.valid & y.valid & z.valid & (t_in <= t_out)) {
-            return None;
-        }
         let (t, face, front_face) = if interval.contains(t_in) {
             (t_in, entry, true)
         } else if interval.contains(t_out) {
@@ -462,15 +475,91 @@ impl<S: Scalar> Cuboid<S> {
         } else {
             return None;
         };
-        let point = self.on_face(ray.at(t), face);
-        (t.is_finite() && point.is_finite()).then_some(Crossing {
+        (t.is_finite() && ray.at(t).is_finite()).then_some(Crossing {
             t,
-            point,
             num: S::E2::ZERO,
             den: S::E2::ZERO,
             face,
             front_face,
         })
+    }
+
+    /// Step 2 for floats, one test for the three axes: the origin outside a slab and the
+    /// direction not towards it, on an interval from `t ≥ 0` (a `NaN` direction also ends
+    /// here).
+    #[inline(always)]
+    fn leaving(&self, ray: &Ray<S>, interval: Interval<S>) -> bool {
+        let (o, d) = (ray.origin, ray.direction);
+        let (below, above) = (self.min - o, self.max - o);
+        let away = |below: S, above: S, d: S| {
+            u8::from(((S::ZERO < below) & !(d > S::ZERO)) | ((above < S::ZERO) & !(d < S::ZERO)))
+        };
+        let leaving =
+            away(below.x, above.x, d.x) | away(below.y, above.y, d.y) | away(below.z, above.z, d.z);
+        (leaving != 0) & (interval.min >= S::ZERO)
+    }
+
+    /// Floats, the common case (step 3): no direction component zero, the six slab ends
+    /// finite, `t_in` and `t_out` at least `MIN_POSITIVE` in magnitude. Checked on the results
+    /// for the whole query, instead of per value as [`Cuboid::careful`] does: a `NaN` or
+    /// infinite input, an overflowed difference or an overflowed inverse (a subnormal
+    /// direction component) makes a slab end infinite or `NaN`, and a slab end that lost
+    /// digits to underflow is below `MIN_POSITIVE`, so that it can decide the answer only as
+    /// `t_in` or `t_out` (a normal end is within its rounding of the exact one, and no
+    /// end below `MIN_POSITIVE` can pass it). `None` sends the query to the careful path;
+    /// `Some(None)` is a miss.
+    #[inline(always)]
+    fn moderate(&self, ray: &Ray<S>) -> Option<Option<Bounds<S>>> {
+        let (o, d) = (ray.origin, ray.direction);
+        let (lo, hi) = (self.min, self.max);
+        let lane = |lo: S, hi: S, o: S, d: S| {
+            let inverse = S::ONE / d;
+            let (t_below, t_above) = ((lo - o) * inverse, (hi - o) * inverse);
+            let negative = d < S::ZERO;
+            let (near, far) = if negative {
+                (t_above, t_below)
+            } else {
+                (t_below, t_above)
+            };
+            (near, far, negative)
+        };
+        let (xn, xf, xneg) = lane(lo.x, hi.x, o.x, d.x);
+        let (yn, yf, yneg) = lane(lo.y, hi.y, o.y, d.y);
+        let (zn, zf, zneg) = lane(lo.z, hi.z, o.z, d.z);
+        let sloped = (d.x != S::ZERO) & (d.y != S::ZERO) & (d.z != S::ZERO);
+        let finite = Exact::all_finite(xn, yn, zn) & Exact::all_finite(xf, yf, zf);
+        if !(sloped & finite) {
+            return None;
+        }
+        let ordered = (lo.x <= hi.x) & (lo.y <= hi.y) & (lo.z <= hi.z);
+        let bounds = Bounds::of([
+            (Axis::X, xn, xf, xneg),
+            (Axis::Y, yn, yf, yneg),
+            (Axis::Z, zn, zf, zneg),
+        ]);
+        let kept = !(bounds.t_in.abs() < S::MIN_POSITIVE) & !(bounds.t_out.abs() < S::MIN_POSITIVE);
+        if !kept {
+            return None;
+        }
+        Some((ordered & (bounds.t_in <= bounds.t_out)).then_some(bounds))
+    }
+
+    /// Floats, every other query: each slab end checked ([`Slab`]), parallel slabs by the
+    /// origin's coordinate. `None` is a miss.
+    #[inline(never)]
+    fn careful(&self, ray: &Ray<S>) -> Option<Bounds<S>> {
+        let (o, d) = (ray.origin, ray.direction);
+        let (lo, hi) = (self.min, self.max);
+        let (below, above) = (lo - o, hi - o);
+        let x = Slab::new(lo.x <= hi.x, below.x, above.x, d.x);
+        let y = Slab::new(lo.y <= hi.y, below.y, above.y, d.y);
+        let z = Slab::new(lo.z <= hi.z, below.z, above.z, d.z);
+        let bounds = Bounds::of([
+            (Axis::X, x.near, x.far, x.negative),
+            (Axis::Y, y.near, y.far, y.negative),
+            (Axis::Z, z.near, z.far, z.negative),
+        ]);
+        (x.valid & y.valid & z.valid & (bounds.t_in <= bounds.t_out)).then_some(bounds)
     }
 
     /// The fixed-point decision: slab ends as numerators over `|D_i|`, compared exactly.
@@ -483,7 +572,7 @@ impl<S: Scalar> Cuboid<S> {
         }
         let zero = S::E1::ZERO;
         let ahead = interval.min >= S::ZERO;
-        // Step 1 decides on `t` as rounded, like the interval: a slab left less than half a
+        // Step 2 decides on `t` as rounded, like the interval: a slab left less than half a
         // step before `t = 0` may still hold the reported `t = 0`.
         let (two, step) = (S::from_int(2).exact(), S::MIN_POSITIVE.exact());
         let behind = |gap: S::E1, speed: S::E1| gap * two > speed * step;
@@ -536,7 +625,6 @@ impl<S: Scalar> Cuboid<S> {
             if S::ratio_within2(num, den, interval) {
                 return Some(Crossing {
                     t: S::ZERO,
-                    point: Vec3::ZERO,
                     num,
                     den,
                     face,
