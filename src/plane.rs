@@ -149,49 +149,154 @@ impl<S: Scalar> Plane<S> {
     pub fn from_point_normal(point: Vec3<S>, normal: Vec3<S>) -> Self {
         Self::new(normal, -S::dot_rounded(normal, point))
     }
+}
 
-    /// `(t·den, den, front_face)` of a crossing inside the interval, with `den` positive.
-    /// Division-free.
+/// What the plane and the other flat shapes (the [disc](crate::disc)) share: a normal, and the
+/// numerator `−(n·O + d)` of `t = num / (n·D)`, formed each shape's own way. The query's steps
+/// are written once, below, for any of them.
+pub(crate) trait Flat<S: Scalar> {
+    /// The normal, any non-zero length.
+    fn normal(&self) -> Vec3<S>;
+    /// `−(n·O + d)` for the ray's origin `o`, exactly in fixed point.
+    fn numerator(&self, o: Vec3<S>) -> S::E2;
+    /// Floats: whether [`Flat::numerator`]'s value `num` kept its digits
+    /// ([`Scalar::dot_resolved`]); fixed point: always.
+    fn numerator_resolved(&self, o: Vec3<S>, num: S::E2) -> bool;
+    /// Fixed point: zero if the shape's values are in its domain (tested once a crossing is
+    /// found, since any values' products fit).
+    fn outside(&self) -> u32;
+}
+
+impl<S: Scalar> Flat<S> for Plane<S> {
     #[inline(always)]
-    fn crossing(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<(S::E2, S::E2, bool)> {
-        if !ray.admitted(interval) {
-            return None;
-        }
-        // Any normal and offset: their products with in-domain values fit (see the domain),
-        // even fixed point's invalid value, so its test waits for a crossing (misses skip it).
-        // A normal or direction that is not finite makes `denom` not finite (∞·0 is `NaN`),
-        // which the test on `den` rejects.
-        let n = self.normal.exact();
-        let (o, d) = (ray.origin.exact(), ray.direction.exact());
-        let denom: S::E2 = n.dot(d);
-        let num: S::E2 = -(n.dot(o) + self.offset.exact().into());
-        let front_face = denom < S::E2::ZERO;
-        let (num, den) = (num.negate_if(front_face), denom.negate_if(front_face));
-        if !den.is_positive_normal() {
-            return None;
-        }
-        if !S::ratio_within2(num, den, interval) {
-            return None;
-        }
+    fn normal(&self) -> Vec3<S> {
+        self.normal
+    }
+
+    #[inline(always)]
+    fn numerator(&self, o: Vec3<S>) -> S::E2 {
+        -(self.normal.exact().dot(o.exact()) + self.offset.exact().into())
+    }
+
+    #[inline(always)]
+    fn numerator_resolved(&self, o: Vec3<S>, num: S::E2) -> bool {
+        S::dot_resolved(self.normal.exact(), o.exact(), num)
+    }
+
+    #[inline(always)]
+    fn outside(&self) -> u32 {
         let normal = self.normal;
-        let invalid = normal.x.outside_range()
+        normal.x.outside_range()
             | normal.y.outside_range()
             | normal.z.outside_range()
-            | self.offset.outside_range();
-        // Both dot products within their band (floats: no digits lost to underflow).
-        let resolved = S::dot_resolved(n, d, den) && S::dot_resolved(n, o, num);
-        (invalid == 0 && resolved).then_some((num, den, front_face))
+            | self.offset.outside_range()
     }
+}
 
-    /// The hit, if any.
-    #[inline(always)]
-    fn hit(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<Hit<S>> {
-        match self.moderate(ray, interval) {
-            Some(decided) => decided.and_then(|found| self.hit_at(found)),
-            None => self.careful(ray, interval),
-        }
+/// `(t·den, den, front_face)` of a crossing inside the interval, with `den` positive.
+/// Division-free.
+#[inline(always)]
+pub(crate) fn crossing<S: Scalar>(
+    flat: &impl Flat<S>,
+    ray: &Ray<S>,
+    interval: Interval<S>,
+) -> Option<(S::E2, S::E2, bool)> {
+    if !ray.admitted(interval) {
+        return None;
     }
+    // Any normal and offset: their products with in-domain values fit (see the domain),
+    // even fixed point's invalid value, so its test waits for a crossing (misses skip it).
+    // A normal or direction that is not finite makes `denom` not finite (∞·0 is `NaN`),
+    // which the test on `den` rejects.
+    let n = flat.normal().exact();
+    let denom: S::E2 = n.dot(ray.direction.exact());
+    let num = flat.numerator(ray.origin);
+    let front_face = denom < S::E2::ZERO;
+    let (num, den) = (num.negate_if(front_face), denom.negate_if(front_face));
+    if !den.is_positive_normal() {
+        return None;
+    }
+    if !S::ratio_within2(num, den, interval) {
+        return None;
+    }
+    // Both dot products within their band (floats: no digits lost to underflow).
+    let resolved =
+        S::dot_resolved(n, ray.direction.exact(), den) && flat.numerator_resolved(ray.origin, num);
+    (flat.outside() == 0 && resolved).then_some((num, den, front_face))
+}
 
+/// The hit's `(t, point, front_face)`, if any: [`moderate`] or [`careful`].
+#[inline(always)]
+pub(crate) fn solve<S: Scalar>(
+    flat: &impl Flat<S>,
+    ray: &Ray<S>,
+    interval: Interval<S>,
+) -> Option<(S, Vec3<S>, bool)> {
+    match moderate(flat, ray, interval) {
+        Some(decided) => decided,
+        None => careful(flat, ray, interval),
+    }
+}
+
+/// Steps 1 to 5 for every query (fixed point's only path), or for a float query the
+/// moderate path left.
+#[inline(always)]
+fn careful<S: Scalar>(
+    flat: &impl Flat<S>,
+    ray: &Ray<S>,
+    interval: Interval<S>,
+) -> Option<(S, Vec3<S>, bool)> {
+    let crossing = crossing(flat, ray, interval)?;
+    at(crossing, ray, interval)
+}
+
+/// Floats, the common case (step 0): `n·D` and `n·O + d` both
+/// [moderate](Exact::moderate), where every check of the careful path passes by itself
+/// but the point's. Decided here with one division; `None` sends the query on to the
+/// careful path (always, in fixed point).
+#[inline(always)]
+fn moderate<S: Scalar>(
+    flat: &impl Flat<S>,
+    ray: &Ray<S>,
+    interval: Interval<S>,
+) -> Option<Option<(S, Vec3<S>, bool)>> {
+    if S::EXACT_HITS {
+        // Fixed point: its products are formed only inside the domain (step 1).
+        return None;
+    }
+    let n = flat.normal().exact();
+    let denom: S::E2 = n.dot(ray.direction.exact());
+    let num = flat.numerator(ray.origin);
+    if !Exact::moderate(denom, num, num) {
+        return None;
+    }
+    // Behind the origin, `t < 0 ≤ t_min`, is decided before dividing: a soft-float
+    // division costs more than the whole query otherwise.
+    // (Both moderate: their product is normal, with the sign of `t`.)
+    if num * denom < S::E4::ZERO && interval.min >= S::ZERO {
+        return Some(None);
+    }
+    let t = S::ratio2(num, denom);
+    let point = ray.at_exact(t);
+    let hit = interval.contains(t) && point.is_finite();
+    Some(hit.then_some((t, point, denom < S::E2::ZERO)))
+}
+
+/// The hit of a [`crossing`]: its one division.
+#[inline(always)]
+pub(crate) fn at<S: Scalar>(
+    (num, den, front_face): (S::E2, S::E2, bool),
+    ray: &Ray<S>,
+    interval: Interval<S>,
+) -> Option<(S, Vec3<S>, bool)> {
+    let t = S::ratio2(num, den);
+    let point = ray.at_exact(t);
+    let resolved = S::quotient_resolved(t, num == S::E2::ZERO);
+    (interval.contains(t) && t.is_finite() && point.is_finite() && resolved)
+        .then_some((t, point, front_face))
+}
+
+impl<S: Scalar> Plane<S> {
     /// The [`Hit`] of `(t, point, front_face)`.
     #[inline(always)]
     fn hit_at(&self, (t, point, front_face): (S, Vec3<S>, bool)) -> Option<Hit<S>> {
@@ -204,87 +309,33 @@ impl<S: Scalar> Plane<S> {
             barycentric: None,
         })
     }
-
-    /// Steps 1 to 6 for every query (fixed point's only path), or for a float query the
-    /// moderate path left.
-    #[inline(always)]
-    fn careful(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<Hit<S>> {
-        let crossing = self.crossing(ray, interval)?;
-        let found = Self::at(crossing, ray, interval)?;
-        self.hit_at(found)
-    }
-
-    /// Floats, the common case (step 0): `n·D` and `n·O + d` both
-    /// [moderate](Exact::moderate), where every check of the careful path passes by itself
-    /// but the point's. Decided here with one division; `None` sends the query on to the
-    /// careful path (always, in fixed point).
-    #[inline(always)]
-    fn moderate(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<Option<(S, Vec3<S>, bool)>> {
-        if S::EXACT_HITS {
-            // Fixed point: its products are formed only inside the domain (step 1).
-            return None;
-        }
-        let n = self.normal.exact();
-        let denom: S::E2 = n.dot(ray.direction.exact());
-        let num: S::E2 = -(n.dot(ray.origin.exact()) + self.offset.exact().into());
-        if !Exact::moderate(denom, num, num) {
-            return None;
-        }
-        // Behind the origin, `t < 0 ≤ t_min`, is decided before dividing: a soft-float
-        // division costs more than the whole query otherwise.
-        // (Both moderate: their product is normal, with the sign of `t`.)
-        if num * denom < S::E4::ZERO && interval.min >= S::ZERO {
-            return Some(None);
-        }
-        let t = S::ratio2(num, denom);
-        let point = ray.at_exact(t);
-        let hit = interval.contains(t) && point.is_finite();
-        Some(hit.then_some((t, point, denom < S::E2::ZERO)))
-    }
-
-    /// The hit of a [`Plane::crossing`]: its one division.
-    #[inline(always)]
-    fn at(
-        (num, den, front_face): (S::E2, S::E2, bool),
-        ray: &Ray<S>,
-        interval: Interval<S>,
-    ) -> Option<(S, Vec3<S>, bool)> {
-        let t = S::ratio2(num, den);
-        let point = ray.at_exact(t);
-        let resolved = S::quotient_resolved(t, num == S::E2::ZERO);
-        (interval.contains(t) && t.is_finite() && point.is_finite() && resolved)
-            .then_some((t, point, front_face))
-    }
 }
 
 impl<S: Scalar> Shape<S> for Plane<S> {
     #[inline]
     fn closest_hit(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<Hit<S>> {
-        self.hit(ray, interval)
+        solve(self, ray, interval).and_then(|found| self.hit_at(found))
     }
 
     #[inline]
     fn any_hit(&self, ray: &Ray<S>, interval: Interval<S>) -> bool {
-        match self.moderate(ray, interval) {
+        match moderate(self, ray, interval) {
             Some(decided) => decided.is_some(),
-            None => self.careful_any_hit(ray, interval),
+            None => careful_any_hit(self, ray, interval),
         }
     }
 }
 
-impl<S: Scalar> Plane<S> {
-    /// `any_hit` by steps 1 to 5.
-    #[inline(always)]
-    fn careful_any_hit(&self, ray: &Ray<S>, interval: Interval<S>) -> bool {
-        // `t` rounded stays in the interval (its ends are representable), so only the point
-        // can fail; where it surely fits, `closest_hit` hits without this dividing.
-        let Some(crossing) = self.crossing(ray, interval) else {
-            return false;
-        };
-        let (num, den, _) = crossing;
-        S::lands_in_range2(num, den, ray.direction.exact())
-            || Self::at(crossing, ray, interval).is_some()
-    }
+/// `any_hit` by steps 1 to 5.
+#[inline(always)]
+fn careful_any_hit<S: Scalar>(flat: &impl Flat<S>, ray: &Ray<S>, interval: Interval<S>) -> bool {
+    // `t` rounded stays in the interval (its ends are representable), so only the point
+    // can fail; where it surely fits, `closest_hit` hits without this dividing.
+    let Some(crossing) = crossing(flat, ray, interval) else {
+        return false;
+    };
+    let (num, den, _) = crossing;
+    S::lands_in_range2(num, den, ray.direction.exact()) || at(crossing, ray, interval).is_some()
 }
 
 #[cfg(all(test, feature = "libm"))] // the tests compare with floats

@@ -695,6 +695,21 @@ pub trait Scalar: Arithmetic + Send + Sync {
     /// ```
     fn unit3(v: Vec3<Self::E3>) -> Option<Vec3<Self>>;
 
+    /// Whether `|v| ≤ r` for a vector and a length `r ≥ 0` of degree three, without a square
+    /// root: the disc's rim. Floats compare the squares with both sides scaled by one power
+    /// of two to a largest magnitude in `[1, 2)`, so that neither overflows or underflows at
+    /// any scale (an infinite `v` is outside); fixed point compares the squares of all four
+    /// values shifted to 62 bits, in 128, so the answer is exact but where `|v|` and `r` agree
+    /// to 2⁻⁶⁰ of their size.
+    ///
+    /// ```
+    /// use isect::{Scalar, Vec3};
+    ///
+    /// assert!(f32::within3(Vec3::new(3e-30, 4e-30, 0.0), 5e-30));
+    /// assert!(!f32::within3(Vec3::new(3e30, 4.01e30, 0.0), 5e30));
+    /// ```
+    fn within3(v: Vec3<Self::E3>, r: Self::E3) -> bool;
+
     /// `a × b` with each component's sign exact: the plain product for fixed point (exact
     /// already), [`Arithmetic::difference_of_products`] per component for floats. The
     /// watertight test's fallback for a sliver whose rounded cross product is zero.
@@ -1353,6 +1368,13 @@ macro_rules! impl_float {
             #[inline]
             fn unit2(v: Vec3<Self>) -> Option<Vec3<Self>> {
                 v.try_normalize()
+            }
+
+            #[inline]
+            fn within3(v: Vec3<Self>, r: Self) -> bool {
+                let k = Self::unit_exponent(&[v.x, v.y, v.z, r]);
+                let (v, r) = (v.map(|x| x.scale_pow2(k)), r.scale_pow2(k));
+                Exact::all_finite(v.x, v.y, v.z) && v.length_squared() <= r * r
             }
 
             #[inline]

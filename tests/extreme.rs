@@ -23,8 +23,9 @@ mod common;
 
 use common::*;
 use isect::cuboid::Cuboid;
+use isect::disc::Disc;
 use isect::reference::check::band_margin;
-use isect::reference::{Outcome, Query, ray_cuboid, ray_plane, ray_sphere, ray_triangle};
+use isect::reference::{Outcome, Query, ray_cuboid, ray_disc, ray_plane, ray_sphere, ray_triangle};
 use isect::triangle::{
     Cramer, MollerTrumbore, PreparedTriangle, Projection, Triangle, TriangleTest, Watertight,
 };
@@ -366,6 +367,33 @@ fn cuboid_domain(lim: &Limits, o: [f64; 3], d: [f64; 3], b: [[f64; 3]; 2], t: f6
     }) && lim.root(t, o, d)
 }
 
+/// The disc's float domain: the plane's with `f = C − O` in place of `O` and the offset
+/// (`n·D` normal and finite, `f`, `n·f` finite, both resolved), a finite radius, a root
+/// normal or zero with a finite point, and `P − C` finite.
+fn disc_domain(
+    lim: &Limits,
+    o: [f64; 3],
+    d: [f64; 3],
+    (c, n, r): ([f64; 3], [f64; 3], f64),
+    t: f64,
+) -> bool {
+    let nd = (0, 1, 1);
+    let nf = (1, 0, 1);
+    let f = sub(c, o);
+    let p = add(o, scale(d, t));
+    lim.all_finite([n[0] * d[0], n[1] * d[1], n[2] * d[2]], nd)
+        && lim.normal(dot(n, d), nd)
+        && lim.finite(dot(n, d), nd)
+        && lim.all_finite(f, L)
+        && lim.all_finite([n[0] * f[0], n[1] * f[1], n[2] * f[2]], nf)
+        && lim.finite(dot(n, f), nf)
+        && lim.resolved(n, d, dot(n, d), nd)
+        && lim.resolved(n, f, dot(n, f), nf)
+        && lim.finite(r, L)
+        && lim.root(t, o, d)
+        && lim.all_finite(sub(p, c), L)
+}
+
 /// A triangle test's float domain: the edges and `s = O − v0` finite, their cross products and
 /// triple products with each other and `D` (`n = e1 × e2`, `p = D × e2`, `q = s × e1`, `n·D`,
 /// `n·s`, `s·p`, `D·q`) finite, each of their products zero or normal, the determinant `n·D`
@@ -486,8 +514,9 @@ fn float_domains(
     (n, off): ([f64; 3], f64),
     v: [[f64; 3]; 3],
     b: [[f64; 3]; 2],
-    t: [f64; 4],
-) -> [bool; 8] {
+    disc: ([f64; 3], [f64; 3], f64),
+    t: [f64; 5],
+) -> [bool; 9] {
     let tri = triangle_domain(lim, o, d, v, t[2]);
     [
         sphere_domain(lim, o, d, c, r, t[0]),
@@ -498,12 +527,13 @@ fn float_domains(
         watertight_domain(lim, o, d, v, t[2]),
         prepared_domain(lim, o, d, v, t[2]),
         cuboid_domain(lim, o, d, b, t[3]),
+        disc_domain(lim, o, d, disc, t[4]),
     ]
 }
 
 /// The oracle's root of each outcome (`NaN` without a hit).
-fn roots(outcomes: &[&Outcome; 8]) -> [f64; 4] {
-    [0, 1, 2, 7].map(|k| outcomes[k].hit.map_or(f64::NAN, |h| h.t))
+fn roots(outcomes: &[&Outcome; 9]) -> [f64; 5] {
+    [0, 1, 2, 7, 8].map(|k| outcomes[k].hit.map_or(f64::NAN, |h| h.t))
 }
 
 struct Kernel {
@@ -541,7 +571,7 @@ fn shape<S: Float, T: Shape<S>>(s: T) -> impl Fn(&Ray<S>, Interval<S>) -> (Optio
 }
 
 /// Each kernel's name and measured bound in type `$t` ([`Measured`]), in one order: the
-/// sphere, the plane, the five triangle tests on `tri`, and the box.
+/// sphere, the plane, the five triangle tests on `tri`, the box and the disc.
 macro_rules! measured {
     ($t:ty) => {{
         fn of<K: Measured<$t>>() -> (&'static str, ErrorBound) {
@@ -556,16 +586,17 @@ macro_rules! measured {
             of::<Watertight>(),
             of::<PreparedTriangle<$t>>(),
             of::<Cuboid<$t>>(),
+            of::<Disc<$t>>(),
         ]
     }};
 }
 
 /// The kernels' names, in [`measured!`]'s order (the same in every type).
-fn kernel_names() -> [&'static str; 8] {
+fn kernel_names() -> [&'static str; 9] {
     measured!(f64).map(|(name, _)| name)
 }
 
-fn kernels_on<S: Float>((sphere, plane, tri, cuboid): Shapes<S>) -> [Box<Run<S>>; 8]
+fn kernels_on<S: Float>((sphere, plane, tri, cuboid, disc): Shapes<S>) -> [Box<Run<S>>; 9]
 where
     PreparedTriangle<S>: From<Triangle<S>>,
 {
@@ -578,17 +609,28 @@ where
         Box::new(by::<Watertight, S>(tri)),
         Box::new(shape(PreparedTriangle::from(tri))),
         Box::new(shape(cuboid)),
+        Box::new(shape(disc)),
     ]
 }
 
-/// The sphere's, the plane's, the triangle's and the box's outcome, one per kernel in
-/// [`measured!`]'s order.
-fn per_kernel([sphere, plane, tri, cuboid]: [&Outcome; 4]) -> [&Outcome; 8] {
-    [sphere, plane, tri, tri, tri, tri, tri, cuboid]
+/// The sphere's, the plane's, the triangle's, the box's and the disc's outcome, one per
+/// kernel in [`measured!`]'s order.
+fn per_kernel([sphere, plane, tri, cuboid, disc]: [&Outcome; 5]) -> [&Outcome; 9] {
+    [sphere, plane, tri, tri, tri, tri, tri, cuboid, disc]
 }
 
-/// One case's shapes: a sphere, a plane, a triangle and a box.
-type Shapes<S> = (Sphere<S>, Plane<S>, Triangle<S>, Cuboid<S>);
+/// One case's shapes: a sphere, a plane, a triangle, a box and a disc.
+type Shapes<S> = (Sphere<S>, Plane<S>, Triangle<S>, Cuboid<S>, Disc<S>);
+
+/// The disc's oracle outcome.
+fn disc_outcome<S: Float>(q: &Query, disc: &Disc<S>) -> Outcome {
+    ray_disc(
+        q,
+        exact(disc.center),
+        exact(disc.normal),
+        disc.radius.into(),
+    )
+}
 
 /// The box spanned by the case's first two points.
 fn cuboid_of(points: &[[f64; 3]; 3]) -> [[f64; 3]; 2] {
@@ -605,8 +647,8 @@ fn tally_case<S: Float>(
     slot: usize,
     case: &Case<S>,
     shapes: Shapes<S>,
-    outcomes: [&Outcome; 8],
-    domains: [bool; 8],
+    outcomes: [&Outcome; 9],
+    domains: [bool; 9],
 ) where
     PreparedTriangle<S>: From<Triangle<S>>,
 {
@@ -620,7 +662,7 @@ fn tally_case<S: Float>(
 }
 
 /// A tally per kernel, each with its band for the type (in [`measured!`]'s order).
-fn tallies(bounds: [(&'static str, ErrorBound); 8]) -> Vec<Kernel> {
+fn tallies(bounds: [(&'static str, ErrorBound); 9]) -> Vec<Kernel> {
     bounds
         .into_iter()
         .map(|(name, bound)| Kernel {
@@ -651,7 +693,10 @@ fn run_all(seed: u64, cases: usize) -> Vec<Kernel> {
         let [lo, hi] = cuboid_of(&raw.points);
         let cuboid = Cuboid::new(vec(lo), vec(hi));
         let cuboid_out = ray_cuboid(&q, exact(cuboid.min), exact(cuboid.max));
-        let outcomes = per_kernel([&sphere_out, &plane_out, &tri_out, &cuboid_out]);
+        // The disc in the plane, around the sphere's centre with its radius.
+        let disc = Disc::new(sphere.center, normal, sphere.radius);
+        let disc_out = disc_outcome(&q, &disc);
+        let outcomes = per_kernel([&sphere_out, &plane_out, &tri_out, &cuboid_out, &disc_out]);
         let domains = float_domains(
             &Limits::of::<f32>(),
             exact(case.ray.origin),
@@ -660,9 +705,10 @@ fn run_all(seed: u64, cases: usize) -> Vec<Kernel> {
             (exact(plane.normal), plane.offset.into()),
             [tri.v0, tri.v1, tri.v2].map(exact),
             [cuboid.min, cuboid.max].map(exact),
+            (exact(disc.center), exact(disc.normal), disc.radius.into()),
             roots(&outcomes),
         );
-        let shapes = (sphere, plane, tri, cuboid);
+        let shapes = (sphere, plane, tri, cuboid, disc);
         tally_case(&mut kernels, k % 3, &case, shapes, outcomes, domains);
     }
     kernels
@@ -734,7 +780,9 @@ fn f64_scaled_across_the_exponent_range() {
         let cuboid = Cuboid::new(vec(lo), vec(hi));
         let unit_box = cuboid_of(&unit.points);
         let cuboid_out = ray_cuboid(&q, unit_box[0], unit_box[1]);
-        let outcomes = per_kernel([&sphere_out, &plane_out, &tri_out, &cuboid_out]);
+        let disc = Disc::new(vec(points[0]), vec(n), radius);
+        let disc_out = ray_disc(&q, unit.points[0], normal, unit.length);
+        let outcomes = per_kernel([&sphere_out, &plane_out, &tri_out, &cuboid_out, &disc_out]);
         // The domains from the unit case, its quantities scaled by the case's exponents.
         let limits = Limits {
             scale: (a, b, c),
@@ -748,13 +796,14 @@ fn f64_scaled_across_the_exponent_range() {
             (normal, offset),
             unit.points,
             unit_box,
+            (unit.points[0], normal, unit.length),
             roots(&outcomes),
         );
         tally_case(
             &mut kernels,
             0,
             &case,
-            (sphere, plane, tri, cuboid),
+            (sphere, plane, tri, cuboid, disc),
             outcomes,
             domains,
         );
@@ -798,7 +847,7 @@ fn draw_fixed<S: Float>(rng: &mut Rng, family: Family) -> Raw {
 /// same counts and assertions as for `f32`.
 fn fixed_across_the_bit_range<S: Float>(
     seed: u64,
-    bounds: [(&'static str, ErrorBound); 8],
+    bounds: [(&'static str, ErrorBound); 9],
 ) -> Vec<Kernel>
 where
     PreparedTriangle<S>: From<Triangle<S>>,
@@ -821,7 +870,9 @@ where
         let [lo, hi] = cuboid_of(&raw.points);
         let cuboid = Cuboid::new(vec::<S>(lo), vec(hi));
         let cuboid_out = ray_cuboid(&q, exact(cuboid.min), exact(cuboid.max));
-        let outcomes = per_kernel([&sphere_out, &plane_out, &tri_out, &cuboid_out]);
+        let disc = Disc::new(sphere.center, normal, sphere.radius);
+        let disc_out = disc_outcome(&q, &disc);
+        let outcomes = per_kernel([&sphere_out, &plane_out, &tri_out, &cuboid_out, &disc_out]);
         // The fixed-point domain: coordinates, direction and radius within `DOMAIN`, the
         // plane's coefficients and the interval valid.
         let inside =
@@ -837,11 +888,13 @@ where
             .all(valid);
         let tri_in = inside(tri.v0) && inside(tri.v1) && inside(tri.v2);
         let cuboid_in = inside(cuboid.min) && inside(cuboid.max);
+        let normal_valid = [normal.x, normal.y, normal.z].into_iter().all(valid);
+        let disc_in = sphere_in && normal_valid;
         let domains = [
-            sphere_in, plane_in, tri_in, tri_in, tri_in, tri_in, tri_in, cuboid_in,
+            sphere_in, plane_in, tri_in, tri_in, tri_in, tri_in, tri_in, cuboid_in, disc_in,
         ]
         .map(|d| d && ray_in);
-        let shapes = (sphere, plane, tri, cuboid);
+        let shapes = (sphere, plane, tri, cuboid, disc);
         tally_case(&mut kernels, k % 3, &case, shapes, outcomes, domains);
     }
     kernels
@@ -887,7 +940,7 @@ fn report(type_name: &str, kernels: &[Kernel]) -> usize {
 }
 
 /// Runs [`fixed_across_the_bit_range`] and asserts as the `f32` test does.
-fn fixed_test<S: Float>(seed: u64, bounds: [(&'static str, ErrorBound); 8])
+fn fixed_test<S: Float>(seed: u64, bounds: [(&'static str, ErrorBound); 9])
 where
     PreparedTriangle<S>: From<Triangle<S>>,
 {
@@ -946,7 +999,8 @@ fn requery_at_ordinary_scales() {
             );
             let [lo, hi] = cuboid_of(&raw.points.map(s3));
             let cuboid = Cuboid::new(vec(lo), vec(hi));
-            let runs = kernels_on((sphere, plane, tri, cuboid));
+            let disc = Disc::new(sphere.center, plane.normal, sphere.radius);
+            let runs = kernels_on((sphere, plane, tri, cuboid, disc));
             for (slot, run) in out.iter_mut().zip(runs) {
                 if let Some(hit) = run(&case.ray, case.interval).0 {
                     slot.1 += 1;

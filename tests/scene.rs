@@ -7,7 +7,8 @@ mod common;
 use common::*;
 use isect::bvh::{Node, SceneBvh};
 use isect::cuboid::Cuboid;
-use isect::reference::{Query, ray_cuboid, ray_plane, ray_sphere, ray_triangle};
+use isect::disc::Disc;
+use isect::reference::{Outcome, Query, ray_cuboid, ray_disc, ray_plane, ray_sphere, ray_triangle};
 use isect::scene::{Mesh, Object, Scene};
 use isect::triangle::{PreparedTriangle, Triangle};
 use isect::{Hit, Interval, Plane, Ray, Shape, Sphere, Vec3};
@@ -65,7 +66,7 @@ where
         prepared: Vec::new(),
     };
     for _ in 0..n {
-        let kind = rng.next_u64() % 6;
+        let kind = rng.next_u64() % 7;
         let c = rng.in_cube(10.0);
         let object = match kind {
             0 => Object::Sphere(Sphere::new(vec(c), S::round(rng.range(0.3, 3.0)))),
@@ -89,6 +90,11 @@ where
                 let half = [0; 3].map(|_| rng.range(0.1, 2.0));
                 Object::Cuboid(Cuboid::new(vec(sub(c, half)), vec(add(c, half))))
             }
+            6 => Object::Disc(Disc::new(
+                vec(c),
+                vec(rng.unit_vector()),
+                S::round(rng.range(0.3, 3.0)),
+            )),
             _ => {
                 let (v, f) = octahedron(c, rng.range(0.5, 3.0));
                 built.vertices.push(v.into_iter().map(vec).collect());
@@ -136,6 +142,7 @@ fn per_object<S: Float>(
         Object::Sphere(s) => s.closest_hit(ray, i).map(|h| (h, None)),
         Object::Plane(p) => p.closest_hit(ray, i).map(|h| (h, None)),
         Object::Cuboid(c) => c.closest_hit(ray, i).map(|h| (h, None)),
+        Object::Disc(d) => d.closest_hit(ray, i).map(|h| (h, None)),
         Object::Triangle(t) => t.closest_hit(ray, i).map(|h| (h, None)),
         Object::PreparedTriangle(t) => t.closest_hit(ray, i).map(|h| (h, None)),
         Object::Mesh(m) => m.closest_hit_indexed(ray, i).map(|(h, k)| (h, Some(k))),
@@ -145,33 +152,33 @@ fn per_object<S: Float>(
     }
 }
 
-/// The oracle's closest `t` on an object, with its margin; `source` is the triangle a
+/// The oracle's answer on an object (per triangle for a mesh); `source` is the triangle a
 /// prepared triangle was made from.
-fn reference<S: Float>(
-    o: &Object<'_, S>,
-    source: Option<Triangle<S>>,
-    q: &Query,
-) -> Vec<(Option<f64>, f64)> {
+fn reference<S: Float>(o: &Object<'_, S>, source: Option<Triangle<S>>, q: &Query) -> Vec<Outcome> {
     let tri = |t: Triangle<S>| {
-        let out = ray_triangle(
+        ray_triangle(
             q,
             [t.v0, t.v1, t.v2].map(exact),
             isect::triangle::Culling::Off,
-        );
-        (out.hit.map(|h| h.t), out.margin)
+        )
     };
     match o {
         Object::Sphere(s) => {
-            let out = ray_sphere(q, exact(s.center), s.radius.into());
-            vec![(out.hit.map(|h| h.t), out.margin)]
+            vec![ray_sphere(q, exact(s.center), s.radius.into())]
         }
         Object::Plane(p) => {
-            let out = ray_plane(q, exact(p.normal), p.offset.into());
-            vec![(out.hit.map(|h| h.t), out.margin)]
+            vec![ray_plane(q, exact(p.normal), p.offset.into())]
         }
         Object::Cuboid(c) => {
-            let out = ray_cuboid(q, exact(c.min), exact(c.max));
-            vec![(out.hit.map(|h| h.t), out.margin)]
+            vec![ray_cuboid(q, exact(c.min), exact(c.max))]
+        }
+        Object::Disc(d) => {
+            vec![ray_disc(
+                q,
+                exact(d.center),
+                exact(d.normal),
+                d.radius.into(),
+            )]
         }
         Object::Triangle(t) => vec![tri(*t)],
         Object::PreparedTriangle(_) => vec![tri(source.expect("a prepared triangle has a source"))],
@@ -235,7 +242,8 @@ where
 
             // The same answer as the oracle, where the oracle is unambiguous.
             let q = Case { ray, interval }.query();
-            let mut ts: Vec<(f64, usize)> = Vec::new();
+            let speed = norm(q.direction);
+            let mut ts: Vec<(f64, usize, f64)> = Vec::new();
             let mut unclear = false;
             let mut sources = built.sources.iter();
             for (k, o) in objects.iter().enumerate() {
@@ -247,16 +255,19 @@ where
                 } else {
                     o
                 };
-                for (t, margin) in reference(o, source, &q) {
-                    unclear |= margin.is_nan() || margin < band;
-                    if let Some(t) = t {
-                        ts.push((t, k));
+                for out in reference(o, source, &q) {
+                    unclear |= out.margin.is_nan() || out.margin < band;
+                    if let Some(hit) = out.hit {
+                        // A kernel's `t` errs by its bound times `L / (|D|·cos θ)`, and the
+                        // margin is at most the cosine of a flat surface's incidence.
+                        let conditioned = out.scale / (speed * out.margin);
+                        ts.push((hit.t, k, hit.t.abs().max(1.0).max(conditioned)));
                     }
                 }
             }
             ts.sort_by(|a, b| a.0.total_cmp(&b.0));
             // Two objects closer in t than the type can tell apart: either may be reported.
-            let close = 1e4 * S::EPSILON * ts.first().map_or(1.0, |t| t.0.abs().max(1.0));
+            let close = 1e4 * S::EPSILON * ts.first().map_or(1.0, |t| t.2);
             let tie = ts.len() > 1 && ts[1].0 - ts[0].0 <= close && ts[1].1 != ts[0].1;
             if unclear || tie {
                 ambiguous += 1;
@@ -265,7 +276,7 @@ where
             checked += 1;
             match (got, ts.first()) {
                 (None, None) => {}
-                (Some(g), Some(&(t, k))) => {
+                (Some(g), Some(&(t, k, _))) => {
                     hits += 1;
                     assert_eq!(g.object, k, "closest object");
                     // The kernels' accuracy is measured by their own differential tests; here

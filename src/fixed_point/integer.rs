@@ -383,6 +383,18 @@ pub(crate) fn ratio_times_below(num: i64, den: i64, d: [i32; 3], bound: u32) -> 
 /// Number of significant bits of `x` (0 for 0), by halving: a Cortex-M0 has no count of
 /// leading zeros, and the library's is a call per 32-bit word.
 #[inline]
+/// `|v| ≤ r` for `r ≥ 0`: the squares of all four shifted to 62 bits (by the same amount,
+/// rounding down), in 128 bits; the shift's truncation moves each by at most one unit of
+/// 2⁻⁶¹ of the largest.
+pub(crate) fn within(v: [i128; 3], r: i128) -> bool {
+    let largest =
+        v[0].unsigned_abs() | v[1].unsigned_abs() | v[2].unsigned_abs() | r.unsigned_abs();
+    let shift = bits(largest).saturating_sub(62);
+    // Each below 2^62 in magnitude after the shift: their squares sum below 2^126.
+    let [x, y, z, r] = [v[0], v[1], v[2], r].map(|x| (x >> shift) as i64);
+    mul_64(x, x) + mul_64(y, y) + mul_64(z, z) <= mul_64(r, r)
+}
+
 fn bits(x: u128) -> u32 {
     let (word, base) = if x >> 64 != 0 {
         ((x >> 64) as u64, 64)

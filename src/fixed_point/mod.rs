@@ -796,6 +796,11 @@ macro_rules! fixed_scalar {
             }
 
             #[inline]
+            fn within3(v: Vec3<Cubic<$frac>>, r: Cubic<$frac>) -> bool {
+                integer::within([v.x.0, v.y.0, v.z.0], r.0)
+            }
+
+            #[inline]
             fn unit3(v: Vec3<Cubic<$frac>>) -> Option<Vec3<Self>> {
                 let [x, y, z] = integer::unit([v.x.0, v.y.0, v.z.0], $frac)?;
                 Some(Vec3::new(Self::from_bits(x), Self::from_bits(y), Self::from_bits(z)))

@@ -17,10 +17,11 @@
 //! ```
 
 use super::check::{Answer, Checked, Measures, check, hit_invariants};
-use super::{Outcome, Query, ray_box, ray_cuboid, ray_plane, ray_sphere, ray_triangle};
+use super::{Outcome, Query, ray_box, ray_cuboid, ray_disc, ray_plane, ray_sphere, ray_triangle};
 use crate::aabb::{Aabb, SlabRay};
 use crate::bound::{ErrorBound, Measured};
 use crate::cuboid::Cuboid;
+use crate::disc::Disc;
 use crate::hit::Hit;
 use crate::implicit::{Implicit, Search};
 use crate::interval::Interval;
@@ -46,6 +47,8 @@ pub const TARGETS: &[&str] = &[
     "plane_f64",
     "cuboid_f32",
     "cuboid_f64",
+    "disc_f32",
+    "disc_f64",
     "triangle_cramer",
     "triangle_moller_trumbore",
     "triangle_projection",
@@ -81,6 +84,8 @@ pub fn run(target: &str, data: &[u8]) -> Result<(), String> {
         "plane_f64" => decode(u).map_or(Ok(()), plane_case::<f64>),
         "cuboid_f32" => decode(u).map_or(Ok(()), cuboid_case::<f32>),
         "cuboid_f64" => decode(u).map_or(Ok(()), cuboid_case::<f64>),
+        "disc_f32" => decode(u).map_or(Ok(()), disc_case::<f32>),
+        "disc_f64" => decode(u).map_or(Ok(()), disc_case::<f64>),
         "triangle_cramer" => decode(u).map_or(Ok(()), triangle_case::<f32, Cramer>),
         "triangle_moller_trumbore" => {
             decode(u).map_or(Ok(()), triangle_case::<f32, MollerTrumbore>)
@@ -288,6 +293,34 @@ where
     .map_err(|e| format!("{e} on {b:?}"))
 }
 
+fn disc_case<S: Fuzzed>((c, ray, interval): (Disc<S>, Ray<S>, Interval<S>)) -> Result<(), String>
+where
+    Disc<S>: Measured<S>,
+{
+    let outcome = ray_disc(
+        &Query::from((ray, interval)),
+        exact(c.center),
+        exact(c.normal),
+        c.radius.into(),
+    );
+    let mut values = ray_values(&ray, interval);
+    values.extend(exact(c.center));
+    values.extend(exact(c.normal));
+    values.push(c.radius.into());
+    let answer = (c.closest_hit(&ray, interval), c.any_hit(&ray, interval));
+    judge(
+        &ray,
+        interval,
+        answer,
+        &outcome,
+        Measures::Plane,
+        Disc::<S>::ERROR_BOUND,
+        in_domain::<S>(&values),
+        Disc::<S>::NAME,
+    )
+    .map_err(|e| format!("{e} on {c:?}"))
+}
+
 fn triangle_outcome<S: Checked>(
     t: &Triangle<S>,
     ray: &Ray<S>,
@@ -416,6 +449,7 @@ where
     S: Checked + Arbitrary<'a>,
     PreparedTriangle<S>: From<Triangle<S>>,
     Cuboid<S>: Measured<S>,
+    Disc<S>: Measured<S>,
 {
     let Some((s, p, t, ray, interval)) =
         decode::<(Sphere<S>, Plane<S>, Triangle<S>, Ray<S>, Interval<S>)>(u)
@@ -427,8 +461,11 @@ where
     }
     let solid = Cuboid::new(t.bounding_box().min, t.bounding_box().max);
     fixed_cuboid(&solid, &ray, interval)?;
+    // The disc in the plane's normal around the sphere: decided exactly inside the domain.
+    let disc = Disc::new(s.center, p.normal, s.radius);
+    fixed_disc(&disc, &ray, interval)?;
     let prepared = PreparedTriangle::from(t);
-    let kernels: [(&str, Option<Hit<S>>, bool); 8] = [
+    let kernels: [(&str, Option<Hit<S>>, bool); 9] = [
         (
             "sphere",
             s.closest_hit(&ray, interval),
@@ -468,6 +505,11 @@ where
             "cuboid",
             solid.closest_hit(&ray, interval),
             solid.any_hit(&ray, interval),
+        ),
+        (
+            "disc",
+            disc.closest_hit(&ray, interval),
+            disc.any_hit(&ray, interval),
         ),
     ];
     for (name, closest, any) in kernels {
@@ -512,13 +554,43 @@ where
     .map_err(|e| format!("cuboid: {e} for {b:?} {ray:?} {interval:?}"))
 }
 
-/// A small scene of arbitrary spheres, planes, triangles and boxes.
+/// The fixed-point disc against the oracle inside the domain (its centre, radius and ray),
+/// as [`fixed_cuboid`].
+fn fixed_disc<S: Checked>(c: &Disc<S>, ray: &Ray<S>, interval: Interval<S>) -> Result<(), String>
+where
+    Disc<S>: Measured<S>,
+{
+    let n = c.normal;
+    let valid = (n.x.outside_range() | n.y.outside_range() | n.z.outside_range()) == 0;
+    let in_domain = c.center.in_domain() & c.radius.in_domain() & ray.admitted(interval) & valid;
+    if !in_domain {
+        return Ok(());
+    }
+    let outcome = ray_disc(
+        &Query::from((*ray, interval)),
+        exact(c.center),
+        exact(c.normal),
+        c.radius.into(),
+    );
+    let answer = Answer {
+        ray: *ray,
+        interval,
+        closest: c.closest_hit(ray, interval),
+        any: c.any_hit(ray, interval),
+    };
+    check(&answer, &outcome, Measures::Plane, &Disc::<S>::ERROR_BOUND)
+        .map(|_| ())
+        .map_err(|e| format!("disc: {e} for {c:?} {ray:?} {interval:?}"))
+}
+
+/// A small scene of arbitrary spheres, planes, triangles, boxes and discs.
 #[derive(Arbitrary, Debug)]
 enum SceneObject {
     Sphere(Sphere<f32>),
     Plane(Plane<f32>),
     Triangle(Triangle<f32>),
     Cuboid(Cuboid<f32>),
+    Disc(Disc<f32>),
 }
 
 fn scene_case(
@@ -532,6 +604,7 @@ fn scene_case(
             SceneObject::Plane(p) => Object::Plane(p),
             SceneObject::Triangle(t) => Object::Triangle(t),
             SceneObject::Cuboid(c) => Object::Cuboid(c),
+            SceneObject::Disc(d) => Object::Disc(d),
         })
         .collect();
     let scene = Scene::new(&objects);
@@ -547,6 +620,7 @@ fn scene_case(
             Object::Plane(p) => p.closest_hit(&ray, interval),
             Object::Triangle(t) => t.closest_hit(&ray, interval),
             Object::Cuboid(c) => c.closest_hit(&ray, interval),
+            Object::Disc(d) => d.closest_hit(&ray, interval),
             _ => None,
         };
         if let Some(h) = hit {

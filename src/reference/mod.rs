@@ -412,6 +412,73 @@ pub fn ray_plane(query: &Query, normal: [f64; 3], offset: f64) -> Outcome {
     }
 }
 
+/// The hit of `query` on the disc of `center`, `normal` (any non-zero length) and `radius`.
+///
+/// `t = n·(C − O) / (n·D)`, a hit if in the interval and `|P − C| ≤ r` for `P = O + tD`.
+/// Margin, relative to `L = |O − C| + r + |tD|`:
+/// the cosine between ray and plane (zero when parallel), the hit point's distance from the
+/// rim `|(|P − C| − r)|` and the root's distance from the interval's ends (times `|D|`), both
+/// times that cosine.
+///
+/// ```
+/// use isect::reference::{Query, ray_disc};
+///
+/// let query = Query { origin: [0.5, 0.0, 2.0], direction: [0.0, 0.0, -1.0], t_min: 0.0, t_max: f64::INFINITY };
+/// let outcome = ray_disc(&query, [0.0; 3], [0.0, 0.0, 2.0], 1.0);
+/// assert_eq!(outcome.hit.unwrap().t, 2.0);
+/// // Half a unit inside the rim, against L = |O − C| + r + |tD| = √4.25 + 1 + 2.
+/// assert!((outcome.margin - 0.5 / (4.25f64.sqrt() + 3.0)).abs() < 1e-15);
+/// ```
+#[must_use]
+pub fn ray_disc(query: &Query, center: [f64; 3], normal: [f64; 3], radius: f64) -> Outcome {
+    if !finite(&[query.origin, query.direction, center, normal], &[radius])
+        || normal == [0.0; 3]
+        || query.direction == [0.0; 3]
+        || !(radius > 0.0)
+    {
+        return INVALID;
+    }
+    let (n, d, o, c) = (v(normal), v(query.direction), v(query.origin), v(center));
+    let (n_len, d_len) = (norm(n), norm(d));
+    let r = Dd::from(radius);
+    let denom = dot(n, d);
+    if denom.is_zero() {
+        return Outcome {
+            hit: None,
+            margin: 0.0,
+            scale: (norm(sub(o, c)) + r).to_f64(),
+            condition: 1.0,
+            invalid: false,
+            end_gap: f64::INFINITY,
+        };
+    }
+    let t = dot(n, sub(c, o)) / denom;
+    let point = add(o, scale(d, t));
+    let rho = norm(sub(point, c));
+    let cos = denom.abs() / (n_len * d_len);
+    let length = norm(sub(o, c)) + r + t.abs() * d_len;
+    let rim = ((rho - r).abs() * cos / length).to_f64();
+    let margin = cos
+        .to_f64()
+        .min(rim)
+        .min(end_margin(query, &[t], d_len * cos, length));
+    let hit = (in_interval(query, t) && rho <= r).then(|| RefHit {
+        t: t.to_f64(),
+        point: out(point),
+        normal: out(scale(n, Dd::ONE / n_len)),
+        front_face: denom < Dd::ZERO,
+        barycentric: None,
+    });
+    Outcome {
+        hit,
+        margin,
+        scale: length.to_f64(),
+        condition: 1.0,
+        invalid: false,
+        end_gap: end_gap(query, &[t]),
+    }
+}
+
 /// Whether the segment of `query`'s ray over its interval meets the closed box from `min` to
 /// `max`, decided exactly over the whole `f64` range, subnormals included: each slab's entry
 /// and exit as numerators over `|D_i|`, compared by cross-multiplication in exact dyadic

@@ -18,6 +18,7 @@ use cortex_m_semihosting::{debug, hprintln};
 use isect::aabb::{Aabb, SlabRay};
 use isect::bvh::{Bvh, Node};
 use isect::cuboid::Cuboid;
+use isect::disc::Disc;
 use isect::fixed_point::{Q16, Q24};
 use isect::scene::Mesh;
 use isect::triangle::{
@@ -98,6 +99,17 @@ where
     for (case, r) in [("hit", ray(0.1, 0.05, -1.0)), ("miss", ray(0.5, 0.5, -1.0))] {
         measure(k, "cuboid", case, || solid.closest_hit(&r, i));
         measure(k, "cuboid-any", case, || solid.any_hit(&r, i));
+    }
+
+    // The disc of radius 1 in the plane z = -5, facing the rays.
+    let disc = black_box(Disc::new(
+        S::v(0.0, 0.0, -5.0),
+        S::v(0.0, 0.0, 1.0),
+        S::from_f64(1.0),
+    ));
+    for (case, r) in [("hit", ray(0.1, 0.05, -1.0)), ("miss", ray(0.5, 0.5, -1.0))] {
+        measure(k, "disc", case, || disc.closest_hit(&r, i));
+        measure(k, "disc-any", case, || disc.any_hit(&r, i));
     }
 
     let plane = black_box(Plane::new(S::v(0.0, 1.0, 0.0), S::from_f64(1.0)));

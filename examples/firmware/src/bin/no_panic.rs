@@ -14,6 +14,7 @@ use cortex_m_rt::entry;
 use isect::aabb::{Aabb, SlabRay};
 use isect::bvh::{Bvh, Node, SceneBvh};
 use isect::cuboid::Cuboid;
+use isect::disc::Disc;
 use isect::fixed_point::Q16;
 use isect::implicit::{Implicit, Search};
 use isect::scene::{Mesh, Object, Scene};
@@ -56,6 +57,9 @@ fn exercise<S: Scalar>(
     count(cuboid.closest_hit(&ray, interval).is_some());
     count(cuboid.closest_hit_face(&ray, interval).is_some());
     count(cuboid.any_hit(&ray, interval));
+    let disc = Disc::new(v(x), v(x), x);
+    count(disc.closest_hit(&ray, interval).is_some());
+    count(disc.any_hit(&ray, interval));
     count(tri.closest_hit(&ray, interval).is_some());
     count(tri.any_hit(&ray, interval));
     count(
@@ -125,6 +129,7 @@ fn exercise<S: Scalar>(
             Object::Sphere(sphere),
             Object::Plane(plane),
             Object::Cuboid(cuboid),
+            Object::Disc(disc),
             Object::Triangle(tri),
             Object::PreparedTriangle(&prepared),
             Object::Mesh(mesh),
@@ -133,9 +138,9 @@ fn exercise<S: Scalar>(
         let scene = Scene::new(&objects);
         count(scene.closest_hit(&ray, interval).is_some());
         count(scene.any_hit(&ray, interval));
-        let mut nodes = [Node::EMPTY; 13];
-        let mut order = [0u32; 7];
-        let nodes = nodes.get_mut(..black_box(13)).unwrap_or(&mut []);
+        let mut nodes = [Node::EMPTY; 15];
+        let mut order = [0u32; 8];
+        let nodes = nodes.get_mut(..black_box(15)).unwrap_or(&mut []);
         if let Ok(tree) = SceneBvh::build(scene, nodes, &mut order) {
             count(tree.closest_hit(&ray, interval).is_some());
             count(tree.any_hit(&ray, interval));
@@ -162,6 +167,7 @@ fn exercise<S: Scalar>(
     count(Sphere::try_new(v(x), x).is_ok());
     count(Plane::try_new(v(x), x).is_ok());
     count(Cuboid::try_new(v(x), v(x)).is_ok());
+    count(Disc::try_new(v(x), v(x), x).is_ok());
     count(Triangle::try_new(v(x), v(x), v(x)).is_ok());
     count(
         Implicit::try_new(

@@ -42,6 +42,10 @@ fn query(x: S) -> bool {
         let b = isect::cuboid::Cuboid::new(v(x), v(x));
         hit |= black_box(b.closest_hit(&ray, i)).is_some();
     }
+    #[cfg(feature = "kernel-disc")]
+    {
+        hit |= black_box(isect::disc::Disc::new(v(x), v(x), x).closest_hit(&ray, i)).is_some();
+    }
     #[cfg(feature = "kernel-cramer")]
     {
         let t = isect::triangle::Triangle::new(v(x), v(x), v(x));
