@@ -1,5 +1,5 @@
 //! The demo scene, shared by the host renderer and the firmware: two spheres, a floor, a
-//! triangle-mesh pyramid and a light, as `static`s in each numeric type.
+//! triangle-mesh pyramid, a box, a disc and a light, as `static`s in each numeric type.
 //!
 //! `demo_scene!(module, Type, convert, scale)` defines `module::SCENE`, `module::LIGHT` and
 //! `module::EYE`, where `convert` is a `const fn(f64) -> Type` and the scene is `scale` times its
@@ -10,6 +10,8 @@ macro_rules! demo_scene {
         pub mod $module {
             #[allow(unused_imports)]
             use super::*;
+            use isect::cuboid::Cuboid;
+            use isect::disc::Disc;
             use isect::scene::{Mesh, Object, Scene};
             use isect::{Plane, Sphere, Vec3};
 
@@ -46,6 +48,9 @@ macro_rules! demo_scene {
                 Object::Sphere(Sphere::new(v(0.0, 1.0, -4.0), $c(1.0 * $scale))),
                 Object::Sphere(Sphere::new(v(1.7, 0.5, -3.0), $c(0.5 * $scale))),
                 Object::Mesh(PYRAMID),
+                // A crate behind the small sphere, and a round sign leaning back on the left.
+                Object::Cuboid(Cuboid::new(v(2.0, 0.0, -5.6), v(3.1, 1.1, -4.5))),
+                Object::Disc(Disc::new(v(-1.1, 0.6, -2.7), v(0.3, 0.2, 1.0), $c(0.45 * $scale))),
             ]);
 
             /// The point light.
