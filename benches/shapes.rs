@@ -1,13 +1,14 @@
-//! Speed of the sphere and plane kernels in every numeric type: nanoseconds per test.
+//! Speed of the sphere, plane, box and disc kernels in every numeric type: nanoseconds per
+//! test.
 //!
 //! ```text
 //! cargo bench --bench shapes
 //! ```
 //!
-//! 4,096 (ray, shape) pairs per workload: *hits* (rays aimed inside the sphere, or at a point of
-//! the plane in front of them) and *misses* (rays aimed at random points of a box around the
-//! sphere, or away from the plane), unit-length directions so that the fixed-point types see
-//! the same scenes. Each figure is the best of 7 timed runs of at least 20 ms.
+//! 4,096 (ray, shape) pairs per workload: *hits* (rays aimed inside the sphere, the box or the
+//! disc, or at a point of the plane in front of them) and *misses* (rays aimed at random points
+//! of a region around the shape, or away from the plane), unit-length directions so that the
+//! fixed-point types see the same scenes. Each figure is the best of 7 timed runs of at least 20 ms.
 
 #[path = "../tests/common/mod.rs"]
 mod common;
@@ -17,6 +18,8 @@ mod tables;
 mod timing;
 
 use common::{Float, Rng, add, norm, scale, sub, vec};
+use isect::cuboid::Cuboid;
+use isect::disc::Disc;
 use isect::{Interval, Plane, Ray, Shape, Sphere};
 use std::hint::black_box;
 
@@ -54,7 +57,6 @@ fn report<S: Float>(
 }
 
 fn bench<S: Float>(figures: &mut Vec<Figure>) {
-    let i = Interval::FORWARD;
     for (workload, aim) in [("hits", true), ("misses", false)] {
         let mut rng = Rng::new(if aim { 11 } else { 12 });
         let spheres: Vec<(Sphere<S>, Ray<S>)> = (0..PAIRS)
@@ -81,37 +83,63 @@ fn bench<S: Float>(figures: &mut Vec<Figure>) {
                 )
             })
             .collect();
-        let spheres = &spheres;
-        let planes = &planes;
-        let closest = time(|| {
-            spheres
-                .iter()
-                .filter(|(s, r)| black_box(s).closest_hit(r, i).is_some())
-                .count()
-        });
-        report::<S>(figures, "sphere", workload, "closest_hit", closest);
-        let any = time(|| {
-            spheres
-                .iter()
-                .filter(|(s, r)| black_box(s).any_hit(r, i))
-                .count()
-        });
-        report::<S>(figures, "sphere", workload, "any_hit", any);
-        let closest = time(|| {
-            planes
-                .iter()
-                .filter(|(p, r)| black_box(p).closest_hit(r, i).is_some())
-                .count()
-        });
-        report::<S>(figures, "plane", workload, "closest_hit", closest);
-        let any = time(|| {
-            planes
-                .iter()
-                .filter(|(p, r)| black_box(p).any_hit(r, i))
-                .count()
-        });
-        report::<S>(figures, "plane", workload, "any_hit", any);
+        let boxes: Vec<(Cuboid<S>, Ray<S>)> = (0..PAIRS)
+            .map(|_| {
+                let c = rng.in_cube(10.0);
+                let h = [0; 3].map(|_| rng.range(0.5, 3.0));
+                let o = add(c, scale(rng.unit_vector(), rng.range(8.0, 30.0)));
+                let inside = [0, 1, 2].map(|k| h[k] * rng.range(-0.9, 0.9));
+                let target = add(c, if aim { inside } else { rng.in_cube(12.0) });
+                let ray = Ray::new(vec(o), vec(unit(sub(target, o))));
+                (Cuboid::new(vec(sub(c, h)), vec(add(c, h))), ray)
+            })
+            .collect();
+        let discs: Vec<(Disc<S>, Ray<S>)> = (0..PAIRS)
+            .map(|_| {
+                let c = rng.in_cube(10.0);
+                let n = rng.unit_vector();
+                let r = rng.range(0.5, 3.0);
+                let o = add(c, scale(rng.unit_vector(), rng.range(5.0, 30.0)));
+                let in_plane = common::perpendicular(&mut rng, n);
+                let reach = if aim {
+                    0.9 * r * rng.unit()
+                } else {
+                    12.0 * rng.unit()
+                };
+                let target = add(c, scale(in_plane, reach));
+                let ray = Ray::new(vec(o), vec(unit(sub(target, o))));
+                (Disc::new(vec(c), vec(n), S::round(r)), ray)
+            })
+            .collect();
+        pass(figures, "sphere", workload, &spheres);
+        pass(figures, "plane", workload, &planes);
+        pass(figures, "box", workload, &boxes);
+        pass(figures, "disc", workload, &discs);
     }
+}
+
+/// Times `closest_hit` and `any_hit` over the pairs.
+fn pass<S: Float, T: Shape<S>>(
+    figures: &mut Vec<Figure>,
+    shape: &'static str,
+    workload: &'static str,
+    pairs: &[(T, Ray<S>)],
+) {
+    let i = Interval::FORWARD;
+    let closest = time(|| {
+        pairs
+            .iter()
+            .filter(|(s, r)| black_box(s).closest_hit(r, i).is_some())
+            .count()
+    });
+    report::<S>(figures, shape, workload, "closest_hit", closest);
+    let any = time(|| {
+        pairs
+            .iter()
+            .filter(|(s, r)| black_box(s).any_hit(r, i))
+            .count()
+    });
+    report::<S>(figures, shape, workload, "any_hit", any);
 }
 
 /// The figures as a table: a row per shape and workload, `closest / any` per type.
@@ -125,7 +153,7 @@ fn table(figures: &[Figure]) -> String {
     let mut table = String::from(
         "| shape, workload | f32 closest / any | f64 closest / any | Q16.16 closest / any | Q24.8 closest / any |\n|---|---|---|---|---|\n",
     );
-    for shape in ["sphere", "plane"] {
+    for shape in ["sphere", "plane", "box", "disc"] {
         for workload in ["hits", "misses"] {
             table += &format!("| {shape}, {workload} |");
             for ty in ["f32", "f64", "q16", "q24"] {

@@ -154,28 +154,44 @@ impl<S: Scalar> Disc<S> {
         // `P − C = f + t·D`, formed from the origin's offset to the centre, not from the
         // rounded point.
         if S::EXACT_HITS {
-            let f = ray.origin.exact() - self.center.exact();
-            let d = ray.direction.exact();
-            // The rim on the exact crossing, `|f·den + D·num| ≤ r·den`, before the division.
+            // The rim on the exact crossing, `|f·den + D·num| ≤ r·den`, before the division;
+            // `f` only once the crossing has checked the ray against the domain.
             let crossing = plane::crossing(self, ray, interval)?;
             let (num, den, _) = crossing;
+            let f = ray.origin.exact() - self.center.exact();
+            let d = ray.direction.exact();
             let w = S::along(f, d, S::E2::ZERO, num, den);
             return S::within3(w, den * self.radius.exact())
                 .then(|| plane::at(crossing, ray, interval))?;
         }
         let found = plane::solve(self, ray, interval)?;
-        // Floats: `f`, `r` to a largest magnitude about one and `D` likewise, `t` by the
-        // rest, all by powers of two, before `f + tD` is formed: tiny values would round it
-        // in the subnormals, whatever `within3` scales afterwards.
-        let (d, t) = (ray.direction, found.0);
+        let (d, t, r) = (ray.direction, found.0, self.radius);
         let f = ray.origin - self.center;
-        let k = S::unit_exponent(&[f.x, f.y, f.z, self.radius]);
+        let w = f + d * t;
+        // The common case: `r` and every component of `w` within the moderate range
+        // `[2^−M, 2^M)`, so that their squares neither overflow nor (for the components that
+        // matter beside `r²`) underflow: compared as they are.
+        let largest = w.max_abs();
+        let largest = if r > largest { r } else { largest };
+        let inside = if Exact::moderate(largest, r, r) {
+            w.length_squared() <= r * r
+        } else {
+            Self::within_scaled(f, d, t, r)
+        };
+        inside.then_some(found)
+    }
+
+    /// Floats, the rim at any scale: `f`, `r` to a largest magnitude about one and `D`
+    /// likewise, `t` by the rest, all by powers of two, before `f + tD` is formed (tiny values
+    /// would round it in the subnormals, whatever [`Scalar::within3`] scales afterwards).
+    #[inline(never)]
+    fn within_scaled(f: Vec3<S>, d: Vec3<S>, t: S, r: S) -> bool {
+        let k = S::unit_exponent(&[f.x, f.y, f.z, r]);
         let a = S::unit_exponent(&[d.x, d.y, d.z]);
         let scaled = |v: Vec3<S>, by: i32| v.map(|x| x.scale_pow2(by));
         let w = scaled(f, k) + scaled(d, a) * t.scale_pow2(k - a);
         let w = w.map(|x| S::E3::from(S::E2::from(x.exact())));
-        let r = S::E3::from(S::E2::from(self.radius.scale_pow2(k).exact()));
-        S::within3(w, r).then_some(found)
+        S::within3(w, S::E3::from(S::E2::from(r.scale_pow2(k).exact())))
     }
 }
 

@@ -7,8 +7,10 @@
 mod common;
 
 use common::*;
+use isect::cuboid::Cuboid;
+use isect::disc::Disc;
 use isect::fixed_point::{Q16, Q24};
-use isect::reference::{ray_plane, ray_sphere, ray_triangle};
+use isect::reference::{ray_cuboid, ray_disc, ray_plane, ray_sphere, ray_triangle};
 use isect::triangle::{Cramer, MollerTrumbore, PreparedTriangle, Projection, Triangle, Watertight};
 use isect::{ErrorBound, InputError, Measured, Plane, Ray, Scalar, Shape, Sphere};
 
@@ -102,6 +104,62 @@ fn planes<S: Float>(seed: u64, bound: ErrorBound) {
     tally.finish();
 }
 
+fn cuboids<S: Float>(seed: u64, bound: ErrorBound) {
+    let d = domain::<S>();
+    let mut rng = Rng::new(seed);
+    let mut tally = Tally::new::<S>("cuboid", "Corners", bound).allow_band(0.5);
+    for _ in 0..CORNER_CASES {
+        let (a, b) = (corner_vec(&mut rng, d), corner_vec(&mut rng, d));
+        let lo = [0, 1, 2].map(|i| a[i].min(b[i]));
+        let hi = [0, 1, 2].map(|i| a[i].max(b[i]));
+        let cuboid = Cuboid::try_new(vec(lo), vec(hi)).unwrap();
+        let aim = [0, 1, 2].map(|i| lo[i] + (hi[i] - lo[i]) * rng.range(-0.2, 1.2));
+        let case = corner_ray::<S>(&mut rng, aim, d);
+        let outcome = ray_cuboid(&case.query(), exact(cuboid.min), exact(cuboid.max));
+        let closest = cuboid.closest_hit(&case.ray, case.interval);
+        let any = cuboid.any_hit(&case.ray, case.interval);
+        let describe = || format!("{cuboid:?} {:?}", case.ray);
+        tally
+            .check(&case, closest, any, &outcome, Measures::Cuboid, &describe)
+            .unwrap_or_else(|e| panic!("{e}"));
+    }
+    tally.finish();
+}
+
+fn discs<S: Float>(seed: u64, bound: ErrorBound) {
+    let d = domain::<S>();
+    let mut rng = Rng::new(seed);
+    let mut tally = Tally::new::<S>("disc", "Corners", bound).allow_band(0.5);
+    for _ in 0..CORNER_CASES {
+        let radius = match rng.next_u64() % 3 {
+            0 => d,
+            1 => 1.0,
+            _ => rng.range(1.0, d),
+        };
+        let (center, normal) = (corner_vec(&mut rng, d), corner_vec(&mut rng, d));
+        let Ok(disc) = Disc::try_new(vec(center), vec(normal), S::round(radius)) else {
+            continue;
+        };
+        let n = exact(disc.normal);
+        let aim = add(
+            exact(disc.center),
+            scale(
+                perpendicular(&mut rng, scale(n, 1.0 / norm(n))),
+                radius * rng.range(0.0, 1.2),
+            ),
+        );
+        let case = corner_ray::<S>(&mut rng, aim, d);
+        let outcome = ray_disc(&case.query(), exact(disc.center), n, disc.radius.into());
+        let closest = disc.closest_hit(&case.ray, case.interval);
+        let any = disc.any_hit(&case.ray, case.interval);
+        let describe = || format!("{disc:?} {:?}", case.ray);
+        tally
+            .check(&case, closest, any, &outcome, Measures::Plane, &describe)
+            .unwrap_or_else(|e| panic!("{e}"));
+    }
+    tally.finish();
+}
+
 fn triangles<S: Float, K: TriangleKernel<S>>(seed: u64) {
     triangles_within::<S, K>(seed, K::ERROR_BOUND, domain::<S>());
 }
@@ -141,6 +199,8 @@ fn triangles_within<S: Float, K: TriangleKernel<S>>(seed: u64, bound: ErrorBound
 fn q16_corners() {
     spheres::<Q16>(91, Sphere::<Q16>::ERROR_BOUND);
     planes::<Q16>(92, Plane::<Q16>::ERROR_BOUND);
+    cuboids::<Q16>(98, Cuboid::<Q16>::ERROR_BOUND);
+    discs::<Q16>(99, Disc::<Q16>::ERROR_BOUND);
     triangles::<Q16, MollerTrumbore>(93);
     triangles::<Q16, Cramer>(94);
     triangles::<Q16, Projection>(95);
@@ -152,6 +212,8 @@ fn q16_corners() {
 fn q24_corners() {
     spheres::<Q24>(101, Sphere::<Q24>::ERROR_BOUND);
     planes::<Q24>(102, Plane::<Q24>::ERROR_BOUND);
+    cuboids::<Q24>(108, Cuboid::<Q24>::ERROR_BOUND);
+    discs::<Q24>(109, Disc::<Q24>::ERROR_BOUND);
     triangles::<Q24, MollerTrumbore>(103);
     triangles::<Q24, Cramer>(104);
     triangles::<Q24, Projection>(105);

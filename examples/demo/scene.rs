@@ -50,7 +50,11 @@ macro_rules! demo_scene {
                 Object::Mesh(PYRAMID),
                 // A crate behind the small sphere, and a round sign leaning back on the left.
                 Object::Cuboid(Cuboid::new(v(2.0, 0.0, -5.6), v(3.1, 1.1, -4.5))),
-                Object::Disc(Disc::new(v(-1.1, 0.6, -2.7), v(0.3, 0.2, 1.0), $c(0.45 * $scale))),
+                Object::Disc(Disc::new(
+                    v(-1.1, 0.6, -2.7),
+                    v(0.3, 0.2, 1.0),
+                    $c(0.45 * $scale),
+                )),
             ]);
 
             /// The point light.

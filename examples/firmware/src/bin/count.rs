@@ -10,6 +10,8 @@
 
 #![no_std]
 #![no_main]
+// The knot-only build of the Cortex-M0 leaves the kernel suite out.
+#![cfg_attr(feature = "count-knot-only", allow(dead_code))]
 
 use core::arch::asm;
 use core::hint::black_box;
@@ -220,9 +222,19 @@ fn bvh_knot() {
 #[cfg_attr(target_arch = "arm", cortex_m_rt::entry)]
 #[cfg_attr(target_arch = "riscv32", riscv_rt::entry)]
 fn main() -> ! {
-    suite::<f32>();
-    suite::<Q16>();
-    suite::<Q24>();
+    // The M0's 256 KiB of flash hold the kernels or the knot, not both: there the script runs
+    // the binary twice, with one of these features each.
+    #[cfg(not(feature = "count-knot-only"))]
+    {
+        suite::<f32>();
+        suite::<Q16>();
+        suite::<Q24>();
+    }
+    #[cfg(feature = "count-knot-only")]
+    for kind in ["f32", "q16"] {
+        measure(kind, "empty", "-", || ());
+    }
+    #[cfg(not(feature = "count-kernels-only"))]
     bvh_knot();
     hprintln!("done");
     debug::exit(debug::EXIT_SUCCESS);
