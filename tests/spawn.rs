@@ -1,11 +1,11 @@
 //! `Hit::spawn`: a secondary ray from a hit never hits the primitive it leaves at the spawn
 //! point, in every type and at every scale.
 //!
-//! Primary rays hit a closed mesh (through its BVH) or a sphere, at scene scales across the
-//! type's range; each hit spawns rays in random directions on both sides of the surface and in
-//! grazing ones. A spawned ray must miss its own triangle (in the watertight test, as the BVH
-//! runs it, and in the default Cramer test); from a sphere, it must miss it going out and hit
-//! its far side going in. The same rays started at the hit point itself, the naive spawn,
+//! Primary rays hit a closed mesh (through its BVH), a sphere, a box or a disc, at scene scales
+//! across the type's range; each hit spawns rays in random directions on both sides of the
+//! surface and in grazing ones. A spawned ray must miss its own triangle (in the watertight
+//! test, as the BVH runs it, and in the default Cramer test); from a sphere or a box, it must
+//! miss it going out and hit its far side going in; from a disc, miss it either way. The same rays started at the hit point itself, the naive spawn,
 //! re-hit often: the test can fail.
 
 mod common;
@@ -17,7 +17,10 @@ mod torus_knot;
 use common::meshes::icosphere;
 use common::*;
 use isect::bvh::{Bvh, Node};
-use isect::reference::{Query, ray_sphere};
+use isect::cuboid::Cuboid;
+use isect::disc::Disc;
+use isect::reference::check::band_margin;
+use isect::reference::{Outcome, Query, ray_cuboid, ray_disc, ray_sphere};
 use isect::scene::Mesh;
 use isect::triangle::WatertightRay;
 use isect::{Interval, Ray, Shape, Sphere, Vec3};
@@ -205,15 +208,105 @@ fn spawn_from_spheres<S: Float>(rng: &mut Rng, tally: &mut Tally) {
     }
 }
 
+/// Rays spawned from boxes and discs (`HITS / 10` hits of each): a re-hit is one much nearer
+/// than the oracle's first hit of the spawned ray; a box's far side must be hit going in
+/// steeply.
+fn spawn_from_flat_faces<S: Float>(rng: &mut Rng, tally: &mut Tally) {
+    for kind in ["box", "disc"] {
+        let mut hits = 0;
+        while hits < HITS / 10 {
+            let unit = scene_scale::<S>(rng);
+            let centre = rng.in_ball(unit);
+            let size = unit * rng.log_range(0.01, 1.0);
+            let half = [0; 3].map(|_| size * rng.range(0.2, 1.0));
+            let cuboid = Cuboid::new(vec::<S>(sub(centre, half)), vec::<S>(add(centre, half)));
+            let disc = Disc::new(
+                vec::<S>(centre),
+                vec::<S>(rng.unit_vector()),
+                S::round(size),
+            );
+            let (shape, reach): (&dyn Shape<S>, S) = if kind == "box" {
+                (&cuboid, cuboid.bounding_box().reach())
+            } else {
+                (&disc, disc.bounding_box().reach())
+            };
+            let oracle = |q: &Query| -> Outcome {
+                if kind == "box" {
+                    ray_cuboid(q, exact(cuboid.min), exact(cuboid.max))
+                } else {
+                    ray_disc(
+                        q,
+                        exact(disc.center),
+                        exact(disc.normal),
+                        disc.radius.into(),
+                    )
+                }
+            };
+            let origin = add(centre, scale(rng.unit_vector(), 3.0 * unit));
+            let target = if kind == "box" {
+                add(centre, [0, 1, 2].map(|i| half[i] * rng.range(-0.9, 0.9)))
+            } else {
+                let n = exact(disc.normal);
+                let n = scale(n, 1.0 / norm(n));
+                add(
+                    centre,
+                    scale(perpendicular(rng, n), 0.9 * size * rng.unit()),
+                )
+            };
+            let (d, _) = S::aim(rng, sub(target, origin), 1.0);
+            let ray = Ray::new(vec::<S>(origin), vec::<S>(d));
+            let Some(hit) = shape.closest_hit(&ray, Interval::FORWARD) else {
+                continue;
+            };
+            hits += 1;
+            let n = exact(hit.normal);
+            for _ in 0..2 {
+                let d = leave(rng, n);
+                let direction = vec::<S>(d);
+                let (spawned, interval) = hit.spawn(&ray, reach, direction);
+                tally.spawned += 1;
+                let exact_t =
+                    |r: &Ray<S>, i: Interval<S>| oracle(&Query::from((*r, i))).hit.map(|h| h.t);
+                let premature = |h: Option<isect::Hit<S>>, r: &Ray<S>, i: Interval<S>| {
+                    h.is_some_and(|h| exact_t(r, i).is_none_or(|t| h.t.to_f64() < 0.5 * t))
+                };
+                let naive = Ray::new(hit.point, direction);
+                let naive_hit = shape.closest_hit(&naive, Interval::FORWARD);
+                tally.naive_rehits += usize::from(premature(naive_hit, &naive, Interval::FORWARD));
+                let again = shape.closest_hit(&spawned, interval);
+                // Going in, the box's far side must be hit wherever the oracle hits it clear
+                // of any boundary (near an edge, the spawned origin may lie beside the box:
+                // the hit point is the face's up to its rounding along the face).
+                let outcome = oracle(&Query::from((spawned, interval)));
+                let clear = band_margin::<S>(&outcome) >= 16.0 * S::EPSILON;
+                let inward = dot(d, n) < 0.0;
+                if kind == "box" && inward && outcome.hit.is_some() && clear && again.is_none() {
+                    tally.far_side_missed += 1;
+                }
+                if premature(again, &spawned, interval) {
+                    tally.rehits += 1;
+                    panic!(
+                        "{}: the ray spawned at {:?} along {direction:?} re-hit its {kind}: {again:?}",
+                        S::NAME,
+                        hit.point
+                    );
+                }
+            }
+        }
+    }
+}
+
 fn spawn<S: Float>(seed: u64) {
     let mut rng = Rng::new(seed);
     let mut tally = Tally::default();
     spawn_from_meshes::<S>(&mut rng, &mut tally);
     spawn_from_spheres::<S>(&mut rng, &mut tally);
+    spawn_from_flat_faces::<S>(&mut rng, &mut tally);
     println!(
-        "{}: {} rays spawned from {HITS} hits: {} re-hit their primitive ({} started at the hit point itself did); {} missed the sphere's far side",
+        "{}: {} rays spawned from {} hits: {} re-hit their primitive ({} started at the hit point itself did); {} missed the far side of a sphere or a box",
         S::NAME,
         tally.spawned,
+        HITS + HITS / 5,
         tally.rehits,
         tally.naive_rehits,
         tally.far_side_missed
