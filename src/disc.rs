@@ -6,16 +6,17 @@
 //! `r`: `n·(X − C) = 0` and `|X − C| ≤ r`. The ray meets the plane at
 //! `t = n·(C − O) / (n·D)`, the [plane's](crate::plane) solution with `−(n·O + d)` formed as
 //! `n·(C − O)` (more accurate where the disc is far from the coordinate origin), solved by the
-//! plane's own steps; then the hit point `P` is inside the rim if `|P − C|² ≤ r²`. Floats
-//! form `P − C` as `f + tD` with `f = O − C`, `r`, `D` and `t` first scaled by powers of two
-//! (exactly) to magnitudes about one, and compare the squares ([`Scalar::within3`]), so that
+//! plane's own steps; then the hit point `P` is inside the rim if `|P − C|² ≤ r²`, with
+//! `P − C` formed as `f + tD`, `f = O − C`, never from the rounded point. Floats compare the
+//! squares as they are where `r` and `|f + tD|` lie in the moderate range
+//! ([`Exact::moderate`]); elsewhere `f`, `r`, `D` and `t` are first
+//! scaled by powers of two (exactly) to magnitudes about one ([`Scalar::within3`]), so that
 //! nothing overflows or rounds in the subnormals at any scale.
 //!
-//! `P − C` is never formed from the rounded point. Fixed point
-//! decides the plane part exactly (the interval on `t` rounded to the step, as the plane) and
-//! the rim on the exact crossing, before dividing: `|f·den + D·num| ≤ r·den` for
-//! `t = num/den`, in 128 bits ([`Scalar::within3`]: the squares of values shifted to 62 bits,
-//! so exact but where both sides agree to 2⁻⁶⁰ of their size).
+//! Fixed point decides the plane part exactly (the interval on `t` rounded to the step, as
+//! the plane) and the rim on the exact crossing, before dividing: `|f·den + D·num| ≤ r·den`
+//! for `t = num/den`, in 128 bits ([`Scalar::within3`]: the squares of values shifted to 62
+//! bits, so exact but where both sides agree to 2⁻⁶⁰ of their size).
 //!
 //! # Exit order
 //!

@@ -11,6 +11,8 @@
 //! [`MIN_POSITIVE`](crate::Exact::MIN_POSITIVE), where the quotient would have lost its
 //! precision.
 //!
+//! The [disc](crate::disc) runs on the same steps, with its own numerator `n·(C − O)`.
+//!
 //! # Exit order
 //!
 //! 0. Floats, the common case: where `n·D` and `n·O + d` are both
