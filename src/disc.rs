@@ -38,7 +38,7 @@
 //! |------|------|---|--------|
 //! | f32 | 16ε | 2ε | 2ε |
 //! | f64 | 16ε | 2ε | 2ε |
-//! | Q16, Q24 | 10⁻⁶ steps | 1 step (measured 0.5) | 2 steps |
+//! | Q16, Q24 | 10⁻⁶ steps | 1 step | 2 steps |
 //!
 //! These are the bounds the tests hold the kernel to (its [`Measured`](crate::Measured)
 //! implementation, below); the widest errors measured in `f32` and `f64` are in the README's

@@ -6,7 +6,7 @@ use common::*;
 use isect::cuboid::Cuboid;
 use isect::fixed_point::{Q16, Q24};
 use isect::reference::ray_cuboid;
-use isect::{ErrorBound, Measured, Shape};
+use isect::{ErrorBound, Measured};
 
 #[derive(Clone, Copy, Debug)]
 enum Distribution {
@@ -109,24 +109,19 @@ fn generate<S: Float>(rng: &mut Rng, dist: Distribution) -> (Cuboid<S>, Case<S>)
 }
 
 fn run<S: Float>(dist: Distribution, seed: u64, bound: ErrorBound) {
-    let mut rng = Rng::new(seed);
     let share = match dist {
         Distribution::Edges => 0.75,
         Distribution::Inside | Distribution::Axes => 0.3,
         _ => 0.05,
     };
-    let mut tally = Tally::new::<S>("cuboid", &format!("{dist:?}"), bound).allow_band(share);
-    for _ in 0..CASES {
-        let (cuboid, case) = generate::<S>(&mut rng, dist);
-        let outcome = ray_cuboid(&case.query(), exact(cuboid.min), exact(cuboid.max));
-        let closest = cuboid.closest_hit(&case.ray, case.interval);
-        let any = cuboid.any_hit(&case.ray, case.interval);
-        let describe = || format!("{cuboid:?} {:?} {:?}", case.ray, case.interval);
-        if let Err(e) = tally.check(&case, closest, any, &outcome, Measures::Cuboid, &describe) {
-            panic!("{e}");
-        }
-    }
-    tally.finish();
+    differential::<S, _>(
+        ("cuboid", &format!("{dist:?}")),
+        (seed, share),
+        bound,
+        |rng| generate::<S>(rng, dist),
+        |shape, query| ray_cuboid(query, exact(shape.min), exact(shape.max)),
+        Measures::Cuboid,
+    );
 }
 
 macro_rules! differential {

@@ -6,7 +6,7 @@ use common::*;
 use isect::disc::Disc;
 use isect::fixed_point::{Q16, Q24};
 use isect::reference::ray_disc;
-use isect::{ErrorBound, Measured, Shape};
+use isect::{ErrorBound, Measured};
 
 #[derive(Clone, Copy, Debug)]
 enum Distribution {
@@ -70,28 +70,25 @@ fn generate<S: Float>(rng: &mut Rng, dist: Distribution) -> (Disc<S>, Case<S>) {
 }
 
 fn run<S: Float>(dist: Distribution, seed: u64, bound: ErrorBound) {
-    let mut rng = Rng::new(seed);
     let share = match dist {
         Distribution::Grazing | Distribution::Rim => 0.75,
         _ => 0.05,
     };
-    let mut tally = Tally::new::<S>("disc", &format!("{dist:?}"), bound).allow_band(share);
-    for _ in 0..CASES {
-        let (disc, case) = generate::<S>(&mut rng, dist);
-        let outcome = ray_disc(
-            &case.query(),
-            exact(disc.center),
-            exact(disc.normal),
-            disc.radius.into(),
-        );
-        let closest = disc.closest_hit(&case.ray, case.interval);
-        let any = disc.any_hit(&case.ray, case.interval);
-        let describe = || format!("{disc:?} {:?} {:?}", case.ray, case.interval);
-        if let Err(e) = tally.check(&case, closest, any, &outcome, Measures::Plane, &describe) {
-            panic!("{e}");
-        }
-    }
-    tally.finish();
+    differential::<S, _>(
+        ("disc", &format!("{dist:?}")),
+        (seed, share),
+        bound,
+        |rng| generate::<S>(rng, dist),
+        |shape, query| {
+            ray_disc(
+                query,
+                exact(shape.center),
+                exact(shape.normal),
+                shape.radius.into(),
+            )
+        },
+        Measures::Plane,
+    );
 }
 
 macro_rules! differential {

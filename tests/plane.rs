@@ -5,7 +5,7 @@ mod common;
 use common::*;
 use isect::fixed_point::{Q16, Q24};
 use isect::reference::ray_plane;
-use isect::{ErrorBound, Measured, Plane, Shape};
+use isect::{ErrorBound, Measured, Plane};
 
 #[derive(Clone, Copy, Debug)]
 enum Distribution {
@@ -72,23 +72,18 @@ fn generate<S: Float>(rng: &mut Rng, dist: Distribution) -> (Plane<S>, Case<S>) 
 }
 
 fn run<S: Float>(dist: Distribution, seed: u64, bound: ErrorBound) {
-    let mut rng = Rng::new(seed);
     let share = match dist {
         Distribution::Grazing | Distribution::OnPlane => 0.75,
         _ => 0.05,
     };
-    let mut tally = Tally::new::<S>("plane", &format!("{dist:?}"), bound).allow_band(share);
-    for _ in 0..CASES {
-        let (plane, case) = generate::<S>(&mut rng, dist);
-        let outcome = ray_plane(&case.query(), exact(plane.normal), plane.offset.into());
-        let closest = plane.closest_hit(&case.ray, case.interval);
-        let any = plane.any_hit(&case.ray, case.interval);
-        let describe = || format!("{plane:?} {:?} {:?}", case.ray, case.interval);
-        if let Err(e) = tally.check(&case, closest, any, &outcome, Measures::Plane, &describe) {
-            panic!("{e}");
-        }
-    }
-    tally.finish();
+    differential::<S, _>(
+        ("plane", &format!("{dist:?}")),
+        (seed, share),
+        bound,
+        |rng| generate::<S>(rng, dist),
+        |shape, query| ray_plane(query, exact(shape.normal), shape.offset.into()),
+        Measures::Plane,
+    );
 }
 
 macro_rules! differential {

@@ -361,6 +361,32 @@ impl Tally {
     }
 }
 
+/// One differential distribution of a shape: [`CASES`] cases drawn by `generate`, each shape's
+/// answers checked against the oracle's `outcome` with `measures`, and the figures printed;
+/// `share` is the largest part of the cases the distribution may put in the band.
+pub fn differential<S: Float, K: Shape<S> + Debug>(
+    (routine, distribution): (&str, &str),
+    (seed, share): (u64, f64),
+    bound: ErrorBound,
+    mut generate: impl FnMut(&mut Rng) -> (K, Case<S>),
+    outcome: impl Fn(&K, &Query) -> Outcome,
+    measures: Measures,
+) {
+    let mut rng = Rng::new(seed);
+    let mut tally = Tally::new::<S>(routine, distribution, bound).allow_band(share);
+    for _ in 0..CASES {
+        let (shape, case) = generate(&mut rng);
+        let outcome = outcome(&shape, &case.query());
+        let closest = shape.closest_hit(&case.ray, case.interval);
+        let any = shape.any_hit(&case.ray, case.interval);
+        let describe = || format!("{shape:?} {:?} {:?}", case.ray, case.interval);
+        if let Err(e) = tally.check(&case, closest, any, &outcome, measures, &describe) {
+            panic!("{e}");
+        }
+    }
+    tally.finish();
+}
+
 /// A triangle kernel as the tests run it: its measured bound ([`Measured`]) and its two
 /// answers for a triangle and a case. A kernel or type without a bound does not compile.
 pub trait TriangleKernel<S: Float>: Measured<S> {
