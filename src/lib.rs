@@ -178,6 +178,7 @@ pub mod aabb;
 mod bound;
 pub mod bvh;
 pub mod cuboid;
+pub mod cylinder;
 pub mod disc;
 mod error;
 #[cfg(feature = "fixed")]

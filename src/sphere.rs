@@ -169,13 +169,14 @@ struct Equation<S: Scalar> {
     resolved: bool,
 }
 
-/// The accepted root: everything `any_hit` needs, and what `closest_hit` builds on.
-struct Root<S: Scalar> {
-    t: S,
-    point: Vec3<S>,
-    front_face: bool,
+/// The accepted root: everything `any_hit` needs, and what `closest_hit` builds on (and the
+/// [cylinder](crate::cylinder)'s side, whose quadratic is this one without the axial parts).
+pub(crate) struct Root<S: Scalar> {
+    pub(crate) t: S,
+    pub(crate) point: Vec3<S>,
+    pub(crate) front_face: bool,
     /// `O − C + tD`, the unnormalised outward normal.
-    radial: Vec3<S::E3>,
+    pub(crate) radial: Vec3<S::E3>,
 }
 
 impl<S: Scalar> Root<S> {
@@ -265,9 +266,15 @@ impl<S: Scalar> Sphere<S> {
         })
     }
 
-    /// The accepted root of a query's quadratic (step 5).
+    /// The accepted root of a query's quadratic (step 5), of those `allowed` (`[entry, exit]`).
     #[inline(always)]
-    fn solve(&self, ray: &Ray<S>, interval: Interval<S>, eq: &Equation<S>) -> Option<Root<S>> {
+    fn solve(
+        &self,
+        ray: &Ray<S>,
+        interval: Interval<S>,
+        eq: &Equation<S>,
+        allowed: [bool; 2],
+    ) -> Option<Root<S>> {
         let Equation {
             f,
             d,
@@ -279,6 +286,8 @@ impl<S: Scalar> Sphere<S> {
             ..
         } = *eq;
         let [entry_within, exit_within] = within.unwrap_or([true, true]);
+        let (entry_within, exit_within) = (entry_within & allowed[0], exit_within & allowed[1]);
+        let within = within.map(|_| [entry_within, exit_within]);
         let root = S::sqrt4(disc);
         let q = if b >= S::E2::ZERO {
             -(b + root)
@@ -347,7 +356,12 @@ impl<S: Scalar> Sphere<S> {
     /// roots is known from the sign of `b`: one square root, and one division per root tried.
     /// `None` sends the query on to the careful path (always, in fixed point).
     #[inline(always)]
-    fn moderate(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<Option<Root<S>>> {
+    fn moderate(
+        &self,
+        ray: &Ray<S>,
+        interval: Interval<S>,
+        allowed: [bool; 2],
+    ) -> Option<Option<Root<S>>> {
         if S::EXACT_HITS {
             return None;
         }
@@ -393,7 +407,8 @@ impl<S: Scalar> Sphere<S> {
         } else {
             ((q, a), (c, q))
         };
-        Some(accept(near, true).or_else(|| accept(far, false)))
+        let entry = if allowed[0] { accept(near, true) } else { None };
+        Some(entry.or_else(|| if allowed[1] { accept(far, false) } else { None }))
     }
 }
 
@@ -408,44 +423,72 @@ impl<S: Scalar> Shape<S> for Sphere<S> {
     #[inline]
     fn closest_hit(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<Hit<S>> {
         // Each path builds its own hit: merged, the roots would meet in memory.
-        match self.moderate(ray, interval) {
+        match self.moderate(ray, interval, [true, true]) {
             Some(decided) => decided.and_then(Root::hit),
-            None => self.careful_root(ray, interval).and_then(Root::hit),
+            None => self
+                .careful_root(ray, interval, [true, true])
+                .and_then(Root::hit),
         }
     }
 
     #[inline]
     fn any_hit(&self, ray: &Ray<S>, interval: Interval<S>) -> bool {
-        match self.moderate(ray, interval) {
-            Some(decided) => decided.is_some(),
-            None => self.careful_any_hit(ray, interval),
-        }
+        self.has_root(ray, interval, [true, true])
     }
 }
 
 impl<S: Scalar> Sphere<S> {
+    /// The first root in the interval of those `allowed` (`[entry, exit]`): the sphere's
+    /// answer with both, the [cylinder](crate::cylinder)'s side with the one its caps leave.
+    #[inline(always)]
+    pub(crate) fn root(
+        &self,
+        ray: &Ray<S>,
+        interval: Interval<S>,
+        allowed: [bool; 2],
+    ) -> Option<Root<S>> {
+        match self.moderate(ray, interval, allowed) {
+            Some(decided) => decided,
+            None => self.careful_root(ray, interval, allowed),
+        }
+    }
+
+    /// Whether [`Sphere::root`] finds one, without dividing where the type decides exactly.
+    #[inline(always)]
+    pub(crate) fn has_root(&self, ray: &Ray<S>, interval: Interval<S>, allowed: [bool; 2]) -> bool {
+        match self.moderate(ray, interval, allowed) {
+            Some(decided) => decided.is_some(),
+            None => self.careful_any_hit(ray, interval, allowed),
+        }
+    }
+
     /// Steps 1 to 6 for every query (fixed point's only path), or for a float query the
     /// moderate path left.
     #[inline(always)]
-    fn careful_root(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<Root<S>> {
+    fn careful_root(
+        &self,
+        ray: &Ray<S>,
+        interval: Interval<S>,
+        allowed: [bool; 2],
+    ) -> Option<Root<S>> {
         let equation = self.equation(ray, interval, true)?;
         if !equation.resolved {
-            return self.rescaled(ray, interval);
+            return self.rescaled(ray, interval, allowed);
         }
-        self.solve(ray, interval, &equation)
+        self.solve(ray, interval, &equation, allowed)
     }
 
     /// `any_hit` by steps 1 to 6.
     #[inline(always)]
-    fn careful_any_hit(&self, ray: &Ray<S>, interval: Interval<S>) -> bool {
+    fn careful_any_hit(&self, ray: &Ray<S>, interval: Interval<S>, allowed: [bool; 2]) -> bool {
         let Some(equation) = self.equation(ray, interval, true) else {
             return false;
         };
         match equation.within {
             // Decided exactly: `solve` accepts the root it names.
-            Some([entry, exit]) => entry || exit,
-            None if !equation.resolved => self.rescaled(ray, interval).is_some(),
-            None => self.solve(ray, interval, &equation).is_some(),
+            Some([entry, exit]) => (entry & allowed[0]) | (exit & allowed[1]),
+            None if !equation.resolved => self.rescaled(ray, interval, allowed).is_some(),
+            None => self.solve(ray, interval, &equation, allowed).is_some(),
         }
     }
 
@@ -456,7 +499,7 @@ impl<S: Scalar> Sphere<S> {
     /// bottom of the exponent range.
     #[cold]
     #[inline(never)]
-    fn rescaled(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<Root<S>> {
+    fn rescaled(&self, ray: &Ray<S>, interval: Interval<S>, allowed: [bool; 2]) -> Option<Root<S>> {
         let f = ray.origin - self.center;
         let lengths = S::unit_exponent(&[f.x, f.y, f.z, self.radius]);
         let d = ray.direction;
@@ -469,7 +512,7 @@ impl<S: Scalar> Sphere<S> {
         let wide = Interval::new(interval.min.scale_pow2(k), interval.max.scale_pow2(k));
         // Trusted there: what is still small at this scale is zero or within the band.
         let equation = near.equation(&scaled, wide, false)?;
-        let root = near.solve(&scaled, wide, &equation)?;
+        let root = near.solve(&scaled, wide, &equation, allowed)?;
         let t = root.t.scale_pow2(-k);
         let point = ray.at_exact(t);
         let sure = S::quotient_resolved(t, root.t == S::ZERO);

@@ -181,6 +181,7 @@ impl<T: Arithmetic> Vec3<T> {
 /// assert_eq!(Axis::ALL.map(|axis| v[axis]), [1, 2, 3]);
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "arbitrary", derive(arbitrary::Arbitrary))]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub enum Axis {
     /// The first component.

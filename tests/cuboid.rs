@@ -124,16 +124,8 @@ fn run<S: Float>(dist: Distribution, seed: u64, bound: ErrorBound) {
     );
 }
 
-macro_rules! differential {
-    ($($name:ident: $t:ty, $dist:ident, $seed:expr;)*) => {$(
-        #[test]
-        fn $name() {
-            run::<$t>(Distribution::$dist, $seed, Cuboid::<$t>::ERROR_BOUND);
-        }
-    )*};
-}
-
-differential! {
+shape_tests! {
+    Cuboid;
     f32_uniform: f32, Uniform, 51;
     f32_edges: f32, Edges, 52;
     f32_inside: f32, Inside, 53;

@@ -91,16 +91,8 @@ fn run<S: Float>(dist: Distribution, seed: u64, bound: ErrorBound) {
     );
 }
 
-macro_rules! differential {
-    ($($name:ident: $t:ty, $dist:ident, $seed:expr;)*) => {$(
-        #[test]
-        fn $name() {
-            run::<$t>(Distribution::$dist, $seed, Disc::<$t>::ERROR_BOUND);
-        }
-    )*};
-}
-
-differential! {
+shape_tests! {
+    Disc;
     f32_uniform: f32, Uniform, 81;
     f32_grazing: f32, Grazing, 82;
     f32_rim: f32, Rim, 83;

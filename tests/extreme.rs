@@ -23,13 +23,16 @@ mod common;
 
 use common::*;
 use isect::cuboid::Cuboid;
+use isect::cylinder::Cylinder;
 use isect::disc::Disc;
 use isect::reference::check::band_margin;
-use isect::reference::{Outcome, Query, ray_cuboid, ray_disc, ray_plane, ray_sphere, ray_triangle};
+use isect::reference::{
+    Outcome, Query, ray_cuboid, ray_cylinder, ray_disc, ray_plane, ray_sphere, ray_triangle,
+};
 use isect::triangle::{
     Cramer, MollerTrumbore, PreparedTriangle, Projection, Triangle, TriangleTest, Watertight,
 };
-use isect::{ErrorBound, Hit, Interval, Measured, Plane, Ray, Shape, Sphere, Vec3};
+use isect::{Axis, ErrorBound, Hit, Interval, Measured, Plane, Ray, Shape, Sphere, Vec3};
 
 const CASES: usize = 1_000_000;
 
@@ -180,9 +183,10 @@ fn classify<S: Float>(
             count.requery_failures += 1;
             if std::env::var("SHOW_TT").is_ok() && count.requery_failures <= 2 {
                 println!(
-                    "  [T,T] miss at t = {:e}: {:?}",
+                    "  [T,T] miss at t = {:e}: {:?} {}",
                     Into::<f64>::into(hit.t),
-                    case.query()
+                    case.query(),
+                    shape()
                 );
             }
         }
@@ -394,6 +398,45 @@ fn disc_domain(
         && lim.all_finite(sub(p, c), L)
 }
 
+/// The cylinder's float domain: finite centre, half-height, radius and `f = O − C`, a finite
+/// cap plane on either side, and a root normal or zero with a finite point.
+fn cylinder_domain(lim: &Limits, o: [f64; 3], d: [f64; 3], cyl: CylinderParts, t: f64) -> bool {
+    let (c, k, h, r) = cyl;
+    let f = sub(o, c);
+    lim.all_finite(f, L)
+        && lim.all_finite(c, L)
+        && lim.finite(h, L)
+        && lim.finite(r, L)
+        && lim.finite(c[k].abs() + h, L)
+        && lim.root(t, o, d)
+}
+
+/// A cylinder's centre, axis index, half-height and radius, in `f64`.
+type CylinderParts = ([f64; 3], usize, f64, f64);
+
+/// The cylinder of a case: about the first point, along the axis on which the second point is
+/// farthest from it, half as wide as it is high.
+fn cylinder_of(points: &[[f64; 3]; 3], length: f64) -> CylinderParts {
+    let e = sub(points[1], points[0]);
+    let k = (0..3).fold(0, |k, i| if e[i].abs() > e[k].abs() { i } else { k });
+    (points[0], k, length, length * 0.5)
+}
+
+fn cylinder<S: Float>((c, k, h, r): CylinderParts) -> Cylinder<S> {
+    Cylinder::new(vec(c), Axis::ALL[k], S::round(h), S::round(r))
+}
+
+/// The cylinder's oracle outcome.
+fn cylinder_outcome<S: Float>(q: &Query, cyl: &Cylinder<S>) -> Outcome {
+    ray_cylinder(
+        q,
+        exact(cyl.center),
+        cyl.axis as usize,
+        cyl.half_height.into(),
+        cyl.radius.into(),
+    )
+}
+
 /// A triangle test's float domain: the edges and `s = O − v0` finite, their cross products and
 /// triple products with each other and `D` (`n = e1 × e2`, `p = D × e2`, `q = s × e1`, `n·D`,
 /// `n·s`, `s·p`, `D·q`) finite, each of their products zero or normal, the determinant `n·D`
@@ -515,8 +558,9 @@ fn float_domains(
     v: [[f64; 3]; 3],
     b: [[f64; 3]; 2],
     disc: ([f64; 3], [f64; 3], f64),
-    t: [f64; 5],
-) -> [bool; 9] {
+    cyl: CylinderParts,
+    t: [f64; 6],
+) -> [bool; 10] {
     let tri = triangle_domain(lim, o, d, v, t[2]);
     [
         sphere_domain(lim, o, d, c, r, t[0]),
@@ -528,12 +572,13 @@ fn float_domains(
         prepared_domain(lim, o, d, v, t[2]),
         cuboid_domain(lim, o, d, b, t[3]),
         disc_domain(lim, o, d, disc, t[4]),
+        cylinder_domain(lim, o, d, cyl, t[5]),
     ]
 }
 
 /// The oracle's root of each outcome (`NaN` without a hit).
-fn roots(outcomes: &[&Outcome; 9]) -> [f64; 5] {
-    [0, 1, 2, 7, 8].map(|k| outcomes[k].hit.map_or(f64::NAN, |h| h.t))
+fn roots(outcomes: &[&Outcome; 10]) -> [f64; 6] {
+    [0, 1, 2, 7, 8, 9].map(|k| outcomes[k].hit.map_or(f64::NAN, |h| h.t))
 }
 
 struct Kernel {
@@ -571,7 +616,7 @@ fn shape<S: Float, T: Shape<S>>(s: T) -> impl Fn(&Ray<S>, Interval<S>) -> (Optio
 }
 
 /// Each kernel's name and measured bound in type `$t` ([`Measured`]), in one order: the
-/// sphere, the plane, the five triangle tests on `tri`, the box and the disc.
+/// sphere, the plane, the five triangle tests on `tri`, the box, the disc and the cylinder.
 macro_rules! measured {
     ($t:ty) => {{
         fn of<K: Measured<$t>>() -> (&'static str, ErrorBound) {
@@ -587,16 +632,17 @@ macro_rules! measured {
             of::<PreparedTriangle<$t>>(),
             of::<Cuboid<$t>>(),
             of::<Disc<$t>>(),
+            of::<Cylinder<$t>>(),
         ]
     }};
 }
 
 /// The kernels' names, in [`measured!`]'s order (the same in every type).
-fn kernel_names() -> [&'static str; 9] {
+fn kernel_names() -> [&'static str; 10] {
     measured!(f64).map(|(name, _)| name)
 }
 
-fn kernels_on<S: Float>((sphere, plane, tri, cuboid, disc): Shapes<S>) -> [Box<Run<S>>; 9]
+fn kernels_on<S: Float>((sphere, plane, tri, cuboid, disc, cyl): Shapes<S>) -> [Box<Run<S>>; 10]
 where
     PreparedTriangle<S>: From<Triangle<S>>,
 {
@@ -610,17 +656,25 @@ where
         Box::new(shape(PreparedTriangle::from(tri))),
         Box::new(shape(cuboid)),
         Box::new(shape(disc)),
+        Box::new(shape(cyl)),
     ]
 }
 
-/// The sphere's, the plane's, the triangle's, the box's and the disc's outcome, one per
-/// kernel in [`measured!`]'s order.
-fn per_kernel([sphere, plane, tri, cuboid, disc]: [&Outcome; 5]) -> [&Outcome; 9] {
-    [sphere, plane, tri, tri, tri, tri, tri, cuboid, disc]
+/// The sphere's, the plane's, the triangle's, the box's, the disc's and the cylinder's
+/// outcome, one per kernel in [`measured!`]'s order.
+fn per_kernel([sphere, plane, tri, cuboid, disc, cyl]: [&Outcome; 6]) -> [&Outcome; 10] {
+    [sphere, plane, tri, tri, tri, tri, tri, cuboid, disc, cyl]
 }
 
-/// One case's shapes: a sphere, a plane, a triangle, a box and a disc.
-type Shapes<S> = (Sphere<S>, Plane<S>, Triangle<S>, Cuboid<S>, Disc<S>);
+/// One case's shapes: a sphere, a plane, a triangle, a box, a disc and a cylinder.
+type Shapes<S> = (
+    Sphere<S>,
+    Plane<S>,
+    Triangle<S>,
+    Cuboid<S>,
+    Disc<S>,
+    Cylinder<S>,
+);
 
 /// The disc's oracle outcome.
 fn disc_outcome<S: Float>(q: &Query, disc: &Disc<S>) -> Outcome {
@@ -641,14 +695,46 @@ fn cuboid_of(points: &[[f64; 3]; 3]) -> [[f64; 3]; 2] {
     ]
 }
 
+/// A drawn case's shapes in type `S`: the sphere about the first point; the plane through it,
+/// its normal towards the second point; the triangle of the three points; the box the first
+/// two span; the disc in the plane, with the sphere's centre and radius; the cylinder of
+/// [`cylinder_of`].
+fn shapes_of<S: Float>(raw: &Raw) -> Shapes<S> {
+    let sphere = Sphere::new(vec::<S>(raw.points[0]), S::round(raw.length));
+    let normal: Vec3<S> = vec(sub(raw.points[1], raw.points[0]));
+    let offset = S::round(-dot(exact(normal), exact(sphere.center)));
+    let [lo, hi] = cuboid_of(&raw.points);
+    (
+        sphere,
+        Plane::new(normal, offset),
+        triangle_of::<S>(raw),
+        Cuboid::new(vec::<S>(lo), vec(hi)),
+        Disc::new(sphere.center, normal, sphere.radius),
+        cylinder::<S>(cylinder_of(&raw.points, raw.length)),
+    )
+}
+
+/// The oracle's outcome for each of a case's shapes.
+fn outcomes_of<S: Float>(q: &Query, shapes: &Shapes<S>) -> [Outcome; 6] {
+    let (sphere, plane, tri, cuboid, disc, cyl) = shapes;
+    [
+        ray_sphere(q, exact(sphere.center), sphere.radius.into()),
+        ray_plane(q, exact(plane.normal), plane.offset.into()),
+        triangle_outcome(q, tri),
+        ray_cuboid(q, exact(cuboid.min), exact(cuboid.max)),
+        disc_outcome(q, disc),
+        cylinder_outcome(q, cyl),
+    ]
+}
+
 /// Runs every kernel on one case and tallies each in its family's `slot`.
 fn tally_case<S: Float>(
     kernels: &mut [Kernel],
     slot: usize,
     case: &Case<S>,
     shapes: Shapes<S>,
-    outcomes: [&Outcome; 9],
-    domains: [bool; 9],
+    outcomes: [&Outcome; 10],
+    domains: [bool; 10],
 ) where
     PreparedTriangle<S>: From<Triangle<S>>,
 {
@@ -662,7 +748,7 @@ fn tally_case<S: Float>(
 }
 
 /// A tally per kernel, each with its band for the type (in [`measured!`]'s order).
-fn tallies(bounds: [(&'static str, ErrorBound); 9]) -> Vec<Kernel> {
+fn tallies(bounds: [(&'static str, ErrorBound); 10]) -> Vec<Kernel> {
     bounds
         .into_iter()
         .map(|(name, bound)| Kernel {
@@ -681,22 +767,10 @@ fn run_all(seed: u64, cases: usize) -> Vec<Kernel> {
         let raw = draw(&mut rng, family);
         let case = Case::<f32>::new(raw.origin, raw.direction, raw.t.0, raw.t.1);
         let q = case.query();
-        let sphere = Sphere::new(vec(raw.points[0]), raw.length as f32);
-        let sphere_out = ray_sphere(&q, exact(sphere.center), sphere.radius.into());
-        // The plane through the first point, normal towards the second.
-        let normal: Vec3<f32> = vec(sub(raw.points[1], raw.points[0]));
-        let offset = -(dot(exact(normal), exact(sphere.center)) as f32);
-        let plane = Plane::new(normal, offset);
-        let plane_out = ray_plane(&q, exact(plane.normal), plane.offset.into());
-        let tri = triangle_of::<f32>(&raw);
-        let tri_out = triangle_outcome(&q, &tri);
-        let [lo, hi] = cuboid_of(&raw.points);
-        let cuboid = Cuboid::new(vec(lo), vec(hi));
-        let cuboid_out = ray_cuboid(&q, exact(cuboid.min), exact(cuboid.max));
-        // The disc in the plane, around the sphere's centre with its radius.
-        let disc = Disc::new(sphere.center, normal, sphere.radius);
-        let disc_out = disc_outcome(&q, &disc);
-        let outcomes = per_kernel([&sphere_out, &plane_out, &tri_out, &cuboid_out, &disc_out]);
+        let shapes = shapes_of::<f32>(&raw);
+        let each = outcomes_of(&q, &shapes);
+        let outcomes = per_kernel(each.each_ref());
+        let (sphere, plane, tri, cuboid, disc, cyl) = shapes;
         let domains = float_domains(
             &Limits::of::<f32>(),
             exact(case.ray.origin),
@@ -706,9 +780,15 @@ fn run_all(seed: u64, cases: usize) -> Vec<Kernel> {
             [tri.v0, tri.v1, tri.v2].map(exact),
             [cuboid.min, cuboid.max].map(exact),
             (exact(disc.center), exact(disc.normal), disc.radius.into()),
+            (
+                exact(cyl.center),
+                cyl.axis as usize,
+                cyl.half_height.into(),
+                cyl.radius.into(),
+            ),
             roots(&outcomes),
         );
-        let shapes = (sphere, plane, tri, cuboid, disc);
+        let shapes = (sphere, plane, tri, cuboid, disc, cyl);
         tally_case(&mut kernels, k % 3, &case, shapes, outcomes, domains);
     }
     kernels
@@ -782,7 +862,17 @@ fn f64_scaled_across_the_exponent_range() {
         let cuboid_out = ray_cuboid(&q, unit_box[0], unit_box[1]);
         let disc = Disc::new(vec(points[0]), vec(n), radius);
         let disc_out = ray_disc(&q, unit.points[0], normal, unit.length);
-        let outcomes = per_kernel([&sphere_out, &plane_out, &tri_out, &cuboid_out, &disc_out]);
+        let unit_cyl = cylinder_of(&unit.points, unit.length);
+        let cyl = cylinder::<f64>(cylinder_of(&points, radius));
+        let cyl_out = ray_cylinder(&q, unit_cyl.0, unit_cyl.1, unit_cyl.2, unit_cyl.3);
+        let outcomes = per_kernel([
+            &sphere_out,
+            &plane_out,
+            &tri_out,
+            &cuboid_out,
+            &disc_out,
+            &cyl_out,
+        ]);
         // The domains from the unit case, its quantities scaled by the case's exponents.
         let limits = Limits {
             scale: (a, b, c),
@@ -797,13 +887,14 @@ fn f64_scaled_across_the_exponent_range() {
             unit.points,
             unit_box,
             (unit.points[0], normal, unit.length),
+            unit_cyl,
             roots(&outcomes),
         );
         tally_case(
             &mut kernels,
             0,
             &case,
-            (sphere, plane, tri, cuboid, disc),
+            (sphere, plane, tri, cuboid, disc, cyl),
             outcomes,
             domains,
         );
@@ -847,7 +938,7 @@ fn draw_fixed<S: Float>(rng: &mut Rng, family: Family) -> Raw {
 /// same counts and assertions as for `f32`.
 fn fixed_across_the_bit_range<S: Float>(
     seed: u64,
-    bounds: [(&'static str, ErrorBound); 9],
+    bounds: [(&'static str, ErrorBound); 10],
 ) -> Vec<Kernel>
 where
     PreparedTriangle<S>: From<Triangle<S>>,
@@ -859,20 +950,11 @@ where
         let raw = draw_fixed::<S>(&mut rng, family);
         let case = Case::<S>::new(raw.origin, raw.direction, raw.t.0, raw.t.1);
         let q = case.query();
-        let sphere = Sphere::new(vec::<S>(raw.points[0]), S::round(raw.length));
-        let sphere_out = ray_sphere(&q, exact(sphere.center), sphere.radius.into());
-        let normal: Vec3<S> = vec(sub(raw.points[1], raw.points[0]));
-        let offset = S::round(-dot(exact(normal), exact(sphere.center)));
-        let plane = Plane::new(normal, offset);
-        let plane_out = ray_plane(&q, exact(plane.normal), plane.offset.into());
-        let tri = triangle_of::<S>(&raw);
-        let tri_out = triangle_outcome(&q, &tri);
-        let [lo, hi] = cuboid_of(&raw.points);
-        let cuboid = Cuboid::new(vec::<S>(lo), vec(hi));
-        let cuboid_out = ray_cuboid(&q, exact(cuboid.min), exact(cuboid.max));
-        let disc = Disc::new(sphere.center, normal, sphere.radius);
-        let disc_out = disc_outcome(&q, &disc);
-        let outcomes = per_kernel([&sphere_out, &plane_out, &tri_out, &cuboid_out, &disc_out]);
+        let shapes = shapes_of::<S>(&raw);
+        let each = outcomes_of(&q, &shapes);
+        let outcomes = per_kernel(each.each_ref());
+        let (sphere, plane, tri, cuboid, disc, cyl) = shapes;
+        let normal = plane.normal;
         // The fixed-point domain: coordinates, direction and radius within `DOMAIN`, the
         // plane's coefficients and the interval valid.
         let inside =
@@ -890,11 +972,14 @@ where
         let cuboid_in = inside(cuboid.min) && inside(cuboid.max);
         let normal_valid = [normal.x, normal.y, normal.z].into_iter().all(valid);
         let disc_in = sphere_in && normal_valid;
+        let cyl_in = inside(cyl.center)
+            && cyl.half_height.outside_domain() == 0
+            && cyl.radius.outside_domain() == 0;
         let domains = [
-            sphere_in, plane_in, tri_in, tri_in, tri_in, tri_in, tri_in, cuboid_in, disc_in,
+            sphere_in, plane_in, tri_in, tri_in, tri_in, tri_in, tri_in, cuboid_in, disc_in, cyl_in,
         ]
         .map(|d| d && ray_in);
-        let shapes = (sphere, plane, tri, cuboid, disc);
+        let shapes = (sphere, plane, tri, cuboid, disc, cyl);
         tally_case(&mut kernels, k % 3, &case, shapes, outcomes, domains);
     }
     kernels
@@ -940,7 +1025,7 @@ fn report(type_name: &str, kernels: &[Kernel]) -> usize {
 }
 
 /// Runs [`fixed_across_the_bit_range`] and asserts as the `f32` test does.
-fn fixed_test<S: Float>(seed: u64, bounds: [(&'static str, ErrorBound); 9])
+fn fixed_test<S: Float>(seed: u64, bounds: [(&'static str, ErrorBound); 10])
 where
     PreparedTriangle<S>: From<Triangle<S>>,
 {
@@ -1000,7 +1085,8 @@ fn requery_at_ordinary_scales() {
             let [lo, hi] = cuboid_of(&raw.points.map(s3));
             let cuboid = Cuboid::new(vec(lo), vec(hi));
             let disc = Disc::new(sphere.center, plane.normal, sphere.radius);
-            let runs = kernels_on((sphere, plane, tri, cuboid, disc));
+            let parts = cylinder_of(&raw.points.map(s3), raw.length * 4.0 * u);
+            let runs = kernels_on((sphere, plane, tri, cuboid, disc, cylinder(parts)));
             for (slot, run) in out.iter_mut().zip(runs) {
                 if let Some(hit) = run(&case.ray, case.interval).0 {
                     slot.1 += 1;

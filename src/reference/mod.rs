@@ -479,6 +479,221 @@ pub fn ray_disc(query: &Query, center: [f64; 3], normal: [f64; 3], radius: f64) 
     }
 }
 
+/// The first hit of `query` on the solid capped cylinder of `center`, axis `axis` (0, 1, 2 for
+/// x, y, z), `half_height` and `radius`.
+///
+/// The side's roots `t₁ ≤ t₂` of `|f' + tD'|² = r²` by the full quadratic formula (`f = O − C`,
+/// `'` dropping the axial component), the caps' slab `[s₁, s₂]` by division: the solid is
+/// crossed over `[max(t₁, s₁), min(t₂, s₂)]`, entered on the part of the larger and left on
+/// the part of the smaller. Margin, relative to `L = |O − C| + r + h`: the ray's distance from
+/// the axis against `r` (for a ray along the axis, its origin's), a ray parallel to the caps
+/// against their slab, and the gaps between entry and exit and between each side root and
+/// the cap beside it (where the part hit changes: the rim), each weighted by the speeds along
+/// the ray of the two ends (`|D_k|` for a cap, `|D'|·cos θ` for the side at incidence `θ`),
+/// and the entry and exit against the interval's ends.
+///
+/// ```
+/// use isect::reference::{Query, ray_cylinder};
+///
+/// let query = Query { origin: [0.0, 5.0, 0.25], direction: [0.0, -1.0, 0.0], t_min: 0.0, t_max: f64::INFINITY };
+/// let hit = ray_cylinder(&query, [0.0; 3], 1, 1.0, 0.5).hit.unwrap();
+/// assert_eq!((hit.t, hit.normal), (4.0, [0.0, 1.0, 0.0]));
+/// // Along the side's surface, 0.5 from the axis: on the boundary.
+/// let along = Query { origin: [0.5, 5.0, 0.0], ..query };
+/// assert_eq!(ray_cylinder(&along, [0.0; 3], 1, 1.0, 0.5).margin, 0.0);
+/// ```
+#[must_use]
+pub fn ray_cylinder(
+    query: &Query,
+    center: [f64; 3],
+    axis: usize,
+    half_height: f64,
+    radius: f64,
+) -> Outcome {
+    let ends_valid = !query.t_min.is_nan() && !query.t_max.is_nan();
+    if !finite(
+        &[query.origin, query.direction, center],
+        &[half_height, radius],
+    ) || !(radius > 0.0)
+        || !(half_height >= 0.0)
+        || query.direction == [0.0; 3]
+        || !ends_valid
+        || axis > 2
+    {
+        return INVALID;
+    }
+    let (o, d) = (v(query.origin), v(query.direction));
+    let f = sub(o, v(center));
+    let (r, h) = (Dd::from(radius), Dd::from(half_height));
+    let length = norm(f) + r + h;
+    let (mut fp, mut dp) = (f, d);
+    fp[axis] = Dd::ZERO;
+    dp[axis] = Dd::ZERO;
+    let (fk, dk) = (f[axis], d[axis]);
+    let (a, b, c) = (dot(dp, dp), dot(fp, dp), dot(fp, fp) - r * r);
+    let relative = |x: Dd| (x.abs() / length).to_f64();
+    let miss = |margin: f64| Outcome {
+        hit: None,
+        margin,
+        scale: length.to_f64(),
+        condition: (length / r).to_f64(),
+        invalid: false,
+        end_gap: f64::INFINITY,
+    };
+    // An end of the crossing: its `t` (`None`: unbounded), its speed along the ray and
+    // whether it is on a cap (the top one if `top`).
+    #[derive(Clone, Copy)]
+    struct End {
+        t: Option<Dd>,
+        speed: Dd,
+        cap: bool,
+        top: bool,
+    }
+    impl End {
+        /// The end of an unbounded interval.
+        const OPEN: End = End {
+            t: None,
+            speed: Dd::ZERO,
+            cap: false,
+            top: false,
+        };
+    }
+    let mut margin;
+    let (side_in, side_out) = if a.is_zero() {
+        margin = relative(norm(fp) - r);
+        if c > Dd::ZERO {
+            return miss(margin);
+        }
+        (End::OPEN, End::OPEN)
+    } else {
+        let p2 = dot(fp, fp) - b * b / a;
+        let p = if p2 > Dd::ZERO { p2.sqrt() } else { Dd::ZERO };
+        margin = relative(p - r);
+        let disc = b * b - a * c;
+        if disc < Dd::ZERO {
+            return miss(margin);
+        }
+        let root = disc.sqrt();
+        let cos2 = (r * r - p * p) / (r * r);
+        let cos = if cos2 > Dd::ZERO {
+            cos2.sqrt()
+        } else {
+            Dd::ZERO
+        };
+        let speed = a.sqrt() * cos;
+        let end = |t: Dd| End {
+            t: Some(t),
+            speed,
+            cap: false,
+            top: false,
+        };
+        (end((-b - root) / a), end((-b + root) / a))
+    };
+    let (slab_in, slab_out) = if dk.is_zero() {
+        margin = margin.min(relative(h - fk.abs()));
+        if fk.abs() > h {
+            return miss(margin);
+        }
+        let open = End {
+            cap: true,
+            ..End::OPEN
+        };
+        (open, open)
+    } else {
+        let (low, high) = ((-h - fk) / dk, (h - fk) / dk);
+        let down = dk < Dd::ZERO;
+        let end = |t: Dd, top: bool| End {
+            t: Some(t),
+            speed: dk.abs(),
+            cap: true,
+            top,
+        };
+        if down {
+            (end(high, true), end(low, false))
+        } else {
+            (end(low, false), end(high, true))
+        }
+    };
+    let gap = |x: End, y: End| match (x.t, y.t) {
+        (Some(tx), Some(ty)) => {
+            ((tx - ty).abs() * x.speed * y.speed / (length * (x.speed + y.speed))).to_f64()
+        }
+        _ => f64::INFINITY,
+    };
+    margin = margin
+        .min(gap(side_in, slab_in))
+        .min(gap(side_out, slab_out));
+    let later = |x: End, y: End| match (x.t, y.t) {
+        (Some(tx), Some(ty)) if ty > tx => y,
+        (None, Some(_)) => y,
+        _ => x,
+    };
+    let earlier = |x: End, y: End| match (x.t, y.t) {
+        (Some(tx), Some(ty)) if ty < tx => y,
+        (None, Some(_)) => y,
+        _ => x,
+    };
+    let (entry, exit) = (later(side_in, slab_in), earlier(side_out, slab_out));
+    margin = margin.min(gap(entry, exit));
+    let (Some(t_in), Some(t_out)) = (entry.t, exit.t) else {
+        // Only where `|D'|²` underflowed in a direction parallel to the caps: beyond the
+        // oracle's range.
+        return miss(0.0);
+    };
+    if t_in > t_out {
+        return miss(margin);
+    }
+    for end in [entry, exit] {
+        margin = margin.min(end_margin(
+            query,
+            &[end.t.unwrap_or(Dd::ZERO)],
+            end.speed,
+            length,
+        ));
+    }
+    let pick = if in_interval(query, t_in) {
+        Some((entry, t_in, true))
+    } else if in_interval(query, t_out) {
+        Some((exit, t_out, false))
+    } else {
+        None
+    };
+    let hit = pick.map(|(end, t, front_face)| {
+        let mut point = out(add(o, scale(d, t)));
+        let mut normal = [0.0; 3];
+        if end.cap {
+            let offset = if end.top { h } else { -h };
+            point[axis] = (Dd::from(center[axis]) + offset).to_f64();
+            normal[axis] = if end.top { 1.0 } else { -1.0 };
+        } else {
+            let radial = add(fp, scale(dp, t));
+            normal = out(scale(radial, Dd::ONE / norm(radial)));
+        }
+        (
+            RefHit {
+                t: t.to_f64(),
+                point,
+                normal,
+                front_face,
+                barycentric: None,
+            },
+            if end.cap {
+                1.0
+            } else {
+                (length / (r * end.speed / a.sqrt())).to_f64()
+            },
+        )
+    });
+    Outcome {
+        hit: hit.map(|(h, _)| h),
+        margin,
+        scale: length.to_f64(),
+        condition: hit.map_or((length / r).to_f64(), |(_, k)| k),
+        invalid: false,
+        end_gap: end_gap(query, &[t_in, t_out]),
+    }
+}
+
 /// Whether the segment of `query`'s ray over its interval meets the closed box from `min` to
 /// `max`, decided exactly over the whole `f64` range, subnormals included: each slab's entry
 /// and exit as numerators over `|D_i|`, compared by cross-multiplication in exact dyadic

@@ -361,6 +361,20 @@ impl Tally {
     }
 }
 
+/// A shape's differential tests, one `#[test]` per line `name: type, distribution, seed;`,
+/// each calling the file's `run` with the shape's measured bound in that type.
+#[allow(unused_macros)] // not every test file has shape tests
+macro_rules! shape_tests {
+    ($shape:ident; $($name:ident: $t:ty, $dist:ident, $seed:expr;)*) => {$(
+        #[test]
+        fn $name() {
+            run::<$t>(Distribution::$dist, $seed, $shape::<$t>::ERROR_BOUND);
+        }
+    )*};
+}
+#[allow(unused_imports)] // not every test file has shape tests
+pub(crate) use shape_tests;
+
 /// One differential distribution of a shape: [`CASES`] cases drawn by `generate`, each shape's
 /// answers checked against the oracle's `outcome` with `measures`, and the figures printed;
 /// `share` is the largest part of the cases the distribution may put in the band.

@@ -1,0 +1,850 @@
+//! Ray–cylinder intersection: a solid capped cylinder whose axis is along x, y or z.
+//!
+//! # Method
+//!
+//! The cylinder of centre `C`, axis `k`, half-height `h` and radius `r` is the solid where the
+//! ray is both inside the infinite cylinder `|f' + tD'| ≤ r` and inside the caps' slab
+//! `−h ≤ f_k + t·D_k ≤ h`, with `f = O − C` and `'` dropping the axial component: the
+//! intersection of a quadratic interval `[t₁, t₂]` (the side) and a linear one `[s₁, s₂]` (the
+//! caps), as the slab method intersects three linear ones (T. L. Kay and J. T. Kajiya, "Ray
+//! Tracing Complex Scenes", *SIGGRAPH* 1986). The side's quadratic is the sphere's with the
+//! axial components dropped, and it is solved by the [sphere](crate::sphere)'s own steps
+//! (Lagrange's discriminant `a r² − |f' × D'|²` of Haines, Günther and Akenine-Möller,
+//! *Ray Tracing Gems*, 2019, ch. 7, and the roots of *Numerical Recipes* §5.6), not by a copy.
+//!
+//! The entry `max(t₁, s₁)` and exit `min(t₂, s₂)` are never compared as numbers. Which of them
+//! is the cap is decided on the cap's own crossing: `s` is the entry (exit) if the ray crosses
+//! the cap's plane inside its rim, `|f' + sD'| ≤ r`, the disc's test; a cap crossed outside
+//! the rim lies before the side's interval if the ray is moving inwards there
+//! (`D'·(f' + sD') < 0`, the sign of the quadratic's slope) and after it otherwise. So the
+//! ray meets the solid if a cap is crossed inside its rim, or if both are crossed outside it,
+//! the near one moving in and the far one moving out (then `[t₁, t₂]` lies between them).
+//! Fixed point forms the crossing exactly without dividing, `f'·den + D'·num` for
+//! `s = num/den` (`den = |D_k|`), as the [disc](crate::disc) does.
+//!
+//! The surface is the closed side and caps: the entry in the interval is a front-face hit, else
+//! the exit a back-face hit (from an origin inside), as for the sphere and the box. The side's
+//! normal is `f' + tD'` normalised; a cap's is the axis, exact, and a cap hit's coordinate on
+//! the axis is the cap's own. A cylinder of height zero is a disc.
+//!
+//! # Exit order
+//!
+//! 1. Radius not positive, half-height negative (or `NaN`), fixed point: any input outside
+//!    [`Scalar::DOMAIN`]: miss.
+//! 2. Floats: unless the largest of `|f|`, `h`, `r` and the largest direction component are
+//!    in the moderate range (their fourth powers [moderate](crate::Exact::moderate)), the
+//!    query is solved again with both scaled by powers of two (exactly) to about one, `t`
+//!    scaled back: products of up to four such values neither overflow nor lose more than
+//!    their own rounding to underflow.
+//! 3. The caps' slab left before `t = 0` on an interval from `t ≥ 0` (fixed point: by more
+//!    than half a step, since it decides on `t` rounded), or a ray parallel to the caps outside
+//!    their slab: miss. No square root, no division.
+//! 4. A ray along the axis (floats: `|D'|²r²` below [`MIN_POSITIVE`](crate::Exact::MIN_POSITIVE),
+//!    where the side moves less than the type resolves over the caps' slab): inside the rim
+//!    or a miss, entering and leaving through the caps. Otherwise a negative discriminant
+//!    (the ray passes the side): miss. No square root, no division.
+//! 5. Each cap's crossing against its rim and, outside it, the slope's sign: which part the
+//!    entry and exit are on, or a miss. Floats divide once per cap here; fixed point does not.
+//! 6. The entry in the interval, else the exit: a cap's `t` (fixed point: decided exactly on
+//!    the quotient rounded to the step, [`Scalar::ratio_within2`]), or the side's root by the
+//!    sphere's steps, with only the root this part is allowed. Fixed point's `any_hit` returns
+//!    here without a division or square root; `closest_hit` divides once.
+//! 7. `closest_hit` only: the normal (the side's needs a square root).
+//!
+//! # Error bound
+//!
+//! Measured by `tests/cylinder.rs` against
+//! [`reference::ray_cylinder`](crate::reference::ray_cylinder), in the units of
+//! [`ErrorBound`](crate::ErrorBound) (ε the type's machine epsilon, a step the fixed-point
+//! type's):
+//!
+//! | type | band | t | normal |
+//! |------|------|---|--------|
+//! | f32 | 16ε | 4ε | 2ε |
+//! | f64 | 16ε | 4ε | 2ε |
+//! | Q16, Q24 | 10⁻⁶ steps | 1 step | 2 steps |
+//!
+//! These are the bounds the tests hold the kernel to (its [`Measured`](crate::Measured)
+//! implementation, below); the widest errors measured are in the README's accuracy table,
+//! which `.ci/accuracy-table` writes from that test's output. Fixed point decides exactly: the
+//! slab's ends by sign, the rim on the exact crossing ([`Scalar::within3`], exact but where the
+//! two sides agree to 2⁻⁶⁰ of their size), the slope's sign exactly, the side's roots as the
+//! sphere does and a cap's `t` on its quotient rounded to the step.
+//!
+//! # Domain
+//!
+//! Floats: finite centre, half-height, radius, origin and direction, with `f = O − C` finite,
+//! at any scale down to the subnormals (step 2), and a hit `t` that is normal or zero with a
+//! finite point. Outside it the query is a miss, never a wrong or non-finite hit:
+//! `tests/extreme.rs` checks 10⁶ `f32` cases across the whole exponent range and 10⁶ `f64`
+//! cases scaled across it, with no wrong hit and no wrong miss inside the domain. Fixed point:
+//! centre, half-height, radius, origin and direction within [`Scalar::DOMAIN`], the interval's
+//! ends valid; none there either, over 10⁶ cases per type across the whole bit range.
+
+use crate::aabb::Aabb;
+use crate::cuboid::Face;
+use crate::error::{InputError, in_domain, vec_in_domain};
+use crate::hit::Hit;
+use crate::interval::Interval;
+use crate::ray::Ray;
+use crate::scalar::{Exact, Scalar};
+use crate::shape::Shape;
+use crate::sphere::{Root, Sphere};
+use crate::vec3::{Axis, Vec3};
+
+/// A solid cylinder with flat caps, its axis along x, y or z: the points within `radius` of
+/// the axis through `center` and within `half_height` of `center` along it.
+///
+/// A radius that is not positive, or a negative half-height, is never hit; a half-height of
+/// zero is a disc.
+///
+/// ```
+/// use isect::cylinder::Cylinder;
+/// use isect::{Axis, Interval, Ray, Shape, Vec3};
+///
+/// // A post of radius 0.5 standing on the floor, 2 units tall.
+/// static POST: Cylinder<f32> = Cylinder::new(Vec3::new(0.0, 1.0, 0.0), Axis::Y, 1.0, 0.5);
+///
+/// let ray = Ray::new(Vec3::new(-5.0, 1.5, 0.0), Vec3::new(1.0, 0.0, 0.0));
+/// let side = POST.closest_hit(&ray, Interval::FORWARD).unwrap();
+/// assert_eq!((side.t, side.normal), (4.5, Vec3::new(-1.0, 0.0, 0.0)));
+///
+/// // From above, onto the top cap.
+/// let down = Ray::new(Vec3::new(0.25, 5.0, 0.0), Vec3::new(0.0, -2.0, 0.0));
+/// let top = POST.closest_hit(&down, Interval::FORWARD).unwrap();
+/// assert_eq!((top.t, top.point, top.normal), (1.5, Vec3::new(0.25, 2.0, 0.0), Vec3::new(0.0, 1.0, 0.0)));
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "arbitrary", derive(arbitrary::Arbitrary))]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub struct Cylinder<S> {
+    /// The centre: the middle of the axis between the caps.
+    pub center: Vec3<S>,
+    /// The axis the cylinder stands along.
+    pub axis: Axis,
+    /// Half the distance between the caps.
+    pub half_height: S,
+    /// Radius.
+    pub radius: S,
+}
+
+// The measured error bounds ([`Measured`](crate::Measured)): `[band, t, normal, weights]` in
+// units of the type's ε or step.
+crate::bound::measured!(shape Cylinder, "cylinder",
+    f32: [16.0, 4.0, 2.0, 0.0], f64: [16.0, 4.0, 2.0, 0.0], Q16: [1e-6, 1.0, 2.0, 0.0], Q24: [1e-6, 1.0, 2.0, 0.0]);
+
+impl<S> Cylinder<S> {
+    /// The cylinder of `center`, `axis`, `half_height` and `radius`.
+    ///
+    /// ```
+    /// use isect::cylinder::Cylinder;
+    /// use isect::{Axis, Vec3};
+    ///
+    /// const PIPE: Cylinder<f32> = Cylinder::new(Vec3::new(0.0, 2.0, 0.0), Axis::X, 10.0, 0.1);
+    /// assert_eq!(PIPE.axis, Axis::X);
+    /// ```
+    #[inline]
+    pub const fn new(center: Vec3<S>, axis: Axis, half_height: S, radius: S) -> Self {
+        Self {
+            center,
+            axis,
+            half_height,
+            radius,
+        }
+    }
+}
+
+/// Where the ray enters or leaves the solid.
+#[derive(Clone, Copy)]
+enum Part<S: Scalar> {
+    /// A cap, crossed at `t = num/den` (`den > 0`; floats also hold the rounded quotient `t`),
+    /// the top (on the axis's positive side) or the bottom.
+    Cap {
+        num: S::E1,
+        den: S::E1,
+        t: S,
+        top: bool,
+    },
+    /// The side: a root of its quadratic.
+    Side,
+}
+
+/// The crossing reported: a cap's (as [`Part::Cap`]) or the side's root.
+enum Crossing<S: Scalar> {
+    Cap {
+        num: S::E1,
+        den: S::E1,
+        t: S,
+        top: bool,
+        front_face: bool,
+    },
+    Side(Root<S>),
+}
+
+impl<S: Scalar> Crossing<S> {
+    /// Floats: the crossing's `t`.
+    #[inline(always)]
+    fn t(&self) -> S {
+        match self {
+            Crossing::Cap { t, .. } => *t,
+            Crossing::Side(root) => root.t,
+        }
+    }
+
+    /// Floats: the crossing with its `t` replaced.
+    #[inline(always)]
+    fn with_t(self, t: S) -> Self {
+        match self {
+            Crossing::Cap {
+                num,
+                den,
+                top,
+                front_face,
+                ..
+            } => Crossing::Cap {
+                num,
+                den,
+                t,
+                top,
+                front_face,
+            },
+            Crossing::Side(root) => Crossing::Side(Root { t, ..root }),
+        }
+    }
+}
+
+/// `v` without its component on `axis` (by selects: no branch on the axis).
+#[inline(always)]
+fn flat<T: Exact>(v: Vec3<T>, axis: Axis) -> Vec3<T> {
+    let keep = |on: Axis, x: T| if on == axis { T::ZERO } else { x };
+    Vec3::new(keep(Axis::X, v.x), keep(Axis::Y, v.y), keep(Axis::Z, v.z))
+}
+
+impl<S: Scalar> Cylinder<S> {
+    /// The cylinder, checked: finite values within [`Scalar::DOMAIN`], a positive radius and a
+    /// half-height of at least zero.
+    ///
+    /// ```
+    /// use isect::cylinder::Cylinder;
+    /// use isect::{Axis, InputError, Vec3};
+    ///
+    /// assert!(Cylinder::try_new(Vec3::ZERO, Axis::Z, 0.0f32, 1.0).is_ok()); // a disc
+    /// assert_eq!(Cylinder::try_new(Vec3::ZERO, Axis::Z, 1.0f32, 0.0), Err(InputError::NonPositiveRadius));
+    /// assert_eq!(Cylinder::try_new(Vec3::ZERO, Axis::Z, -1.0f32, 1.0), Err(InputError::Empty));
+    /// ```
+    pub fn try_new(
+        center: Vec3<S>,
+        axis: Axis,
+        half_height: S,
+        radius: S,
+    ) -> Result<Self, InputError> {
+        let (radius, half_height) = (in_domain(radius)?, in_domain(half_height)?);
+        if !(radius > S::ZERO) {
+            return Err(InputError::NonPositiveRadius);
+        }
+        if !(half_height >= S::ZERO) {
+            return Err(InputError::Empty);
+        }
+        Ok(Self::new(vec_in_domain(center)?, axis, half_height, radius))
+    }
+
+    /// The side as a sphere, and the ray it is solved on: both without their axial parts.
+    #[inline(always)]
+    fn side(&self, ray: &Ray<S>) -> (Sphere<S>, Ray<S>) {
+        let axis = self.axis;
+        (
+            Sphere::new(flat(self.center, axis), self.radius),
+            Ray::new(flat(ray.origin, axis), flat(ray.direction, axis)),
+        )
+    }
+
+    /// Steps 1 to 5: the parts the ray enters and leaves the solid on, or `None` for a miss.
+    #[inline(always)]
+    fn passage(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<(Part<S>, Part<S>)> {
+        let zero = S::E1::ZERO;
+        let axis = self.axis;
+        let f = ray.origin.exact() - self.center.exact();
+        let d = ray.direction.exact();
+        let (h, r) = (self.half_height.exact(), self.radius.exact());
+        let (fk, dk) = (f[axis], d[axis]);
+        if dk == zero {
+            return (-h <= fk && fk <= h).then_some((Part::Side, Part::Side));
+        }
+        // Along the direction of travel: the near cap is the top if moving down the axis.
+        let down = dk < zero;
+        let (z, den) = if down { (-fk, -dk) } else { (fk, dk) };
+        let (near, far) = (-h - z, h - z);
+        let (two, step) = (S::from_int(2).exact(), S::MIN_POSITIVE.exact());
+        if interval.min >= S::ZERO && far < zero && -far * two > den * step {
+            return None;
+        }
+        let (fp, dp) = (flat(f, axis), flat(d, axis));
+        let den2 = S::E2::from(den);
+        // `|f' + sD'| ≤ r` on the exact crossing (fixed point: `f'·den + D'·num` against
+        // `r·den`), with the sign of `D'·(f' + sD')`.
+        let rim: S::E3 = if S::EXACT_HITS {
+            den2 * r
+        } else {
+            S::E3::from(S::E2::from(r))
+        };
+        let cap = |num: S::E1, top: bool| {
+            let num2 = S::E2::from(num);
+            let t = if S::EXACT_HITS {
+                S::E2::ZERO
+            } else {
+                S::fine_ratio2(num2, den2)
+            };
+            let w = S::along(fp, dp, t, num2, den2);
+            let part = Part::Cap {
+                num,
+                den,
+                t: S::round2(t),
+                top,
+            };
+            if !(S::EXACT_HITS || t.is_finite()) {
+                // Floats: a crossing beyond the range (never in an interval), outside the
+                // rim, before the side (`num < 0`) or after it.
+                return (part, false, S::E4::from(S::E3::from(num2)));
+            }
+            let slope: S::E4 = w.x * dp.x + w.y * dp.y + w.z * dp.z;
+            (part, S::within3(w, rim), slope)
+        };
+        let r2: S::E2 = r * r;
+        let a: S::E2 = dp.length_squared();
+        if !(a * r2 >= S::E4::MIN_POSITIVE) {
+            // Along the axis: inside the rim throughout, or never.
+            let inside = S::within3(fp.lift::<S::E2>().lift(), S::E3::from(S::E2::from(r)));
+            return inside.then(|| (cap(near, down).0, cap(far, !down).0));
+        }
+        let c: S::E2 = fp.length_squared() - r2;
+        S::sphere_discriminant(fp, dp, r2, a, fp.dot(dp), c)?;
+        let (entry, entry_inside, entry_slope) = cap(near, down);
+        let (exit, exit_inside, exit_slope) = cap(far, !down);
+        let zero4 = S::E4::ZERO;
+        match (entry_inside, exit_inside) {
+            (true, true) => Some((entry, exit)),
+            (true, false) => Some((entry, Part::Side)),
+            (false, true) => Some((Part::Side, exit)),
+            (false, false) => {
+                (entry_slope < zero4 && exit_slope > zero4).then_some((Part::Side, Part::Side))
+            }
+        }
+    }
+
+    /// Step 1: whether the query may hit at all.
+    #[inline(always)]
+    fn admitted(&self, ray: &Ray<S>, interval: Interval<S>) -> bool {
+        let (h, r) = (self.half_height, self.radius);
+        let inside = (self.center.outside_domain()
+            | h.outside_domain()
+            | r.outside_domain()
+            | ray.outside(interval))
+            == 0;
+        inside && r > S::ZERO && h >= S::ZERO
+    }
+
+    /// Floats: whether step 2 leaves the query as it is.
+    #[inline(always)]
+    fn moderate(&self, ray: &Ray<S>) -> bool {
+        if S::EXACT_HITS {
+            return true;
+        }
+        let f = ray.origin - self.center;
+        let (h, r) = (self.half_height, self.radius);
+        let mut length = f.max_abs();
+        for x in [h, r] {
+            length = if x > length { x } else { length };
+        }
+        let speed = ray.direction.max_abs();
+        let (l2, s2) = (length * length, speed * speed);
+        let (l4, s4) = (l2 * l2, s2 * s2);
+        Exact::moderate(l4, s4, s4)
+    }
+
+    /// The first crossing in the interval (steps 1 to 6).
+    #[inline(always)]
+    fn crossing(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<Crossing<S>> {
+        if !self.admitted(ray, interval) {
+            return None;
+        }
+        if !self.moderate(ray) {
+            return self.rescaled(ray, interval);
+        }
+        let (entry, exit) = self.passage(ray, interval)?;
+        self.first(ray, interval, entry, exit)
+    }
+
+    /// Step 6 for `closest_hit`: the entry if it is in the interval, else the exit.
+    #[inline(always)]
+    fn first(
+        &self,
+        ray: &Ray<S>,
+        interval: Interval<S>,
+        entry: Part<S>,
+        exit: Part<S>,
+    ) -> Option<Crossing<S>> {
+        let (sphere, across) = self.side(ray);
+        let side = |allowed: [bool; 2]| {
+            sphere
+                .root(&across, interval, allowed)
+                // Floats: the point's axial coordinate too (the sphere checked the others).
+                .filter(|root| S::EXACT_HITS || ray.at(root.t).is_finite())
+                .map(Crossing::Side)
+        };
+        let cap = |part: Part<S>, front_face: bool| match part {
+            Part::Cap { num, den, t, top } => {
+                self.cap_within(ray, interval, part)
+                    .then_some(Crossing::Cap {
+                        num,
+                        den,
+                        t,
+                        top,
+                        front_face,
+                    })
+            }
+            Part::Side => None,
+        };
+        match (entry, exit) {
+            (Part::Side, Part::Side) => side([true, true]),
+            (Part::Side, exit) => side([true, false]).or_else(|| cap(exit, false)),
+            (entry, Part::Side) => cap(entry, true).or_else(|| side([false, true])),
+            (entry, exit) => cap(entry, true).or_else(|| cap(exit, false)),
+        }
+    }
+
+    /// Step 6 for fixed point's `any_hit`: [`Cylinder::first`] without its division and
+    /// square root (the sphere's roots and the caps' quotients are decided exactly).
+    #[inline(always)]
+    fn any_exact(&self, ray: &Ray<S>, interval: Interval<S>) -> bool {
+        if !self.admitted(ray, interval) {
+            return false;
+        }
+        let Some((entry, exit)) = self.passage(ray, interval) else {
+            return false;
+        };
+        let (sphere, across) = self.side(ray);
+        let side = |allowed: [bool; 2]| sphere.has_root(&across, interval, allowed);
+        let cap = |part: Part<S>| self.cap_within(ray, interval, part);
+        match (entry, exit) {
+            (Part::Side, Part::Side) => side([true, true]),
+            (Part::Side, exit) => side([true, false]) || cap(exit),
+            (entry, Part::Side) => cap(entry) || side([false, true]),
+            (entry, exit) => cap(entry) || cap(exit),
+        }
+    }
+
+    /// Whether a cap's crossing is in the interval: fixed point exactly on the quotient
+    /// rounded to the step; floats on the rounded quotient, normal or zero, with a finite
+    /// point and cap plane.
+    #[inline(always)]
+    fn cap_within(&self, ray: &Ray<S>, interval: Interval<S>, part: Part<S>) -> bool {
+        let Part::Cap { num, den, t, top } = part else {
+            return false;
+        };
+        if S::EXACT_HITS {
+            return S::ratio_within2(S::E2::from(num), S::E2::from(den), interval);
+        }
+        interval.contains(t)
+            && S::quotient_resolved(t, num == S::E1::ZERO)
+            && ray.at(t).is_finite()
+            && self.plane(top).is_finite()
+    }
+
+    /// The axial coordinate of the top cap or the bottom one.
+    #[inline(always)]
+    fn plane(&self, top: bool) -> S {
+        let (c, h) = (self.center[self.axis], self.half_height);
+        if top { c + h } else { c - h }
+    }
+
+    /// Floats outside the moderate range (step 2): the query centred on the cylinder and
+    /// scaled by powers of two (exactly) so that the largest of `|f|`'s components, `h` and
+    /// `r`, and of `D`'s, are about one; `t` scaled back and checked against the interval.
+    #[cold]
+    #[inline(never)]
+    fn rescaled(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<Crossing<S>> {
+        let f = ray.origin - self.center;
+        let (d, h, r) = (ray.direction, self.half_height, self.radius);
+        let finite = Exact::all_finite(f.x, f.y, f.z)
+            && Exact::all_finite(d.x, d.y, d.z)
+            && Exact::all_finite(h, r, S::ZERO);
+        if !finite || d == Vec3::ZERO {
+            return None;
+        }
+        let lengths = S::unit_exponent(&[f.x, f.y, f.z, h, r]);
+        let speed = S::unit_exponent(&[d.x, d.y, d.z]);
+        let scale = |v: Vec3<S>, k: i32| v.map(|x| x.scale_pow2(k));
+        let near = Cylinder::new(
+            Vec3::ZERO,
+            self.axis,
+            h.scale_pow2(lengths),
+            r.scale_pow2(lengths),
+        );
+        let scaled = Ray::new(scale(f, lengths), scale(d, speed));
+        // t' = t·2^(lengths − speed).
+        let k = lengths - speed;
+        let wide = Interval::new(interval.min.scale_pow2(k), interval.max.scale_pow2(k));
+        let (entry, exit) = near.passage(&scaled, wide)?;
+        let found = near.first(&scaled, wide, entry, exit)?;
+        let scaled_t = found.t();
+        let crossing = found.with_t(scaled_t.scale_pow2(-k));
+        let t = crossing.t();
+        let sure = S::quotient_resolved(t, scaled_t == S::ZERO);
+        let on_cap = match crossing {
+            Crossing::Cap { top, .. } => self.plane(top).is_finite(),
+            Crossing::Side(_) => true,
+        };
+        (sure && on_cap && interval.contains(t) && t.is_finite() && ray.at(t).is_finite())
+            .then_some(crossing)
+    }
+}
+
+impl<S: Scalar> Shape<S> for Cylinder<S> {
+    #[inline]
+    fn closest_hit(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<Hit<S>> {
+        match self.crossing(ray, interval)? {
+            Crossing::Cap {
+                num,
+                den,
+                t,
+                top,
+                front_face,
+            } => {
+                let t = if S::EXACT_HITS {
+                    S::ratio2(S::E2::from(num), S::E2::from(den))
+                } else {
+                    t
+                };
+                let mut point = ray.at_exact(t);
+                point[self.axis] = self.plane(top);
+                Some(Hit {
+                    t,
+                    point,
+                    normal: Face::new(self.axis, top).normal(),
+                    front_face,
+                    barycentric: None,
+                })
+            }
+            Crossing::Side(root) => Some(Hit {
+                t: root.t,
+                point: ray.at_exact(root.t),
+                normal: S::unit3(root.radial)?,
+                front_face: root.front_face,
+                barycentric: None,
+            }),
+        }
+    }
+
+    #[inline]
+    fn any_hit(&self, ray: &Ray<S>, interval: Interval<S>) -> bool {
+        if S::EXACT_HITS {
+            self.any_exact(ray, interval)
+        } else {
+            self.crossing(ray, interval).is_some()
+        }
+    }
+
+    /// `center ± radius` across the axis and `center ± half_height` along it, rounded
+    /// outward.
+    #[inline]
+    fn bounding_box(&self) -> Aabb<S> {
+        let (r, h) = (self.radius, self.half_height);
+        let mut extent = Vec3::new(r, r, r);
+        extent[self.axis] = h;
+        Aabb::new(self.center - extent, self.center + extent).rounded_outward()
+    }
+}
+
+#[cfg(all(test, feature = "libm"))] // the tests compare with floats
+mod tests {
+    use super::*;
+    use crate::testing::{NON_FINITE, poisoned, query};
+
+    /// Radius 1, from z = −1 to z = 1.
+    const CAN: Cylinder<f64> = Cylinder::new(Vec3::new(0.0, 0.0, 0.0), Axis::Z, 1.0, 1.0);
+
+    fn ray(o: [f64; 3], d: [f64; 3]) -> Ray<f64> {
+        Ray::new(o.into(), d.into())
+    }
+
+    fn t_normal_face(
+        c: &Cylinder<f64>,
+        r: &Ray<f64>,
+        i: Interval<f64>,
+    ) -> Option<(f64, [f64; 3], bool)> {
+        query(c, r, i).map(|h| (h.t, h.normal.into(), h.front_face))
+    }
+
+    /// The same can along each axis: the side and both caps, from outside and from inside.
+    #[test]
+    fn side_and_caps_on_every_axis_from_outside_and_inside() {
+        for (k, axis) in Axis::ALL.into_iter().enumerate() {
+            let can = Cylinder::new(Vec3::ZERO, axis, 1.0, 1.0);
+            let along = |v: f64| {
+                let mut a = [0.0; 3];
+                a[k] = v;
+                a
+            };
+            let across = |v: f64| {
+                let mut a = [0.0; 3];
+                a[(k + 1) % 3] = v;
+                a
+            };
+            let down = ray(along(5.0), along(-2.0));
+            assert_eq!(
+                t_normal_face(&can, &down, Interval::FORWARD),
+                Some((2.0, along(1.0), true))
+            );
+            let hit = query(&can, &down, Interval::FORWARD).unwrap();
+            assert_eq!(hit.point, Vec3::from(along(1.0)));
+            let up = ray(along(-5.0), along(1.0));
+            assert_eq!(
+                t_normal_face(&can, &up, Interval::FORWARD),
+                Some((4.0, along(-1.0), true))
+            );
+            let side = ray(across(-3.0), across(1.0));
+            assert_eq!(
+                t_normal_face(&can, &side, Interval::FORWARD),
+                Some((2.0, across(-1.0), true))
+            );
+            // From inside: the exit, from behind.
+            let inside = ray([0.0; 3], across(0.5));
+            assert_eq!(
+                t_normal_face(&can, &inside, Interval::FORWARD),
+                Some((2.0, across(1.0), false))
+            );
+            let inside_up = ray([0.0; 3], along(0.25));
+            assert_eq!(
+                t_normal_face(&can, &inside_up, Interval::FORWARD),
+                Some((4.0, along(1.0), false))
+            );
+        }
+    }
+
+    #[test]
+    fn rim_and_silhouette_are_on_the_surface() {
+        // Down the side's surface: the top cap's rim.
+        let rim = ray([1.0, 0.0, 5.0], [0.0, 0.0, -1.0]);
+        assert_eq!(
+            t_normal_face(&CAN, &rim, Interval::FORWARD),
+            Some((4.0, [0.0, 0.0, 1.0], true))
+        );
+        let past = ray([1.0 + 1e-15, 0.0, 5.0], [0.0, 0.0, -1.0]);
+        assert_eq!(query(&CAN, &past, Interval::FORWARD), None);
+        // Tangent to the side.
+        let tangent = ray([1.0, -5.0, 0.5], [0.0, 1.0, 0.0]);
+        assert_eq!(
+            t_normal_face(&CAN, &tangent, Interval::FORWARD),
+            Some((5.0, [1.0, 0.0, 0.0], true))
+        );
+        let beside = ray([1.0 + 1e-15, -5.0, 0.5], [0.0, 1.0, 0.0]);
+        assert_eq!(query(&CAN, &beside, Interval::FORWARD), None);
+        // Through the rim's corner, diagonally: enters the side at its top edge.
+        let corner = ray([-2.0, 0.0, 2.0], [1.0, 0.0, -1.0]);
+        let hit = query(&CAN, &corner, Interval::FORWARD).unwrap();
+        assert_eq!((hit.t, hit.point), (1.0, Vec3::new(-1.0, 0.0, 1.0)));
+        // Just above the corner: the top cap; just below: the side.
+        let above = ray([-2.0, 0.0, 2.0 + 1e-9], [1.0, 0.0, -1.0]);
+        assert_eq!(
+            query(&CAN, &above, Interval::FORWARD).unwrap().normal,
+            Vec3::new(0.0, 0.0, 1.0)
+        );
+        let below = ray([-2.0, 0.0, 2.0 - 1e-9], [1.0, 0.0, -1.0]);
+        assert_eq!(
+            query(&CAN, &below, Interval::FORWARD).unwrap().normal,
+            Vec3::new(-1.0, 0.0, 0.0)
+        );
+        // Over the top, above the rim on both sides: a miss.
+        let over = ray([-2.0, 0.0, 1.0 + 1e-9], [1.0, 0.0, 0.0]);
+        assert_eq!(query(&CAN, &over, Interval::FORWARD), None);
+    }
+
+    #[test]
+    fn parallel_rays_and_flat_cylinders() {
+        // Along the axis, inside the rim or outside it.
+        let inside = ray([0.5, 0.5, -4.0], [0.0, 0.0, 3.0]);
+        assert_eq!(
+            t_normal_face(&CAN, &inside, Interval::FORWARD),
+            Some((1.0, [0.0, 0.0, -1.0], true))
+        );
+        let outside = ray([0.8, 0.8, -4.0], [0.0, 0.0, 3.0]);
+        assert_eq!(query(&CAN, &outside, Interval::FORWARD), None);
+        // Parallel to the caps, within their slab, on its boundary, or beyond it.
+        let level = ray([-4.0, 0.0, 1.0], [1.0, 0.0, 0.0]);
+        assert_eq!(
+            t_normal_face(&CAN, &level, Interval::FORWARD),
+            Some((3.0, [-1.0, 0.0, 0.0], true))
+        );
+        let high = ray([-4.0, 0.0, 1.0 + 1e-15], [1.0, 0.0, 0.0]);
+        assert_eq!(query(&CAN, &high, Interval::FORWARD), None);
+        // Height zero: a disc, hit from either side.
+        let coin = Cylinder::new(Vec3::ZERO, Axis::Z, 0.0, 1.0);
+        for dz in [-1.0, 1.0] {
+            let r = ray([0.25, 0.0, -2.0 * dz], [0.0, 0.0, dz]);
+            let hit = query(&coin, &r, Interval::FORWARD).unwrap();
+            assert_eq!((hit.t, hit.point.z, hit.front_face), (2.0, 0.0, true));
+        }
+    }
+
+    #[test]
+    fn interval_ends_are_inclusive_and_roots_behind_need_a_negative_start() {
+        let r = ray([0.0, 0.0, 5.0], [0.0, 0.0, -1.0]);
+        assert_eq!(
+            t_normal_face(&CAN, &r, Interval::new(4.0, 4.0)).map(|x| x.0),
+            Some(4.0)
+        );
+        assert_eq!(
+            t_normal_face(&CAN, &r, Interval::new(6.0, 9.0)),
+            Some((6.0, [0.0, 0.0, -1.0], false))
+        );
+        assert_eq!(query(&CAN, &r, Interval::new(0.0, 3.999)), None);
+        assert_eq!(query(&CAN, &r, Interval::new(4.001, 5.999)), None);
+        assert_eq!(query(&CAN, &r, Interval::new(9.0, 0.0)), None);
+        let away = ray([0.0, 0.0, 5.0], [0.0, 0.0, 1.0]);
+        assert_eq!(query(&CAN, &away, Interval::FORWARD), None);
+        assert_eq!(
+            t_normal_face(&CAN, &away, Interval::new(-10.0, 0.0)).map(|x| x.0),
+            Some(-6.0)
+        );
+        let side_away = ray([3.0, 0.0, 0.0], [1.0, 0.0, 0.0]);
+        assert_eq!(query(&CAN, &side_away, Interval::FORWARD), None);
+    }
+
+    #[test]
+    fn invalid_shapes_and_non_finite_fields_miss() {
+        let good = ray([0.0, 0.0, 5.0], [0.0, 0.0, -1.0]);
+        let all = Interval::FORWARD;
+        for (h, r) in [
+            (1.0, 0.0),
+            (1.0, -1.0),
+            (-1.0, 1.0),
+            (f64::NAN, 1.0),
+            (1.0, f64::NAN),
+        ] {
+            assert_eq!(
+                query(&Cylinder::new(Vec3::ZERO, Axis::Z, h, r), &good, all),
+                None
+            );
+        }
+        for o in poisoned(good.origin) {
+            assert_eq!(query(&CAN, &Ray::new(o, good.direction), all), None);
+        }
+        for d in poisoned(good.direction) {
+            assert_eq!(query(&CAN, &Ray::new(good.origin, d), all), None);
+        }
+        for c in poisoned(Vec3::ZERO) {
+            assert_eq!(
+                query(&Cylinder::new(c, Axis::Z, 1.0, 1.0), &good, all),
+                None
+            );
+        }
+        for b in NON_FINITE {
+            assert_eq!(
+                query(&Cylinder::new(Vec3::ZERO, Axis::Z, b, 1.0), &good, all),
+                None
+            );
+            assert_eq!(
+                query(&Cylinder::new(Vec3::ZERO, Axis::Z, 1.0, b), &good, all),
+                None
+            );
+        }
+        assert_eq!(query(&CAN, &ray([0.0, 0.0, 5.0], [0.0; 3]), all), None);
+    }
+
+    /// A query scaled by `2^k` (exactly) out of the moderate range reports `t·2^k`, its point
+    /// scaled and the same normal: the rescaled path gives the moderate path's bits.
+    #[test]
+    fn scaled_queries_give_the_same_bits() {
+        let pow2 = |k: i32| 2f32.powi(k);
+        for (origin, direction) in [
+            ([0.2f32, -0.1, 5.3], [0.05f32, 0.1, -1.0]),
+            ([-3.0, 0.3, 0.2], [1.0, 0.01, 0.02]),
+            ([0.1, 0.2, 0.3], [0.3, -0.7, 0.2]),
+        ] {
+            let at = |k: i32, m: i32| {
+                let can = Cylinder::new(
+                    Vec3::new(0.0f32, 0.0, 0.0),
+                    Axis::Z,
+                    pow2(k),
+                    pow2(k) * 0.75,
+                );
+                let ray = Ray::new(
+                    Vec3::from(origin) * pow2(k),
+                    Vec3::from(direction) * pow2(m),
+                );
+                can.closest_hit(&ray, Interval::FORWARD).unwrap()
+            };
+            let unscaled = at(0, 0);
+            for (k, m) in [
+                (-100, 0),
+                (-40, 3),
+                (40, -20),
+                (100, 10),
+                (-120, -20),
+                (60, 60),
+            ] {
+                let hit = at(k, m);
+                assert_eq!(hit.t, unscaled.t * pow2(k - m), "k = {k}, m = {m}");
+                assert_eq!(hit.point, unscaled.point * pow2(k), "k = {k}");
+                assert_eq!(
+                    (hit.normal, hit.front_face),
+                    (unscaled.normal, unscaled.front_face)
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn far_thin_cylinders_and_huge_coordinates_miss_rather_than_overflow() {
+        // A rod far along its own axis, a ray nearly parallel to its caps passing its
+        // (infinite) side: the side's quadratic has roots, but not within the caps' slab.
+        let rod = Cylinder::new(Vec3::new(-0.243f32, 9.3e35, 0.0), Axis::Y, 2.4e8, 1.2e8);
+        let r = Ray::new(
+            Vec3::new(0.0, -1.17e31, 0.232),
+            Vec3::new(-1.4e-3, -1.4e-45, 1e-19),
+        );
+        assert_eq!(query(&rod, &r, Interval::new(-0.01, f32::INFINITY)), None);
+        let huge = Cylinder::new(Vec3::new(0.0f32, 0.0, 3e38), Axis::Z, 1e38, 1e38);
+        let r = Ray::new(Vec3::new(0.0, 0.0, -3e38), Vec3::new(0.0, 0.0, 1.0));
+        assert_eq!(query(&huge, &r, Interval::FORWARD), None);
+        // A cap whose plane is beyond the range is never hit.
+        let tall = Cylinder::new(Vec3::new(0.0f32, 0.0, 3e38), Axis::Z, 1e38, 1.0);
+        let r = Ray::new(Vec3::new(0.0, 0.0, 3e38), Vec3::new(0.0, 0.0, 1.0));
+        assert_eq!(query(&tall, &r, Interval::FORWARD), None);
+    }
+
+    #[test]
+    fn bounding_box_holds_the_cylinder() {
+        let c = Cylinder::new(Vec3::new(1.0f32, 2.0, 3.0), Axis::Y, 4.0, 0.5);
+        let b = c.bounding_box();
+        assert!(b.min.x <= 0.5 && b.max.x >= 1.5 && b.min.y <= -2.0 && b.max.y >= 6.0);
+        assert!(b.min.z <= 2.5 && b.max.z >= 3.5 && b.max.y < 6.01);
+    }
+
+    /// Q16 rays down the side's surface, onto the rim exactly or a step outside it, and a ray
+    /// through the rim's corner: decided exactly.
+    #[cfg(feature = "fixed")]
+    #[test]
+    fn fixed_point_decides_the_rim_exactly() {
+        use crate::fixed_point::Q16;
+        let q = Q16::from_int;
+        let step = Q16::from_bits(1);
+        let can = Cylinder::new(Vec3::new(q(0), q(0), q(0)), Axis::Z, q(1), q(1));
+        let down = |x: Q16| Ray::new(Vec3::new(x, q(0), q(5)), Vec3::new(q(0), q(0), -q(1)));
+        let hit = can.closest_hit(&down(q(1)), Interval::FORWARD).unwrap();
+        assert_eq!((hit.t, hit.normal), (q(4), Vec3::new(q(0), q(0), q(1))));
+        assert!(!can.any_hit(&down(q(1) + step), Interval::FORWARD));
+        assert!(
+            can.closest_hit(&down(q(1) + step), Interval::FORWARD)
+                .is_none()
+        );
+        let corner = Ray::new(Vec3::new(-q(2), q(0), q(2)), Vec3::new(q(1), q(0), -q(1)));
+        let hit = can.closest_hit(&corner, Interval::FORWARD).unwrap();
+        assert_eq!((hit.t, hit.point), (q(1), Vec3::new(-q(1), q(0), q(1))));
+        assert!(can.any_hit(&corner, Interval::new(q(1), q(1))));
+        // It leaves through the bottom rim's corner, (1, 0, −1), at t = 3.
+        let exit = can.closest_hit(&corner, Interval::new(q(2), q(5))).unwrap();
+        assert_eq!((exit.t, exit.front_face), (q(3), false));
+        assert!(!can.any_hit(&corner, Interval::new(q(3) + step, q(5))));
+    }
+}

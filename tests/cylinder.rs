@@ -1,0 +1,210 @@
+//! Differential tests: the cylinder kernel against the reference oracle.
+
+mod common;
+
+use common::*;
+use isect::cylinder::Cylinder;
+use isect::fixed_point::{Q16, Q24};
+use isect::reference::ray_cylinder;
+use isect::{Axis, ErrorBound, Measured};
+
+#[derive(Clone, Copy, Debug)]
+enum Distribution {
+    /// Cylinders and rays spread over a region, aimed near the cylinder or anywhere.
+    Uniform,
+    /// Rays aimed at the side's silhouette, the rim or a cap's plane, moved off it by 10⁻¹ down
+    /// to the type's precision of the cylinder's size.
+    Edges,
+    /// Origins inside the cylinder or on its surface.
+    Inside,
+    /// Rays along the axis or across it (a zero direction component or two); flat cylinders.
+    Axes,
+    /// Uniform cases scaled by a random power of ten.
+    Scaled,
+}
+
+/// A random axis and its index.
+fn axis(rng: &mut Rng) -> (Axis, usize) {
+    let k = (rng.next_u64() % 3) as usize;
+    (Axis::ALL[k], k)
+}
+
+/// A point `c + ρ·u + z·e_k` for a unit `u` across the axis `k`.
+fn at(rng: &mut Rng, c: [f64; 3], k: usize, rho: f64, z: f64) -> [f64; 3] {
+    let mut e = [0.0; 3];
+    e[k] = 1.0;
+    let u = perpendicular(rng, e);
+    let mut p = add(c, scale(u, rho));
+    p[k] += z;
+    p
+}
+
+fn generate<S: Float>(rng: &mut Rng, dist: Distribution) -> (Cylinder<S>, Case<S>) {
+    use Distribution::*;
+    let mut scale_by = S::UNIT;
+    let c = rng.in_cube(10.0);
+    let (ax, k) = axis(rng);
+    let mut h = rng.log_range(0.05, 5.0);
+    let r = rng.log_range(0.05, 5.0);
+    let size = h + r;
+    let (origin, aim) = match dist {
+        Uniform | Scaled | Axes => {
+            let o = add(c, rng.in_cube(30.0));
+            let aim = if rng.chance(0.6) {
+                let (rho, z) = (r * rng.range(0.0, 1.3), h * rng.range(-1.3, 1.3));
+                at(rng, c, k, rho, z)
+            } else {
+                rng.in_cube(30.0)
+            };
+            if matches!(dist, Scaled) {
+                scale_by *= 10f64.powf(rng.range(-S::SCALE_EXPONENT, S::SCALE_EXPONENT));
+            }
+            (o, aim)
+        }
+        Edges => {
+            let off = size * 10f64.powf(-rng.range(1.0, S::digits() + 0.5));
+            let target = match rng.next_u64() % 3 {
+                // The rim.
+                0 => {
+                    let (rho, z) = (r + off * rng.sign(), h * rng.sign());
+                    at(rng, c, k, rho, z)
+                }
+                // A cap's plane, inside the rim.
+                1 => {
+                    let (rho, z) = (r * rng.range(0.0, 1.0), (h + off * rng.sign()) * rng.sign());
+                    at(rng, c, k, rho, z)
+                }
+                // The side.
+                _ => {
+                    let (rho, z) = (r + off * rng.sign(), h * rng.range(-1.0, 1.0));
+                    at(rng, c, k, rho, z)
+                }
+            };
+            let o = if rng.chance(0.5) {
+                // Across the axis: grazing the side where the target is on it.
+                let mut e = [0.0; 3];
+                e[k] = 1.0;
+                let radial = sub(target, c);
+                let mut tangent = [
+                    e[1] * radial[2] - e[2] * radial[1],
+                    e[2] * radial[0] - e[0] * radial[2],
+                    e[0] * radial[1] - e[1] * radial[0],
+                ];
+                tangent = scale(tangent, 1.0 / norm(tangent));
+                let tilt = add(tangent, scale(e, rng.range(-1.0, 1.0)));
+                sub(target, scale(tilt, size * rng.range(1.5, 30.0)))
+            } else {
+                add(
+                    target,
+                    scale(rng.unit_vector(), size * rng.range(1.5, 30.0)),
+                )
+            };
+            (o, target)
+        }
+        Inside => {
+            let o = if rng.chance(0.3) {
+                // On the surface: the side or a cap.
+                if rng.chance(0.5) {
+                    {
+                        let (rho, z) = (r, h * rng.range(-1.0, 1.0));
+                        at(rng, c, k, rho, z)
+                    }
+                } else {
+                    {
+                        let (rho, z) = (r * rng.range(0.0, 1.0), h * rng.sign());
+                        at(rng, c, k, rho, z)
+                    }
+                }
+            } else {
+                {
+                    let (rho, z) = (r * rng.range(0.0, 0.999), h * rng.range(-0.999, 0.999));
+                    at(rng, c, k, rho, z)
+                }
+            };
+            (o, add(o, rng.unit_vector()))
+        }
+    };
+    let s = |a: [f64; 3]| scale(a, scale_by);
+    let (mut direction, t_aim) = S::aim(rng, sub(aim, origin), scale_by);
+    let mut origin = s(origin);
+    if matches!(dist, Axes) {
+        if rng.chance(0.5) {
+            // Along the axis, from within the rim or near it.
+            let keep = direction[k];
+            direction = [0.0; 3];
+            direction[k] = if keep == 0.0 { 1.0 } else { keep };
+            if rng.chance(0.8) {
+                let inside = {
+                    let (rho, z) = (r * rng.range(0.0, 1.1), 0.0);
+                    at(rng, c, k, rho, z)
+                };
+                for i in (0..3).filter(|&i| i != k) {
+                    origin[i] = inside[i] * scale_by;
+                }
+            }
+        } else {
+            // Parallel to the caps, within their slab or near it.
+            direction[k] = 0.0;
+            if rng.chance(0.8) {
+                origin[k] = (c[k] + h * rng.range(-1.1, 1.1)) * scale_by;
+            }
+        }
+        if rng.chance(0.2) {
+            h = 0.0;
+        }
+    }
+    let (t_min, t_max) = interval_near(rng, t_aim);
+    let cylinder = Cylinder::new(
+        vec(s(c)),
+        ax,
+        S::round(h * scale_by),
+        S::round(r * scale_by),
+    );
+    (cylinder, Case::new(origin, direction, t_min, t_max))
+}
+
+fn run<S: Float>(dist: Distribution, seed: u64, bound: ErrorBound) {
+    let share = match dist {
+        Distribution::Edges => 0.75,
+        Distribution::Inside | Distribution::Axes => 0.3,
+        _ => 0.05,
+    };
+    differential::<S, _>(
+        ("cylinder", &format!("{dist:?}")),
+        (seed, share),
+        bound,
+        |rng| generate::<S>(rng, dist),
+        |shape, query| {
+            ray_cylinder(
+                query,
+                exact(shape.center),
+                shape.axis as usize,
+                shape.half_height.into(),
+                shape.radius.into(),
+            )
+        },
+        Measures::Sphere { radius: 1.0 },
+    );
+}
+
+shape_tests! {
+    Cylinder;
+    f32_uniform: f32, Uniform, 121;
+    f32_edges: f32, Edges, 122;
+    f32_inside: f32, Inside, 123;
+    f32_axes: f32, Axes, 124;
+    f32_scaled: f32, Scaled, 125;
+    f64_uniform: f64, Uniform, 131;
+    f64_edges: f64, Edges, 132;
+    f64_inside: f64, Inside, 133;
+    f64_axes: f64, Axes, 134;
+    f64_scaled: f64, Scaled, 135;
+    q16_uniform: Q16, Uniform, 141;
+    q16_edges: Q16, Edges, 142;
+    q16_inside: Q16, Inside, 143;
+    q16_axes: Q16, Axes, 144;
+    q24_uniform: Q24, Uniform, 151;
+    q24_edges: Q24, Edges, 152;
+    q24_inside: Q24, Inside, 153;
+    q24_axes: Q24, Axes, 154;
+}
