@@ -208,7 +208,11 @@ impl<S: Scalar> Crossing<S> {
                 top,
                 front_face,
             },
-            Crossing::Side(root) => Crossing::Side(Root { t, ..root }),
+            Crossing::Side(root) => Crossing::Side(Root {
+                t,
+                fine: S::E2::from(t.exact()),
+                ..root
+            }),
         }
     }
 }
@@ -527,7 +531,13 @@ impl<S: Scalar> Shape<S> for Cylinder<S> {
             }
             Crossing::Side(root) => Some(Hit {
                 t: root.t,
-                point: ray.at_exact(root.t),
+                // From the finer `t`, as the sphere's (a long direction magnifies the step).
+                point: if S::EXACT_HITS {
+                    let origin = ray.origin.exact().lift::<S::E2>().lift::<S::E3>();
+                    (origin + ray.direction.exact().scale(root.fine)).map(S::round3)
+                } else {
+                    ray.at(root.t)
+                },
                 normal: S::unit3(root.radial)?,
                 front_face: root.front_face,
                 barycentric: None,

@@ -173,6 +173,8 @@ struct Equation<S: Scalar> {
 /// [cylinder](crate::cylinder)'s side, whose quadratic is this one without the axial parts).
 pub(crate) struct Root<S: Scalar> {
     pub(crate) t: S,
+    /// `t` kept finer ([`Scalar::fine_ratio2`]), as the point is formed from it.
+    pub(crate) fine: S::E2,
     pub(crate) point: Vec3<S>,
     pub(crate) front_face: bool,
     /// `O − C + tD`, the unnormalised outward normal.
@@ -313,6 +315,7 @@ impl<S: Scalar> Sphere<S> {
             // A zero radial vector needs a sphere below the rounding of its own distance.
             (ok && radial.is_finite() && radial != Vec3::ZERO).then_some(Root {
                 t,
+                fine: t_fine,
                 point,
                 front_face,
                 radial,
@@ -397,6 +400,7 @@ impl<S: Scalar> Sphere<S> {
                 && S::quotient_resolved(t, num == S::E2::ZERO);
             ok.then(|| Root {
                 t,
+                fine: t_fine,
                 point,
                 front_face,
                 radial: S::along(f, d, t_fine, num, den),
@@ -518,6 +522,7 @@ impl<S: Scalar> Sphere<S> {
         let sure = S::quotient_resolved(t, root.t == S::ZERO);
         (sure && interval.contains(t) && t.is_finite() && point.is_finite()).then_some(Root {
             t,
+            fine: S::E2::from(t.exact()),
             point,
             // The normal's direction does not depend on the scale.
             ..root

@@ -8,9 +8,10 @@ mod common;
 
 use common::*;
 use isect::cuboid::Cuboid;
+use isect::cylinder::Cylinder;
 use isect::disc::Disc;
 use isect::fixed_point::{Q16, Q24};
-use isect::reference::{ray_cuboid, ray_disc, ray_plane, ray_sphere, ray_triangle};
+use isect::reference::{ray_cuboid, ray_cylinder, ray_disc, ray_plane, ray_sphere, ray_triangle};
 use isect::triangle::{Cramer, MollerTrumbore, PreparedTriangle, Projection, Triangle, Watertight};
 use isect::{ErrorBound, InputError, Measured, Plane, Ray, Scalar, Shape, Sphere};
 
@@ -160,6 +161,45 @@ fn discs<S: Float>(seed: u64, bound: ErrorBound) {
     tally.finish();
 }
 
+fn cylinders<S: Float>(seed: u64, bound: ErrorBound) {
+    let d = domain::<S>();
+    let mut rng = Rng::new(seed);
+    let mut tally = Tally::new::<S>("cylinder", "Corners", bound).allow_band(0.5);
+    let size = |rng: &mut Rng| match rng.next_u64() % 3 {
+        0 => d,
+        1 => 1.0,
+        _ => rng.range(1.0, d),
+    };
+    for _ in 0..CORNER_CASES {
+        let (h, r) = (size(&mut rng), size(&mut rng));
+        let axis = isect::Axis::ALL[(rng.next_u64() % 3) as usize];
+        let center = corner_vec(&mut rng, d);
+        let Ok(cyl) = Cylinder::try_new(vec(center), axis, S::round(h), S::round(r)) else {
+            continue;
+        };
+        let aim = add(
+            exact(cyl.center),
+            [0; 3].map(|_| r.max(h) * rng.range(-1.2, 1.2)),
+        );
+        let case = corner_ray::<S>(&mut rng, aim, d);
+        let outcome = ray_cylinder(
+            &case.query(),
+            exact(cyl.center),
+            axis as usize,
+            cyl.half_height.into(),
+            cyl.radius.into(),
+        );
+        let closest = cyl.closest_hit(&case.ray, case.interval);
+        let any = cyl.any_hit(&case.ray, case.interval);
+        let describe = || format!("{cyl:?} {:?}", case.ray);
+        let measures = Measures::Sphere { radius: 1.0 };
+        tally
+            .check(&case, closest, any, &outcome, measures, &describe)
+            .unwrap_or_else(|e| panic!("{e}"));
+    }
+    tally.finish();
+}
+
 fn triangles<S: Float, K: TriangleKernel<S>>(seed: u64) {
     triangles_within::<S, K>(seed, K::ERROR_BOUND, domain::<S>());
 }
@@ -201,6 +241,7 @@ fn q16_corners() {
     planes::<Q16>(92, Plane::<Q16>::ERROR_BOUND);
     cuboids::<Q16>(98, Cuboid::<Q16>::ERROR_BOUND);
     discs::<Q16>(99, Disc::<Q16>::ERROR_BOUND);
+    cylinders::<Q16>(100, Cylinder::<Q16>::ERROR_BOUND);
     triangles::<Q16, MollerTrumbore>(93);
     triangles::<Q16, Cramer>(94);
     triangles::<Q16, Projection>(95);
@@ -214,6 +255,7 @@ fn q24_corners() {
     planes::<Q24>(102, Plane::<Q24>::ERROR_BOUND);
     cuboids::<Q24>(108, Cuboid::<Q24>::ERROR_BOUND);
     discs::<Q24>(109, Disc::<Q24>::ERROR_BOUND);
+    cylinders::<Q24>(110, Cylinder::<Q24>::ERROR_BOUND);
     triangles::<Q24, MollerTrumbore>(103);
     triangles::<Q24, Cramer>(104);
     triangles::<Q24, Projection>(105);

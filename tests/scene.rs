@@ -7,11 +7,14 @@ mod common;
 use common::*;
 use isect::bvh::{Node, SceneBvh};
 use isect::cuboid::Cuboid;
+use isect::cylinder::Cylinder;
 use isect::disc::Disc;
-use isect::reference::{Outcome, Query, ray_cuboid, ray_disc, ray_plane, ray_sphere, ray_triangle};
+use isect::reference::{
+    Outcome, Query, ray_cuboid, ray_cylinder, ray_disc, ray_plane, ray_sphere, ray_triangle,
+};
 use isect::scene::{Mesh, Object, Scene};
 use isect::triangle::{PreparedTriangle, Triangle};
-use isect::{Hit, Interval, Plane, Ray, Shape, Sphere, Vec3};
+use isect::{Axis, Hit, Interval, Plane, Ray, Shape, Sphere, Vec3};
 
 const SCENES: usize = 400;
 const RAYS_PER_SCENE: usize = 250;
@@ -66,7 +69,7 @@ where
         prepared: Vec::new(),
     };
     for _ in 0..n {
-        let kind = rng.next_u64() % 7;
+        let kind = rng.next_u64() % 8;
         let c = rng.in_cube(10.0);
         let object = match kind {
             0 => Object::Sphere(Sphere::new(vec(c), S::round(rng.range(0.3, 3.0)))),
@@ -93,6 +96,12 @@ where
             6 => Object::Disc(Disc::new(
                 vec(c),
                 vec(rng.unit_vector()),
+                S::round(rng.range(0.3, 3.0)),
+            )),
+            7 => Object::Cylinder(Cylinder::new(
+                vec(c),
+                Axis::ALL[(rng.next_u64() % 3) as usize],
+                S::round(rng.range(0.1, 2.0)),
                 S::round(rng.range(0.3, 3.0)),
             )),
             _ => {
@@ -143,6 +152,7 @@ fn per_object<S: Float>(
         Object::Plane(p) => p.closest_hit(ray, i).map(|h| (h, None)),
         Object::Cuboid(c) => c.closest_hit(ray, i).map(|h| (h, None)),
         Object::Disc(d) => d.closest_hit(ray, i).map(|h| (h, None)),
+        Object::Cylinder(c) => c.closest_hit(ray, i).map(|h| (h, None)),
         Object::Triangle(t) => t.closest_hit(ray, i).map(|h| (h, None)),
         Object::PreparedTriangle(t) => t.closest_hit(ray, i).map(|h| (h, None)),
         Object::Mesh(m) => m.closest_hit_indexed(ray, i).map(|(h, k)| (h, Some(k))),
@@ -178,6 +188,15 @@ fn reference<S: Float>(o: &Object<'_, S>, source: Option<Triangle<S>>, q: &Query
                 exact(d.center),
                 exact(d.normal),
                 d.radius.into(),
+            )]
+        }
+        Object::Cylinder(c) => {
+            vec![ray_cylinder(
+                q,
+                exact(c.center),
+                c.axis as usize,
+                c.half_height.into(),
+                c.radius.into(),
             )]
         }
         Object::Triangle(t) => vec![tri(*t)],

@@ -1,12 +1,13 @@
 //! `Hit::spawn`: a secondary ray from a hit never hits the primitive it leaves at the spawn
 //! point, in every type and at every scale.
 //!
-//! Primary rays hit a closed mesh (through its BVH), a sphere, a box or a disc, at scene scales
-//! across the type's range; each hit spawns rays in random directions on both sides of the
-//! surface and in grazing ones. A spawned ray must miss its own triangle (in the watertight
-//! test, as the BVH runs it, and in the default Cramer test); from a sphere or a box, it must
-//! miss it going out and hit its far side going in; from a disc, miss it either way. The same rays started at the hit point itself, the naive spawn,
-//! re-hit often: the test can fail.
+//! Primary rays hit a closed mesh (through its BVH), a sphere, a box, a disc or a cylinder, at
+//! scene scales across the type's range; each hit spawns rays in random directions on both
+//! sides of the surface and in grazing ones. A spawned ray must miss its own triangle (in the
+//! watertight test, as the BVH runs it, and in the default Cramer test); from a sphere, a box
+//! or a cylinder, it must miss it going out and hit its far side going in; from a disc, miss
+//! it either way. The same rays started at the hit point itself, the naive spawn, re-hit
+//! often: the test can fail.
 
 mod common;
 
@@ -18,12 +19,13 @@ use common::meshes::icosphere;
 use common::*;
 use isect::bvh::{Bvh, Node};
 use isect::cuboid::Cuboid;
+use isect::cylinder::Cylinder;
 use isect::disc::Disc;
 use isect::reference::check::band_margin;
-use isect::reference::{Outcome, Query, ray_cuboid, ray_disc, ray_sphere};
+use isect::reference::{Outcome, Query, ray_cuboid, ray_cylinder, ray_disc, ray_sphere};
 use isect::scene::Mesh;
 use isect::triangle::WatertightRay;
-use isect::{Interval, Ray, Shape, Sphere, Vec3};
+use isect::{Axis, Interval, Ray, Shape, Sphere, Vec3};
 
 /// Primary hits per type, half on meshes and half on spheres; each spawns two rays.
 const HITS: usize = 500_000;
@@ -34,6 +36,8 @@ struct Tally {
     rehits: usize,
     naive_rehits: usize,
     far_side_missed: usize,
+    /// Cylinder hits left out for lying on the rim.
+    on_rims: usize,
 }
 
 /// A direction leaving the surface with normal `n` on a random side: uniform, or grazing.
@@ -208,11 +212,11 @@ fn spawn_from_spheres<S: Float>(rng: &mut Rng, tally: &mut Tally) {
     }
 }
 
-/// Rays spawned from boxes and discs (`HITS / 10` hits of each): a re-hit is one much nearer
-/// than the oracle's first hit of the spawned ray; a box's far side must be hit going in
-/// steeply.
-fn spawn_from_flat_faces<S: Float>(rng: &mut Rng, tally: &mut Tally) {
-    for kind in ["box", "disc"] {
+/// Rays spawned from boxes, discs and cylinders (`HITS / 10` hits of each): a re-hit is one
+/// much nearer than the oracle's first hit of the spawned ray; a box's or a cylinder's far
+/// side must be hit going in steeply.
+fn spawn_from_boxes_discs_and_cylinders<S: Float>(rng: &mut Rng, tally: &mut Tally) {
+    for kind in ["box", "disc", "cylinder"] {
         let mut hits = 0;
         while hits < HITS / 10 {
             let unit = scene_scale::<S>(rng);
@@ -225,25 +229,39 @@ fn spawn_from_flat_faces<S: Float>(rng: &mut Rng, tally: &mut Tally) {
                 vec::<S>(rng.unit_vector()),
                 S::round(size),
             );
-            let (shape, reach): (&dyn Shape<S>, S) = if kind == "box" {
-                (&cuboid, cuboid.bounding_box().reach())
-            } else {
-                (&disc, disc.bounding_box().reach())
+            let axis = (rng.next_u64() % 3) as usize;
+            let cylinder = Cylinder::new(
+                vec::<S>(centre),
+                Axis::ALL[axis],
+                S::round(half[0]),
+                S::round(half[1]),
+            );
+            let (shape, reach): (&dyn Shape<S>, S) = match kind {
+                "box" => (&cuboid, cuboid.bounding_box().reach()),
+                "disc" => (&disc, disc.bounding_box().reach()),
+                _ => (&cylinder, cylinder.bounding_box().reach()),
             };
             let oracle = |q: &Query| -> Outcome {
-                if kind == "box" {
-                    ray_cuboid(q, exact(cuboid.min), exact(cuboid.max))
-                } else {
-                    ray_disc(
+                match kind {
+                    "box" => ray_cuboid(q, exact(cuboid.min), exact(cuboid.max)),
+                    "disc" => ray_disc(
                         q,
                         exact(disc.center),
                         exact(disc.normal),
                         disc.radius.into(),
-                    )
+                    ),
+                    _ => ray_cylinder(
+                        q,
+                        exact(cylinder.center),
+                        axis,
+                        cylinder.half_height.into(),
+                        cylinder.radius.into(),
+                    ),
                 }
             };
             let origin = add(centre, scale(rng.unit_vector(), 3.0 * unit));
-            let target = if kind == "box" {
+            let target = if kind != "disc" {
+                // Inside the box, or the cylinder's box: the cylinder is hit about as often.
                 add(centre, [0, 1, 2].map(|i| half[i] * rng.range(-0.9, 0.9)))
             } else {
                 let n = exact(disc.normal);
@@ -258,6 +276,24 @@ fn spawn_from_flat_faces<S: Float>(rng: &mut Rng, tally: &mut Tally) {
             let Some(hit) = shape.closest_hit(&ray, Interval::FORWARD) else {
                 continue;
             };
+            // On a cylinder's rim the surface has two normals, and moving off along one
+            // leaves the point on the other within its rounding: hits within two offsets of
+            // the rim (a few hundred of 50,000 in fixed point, none in f64) are left out and
+            // counted (a box's edges would be too, but are rarely hit).
+            if kind == "cylinder" {
+                let p = sub(exact(hit.point), exact(cylinder.center));
+                let rho = (0..3)
+                    .filter(|&i| i != axis)
+                    .map(|i| p[i] * p[i])
+                    .sum::<f64>()
+                    .sqrt();
+                let (r, h): (f64, f64) = (cylinder.radius.into(), cylinder.half_height.into());
+                let near = 2.0 * S::spawn_offset(reach, ray.direction.max_abs()).to_f64();
+                if ((rho - r).powi(2) + (p[axis].abs() - h).powi(2)).sqrt() < near {
+                    tally.on_rims += 1;
+                    continue;
+                }
+            }
             hits += 1;
             let n = exact(hit.normal);
             for _ in 0..2 {
@@ -280,7 +316,8 @@ fn spawn_from_flat_faces<S: Float>(rng: &mut Rng, tally: &mut Tally) {
                 let outcome = oracle(&Query::from((spawned, interval)));
                 let clear = band_margin::<S>(&outcome) >= 16.0 * S::EPSILON;
                 let inward = dot(d, n) < 0.0;
-                if kind == "box" && inward && outcome.hit.is_some() && clear && again.is_none() {
+                let solid = kind != "disc";
+                if solid && inward && outcome.hit.is_some() && clear && again.is_none() {
                     tally.far_side_missed += 1;
                 }
                 if premature(again, &spawned, interval) {
@@ -301,15 +338,16 @@ fn spawn<S: Float>(seed: u64) {
     let mut tally = Tally::default();
     spawn_from_meshes::<S>(&mut rng, &mut tally);
     spawn_from_spheres::<S>(&mut rng, &mut tally);
-    spawn_from_flat_faces::<S>(&mut rng, &mut tally);
+    spawn_from_boxes_discs_and_cylinders::<S>(&mut rng, &mut tally);
     println!(
-        "{}: {} rays spawned from {} hits: {} re-hit their primitive ({} started at the hit point itself did); {} missed the far side of a sphere or a box",
+        "{}: {} rays spawned from {} hits: {} re-hit their primitive ({} started at the hit point itself did); {} missed the far side of a sphere, a box or a cylinder; {} cylinder hits on the rim left out",
         S::NAME,
         tally.spawned,
-        HITS + HITS / 5,
+        HITS + 3 * HITS / 10,
         tally.rehits,
         tally.naive_rehits,
-        tally.far_side_missed
+        tally.far_side_missed,
+        tally.on_rims
     );
     assert!(tally.spawned >= 1_000_000);
     assert_eq!(tally.rehits, 0);

@@ -17,10 +17,14 @@
 //! ```
 
 use super::check::{Answer, Checked, Measures, check, hit_invariants};
-use super::{Outcome, Query, ray_box, ray_cuboid, ray_disc, ray_plane, ray_sphere, ray_triangle};
+use super::{
+    Outcome, Query, ray_box, ray_cuboid, ray_cylinder, ray_disc, ray_plane, ray_sphere,
+    ray_triangle,
+};
 use crate::aabb::{Aabb, SlabRay};
 use crate::bound::{ErrorBound, Measured};
 use crate::cuboid::Cuboid;
+use crate::cylinder::Cylinder;
 use crate::disc::Disc;
 use crate::hit::Hit;
 use crate::implicit::{Implicit, Search};
@@ -33,7 +37,7 @@ use crate::sphere::Sphere;
 use crate::triangle::{
     self, Cramer, MollerTrumbore, PreparedTriangle, Projection, Triangle, TriangleTest, Watertight,
 };
-use crate::vec3::Vec3;
+use crate::vec3::{Axis, Vec3};
 use arbitrary::{Arbitrary, Unstructured};
 use std::format;
 use std::string::String;
@@ -49,6 +53,8 @@ pub const TARGETS: &[&str] = &[
     "cuboid_f64",
     "disc_f32",
     "disc_f64",
+    "cylinder_f32",
+    "cylinder_f64",
     "triangle_cramer",
     "triangle_moller_trumbore",
     "triangle_projection",
@@ -86,6 +92,8 @@ pub fn run(target: &str, data: &[u8]) -> Result<(), String> {
         "cuboid_f64" => decode(u).map_or(Ok(()), cuboid_case::<f64>),
         "disc_f32" => decode(u).map_or(Ok(()), disc_case::<f32>),
         "disc_f64" => decode(u).map_or(Ok(()), disc_case::<f64>),
+        "cylinder_f32" => decode(u).map_or(Ok(()), cylinder_case::<f32>),
+        "cylinder_f64" => decode(u).map_or(Ok(()), cylinder_case::<f64>),
         "triangle_cramer" => decode(u).map_or(Ok(()), triangle_case::<f32, Cramer>),
         "triangle_moller_trumbore" => {
             decode(u).map_or(Ok(()), triangle_case::<f32, MollerTrumbore>)
@@ -321,6 +329,41 @@ where
     .map_err(|e| format!("{e} on {c:?}"))
 }
 
+/// The oracle on a cylinder.
+fn cylinder_outcome<S: Checked>(c: &Cylinder<S>, ray: &Ray<S>, interval: Interval<S>) -> Outcome {
+    ray_cylinder(
+        &Query::from((*ray, interval)),
+        exact(c.center),
+        c.axis as usize,
+        c.half_height.into(),
+        c.radius.into(),
+    )
+}
+
+fn cylinder_case<S: Fuzzed>(
+    (c, ray, interval): (Cylinder<S>, Ray<S>, Interval<S>),
+) -> Result<(), String>
+where
+    Cylinder<S>: Measured<S>,
+{
+    let outcome = cylinder_outcome(&c, &ray, interval);
+    let mut values = ray_values(&ray, interval);
+    values.extend(exact(c.center));
+    values.extend([c.half_height.into(), c.radius.into()]);
+    let answer = (c.closest_hit(&ray, interval), c.any_hit(&ray, interval));
+    judge(
+        &ray,
+        interval,
+        answer,
+        &outcome,
+        Measures::Sphere { radius: 1.0 },
+        Cylinder::<S>::ERROR_BOUND,
+        in_domain::<S>(&values),
+        Cylinder::<S>::NAME,
+    )
+    .map_err(|e| format!("{e} on {c:?}"))
+}
+
 fn triangle_outcome<S: Checked>(
     t: &Triangle<S>,
     ray: &Ray<S>,
@@ -450,6 +493,7 @@ where
     PreparedTriangle<S>: From<Triangle<S>>,
     Cuboid<S>: Measured<S>,
     Disc<S>: Measured<S>,
+    Cylinder<S>: Measured<S>,
 {
     let Some((s, p, t, ray, interval)) =
         decode::<(Sphere<S>, Plane<S>, Triangle<S>, Ray<S>, Interval<S>)>(u)
@@ -464,8 +508,20 @@ where
     // The disc in the plane's normal around the sphere: decided exactly inside the domain.
     let disc = Disc::new(s.center, p.normal, s.radius);
     fixed_disc(&disc, &ray, interval)?;
+    // The cylinder about the sphere, along the axis the plane's normal is largest on.
+    let n = p.normal;
+    let k = [n.x.abs(), n.y.abs(), n.z.abs()];
+    let axis = if k[0] >= k[1] && k[0] >= k[2] {
+        Axis::X
+    } else if k[1] >= k[2] {
+        Axis::Y
+    } else {
+        Axis::Z
+    };
+    let cylinder = Cylinder::new(s.center, axis, p.offset.abs(), s.radius);
+    fixed_cylinder(&cylinder, &ray, interval)?;
     let prepared = PreparedTriangle::from(t);
-    let kernels: [(&str, Option<Hit<S>>, bool); 9] = [
+    let kernels: [(&str, Option<Hit<S>>, bool); 10] = [
         (
             "sphere",
             s.closest_hit(&ray, interval),
@@ -510,6 +566,11 @@ where
             "disc",
             disc.closest_hit(&ray, interval),
             disc.any_hit(&ray, interval),
+        ),
+        (
+            "cylinder",
+            cylinder.closest_hit(&ray, interval),
+            cylinder.any_hit(&ray, interval),
         ),
     ];
     for (name, closest, any) in kernels {
@@ -583,7 +644,37 @@ where
         .map_err(|e| format!("disc: {e} for {c:?} {ray:?} {interval:?}"))
 }
 
-/// A small scene of arbitrary spheres, planes, triangles, boxes and discs.
+/// The fixed-point cylinder against the oracle inside the domain (its centre, half-height,
+/// radius and ray), as [`fixed_cuboid`].
+fn fixed_cylinder<S: Checked>(
+    c: &Cylinder<S>,
+    ray: &Ray<S>,
+    interval: Interval<S>,
+) -> Result<(), String>
+where
+    Cylinder<S>: Measured<S>,
+{
+    let in_domain = c.center.in_domain()
+        & c.radius.in_domain()
+        & c.half_height.in_domain()
+        & ray.admitted(interval);
+    if !in_domain {
+        return Ok(());
+    }
+    let answer = Answer {
+        ray: *ray,
+        interval,
+        closest: c.closest_hit(ray, interval),
+        any: c.any_hit(ray, interval),
+    };
+    let outcome = cylinder_outcome(c, ray, interval);
+    let measures = Measures::Sphere { radius: 1.0 };
+    check(&answer, &outcome, measures, &Cylinder::<S>::ERROR_BOUND)
+        .map(|_| ())
+        .map_err(|e| format!("cylinder: {e} for {c:?} {ray:?} {interval:?}"))
+}
+
+/// A small scene of arbitrary spheres, planes, triangles, boxes, discs and cylinders.
 #[derive(Arbitrary, Debug)]
 enum SceneObject {
     Sphere(Sphere<f32>),
@@ -591,6 +682,7 @@ enum SceneObject {
     Triangle(Triangle<f32>),
     Cuboid(Cuboid<f32>),
     Disc(Disc<f32>),
+    Cylinder(Cylinder<f32>),
 }
 
 fn scene_case(
@@ -605,6 +697,7 @@ fn scene_case(
             SceneObject::Triangle(t) => Object::Triangle(t),
             SceneObject::Cuboid(c) => Object::Cuboid(c),
             SceneObject::Disc(d) => Object::Disc(d),
+            SceneObject::Cylinder(c) => Object::Cylinder(c),
         })
         .collect();
     let scene = Scene::new(&objects);
@@ -621,6 +714,7 @@ fn scene_case(
             Object::Triangle(t) => t.closest_hit(&ray, interval),
             Object::Cuboid(c) => c.closest_hit(&ray, interval),
             Object::Disc(d) => d.closest_hit(&ray, interval),
+            Object::Cylinder(c) => c.closest_hit(&ray, interval),
             _ => None,
         };
         if let Some(h) = hit {
