@@ -54,9 +54,13 @@
 //! # Error bound
 //!
 //! Measured by `tests/cylinder.rs` against
-//! [`reference::ray_cylinder`](crate::reference::ray_cylinder), in the units of
-//! [`ErrorBound`](crate::ErrorBound) (ε the type's machine epsilon, a step the fixed-point
-//! type's):
+//! [`reference::ray_cylinder`](crate::reference::ray_cylinder) on 500,000 cases per type
+//! (uniform, aimed at the rim, the silhouette or a cap's plane and moved off it down to the
+//! type's precision, origins inside or on the surface, rays along or across the axis and flat
+//! cylinders, scaled by 10^±6 (f32) or 10^±60 (f64); 400,000 unscaled for the fixed-point
+//! types), in the units of [`ErrorBound`](crate::ErrorBound) (ε the type's machine epsilon, a
+//! step the fixed-point type's; the normal's error weighed by `r / (r + 1)` in fixed point, as
+//! the sphere's):
 //!
 //! | type | band | t | normal |
 //! |------|------|---|--------|
@@ -157,14 +161,9 @@ impl<S> Cylinder<S> {
 /// Where the ray enters or leaves the solid.
 #[derive(Clone, Copy)]
 enum Part<S: Scalar> {
-    /// A cap, crossed at `t = num/den` (`den > 0`; floats also hold the rounded quotient `t`),
-    /// the top (on the axis's positive side) or the bottom.
-    Cap {
-        num: S::E1,
-        den: S::E1,
-        t: S,
-        top: bool,
-    },
+    /// A cap, crossed at `t = num/den` (`den > 0`), the top (on the axis's positive side) or
+    /// the bottom.
+    Cap { num: S::E1, den: S::E1, top: bool },
     /// The side: a root of its quadratic.
     Side,
 }
@@ -263,7 +262,9 @@ impl<S: Scalar> Cylinder<S> {
     }
 
     /// Steps 1 to 5: the parts the ray enters and leaves the solid on, or `None` for a miss.
-    #[inline(always)]
+    /// Out of line: the rescaled path shares it (inlined twice, floats' flash grows by a
+    /// tenth; `first`, inlined, keeps the common case a third shorter).
+    #[inline(never)]
     fn passage(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<(Part<S>, Part<S>)> {
         let zero = S::E1::ZERO;
         let axis = self.axis;
@@ -283,54 +284,52 @@ impl<S: Scalar> Cylinder<S> {
             return None;
         }
         let (fp, dp) = (flat(f, axis), flat(d, axis));
-        let den2 = S::E2::from(den);
-        // `|f' + sD'| ≤ r` on the exact crossing (fixed point: `f'·den + D'·num` against
-        // `r·den`), with the sign of `D'·(f' + sD')`.
-        let rim: S::E3 = if S::EXACT_HITS {
-            den2 * r
+        // `|f' + sD'| ≤ r` on the crossing `s = num/den`, with the sign of the slope
+        // `D'·(f' + sD')` there. Fixed point multiplies it out, `|f'·den + D'·num|² ≤ (r·den)²`:
+        // exact (the squares below 2¹²⁶), no division. Floats divide: multiplied out, a tiny
+        // `den` would take every term into the subnormals; step 2 keeps `|f|`, `h`, `r` and `D`
+        // within `2^±15`, so the squares lose to underflow only what lies below `MIN_POSITIVE`,
+        // far under the rounding of any that decides, and overflow only far outside the rim.
+        let (rim, unit): (S::E2, S::E1) = if S::EXACT_HITS {
+            (r * den, den)
         } else {
-            S::E3::from(S::E2::from(r))
+            (S::E2::from(r), S::ONE.exact())
         };
         let cap = |num: S::E1, top: bool| {
-            let num2 = S::E2::from(num);
-            let t = if S::EXACT_HITS {
-                S::E2::ZERO
+            let part = Part::Cap { num, den, top };
+            let along = if S::EXACT_HITS {
+                num
             } else {
-                S::fine_ratio2(num2, den2)
+                let t = S::ratio2(S::E2::from(num), S::E2::from(den));
+                if !t.is_finite() {
+                    // A crossing beyond the range (never in an interval), outside the rim,
+                    // before the side (`num < 0`) or after it.
+                    return (part, false, S::E3::from(S::E2::from(num)));
+                }
+                t.exact()
             };
-            let w = S::along(fp, dp, t, num2, den2);
-            let part = Part::Cap {
-                num,
-                den,
-                t: S::round2(t),
-                top,
-            };
-            if !(S::EXACT_HITS || t.is_finite()) {
-                // Floats: a crossing beyond the range (never in an interval), outside the
-                // rim, before the side (`num < 0`) or after it.
-                return (part, false, S::E4::from(S::E3::from(num2)));
-            }
-            let slope: S::E4 = w.x * dp.x + w.y * dp.y + w.z * dp.z;
-            (part, S::within3(w, rim), slope)
+            let w: Vec3<S::E2> = fp.scale(unit) + dp.scale(along);
+            let slope: S::E3 = w.dot(dp);
+            (part, w.length_squared() <= rim * rim, slope)
         };
         let r2: S::E2 = r * r;
         let a: S::E2 = dp.length_squared();
         if !(a * r2 >= S::E4::MIN_POSITIVE) {
             // Along the axis: inside the rim throughout, or never.
-            let inside = S::within3(fp.lift::<S::E2>().lift(), S::E3::from(S::E2::from(r)));
+            let inside = fp.length_squared() <= r2;
             return inside.then(|| (cap(near, down).0, cap(far, !down).0));
         }
         let c: S::E2 = fp.length_squared() - r2;
         S::sphere_discriminant(fp, dp, r2, a, fp.dot(dp), c)?;
         let (entry, entry_inside, entry_slope) = cap(near, down);
         let (exit, exit_inside, exit_slope) = cap(far, !down);
-        let zero4 = S::E4::ZERO;
+        let zero3 = S::E3::ZERO;
         match (entry_inside, exit_inside) {
             (true, true) => Some((entry, exit)),
             (true, false) => Some((entry, Part::Side)),
             (false, true) => Some((Part::Side, exit)),
             (false, false) => {
-                (entry_slope < zero4 && exit_slope > zero4).then_some((Part::Side, Part::Side))
+                (entry_slope < zero3 && exit_slope > zero3).then_some((Part::Side, Part::Side))
             }
         }
     }
@@ -361,8 +360,7 @@ impl<S: Scalar> Cylinder<S> {
         }
         let speed = ray.direction.max_abs();
         let (l2, s2) = (length * length, speed * speed);
-        let (l4, s4) = (l2 * l2, s2 * s2);
-        Exact::moderate(l4, s4, s4)
+        Exact::moderate(l2 * l2, s2 * s2, l2 * s2)
     }
 
     /// The first crossing in the interval (steps 1 to 6).
@@ -387,24 +385,17 @@ impl<S: Scalar> Cylinder<S> {
         entry: Part<S>,
         exit: Part<S>,
     ) -> Option<Crossing<S>> {
-        let (sphere, across) = self.side(ray);
-        let side = |allowed: [bool; 2]| {
-            sphere
-                .root(&across, interval, allowed)
-                // Floats: the point's axial coordinate too (the sphere checked the others).
-                .filter(|root| S::EXACT_HITS || ray.at(root.t).is_finite())
-                .map(Crossing::Side)
-        };
+        let side = |allowed: [bool; 2]| self.side_root(ray, interval, allowed).map(Crossing::Side);
         let cap = |part: Part<S>, front_face: bool| match part {
-            Part::Cap { num, den, t, top } => {
-                self.cap_within(ray, interval, part)
-                    .then_some(Crossing::Cap {
-                        num,
-                        den,
-                        t,
-                        top,
-                        front_face,
-                    })
+            Part::Cap { num, den, top } => {
+                let t = self.cap_within(ray, interval, part)?;
+                Some(Crossing::Cap {
+                    num,
+                    den,
+                    t,
+                    top,
+                    front_face,
+                })
             }
             Part::Side => None,
         };
@@ -414,6 +405,30 @@ impl<S: Scalar> Cylinder<S> {
             (entry, Part::Side) => cap(entry, true).or_else(|| side([false, true])),
             (entry, exit) => cap(entry, true).or_else(|| cap(exit, false)),
         }
+    }
+
+    /// The side's root of those `allowed` (`[entry, exit]`) in the interval, by the sphere's
+    /// steps.
+    #[inline(always)]
+    fn side_root(
+        &self,
+        ray: &Ray<S>,
+        interval: Interval<S>,
+        allowed: [bool; 2],
+    ) -> Option<Root<S>> {
+        let (sphere, across) = self.side(ray);
+        sphere
+            .root(&across, interval, allowed)
+            // Floats: the point's axial coordinate too (the sphere checked the others).
+            .filter(|root| S::EXACT_HITS || ray.at(root.t).is_finite())
+    }
+
+    /// [`Cylinder::side_root`] for `any_hit`, without the division and square root where the
+    /// type decides the roots exactly.
+    #[inline(always)]
+    fn side_has_root(&self, ray: &Ray<S>, interval: Interval<S>, allowed: [bool; 2]) -> bool {
+        let (sphere, across) = self.side(ray);
+        sphere.has_root(&across, interval, allowed)
     }
 
     /// Step 6 for fixed point's `any_hit`: [`Cylinder::first`] without its division and
@@ -426,9 +441,8 @@ impl<S: Scalar> Cylinder<S> {
         let Some((entry, exit)) = self.passage(ray, interval) else {
             return false;
         };
-        let (sphere, across) = self.side(ray);
-        let side = |allowed: [bool; 2]| sphere.has_root(&across, interval, allowed);
-        let cap = |part: Part<S>| self.cap_within(ray, interval, part);
+        let side = |allowed: [bool; 2]| self.side_has_root(ray, interval, allowed);
+        let cap = |part: Part<S>| self.cap_within(ray, interval, part).is_some();
         match (entry, exit) {
             (Part::Side, Part::Side) => side([true, true]),
             (Part::Side, exit) => side([true, false]) || cap(exit),
@@ -438,20 +452,23 @@ impl<S: Scalar> Cylinder<S> {
     }
 
     /// Whether a cap's crossing is in the interval: fixed point exactly on the quotient
-    /// rounded to the step; floats on the rounded quotient, normal or zero, with a finite
-    /// point and cap plane.
+    /// rounded to the step, without dividing (`Some(0)`: `closest_hit` divides); floats on the
+    /// rounded quotient, normal or zero, with a finite point and cap plane (`Some(t)`).
     #[inline(always)]
-    fn cap_within(&self, ray: &Ray<S>, interval: Interval<S>, part: Part<S>) -> bool {
-        let Part::Cap { num, den, t, top } = part else {
-            return false;
+    fn cap_within(&self, ray: &Ray<S>, interval: Interval<S>, part: Part<S>) -> Option<S> {
+        let Part::Cap { num, den, top } = part else {
+            return None;
         };
+        let (num2, den2) = (S::E2::from(num), S::E2::from(den));
         if S::EXACT_HITS {
-            return S::ratio_within2(S::E2::from(num), S::E2::from(den), interval);
+            return S::ratio_within2(num2, den2, interval).then_some(S::ZERO);
         }
-        interval.contains(t)
+        let t = S::ratio2(num2, den2);
+        let ok = interval.contains(t)
             && S::quotient_resolved(t, num == S::E1::ZERO)
             && ray.at(t).is_finite()
-            && self.plane(top).is_finite()
+            && self.plane(top).is_finite();
+        ok.then_some(t)
     }
 
     /// The axial coordinate of the top cap or the bottom one.

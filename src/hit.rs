@@ -44,7 +44,10 @@ impl<S: Scalar> Hit<S> {
     /// angle at `v0`), which the offset covers while `κ·(|e1| + |e2|)` stays within `reach`.
     /// An implicit surface's hit carries the error of its root finding instead.
     /// `tests/spawn.rs` spawns 10⁶ rays per type from meshes and spheres at scales across the
-    /// type's range, none of which re-hits its primitive. Floats query the spawned ray on `[0, ∞)`, fixed point on
+    /// type's range, none of which re-hits its primitive. The surface is the hit's face: on
+    /// an edge (a box's, a cylinder's rim), whose other face has another normal, the moved
+    /// origin may stay within rounding of that face (the test leaves a cylinder's rim out).
+    /// Floats query the spawned ray on `[0, ∞)`, fixed point on
     /// `[one step, ∞)`, since its interval test takes a `t` that rounds to zero from below.
     ///
     /// ```

@@ -120,7 +120,7 @@ fn run<S: Float>(dist: Distribution, seed: u64, bound: ErrorBound) {
         bound,
         |rng| generate::<S>(rng, dist),
         |shape, query| ray_cuboid(query, exact(shape.min), exact(shape.max)),
-        Measures::Cuboid,
+        |_| Measures::Cuboid,
     );
 }
 

@@ -183,7 +183,9 @@ fn run<S: Float>(dist: Distribution, seed: u64, bound: ErrorBound) {
                 shape.radius.into(),
             )
         },
-        Measures::Sphere { radius: 1.0 },
+        |shape| Measures::Sphere {
+            radius: shape.radius.into(),
+        },
     );
 }
 

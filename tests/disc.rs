@@ -87,7 +87,7 @@ fn run<S: Float>(dist: Distribution, seed: u64, bound: ErrorBound) {
                 shape.radius.into(),
             )
         },
-        Measures::Plane,
+        |_| Measures::Plane,
     );
 }
 

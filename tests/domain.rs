@@ -192,7 +192,9 @@ fn cylinders<S: Float>(seed: u64, bound: ErrorBound) {
         let closest = cyl.closest_hit(&case.ray, case.interval);
         let any = cyl.any_hit(&case.ray, case.interval);
         let describe = || format!("{cyl:?} {:?}", case.ray);
-        let measures = Measures::Sphere { radius: 1.0 };
+        let measures = Measures::Sphere {
+            radius: cyl.radius.into(),
+        };
         tally
             .check(&case, closest, any, &outcome, measures, &describe)
             .unwrap_or_else(|e| panic!("{e}"));

@@ -82,7 +82,7 @@ fn run<S: Float>(dist: Distribution, seed: u64, bound: ErrorBound) {
         bound,
         |rng| generate::<S>(rng, dist),
         |shape, query| ray_plane(query, exact(shape.normal), shape.offset.into()),
-        Measures::Plane,
+        |_| Measures::Plane,
     );
 }
 

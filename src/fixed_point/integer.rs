@@ -380,12 +380,10 @@ pub(crate) fn ratio_times_below(num: i64, den: i64, d: [i32; 3], bound: u32) -> 
     bn + 1 + bits_32(largest) <= bound + bd
 }
 
-/// Number of significant bits of `x` (0 for 0), by halving: a Cortex-M0 has no count of
-/// leading zeros, and the library's is a call per 32-bit word.
-#[inline]
 /// `|v| ≤ r` for `r ≥ 0`: the squares of all four shifted to 62 bits (by the same amount,
 /// rounding down), in 128 bits; the shift's truncation moves each by at most one unit of
 /// 2⁻⁶¹ of the largest.
+#[inline]
 pub(crate) fn within(v: [i128; 3], r: i128) -> bool {
     let largest =
         v[0].unsigned_abs() | v[1].unsigned_abs() | v[2].unsigned_abs() | r.unsigned_abs();
@@ -395,6 +393,8 @@ pub(crate) fn within(v: [i128; 3], r: i128) -> bool {
     mul_64(x, x) + mul_64(y, y) + mul_64(z, z) <= mul_64(r, r)
 }
 
+/// Number of significant bits of `x` (0 for 0), by halving: a Cortex-M0 has no count of
+/// leading zeros, and the library's is a call per 32-bit word.
 fn bits(x: u128) -> u32 {
     let (word, base) = if x >> 64 != 0 {
         ((x >> 64) as u64, 64)

@@ -356,7 +356,9 @@ where
         interval,
         answer,
         &outcome,
-        Measures::Sphere { radius: 1.0 },
+        Measures::Sphere {
+            radius: c.radius.into(),
+        },
         Cylinder::<S>::ERROR_BOUND,
         in_domain::<S>(&values),
         Cylinder::<S>::NAME,
@@ -668,7 +670,9 @@ where
         any: c.any_hit(ray, interval),
     };
     let outcome = cylinder_outcome(c, ray, interval);
-    let measures = Measures::Sphere { radius: 1.0 };
+    let measures = Measures::Sphere {
+        radius: c.radius.into(),
+    };
     check(&answer, &outcome, measures, &Cylinder::<S>::ERROR_BOUND)
         .map(|_| ())
         .map_err(|e| format!("cylinder: {e} for {c:?} {ray:?} {interval:?}"))
@@ -725,7 +729,7 @@ fn scene_case(
     }
     if got.map(|g| (g.hit, g.object)) != best {
         return Err(format!(
-            "scene: {got:?} is not the brute-force minimum {best:?}"
+            "scene: {got:?} is not the brute-force minimum {best:?} of {objects:?} for {ray:?} {interval:?}"
         ));
     }
     if let Some(g) = got {

@@ -384,7 +384,7 @@ pub fn differential<S: Float, K: Shape<S> + Debug>(
     bound: ErrorBound,
     mut generate: impl FnMut(&mut Rng) -> (K, Case<S>),
     outcome: impl Fn(&K, &Query) -> Outcome,
-    measures: Measures,
+    measures: impl Fn(&K) -> Measures,
 ) {
     let mut rng = Rng::new(seed);
     let mut tally = Tally::new::<S>(routine, distribution, bound).allow_band(share);
@@ -394,7 +394,7 @@ pub fn differential<S: Float, K: Shape<S> + Debug>(
         let closest = shape.closest_hit(&case.ray, case.interval);
         let any = shape.any_hit(&case.ray, case.interval);
         let describe = || format!("{shape:?} {:?} {:?}", case.ray, case.interval);
-        if let Err(e) = tally.check(&case, closest, any, &outcome, measures, &describe) {
+        if let Err(e) = tally.check(&case, closest, any, &outcome, measures(&shape), &describe) {
             panic!("{e}");
         }
     }
