@@ -1,12 +1,12 @@
-//! Speed of the sphere, plane, box and disc kernels in every numeric type: nanoseconds per
-//! test.
+//! Speed of the sphere, plane, box, disc and cylinder kernels in every numeric type:
+//! nanoseconds per test.
 //!
 //! ```text
 //! cargo bench --bench shapes
 //! ```
 //!
-//! 4,096 (ray, shape) pairs per workload: *hits* (rays aimed inside the sphere, the box or the
-//! disc, or at a point of the plane in front of them) and *misses* (rays aimed at random points
+//! 4,096 (ray, shape) pairs per workload: *hits* (rays aimed inside the sphere, the box, the
+//! disc or the cylinder, or at a point of the plane in front of them) and *misses* (rays aimed at random points
 //! of a region around the shape, or away from the plane), unit-length directions so that the
 //! fixed-point types see the same scenes. Each figure is the best of 7 timed runs of at least 20 ms.
 
@@ -19,8 +19,9 @@ mod timing;
 
 use common::{Float, Rng, add, norm, scale, sub, vec};
 use isect::cuboid::Cuboid;
+use isect::cylinder::Cylinder;
 use isect::disc::Disc;
-use isect::{Interval, Plane, Ray, Shape, Sphere};
+use isect::{Axis, Interval, Plane, Ray, Shape, Sphere};
 use std::hint::black_box;
 
 const PAIRS: usize = 4096;
@@ -114,7 +115,26 @@ fn bench<S: Float>(figures: &mut Vec<Figure>) {
         pass(figures, "sphere", workload, &spheres);
         pass(figures, "plane", workload, &planes);
         pass(figures, "box", workload, &boxes);
+        let cylinders: Vec<(Cylinder<S>, Ray<S>)> = (0..PAIRS)
+            .map(|_| {
+                let c = rng.in_cube(10.0);
+                let k = (rng.next_u64() % 3) as usize;
+                let (h, r) = (rng.range(0.5, 3.0), rng.range(0.5, 3.0));
+                let o = add(c, scale(rng.unit_vector(), rng.range(8.0, 30.0)));
+                // Inside: within 0.9 of the radius across the axis and of h along it.
+                let mut axis = [0.0; 3];
+                axis[k] = 1.0;
+                let across = common::perpendicular(&mut rng, axis);
+                let mut inside = scale(across, 0.9 * r * rng.unit());
+                inside[k] = h * rng.range(-0.9, 0.9);
+                let target = add(c, if aim { inside } else { rng.in_cube(12.0) });
+                let ray = Ray::new(vec(o), vec(unit(sub(target, o))));
+                let cylinder = Cylinder::new(vec(c), Axis::ALL[k], S::round(h), S::round(r));
+                (cylinder, ray)
+            })
+            .collect();
         pass(figures, "disc", workload, &discs);
+        pass(figures, "cylinder", workload, &cylinders);
     }
 }
 
@@ -153,7 +173,7 @@ fn table(figures: &[Figure]) -> String {
     let mut table = String::from(
         "| shape, workload | f32 closest / any | f64 closest / any | Q16.16 closest / any | Q24.8 closest / any |\n|---|---|---|---|---|\n",
     );
-    for shape in ["sphere", "plane", "box", "disc"] {
+    for shape in ["sphere", "plane", "box", "disc", "cylinder"] {
         for workload in ["hits", "misses"] {
             table += &format!("| {shape}, {workload} |");
             for ty in ["f32", "f64", "q16", "q24"] {

@@ -1,5 +1,5 @@
-//! Traces the demo scene (two spheres, a floor plane, a triangle-mesh pyramid, a box and a
-//! disc) from its `static` scene, with Lambert shading and hard shadows from any-hit rays;
+//! Traces the demo scene (two spheres, a floor plane, a triangle-mesh pyramid, a box, a disc
+//! and a cylinder) from its `static` scene, with Lambert shading and hard shadows from any-hit rays;
 //! writes a greyscale PNG and prints an ASCII preview, the rays traced, the time and the rays
 //! per second.
 //! `--scene knot` traces a closed torus knot of 102,400 triangles through a BVH built at start

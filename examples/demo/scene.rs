@@ -1,5 +1,6 @@
 //! The demo scene, shared by the host renderer and the firmware: two spheres, a floor, a
-//! triangle-mesh pyramid, a box, a disc and a light, as `static`s in each numeric type.
+//! triangle-mesh pyramid, a box, a disc, a cylinder and a light, as `static`s in each numeric
+//! type.
 //!
 //! `demo_scene!(module, Type, convert, scale)` defines `module::SCENE`, `module::LIGHT` and
 //! `module::EYE`, where `convert` is a `const fn(f64) -> Type` and the scene is `scale` times its
@@ -11,9 +12,10 @@ macro_rules! demo_scene {
             #[allow(unused_imports)]
             use super::*;
             use isect::cuboid::Cuboid;
+            use isect::cylinder::Cylinder;
             use isect::disc::Disc;
             use isect::scene::{Mesh, Object, Scene};
-            use isect::{Plane, Sphere, Vec3};
+            use isect::{Axis, Plane, Sphere, Vec3};
 
             const fn v(x: f64, y: f64, z: f64) -> Vec3<$t> {
                 let k = $scale;
@@ -54,6 +56,13 @@ macro_rules! demo_scene {
                     v(-1.1, 0.6, -2.7),
                     v(0.3, 0.2, 1.0),
                     $c(0.45 * $scale),
+                )),
+                // A post standing on the floor at the left.
+                Object::Cylinder(Cylinder::new(
+                    v(-3.0, 0.6, -3.4),
+                    Axis::Y,
+                    $c(0.6 * $scale),
+                    $c(0.3 * $scale),
                 )),
             ]);
 

@@ -7,14 +7,17 @@
 use super::{S, parry};
 use crate::{Row, timing};
 use isect::cuboid::Cuboid;
-use isect::reference::{Query, ray_cuboid, ray_plane, ray_sphere, ray_triangle};
+use isect::cylinder::Cylinder;
+use isect::reference::{Query, ray_cuboid, ray_cylinder, ray_plane, ray_sphere, ray_triangle};
 use isect::triangle::{
     Cramer, MollerTrumbore, PreparedTriangle, Projection, Triangle, Watertight, WatertightRay,
 };
-use isect::{Interval, Plane, Ray, Shape, Sphere, Vec3};
+use isect::{Axis, Interval, Plane, Ray, Shape, Sphere, Vec3};
 use parry::math::Vector;
 use parry::query::{Ray as PRay, RayCast};
-use parry::shape::{Ball, Cuboid as PCuboid, HalfSpace, Triangle as PTriangle};
+use parry::shape::{
+    Ball, Cuboid as PCuboid, Cylinder as PCylinder, HalfSpace, Triangle as PTriangle,
+};
 use std::hint::black_box;
 
 const PAIRS: usize = 4096;
@@ -319,6 +322,66 @@ pub fn run(ty: &str) -> Vec<Row> {
             b.intersects_local_ray(r, MAX)
         });
         table.add("any", "isect", &boxes, |(b, r)| b.any_hit(r, INTERVAL));
+        table.time(&mut rows);
+
+        // Upright cylinders (parry3d's are along y) of half-height and radius 0.5 to 3, rays
+        // from outside aimed inside them for hits.
+        let cases: Vec<(Vec3<S>, S, S, Ray<S>)> = (0..PAIRS)
+            .map(|_| {
+                let c = rng.v(10.0);
+                let (h, r) = (rng.range(0.5, 3.0), rng.range(0.5, 3.0));
+                let o = c + rng.v(20.0) * 1.5;
+                let target = if aim {
+                    let (x, z) = loop {
+                        let (x, z) = (rng.range(-0.9, 0.9), rng.range(-0.9, 0.9));
+                        if x * x + z * z <= 0.81 {
+                            break (x, z);
+                        }
+                    };
+                    c + Vec3::new(r * x, h * rng.range(-0.9, 0.9), r * z)
+                } else {
+                    c + rng.v(12.0)
+                };
+                (c, h, r, Ray::new(o, target - o))
+            })
+            .collect();
+        let posts: Vec<(Cylinder<S>, Ray<S>)> = cases
+            .iter()
+            .map(|&(c, h, r, ray)| (Cylinder::new(c, Axis::Y, h, r), ray))
+            .collect();
+        let parry_posts: Vec<(PCylinder, PRay)> = cases
+            .iter()
+            .map(|&(c, h, r, ray)| {
+                (
+                    PCylinder::new(h, r),
+                    PRay::new(p(ray.origin - c), p(ray.direction)),
+                )
+            })
+            .collect();
+        let truth = posts
+            .iter()
+            .map(|(c, ray)| {
+                let o = ray_cylinder(
+                    &query(ray),
+                    e(c.center),
+                    1,
+                    c.half_height.into(),
+                    c.radius.into(),
+                );
+                (o.margin >= BAND).then_some(o.hit.is_some())
+            })
+            .collect();
+        let mut table = Table::new(label("cylinder"), truth);
+        table.add("closest", "parry3d", &parry_posts, |(c, r)| {
+            c.cast_local_ray_and_get_normal(r, MAX, true).is_some()
+        });
+        table.add("closest", "isect", &posts, |(c, r)| {
+            c.closest_hit(r, INTERVAL).is_some()
+        });
+        table.add("any", "parry3d", &parry_posts, |(c, r)| {
+            c.intersects_local_ray(r, MAX)
+        });
+        table.add("any", "isect", &posts, |(c, r)| c.any_hit(r, INTERVAL));
         table.time(&mut rows);
 
         // Triangles, each ray through a point of its plane, inside the triangle for hits.

@@ -20,6 +20,7 @@ use cortex_m_semihosting::{debug, hprintln};
 use isect::aabb::{Aabb, SlabRay};
 use isect::bvh::{Bvh, Node};
 use isect::cuboid::Cuboid;
+use isect::cylinder::Cylinder;
 use isect::disc::Disc;
 use isect::fixed_point::{Q16, Q24};
 use isect::scene::Mesh;
@@ -27,7 +28,7 @@ use isect::triangle::{
     Cramer, MollerTrumbore, PreparedTriangle, Projection, Triangle, TriangleBatch, Watertight,
     WatertightRay,
 };
-use isect::{Interval, Plane, Ray, Scalar, Shape, Sphere, Vec3};
+use isect::{Axis, Interval, Plane, Ray, Scalar, Shape, Sphere, Vec3};
 #[cfg(target_arch = "riscv32")]
 use riscv_semihosting::{debug, hprintln};
 
@@ -112,6 +113,18 @@ where
     for (case, r) in [("hit", ray(0.1, 0.05, -1.0)), ("miss", ray(0.5, 0.5, -1.0))] {
         measure(k, "disc", case, || disc.closest_hit(&r, i));
         measure(k, "disc-any", case, || disc.any_hit(&r, i));
+    }
+
+    // An upright post of radius 1 and height 2 about (0, 0, −5): the hit is on its side.
+    let post = black_box(Cylinder::new(
+        S::v(0.0, 0.0, -5.0),
+        Axis::Y,
+        S::from_f64(1.0),
+        S::from_f64(1.0),
+    ));
+    for (case, r) in [("hit", ray(0.1, 0.05, -1.0)), ("miss", ray(0.5, 0.5, -1.0))] {
+        measure(k, "cylinder", case, || post.closest_hit(&r, i));
+        measure(k, "cylinder-any", case, || post.any_hit(&r, i));
     }
 
     let plane = black_box(Plane::new(S::v(0.0, 1.0, 0.0), S::from_f64(1.0)));

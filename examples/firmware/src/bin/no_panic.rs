@@ -14,6 +14,7 @@ use cortex_m_rt::entry;
 use isect::aabb::{Aabb, SlabRay};
 use isect::bvh::{Bvh, Node, SceneBvh};
 use isect::cuboid::Cuboid;
+use isect::cylinder::Cylinder;
 use isect::disc::Disc;
 use isect::fixed_point::Q16;
 use isect::implicit::{Implicit, Search};
@@ -22,7 +23,7 @@ use isect::triangle::{
     Cramer, MollerTrumbore, PreparedTriangle, Projection, RayBatch, Triangle, TriangleBatch,
     Watertight, WatertightRay,
 };
-use isect::{Arithmetic, Interval, Plane, Ray, Scalar, Shape, Sphere, Vec3};
+use isect::{Arithmetic, Axis, Interval, Plane, Ray, Scalar, Shape, Sphere, Vec3};
 
 fn v<S: Scalar>(seed: S) -> Vec3<S> {
     Vec3::new(black_box(seed), black_box(seed), black_box(seed))
@@ -60,6 +61,9 @@ fn exercise<S: Scalar>(
     let disc = Disc::new(v(x), v(x), x);
     count(disc.closest_hit(&ray, interval).is_some());
     count(disc.any_hit(&ray, interval));
+    let cylinder = Cylinder::new(v(x), Axis::ALL[black_box(1) % 3], x, x);
+    count(cylinder.closest_hit(&ray, interval).is_some());
+    count(cylinder.any_hit(&ray, interval));
     count(tri.closest_hit(&ray, interval).is_some());
     count(tri.any_hit(&ray, interval));
     count(
@@ -130,6 +134,7 @@ fn exercise<S: Scalar>(
             Object::Plane(plane),
             Object::Cuboid(cuboid),
             Object::Disc(disc),
+            Object::Cylinder(cylinder),
             Object::Triangle(tri),
             Object::PreparedTriangle(&prepared),
             Object::Mesh(mesh),
@@ -168,6 +173,7 @@ fn exercise<S: Scalar>(
     count(Plane::try_new(v(x), x).is_ok());
     count(Cuboid::try_new(v(x), v(x)).is_ok());
     count(Disc::try_new(v(x), v(x), x).is_ok());
+    count(Cylinder::try_new(v(x), Axis::Z, x, x).is_ok());
     count(Triangle::try_new(v(x), v(x), v(x)).is_ok());
     count(
         Implicit::try_new(
