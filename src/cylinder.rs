@@ -39,10 +39,11 @@
 //! 3. The caps' slab left before `t = 0` on an interval from `t ≥ 0` (fixed point: by more
 //!    than half a step, since it decides on `t` rounded), or a ray parallel to the caps outside
 //!    their slab: miss. No square root, no division.
-//! 4. A ray along the axis (floats: `|D'|²r²` below [`MIN_POSITIVE`](crate::Exact::MIN_POSITIVE),
-//!    where the side moves less than the type resolves over the caps' slab): inside the rim
-//!    or a miss, entering and leaving through the caps. Otherwise a negative discriminant
-//!    (the ray passes the side): miss. No square root, no division.
+//! 4. A ray along the axis (`|D'|²` below [`MIN_POSITIVE`](crate::Exact::MIN_POSITIVE); in
+//!    floats, once step 2 has run, `|D'|` below `2⁻⁴⁸·|D|`): entering and leaving through the
+//!    caps if it crosses both inside their rims, else a miss. Otherwise a negative
+//!    discriminant (the ray passes the side; floats: where `|D'|²r²` kept its digits, the
+//!    rest is the side's careful path's): miss, with no square root and no division.
 //! 5. Each cap's crossing against its rim and, outside it, the slope's sign: which part the
 //!    entry and exit are on, or a miss. Floats divide once per cap here; fixed point does not.
 //! 6. The entry in the interval, else the exit: a cap's `t` (fixed point: decided exactly on
@@ -314,13 +315,20 @@ impl<S: Scalar> Cylinder<S> {
         };
         let r2: S::E2 = r * r;
         let a: S::E2 = dp.length_squared();
-        if !(a * r2 >= S::E4::MIN_POSITIVE) {
-            // Along the axis: inside the rim throughout, or never.
-            let inside = fp.length_squared() <= r2;
-            return inside.then(|| (cap(near, down).0, cap(far, !down).0));
+        if !(a >= S::E2::MIN_POSITIVE) {
+            // Along the axis (floats: `|D'|` below `2⁻⁴⁸·|D|` once step 2 has run): through
+            // both caps inside their rims (so, the side being convex, inside it between them),
+            // or never.
+            let ((entry, entry_inside, _), (exit, exit_inside, _)) =
+                (cap(near, down), cap(far, !down));
+            return (entry_inside && exit_inside).then_some((entry, exit));
         }
-        let c: S::E2 = fp.length_squared() - r2;
-        S::sphere_discriminant(fp, dp, r2, a, fp.dot(dp), c)?;
+        // A negative discriminant is a miss before any division (floats: where `a·r²` kept
+        // its digits; where it underflowed, the side's roots are the sphere's careful path's).
+        if a * r2 >= S::E4::MIN_POSITIVE {
+            let c: S::E2 = fp.length_squared() - r2;
+            S::sphere_discriminant(fp, dp, r2, a, fp.dot(dp), c)?;
+        }
         let (entry, entry_inside, entry_slope) = cap(near, down);
         let (exit, exit_inside, exit_slope) = cap(far, !down);
         let zero3 = S::E3::ZERO;
@@ -831,6 +839,20 @@ mod tests {
             Vec3::new(-1.4e-3, -1.4e-45, 1e-19),
         );
         assert_eq!(query(&rod, &r, Interval::new(-0.01, f32::INFINITY)), None);
+        // A needle (its r² underflows once scaled) far along its axis, and a ray from near the
+        // axis line moving away from it: far from the needle at its slab, a miss.
+        let needle = Cylinder::new(Vec3::new(1.6e6f32, 0.0, 0.0), Axis::X, 1.4e-37, 6.9e-38);
+        let r = Ray::new(Vec3::ZERO, Vec3::new(6.1e-30, -7.8e-30, -3.2e-30));
+        assert_eq!(query(&needle, &r, Interval::FORWARD), None);
+        // A ray down the axis of a far post, barely tilted: `|D'|²r²` underflows once scaled,
+        // and it is still a hit on the near cap.
+        let post = Cylinder::new(Vec3::new(0.0f32, 0.0, -1.76e21), Axis::Z, 8.06e16, 4.03e16);
+        let r = Ray::new(Vec3::ZERO, Vec3::new(1.8e-4, 0.0, -4.56e11));
+        let hit = query(&post, &r, Interval::FORWARD).unwrap();
+        assert_eq!(
+            (hit.normal, hit.front_face),
+            (Vec3::new(0.0, 0.0, 1.0), true)
+        );
         let huge = Cylinder::new(Vec3::new(0.0f32, 0.0, 3e38), Axis::Z, 1e38, 1e38);
         let r = Ray::new(Vec3::new(0.0, 0.0, -3e38), Vec3::new(0.0, 0.0, 1.0));
         assert_eq!(query(&huge, &r, Interval::FORWARD), None);

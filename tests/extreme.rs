@@ -147,6 +147,9 @@ struct Count {
     misses_in_domain: usize,
     disagreements: usize,
     requery_failures: usize,
+    /// Hits whose point lies off the shape's surface by more than the point's rounding (the
+    /// cylinder's, whatever the oracle's margin: a check that no band can hide).
+    off_surface: usize,
     first: Vec<String>,
 }
 
@@ -745,6 +748,62 @@ fn tally_case<S: Float>(
         let count = &mut kernel.counts[slot];
         classify(count, &*run, case, outcome, band, in_domain, &shape);
     }
+    let cylinder = shapes.5;
+    if let Some(hit) = cylinder.closest_hit(&case.ray, case.interval) {
+        if let Some(off) = off_cylinder(case, &cylinder, &hit) {
+            let count = &mut kernels[9].counts[slot];
+            count.off_surface += 1;
+            count.note(format!(
+                "hit {off:e} off the surface: {:?} {cylinder:?}",
+                case.query()
+            ));
+        }
+    }
+}
+
+/// `|v|`, scaled by its largest component first: `f64` squares of `f32` or scaled `f64` values
+/// would underflow or overflow.
+fn length(v: [f64; 3]) -> f64 {
+    let m = v.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    if m == 0.0 || !m.is_finite() {
+        return m;
+    }
+    m * norm(v.map(|x| x / m))
+}
+
+/// How far a cylinder hit's point lies from the cylinder's surface, if farther than its
+/// rounding allows: floats 64ε of `|O − C| + r + h + |tD|` (beyond the kernel's `t` and band
+/// at any margin) and a few `MIN_POSITIVE`; fixed point two steps and two per unit of `|D|`.
+fn off_cylinder<S: Float>(case: &Case<S>, cyl: &Cylinder<S>, hit: &Hit<S>) -> Option<f64> {
+    let k = cyl.axis as usize;
+    let c = exact(cyl.center);
+    let (h, r): (f64, f64) = (cyl.half_height.into(), cyl.radius.into());
+    let rel = sub(exact(hit.point), c);
+    let z = rel[k].abs();
+    let mut across = rel;
+    across[k] = 0.0;
+    let rho = length(across);
+    let distance = match (z <= h, rho <= r) {
+        (true, true) => (r - rho).min(h - z),
+        (true, false) => rho - r,
+        (false, true) => z - h,
+        (false, false) => ((rho - r).powi(2) + (z - h).powi(2)).sqrt(),
+    };
+    let (o, d) = (exact(case.ray.origin), exact(case.ray.direction));
+    let t: f64 = hit.t.into();
+    let travel = length(d) * t.abs();
+    let allowed = if S::FIXED {
+        S::EPSILON * (2.0 + 2.0 * d.iter().fold(0.0f64, |m, x| m.max(x.abs())))
+    } else {
+        let scale = length(sub(o, c)) + r + h + travel;
+        let tiny = if S::NAME == "f32" {
+            f64::from(f32::MIN_POSITIVE)
+        } else {
+            f64::MIN_POSITIVE
+        };
+        64.0 * S::EPSILON * scale + 4.0 * tiny
+    };
+    (distance > allowed).then_some(distance)
 }
 
 /// A tally per kernel, each with its band for the type (in [`measured!`]'s order).
@@ -1008,7 +1067,14 @@ fn report(type_name: &str, kernels: &[Kernel]) -> usize {
             for f in &c.first {
                 println!("    {f}");
             }
-            wrong += c.wrong_hits + c.misses_in_domain + c.disagreements + c.requery_failures;
+            if c.off_surface > 0 {
+                println!("    {} hits off the surface", c.off_surface);
+            }
+            wrong += c.wrong_hits
+                + c.misses_in_domain
+                + c.disagreements
+                + c.requery_failures
+                + c.off_surface;
         }
         // One line per kernel for `.ci/extreme-table`, which writes the README's table.
         let sum = |f: fn(&Count) -> usize| kernel.counts.iter().map(f).sum::<usize>();
