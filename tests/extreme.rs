@@ -16,8 +16,10 @@
 //! wrong misses (the other way round) and those of them inside the kernel's documented domain
 //! (its module's *Domain*, written out here as a predicate on the case: for floats, with a
 //! factor of two from `MIN_POSITIVE` and sixteen from `MAX`), `closest_hit`/`any_hit`
-//! disagreements, and hits at `T` that the same query on `[T, T]` misses. Wrong hits, wrong
-//! misses inside the domain, disagreements and `[T, T]` misses fail the test.
+//! disagreements, hits at `T` that the same query on `[T, T]` misses, and hits whose point lies
+//! off the shape's surface by more than its rounding, whatever the oracle's margin (a
+//! triangle's surface here is its plane). Wrong hits, wrong misses inside the domain,
+//! disagreements, `[T, T]` misses and hits off the surface fail the test.
 
 mod common;
 
@@ -147,8 +149,8 @@ struct Count {
     misses_in_domain: usize,
     disagreements: usize,
     requery_failures: usize,
-    /// Hits whose point lies off the shape's surface by more than the point's rounding (the
-    /// cylinder's, whatever the oracle's margin: a check that no band can hide).
+    /// Hits whose point lies off the shape's surface by more than the point's rounding,
+    /// whatever the oracle's margin: a check that no band can hide.
     off_surface: usize,
     first: Vec<String>,
 }
@@ -172,7 +174,7 @@ fn classify<S: Float>(
     band: f64,
     in_domain: bool,
     shape: &dyn Fn() -> String,
-) {
+) -> Option<Hit<S>> {
     let (closest, any) = run(&case.ray, case.interval);
     count.cases += 1;
     count.hits += usize::from(closest.is_some());
@@ -197,7 +199,7 @@ fn classify<S: Float>(
     let clear = outcome.invalid || band_margin::<S>(outcome) >= band;
     if !clear {
         count.unclear += 1;
-        return;
+        return closest;
     }
     match (closest, outcome.hit) {
         (Some(hit), None) => {
@@ -228,6 +230,7 @@ fn classify<S: Float>(
         }
         _ => {}
     }
+    closest
 }
 
 /// The limits of a float kernel's type, for its domain, by a margin (a factor of two from
@@ -743,22 +746,131 @@ fn tally_case<S: Float>(
 {
     let runs = kernels_on(shapes).into_iter().zip(outcomes);
     let shape = || format!("{shapes:?}");
-    for ((kernel, (run, outcome)), in_domain) in kernels.iter_mut().zip(runs).zip(domains) {
+    let surfaces = surfaces(&shapes);
+    let kinds = kernels.iter_mut().zip(runs).zip(domains).zip(surfaces);
+    for (((kernel, (run, outcome)), in_domain), surface) in kinds {
         let band = kernel.band;
         let count = &mut kernel.counts[slot];
-        classify(count, &*run, case, outcome, band, in_domain, &shape);
-    }
-    let cylinder = shapes.5;
-    if let Some(hit) = cylinder.closest_hit(&case.ray, case.interval) {
-        if let Some(off) = off_cylinder(case, &cylinder, &hit) {
-            let count = &mut kernels[9].counts[slot];
+        let Some(hit) = classify(count, &*run, case, outcome, band, in_domain, &shape) else {
+            continue;
+        };
+        if let Some(off) = off_surface(case, &hit, &surface) {
             count.off_surface += 1;
             count.note(format!(
-                "hit {off:e} off the surface: {:?} {cylinder:?}",
-                case.query()
+                "hit {off:e} off the surface: {:?} {}",
+                case.query(),
+                shape()
             ));
         }
     }
+}
+
+/// A shape's surface for [`off_surface`], in `f64`: the distance of a point from it, the
+/// shape's own length (its largest coordinate and size) and the condition its kernel's `t`
+/// bound carries (a triangle's `κ`, one elsewhere).
+struct Surface {
+    distance: Box<dyn Fn([f64; 3]) -> f64>,
+    reach: f64,
+    condition: f64,
+}
+
+/// The surfaces of a case's shapes, one per kernel in [`measured!`]'s order: a triangle's is
+/// its plane (the point's distance from it; its edges are the weights' concern).
+fn surfaces<S: Float>(shapes: &Shapes<S>) -> [Surface; 10] {
+    let (sphere, plane, tri, cuboid, disc, cyl) = shapes;
+    let big = |v: [f64; 3]| v.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    let (c, r): ([f64; 3], f64) = (exact(sphere.center), sphere.radius.into());
+    let sphere = Surface {
+        distance: Box::new(move |p| (length(sub(p, c)) - r).abs()),
+        reach: big(c) + r,
+        condition: 1.0,
+    };
+    let (n, off): ([f64; 3], f64) = (exact(plane.normal), plane.offset.into());
+    let unit = |n: [f64; 3]| scale(n, 1.0 / length(n));
+    let plane = {
+        let (u, d) = (unit(n), off / length(n));
+        Surface {
+            distance: Box::new(move |p| (dot(u, p) + d).abs()),
+            reach: d.abs(),
+            condition: 1.0,
+        }
+    };
+    let [a, b, v2] = [tri.v0, tri.v1, tri.v2].map(exact);
+    let (e1, e2) = (sub(b, a), sub(v2, a));
+    let normal = cross(scale(e1, 1.0 / big(e1)), scale(e2, 1.0 / big(e2)));
+    let kappa = length(e1) * length(e2) / (length(cross(e1, e2)));
+    let tri = || {
+        let u = unit(normal);
+        Surface {
+            distance: Box::new(move |p| dot(u, sub(p, a)).abs()),
+            reach: big(a).max(big(b)).max(big(v2)),
+            condition: kappa,
+        }
+    };
+    let (lo, hi) = (exact(cuboid.min), exact(cuboid.max));
+    let cuboid = Surface {
+        distance: Box::new(move |p| {
+            let outside = [0, 1, 2].map(|i| (lo[i] - p[i]).max(p[i] - hi[i]).max(0.0));
+            let inside = (0..3).all(|i| lo[i] <= p[i] && p[i] <= hi[i]);
+            if inside {
+                (0..3).fold(f64::INFINITY, |m, i| m.min(p[i] - lo[i]).min(hi[i] - p[i]))
+            } else {
+                length(outside)
+            }
+        }),
+        reach: big(lo).max(big(hi)),
+        condition: 1.0,
+    };
+    let (dc, dn, dr): ([f64; 3], [f64; 3], f64) =
+        (exact(disc.center), exact(disc.normal), disc.radius.into());
+    let disc = {
+        let u = unit(dn);
+        Surface {
+            distance: Box::new(move |p| {
+                let q = sub(p, dc);
+                let height = dot(u, q);
+                let rho = length(sub(q, scale(u, height)));
+                if rho <= dr {
+                    height.abs()
+                } else {
+                    length([height, rho - dr, 0.0])
+                }
+            }),
+            reach: big(dc) + dr,
+            condition: 1.0,
+        }
+    };
+    let (k, cc): (usize, [f64; 3]) = (cyl.axis as usize, exact(cyl.center));
+    let (h, cr): (f64, f64) = (cyl.half_height.into(), cyl.radius.into());
+    let cylinder = Surface {
+        distance: Box::new(move |p| {
+            let rel = sub(p, cc);
+            let z = rel[k].abs();
+            let mut across = rel;
+            across[k] = 0.0;
+            let rho = length(across);
+            match (z <= h, rho <= cr) {
+                (true, true) => (cr - rho).min(h - z),
+                (true, false) => rho - cr,
+                (false, true) => z - h,
+                (false, false) => length([rho - cr, z - h, 0.0]),
+            }
+        }),
+        reach: big(cc) + h + cr,
+        condition: 1.0,
+    };
+    [
+        sphere,
+        plane,
+        tri(),
+        tri(),
+        tri(),
+        tri(),
+        tri(),
+        cuboid,
+        disc,
+        cylinder,
+    ]
 }
 
 /// `|v|`, scaled by its largest component first: `f64` squares of `f32` or scaled `f64` values
@@ -771,38 +883,26 @@ fn length(v: [f64; 3]) -> f64 {
     m * norm(v.map(|x| x / m))
 }
 
-/// How far a cylinder hit's point lies from the cylinder's surface, if farther than its
-/// rounding allows: floats 64ε of `|O − C| + r + h + |tD|` (beyond the kernel's `t` and band
-/// at any margin) and a few `MIN_POSITIVE`; fixed point two steps and two per unit of `|D|`.
-fn off_cylinder<S: Float>(case: &Case<S>, cyl: &Cylinder<S>, hit: &Hit<S>) -> Option<f64> {
-    let k = cyl.axis as usize;
-    let c = exact(cyl.center);
-    let (h, r): (f64, f64) = (cyl.half_height.into(), cyl.radius.into());
-    let rel = sub(exact(hit.point), c);
-    let z = rel[k].abs();
-    let mut across = rel;
-    across[k] = 0.0;
-    let rho = length(across);
-    let distance = match (z <= h, rho <= r) {
-        (true, true) => (r - rho).min(h - z),
-        (true, false) => rho - r,
-        (false, true) => z - h,
-        (false, false) => ((rho - r).powi(2) + (z - h).powi(2)).sqrt(),
-    };
+/// How far a hit's point lies from its shape's surface, if farther than its rounding allows:
+/// floats 64ε of `|O| + |tD|` and the shape's reach (times a triangle's `κ`), and a few
+/// `MIN_POSITIVE`: beyond every kernel's `t` bound and band, at any margin; fixed point two
+/// steps and two per unit of `|D|`.
+fn off_surface<S: Float>(case: &Case<S>, hit: &Hit<S>, surface: &Surface) -> Option<f64> {
+    let distance = (surface.distance)(exact(hit.point));
     let (o, d) = (exact(case.ray.origin), exact(case.ray.direction));
     let t: f64 = hit.t.into();
-    let travel = length(d) * t.abs();
     let allowed = if S::FIXED {
         S::EPSILON * (2.0 + 2.0 * d.iter().fold(0.0f64, |m, x| m.max(x.abs())))
     } else {
-        let scale = length(sub(o, c)) + r + h + travel;
+        let scale = length(o) + length(d) * t.abs() + surface.reach;
         let tiny = if S::NAME == "f32" {
             f64::from(f32::MIN_POSITIVE)
         } else {
             f64::MIN_POSITIVE
         };
-        64.0 * S::EPSILON * scale + 4.0 * tiny
+        64.0 * S::EPSILON * scale * surface.condition.max(1.0) + 4.0 * tiny
     };
+    // A `NaN` distance (a degenerate shape's plane) checks nothing.
     (distance > allowed).then_some(distance)
 }
 
