@@ -20,7 +20,8 @@
 //! ray meets the solid if a cap is crossed inside its rim, or if both are crossed outside it,
 //! the near one moving in and the far one moving out (then `[t₁, t₂]` lies between them).
 //! Fixed point forms the crossing exactly without dividing, `f'·den + D'·num` for
-//! `s = num/den` (`den = |D_k|`), as the [disc](crate::disc) does.
+//! `s = num/den` (`den = |D_k|`), as the [disc](crate::disc) does, and compares its square with
+//! `(r·den)²` exactly in 128 bits; floats divide for `s`.
 //!
 //! The surface is the closed side and caps: the entry in the interval is a front-face hit, else
 //! the exit a back-face hit (from an origin inside), as for the sphere and the box. The side's
@@ -72,15 +73,14 @@
 //! These are the bounds the tests hold the kernel to (its [`Measured`](crate::Measured)
 //! implementation, below); the widest errors measured are in the README's accuracy table,
 //! which `.ci/accuracy-table` writes from that test's output. Fixed point decides exactly: the
-//! slab's ends by sign, the rim on the exact crossing ([`Scalar::within3`], exact but where the
-//! two sides agree to 2⁻⁶⁰ of their size), the slope's sign exactly, the side's roots as the
-//! sphere does and a cap's `t` on its quotient rounded to the step.
+//! slab's ends by sign, the rim on the exact crossing's exact square, the slope's sign, the
+//! side's roots as the sphere does and a cap's `t` on its quotient rounded to the step.
 //!
 //! # Domain
 //!
-//! Floats: finite centre, half-height, radius, origin and direction, with `f = O − C` finite,
-//! at any scale down to the subnormals (step 2), and a hit `t` that is normal or zero with a
-//! finite point. Outside it the query is a miss, never a wrong or non-finite hit:
+//! Floats: finite centre, half-height, radius, origin and direction, with `f = O − C` and the
+//! caps' planes `C_k ± h` finite, at any scale down to the subnormals (step 2), and a hit `t`
+//! that is normal or zero with a finite point. Outside it the query is a miss, never a wrong or non-finite hit:
 //! `tests/extreme.rs` checks 10⁶ `f32` cases across the whole exponent range and 10⁶ `f64`
 //! cases scaled across it, with no wrong hit and no wrong miss inside the domain. Fixed point:
 //! centre, half-height, radius, origin and direction within [`Scalar::DOMAIN`], the interval's
