@@ -10,8 +10,10 @@
 
 #![no_std]
 #![no_main]
-// The knot-only build of the Cortex-M0 leaves the kernel suite out.
+// The knot-only build of the Cortex-M0 leaves the kernel suite out, the kernels-only build
+// the knot.
 #![cfg_attr(feature = "count-knot-only", allow(dead_code))]
+#![cfg_attr(feature = "count-kernels-only", allow(dead_code, unused_imports))]
 
 use core::arch::asm;
 use core::hint::black_box;
