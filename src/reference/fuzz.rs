@@ -586,8 +586,28 @@ where
     Ok(())
 }
 
-/// The fixed-point box against the oracle: inside the domain, hit or miss exactly its answer
-/// and the face's normal, `t` within half a step (its rounding) outside the oracle's band.
+/// A fixed-point shape against the oracle's `outcome`, for a query inside the domain: hit or
+/// miss exactly its answer outside the band, `t` and the normal within the shape's bound.
+fn fixed_shape<S: Checked, K: Shape<S> + Measured<S> + core::fmt::Debug>(
+    shape: &K,
+    ray: &Ray<S>,
+    interval: Interval<S>,
+    outcome: impl FnOnce() -> Outcome,
+    measures: Measures,
+) -> Result<(), String> {
+    let answer = Answer {
+        ray: *ray,
+        interval,
+        closest: shape.closest_hit(ray, interval),
+        any: shape.any_hit(ray, interval),
+    };
+    check(&answer, &outcome(), measures, &K::ERROR_BOUND)
+        .map(|_| ())
+        .map_err(|e| format!("{}: {e} for {shape:?} {ray:?} {interval:?}", K::NAME))
+}
+
+/// The fixed-point box against the oracle inside the domain: exact decisions and the face's
+/// normal, `t` within half a step (its rounding) outside the oracle's band.
 fn fixed_cuboid<S: Checked>(
     b: &Cuboid<S>,
     ray: &Ray<S>,
@@ -596,58 +616,36 @@ fn fixed_cuboid<S: Checked>(
 where
     Cuboid<S>: Measured<S>,
 {
-    let in_domain = b.min.in_domain() & b.max.in_domain() & ray.admitted(interval);
-    if !in_domain {
+    if !(b.min.in_domain() & b.max.in_domain() & ray.admitted(interval)) {
         return Ok(());
     }
-    let outcome = ray_cuboid(&Query::from((*ray, interval)), exact(b.min), exact(b.max));
-    let answer = Answer {
-        ray: *ray,
-        interval,
-        closest: b.closest_hit(ray, interval),
-        any: b.any_hit(ray, interval),
-    };
-    check(
-        &answer,
-        &outcome,
-        Measures::Cuboid,
-        &Cuboid::<S>::ERROR_BOUND,
-    )
-    .map(|_| ())
-    .map_err(|e| format!("cuboid: {e} for {b:?} {ray:?} {interval:?}"))
+    let outcome = || ray_cuboid(&Query::from((*ray, interval)), exact(b.min), exact(b.max));
+    fixed_shape(b, ray, interval, outcome, Measures::Cuboid)
 }
 
-/// The fixed-point disc against the oracle inside the domain (its centre, radius and ray),
-/// as [`fixed_cuboid`].
+/// The fixed-point disc against the oracle inside the domain (its centre, radius and ray).
 fn fixed_disc<S: Checked>(c: &Disc<S>, ray: &Ray<S>, interval: Interval<S>) -> Result<(), String>
 where
     Disc<S>: Measured<S>,
 {
     let n = c.normal;
     let valid = (n.x.outside_range() | n.y.outside_range() | n.z.outside_range()) == 0;
-    let in_domain = c.center.in_domain() & c.radius.in_domain() & ray.admitted(interval) & valid;
-    if !in_domain {
+    if !(c.center.in_domain() & c.radius.in_domain() & ray.admitted(interval) & valid) {
         return Ok(());
     }
-    let outcome = ray_disc(
-        &Query::from((*ray, interval)),
-        exact(c.center),
-        exact(c.normal),
-        c.radius.into(),
-    );
-    let answer = Answer {
-        ray: *ray,
-        interval,
-        closest: c.closest_hit(ray, interval),
-        any: c.any_hit(ray, interval),
+    let outcome = || {
+        ray_disc(
+            &Query::from((*ray, interval)),
+            exact(c.center),
+            exact(c.normal),
+            c.radius.into(),
+        )
     };
-    check(&answer, &outcome, Measures::Plane, &Disc::<S>::ERROR_BOUND)
-        .map(|_| ())
-        .map_err(|e| format!("disc: {e} for {c:?} {ray:?} {interval:?}"))
+    fixed_shape(c, ray, interval, outcome, Measures::Plane)
 }
 
 /// The fixed-point cylinder against the oracle inside the domain (its centre, half-height,
-/// radius and ray), as [`fixed_cuboid`].
+/// radius and ray), its normal weighed by its radius as the sphere's.
 fn fixed_cylinder<S: Checked>(
     c: &Cylinder<S>,
     ray: &Ray<S>,
@@ -656,26 +654,20 @@ fn fixed_cylinder<S: Checked>(
 where
     Cylinder<S>: Measured<S>,
 {
-    let in_domain = c.center.in_domain()
-        & c.radius.in_domain()
-        & c.half_height.in_domain()
-        & ray.admitted(interval);
-    if !in_domain {
+    let sizes = c.radius.in_domain() & c.half_height.in_domain();
+    if !(c.center.in_domain() & sizes & ray.admitted(interval)) {
         return Ok(());
     }
-    let answer = Answer {
-        ray: *ray,
-        interval,
-        closest: c.closest_hit(ray, interval),
-        any: c.any_hit(ray, interval),
-    };
-    let outcome = cylinder_outcome(c, ray, interval);
     let measures = Measures::Sphere {
         radius: c.radius.into(),
     };
-    check(&answer, &outcome, measures, &Cylinder::<S>::ERROR_BOUND)
-        .map(|_| ())
-        .map_err(|e| format!("cylinder: {e} for {c:?} {ray:?} {interval:?}"))
+    fixed_shape(
+        c,
+        ray,
+        interval,
+        || cylinder_outcome(c, ray, interval),
+        measures,
+    )
 }
 
 /// A small scene of arbitrary spheres, planes, triangles, boxes, discs and cylinders.
