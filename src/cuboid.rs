@@ -657,14 +657,10 @@ impl<S: Scalar> Shape<S> for Cuboid<S> {
 #[cfg(all(test, feature = "libm"))] // the tests compare with floats
 mod tests {
     use super::*;
-    use crate::testing::{NON_FINITE, poisoned, query};
+    use crate::testing::{NON_FINITE, poisoned, query, ray};
 
     /// The unit cube.
     const CUBE: Cuboid<f64> = Cuboid::new(Vec3::new(0.0, 0.0, 0.0), Vec3::new(1.0, 1.0, 1.0));
-
-    fn ray(o: [f64; 3], d: [f64; 3]) -> Ray<f64> {
-        Ray::new(o.into(), d.into())
-    }
 
     fn face_of(r: &Ray<f64>, interval: Interval<f64>) -> Option<(f64, Face, bool)> {
         CUBE.closest_hit_face(r, interval)

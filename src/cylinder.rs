@@ -159,14 +159,76 @@ impl<S> Cylinder<S> {
     }
 }
 
+/// A cap's crossing of the ray, at `t = num/den` (`den > 0`), on the top cap (on the axis's
+/// positive side) or the bottom one.
+#[derive(Clone, Copy, PartialEq)]
+pub(crate) struct Cap<S: Scalar> {
+    pub(crate) num: S::E1,
+    pub(crate) den: S::E1,
+    pub(crate) top: bool,
+}
+
+/// Where a cap's crossing lies against the side's interval `[t₁, t₂]`: inside it (the crossing
+/// is inside the rim), before it or after it.
+#[derive(Clone, Copy, PartialEq)]
+pub(crate) enum Rim {
+    Inside,
+    Before,
+    After,
+}
+
+/// Where a ray parallel to the caps runs: below the bottom cap's plane, between the caps' planes
+/// or above the top one.
+#[derive(Clone, Copy, PartialEq)]
+pub(crate) enum Level {
+    Below,
+    Within,
+    Above,
+}
+
+/// How the ray passes the caps and the side, which decides the part it enters and leaves on:
+/// this cylinder's, and the [capsule](crate::capsule)'s, whose balls sit on the caps.
+#[derive(Clone, Copy)]
+pub(crate) enum Passage<S: Scalar> {
+    /// Parallel to the caps.
+    Level(Level),
+    /// Across the caps' planes: the near one (crossed first) and the far one, each with where
+    /// it lies against the side's interval (both inside for a ray along the axis).
+    Across {
+        near: (Cap<S>, Rim),
+        far: (Cap<S>, Rim),
+    },
+}
+
 /// Where the ray enters or leaves the solid.
 #[derive(Clone, Copy)]
 enum Part<S: Scalar> {
-    /// A cap, crossed at `t = num/den` (`den > 0`), the top (on the axis's positive side) or
-    /// the bottom.
-    Cap { num: S::E1, den: S::E1, top: bool },
+    /// A cap.
+    Cap(Cap<S>),
     /// The side: a root of its quadratic.
     Side,
+}
+
+impl<S: Scalar> Part<S> {
+    /// The parts a passage enters and leaves the cylinder on, or `None` for a miss.
+    #[inline(always)]
+    fn of(passage: Passage<S>) -> Option<(Self, Self)> {
+        use Rim::{After, Before, Inside};
+        match passage {
+            Passage::Level(level) => (level == Level::Within).then_some((Part::Side, Part::Side)),
+            Passage::Across {
+                near: (near, near_rim),
+                far: (far, far_rim),
+            } => match (near_rim, far_rim) {
+                (Inside, Inside) => Some((Part::Cap(near), Part::Cap(far))),
+                (Inside, _) => Some((Part::Cap(near), Part::Side)),
+                (_, Inside) => Some((Part::Side, Part::Cap(far))),
+                // Between the caps' crossings, outside both rims: `[t₁, t₂]` lies between them.
+                (Before, After) => Some((Part::Side, Part::Side)),
+                _ => None,
+            },
+        }
+    }
 }
 
 /// The crossing reported: a cap's (as [`Part::Cap`]) or the side's root.
@@ -262,11 +324,17 @@ impl<S: Scalar> Cylinder<S> {
         )
     }
 
-    /// Steps 1 to 5: the parts the ray enters and leaves the solid on, or `None` for a miss.
+    /// Steps 3 to 5: how the ray passes the caps and the side, or `None` for a miss; `reach`
+    /// is how far beyond the caps' planes the solid extends (zero; the capsule's radius).
     /// Out of line: the rescaled path shares it (inlined twice, floats' flash grows by a
     /// tenth; `first`, inlined, keeps the common case a third shorter).
     #[inline(never)]
-    fn passage(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<(Part<S>, Part<S>)> {
+    pub(crate) fn passage(
+        &self,
+        ray: &Ray<S>,
+        interval: Interval<S>,
+        reach: S::E1,
+    ) -> Option<Passage<S>> {
         let zero = S::E1::ZERO;
         let axis = self.axis;
         let f = ray.origin.exact() - self.center.exact();
@@ -274,14 +342,23 @@ impl<S: Scalar> Cylinder<S> {
         let (h, r) = (self.half_height.exact(), self.radius.exact());
         let (fk, dk) = (f[axis], d[axis]);
         if dk == zero {
-            return (-h <= fk && fk <= h).then_some((Part::Side, Part::Side));
+            let level = if fk > h {
+                Level::Above
+            } else if fk < -h {
+                Level::Below
+            } else {
+                Level::Within
+            };
+            let extent = h + reach;
+            return (-extent <= fk && fk <= extent).then_some(Passage::Level(level));
         }
         // Along the direction of travel: the near cap is the top if moving down the axis.
         let down = dk < zero;
         let (z, den) = if down { (-fk, -dk) } else { (fk, dk) };
         let (near, far) = (-h - z, h - z);
         let (two, step) = (S::from_int(2).exact(), S::MIN_POSITIVE.exact());
-        if interval.min >= S::ZERO && far < zero && -far * two > den * step {
+        let beyond = far + reach;
+        if interval.min >= S::ZERO && beyond < zero && -beyond * two > den * step {
             return None;
         }
         let (fp, dp) = (flat(f, axis), flat(d, axis));
@@ -296,8 +373,9 @@ impl<S: Scalar> Cylinder<S> {
         } else {
             (S::E2::from(r), S::ONE.exact())
         };
+        // The crossing, whether it is inside the rim, and the slope's sign there.
         let cap = |num: S::E1, top: bool| {
-            let part = Part::Cap { num, den, top };
+            let cap = Cap { num, den, top };
             let along = if S::EXACT_HITS {
                 num
             } else {
@@ -305,13 +383,13 @@ impl<S: Scalar> Cylinder<S> {
                 if !t.is_finite() {
                     // A crossing beyond the range (never in an interval), outside the rim,
                     // before the side (`num < 0`) or after it.
-                    return (part, false, S::E3::from(S::E2::from(num)));
+                    return (cap, false, S::E3::from(S::E2::from(num)));
                 }
                 t.exact()
             };
             let w: Vec3<S::E2> = fp.scale(unit) + dp.scale(along);
             let slope: S::E3 = w.dot(dp);
-            (part, w.length_squared() <= rim * rim, slope)
+            (cap, w.length_squared() <= rim * rim, slope)
         };
         let r2: S::E2 = r * r;
         let a: S::E2 = dp.length_squared();
@@ -321,7 +399,10 @@ impl<S: Scalar> Cylinder<S> {
             // or never.
             let ((entry, entry_inside, _), (exit, exit_inside, _)) =
                 (cap(near, down), cap(far, !down));
-            return (entry_inside && exit_inside).then_some((entry, exit));
+            return (entry_inside && exit_inside).then_some(Passage::Across {
+                near: (entry, Rim::Inside),
+                far: (exit, Rim::Inside),
+            });
         }
         // A negative discriminant is a miss before any division (floats: where `a·r²` kept
         // its digits; where it underflowed, the side's roots are the sphere's careful path's).
@@ -332,19 +413,32 @@ impl<S: Scalar> Cylinder<S> {
         let (entry, entry_inside, entry_slope) = cap(near, down);
         let (exit, exit_inside, exit_slope) = cap(far, !down);
         let zero3 = S::E3::ZERO;
-        match (entry_inside, exit_inside) {
-            (true, true) => Some((entry, exit)),
-            (true, false) => Some((entry, Part::Side)),
-            (false, true) => Some((Part::Side, exit)),
-            (false, false) => {
-                (entry_slope < zero3 && exit_slope > zero3).then_some((Part::Side, Part::Side))
-            }
-        }
+        // Outside the rim, a crossing moving inwards lies before the side's interval, one
+        // moving outwards after it (a zero slope: the ray's nearest approach to the axis,
+        // outside the rim, so the side is never entered; either answer leads to a miss).
+        let near_rim = if entry_inside {
+            Rim::Inside
+        } else if entry_slope < zero3 {
+            Rim::Before
+        } else {
+            Rim::After
+        };
+        let far_rim = if exit_inside {
+            Rim::Inside
+        } else if exit_slope > zero3 {
+            Rim::After
+        } else {
+            Rim::Before
+        };
+        Some(Passage::Across {
+            near: (entry, near_rim),
+            far: (exit, far_rim),
+        })
     }
 
     /// Step 1: whether the query may hit at all.
     #[inline(always)]
-    fn admitted(&self, ray: &Ray<S>, interval: Interval<S>) -> bool {
+    pub(crate) fn admitted(&self, ray: &Ray<S>, interval: Interval<S>) -> bool {
         let (h, r) = (self.half_height, self.radius);
         let inside = (self.center.outside_domain()
             | h.outside_domain()
@@ -356,7 +450,7 @@ impl<S: Scalar> Cylinder<S> {
 
     /// Floats: whether step 2 leaves the query as it is.
     #[inline(always)]
-    fn moderate(&self, ray: &Ray<S>) -> bool {
+    pub(crate) fn moderate(&self, ray: &Ray<S>) -> bool {
         if S::EXACT_HITS {
             return true;
         }
@@ -380,7 +474,7 @@ impl<S: Scalar> Cylinder<S> {
         if !self.moderate(ray) {
             return self.rescaled(ray, interval);
         }
-        let (entry, exit) = self.passage(ray, interval)?;
+        let (entry, exit) = Part::of(self.passage(ray, interval, S::E1::ZERO)?)?;
         self.first(ray, interval, entry, exit)
     }
 
@@ -395,7 +489,7 @@ impl<S: Scalar> Cylinder<S> {
     ) -> Option<Crossing<S>> {
         let side = |allowed: [bool; 2]| self.side_root(ray, interval, allowed).map(Crossing::Side);
         let cap = |part: Part<S>, front_face: bool| match part {
-            Part::Cap { num, den, top } => {
+            Part::Cap(Cap { num, den, top }) => {
                 let t = self.cap_within(ray, interval, part)?;
                 Some(Crossing::Cap {
                     num,
@@ -418,7 +512,7 @@ impl<S: Scalar> Cylinder<S> {
     /// The side's root of those `allowed` (`[entry, exit]`) in the interval, by the sphere's
     /// steps.
     #[inline(always)]
-    fn side_root(
+    pub(crate) fn side_root(
         &self,
         ray: &Ray<S>,
         interval: Interval<S>,
@@ -434,7 +528,12 @@ impl<S: Scalar> Cylinder<S> {
     /// [`Cylinder::side_root`] for `any_hit`, without the division and square root where the
     /// type decides the roots exactly.
     #[inline(always)]
-    fn side_has_root(&self, ray: &Ray<S>, interval: Interval<S>, allowed: [bool; 2]) -> bool {
+    pub(crate) fn side_has_root(
+        &self,
+        ray: &Ray<S>,
+        interval: Interval<S>,
+        allowed: [bool; 2],
+    ) -> bool {
         let (sphere, across) = self.side(ray);
         sphere.has_root(&across, interval, allowed)
     }
@@ -446,7 +545,8 @@ impl<S: Scalar> Cylinder<S> {
         if !self.admitted(ray, interval) {
             return false;
         }
-        let Some((entry, exit)) = self.passage(ray, interval) else {
+        let Some((entry, exit)) = self.passage(ray, interval, S::E1::ZERO).and_then(Part::of)
+        else {
             return false;
         };
         let side = |allowed: [bool; 2]| self.side_has_root(ray, interval, allowed);
@@ -464,7 +564,7 @@ impl<S: Scalar> Cylinder<S> {
     /// rounded quotient, normal or zero, with a finite point and cap plane (`Some(t)`).
     #[inline(always)]
     fn cap_within(&self, ray: &Ray<S>, interval: Interval<S>, part: Part<S>) -> Option<S> {
-        let Part::Cap { num, den, top } = part else {
+        let Part::Cap(Cap { num, den, top }) = part else {
             return None;
         };
         let (num2, den2) = (S::E2::from(num), S::E2::from(den));
@@ -488,10 +588,14 @@ impl<S: Scalar> Cylinder<S> {
 
     /// Floats outside the moderate range (step 2): the query centred on the cylinder and
     /// scaled by powers of two (exactly) so that the largest of `|f|`'s components, `h` and
-    /// `r`, and of `D`'s, are about one; `t` scaled back and checked against the interval.
-    #[cold]
-    #[inline(never)]
-    fn rescaled(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<Crossing<S>> {
+    /// `r`, and of `D`'s, are about one: the cylinder, the ray and the interval there, and `k`
+    /// with `t' = t·2^k`. `None` for a query with a non-finite value or a zero direction.
+    #[inline(always)]
+    pub(crate) fn scaled(
+        &self,
+        ray: &Ray<S>,
+        interval: Interval<S>,
+    ) -> Option<(Self, Ray<S>, Interval<S>, i32)> {
         let f = ray.origin - self.center;
         let (d, h, r) = (ray.direction, self.half_height, self.radius);
         let finite = Exact::all_finite(f.x, f.y, f.z)
@@ -510,10 +614,18 @@ impl<S: Scalar> Cylinder<S> {
             r.scale_pow2(lengths),
         );
         let scaled = Ray::new(scale(f, lengths), scale(d, speed));
-        // t' = t·2^(lengths − speed).
         let k = lengths - speed;
         let wide = Interval::new(interval.min.scale_pow2(k), interval.max.scale_pow2(k));
-        let (entry, exit) = near.passage(&scaled, wide)?;
+        Some((near, scaled, wide, k))
+    }
+
+    /// Step 2's query solved ([`Cylinder::scaled`]), `t` scaled back and checked against the
+    /// interval.
+    #[cold]
+    #[inline(never)]
+    fn rescaled(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<Crossing<S>> {
+        let (near, scaled, wide, k) = self.scaled(ray, interval)?;
+        let (entry, exit) = Part::of(near.passage(&scaled, wide, S::E1::ZERO)?)?;
         let found = near.first(&scaled, wide, entry, exit)?;
         let scaled_t = found.t();
         let crossing = found.with_t(scaled_t.scale_pow2(-k));
@@ -593,22 +705,10 @@ impl<S: Scalar> Shape<S> for Cylinder<S> {
 #[cfg(all(test, feature = "libm"))] // the tests compare with floats
 mod tests {
     use super::*;
-    use crate::testing::{NON_FINITE, poisoned, query};
+    use crate::testing::{axial_shape_rejects_bad_input, query, ray, t_normal_face};
 
     /// Radius 1, from z = −1 to z = 1.
     const CAN: Cylinder<f64> = Cylinder::new(Vec3::new(0.0, 0.0, 0.0), Axis::Z, 1.0, 1.0);
-
-    fn ray(o: [f64; 3], d: [f64; 3]) -> Ray<f64> {
-        Ray::new(o.into(), d.into())
-    }
-
-    fn t_normal_face(
-        c: &Cylinder<f64>,
-        r: &Ray<f64>,
-        i: Interval<f64>,
-    ) -> Option<(f64, [f64; 3], bool)> {
-        query(c, r, i).map(|h| (h.t, h.normal.into(), h.front_face))
-    }
 
     /// The same can along each axis: the side and both caps, from outside and from inside.
     #[test]
@@ -747,43 +847,7 @@ mod tests {
 
     #[test]
     fn invalid_shapes_and_non_finite_fields_miss() {
-        let good = ray([0.0, 0.0, 5.0], [0.0, 0.0, -1.0]);
-        let all = Interval::FORWARD;
-        for (h, r) in [
-            (1.0, 0.0),
-            (1.0, -1.0),
-            (-1.0, 1.0),
-            (f64::NAN, 1.0),
-            (1.0, f64::NAN),
-        ] {
-            assert_eq!(
-                query(&Cylinder::new(Vec3::ZERO, Axis::Z, h, r), &good, all),
-                None
-            );
-        }
-        for o in poisoned(good.origin) {
-            assert_eq!(query(&CAN, &Ray::new(o, good.direction), all), None);
-        }
-        for d in poisoned(good.direction) {
-            assert_eq!(query(&CAN, &Ray::new(good.origin, d), all), None);
-        }
-        for c in poisoned(Vec3::ZERO) {
-            assert_eq!(
-                query(&Cylinder::new(c, Axis::Z, 1.0, 1.0), &good, all),
-                None
-            );
-        }
-        for b in NON_FINITE {
-            assert_eq!(
-                query(&Cylinder::new(Vec3::ZERO, Axis::Z, b, 1.0), &good, all),
-                None
-            );
-            assert_eq!(
-                query(&Cylinder::new(Vec3::ZERO, Axis::Z, 1.0, b), &good, all),
-                None
-            );
-        }
-        assert_eq!(query(&CAN, &ray([0.0, 0.0, 5.0], [0.0; 3]), all), None);
+        axial_shape_rejects_bad_input(|c, h, r| Cylinder::new(c, Axis::Z, h, r));
     }
 
     /// A query scaled by `2^k` (exactly) out of the moderate range reports `t·2^k`, its point

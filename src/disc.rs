@@ -253,14 +253,10 @@ impl<S: Scalar> Shape<S> for Disc<S> {
 #[cfg(all(test, feature = "libm"))] // the tests compare with floats
 mod tests {
     use super::*;
-    use crate::testing::{NON_FINITE, poisoned, query};
+    use crate::testing::{NON_FINITE, poisoned, query, ray};
 
     /// The disc of radius 2 at z = 1, with a deliberately non-unit normal.
     const DISC: Disc<f64> = Disc::new(Vec3::new(0.0, 0.0, 1.0), Vec3::new(0.0, 0.0, 3.0), 2.0);
-
-    fn ray(o: [f64; 3], d: [f64; 3]) -> Ray<f64> {
-        Ray::new(o.into(), d.into())
-    }
 
     #[test]
     fn both_sides_inside_and_beside_the_rim() {

@@ -177,6 +177,7 @@ extern crate std;
 pub mod aabb;
 mod bound;
 pub mod bvh;
+pub mod capsule;
 pub mod cuboid;
 pub mod cylinder;
 pub mod disc;

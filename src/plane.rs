@@ -343,7 +343,7 @@ fn careful_any_hit<S: Scalar>(flat: &impl Flat<S>, ray: &Ray<S>, interval: Inter
 #[cfg(all(test, feature = "libm"))] // the tests compare with floats
 mod tests {
     use super::*;
-    use crate::testing::{NON_FINITE, poisoned, query};
+    use crate::testing::{NON_FINITE, poisoned, query, ray};
 
     /// z = 2, facing +z, with a deliberately non-unit normal.
     const PLANE: Plane<f64> = Plane::new(Vec3::new(0.0, 0.0, 4.0), -8.0);
@@ -368,10 +368,6 @@ mod tests {
             assert_eq!(hit.normal, unscaled.normal);
             assert_eq!(at(k, [0.1, -0.9, 0.3]), None, "k = {k}");
         }
-    }
-
-    fn ray(o: [f64; 3], d: [f64; 3]) -> Ray<f64> {
-        Ray::new(o.into(), d.into())
     }
 
     #[test]

@@ -533,7 +533,7 @@ impl<S: Scalar> Sphere<S> {
 #[cfg(all(test, feature = "libm"))] // the tests compare with floats
 mod tests {
     use super::*;
-    use crate::testing::{NON_FINITE, poisoned, query};
+    use crate::testing::{NON_FINITE, poisoned, query, ray};
 
     const UNIT: Sphere<f64> = Sphere::new(Vec3::new(0.0, 0.0, 0.0), 1.0);
 
@@ -602,10 +602,6 @@ mod tests {
                 );
             }
         }
-    }
-
-    fn ray(o: [f64; 3], d: [f64; 3]) -> Ray<f64> {
-        Ray::new(o.into(), d.into())
     }
 
     fn t_and_face(s: &Sphere<f64>, r: &Ray<f64>, i: Interval<f64>) -> Option<(f64, bool)> {

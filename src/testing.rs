@@ -61,6 +61,20 @@ pub fn query<S: Float>(
     )
 }
 
+/// The `f64` ray from `o` along `d`.
+pub fn ray(o: [f64; 3], d: [f64; 3]) -> Ray<f64> {
+    Ray::new(o.into(), d.into())
+}
+
+/// [`query`]'s hit as its `t`, normal and face.
+pub fn t_normal_face(
+    shape: &impl Shape<f64>,
+    r: &Ray<f64>,
+    i: Interval<f64>,
+) -> Option<(f64, [f64; 3], bool)> {
+    query(shape, r, i).map(|h| (h.t, h.normal.into(), h.front_face))
+}
+
 /// Every non-finite value a field can take.
 pub const NON_FINITE: [f64; 3] = [f64::NAN, f64::INFINITY, f64::NEG_INFINITY];
 
@@ -73,4 +87,37 @@ pub fn poisoned(v: Vec3<f64>) -> impl Iterator<Item = Vec3<f64>> {
             a.into()
         })
     })
+}
+
+/// A shape along an axis (`make(centre, half-height, radius)`, valid for `(ZERO, 1, 1)`) that a
+/// ray from `(0, 0, 5)` down z would hit: every invalid size and every non-finite field of
+/// the shape or the ray, and a zero direction, miss.
+pub fn axial_shape_rejects_bad_input<K: Shape<f64>>(make: impl Fn(Vec3<f64>, f64, f64) -> K) {
+    let good = ray([0.0, 0.0, 5.0], [0.0, 0.0, -1.0]);
+    let all = Interval::FORWARD;
+    let valid = make(Vec3::ZERO, 1.0, 1.0);
+    assert!(query(&valid, &good, all).is_some());
+    for (h, r) in [
+        (1.0, 0.0),
+        (1.0, -1.0),
+        (-1.0, 1.0),
+        (f64::NAN, 1.0),
+        (1.0, f64::NAN),
+    ] {
+        assert_eq!(query(&make(Vec3::ZERO, h, r), &good, all), None);
+    }
+    for o in poisoned(good.origin) {
+        assert_eq!(query(&valid, &Ray::new(o, good.direction), all), None);
+    }
+    for d in poisoned(good.direction) {
+        assert_eq!(query(&valid, &Ray::new(good.origin, d), all), None);
+    }
+    for c in poisoned(Vec3::ZERO) {
+        assert_eq!(query(&make(c, 1.0, 1.0), &good, all), None);
+    }
+    for b in NON_FINITE {
+        assert_eq!(query(&make(Vec3::ZERO, b, 1.0), &good, all), None);
+        assert_eq!(query(&make(Vec3::ZERO, 1.0, b), &good, all), None);
+    }
+    assert_eq!(query(&valid, &ray([0.0, 0.0, 5.0], [0.0; 3]), all), None);
 }

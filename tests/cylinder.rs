@@ -6,7 +6,7 @@ use common::*;
 use isect::cylinder::Cylinder;
 use isect::fixed_point::{Q16, Q24};
 use isect::reference::ray_cylinder;
-use isect::{Axis, ErrorBound, Measured};
+use isect::{ErrorBound, Measured};
 
 #[derive(Clone, Copy, Debug)]
 enum Distribution {
@@ -23,27 +23,11 @@ enum Distribution {
     Scaled,
 }
 
-/// A random axis and its index.
-fn axis(rng: &mut Rng) -> (Axis, usize) {
-    let k = (rng.next_u64() % 3) as usize;
-    (Axis::ALL[k], k)
-}
-
-/// A point `c + ρ·u + z·e_k` for a unit `u` across the axis `k`.
-fn at(rng: &mut Rng, c: [f64; 3], k: usize, rho: f64, z: f64) -> [f64; 3] {
-    let mut e = [0.0; 3];
-    e[k] = 1.0;
-    let u = perpendicular(rng, e);
-    let mut p = add(c, scale(u, rho));
-    p[k] += z;
-    p
-}
-
 fn generate<S: Float>(rng: &mut Rng, dist: Distribution) -> (Cylinder<S>, Case<S>) {
     use Distribution::*;
     let mut scale_by = S::UNIT;
     let c = rng.in_cube(10.0);
-    let (ax, k) = axis(rng);
+    let (ax, k) = random_axis(rng);
     let mut h = rng.log_range(0.05, 5.0);
     let r = rng.log_range(0.05, 5.0);
     let size = h + r;
@@ -52,7 +36,7 @@ fn generate<S: Float>(rng: &mut Rng, dist: Distribution) -> (Cylinder<S>, Case<S
             let o = add(c, rng.in_cube(30.0));
             let aim = if rng.chance(0.6) {
                 let (rho, z) = (r * rng.range(0.0, 1.3), h * rng.range(-1.3, 1.3));
-                at(rng, c, k, rho, z)
+                across_axis(rng, c, k, rho, z)
             } else {
                 rng.in_cube(30.0)
             };
@@ -67,17 +51,17 @@ fn generate<S: Float>(rng: &mut Rng, dist: Distribution) -> (Cylinder<S>, Case<S
                 // The rim.
                 0 => {
                     let (rho, z) = (r + off * rng.sign(), h * rng.sign());
-                    at(rng, c, k, rho, z)
+                    across_axis(rng, c, k, rho, z)
                 }
                 // A cap's plane, inside the rim.
                 1 => {
                     let (rho, z) = (r * rng.range(0.0, 1.0), (h + off * rng.sign()) * rng.sign());
-                    at(rng, c, k, rho, z)
+                    across_axis(rng, c, k, rho, z)
                 }
                 // The side.
                 _ => {
                     let (rho, z) = (r + off * rng.sign(), h * rng.range(-1.0, 1.0));
-                    at(rng, c, k, rho, z)
+                    across_axis(rng, c, k, rho, z)
                 }
             };
             let o = if rng.chance(0.5) {
@@ -107,18 +91,18 @@ fn generate<S: Float>(rng: &mut Rng, dist: Distribution) -> (Cylinder<S>, Case<S
                 if rng.chance(0.5) {
                     {
                         let (rho, z) = (r, h * rng.range(-1.0, 1.0));
-                        at(rng, c, k, rho, z)
+                        across_axis(rng, c, k, rho, z)
                     }
                 } else {
                     {
                         let (rho, z) = (r * rng.range(0.0, 1.0), h * rng.sign());
-                        at(rng, c, k, rho, z)
+                        across_axis(rng, c, k, rho, z)
                     }
                 }
             } else {
                 {
                     let (rho, z) = (r * rng.range(0.0, 0.999), h * rng.range(-0.999, 0.999));
-                    at(rng, c, k, rho, z)
+                    across_axis(rng, c, k, rho, z)
                 }
             };
             (o, add(o, rng.unit_vector()))
@@ -136,7 +120,7 @@ fn generate<S: Float>(rng: &mut Rng, dist: Distribution) -> (Cylinder<S>, Case<S
             if rng.chance(0.8) {
                 let inside = {
                     let (rho, z) = (r * rng.range(0.0, 1.1), 0.0);
-                    at(rng, c, k, rho, z)
+                    across_axis(rng, c, k, rho, z)
                 };
                 for i in (0..3).filter(|&i| i != k) {
                     origin[i] = inside[i] * scale_by;

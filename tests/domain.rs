@@ -7,11 +7,14 @@
 mod common;
 
 use common::*;
+use isect::capsule::Capsule;
 use isect::cuboid::Cuboid;
 use isect::cylinder::Cylinder;
 use isect::disc::Disc;
 use isect::fixed_point::{Q16, Q24};
-use isect::reference::{ray_cuboid, ray_cylinder, ray_disc, ray_plane, ray_sphere, ray_triangle};
+use isect::reference::{
+    ray_capsule, ray_cuboid, ray_cylinder, ray_disc, ray_plane, ray_sphere, ray_triangle,
+};
 use isect::triangle::{Cramer, MollerTrumbore, PreparedTriangle, Projection, Triangle, Watertight};
 use isect::{ErrorBound, InputError, Measured, Plane, Ray, Scalar, Shape, Sphere};
 
@@ -202,6 +205,51 @@ fn cylinders<S: Float>(seed: u64, bound: ErrorBound) {
     tally.finish();
 }
 
+fn capsules<S: Float>(seed: u64, bound: ErrorBound) {
+    let d = domain::<S>();
+    let mut rng = Rng::new(seed);
+    let mut tally = Tally::new::<S>("capsule", "Corners", bound).allow_band(0.5);
+    let size = |rng: &mut Rng| match rng.next_u64() % 3 {
+        0 => d,
+        1 => 1.0,
+        _ => rng.range(1.0, d),
+    };
+    let mut built = 0;
+    for _ in 0..CORNER_CASES {
+        let (h, r) = (size(&mut rng), size(&mut rng));
+        let axis = isect::Axis::ALL[(rng.next_u64() % 3) as usize];
+        let center = corner_vec(&mut rng, d);
+        // `try_new` refuses a segment whose ends leave the domain.
+        let Ok(cap) = Capsule::try_new(vec(center), axis, S::round(h), S::round(r)) else {
+            continue;
+        };
+        built += 1;
+        let aim = add(
+            exact(cap.center),
+            [0; 3].map(|_| (r + h) * rng.range(-1.2, 1.2)),
+        );
+        let case = corner_ray::<S>(&mut rng, aim, d);
+        let outcome = ray_capsule(
+            &case.query(),
+            exact(cap.center),
+            axis as usize,
+            cap.half_length.into(),
+            cap.radius.into(),
+        );
+        let closest = cap.closest_hit(&case.ray, case.interval);
+        let any = cap.any_hit(&case.ray, case.interval);
+        let describe = || format!("{cap:?} {:?}", case.ray);
+        let measures = Measures::Sphere {
+            radius: cap.radius.into(),
+        };
+        tally
+            .check(&case, closest, any, &outcome, measures, &describe)
+            .unwrap_or_else(|e| panic!("{e}"));
+    }
+    assert!(built > CORNER_CASES / 10, "{built} capsules in the domain");
+    tally.finish();
+}
+
 fn triangles<S: Float, K: TriangleKernel<S>>(seed: u64) {
     triangles_within::<S, K>(seed, K::ERROR_BOUND, domain::<S>());
 }
@@ -244,6 +292,7 @@ fn q16_corners() {
     cuboids::<Q16>(98, Cuboid::<Q16>::ERROR_BOUND);
     discs::<Q16>(99, Disc::<Q16>::ERROR_BOUND);
     cylinders::<Q16>(100, Cylinder::<Q16>::ERROR_BOUND);
+    capsules::<Q16>(200, Capsule::<Q16>::ERROR_BOUND);
     triangles::<Q16, MollerTrumbore>(93);
     triangles::<Q16, Cramer>(94);
     triangles::<Q16, Projection>(95);
@@ -258,6 +307,7 @@ fn q24_corners() {
     cuboids::<Q24>(108, Cuboid::<Q24>::ERROR_BOUND);
     discs::<Q24>(109, Disc::<Q24>::ERROR_BOUND);
     cylinders::<Q24>(110, Cylinder::<Q24>::ERROR_BOUND);
+    capsules::<Q24>(210, Capsule::<Q24>::ERROR_BOUND);
     triangles::<Q24, MollerTrumbore>(103);
     triangles::<Q24, Cramer>(104);
     triangles::<Q24, Projection>(105);

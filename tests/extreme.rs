@@ -24,12 +24,14 @@
 mod common;
 
 use common::*;
+use isect::capsule::Capsule;
 use isect::cuboid::Cuboid;
 use isect::cylinder::Cylinder;
 use isect::disc::Disc;
 use isect::reference::check::band_margin;
 use isect::reference::{
-    Outcome, Query, ray_cuboid, ray_cylinder, ray_disc, ray_plane, ray_sphere, ray_triangle,
+    Outcome, Query, ray_capsule, ray_cuboid, ray_cylinder, ray_disc, ray_plane, ray_sphere,
+    ray_triangle,
 };
 use isect::triangle::{
     Cramer, MollerTrumbore, PreparedTriangle, Projection, Triangle, TriangleTest, Watertight,
@@ -417,7 +419,20 @@ fn cylinder_domain(lim: &Limits, o: [f64; 3], d: [f64; 3], cyl: CylinderParts, t
         && lim.root(t, o, d)
 }
 
-/// A cylinder's centre, axis index, half-height and radius, in `f64`.
+/// The capsule's float domain: finite centre, half-length, radius and `f = O − C`, `f_k ± h`
+/// finite, and a root normal or zero with a finite point.
+fn capsule_domain(lim: &Limits, o: [f64; 3], d: [f64; 3], cap: CylinderParts, t: f64) -> bool {
+    let (c, k, h, r) = cap;
+    let f = sub(o, c);
+    lim.all_finite(f, L)
+        && lim.all_finite(c, L)
+        && lim.finite(h, L)
+        && lim.finite(r, L)
+        && lim.finite(f[k].abs() + h, L)
+        && lim.root(t, o, d)
+}
+
+/// A cylinder's (or capsule's) centre, axis index, half-height and radius, in `f64`.
 type CylinderParts = ([f64; 3], usize, f64, f64);
 
 /// The cylinder of a case: about the first point, along the axis on which the second point is
@@ -430,6 +445,23 @@ fn cylinder_of(points: &[[f64; 3]; 3], length: f64) -> CylinderParts {
 
 fn cylinder<S: Float>((c, k, h, r): CylinderParts) -> Cylinder<S> {
     Cylinder::new(vec(c), Axis::ALL[k], S::round(h), S::round(r))
+}
+
+/// The capsule of a case: the cylinder's parts ([`cylinder_of`]), its half-height the
+/// segment's half-length.
+fn capsule<S: Float>((c, k, h, r): CylinderParts) -> Capsule<S> {
+    Capsule::new(vec(c), Axis::ALL[k], S::round(h), S::round(r))
+}
+
+/// The capsule's oracle outcome.
+fn capsule_outcome<S: Float>(q: &Query, cap: &Capsule<S>) -> Outcome {
+    ray_capsule(
+        q,
+        exact(cap.center),
+        cap.axis as usize,
+        cap.half_length.into(),
+        cap.radius.into(),
+    )
 }
 
 /// The cylinder's oracle outcome.
@@ -565,8 +597,8 @@ fn float_domains(
     b: [[f64; 3]; 2],
     disc: ([f64; 3], [f64; 3], f64),
     cyl: CylinderParts,
-    t: [f64; 6],
-) -> [bool; 10] {
+    t: [f64; 7],
+) -> [bool; 11] {
     let tri = triangle_domain(lim, o, d, v, t[2]);
     [
         sphere_domain(lim, o, d, c, r, t[0]),
@@ -579,12 +611,13 @@ fn float_domains(
         cuboid_domain(lim, o, d, b, t[3]),
         disc_domain(lim, o, d, disc, t[4]),
         cylinder_domain(lim, o, d, cyl, t[5]),
+        capsule_domain(lim, o, d, cyl, t[6]),
     ]
 }
 
 /// The oracle's root of each outcome (`NaN` without a hit).
-fn roots(outcomes: &[&Outcome; 10]) -> [f64; 6] {
-    [0, 1, 2, 7, 8, 9].map(|k| outcomes[k].hit.map_or(f64::NAN, |h| h.t))
+fn roots(outcomes: &[&Outcome; 11]) -> [f64; 7] {
+    [0, 1, 2, 7, 8, 9, 10].map(|k| outcomes[k].hit.map_or(f64::NAN, |h| h.t))
 }
 
 struct Kernel {
@@ -622,7 +655,8 @@ fn shape<S: Float, T: Shape<S>>(s: T) -> impl Fn(&Ray<S>, Interval<S>) -> (Optio
 }
 
 /// Each kernel's name and measured bound in type `$t` ([`Measured`]), in one order: the
-/// sphere, the plane, the five triangle tests on `tri`, the box, the disc and the cylinder.
+/// sphere, the plane, the five triangle tests on `tri`, the box, the disc, the cylinder and the
+/// capsule.
 macro_rules! measured {
     ($t:ty) => {{
         fn of<K: Measured<$t>>() -> (&'static str, ErrorBound) {
@@ -639,16 +673,19 @@ macro_rules! measured {
             of::<Cuboid<$t>>(),
             of::<Disc<$t>>(),
             of::<Cylinder<$t>>(),
+            of::<Capsule<$t>>(),
         ]
     }};
 }
 
 /// The kernels' names, in [`measured!`]'s order (the same in every type).
-fn kernel_names() -> [&'static str; 10] {
+fn kernel_names() -> [&'static str; 11] {
     measured!(f64).map(|(name, _)| name)
 }
 
-fn kernels_on<S: Float>((sphere, plane, tri, cuboid, disc, cyl): Shapes<S>) -> [Box<Run<S>>; 10]
+fn kernels_on<S: Float>(
+    (sphere, plane, tri, cuboid, disc, cyl, cap): Shapes<S>,
+) -> [Box<Run<S>>; 11]
 where
     PreparedTriangle<S>: From<Triangle<S>>,
 {
@@ -663,16 +700,19 @@ where
         Box::new(shape(cuboid)),
         Box::new(shape(disc)),
         Box::new(shape(cyl)),
+        Box::new(shape(cap)),
     ]
 }
 
-/// The sphere's, the plane's, the triangle's, the box's, the disc's and the cylinder's
-/// outcome, one per kernel in [`measured!`]'s order.
-fn per_kernel([sphere, plane, tri, cuboid, disc, cyl]: [&Outcome; 6]) -> [&Outcome; 10] {
-    [sphere, plane, tri, tri, tri, tri, tri, cuboid, disc, cyl]
+/// The sphere's, the plane's, the triangle's, the box's, the disc's, the cylinder's and the
+/// capsule's outcome, one per kernel in [`measured!`]'s order.
+fn per_kernel([sphere, plane, tri, cuboid, disc, cyl, cap]: [&Outcome; 7]) -> [&Outcome; 11] {
+    [
+        sphere, plane, tri, tri, tri, tri, tri, cuboid, disc, cyl, cap,
+    ]
 }
 
-/// One case's shapes: a sphere, a plane, a triangle, a box, a disc and a cylinder.
+/// One case's shapes: a sphere, a plane, a triangle, a box, a disc, a cylinder and a capsule.
 type Shapes<S> = (
     Sphere<S>,
     Plane<S>,
@@ -680,6 +720,7 @@ type Shapes<S> = (
     Cuboid<S>,
     Disc<S>,
     Cylinder<S>,
+    Capsule<S>,
 );
 
 /// The disc's oracle outcome.
@@ -703,8 +744,8 @@ fn cuboid_of(points: &[[f64; 3]; 3]) -> [[f64; 3]; 2] {
 
 /// A drawn case's shapes in type `S`: the sphere about the first point; the plane through it,
 /// its normal towards the second point; the triangle of the three points; the box the first
-/// two span; the disc in the plane, with the sphere's centre and radius; the cylinder of
-/// [`cylinder_of`].
+/// two span; the disc in the plane, with the sphere's centre and radius; the cylinder and the
+/// capsule of [`cylinder_of`].
 fn shapes_of<S: Float>(raw: &Raw) -> Shapes<S> {
     let sphere = Sphere::new(vec::<S>(raw.points[0]), S::round(raw.length));
     let normal: Vec3<S> = vec(sub(raw.points[1], raw.points[0]));
@@ -717,12 +758,13 @@ fn shapes_of<S: Float>(raw: &Raw) -> Shapes<S> {
         Cuboid::new(vec::<S>(lo), vec(hi)),
         Disc::new(sphere.center, normal, sphere.radius),
         cylinder::<S>(cylinder_of(&raw.points, raw.length)),
+        capsule::<S>(cylinder_of(&raw.points, raw.length)),
     )
 }
 
 /// The oracle's outcome for each of a case's shapes.
-fn outcomes_of<S: Float>(q: &Query, shapes: &Shapes<S>) -> [Outcome; 6] {
-    let (sphere, plane, tri, cuboid, disc, cyl) = shapes;
+fn outcomes_of<S: Float>(q: &Query, shapes: &Shapes<S>) -> [Outcome; 7] {
+    let (sphere, plane, tri, cuboid, disc, cyl, cap) = shapes;
     [
         ray_sphere(q, exact(sphere.center), sphere.radius.into()),
         ray_plane(q, exact(plane.normal), plane.offset.into()),
@@ -730,6 +772,7 @@ fn outcomes_of<S: Float>(q: &Query, shapes: &Shapes<S>) -> [Outcome; 6] {
         ray_cuboid(q, exact(cuboid.min), exact(cuboid.max)),
         disc_outcome(q, disc),
         cylinder_outcome(q, cyl),
+        capsule_outcome(q, cap),
     ]
 }
 
@@ -739,8 +782,8 @@ fn tally_case<S: Float>(
     slot: usize,
     case: &Case<S>,
     shapes: Shapes<S>,
-    outcomes: [&Outcome; 10],
-    domains: [bool; 10],
+    outcomes: [&Outcome; 11],
+    domains: [bool; 11],
 ) where
     PreparedTriangle<S>: From<Triangle<S>>,
 {
@@ -776,8 +819,8 @@ struct Surface {
 
 /// The surfaces of a case's shapes, one per kernel in [`measured!`]'s order: a triangle's is
 /// its plane (the point's distance from it; its edges are the weights' concern).
-fn surfaces<S: Float>(shapes: &Shapes<S>) -> [Surface; 10] {
-    let (sphere, plane, tri, cuboid, disc, cyl) = shapes;
+fn surfaces<S: Float>(shapes: &Shapes<S>) -> [Surface; 11] {
+    let (sphere, plane, tri, cuboid, disc, cyl, cap) = shapes;
     let big = |v: [f64; 3]| v.iter().fold(0.0f64, |m, x| m.max(x.abs()));
     let (c, r): ([f64; 3], f64) = (exact(sphere.center), sphere.radius.into());
     let sphere = Surface {
@@ -859,6 +902,17 @@ fn surfaces<S: Float>(shapes: &Shapes<S>) -> [Surface; 10] {
         reach: big(cc) + h + cr,
         condition: 1.0,
     };
+    let (k, pc): (usize, [f64; 3]) = (cap.axis as usize, exact(cap.center));
+    let (h, pr): (f64, f64) = (cap.half_length.into(), cap.radius.into());
+    let capsule = Surface {
+        distance: Box::new(move |p| {
+            let mut rel = sub(p, pc);
+            rel[k] -= rel[k].clamp(-h, h);
+            (length(rel) - pr).abs()
+        }),
+        reach: big(pc) + h + pr,
+        condition: 1.0,
+    };
     [
         sphere,
         plane,
@@ -870,6 +924,7 @@ fn surfaces<S: Float>(shapes: &Shapes<S>) -> [Surface; 10] {
         cuboid,
         disc,
         cylinder,
+        capsule,
     ]
 }
 
@@ -907,7 +962,7 @@ fn off_surface<S: Float>(case: &Case<S>, hit: &Hit<S>, surface: &Surface) -> Opt
 }
 
 /// A tally per kernel, each with its band for the type (in [`measured!`]'s order).
-fn tallies(bounds: [(&'static str, ErrorBound); 10]) -> Vec<Kernel> {
+fn tallies(bounds: [(&'static str, ErrorBound); 11]) -> Vec<Kernel> {
     bounds
         .into_iter()
         .map(|(name, bound)| Kernel {
@@ -929,7 +984,7 @@ fn run_all(seed: u64, cases: usize) -> Vec<Kernel> {
         let shapes = shapes_of::<f32>(&raw);
         let each = outcomes_of(&q, &shapes);
         let outcomes = per_kernel(each.each_ref());
-        let (sphere, plane, tri, cuboid, disc, cyl) = shapes;
+        let (sphere, plane, tri, cuboid, disc, cyl, cap) = shapes;
         let domains = float_domains(
             &Limits::of::<f32>(),
             exact(case.ray.origin),
@@ -947,7 +1002,7 @@ fn run_all(seed: u64, cases: usize) -> Vec<Kernel> {
             ),
             roots(&outcomes),
         );
-        let shapes = (sphere, plane, tri, cuboid, disc, cyl);
+        let shapes = (sphere, plane, tri, cuboid, disc, cyl, cap);
         tally_case(&mut kernels, k % 3, &case, shapes, outcomes, domains);
     }
     kernels
@@ -1024,6 +1079,8 @@ fn f64_scaled_across_the_exponent_range() {
         let unit_cyl = cylinder_of(&unit.points, unit.length);
         let cyl = cylinder::<f64>(cylinder_of(&points, radius));
         let cyl_out = ray_cylinder(&q, unit_cyl.0, unit_cyl.1, unit_cyl.2, unit_cyl.3);
+        let cap = capsule::<f64>(cylinder_of(&points, radius));
+        let cap_out = ray_capsule(&q, unit_cyl.0, unit_cyl.1, unit_cyl.2, unit_cyl.3);
         let outcomes = per_kernel([
             &sphere_out,
             &plane_out,
@@ -1031,6 +1088,7 @@ fn f64_scaled_across_the_exponent_range() {
             &cuboid_out,
             &disc_out,
             &cyl_out,
+            &cap_out,
         ]);
         // The domains from the unit case, its quantities scaled by the case's exponents.
         let limits = Limits {
@@ -1053,7 +1111,7 @@ fn f64_scaled_across_the_exponent_range() {
             &mut kernels,
             0,
             &case,
-            (sphere, plane, tri, cuboid, disc, cyl),
+            (sphere, plane, tri, cuboid, disc, cyl, cap),
             outcomes,
             domains,
         );
@@ -1097,7 +1155,7 @@ fn draw_fixed<S: Float>(rng: &mut Rng, family: Family) -> Raw {
 /// same counts and assertions as for `f32`.
 fn fixed_across_the_bit_range<S: Float>(
     seed: u64,
-    bounds: [(&'static str, ErrorBound); 10],
+    bounds: [(&'static str, ErrorBound); 11],
 ) -> Vec<Kernel>
 where
     PreparedTriangle<S>: From<Triangle<S>>,
@@ -1112,7 +1170,7 @@ where
         let shapes = shapes_of::<S>(&raw);
         let each = outcomes_of(&q, &shapes);
         let outcomes = per_kernel(each.each_ref());
-        let (sphere, plane, tri, cuboid, disc, cyl) = shapes;
+        let (sphere, plane, tri, cuboid, disc, cyl, cap) = shapes;
         let normal = plane.normal;
         // The fixed-point domain: coordinates, direction and radius within `DOMAIN`, the
         // plane's coefficients and the interval valid.
@@ -1134,11 +1192,28 @@ where
         let cyl_in = inside(cyl.center)
             && cyl.half_height.outside_domain() == 0
             && cyl.radius.outside_domain() == 0;
+        // The capsule's segment ends too: its balls' centres.
+        let end = |top: bool| {
+            let mut e = cap.center;
+            let k = cap.axis;
+            e[k] = if top {
+                e[k] + cap.half_length
+            } else {
+                e[k] - cap.half_length
+            };
+            e
+        };
+        let cap_in = inside(cap.center)
+            && cap.half_length.outside_domain() == 0
+            && cap.radius.outside_domain() == 0
+            && inside(end(true))
+            && inside(end(false));
         let domains = [
-            sphere_in, plane_in, tri_in, tri_in, tri_in, tri_in, tri_in, cuboid_in, disc_in, cyl_in,
+            sphere_in, plane_in, tri_in, tri_in, tri_in, tri_in, tri_in, cuboid_in, disc_in,
+            cyl_in, cap_in,
         ]
         .map(|d| d && ray_in);
-        let shapes = (sphere, plane, tri, cuboid, disc, cyl);
+        let shapes = (sphere, plane, tri, cuboid, disc, cyl, cap);
         tally_case(&mut kernels, k % 3, &case, shapes, outcomes, domains);
     }
     kernels
@@ -1191,7 +1266,7 @@ fn report(type_name: &str, kernels: &[Kernel]) -> usize {
 }
 
 /// Runs [`fixed_across_the_bit_range`] and asserts as the `f32` test does.
-fn fixed_test<S: Float>(seed: u64, bounds: [(&'static str, ErrorBound); 10])
+fn fixed_test<S: Float>(seed: u64, bounds: [(&'static str, ErrorBound); 11])
 where
     PreparedTriangle<S>: From<Triangle<S>>,
 {
@@ -1252,7 +1327,15 @@ fn requery_at_ordinary_scales() {
             let cuboid = Cuboid::new(vec(lo), vec(hi));
             let disc = Disc::new(sphere.center, plane.normal, sphere.radius);
             let parts = cylinder_of(&raw.points.map(s3), raw.length * 4.0 * u);
-            let runs = kernels_on((sphere, plane, tri, cuboid, disc, cylinder(parts)));
+            let runs = kernels_on((
+                sphere,
+                plane,
+                tri,
+                cuboid,
+                disc,
+                cylinder(parts),
+                capsule(parts),
+            ));
             for (slot, run) in out.iter_mut().zip(runs) {
                 if let Some(hit) = run(&case.ray, case.interval).0 {
                     slot.1 += 1;

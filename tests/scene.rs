@@ -6,11 +6,13 @@ mod common;
 
 use common::*;
 use isect::bvh::{Node, SceneBvh};
+use isect::capsule::Capsule;
 use isect::cuboid::Cuboid;
 use isect::cylinder::Cylinder;
 use isect::disc::Disc;
 use isect::reference::{
-    Outcome, Query, ray_cuboid, ray_cylinder, ray_disc, ray_plane, ray_sphere, ray_triangle,
+    Outcome, Query, ray_capsule, ray_cuboid, ray_cylinder, ray_disc, ray_plane, ray_sphere,
+    ray_triangle,
 };
 use isect::scene::{Mesh, Object, Scene};
 use isect::triangle::{PreparedTriangle, Triangle};
@@ -69,7 +71,7 @@ where
         prepared: Vec::new(),
     };
     for _ in 0..n {
-        let kind = rng.next_u64() % 8;
+        let kind = rng.next_u64() % 9;
         let c = rng.in_cube(10.0);
         let object = match kind {
             0 => Object::Sphere(Sphere::new(vec(c), S::round(rng.range(0.3, 3.0)))),
@@ -99,6 +101,12 @@ where
                 S::round(rng.range(0.3, 3.0)),
             )),
             7 => Object::Cylinder(Cylinder::new(
+                vec(c),
+                Axis::ALL[(rng.next_u64() % 3) as usize],
+                S::round(rng.range(0.1, 2.0)),
+                S::round(rng.range(0.3, 3.0)),
+            )),
+            8 => Object::Capsule(Capsule::new(
                 vec(c),
                 Axis::ALL[(rng.next_u64() % 3) as usize],
                 S::round(rng.range(0.1, 2.0)),
@@ -153,6 +161,7 @@ fn per_object<S: Float>(
         Object::Cuboid(c) => c.closest_hit(ray, i).map(|h| (h, None)),
         Object::Disc(d) => d.closest_hit(ray, i).map(|h| (h, None)),
         Object::Cylinder(c) => c.closest_hit(ray, i).map(|h| (h, None)),
+        Object::Capsule(c) => c.closest_hit(ray, i).map(|h| (h, None)),
         Object::Triangle(t) => t.closest_hit(ray, i).map(|h| (h, None)),
         Object::PreparedTriangle(t) => t.closest_hit(ray, i).map(|h| (h, None)),
         Object::Mesh(m) => m.closest_hit_indexed(ray, i).map(|(h, k)| (h, Some(k))),
@@ -196,6 +205,15 @@ fn reference<S: Float>(o: &Object<'_, S>, source: Option<Triangle<S>>, q: &Query
                 exact(c.center),
                 c.axis as usize,
                 c.half_height.into(),
+                c.radius.into(),
+            )]
+        }
+        Object::Capsule(c) => {
+            vec![ray_capsule(
+                q,
+                exact(c.center),
+                c.axis as usize,
+                c.half_length.into(),
                 c.radius.into(),
             )]
         }

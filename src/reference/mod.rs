@@ -479,6 +479,19 @@ pub fn ray_disc(query: &Query, center: [f64; 3], normal: [f64; 3], radius: f64) 
     }
 }
 
+/// Whether a query on a shape along an axis (a cylinder, a capsule) is valid: finite values,
+/// a positive radius, a half-height of at least zero, a non-zero direction, interval ends that
+/// are not `NaN` and an axis index below 3.
+fn axial_valid(query: &Query, center: [f64; 3], axis: usize, half: f64, radius: f64) -> bool {
+    let ends_valid = !query.t_min.is_nan() && !query.t_max.is_nan();
+    finite(&[query.origin, query.direction, center], &[half, radius])
+        && radius > 0.0
+        && half >= 0.0
+        && query.direction != [0.0; 3]
+        && ends_valid
+        && axis <= 2
+}
+
 /// The first hit of `query` on the solid capped cylinder of `center`, axis `axis` (0, 1, 2 for
 /// x, y, z), `half_height` and `radius`.
 ///
@@ -510,16 +523,7 @@ pub fn ray_cylinder(
     half_height: f64,
     radius: f64,
 ) -> Outcome {
-    let ends_valid = !query.t_min.is_nan() && !query.t_max.is_nan();
-    if !finite(
-        &[query.origin, query.direction, center],
-        &[half_height, radius],
-    ) || !(radius > 0.0)
-        || !(half_height >= 0.0)
-        || query.direction == [0.0; 3]
-        || !ends_valid
-        || axis > 2
-    {
+    if !axial_valid(query, center, axis, half_height, radius) {
         return INVALID;
     }
     let (o, d) = (v(query.origin), v(query.direction));
@@ -691,6 +695,176 @@ pub fn ray_cylinder(
         condition: hit.map_or((length / r).to_f64(), |(_, k)| k),
         invalid: false,
         end_gap: end_gap(query, &[t_in, t_out]),
+    }
+}
+
+/// The first hit of `query` on the capsule of `center`, axis `axis` (0, 1, 2 for x, y, z),
+/// `half_length` and `radius`: the points within `radius` of the segment
+/// `center ± half_length·e_axis`.
+///
+/// The line meets the union of the capsule's three parts, the cylinder between the segment's
+/// ends (its side's roots by the full quadratic formula, its slab by division) and a ball on
+/// each end (the sphere's formula), over the union of their intervals: entered at the least
+/// entry, left at the greatest exit. The normal is the hit point's offset from its nearest
+/// point on the segment. Margin, relative to `L = |O − C| + r + h`: the line's distance from
+/// the segment against `r` (the only hit/miss boundary: the surface is smooth), and the entry
+/// and exit against the interval's ends, weighted by the cosine of incidence.
+///
+/// ```
+/// use isect::reference::{Query, ray_capsule};
+///
+/// let query = Query { origin: [0.0, 5.0, 0.0], direction: [0.0, -1.0, 0.0], t_min: 0.0, t_max: f64::INFINITY };
+/// let hit = ray_capsule(&query, [0.0; 3], 1, 1.0, 0.5).hit.unwrap();
+/// assert_eq!((hit.t, hit.normal), (3.5, [0.0, 1.0, 0.0]));
+/// // Along the side's surface, 0.5 from the axis: on the boundary.
+/// let along = Query { origin: [0.5, 5.0, 0.0], ..query };
+/// assert_eq!(ray_capsule(&along, [0.0; 3], 1, 1.0, 0.5).margin, 0.0);
+/// ```
+#[must_use]
+pub fn ray_capsule(
+    query: &Query,
+    center: [f64; 3],
+    axis: usize,
+    half_length: f64,
+    radius: f64,
+) -> Outcome {
+    if !axial_valid(query, center, axis, half_length, radius) {
+        return INVALID;
+    }
+    let (o, d) = (v(query.origin), v(query.direction));
+    let f = sub(o, v(center));
+    let (r, h) = (Dd::from(radius), Dd::from(half_length));
+    let length = norm(f) + r + h;
+    let a = dot(d, d);
+    let mut e = [Dd::ZERO; 3];
+    e[axis] = Dd::ONE;
+    // The line's distance from the segment: from the segment's point `s·e` nearest the line.
+    let perpendicular = |w: V| sub(w, scale(d, dot(w, d) / a));
+    let (g, k) = (perpendicular(scale(f, -Dd::ONE)), perpendicular(e));
+    let kk = dot(k, k);
+    let s = if kk > Dd::ZERO {
+        let s = -dot(g, k) / kk;
+        if s > h {
+            h
+        } else if s < -h {
+            -h
+        } else {
+            s
+        }
+    } else {
+        Dd::ZERO
+    };
+    let rho = norm(add(g, scale(k, s)));
+    let margin = ((rho - r).abs() / length).to_f64();
+    let miss = Outcome {
+        hit: None,
+        margin,
+        scale: length.to_f64(),
+        condition: (length / r).to_f64(),
+        invalid: false,
+        end_gap: f64::INFINITY,
+    };
+    // Each part's interval on the line.
+    let ball = |z: Dd| {
+        let g = sub(f, scale(e, z));
+        let (b, c) = (dot(g, d), dot(g, g) - r * r);
+        let disc = b * b - a * c;
+        (disc >= Dd::ZERO).then(|| {
+            let root = disc.sqrt();
+            ((-b - root) / a, (-b + root) / a)
+        })
+    };
+    let body = || {
+        let (mut fp, mut dp) = (f, d);
+        fp[axis] = Dd::ZERO;
+        dp[axis] = Dd::ZERO;
+        let (ap, bp, cp) = (dot(dp, dp), dot(fp, dp), dot(fp, fp) - r * r);
+        let (fk, dk) = (f[axis], d[axis]);
+        // Bounded: `a' = 0` only with `D_k ≠ 0`, and the other way round.
+        let side = if ap.is_zero() {
+            (cp <= Dd::ZERO).then_some((None, None))
+        } else {
+            let disc = bp * bp - ap * cp;
+            (disc >= Dd::ZERO).then(|| {
+                let root = disc.sqrt();
+                (Some((-bp - root) / ap), Some((-bp + root) / ap))
+            })
+        }?;
+        let slab = if dk.is_zero() {
+            (fk.abs() <= h).then_some((None, None))
+        } else {
+            let (low, high) = ((-h - fk) / dk, (h - fk) / dk);
+            Some(if dk < Dd::ZERO {
+                (Some(high), Some(low))
+            } else {
+                (Some(low), Some(high))
+            })
+        }?;
+        let pick = |x: Option<Dd>, y: Option<Dd>, later: bool| match (x, y) {
+            (Some(x), Some(y)) => {
+                if (y > x) == later {
+                    y
+                } else {
+                    x
+                }
+            }
+            (Some(x), None) | (None, Some(x)) => x,
+            (None, None) => Dd::ZERO,
+        };
+        let (entry, exit) = (pick(side.0, slab.0, true), pick(side.1, slab.1, false));
+        (entry <= exit).then_some((entry, exit))
+    };
+    let mut crossed: Option<(Dd, Dd)> = None;
+    for part in [ball(h), ball(-h), body()].into_iter().flatten() {
+        crossed = Some(match crossed {
+            None => part,
+            Some((entry, exit)) => (
+                if part.0 < entry { part.0 } else { entry },
+                if part.1 > exit { part.1 } else { exit },
+            ),
+        });
+    }
+    let Some((t_in, t_out)) = crossed else {
+        return miss;
+    };
+    // The normal at a point: its offset from the segment's nearest point.
+    let normal_at = |t: Dd| {
+        let mut w = add(f, scale(d, t));
+        let z = w[axis];
+        w[axis] = if z > h {
+            z - h
+        } else if z < -h {
+            z + h
+        } else {
+            Dd::ZERO
+        };
+        scale(w, Dd::ONE / norm(w))
+    };
+    let cos = |t: Dd| dot(normal_at(t), d).abs() / a.sqrt();
+    let mut margin = margin;
+    for t in [t_in, t_out] {
+        margin = margin.min(end_margin(query, &[t], a.sqrt() * cos(t), length));
+    }
+    let pick = if in_interval(query, t_in) {
+        Some((t_in, true))
+    } else if in_interval(query, t_out) {
+        Some((t_out, false))
+    } else {
+        None
+    };
+    let hit = pick.map(|(t, front_face)| RefHit {
+        t: t.to_f64(),
+        point: out(add(o, scale(d, t))),
+        normal: out(normal_at(t)),
+        front_face,
+        barycentric: None,
+    });
+    Outcome {
+        hit,
+        margin,
+        condition: pick.map_or(miss.condition, |(t, _)| (length / (r * cos(t))).to_f64()),
+        end_gap: end_gap(query, &[t_in, t_out]),
+        ..miss
     }
 }
 

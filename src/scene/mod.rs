@@ -60,6 +60,7 @@ pub use buffer::SceneBuffer;
 pub use mesh::{IndexOutOfRange, Mesh};
 
 use crate::aabb::Aabb;
+use crate::capsule::Capsule;
 use crate::cuboid::Cuboid;
 use crate::cylinder::Cylinder;
 use crate::disc::Disc;
@@ -101,6 +102,8 @@ pub enum Object<'a, S: Scalar> {
     Disc(Disc<S>),
     /// A cylinder (along x, y or z).
     Cylinder(Cylinder<S>),
+    /// A capsule (along x, y or z).
+    Capsule(Capsule<S>),
     /// A triangle, tested with [`DefaultTest`](crate::triangle::DefaultTest).
     Triangle(Triangle<S>),
     /// A [`PreparedTriangle`] ([the lecture](crate#the-lecture)'s edge-normal test), borrowed: a prepared fixed-point triangle is
@@ -149,6 +152,7 @@ impl<S: Scalar> fmt::Debug for Object<'_, S> {
             Object::Cuboid(c) => f.debug_tuple("Cuboid").field(c).finish(),
             Object::Disc(d) => f.debug_tuple("Disc").field(d).finish(),
             Object::Cylinder(c) => f.debug_tuple("Cylinder").field(c).finish(),
+            Object::Capsule(c) => f.debug_tuple("Capsule").field(c).finish(),
             Object::Triangle(t) => f.debug_tuple("Triangle").field(t).finish(),
             Object::PreparedTriangle(t) => f.debug_tuple("PreparedTriangle").field(t).finish(),
             Object::Mesh(m) => f.debug_tuple("Mesh").field(m).finish(),
@@ -168,6 +172,7 @@ impl<S: Scalar + defmt::Format> defmt::Format for Object<'_, S> {
             Object::Cuboid(c) => defmt::write!(f, "Cuboid({})", c),
             Object::Disc(d) => defmt::write!(f, "Disc({})", d),
             Object::Cylinder(c) => defmt::write!(f, "Cylinder({})", c),
+            Object::Capsule(c) => defmt::write!(f, "Capsule({})", c),
             Object::Triangle(t) => defmt::write!(f, "Triangle({})", t),
             Object::PreparedTriangle(t) => defmt::write!(f, "PreparedTriangle({})", t),
             Object::Mesh(m) => defmt::write!(f, "Mesh({})", m),
@@ -192,6 +197,7 @@ impl<S: Scalar> Object<'_, S> {
             Object::Cuboid(c) => plain(c.closest_hit(ray, interval)),
             Object::Disc(d) => plain(d.closest_hit(ray, interval)),
             Object::Cylinder(c) => plain(c.closest_hit(ray, interval)),
+            Object::Capsule(c) => plain(c.closest_hit(ray, interval)),
             Object::Triangle(t) => plain(t.closest_hit(ray, interval)),
             Object::PreparedTriangle(t) => plain(t.closest_hit(ray, interval)),
             Object::Mesh(m) => m
@@ -219,6 +225,7 @@ impl<S: Scalar> Object<'_, S> {
             Object::Cuboid(c) => c.bounding_box(),
             Object::Disc(d) => d.bounding_box(),
             Object::Cylinder(c) => c.bounding_box(),
+            Object::Capsule(c) => c.bounding_box(),
             Object::Triangle(t) => t.bounding_box(),
             Object::PreparedTriangle(t) => t.bounding_box(),
             Object::Mesh(m) => m.bounding_box(),
@@ -236,6 +243,7 @@ impl<S: Scalar> Object<'_, S> {
             Object::Cuboid(c) => c.any_hit(ray, interval),
             Object::Disc(d) => d.any_hit(ray, interval),
             Object::Cylinder(c) => c.any_hit(ray, interval),
+            Object::Capsule(c) => c.any_hit(ray, interval),
             Object::Triangle(t) => t.any_hit(ray, interval),
             Object::PreparedTriangle(t) => t.any_hit(ray, interval),
             Object::Mesh(m) => m.any_hit(ray, interval),

@@ -121,6 +121,22 @@ pub fn perpendicular(rng: &mut Rng, u: [f64; 3]) -> [f64; 3] {
     }
 }
 
+/// A random axis and its index.
+pub fn random_axis(rng: &mut Rng) -> (isect::Axis, usize) {
+    let k = (rng.next_u64() % 3) as usize;
+    (isect::Axis::ALL[k], k)
+}
+
+/// A point `c + ρ·u + z·e_k` for a random unit `u` across the axis `k`.
+pub fn across_axis(rng: &mut Rng, c: [f64; 3], k: usize, rho: f64, z: f64) -> [f64; 3] {
+    let mut e = [0.0; 3];
+    e[k] = 1.0;
+    let u = perpendicular(rng, e);
+    let mut p = add(c, scale(u, rho));
+    p[k] += z;
+    p
+}
+
 /// The float types under test.
 pub trait Float: Checked + Debug + 'static {
     const NAME: &'static str;
