@@ -6,9 +6,10 @@
 //! [cylinder](crate::cylinder) of the same centre, axis, half-height and radius and the two
 //! balls of radius `r` centred on its caps, `C ± h·e_k`. It is convex, so the ray's line
 //! meets it over one interval, entered where the first of the three parts is entered and left
-//! where the last is left. Which part that is follows from the cylinder's own passage, with
-//! no `t` of one part compared with another's (C. Ericson, *Real-Time Collision Detection*,
-//! 2005, §5.3.7, tests the same three parts; here their order is decided on the caps):
+//! where the last is left. I. Quílez ("Intersectors", iquilezles.org, capsule) takes the
+//! infinite cylinder's entry and, where it lies beyond a cap, that cap's ball instead; here
+//! which part is decided on the caps by the cylinder's own passage, with no `t` of one part
+//! compared with another's:
 //!
 //! - A cap crossed inside its rim is inside the ball on it, so the ray enters (leaves) the
 //!   capsule on that ball: its entry (exit) is before (after) the cap's crossing, where the
@@ -22,9 +23,8 @@
 //!
 //! Each part's root is found by its own kernel: the side's by the cylinder's steps (the
 //! [sphere](crate::sphere)'s quadratic without its axial parts), a ball's by the sphere's.
-//! A ball's exit is the entry of the reversed ray, `t → −t`: the sphere's exact decision in
-//! fixed point names the exit only where the entry is not in the interval, and inside the
-//! capsule a ball's entry may be.
+//! A ball's exit is asked for alone ([`Scalar::roots_within`]'s `exit_only`): inside the
+//! capsule, the ball's entry may be in the interval too.
 //!
 //! The surface is closed: the entry in the interval is a front-face hit, else the exit a
 //! back-face hit (from an origin inside), as for the sphere and the cylinder. The normal is
@@ -69,8 +69,7 @@
 //! implementation, below); the widest errors measured are in the README's accuracy table,
 //! which `.ci/accuracy-table` writes from that test's output. Fixed point decides exactly: the
 //! parts by the cylinder's exact rim and slope tests, each root as the sphere does on its `t`
-//! rounded to the step (a ball's exit on the reversed ray's, so a tie of half a step rounds
-//! down there).
+//! rounded to the step.
 //!
 //! # Domain
 //!
@@ -166,7 +165,8 @@ enum Part {
 }
 
 impl Part {
-    /// The parts a passage enters and leaves the capsule on, or `None` for a miss.
+    /// The parts a passage enters and leaves the capsule on (a ball met only beyond one cap
+    /// may still be missed: its own roots decide).
     #[inline(always)]
     fn of<S: Scalar>(passage: Passage<S>) -> (Self, Self) {
         use Rim::{After, Before, Inside};
@@ -255,39 +255,27 @@ impl<S: Scalar> Capsule<S> {
         Some(Part::of(passage))
     }
 
-    /// The ball on the top cap or the bottom one, and the ray it is solved on: reversed for
-    /// an exit (`t → −t`), with its interval. Floats solve it centred on the capsule, as the
-    /// side: the ball's centre `C_k ± h` rounded would move it by `ε·|C|`, which the capsule's
-    /// size need not dwarf; fixed point, whose `O − C` may leave the domain, where it is.
+    /// The ball on the top cap or the bottom one, and the ray it is solved on. Floats solve
+    /// it centred on the capsule, as the side: the ball's centre `C_k ± h` rounded would move
+    /// it by `ε·|C|`, which the capsule's size need not dwarf; fixed point, whose `O − C` may
+    /// leave the domain, where it is.
     #[inline(always)]
-    fn ball(
-        &self,
-        top: bool,
-        ray: &Ray<S>,
-        interval: Interval<S>,
-        exit: bool,
-    ) -> (Sphere<S>, Ray<S>, Interval<S>) {
-        let (ball, ray) = if S::EXACT_HITS {
-            (Sphere::new(self.end(top), self.radius), *ray)
-        } else {
-            let mut end = Vec3::ZERO;
-            end[self.axis] = if top {
-                self.half_length
-            } else {
-                -self.half_length
-            };
-            let centred = Ray::new(ray.origin - self.center, ray.direction);
-            (Sphere::new(end, self.radius), centred)
-        };
-        if exit {
-            let back = Ray::new(ray.origin, -ray.direction);
-            (ball, back, Interval::new(-interval.max, -interval.min))
-        } else {
-            (ball, ray, interval)
+    fn ball(&self, top: bool, ray: &Ray<S>) -> (Sphere<S>, Ray<S>) {
+        if S::EXACT_HITS {
+            return (Sphere::new(self.end(top), self.radius), *ray);
         }
+        let mut end = Vec3::ZERO;
+        end[self.axis] = if top {
+            self.half_length
+        } else {
+            -self.half_length
+        };
+        let centred = Ray::new(ray.origin - self.center, ray.direction);
+        (Sphere::new(end, self.radius), centred)
     }
 
-    /// A part's root of those `allowed` (`[entry, exit]`), in the interval.
+    /// A part's root of those `allowed` (`[entry, exit]`), in the interval. A ball's exit is
+    /// asked for alone: its entry may be in the interval and inside the capsule.
     #[inline(always)]
     fn root(
         &self,
@@ -298,18 +286,8 @@ impl<S: Scalar> Capsule<S> {
     ) -> Option<Root<S>> {
         match part {
             Part::Side => self.body().side_root(ray, interval, allowed),
-            Part::Ball { top } if allowed == [false, true] => {
-                let (ball, back, reversed) = self.ball(top, ray, interval, true);
-                let root = ball.root(&back, reversed, [true, false])?;
-                Some(Root {
-                    t: -root.t,
-                    fine: -root.fine,
-                    front_face: false,
-                    ..root
-                })
-            }
             Part::Ball { top } => {
-                let (ball, ray, interval) = self.ball(top, ray, interval, false);
+                let (ball, ray) = self.ball(top, ray);
                 ball.root(&ray, interval, allowed)
             }
         }
@@ -328,9 +306,8 @@ impl<S: Scalar> Capsule<S> {
         match part {
             Part::Side => self.body().side_has_root(ray, interval, allowed),
             Part::Ball { top } => {
-                let exit = allowed == [false, true];
-                let (ball, ray, interval) = self.ball(top, ray, interval, exit);
-                ball.has_root(&ray, interval, if exit { [true, false] } else { allowed })
+                let (ball, ray) = self.ball(top, ray);
+                ball.has_root(&ray, interval, allowed)
             }
         }
     }
@@ -702,5 +679,29 @@ mod tests {
         );
         assert!(!exit.front_face && pill.any_hit(&r, interval));
         assert_eq!(pill.closest_hit(&r, Interval::FORWARD).unwrap().t, q(1));
+    }
+
+    /// Found by the fuzzer (Q24): from inside, both balls' entries behind the interval's start
+    /// or in it, a direction component at the domain's negative end (whose negation is outside
+    /// it): the exit through the far ball.
+    #[cfg(feature = "fixed")]
+    #[test]
+    fn fixed_point_exit_through_a_ball_from_inside() {
+        use crate::fixed_point::Q24;
+        let q = |x: f64| Q24::from_f64(x).unwrap();
+        let pill = Capsule::new(
+            Vec3::new(q(-0.004), q(-55808.812), q(0.996)),
+            Axis::X,
+            q(1536.0),
+            q(65535.0),
+        );
+        let r = Ray::new(
+            Vec3::new(q(0.0), q(0.0), q(0.0)),
+            Vec3::new(q(-1048576.0), q(0.0), q(-524544.0)),
+        );
+        let interval = Interval::new(q(-0.004), q(249.99));
+        let exit = pill.closest_hit(&r, interval).unwrap();
+        assert_eq!((exit.t, exit.front_face), (q(0.03), false));
+        assert!(pill.any_hit(&r, interval));
     }
 }

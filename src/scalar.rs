@@ -566,7 +566,8 @@ pub trait Scalar: Arithmetic + Send + Sync {
 
     /// Which roots of `a t² + 2b t + c` (`a > 0`, real roots) lie in `interval`, decided
     /// without forming them: `[entry, exit]`, the exit only where the entry is not (`false`
-    /// where it is). Fixed point decides exactly, on the `t` it reports (the exact root rounded
+    /// where it is), or with `exit_only` the exit alone, whatever the entry (as the
+    /// [capsule](crate::capsule) asks of a ball it leaves through). Fixed point decides exactly, on the `t` it reports (the exact root rounded
     /// to the nearest step, ties up: [`Scalar::settle_root`]), by the signs of the quadratic
     /// and of its slope half a step outside the interval's ends (a root `t₁ ≤ t₂` is at or
     /// after `p` by `g(p)` and `a·p + b`), so that an `any_hit` needs neither the square root
@@ -577,17 +578,21 @@ pub trait Scalar: Arithmetic + Send + Sync {
     /// use isect::fixed_point::{Quadratic, Q16};
     /// use isect::{Interval, Scalar};
     ///
-    /// assert_eq!(f32::roots_within(1.0, -1.5, 2.0, Interval::new(0.0, 1.5)), None);
+    /// assert_eq!(f32::roots_within(1.0, -1.5, 2.0, Interval::new(0.0, 1.5), false), None);
     /// // t² − 3t + 2 = 0 (roots 1 and 2), with 2F = 32 fractional bits.
     /// let q = |x: i64| Quadratic::<16>::from_bits(x << 32);
     /// let (a, b, c) = (q(1), Quadratic::from_bits(-3 << 31), q(2));
-    /// let within = |m, n| Q16::roots_within(a, b, c, Interval::new(Q16::from_int(m), Q16::from_int(n)));
+    /// let within = |m, n| Q16::roots_within(a, b, c, Interval::new(Q16::from_int(m), Q16::from_int(n)), false);
     /// assert_eq!(within(0, 1), Some([true, false])); // the entry, 1, on the closed end
     /// assert_eq!(within(3, 4), Some([false, false]));
     /// assert_eq!(within(2, 4), Some([false, true]));
+    /// // Both in [0, 4]: the entry, or with `exit_only` the exit.
+    /// assert_eq!(within(0, 4), Some([true, false]));
+    /// let exit = Q16::roots_within(a, b, c, Interval::new(Q16::from_int(0), Q16::from_int(4)), true);
+    /// assert_eq!(exit, Some([false, true]));
     /// // Half a step beyond an end rounds onto it.
     /// let step = Q16::from_bits(1);
-    /// let near = |m: Q16, n: Q16| Q16::roots_within(a, b, c, Interval::new(m, n));
+    /// let near = |m: Q16, n: Q16| Q16::roots_within(a, b, c, Interval::new(m, n), false);
     /// assert_eq!(near(Q16::from_int(0), Q16::from_int(1) - step), Some([false, false]));
     /// # }
     /// ```
@@ -596,6 +601,7 @@ pub trait Scalar: Arithmetic + Send + Sync {
         b: Self::E2,
         c: Self::E2,
         interval: Interval<Self>,
+        exit_only: bool,
     ) -> Option<[bool; 2]>;
 
     /// Whether both roots of `a t² + 2b t + c` come before `t = 0` as this type reports `t`,
@@ -1331,7 +1337,13 @@ macro_rules! impl_float {
             }
 
             #[inline]
-            fn roots_within(_: Self, _: Self, _: Self, _: Interval<Self>) -> Option<[bool; 2]> {
+            fn roots_within(
+                _: Self,
+                _: Self,
+                _: Self,
+                _: Interval<Self>,
+                _: bool,
+            ) -> Option<[bool; 2]> {
                 None
             }
 

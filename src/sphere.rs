@@ -215,10 +215,17 @@ impl<S: Scalar> Sphere<S> {
     }
 
     /// The query's quadratic, after the exits that need neither a square root nor a
-    /// division (steps 1 to 4); one without a discriminant that lost digits to underflow is
-    /// left to [`Sphere::rescaled`] if `rescue` (it is not, there).
+    /// division (steps 1 to 4), for the roots `allowed` (`[entry, exit]`: the exit alone is
+    /// decided whatever the entry); one without a discriminant that lost digits to underflow
+    /// is left to [`Sphere::rescaled`] if `rescue` (it is not, there).
     #[inline(always)]
-    fn equation(&self, ray: &Ray<S>, interval: Interval<S>, rescue: bool) -> Option<Equation<S>> {
+    fn equation(
+        &self,
+        ray: &Ray<S>,
+        interval: Interval<S>,
+        allowed: [bool; 2],
+        rescue: bool,
+    ) -> Option<Equation<S>> {
         let r = self.radius;
         let admitted =
             (self.center.outside_domain() | r.outside_domain() | ray.outside(interval)) == 0;
@@ -254,7 +261,7 @@ impl<S: Scalar> Sphere<S> {
                 within: None,
             });
         };
-        let within = S::roots_within(a, b, c, interval);
+        let within = S::roots_within(a, b, c, interval, allowed == [false, true]);
         let resolved = S::sphere_resolved(f, d, [r2, a, b, c]);
         Some(Equation {
             resolved,
@@ -475,7 +482,7 @@ impl<S: Scalar> Sphere<S> {
         interval: Interval<S>,
         allowed: [bool; 2],
     ) -> Option<Root<S>> {
-        let equation = self.equation(ray, interval, true)?;
+        let equation = self.equation(ray, interval, allowed, true)?;
         if !equation.resolved {
             return self.rescaled(ray, interval, allowed);
         }
@@ -485,7 +492,7 @@ impl<S: Scalar> Sphere<S> {
     /// `any_hit` by steps 1 to 6.
     #[inline(always)]
     fn careful_any_hit(&self, ray: &Ray<S>, interval: Interval<S>, allowed: [bool; 2]) -> bool {
-        let Some(equation) = self.equation(ray, interval, true) else {
+        let Some(equation) = self.equation(ray, interval, allowed, true) else {
             return false;
         };
         match equation.within {
@@ -515,7 +522,7 @@ impl<S: Scalar> Sphere<S> {
         let k = lengths - speed;
         let wide = Interval::new(interval.min.scale_pow2(k), interval.max.scale_pow2(k));
         // Trusted there: what is still small at this scale is zero or within the band.
-        let equation = near.equation(&scaled, wide, false)?;
+        let equation = near.equation(&scaled, wide, allowed, false)?;
         let root = near.solve(&scaled, wide, &equation, allowed)?;
         let t = root.t.scale_pow2(-k);
         let point = ray.at_exact(t);

@@ -636,6 +636,7 @@ macro_rules! fixed_scalar {
                 b: Quadratic<$frac>,
                 c: Quadratic<$frac>,
                 interval: Interval<Self>,
+                exit_only: bool,
             ) -> Option<[bool; 2]> {
                 // On the reported t, the exact root rounded to the nearest step (ties up,
                 // `settle_root`): T ≥ m ⟺ t ≥ m − ½ and T ≤ n ⟺ t < n + ½, each the side of
@@ -672,7 +673,7 @@ macro_rules! fixed_scalar {
                     let sure = if exit { slope_max >= 0 && g >= 0 } else { g <= 0 };
                     sure || !integer::root_after_half(a.0, b.0, c.0, max, 1, exit, $frac)
                 };
-                if entry_from_min && (slope_max >= 0 || before_max(false)) {
+                if !exit_only && entry_from_min && (slope_max >= 0 || before_max(false)) {
                     return Some([true, false]);
                 }
                 Some([false, exit_from_min && before_max(true)])
