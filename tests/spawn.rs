@@ -1,13 +1,13 @@
 //! `Hit::spawn`: a secondary ray from a hit never hits the primitive it leaves at the spawn
 //! point, in every type and at every scale.
 //!
-//! Primary rays hit a closed mesh (through its BVH), a sphere, a box, a disc or a cylinder, at
-//! scene scales across the type's range; each hit spawns rays in random directions on both
-//! sides of the surface and in grazing ones. A spawned ray must miss its own triangle (in the
-//! watertight test, as the BVH runs it, and in the default Cramer test); from a sphere, a box
-//! or a cylinder, it must miss it going out and hit its far side going in; from a disc, miss
-//! it either way. The same rays started at the hit point itself, the naive spawn, re-hit
-//! often: the test can fail.
+//! Primary rays hit a closed mesh (through its BVH), a sphere, a box, a disc, a cylinder or a
+//! capsule, at scene scales across the type's range; each hit spawns rays in random directions
+//! on both sides of the surface and in grazing ones. A spawned ray must miss its own triangle
+//! (in the watertight test, as the BVH runs it, and in the default Cramer test); from a
+//! sphere, a box, a cylinder or a capsule, it must miss it going out and hit its far side going
+//! in; from a disc, miss it either way. The same rays started at the hit point itself, the
+//! naive spawn, re-hit often: the test can fail.
 
 mod common;
 
@@ -18,11 +18,14 @@ mod torus_knot;
 use common::meshes::icosphere;
 use common::*;
 use isect::bvh::{Bvh, Node};
+use isect::capsule::Capsule;
 use isect::cuboid::Cuboid;
 use isect::cylinder::Cylinder;
 use isect::disc::Disc;
 use isect::reference::check::band_margin;
-use isect::reference::{Outcome, Query, ray_cuboid, ray_cylinder, ray_disc, ray_sphere};
+use isect::reference::{
+    Outcome, Query, ray_capsule, ray_cuboid, ray_cylinder, ray_disc, ray_sphere,
+};
 use isect::scene::Mesh;
 use isect::triangle::WatertightRay;
 use isect::{Axis, Interval, Ray, Shape, Sphere, Vec3};
@@ -212,11 +215,11 @@ fn spawn_from_spheres<S: Float>(rng: &mut Rng, tally: &mut Tally) {
     }
 }
 
-/// Rays spawned from boxes, discs and cylinders (`HITS / 10` hits of each): a re-hit is one
-/// much nearer than the oracle's first hit of the spawned ray; a box's or a cylinder's far
-/// side must be hit going in steeply.
-fn spawn_from_boxes_discs_and_cylinders<S: Float>(rng: &mut Rng, tally: &mut Tally) {
-    for kind in ["box", "disc", "cylinder"] {
+/// Rays spawned from boxes, discs, cylinders and capsules (`HITS / 10` hits of each): a re-hit
+/// is one much nearer than the oracle's first hit of the spawned ray; a solid's far side must
+/// be hit going in steeply.
+fn spawn_from_boxes_discs_cylinders_and_capsules<S: Float>(rng: &mut Rng, tally: &mut Tally) {
+    for kind in ["box", "disc", "cylinder", "capsule"] {
         let mut hits = 0;
         while hits < HITS / 10 {
             let unit = scene_scale::<S>(rng);
@@ -236,10 +239,17 @@ fn spawn_from_boxes_discs_and_cylinders<S: Float>(rng: &mut Rng, tally: &mut Tal
                 S::round(half[0]),
                 S::round(half[1]),
             );
+            let capsule = Capsule::new(
+                vec::<S>(centre),
+                Axis::ALL[axis],
+                S::round(half[0]),
+                S::round(half[1]),
+            );
             let (shape, reach): (&dyn Shape<S>, S) = match kind {
                 "box" => (&cuboid, cuboid.bounding_box().reach()),
                 "disc" => (&disc, disc.bounding_box().reach()),
-                _ => (&cylinder, cylinder.bounding_box().reach()),
+                "cylinder" => (&cylinder, cylinder.bounding_box().reach()),
+                _ => (&capsule, capsule.bounding_box().reach()),
             };
             let oracle = |q: &Query| -> Outcome {
                 match kind {
@@ -250,18 +260,26 @@ fn spawn_from_boxes_discs_and_cylinders<S: Float>(rng: &mut Rng, tally: &mut Tal
                         exact(disc.normal),
                         disc.radius.into(),
                     ),
-                    _ => ray_cylinder(
+                    "cylinder" => ray_cylinder(
                         q,
                         exact(cylinder.center),
                         axis,
                         cylinder.half_height.into(),
                         cylinder.radius.into(),
                     ),
+                    _ => ray_capsule(
+                        q,
+                        exact(capsule.center),
+                        axis,
+                        capsule.half_length.into(),
+                        capsule.radius.into(),
+                    ),
                 }
             };
             let origin = add(centre, scale(rng.unit_vector(), 3.0 * unit));
             let target = if kind != "disc" {
-                // Inside the box, or the cylinder's box: the cylinder is hit about as often.
+                // Inside the box, or the cylinder's (the capsule's) box: the cylinder is hit
+                // about as often.
                 add(centre, [0, 1, 2].map(|i| half[i] * rng.range(-0.9, 0.9)))
             } else {
                 let n = exact(disc.normal);
@@ -338,9 +356,9 @@ fn spawn<S: Float>(seed: u64) {
     let mut tally = Tally::default();
     spawn_from_meshes::<S>(&mut rng, &mut tally);
     spawn_from_spheres::<S>(&mut rng, &mut tally);
-    spawn_from_boxes_discs_and_cylinders::<S>(&mut rng, &mut tally);
+    spawn_from_boxes_discs_cylinders_and_capsules::<S>(&mut rng, &mut tally);
     println!(
-        "{}: {} rays spawned from {} hits: {} re-hit their primitive ({} started at the hit point itself did); {} missed the far side of a sphere, a box or a cylinder; {} cylinder hits on the rim left out",
+        "{}: {} rays spawned from {} hits: {} re-hit their primitive ({} started at the hit point itself did); {} missed the far side of a sphere, a box, a cylinder or a capsule; {} cylinder hits on the rim left out",
         S::NAME,
         tally.spawned,
         HITS + 3 * HITS / 10,

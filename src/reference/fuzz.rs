@@ -18,11 +18,12 @@
 
 use super::check::{Answer, Checked, Measures, check, hit_invariants};
 use super::{
-    Outcome, Query, ray_box, ray_cuboid, ray_cylinder, ray_disc, ray_plane, ray_sphere,
-    ray_triangle,
+    Outcome, Query, ray_box, ray_capsule, ray_cuboid, ray_cylinder, ray_disc, ray_plane,
+    ray_sphere, ray_triangle,
 };
 use crate::aabb::{Aabb, SlabRay};
 use crate::bound::{ErrorBound, Measured};
+use crate::capsule::Capsule;
 use crate::cuboid::Cuboid;
 use crate::cylinder::Cylinder;
 use crate::disc::Disc;
@@ -55,6 +56,8 @@ pub const TARGETS: &[&str] = &[
     "disc_f64",
     "cylinder_f32",
     "cylinder_f64",
+    "capsule_f32",
+    "capsule_f64",
     "triangle_cramer",
     "triangle_moller_trumbore",
     "triangle_projection",
@@ -94,6 +97,8 @@ pub fn run(target: &str, data: &[u8]) -> Result<(), String> {
         "disc_f64" => decode(u).map_or(Ok(()), disc_case::<f64>),
         "cylinder_f32" => decode(u).map_or(Ok(()), cylinder_case::<f32>),
         "cylinder_f64" => decode(u).map_or(Ok(()), cylinder_case::<f64>),
+        "capsule_f32" => decode(u).map_or(Ok(()), capsule_case::<f32>),
+        "capsule_f64" => decode(u).map_or(Ok(()), capsule_case::<f64>),
         "triangle_cramer" => decode(u).map_or(Ok(()), triangle_case::<f32, Cramer>),
         "triangle_moller_trumbore" => {
             decode(u).map_or(Ok(()), triangle_case::<f32, MollerTrumbore>)
@@ -366,6 +371,43 @@ where
     .map_err(|e| format!("{e} on {c:?}"))
 }
 
+/// The oracle on a capsule.
+fn capsule_outcome<S: Checked>(c: &Capsule<S>, ray: &Ray<S>, interval: Interval<S>) -> Outcome {
+    ray_capsule(
+        &Query::from((*ray, interval)),
+        exact(c.center),
+        c.axis as usize,
+        c.half_length.into(),
+        c.radius.into(),
+    )
+}
+
+fn capsule_case<S: Fuzzed>(
+    (c, ray, interval): (Capsule<S>, Ray<S>, Interval<S>),
+) -> Result<(), String>
+where
+    Capsule<S>: Measured<S>,
+{
+    let outcome = capsule_outcome(&c, &ray, interval);
+    let mut values = ray_values(&ray, interval);
+    values.extend(exact(c.center));
+    values.extend([c.half_length.into(), c.radius.into()]);
+    let answer = (c.closest_hit(&ray, interval), c.any_hit(&ray, interval));
+    judge(
+        &ray,
+        interval,
+        answer,
+        &outcome,
+        Measures::Sphere {
+            radius: c.radius.into(),
+        },
+        Capsule::<S>::ERROR_BOUND,
+        in_domain::<S>(&values),
+        Capsule::<S>::NAME,
+    )
+    .map_err(|e| format!("{e} on {c:?}"))
+}
+
 fn triangle_outcome<S: Checked>(
     t: &Triangle<S>,
     ray: &Ray<S>,
@@ -496,6 +538,7 @@ where
     Cuboid<S>: Measured<S>,
     Disc<S>: Measured<S>,
     Cylinder<S>: Measured<S>,
+    Capsule<S>: Measured<S>,
 {
     let Some((s, p, t, ray, interval)) =
         decode::<(Sphere<S>, Plane<S>, Triangle<S>, Ray<S>, Interval<S>)>(u)
@@ -522,8 +565,11 @@ where
     };
     let cylinder = Cylinder::new(s.center, axis, p.offset.abs(), s.radius);
     fixed_cylinder(&cylinder, &ray, interval)?;
+    // The capsule of the same parts.
+    let capsule = Capsule::new(s.center, axis, p.offset.abs(), s.radius);
+    fixed_capsule(&capsule, &ray, interval)?;
     let prepared = PreparedTriangle::from(t);
-    let kernels: [(&str, Option<Hit<S>>, bool); 10] = [
+    let kernels: [(&str, Option<Hit<S>>, bool); 11] = [
         (
             "sphere",
             s.closest_hit(&ray, interval),
@@ -573,6 +619,11 @@ where
             "cylinder",
             cylinder.closest_hit(&ray, interval),
             cylinder.any_hit(&ray, interval),
+        ),
+        (
+            "capsule",
+            capsule.closest_hit(&ray, interval),
+            capsule.any_hit(&ray, interval),
         ),
     ];
     for (name, closest, any) in kernels {
@@ -666,6 +717,33 @@ where
         ray,
         interval,
         || cylinder_outcome(c, ray, interval),
+        measures,
+    )
+}
+
+/// The fixed-point capsule against the oracle inside the domain (its centre, half-length,
+/// radius, segment ends and ray), its normal weighed by its radius as the sphere's.
+fn fixed_capsule<S: Checked>(
+    c: &Capsule<S>,
+    ray: &Ray<S>,
+    interval: Interval<S>,
+) -> Result<(), String>
+where
+    Capsule<S>: Measured<S>,
+{
+    // `try_new` checks the segment's ends as well.
+    let valid = Capsule::try_new(c.center, c.axis, c.half_length, c.radius).is_ok();
+    if !(valid & ray.admitted(interval)) {
+        return Ok(());
+    }
+    let measures = Measures::Sphere {
+        radius: c.radius.into(),
+    };
+    fixed_shape(
+        c,
+        ray,
+        interval,
+        || capsule_outcome(c, ray, interval),
         measures,
     )
 }
