@@ -1,4 +1,4 @@
-//! Speed of the sphere, plane, box, disc and cylinder kernels in every numeric type:
+//! Speed of the sphere, plane, box, disc, cylinder and capsule kernels in every numeric type:
 //! nanoseconds per test.
 //!
 //! ```text
@@ -6,7 +6,7 @@
 //! ```
 //!
 //! 4,096 (ray, shape) pairs per workload: *hits* (rays aimed inside the sphere, the box, the
-//! disc or the cylinder, or at a point of the plane in front of them) and *misses* (rays aimed at random points
+//! disc, the cylinder or the capsule, or at a point of the plane in front of them) and *misses* (rays aimed at random points
 //! of a region around the shape, or away from the plane), unit-length directions so that the
 //! fixed-point types see the same scenes. Each figure is the best of 7 timed runs of at least 20 ms.
 
@@ -18,6 +18,7 @@ mod tables;
 mod timing;
 
 use common::{Float, Rng, add, norm, scale, sub, vec};
+use isect::capsule::Capsule;
 use isect::cuboid::Cuboid;
 use isect::cylinder::Cylinder;
 use isect::disc::Disc;
@@ -135,6 +136,17 @@ fn bench<S: Float>(figures: &mut Vec<Figure>) {
             .collect();
         pass(figures, "disc", workload, &discs);
         pass(figures, "cylinder", workload, &cylinders);
+        // The same sizes as capsules: the cylinder's targets are inside them too.
+        let capsules: Vec<(Capsule<S>, Ray<S>)> = cylinders
+            .iter()
+            .map(|(c, ray)| {
+                (
+                    Capsule::new(c.center, c.axis, c.half_height, c.radius),
+                    *ray,
+                )
+            })
+            .collect();
+        pass(figures, "capsule", workload, &capsules);
     }
 }
 
@@ -173,7 +185,7 @@ fn table(figures: &[Figure]) -> String {
     let mut table = String::from(
         "| shape, workload | f32 closest / any | f64 closest / any | Q16.16 closest / any | Q24.8 closest / any |\n|---|---|---|---|---|\n",
     );
-    for shape in ["sphere", "plane", "box", "disc", "cylinder"] {
+    for shape in ["sphere", "plane", "box", "disc", "cylinder", "capsule"] {
         for workload in ["hits", "misses"] {
             table += &format!("| {shape}, {workload} |");
             for ty in ["f32", "f64", "q16", "q24"] {

@@ -1,6 +1,6 @@
 //! The demo scene, shared by the host renderer and the firmware: two spheres, a floor, a
-//! triangle-mesh pyramid, a box, a disc, a cylinder and a light, as `static`s in each numeric
-//! type.
+//! triangle-mesh pyramid, a box, a disc, a cylinder, a capsule and a light, as `static`s in each
+//! numeric type.
 //!
 //! `demo_scene!(module, Type, convert, scale)` defines `module::SCENE`, `module::LIGHT` and
 //! `module::EYE`, where `convert` is a `const fn(f64) -> Type` and the scene is `scale` times its
@@ -11,6 +11,7 @@ macro_rules! demo_scene {
         pub mod $module {
             #[allow(unused_imports)]
             use super::*;
+            use isect::capsule::Capsule;
             use isect::cuboid::Cuboid;
             use isect::cylinder::Cylinder;
             use isect::disc::Disc;
@@ -63,6 +64,13 @@ macro_rules! demo_scene {
                     Axis::Y,
                     $c(0.6 * $scale),
                     $c(0.3 * $scale),
+                )),
+                // A pill lying on the floor in front of the big sphere, across the view.
+                Object::Capsule(Capsule::new(
+                    v(0.6, 0.22, -2.4),
+                    Axis::X,
+                    $c(0.35 * $scale),
+                    $c(0.22 * $scale),
                 )),
             ]);
 

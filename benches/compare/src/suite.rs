@@ -6,9 +6,12 @@
 
 use super::{S, parry};
 use crate::{Row, timing};
+use isect::capsule::Capsule;
 use isect::cuboid::Cuboid;
 use isect::cylinder::Cylinder;
-use isect::reference::{Query, ray_cuboid, ray_cylinder, ray_plane, ray_sphere, ray_triangle};
+use isect::reference::{
+    Query, ray_capsule, ray_cuboid, ray_cylinder, ray_plane, ray_sphere, ray_triangle,
+};
 use isect::triangle::{
     Cramer, MollerTrumbore, PreparedTriangle, Projection, Triangle, Watertight, WatertightRay,
 };
@@ -16,7 +19,8 @@ use isect::{Axis, Interval, Plane, Ray, Shape, Sphere, Vec3};
 use parry::math::Vector;
 use parry::query::{Ray as PRay, RayCast};
 use parry::shape::{
-    Ball, Cuboid as PCuboid, Cylinder as PCylinder, HalfSpace, Triangle as PTriangle,
+    Ball, Capsule as PCapsule, Cuboid as PCuboid, Cylinder as PCylinder, HalfSpace,
+    Triangle as PTriangle,
 };
 use std::hint::black_box;
 
@@ -382,6 +386,47 @@ pub fn run(ty: &str) -> Vec<Row> {
             c.intersects_local_ray(r, MAX)
         });
         table.add("any", "isect", &posts, |(c, r)| c.any_hit(r, INTERVAL));
+        table.time(&mut rows);
+
+        // Upright capsules of the same sizes and rays (parry3d's along y too): the cylinders'
+        // targets are inside them.
+        let pills: Vec<(Capsule<S>, Ray<S>)> = cases
+            .iter()
+            .map(|&(c, h, r, ray)| (Capsule::new(c, Axis::Y, h, r), ray))
+            .collect();
+        let parry_pills: Vec<(PCapsule, PRay)> = cases
+            .iter()
+            .map(|&(c, h, r, ray)| {
+                (
+                    PCapsule::new_y(h, r),
+                    PRay::new(p(ray.origin - c), p(ray.direction)),
+                )
+            })
+            .collect();
+        let truth = pills
+            .iter()
+            .map(|(c, ray)| {
+                let o = ray_capsule(
+                    &query(ray),
+                    e(c.center),
+                    1,
+                    c.half_length.into(),
+                    c.radius.into(),
+                );
+                (o.margin >= BAND).then_some(o.hit.is_some())
+            })
+            .collect();
+        let mut table = Table::new(label("capsule"), truth);
+        table.add("closest", "parry3d", &parry_pills, |(c, r)| {
+            c.cast_local_ray_and_get_normal(r, MAX, true).is_some()
+        });
+        table.add("closest", "isect", &pills, |(c, r)| {
+            c.closest_hit(r, INTERVAL).is_some()
+        });
+        table.add("any", "parry3d", &parry_pills, |(c, r)| {
+            c.intersects_local_ray(r, MAX)
+        });
+        table.add("any", "isect", &pills, |(c, r)| c.any_hit(r, INTERVAL));
         table.time(&mut rows);
 
         // Triangles, each ray through a point of its plane, inside the triangle for hits.

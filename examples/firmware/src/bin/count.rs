@@ -21,6 +21,7 @@ use core::hint::black_box;
 use cortex_m_semihosting::{debug, hprintln};
 use isect::aabb::{Aabb, SlabRay};
 use isect::bvh::{Bvh, Node};
+use isect::capsule::Capsule;
 use isect::cuboid::Cuboid;
 use isect::cylinder::Cylinder;
 use isect::disc::Disc;
@@ -127,6 +128,18 @@ where
     for (case, r) in [("hit", ray(0.1, 0.05, -1.0)), ("miss", ray(0.5, 0.5, -1.0))] {
         measure(k, "cylinder", case, || post.closest_hit(&r, i));
         measure(k, "cylinder-any", case, || post.any_hit(&r, i));
+    }
+
+    // A capsule along x about (0, 0, −5), radius 1, its segment 2 long: the hit is on its side.
+    let pill = black_box(Capsule::new(
+        S::v(0.0, 0.0, -5.0),
+        Axis::X,
+        S::from_f64(1.0),
+        S::from_f64(1.0),
+    ));
+    for (case, r) in [("hit", ray(0.1, 0.05, -1.0)), ("miss", ray(0.5, 0.5, -1.0))] {
+        measure(k, "capsule", case, || pill.closest_hit(&r, i));
+        measure(k, "capsule-any", case, || pill.any_hit(&r, i));
     }
 
     let plane = black_box(Plane::new(S::v(0.0, 1.0, 0.0), S::from_f64(1.0)));
@@ -237,14 +250,15 @@ fn bvh_knot() {
 #[cfg_attr(target_arch = "arm", cortex_m_rt::entry)]
 #[cfg_attr(target_arch = "riscv32", riscv_rt::entry)]
 fn main() -> ! {
-    // The M0's 256 KiB of flash hold the kernels or the knot, not both: there the script runs
-    // the binary twice, with one of these features each.
+    // The M0's 256 KiB of flash hold the f32 and Q16.16 kernels, or the Q24.8 kernels and the
+    // knot, not all: there the script runs the binary twice, with one of these features each.
     #[cfg(not(feature = "count-knot-only"))]
     {
         suite::<f32>();
         suite::<Q16>();
-        suite::<Q24>();
     }
+    #[cfg(not(feature = "count-kernels-only"))]
+    suite::<Q24>();
     #[cfg(feature = "count-knot-only")]
     for kind in ["f32", "q16"] {
         measure(kind, "empty", "-", || ());

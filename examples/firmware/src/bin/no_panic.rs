@@ -3,16 +3,26 @@
 //! defines. If any panic is reachable from these calls, the link fails.
 //!
 //! ```text
-//! cargo build --release --bin no_panic [--target thumbv6m-none-eabi]
+//! cargo build --release --bin no_panic
+//! cargo build --release --bin no_panic --target thumbv6m-none-eabi --features no-panic-f32-only
+//! cargo build --release --bin no_panic --target thumbv6m-none-eabi --features no-panic-q16-only
 //! ```
+//!
+//! The Cortex-M0's 256 KiB of flash holds one type's half at a time.
 
 #![no_std]
 #![no_main]
+// Each half for the Cortex-M0 leaves the other type's imports unused.
+#![cfg_attr(
+    any(feature = "no-panic-f32-only", feature = "no-panic-q16-only"),
+    allow(unused_imports)
+)]
 
 use core::hint::black_box;
 use cortex_m_rt::entry;
 use isect::aabb::{Aabb, SlabRay};
 use isect::bvh::{Bvh, Node, SceneBvh};
+use isect::capsule::Capsule;
 use isect::cuboid::Cuboid;
 use isect::cylinder::Cylinder;
 use isect::disc::Disc;
@@ -30,9 +40,11 @@ fn v<S: Scalar>(seed: S) -> Vec3<S> {
 }
 
 /// A unit sphere, as an implicit surface, in each type.
+#[cfg(not(feature = "no-panic-q16-only"))]
 fn ball_f32(p: Vec3<f32>) -> f32 {
     p.length_squared() - 1.0
 }
+#[cfg(not(feature = "no-panic-f32-only"))]
 fn ball_q16(p: Vec3<Q16>) -> Q16 {
     p.length_squared() - Q16::ONE
 }
@@ -64,6 +76,9 @@ fn exercise<S: Scalar>(
     let cylinder = Cylinder::new(v(x), Axis::ALL[black_box(1) % 3], x, x);
     count(cylinder.closest_hit(&ray, interval).is_some());
     count(cylinder.any_hit(&ray, interval));
+    let capsule = Capsule::new(v(x), Axis::ALL[black_box(2) % 3], x, x);
+    count(capsule.closest_hit(&ray, interval).is_some());
+    count(capsule.any_hit(&ray, interval));
     count(tri.closest_hit(&ray, interval).is_some());
     count(tri.any_hit(&ray, interval));
     count(
@@ -135,6 +150,7 @@ fn exercise<S: Scalar>(
             Object::Cuboid(cuboid),
             Object::Disc(disc),
             Object::Cylinder(cylinder),
+            Object::Capsule(capsule),
             Object::Triangle(tri),
             Object::PreparedTriangle(&prepared),
             Object::Mesh(mesh),
@@ -174,6 +190,7 @@ fn exercise<S: Scalar>(
     count(Cuboid::try_new(v(x), v(x)).is_ok());
     count(Disc::try_new(v(x), v(x), x).is_ok());
     count(Cylinder::try_new(v(x), Axis::Z, x, x).is_ok());
+    count(Capsule::try_new(v(x), Axis::Z, x, x).is_ok());
     count(Triangle::try_new(v(x), v(x), v(x)).is_ok());
     count(
         Implicit::try_new(
@@ -192,17 +209,23 @@ fn exercise<S: Scalar>(
 
 #[entry]
 fn main() -> ! {
-    let f = black_box(0.5f32);
-    let vertices_f32 = [v(f), v(f), v(f)];
-    let prepared_f32 = PreparedTriangle::new(v(f), v(f), v(f));
-    let q = Q16::from_bits(black_box(32768));
-    let vertices_q16 = [v(q), v(q), v(q)];
-    let prepared_q16 = PreparedTriangle::from(Triangle::new(v(q), v(q), v(q)));
-    let conversions = usize::from(Q16::from_f64(black_box(0.25)).is_some())
-        + usize::from(Q16::from_f32(black_box(0.5)).is_some());
-    black_box(exercise(f, ball_f32, &vertices_f32, prepared_f32));
-    black_box(exercise(q, ball_q16, &vertices_q16, prepared_q16));
-    black_box(conversions);
+    #[cfg(not(feature = "no-panic-q16-only"))]
+    {
+        let f = black_box(0.5f32);
+        let vertices_f32 = [v(f), v(f), v(f)];
+        let prepared_f32 = PreparedTriangle::new(v(f), v(f), v(f));
+        black_box(exercise(f, ball_f32, &vertices_f32, prepared_f32));
+    }
+    #[cfg(not(feature = "no-panic-f32-only"))]
+    {
+        let q = Q16::from_bits(black_box(32768));
+        let vertices_q16 = [v(q), v(q), v(q)];
+        let prepared_q16 = PreparedTriangle::from(Triangle::new(v(q), v(q), v(q)));
+        let conversions = usize::from(Q16::from_f64(black_box(0.25)).is_some())
+            + usize::from(Q16::from_f32(black_box(0.5)).is_some());
+        black_box(exercise(q, ball_q16, &vertices_q16, prepared_q16));
+        black_box(conversions);
+    }
     loop {
         cortex_m::asm::wfi();
     }

@@ -51,6 +51,11 @@ fn query(x: S) -> bool {
         let c = isect::cylinder::Cylinder::new(v(x), isect::Axis::ALL[black_box(1) % 3], x, x);
         hit |= black_box(c.closest_hit(&ray, i)).is_some();
     }
+    #[cfg(feature = "kernel-capsule")]
+    {
+        let c = isect::capsule::Capsule::new(v(x), isect::Axis::ALL[black_box(1) % 3], x, x);
+        hit |= black_box(c.closest_hit(&ray, i)).is_some();
+    }
     #[cfg(feature = "kernel-cramer")]
     {
         let t = isect::triangle::Triangle::new(v(x), v(x), v(x));
