@@ -274,9 +274,21 @@ impl<S: Scalar> Capsule<S> {
         (Sphere::new(end, self.radius), centred)
     }
 
-    /// A part's root of those `allowed` (`[entry, exit]`), in the interval. A ball's exit is
-    /// asked for alone: its entry may be in the interval and inside the capsule.
+    /// The sphere whose roots are a part's, and the ray they are solved on: the side's
+    /// ([`Cylinder::side`]) or a ball's.
     #[inline(always)]
+    fn solver(&self, part: Part, ray: &Ray<S>) -> (Sphere<S>, Ray<S>) {
+        match part {
+            Part::Side => self.body().side(ray),
+            Part::Ball { top } => self.ball(top, ray),
+        }
+    }
+
+    /// A part's root of those `allowed` (`[entry, exit]`), in the interval, with a finite
+    /// point (floats). A ball's exit is asked for alone: its entry may be in the interval and
+    /// inside the capsule. Out of line: one copy of the sphere's steps serves every part (each
+    /// inlined, the capsule's flash doubles).
+    #[inline(never)]
     fn root(
         &self,
         part: Part,
@@ -284,18 +296,15 @@ impl<S: Scalar> Capsule<S> {
         interval: Interval<S>,
         allowed: [bool; 2],
     ) -> Option<Root<S>> {
-        match part {
-            Part::Side => self.body().side_root(ray, interval, allowed),
-            Part::Ball { top } => {
-                let (ball, ray) = self.ball(top, ray);
-                ball.root(&ray, interval, allowed)
-            }
-        }
+        let (sphere, across) = self.solver(part, ray);
+        sphere
+            .root(&across, interval, allowed)
+            .filter(|root| S::EXACT_HITS || ray.at(root.t).is_finite())
     }
 
     /// [`Capsule::root`] for `any_hit`, without the division and square root where the type
     /// decides the roots exactly.
-    #[inline(always)]
+    #[inline(never)]
     fn has_root(
         &self,
         part: Part,
@@ -303,13 +312,8 @@ impl<S: Scalar> Capsule<S> {
         interval: Interval<S>,
         allowed: [bool; 2],
     ) -> bool {
-        match part {
-            Part::Side => self.body().side_has_root(ray, interval, allowed),
-            Part::Ball { top } => {
-                let (ball, ray) = self.ball(top, ray);
-                ball.has_root(&ray, interval, allowed)
-            }
-        }
+        let (sphere, across) = self.solver(part, ray);
+        sphere.has_root(&across, interval, allowed)
     }
 
     /// Step 6: the entry if it is in the interval, else the exit.

@@ -316,7 +316,7 @@ impl<S: Scalar> Cylinder<S> {
 
     /// The side as a sphere, and the ray it is solved on: both without their axial parts.
     #[inline(always)]
-    fn side(&self, ray: &Ray<S>) -> (Sphere<S>, Ray<S>) {
+    pub(crate) fn side(&self, ray: &Ray<S>) -> (Sphere<S>, Ray<S>) {
         let axis = self.axis;
         (
             Sphere::new(flat(self.center, axis), self.radius),
@@ -512,7 +512,7 @@ impl<S: Scalar> Cylinder<S> {
     /// The side's root of those `allowed` (`[entry, exit]`) in the interval, by the sphere's
     /// steps.
     #[inline(always)]
-    pub(crate) fn side_root(
+    fn side_root(
         &self,
         ray: &Ray<S>,
         interval: Interval<S>,
@@ -528,12 +528,7 @@ impl<S: Scalar> Cylinder<S> {
     /// [`Cylinder::side_root`] for `any_hit`, without the division and square root where the
     /// type decides the roots exactly.
     #[inline(always)]
-    pub(crate) fn side_has_root(
-        &self,
-        ray: &Ray<S>,
-        interval: Interval<S>,
-        allowed: [bool; 2],
-    ) -> bool {
+    fn side_has_root(&self, ray: &Ray<S>, interval: Interval<S>, allowed: [bool; 2]) -> bool {
         let (sphere, across) = self.side(ray);
         sphere.has_root(&across, interval, allowed)
     }
