@@ -95,8 +95,9 @@
 //! ## Static scenes
 //!
 //! [`scene::Scene`] answers the same two queries over a borrowed slice of objects (spheres,
-//! planes, [boxes](cuboid::Cuboid), [discs](disc::Disc), triangles, prepared triangles,
-//! indexed [`scene::Mesh`]es, [`implicit::Implicit`] surfaces), so that a firmware scene is a `static` in flash, built by `const fn`s and checked
+//! planes, [boxes](cuboid::Cuboid), [discs](disc::Disc), [cylinders](cylinder::Cylinder),
+//! [capsules](capsule::Capsule), triangles, prepared triangles, indexed [`scene::Mesh`]es,
+//! [`implicit::Implicit`] surfaces), so that a firmware scene is a `static` in flash, built by `const fn`s and checked
 //! at compile time; [`scene::SceneBuffer`] (feature `heapless`) is filled at run time.
 //!
 //! ```
