@@ -352,23 +352,44 @@ where
     Cylinder<S>: Measured<S>,
 {
     let outcome = cylinder_outcome(&c, &ray, interval);
+    axial_case(
+        &c,
+        (c.center, c.half_height, c.radius),
+        &outcome,
+        ray,
+        interval,
+    )
+}
+
+/// A shape along an axis (the cylinder, the capsule) of centre, half-height and radius `parts`
+/// against the oracle's `outcome`: the float targets' shared check.
+fn axial_case<S: Fuzzed, K: Shape<S> + Measured<S> + core::fmt::Debug>(
+    shape: &K,
+    (center, half, radius): (Vec3<S>, S, S),
+    outcome: &Outcome,
+    ray: Ray<S>,
+    interval: Interval<S>,
+) -> Result<(), String> {
     let mut values = ray_values(&ray, interval);
-    values.extend(exact(c.center));
-    values.extend([c.half_height.into(), c.radius.into()]);
-    let answer = (c.closest_hit(&ray, interval), c.any_hit(&ray, interval));
+    values.extend(exact(center));
+    values.extend([half.into(), radius.into()]);
+    let answer = (
+        shape.closest_hit(&ray, interval),
+        shape.any_hit(&ray, interval),
+    );
     judge(
         &ray,
         interval,
         answer,
-        &outcome,
+        outcome,
         Measures::Sphere {
-            radius: c.radius.into(),
+            radius: radius.into(),
         },
-        Cylinder::<S>::ERROR_BOUND,
+        K::ERROR_BOUND,
         in_domain::<S>(&values),
-        Cylinder::<S>::NAME,
+        K::NAME,
     )
-    .map_err(|e| format!("{e} on {c:?}"))
+    .map_err(|e| format!("{e} on {shape:?}"))
 }
 
 /// The oracle on a capsule.
@@ -389,23 +410,13 @@ where
     Capsule<S>: Measured<S>,
 {
     let outcome = capsule_outcome(&c, &ray, interval);
-    let mut values = ray_values(&ray, interval);
-    values.extend(exact(c.center));
-    values.extend([c.half_length.into(), c.radius.into()]);
-    let answer = (c.closest_hit(&ray, interval), c.any_hit(&ray, interval));
-    judge(
-        &ray,
-        interval,
-        answer,
+    axial_case(
+        &c,
+        (c.center, c.half_length, c.radius),
         &outcome,
-        Measures::Sphere {
-            radius: c.radius.into(),
-        },
-        Capsule::<S>::ERROR_BOUND,
-        in_domain::<S>(&values),
-        Capsule::<S>::NAME,
+        ray,
+        interval,
     )
-    .map_err(|e| format!("{e} on {c:?}"))
 }
 
 fn triangle_outcome<S: Checked>(
