@@ -95,6 +95,7 @@ use crate::ray::Ray;
 use crate::scalar::{Arithmetic, Exact, Scalar};
 use crate::shape::Shape;
 use crate::vec3::{Axis, Vec3};
+use core::ops::Mul;
 
 /// A solid axis-aligned box, `min ≤ p ≤ max` on every axis, hit on its surface.
 ///
@@ -355,12 +356,12 @@ impl<S: Scalar> Bounds<S> {
 
 /// The first crossing in the interval: its `t` (fixed point: as `num/den`, `den > 0`, not yet
 /// divided), its face and whether it is the entry.
-struct Crossing<S: Scalar> {
-    t: S,
-    num: S::E2,
-    den: S::E2,
-    face: Face,
-    front_face: bool,
+pub(crate) struct Crossing<S: Scalar> {
+    pub(crate) t: S,
+    pub(crate) num: S::E2,
+    pub(crate) den: S::E2,
+    pub(crate) face: Face,
+    pub(crate) front_face: bool,
 }
 
 impl<S: Scalar> Cuboid<S> {
@@ -451,8 +452,9 @@ impl<S: Scalar> Cuboid<S> {
         )
     }
 
+    /// The first face crossed in the interval; floats have checked its `t` and `O + tD`.
     #[inline(always)]
-    fn crossing(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<Crossing<S>> {
+    pub(crate) fn crossing(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<Crossing<S>> {
         if S::EXACT_HITS {
             return self.exact_crossing(ray, interval);
         }
@@ -570,70 +572,99 @@ impl<S: Scalar> Cuboid<S> {
         if !admitted {
             return None;
         }
-        let zero = S::E1::ZERO;
-        let ahead = interval.min >= S::ZERO;
         // Step 2 decides on `t` as rounded, like the interval: a slab left less than half a
         // step before `t = 0` may still hold the reported `t = 0`.
         let (two, step) = (S::from_int(2).exact(), S::MIN_POSITIVE.exact());
         let behind = |gap: S::E1, speed: S::E1| gap * two > speed * step;
         let (o, d) = (ray.origin.exact(), ray.direction.exact());
         let (lo, hi) = (self.min.exact() - o, self.max.exact() - o);
-        // The best entry and exit so far: numerator, speed |D_i| and face.
-        let mut entry: Option<(S::E1, S::E1, Face)> = None;
-        let mut exit: Option<(S::E1, S::E1, Face)> = None;
-        let mut inside = true;
-        for axis in Axis::ALL {
-            let (lo, hi, d) = (lo[axis], hi[axis], d[axis]);
-            if ahead
-                && ((lo > zero && !(d > zero) && behind(lo, -d))
-                    || (hi < zero && !(d < zero) && behind(-hi, d)))
-            {
-                return None;
-            }
-            if d == zero {
-                inside &= lo <= zero && zero <= hi;
-                continue;
-            }
-            let positive = d > zero;
-            let (near, far, speed) = if positive {
-                (lo, hi, d)
-            } else {
-                (-hi, -lo, -d)
-            };
-            // near/speed > n/s, and far/speed < f/s, cross-multiplied (both speeds positive).
-            let later = |(n, s, _): (S::E1, S::E1, Face)| near * s > n * speed;
-            let earlier = |(f, s, _): (S::E1, S::E1, Face)| far * s < f * speed;
-            if entry.is_none_or(later) {
-                entry = Some((near, speed, Face::new(axis, !positive)));
-            }
-            if exit.is_none_or(earlier) {
-                exit = Some((far, speed, Face::new(axis, positive)));
-            }
-        }
-        let (Some((near, near_speed, entry)), Some((far, far_speed, exit))) = (entry, exit) else {
-            return None; // the zero direction
-        };
-        if !(inside && near * far_speed <= far * near_speed) {
+        let slabs = Axis::ALL.map(|axis| (lo[axis], hi[axis], d[axis]));
+        let [entry, exit] = exact_bounds(slabs, interval.min >= S::ZERO, behind)?;
+        let one = S::ONE.exact();
+        first_within(
+            [entry, exit].map(|(num, speed, face)| (num * one, speed * one, face)),
+            interval,
+        )
+    }
+}
+
+/// An end of an exact slab test: its numerator and positive speed `|D_i|` (its `t` is their
+/// quotient), and its face.
+type End<N> = (N, N, Face);
+
+/// The exact slab test on three axes' `(min − O, max − O, D)`, in any degree `N` whose
+/// products `P` are exact: the entry (the latest near end) and the exit (the earliest far
+/// end), or `None` for a miss (the ray outside a slab it is parallel to, `t_in > t_out`, the
+/// zero direction, or, if `ahead` (the interval starts at `t ≥ 0`), a slab the origin is
+/// outside of and not moving towards, `behind(gap, speed)` past the rounding of `t = 0`).
+/// Shared by [`Cuboid`] (degree one) and [`OrientedBox`](crate::oriented_box::OrientedBox)
+/// (degree two, its local frame's values).
+#[inline(always)]
+pub(crate) fn exact_bounds<N, P>(
+    slabs: [(N, N, N); 3],
+    ahead: bool,
+    behind: impl Fn(N, N) -> bool,
+) -> Option<[End<N>; 2]>
+where
+    N: Exact + Mul<N, Output = P>,
+    P: Exact,
+{
+    let zero = N::ZERO;
+    let mut entry: Option<End<N>> = None;
+    let mut exit: Option<End<N>> = None;
+    let mut inside = true;
+    for (axis, (lo, hi, d)) in Axis::ALL.into_iter().zip(slabs) {
+        if ahead
+            && ((lo > zero && !(d > zero) && behind(lo, -d))
+                || (hi < zero && !(d < zero) && behind(-hi, d)))
+        {
             return None;
         }
-        let one = S::ONE.exact();
-        for (num, speed, face, front_face) in [
-            (near, near_speed, entry, true),
-            (far, far_speed, exit, false),
-        ] {
-            let (num, den) = (num * one, speed * one);
-            if S::ratio_within2(num, den, interval) {
-                return Some(Crossing {
-                    t: S::ZERO,
-                    num,
-                    den,
-                    face,
-                    front_face,
-                });
-            }
+        if d == zero {
+            inside &= lo <= zero && zero <= hi;
+            continue;
         }
-        None
+        let positive = d > zero;
+        let (near, far, speed) = if positive {
+            (lo, hi, d)
+        } else {
+            (-hi, -lo, -d)
+        };
+        // near/speed > n/s, and far/speed < f/s, cross-multiplied (both speeds positive).
+        let later = |(n, s, _): End<N>| near * s > n * speed;
+        let earlier = |(f, s, _): End<N>| far * s < f * speed;
+        if entry.is_none_or(later) {
+            entry = Some((near, speed, Face::new(axis, !positive)));
+        }
+        if exit.is_none_or(earlier) {
+            exit = Some((far, speed, Face::new(axis, positive)));
+        }
     }
+    let (Some(entry), Some(exit)) = (entry, exit) else {
+        return None; // the zero direction
+    };
+    let ((near, near_speed, _), (far, far_speed, _)) = (entry, exit);
+    (inside && near * far_speed <= far * near_speed).then_some([entry, exit])
+}
+
+/// The first of an exact test's entry and exit whose `t = num/speed` lies in the interval.
+#[inline(always)]
+pub(crate) fn first_within<S: Scalar>(
+    [entry, exit]: [End<S::E2>; 2],
+    interval: Interval<S>,
+) -> Option<Crossing<S>> {
+    for ((num, den, face), front_face) in [(entry, true), (exit, false)] {
+        if S::ratio_within2(num, den, interval) {
+            return Some(Crossing {
+                t: S::ZERO,
+                num,
+                den,
+                face,
+                front_face,
+            });
+        }
+    }
+    None
 }
 
 impl<S: Scalar> Shape<S> for Cuboid<S> {

@@ -36,6 +36,8 @@ pub enum InputError {
     NonPositiveStep,
     /// A box's `min` exceeds its `max` on an axis.
     Empty,
+    /// An oriented box's axes are not orthonormal.
+    NotOrthonormal,
 }
 
 impl fmt::Display for InputError {
@@ -48,6 +50,7 @@ impl fmt::Display for InputError {
             InputError::Degenerate => "the triangle is degenerate",
             InputError::NonPositiveStep => "a reach, step count or step is not positive",
             InputError::Empty => "the box is empty: min above max on an axis",
+            InputError::NotOrthonormal => "the axes are not orthonormal",
         })
     }
 }

@@ -195,6 +195,7 @@ mod shape;
 mod testing;
 mod vec3;
 
+pub mod oriented_box;
 pub mod plane;
 #[cfg(feature = "reference")]
 pub mod reference;

@@ -127,7 +127,9 @@ pub enum Measures {
     },
     /// A plane.
     Plane,
-    /// A box ([`Cuboid`](crate::cuboid::Cuboid)): its normal is exact, its weights none.
+    /// A box ([`Cuboid`](crate::cuboid::Cuboid), or an
+    /// [`OrientedBox`](crate::oriented_box::OrientedBox)): its normal is a stored axis, its
+    /// weights none.
     Cuboid,
     /// A triangle, with its heights over the edges opposite each vertex (for the weights).
     Triangle {

@@ -964,40 +964,121 @@ struct Slab {
 /// ```
 #[must_use]
 pub fn ray_cuboid(query: &Query, min: [f64; 3], max: [f64; 3]) -> Outcome {
-    let ends_valid = !query.t_min.is_nan() && !query.t_max.is_nan();
     let empty = (0..3).any(|i| !(min[i] <= max[i]));
     if !finite(&[query.origin, query.direction, min, max], &[])
         || query.direction == [0.0; 3]
-        || !ends_valid
+        || query.t_min.is_nan()
+        || query.t_max.is_nan()
         || empty
     {
         return INVALID;
     }
     let exact = |x: f64| Dyadic::from_f64(x).expect("finite");
-    let at_most = |a: &Dyadic, b: &Dyadic| (b - a).signum() >= 0;
-    let dd = |x: &Dyadic| x.to_dd().unwrap_or(Dd::from(f64::NAN));
     let center = sub(v(min), scale(sub(v(min), v(max)), Dd::from(0.5)));
     let half = scale(sub(v(max), v(min)), Dd::from(0.5));
     let length = norm(sub(v(query.origin), center)) + norm(half);
+    let slabs = [0, 1, 2].map(|i| {
+        let o = exact(query.origin[i]);
+        (
+            &exact(min[i]) - &o,
+            &exact(max[i]) - &o,
+            exact(query.direction[i]),
+        )
+    });
+    slab_outcome(query, slabs, length, |axis, on_max, t| {
+        let mut point = out(add(v(query.origin), scale(v(query.direction), t)));
+        point[axis] = if on_max { max[axis] } else { min[axis] };
+        let mut normal = [0.0; 3];
+        normal[axis] = if on_max { 1.0 } else { -1.0 };
+        (point, normal)
+    })
+}
+
+/// The first hit of `query` on the solid box of `center`, `half_extents` along `axes` (the
+/// set `|a_i · (p − C)| ≤ h_i`, whatever the axes; a box if they are orthonormal): the
+/// [`ray_cuboid`] oracle on the ray in the box's frame, `o_i = a_i · (O − C)` and
+/// `d_i = a_i · D` exact (dyadic), so that every decision is exact. Margins as the box's,
+/// relative to `L = max_i |a_i|·|O − C| + |h|` in the box's frame; the normal is `±a_i`
+/// normalised, the point `O + tD`. A negative half extent is input every routine must miss.
+///
+/// ```
+/// use isect::reference::{Query, ray_oriented_box};
+///
+/// let s = std::f64::consts::FRAC_1_SQRT_2;
+/// let axes = [[s, s, 0.0], [-s, s, 0.0], [0.0, 0.0, 1.0]];
+/// let query = Query { origin: [3.0, 0.0, 0.0], direction: [-1.0, 0.0, 0.0], t_min: 0.0, t_max: f64::INFINITY };
+/// // The unit cube turned 45° about z: its edge at x = √½ met head on.
+/// let outcome = ray_oriented_box(&query, [0.0; 3], axes, [0.5; 3]);
+/// assert!((outcome.hit.unwrap().t - (3.0 - s)).abs() < 1e-15);
+/// assert!(outcome.margin < 1e-15); // on the edge
+/// ```
+#[must_use]
+pub fn ray_oriented_box(
+    query: &Query,
+    center: [f64; 3],
+    axes: [[f64; 3]; 3],
+    half_extents: [f64; 3],
+) -> Outcome {
+    let (o, d) = (query.origin, query.direction);
+    if !finite(&[o, d, center, half_extents], &[])
+        || !finite(&axes, &[])
+        || d == [0.0; 3]
+        || query.t_min.is_nan()
+        || query.t_max.is_nan()
+        || half_extents.iter().any(|&h| h < 0.0)
+    {
+        return INVALID;
+    }
+    let exact = |x: [f64; 3]| exact3(x).expect("finite");
+    let f = sub3(&exact(o), &exact(center));
+    let direction = exact(d);
+    let widest = axes
+        .iter()
+        .map(|&a| norm(v(a)))
+        .fold(Dd::from(0.0), |a, b| if b > a { b } else { a });
+    let length = widest * norm(sub(v(o), v(center))) + norm(v(half_extents));
+    let slabs = [0, 1, 2].map(|i| {
+        let a = exact(axes[i]);
+        let local = dot3(&a, &f);
+        let h = Dyadic::from_f64(half_extents[i]).expect("finite");
+        (&(-&h) - &local, &h - &local, dot3(&a, &direction))
+    });
+    slab_outcome(query, slabs, length, |axis, on_max, t| {
+        let point = out(add(v(o), scale(v(d), t)));
+        let a = v(axes[axis]);
+        let sign = Dd::from(if on_max { 1.0 } else { -1.0 });
+        (point, out(scale(a, sign / norm(a))))
+    })
+}
+
+/// The slab oracle on three axes' exact `(min − o, max − o, d)` (a box's, or an oriented
+/// box's in its frame), with the query's length scale and the hit point and normal of the
+/// face on `axis` (its `max` side or not) at `t`.
+fn slab_outcome(
+    query: &Query,
+    axes: [(Dyadic, Dyadic, Dyadic); 3],
+    length: Dd,
+    face: impl Fn(usize, bool, Dd) -> ([f64; 3], [f64; 3]),
+) -> Outcome {
+    let at_most = |a: &Dyadic, b: &Dyadic| (b - a).signum() >= 0;
+    let dd = |x: &Dyadic| x.to_dd().unwrap_or(Dd::from(f64::NAN));
     let mut margin = f64::INFINITY;
     let mut inside = true;
     let mut slabs: std::vec::Vec<(usize, Slab)> = std::vec::Vec::new();
-    for i in 0..3 {
-        let o = exact(query.origin[i]);
-        let (below, above) = (&exact(min[i]) - &o, &exact(max[i]) - &o);
-        let d = query.direction[i];
-        if d == 0.0 {
+    for (i, (below, above, d)) in axes.into_iter().enumerate() {
+        if d.signum() == 0 {
             inside &= below.signum() <= 0 && above.signum() >= 0;
             let nearest = dd(&below).abs().to_f64().min(dd(&above).abs().to_f64());
             margin = margin.min(nearest / length.to_f64());
             continue;
         }
-        let (near, far, speed) = if d < 0.0 {
-            (-&above, -&below, exact(-d))
+        let negative = d.signum() < 0;
+        let (near, far, speed) = if negative {
+            (-&above, -&below, -&d)
         } else {
-            (below, above, exact(d))
+            (below, above, d)
         };
-        let speed_dd = Dd::from(d.abs());
+        let speed_dd = dd(&speed);
         slabs.push((
             i,
             Slab {
@@ -1007,7 +1088,7 @@ pub fn ray_cuboid(query: &Query, min: [f64; 3], max: [f64; 3]) -> Outcome {
                 far,
                 speed,
                 speed_dd,
-                near_is_max: d < 0.0,
+                near_is_max: negative,
             },
         ));
     }
@@ -1072,10 +1153,7 @@ pub fn ray_cuboid(query: &Query, min: [f64; 3], max: [f64; 3]) -> Outcome {
                 margin = margin.min(gap(t, slab.speed_dd, t_other, other.speed_dd));
             }
         }
-        let mut point = out(add(v(query.origin), scale(v(query.direction), t)));
-        point[*axis] = if on_max { max[*axis] } else { min[*axis] };
-        let mut normal = [0.0; 3];
-        normal[*axis] = if on_max { 1.0 } else { -1.0 };
+        let (point, normal) = face(*axis, on_max, t);
         RefHit {
             t: t.to_f64(),
             point,
