@@ -28,10 +28,11 @@ use isect::capsule::Capsule;
 use isect::cuboid::Cuboid;
 use isect::cylinder::Cylinder;
 use isect::disc::Disc;
+use isect::oriented_box::OrientedBox;
 use isect::reference::check::band_margin;
 use isect::reference::{
-    Outcome, Query, ray_capsule, ray_cuboid, ray_cylinder, ray_disc, ray_plane, ray_sphere,
-    ray_triangle,
+    Outcome, Query, ray_capsule, ray_cuboid, ray_cylinder, ray_disc, ray_oriented_box, ray_plane,
+    ray_sphere, ray_triangle,
 };
 use isect::triangle::{
     Cramer, MollerTrumbore, PreparedTriangle, Projection, Triangle, TriangleTest, Watertight,
@@ -432,6 +433,82 @@ fn capsule_domain(lim: &Limits, o: [f64; 3], d: [f64; 3], cap: CylinderParts, t:
         && lim.root(t, o, d)
 }
 
+/// The oriented box's float domain: `f = O − C` finite, every product `a_ij·f_j` and
+/// `a_ij·D_j` zero or normal and finite, and the box's domain for the ray in its frame on
+/// `[−h, h]`.
+fn oriented_domain(lim: &Limits, o: [f64; 3], d: [f64; 3], obb: OrientedParts, t: f64) -> bool {
+    let (c, axes, h) = obb;
+    let f = sub(o, c);
+    let products = |a: [f64; 3], x: [f64; 3], degree| {
+        (0..3).all(|j| lim.kept(a[j] * x[j], degree) && lim.finite(a[j] * x[j], degree))
+    };
+    let local_o = axes.map(|a| dot(a, f));
+    let local_d = axes.map(|a| dot(a, d));
+    let ends = [h.map(|x| -x), h];
+    lim.all_finite(f, L)
+        && axes
+            .iter()
+            .all(|&a| products(a, f, L) && products(a, d, (0, 1, 0)))
+        && lim.all_finite(local_o, L)
+        && lim.all_finite(local_d, (0, 1, 0))
+        && cuboid_domain(lim, local_o, local_d, ends, t)
+        && lim.root(t, o, d)
+}
+
+/// An oriented box's centre, axes (rows) and half extents, in `f64`.
+type OrientedParts = ([f64; 3], [[f64; 3]; 3], [f64; 3]);
+
+/// The oriented box of a case: the box the first two points span ([`cuboid_of`]), turned
+/// about its centre by one radian about the third point's direction (unturned if it has
+/// none), its axes normalised in `f64`.
+fn oriented_of(points: &[[f64; 3]; 3]) -> OrientedParts {
+    let [lo, hi] = cuboid_of(points);
+    let c = [0, 1, 2].map(|i| lo[i] * 0.5 + hi[i] * 0.5);
+    let h = [0, 1, 2].map(|i| hi[i] * 0.5 - lo[i] * 0.5);
+    (c, rotation_of(points[2]), h)
+}
+
+/// The rotation by one radian about `p`'s direction (Rodrigues' formula), as rows normalised
+/// in `f64`; the identity for a zero or non-finite `p`.
+fn rotation_of(p: [f64; 3]) -> [[f64; 3]; 3] {
+    let n = length(p);
+    let mut rows = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+    if !(n > 0.0 && n.is_finite()) {
+        return rows;
+    }
+    let u = p.map(|x| x / n);
+    let (sin, cos) = 1f64.sin_cos();
+    for (i, row) in rows.iter_mut().enumerate() {
+        for (j, x) in row.iter_mut().enumerate() {
+            let identity = if i == j { cos } else { 0.0 };
+            // [u]× of the row-vector convention: R·v = v·cos + (u × v)·sin + u(u·v)(1 − cos).
+            let skew = match (i, j) {
+                (0, 1) => -u[2],
+                (0, 2) => u[1],
+                (1, 0) => u[2],
+                (1, 2) => -u[0],
+                (2, 0) => -u[1],
+                (2, 1) => u[0],
+                _ => 0.0,
+            };
+            *x = identity + sin * skew + (1.0 - cos) * u[i] * u[j];
+        }
+        let r = norm(*row);
+        *row = row.map(|x| x / r);
+    }
+    rows
+}
+
+fn oriented<S: Float>((c, axes, h): OrientedParts) -> OrientedBox<S> {
+    OrientedBox::new(vec(c), axes.map(vec), vec(h))
+}
+
+/// The oriented box's oracle outcome.
+fn oriented_outcome<S: Float>(q: &Query, obb: &OrientedBox<S>) -> Outcome {
+    let axes = obb.axes.map(exact);
+    ray_oriented_box(q, exact(obb.center), axes, exact(obb.half_extents))
+}
+
 /// A cylinder's (or capsule's) centre, axis index, half-height and radius, in `f64`.
 type CylinderParts = ([f64; 3], usize, f64, f64);
 
@@ -597,8 +674,9 @@ fn float_domains(
     b: [[f64; 3]; 2],
     disc: ([f64; 3], [f64; 3], f64),
     cyl: CylinderParts,
-    t: [f64; 7],
-) -> [bool; 11] {
+    obb: OrientedParts,
+    t: [f64; 8],
+) -> [bool; 12] {
     let tri = triangle_domain(lim, o, d, v, t[2]);
     [
         sphere_domain(lim, o, d, c, r, t[0]),
@@ -612,12 +690,13 @@ fn float_domains(
         disc_domain(lim, o, d, disc, t[4]),
         cylinder_domain(lim, o, d, cyl, t[5]),
         capsule_domain(lim, o, d, cyl, t[6]),
+        oriented_domain(lim, o, d, obb, t[7]),
     ]
 }
 
 /// The oracle's root of each outcome (`NaN` without a hit).
-fn roots(outcomes: &[&Outcome; 11]) -> [f64; 7] {
-    [0, 1, 2, 7, 8, 9, 10].map(|k| outcomes[k].hit.map_or(f64::NAN, |h| h.t))
+fn roots(outcomes: &[&Outcome; 12]) -> [f64; 8] {
+    [0, 1, 2, 7, 8, 9, 10, 11].map(|k| outcomes[k].hit.map_or(f64::NAN, |h| h.t))
 }
 
 struct Kernel {
@@ -655,8 +734,8 @@ fn shape<S: Float, T: Shape<S>>(s: T) -> impl Fn(&Ray<S>, Interval<S>) -> (Optio
 }
 
 /// Each kernel's name and measured bound in type `$t` ([`Measured`]), in one order: the
-/// sphere, the plane, the five triangle tests on `tri`, the box, the disc, the cylinder and the
-/// capsule.
+/// sphere, the plane, the five triangle tests on `tri`, the box, the disc, the cylinder, the
+/// capsule and the oriented box.
 macro_rules! measured {
     ($t:ty) => {{
         fn of<K: Measured<$t>>() -> (&'static str, ErrorBound) {
@@ -674,18 +753,19 @@ macro_rules! measured {
             of::<Disc<$t>>(),
             of::<Cylinder<$t>>(),
             of::<Capsule<$t>>(),
+            of::<OrientedBox<$t>>(),
         ]
     }};
 }
 
 /// The kernels' names, in [`measured!`]'s order (the same in every type).
-fn kernel_names() -> [&'static str; 11] {
+fn kernel_names() -> [&'static str; 12] {
     measured!(f64).map(|(name, _)| name)
 }
 
 fn kernels_on<S: Float>(
-    (sphere, plane, tri, cuboid, disc, cyl, cap): Shapes<S>,
-) -> [Box<Run<S>>; 11]
+    (sphere, plane, tri, cuboid, disc, cyl, cap, obb): Shapes<S>,
+) -> [Box<Run<S>>; 12]
 where
     PreparedTriangle<S>: From<Triangle<S>>,
 {
@@ -701,18 +781,20 @@ where
         Box::new(shape(disc)),
         Box::new(shape(cyl)),
         Box::new(shape(cap)),
+        Box::new(shape(obb)),
     ]
 }
 
-/// The sphere's, the plane's, the triangle's, the box's, the disc's, the cylinder's and the
-/// capsule's outcome, one per kernel in [`measured!`]'s order.
-fn per_kernel([sphere, plane, tri, cuboid, disc, cyl, cap]: [&Outcome; 7]) -> [&Outcome; 11] {
+/// The sphere's, the plane's, the triangle's, the box's, the disc's, the cylinder's, the
+/// capsule's and the oriented box's outcome, one per kernel in [`measured!`]'s order.
+fn per_kernel([sphere, plane, tri, cuboid, disc, cyl, cap, obb]: [&Outcome; 8]) -> [&Outcome; 12] {
     [
-        sphere, plane, tri, tri, tri, tri, tri, cuboid, disc, cyl, cap,
+        sphere, plane, tri, tri, tri, tri, tri, cuboid, disc, cyl, cap, obb,
     ]
 }
 
-/// One case's shapes: a sphere, a plane, a triangle, a box, a disc, a cylinder and a capsule.
+/// One case's shapes: a sphere, a plane, a triangle, a box, a disc, a cylinder, a capsule and
+/// an oriented box.
 type Shapes<S> = (
     Sphere<S>,
     Plane<S>,
@@ -721,6 +803,7 @@ type Shapes<S> = (
     Disc<S>,
     Cylinder<S>,
     Capsule<S>,
+    OrientedBox<S>,
 );
 
 /// The disc's oracle outcome.
@@ -745,7 +828,7 @@ fn cuboid_of(points: &[[f64; 3]; 3]) -> [[f64; 3]; 2] {
 /// A drawn case's shapes in type `S`: the sphere about the first point; the plane through it,
 /// its normal towards the second point; the triangle of the three points; the box the first
 /// two span; the disc in the plane, with the sphere's centre and radius; the cylinder and the
-/// capsule of [`cylinder_of`].
+/// capsule of [`cylinder_of`]; the oriented box of [`oriented_of`].
 fn shapes_of<S: Float>(raw: &Raw) -> Shapes<S> {
     let sphere = Sphere::new(vec::<S>(raw.points[0]), S::round(raw.length));
     let normal: Vec3<S> = vec(sub(raw.points[1], raw.points[0]));
@@ -759,12 +842,13 @@ fn shapes_of<S: Float>(raw: &Raw) -> Shapes<S> {
         Disc::new(sphere.center, normal, sphere.radius),
         cylinder::<S>(cylinder_of(&raw.points, raw.length)),
         capsule::<S>(cylinder_of(&raw.points, raw.length)),
+        oriented::<S>(oriented_of(&raw.points)),
     )
 }
 
 /// The oracle's outcome for each of a case's shapes.
-fn outcomes_of<S: Float>(q: &Query, shapes: &Shapes<S>) -> [Outcome; 7] {
-    let (sphere, plane, tri, cuboid, disc, cyl, cap) = shapes;
+fn outcomes_of<S: Float>(q: &Query, shapes: &Shapes<S>) -> [Outcome; 8] {
+    let (sphere, plane, tri, cuboid, disc, cyl, cap, obb) = shapes;
     [
         ray_sphere(q, exact(sphere.center), sphere.radius.into()),
         ray_plane(q, exact(plane.normal), plane.offset.into()),
@@ -773,6 +857,7 @@ fn outcomes_of<S: Float>(q: &Query, shapes: &Shapes<S>) -> [Outcome; 7] {
         disc_outcome(q, disc),
         cylinder_outcome(q, cyl),
         capsule_outcome(q, cap),
+        oriented_outcome(q, obb),
     ]
 }
 
@@ -782,8 +867,8 @@ fn tally_case<S: Float>(
     slot: usize,
     case: &Case<S>,
     shapes: Shapes<S>,
-    outcomes: [&Outcome; 11],
-    domains: [bool; 11],
+    outcomes: [&Outcome; 12],
+    domains: [bool; 12],
 ) where
     PreparedTriangle<S>: From<Triangle<S>>,
 {
@@ -819,8 +904,8 @@ struct Surface {
 
 /// The surfaces of a case's shapes, one per kernel in [`measured!`]'s order: a triangle's is
 /// its plane (the point's distance from it; its edges are the weights' concern).
-fn surfaces<S: Float>(shapes: &Shapes<S>) -> [Surface; 11] {
-    let (sphere, plane, tri, cuboid, disc, cyl, cap) = shapes;
+fn surfaces<S: Float>(shapes: &Shapes<S>) -> [Surface; 12] {
+    let (sphere, plane, tri, cuboid, disc, cyl, cap, obb) = shapes;
     let big = |v: [f64; 3]| v.iter().fold(0.0f64, |m, x| m.max(x.abs()));
     let (c, r): ([f64; 3], f64) = (exact(sphere.center), sphere.radius.into());
     let sphere = Surface {
@@ -913,6 +998,26 @@ fn surfaces<S: Float>(shapes: &Shapes<S>) -> [Surface; 11] {
         reach: big(pc) + h + pr,
         condition: 1.0,
     };
+    let (oc, axes, oh) = (
+        exact(obb.center),
+        obb.axes.map(exact),
+        exact(obb.half_extents),
+    );
+    let oriented = Surface {
+        distance: Box::new(move |p| {
+            // In the box's frame, scaled by its largest value so that no square underflows.
+            let rel = sub(p, oc);
+            let q = axes.map(|a| dot(a, rel));
+            let outside = [0, 1, 2].map(|i| (q[i].abs() - oh[i]).max(0.0));
+            if outside == [0.0; 3] {
+                (0..3).fold(f64::INFINITY, |m, i| m.min(oh[i] - q[i].abs()))
+            } else {
+                length(outside)
+            }
+        }),
+        reach: big(oc) + big(oh) * 3.0,
+        condition: 1.0,
+    };
     [
         sphere,
         plane,
@@ -925,6 +1030,7 @@ fn surfaces<S: Float>(shapes: &Shapes<S>) -> [Surface; 11] {
         disc,
         cylinder,
         capsule,
+        oriented,
     ]
 }
 
@@ -962,7 +1068,7 @@ fn off_surface<S: Float>(case: &Case<S>, hit: &Hit<S>, surface: &Surface) -> Opt
 }
 
 /// A tally per kernel, each with its band for the type (in [`measured!`]'s order).
-fn tallies(bounds: [(&'static str, ErrorBound); 11]) -> Vec<Kernel> {
+fn tallies(bounds: [(&'static str, ErrorBound); 12]) -> Vec<Kernel> {
     bounds
         .into_iter()
         .map(|(name, bound)| Kernel {
@@ -984,7 +1090,7 @@ fn run_all(seed: u64, cases: usize) -> Vec<Kernel> {
         let shapes = shapes_of::<f32>(&raw);
         let each = outcomes_of(&q, &shapes);
         let outcomes = per_kernel(each.each_ref());
-        let (sphere, plane, tri, cuboid, disc, cyl, cap) = shapes;
+        let (sphere, plane, tri, cuboid, disc, cyl, cap, obb) = shapes;
         let domains = float_domains(
             &Limits::of::<f32>(),
             exact(case.ray.origin),
@@ -1000,9 +1106,14 @@ fn run_all(seed: u64, cases: usize) -> Vec<Kernel> {
                 cyl.half_height.into(),
                 cyl.radius.into(),
             ),
+            (
+                exact(obb.center),
+                obb.axes.map(exact),
+                exact(obb.half_extents),
+            ),
             roots(&outcomes),
         );
-        let shapes = (sphere, plane, tri, cuboid, disc, cyl, cap);
+        let shapes = (sphere, plane, tri, cuboid, disc, cyl, cap, obb);
         tally_case(&mut kernels, k % 3, &case, shapes, outcomes, domains);
     }
     kernels
@@ -1081,6 +1192,15 @@ fn f64_scaled_across_the_exponent_range() {
         let cyl_out = ray_cylinder(&q, unit_cyl.0, unit_cyl.1, unit_cyl.2, unit_cyl.3);
         let cap = capsule::<f64>(cylinder_of(&points, radius));
         let cap_out = ray_capsule(&q, unit_cyl.0, unit_cyl.1, unit_cyl.2, unit_cyl.3);
+        // The unit case's oriented box, its centre and half extents scaled (the axes are
+        // scale-free): skipped unless exact, as the points are.
+        let unit_obb = oriented_of(&unit.points);
+        let Some((obb_c, obb_h)) = scaled(unit_obb.0, a).zip(scaled(unit_obb.2, a)) else {
+            skipped += 1;
+            continue;
+        };
+        let obb = oriented::<f64>((obb_c, unit_obb.1, obb_h));
+        let obb_out = ray_oriented_box(&q, unit_obb.0, unit_obb.1, unit_obb.2);
         let outcomes = per_kernel([
             &sphere_out,
             &plane_out,
@@ -1089,6 +1209,7 @@ fn f64_scaled_across_the_exponent_range() {
             &disc_out,
             &cyl_out,
             &cap_out,
+            &obb_out,
         ]);
         // The domains from the unit case, its quantities scaled by the case's exponents.
         let limits = Limits {
@@ -1105,13 +1226,14 @@ fn f64_scaled_across_the_exponent_range() {
             unit_box,
             (unit.points[0], normal, unit.length),
             unit_cyl,
+            unit_obb,
             roots(&outcomes),
         );
         tally_case(
             &mut kernels,
             0,
             &case,
-            (sphere, plane, tri, cuboid, disc, cyl, cap),
+            (sphere, plane, tri, cuboid, disc, cyl, cap, obb),
             outcomes,
             domains,
         );
@@ -1155,7 +1277,7 @@ fn draw_fixed<S: Float>(rng: &mut Rng, family: Family) -> Raw {
 /// same counts and assertions as for `f32`.
 fn fixed_across_the_bit_range<S: Float>(
     seed: u64,
-    bounds: [(&'static str, ErrorBound); 11],
+    bounds: [(&'static str, ErrorBound); 12],
 ) -> Vec<Kernel>
 where
     PreparedTriangle<S>: From<Triangle<S>>,
@@ -1170,7 +1292,7 @@ where
         let shapes = shapes_of::<S>(&raw);
         let each = outcomes_of(&q, &shapes);
         let outcomes = per_kernel(each.each_ref());
-        let (sphere, plane, tri, cuboid, disc, cyl, cap) = shapes;
+        let (sphere, plane, tri, cuboid, disc, cyl, cap, obb) = shapes;
         let normal = plane.normal;
         // The fixed-point domain: coordinates, direction and radius within `DOMAIN`, the
         // plane's coefficients and the interval valid.
@@ -1208,12 +1330,14 @@ where
             && cap.radius.outside_domain() == 0
             && inside(end(true))
             && inside(end(false));
+        let obb_in =
+            inside(obb.center) && inside(obb.half_extents) && obb.axes.into_iter().all(inside);
         let domains = [
             sphere_in, plane_in, tri_in, tri_in, tri_in, tri_in, tri_in, cuboid_in, disc_in,
-            cyl_in, cap_in,
+            cyl_in, cap_in, obb_in,
         ]
         .map(|d| d && ray_in);
-        let shapes = (sphere, plane, tri, cuboid, disc, cyl, cap);
+        let shapes = (sphere, plane, tri, cuboid, disc, cyl, cap, obb);
         tally_case(&mut kernels, k % 3, &case, shapes, outcomes, domains);
     }
     kernels
@@ -1266,7 +1390,7 @@ fn report(type_name: &str, kernels: &[Kernel]) -> usize {
 }
 
 /// Runs [`fixed_across_the_bit_range`] and asserts as the `f32` test does.
-fn fixed_test<S: Float>(seed: u64, bounds: [(&'static str, ErrorBound); 11])
+fn fixed_test<S: Float>(seed: u64, bounds: [(&'static str, ErrorBound); 12])
 where
     PreparedTriangle<S>: From<Triangle<S>>,
 {
@@ -1335,6 +1459,7 @@ fn requery_at_ordinary_scales() {
                 disc,
                 cylinder(parts),
                 capsule(parts),
+                oriented(oriented_of(&raw.points.map(s3))),
             ));
             for (slot, run) in out.iter_mut().zip(runs) {
                 if let Some(hit) = run(&case.ray, case.interval).0 {

@@ -946,8 +946,9 @@ struct Slab {
 /// relative to `L = |O − C| + |h|` (`C` the centre, `h` the half extents): two slab ends
 /// `t_a`, `t_b` on axes of speeds `|D_a|`, `|D_b|` are `|t_a − t_b| / (L/|D_a| + L/|D_b|)`
 /// apart (an end's distance along its axis is at most `L`), taken between `t_in` and `t_out`
-/// (an edge or corner grazed) and between the hit's end and the next of its kind (an edge
-/// hit, where the face changes); a parallel slab's origin distance from its bounds over `L`;
+/// (an edge or corner grazed), for a hit between every slab's near end and every other's far
+/// end (a hit becomes a miss as soon as one pair crosses), and between the hit's end and the
+/// next of its kind (an edge hit, where the face changes); a parallel slab's origin distance from its bounds over `L`;
 /// each end's distance from the interval's finite ends times its axis's speed, over `L`.
 /// An empty box (`min > max` on an axis) is input every routine must miss.
 ///
@@ -1111,6 +1112,18 @@ fn slab_outcome(
         ((ta - tb).abs() * sa * sb / (length * (sa + sb))).to_f64()
     };
     margin = margin.min(gap(n.t_near, n.speed_dd, f.t_far, f.speed_dd));
+    if meets {
+        // A hit turns into a miss as soon as any slab's far end passes another's near end,
+        // not only the exit the entry: a slow slab's far end, later than the exit in `t`,
+        // may be the nearest in distance.
+        for (j, (_, a)) in slabs.iter().enumerate() {
+            for (k, (_, b)) in slabs.iter().enumerate() {
+                if j != k {
+                    margin = margin.min(gap(a.t_near, a.speed_dd, b.t_far, b.speed_dd));
+                }
+            }
+        }
+    }
     let within = |num: &Dyadic, speed: &Dyadic| {
         let above_min = Dyadic::from_f64(query.t_min).is_none_or(|t| at_most(&(&t * speed), num));
         let below_max = Dyadic::from_f64(query.t_max).is_none_or(|t| at_most(num, &(&t * speed)));
