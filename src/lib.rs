@@ -96,7 +96,8 @@
 //!
 //! [`scene::Scene`] answers the same two queries over a borrowed slice of objects (spheres,
 //! planes, [boxes](cuboid::Cuboid), [discs](disc::Disc), [cylinders](cylinder::Cylinder),
-//! [capsules](capsule::Capsule), triangles, prepared triangles, indexed [`scene::Mesh`]es,
+//! [capsules](capsule::Capsule), [oriented boxes](oriented_box::OrientedBox), triangles, prepared
+//! triangles, indexed [`scene::Mesh`]es,
 //! [`implicit::Implicit`] surfaces), so that a firmware scene is a `static` in flash, built by `const fn`s and checked
 //! at compile time; [`scene::SceneBuffer`] (feature `heapless`) is filled at run time.
 //!

@@ -23,48 +23,6 @@ enum Distribution {
     Scaled,
 }
 
-/// A random rotation's rows, from a uniform unit quaternion; a signed permutation if
-/// `quarter`.
-fn rotation(rng: &mut Rng, quarter: bool) -> [[f64; 3]; 3] {
-    if quarter {
-        let first = (rng.next_u64() % 3) as usize;
-        let second = (first + 1 + (rng.next_u64() % 2) as usize) % 3;
-        let mut rows = [[0.0; 3]; 3];
-        rows[0][first] = rng.sign();
-        rows[1][second] = rng.sign();
-        rows[2] = cross(rows[0], rows[1]);
-        return rows;
-    }
-    let q = loop {
-        let q = [0; 4].map(|_| rng.range(-1.0, 1.0));
-        let n = q.iter().map(|x| x * x).sum::<f64>().sqrt();
-        if n > 0.1 && n <= 1.0 {
-            break q.map(|x| x / n);
-        }
-    };
-    let [w, x, y, z] = q;
-    // Each row normalised once more: unit to about an ε of `f64`, as a user's axes would be.
-    let unit = |a: [f64; 3]| scale(a, 1.0 / norm(a));
-    [
-        [
-            1.0 - 2.0 * (y * y + z * z),
-            2.0 * (x * y + w * z),
-            2.0 * (x * z - w * y),
-        ],
-        [
-            2.0 * (x * y - w * z),
-            1.0 - 2.0 * (x * x + z * z),
-            2.0 * (y * z + w * x),
-        ],
-        [
-            2.0 * (x * z + w * y),
-            2.0 * (y * z - w * x),
-            1.0 - 2.0 * (x * x + y * y),
-        ],
-    ]
-    .map(unit)
-}
-
 /// The world point of local coordinates `p` in the frame of centre `c` and rows `r`.
 fn world(c: [f64; 3], r: [[f64; 3]; 3], p: [f64; 3]) -> [f64; 3] {
     (0..3).fold(c, |w, i| add(w, scale(r[i], p[i])))

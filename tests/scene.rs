@@ -10,9 +10,10 @@ use isect::capsule::Capsule;
 use isect::cuboid::Cuboid;
 use isect::cylinder::Cylinder;
 use isect::disc::Disc;
+use isect::oriented_box::OrientedBox;
 use isect::reference::{
-    Outcome, Query, ray_capsule, ray_cuboid, ray_cylinder, ray_disc, ray_plane, ray_sphere,
-    ray_triangle,
+    Outcome, Query, ray_capsule, ray_cuboid, ray_cylinder, ray_disc, ray_oriented_box, ray_plane,
+    ray_sphere, ray_triangle,
 };
 use isect::scene::{Mesh, Object, Scene};
 use isect::triangle::{PreparedTriangle, Triangle};
@@ -55,6 +56,8 @@ struct Built<S: Float> {
     sources: Vec<Triangle<S>>,
     /// The prepared triangles the objects borrow.
     prepared: Vec<PreparedTriangle<S>>,
+    /// The oriented boxes the objects borrow.
+    boxes: Vec<OrientedBox<S>>,
 }
 
 fn random_scene<S: Float>(rng: &mut Rng) -> Built<S>
@@ -69,9 +72,10 @@ where
         plain: Vec::new(),
         sources: Vec::new(),
         prepared: Vec::new(),
+        boxes: Vec::new(),
     };
     for _ in 0..n {
-        let kind = rng.next_u64() % 9;
+        let kind = rng.next_u64() % 10;
         let c = rng.in_cube(10.0);
         let object = match kind {
             0 => Object::Sphere(Sphere::new(vec(c), S::round(rng.range(0.3, 3.0)))),
@@ -112,6 +116,14 @@ where
                 S::round(rng.range(0.1, 2.0)),
                 S::round(rng.range(0.3, 3.0)),
             )),
+            9 => {
+                let half = [0; 3].map(|_| rng.range(0.1, 2.0));
+                let quarter = rng.chance(0.2);
+                let axes = rotation(rng, quarter).map(vec);
+                built.boxes.push(OrientedBox::new(vec(c), axes, vec(half)));
+                // A placeholder: oriented boxes are borrowed once the storage stops moving.
+                Object::Sphere(Sphere::new(vec(c), S::ZERO))
+            }
             _ => {
                 let (v, f) = octahedron(c, rng.range(0.5, 3.0));
                 built.vertices.push(v.into_iter().map(vec).collect());
@@ -131,12 +143,14 @@ impl<S: Float> Built<S> {
     fn objects(&self) -> Vec<Object<'_, S>> {
         let mut meshes = self.vertices.iter().zip(&self.indices);
         let mut prepared = self.prepared.iter();
+        let mut boxes = self.boxes.iter();
         self.kinds
             .iter()
             .zip(&self.plain)
             .enumerate()
             .map(|(k, (&kind, object))| match (kind, object) {
                 (3, _) => Object::PreparedTriangle(prepared.next().unwrap()),
+                (9, _) => Object::OrientedBox(boxes.next().unwrap()),
                 (4, _) => {
                     let (v, f) = meshes.next().unwrap();
                     Object::Mesh(Mesh::try_new(v, f).unwrap())
@@ -162,6 +176,7 @@ fn per_object<S: Float>(
         Object::Disc(d) => d.closest_hit(ray, i).map(|h| (h, None)),
         Object::Cylinder(c) => c.closest_hit(ray, i).map(|h| (h, None)),
         Object::Capsule(c) => c.closest_hit(ray, i).map(|h| (h, None)),
+        Object::OrientedBox(b) => b.closest_hit(ray, i).map(|h| (h, None)),
         Object::Triangle(t) => t.closest_hit(ray, i).map(|h| (h, None)),
         Object::PreparedTriangle(t) => t.closest_hit(ray, i).map(|h| (h, None)),
         Object::Mesh(m) => m.closest_hit_indexed(ray, i).map(|(h, k)| (h, Some(k))),
@@ -215,6 +230,15 @@ fn reference<S: Float>(o: &Object<'_, S>, source: Option<Triangle<S>>, q: &Query
                 c.axis as usize,
                 c.half_length.into(),
                 c.radius.into(),
+            )]
+        }
+        Object::OrientedBox(b) => {
+            let axes = b.axes.map(exact);
+            vec![ray_oriented_box(
+                q,
+                exact(b.center),
+                axes,
+                exact(b.half_extents),
             )]
         }
         Object::Triangle(t) => vec![tri(*t)],

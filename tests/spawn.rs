@@ -22,9 +22,10 @@ use isect::capsule::Capsule;
 use isect::cuboid::Cuboid;
 use isect::cylinder::Cylinder;
 use isect::disc::Disc;
+use isect::oriented_box::OrientedBox;
 use isect::reference::check::band_margin;
 use isect::reference::{
-    Outcome, Query, ray_capsule, ray_cuboid, ray_cylinder, ray_disc, ray_sphere,
+    Outcome, Query, ray_capsule, ray_cuboid, ray_cylinder, ray_disc, ray_oriented_box, ray_sphere,
 };
 use isect::scene::Mesh;
 use isect::triangle::WatertightRay;
@@ -33,13 +34,16 @@ use isect::{Axis, Interval, Ray, Shape, Sphere, Vec3};
 /// Primary hits per type, half on meshes and half on spheres; each spawns two rays.
 const HITS: usize = 500_000;
 
+/// The solids (and the disc) rays are spawned from, `HITS / 10` hits of each.
+const SOLIDS: [&str; 5] = ["box", "disc", "cylinder", "capsule", "oriented box"];
+
 #[derive(Default)]
 struct Tally {
     spawned: usize,
     rehits: usize,
     naive_rehits: usize,
     far_side_missed: usize,
-    /// Cylinder hits left out for lying on the rim.
+    /// Hits left out for lying on a cylinder's rim or an oriented box's edge.
     on_rims: usize,
 }
 
@@ -215,11 +219,12 @@ fn spawn_from_spheres<S: Float>(rng: &mut Rng, tally: &mut Tally) {
     }
 }
 
-/// Rays spawned from boxes, discs, cylinders and capsules (`HITS / 10` hits of each): a re-hit
+/// Rays spawned from boxes, discs, cylinders, capsules and oriented boxes (`HITS / 10` hits of
+/// each): a re-hit
 /// is one much nearer than the oracle's first hit of the spawned ray; a solid's far side must
 /// be hit going in steeply.
-fn spawn_from_boxes_discs_cylinders_and_capsules<S: Float>(rng: &mut Rng, tally: &mut Tally) {
-    for kind in ["box", "disc", "cylinder", "capsule"] {
+fn spawn_from_solids_and_discs<S: Float>(rng: &mut Rng, tally: &mut Tally) {
+    for kind in SOLIDS {
         let mut hits = 0;
         while hits < HITS / 10 {
             let unit = scene_scale::<S>(rng);
@@ -245,8 +250,15 @@ fn spawn_from_boxes_discs_cylinders_and_capsules<S: Float>(rng: &mut Rng, tally:
                 S::round(half[0]),
                 S::round(half[1]),
             );
+            let rows = if kind == "oriented box" {
+                rotation(rng, false)
+            } else {
+                [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+            };
+            let turned = OrientedBox::new(vec::<S>(centre), rows.map(vec::<S>), vec::<S>(half));
             let (shape, reach): (&dyn Shape<S>, S) = match kind {
                 "box" => (&cuboid, cuboid.bounding_box().reach()),
+                "oriented box" => (&turned, turned.bounding_box().reach()),
                 "disc" => (&disc, disc.bounding_box().reach()),
                 "cylinder" => (&cylinder, cylinder.bounding_box().reach()),
                 _ => (&capsule, capsule.bounding_box().reach()),
@@ -254,6 +266,12 @@ fn spawn_from_boxes_discs_cylinders_and_capsules<S: Float>(rng: &mut Rng, tally:
             let oracle = |q: &Query| -> Outcome {
                 match kind {
                     "box" => ray_cuboid(q, exact(cuboid.min), exact(cuboid.max)),
+                    "oriented box" => ray_oriented_box(
+                        q,
+                        exact(turned.center),
+                        turned.axes.map(exact),
+                        exact(turned.half_extents),
+                    ),
                     "disc" => ray_disc(
                         q,
                         exact(disc.center),
@@ -278,9 +296,10 @@ fn spawn_from_boxes_discs_cylinders_and_capsules<S: Float>(rng: &mut Rng, tally:
             };
             let origin = add(centre, scale(rng.unit_vector(), 3.0 * unit));
             let target = if kind != "disc" {
-                // Inside the box, or the cylinder's (the capsule's) box: the cylinder is hit
-                // about as often.
-                add(centre, [0, 1, 2].map(|i| half[i] * rng.range(-0.9, 0.9)))
+                // Inside the box (turned with it), or the cylinder's (the capsule's) box: the
+                // cylinder is hit about as often.
+                let local = [0, 1, 2].map(|i| half[i] * rng.range(-0.9, 0.9));
+                (0..3).fold(centre, |p, i| add(p, scale(rows[i], local[i])))
             } else {
                 let n = exact(disc.normal);
                 let n = scale(n, 1.0 / norm(n));
@@ -297,7 +316,8 @@ fn spawn_from_boxes_discs_cylinders_and_capsules<S: Float>(rng: &mut Rng, tally:
             // On a cylinder's rim the surface has two normals, and moving off along one
             // leaves the point on the other within its rounding: hits within two offsets of
             // the rim (a few hundred of 50,000 in fixed point, none in f64) are left out and
-            // counted (a box's edges would be too, but are rarely hit).
+            // counted; likewise an oriented box's edges, whose hit point (not snapped onto its
+            // face, as the axis-aligned box's is) is a step or two off the face.
             if kind == "cylinder" {
                 let p = sub(exact(hit.point), exact(cylinder.center));
                 let rho = (0..3)
@@ -308,6 +328,18 @@ fn spawn_from_boxes_discs_cylinders_and_capsules<S: Float>(rng: &mut Rng, tally:
                 let (r, h): (f64, f64) = (cylinder.radius.into(), cylinder.half_height.into());
                 let near = 2.0 * S::spawn_offset(reach, ray.direction.max_abs()).to_f64();
                 if ((rho - r).powi(2) + (p[axis].abs() - h).powi(2)).sqrt() < near {
+                    tally.on_rims += 1;
+                    continue;
+                }
+            }
+            if kind == "oriented box" {
+                let p = sub(exact(hit.point), exact(turned.center));
+                let near = 2.0 * S::spawn_offset(reach, ray.direction.max_abs()).to_f64();
+                let h = exact(turned.half_extents);
+                let faces = (0..3)
+                    .filter(|&i| dot(exact(turned.axes[i]), p).abs() >= h[i] - near)
+                    .count();
+                if faces >= 2 {
                     tally.on_rims += 1;
                     continue;
                 }
@@ -356,12 +388,12 @@ fn spawn<S: Float>(seed: u64) {
     let mut tally = Tally::default();
     spawn_from_meshes::<S>(&mut rng, &mut tally);
     spawn_from_spheres::<S>(&mut rng, &mut tally);
-    spawn_from_boxes_discs_cylinders_and_capsules::<S>(&mut rng, &mut tally);
+    spawn_from_solids_and_discs::<S>(&mut rng, &mut tally);
     println!(
-        "{}: {} rays spawned from {} hits: {} re-hit their primitive ({} started at the hit point itself did); {} missed the far side of a sphere, a box, a cylinder or a capsule; {} cylinder hits on the rim left out",
+        "{}: {} rays spawned from {} hits: {} re-hit their primitive ({} started at the hit point itself did); {} missed the far side of a sphere, a box, a cylinder, a capsule or an oriented box; {} hits on a cylinder's rim or an oriented box's edge left out",
         S::NAME,
         tally.spawned,
-        HITS + 3 * HITS / 10,
+        HITS + SOLIDS.len() * HITS / 10,
         tally.rehits,
         tally.naive_rehits,
         tally.far_side_missed,

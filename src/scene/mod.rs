@@ -67,6 +67,7 @@ use crate::disc::Disc;
 use crate::hit::Hit;
 use crate::implicit::Implicit;
 use crate::interval::Interval;
+use crate::oriented_box::OrientedBox;
 use crate::plane::Plane;
 use crate::ray::Ray;
 use crate::scalar::Scalar;
@@ -104,6 +105,21 @@ pub enum Object<'a, S: Scalar> {
     Cylinder(Cylinder<S>),
     /// A capsule (along x, y or z).
     Capsule(Capsule<S>),
+    /// An [`OrientedBox`], borrowed: its axes make it 15 scalars (60 bytes in `f32`), and
+    /// every `Object` is as large as its largest kind (48 bytes in `f32` without it).
+    ///
+    /// ```
+    /// use isect::oriented_box::OrientedBox;
+    /// use isect::scene::{Object, Scene};
+    /// use isect::{Interval, Ray, Vec3};
+    ///
+    /// const AXES: [Vec3<f32>; 3] = [Vec3::new(0.0, 0.0, -1.0), Vec3::new(0.0, 1.0, 0.0), Vec3::new(1.0, 0.0, 0.0)];
+    /// static CRATE: OrientedBox<f32> = OrientedBox::new(Vec3::new(0.0, 0.0, -5.0), AXES, Vec3::new(1.0, 1.0, 1.0));
+    /// static SCENE: Scene<'static, f32> = Scene::new(&[Object::OrientedBox(&CRATE)]);
+    /// let ray = Ray::new(Vec3::ZERO, Vec3::new(0.0, 0.0, -1.0));
+    /// assert_eq!(SCENE.closest_hit(&ray, Interval::FORWARD).unwrap().hit.t, 4.0);
+    /// ```
+    OrientedBox(&'a OrientedBox<S>),
     /// A triangle, tested with [`DefaultTest`](crate::triangle::DefaultTest).
     Triangle(Triangle<S>),
     /// A [`PreparedTriangle`] ([the lecture](crate#the-lecture)'s edge-normal test), borrowed: a prepared fixed-point triangle is
@@ -153,6 +169,7 @@ impl<S: Scalar> fmt::Debug for Object<'_, S> {
             Object::Disc(d) => f.debug_tuple("Disc").field(d).finish(),
             Object::Cylinder(c) => f.debug_tuple("Cylinder").field(c).finish(),
             Object::Capsule(c) => f.debug_tuple("Capsule").field(c).finish(),
+            Object::OrientedBox(b) => f.debug_tuple("OrientedBox").field(b).finish(),
             Object::Triangle(t) => f.debug_tuple("Triangle").field(t).finish(),
             Object::PreparedTriangle(t) => f.debug_tuple("PreparedTriangle").field(t).finish(),
             Object::Mesh(m) => f.debug_tuple("Mesh").field(m).finish(),
@@ -173,6 +190,7 @@ impl<S: Scalar + defmt::Format> defmt::Format for Object<'_, S> {
             Object::Disc(d) => defmt::write!(f, "Disc({})", d),
             Object::Cylinder(c) => defmt::write!(f, "Cylinder({})", c),
             Object::Capsule(c) => defmt::write!(f, "Capsule({})", c),
+            Object::OrientedBox(b) => defmt::write!(f, "OrientedBox({})", b),
             Object::Triangle(t) => defmt::write!(f, "Triangle({})", t),
             Object::PreparedTriangle(t) => defmt::write!(f, "PreparedTriangle({})", t),
             Object::Mesh(m) => defmt::write!(f, "Mesh({})", m),
@@ -198,6 +216,7 @@ impl<S: Scalar> Object<'_, S> {
             Object::Disc(d) => plain(d.closest_hit(ray, interval)),
             Object::Cylinder(c) => plain(c.closest_hit(ray, interval)),
             Object::Capsule(c) => plain(c.closest_hit(ray, interval)),
+            Object::OrientedBox(b) => plain(b.closest_hit(ray, interval)),
             Object::Triangle(t) => plain(t.closest_hit(ray, interval)),
             Object::PreparedTriangle(t) => plain(t.closest_hit(ray, interval)),
             Object::Mesh(m) => m
@@ -226,6 +245,7 @@ impl<S: Scalar> Object<'_, S> {
             Object::Disc(d) => d.bounding_box(),
             Object::Cylinder(c) => c.bounding_box(),
             Object::Capsule(c) => c.bounding_box(),
+            Object::OrientedBox(b) => b.bounding_box(),
             Object::Triangle(t) => t.bounding_box(),
             Object::PreparedTriangle(t) => t.bounding_box(),
             Object::Mesh(m) => m.bounding_box(),
@@ -244,6 +264,7 @@ impl<S: Scalar> Object<'_, S> {
             Object::Disc(d) => d.any_hit(ray, interval),
             Object::Cylinder(c) => c.any_hit(ray, interval),
             Object::Capsule(c) => c.any_hit(ray, interval),
+            Object::OrientedBox(b) => b.any_hit(ray, interval),
             Object::Triangle(t) => t.any_hit(ray, interval),
             Object::PreparedTriangle(t) => t.any_hit(ray, interval),
             Object::Mesh(m) => m.any_hit(ray, interval),
