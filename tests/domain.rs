@@ -12,8 +12,10 @@ use isect::cuboid::Cuboid;
 use isect::cylinder::Cylinder;
 use isect::disc::Disc;
 use isect::fixed_point::{Q16, Q24};
+use isect::oriented_box::OrientedBox;
 use isect::reference::{
-    ray_capsule, ray_cuboid, ray_cylinder, ray_disc, ray_plane, ray_sphere, ray_triangle,
+    ray_capsule, ray_cuboid, ray_cylinder, ray_disc, ray_oriented_box, ray_plane, ray_sphere,
+    ray_triangle,
 };
 use isect::triangle::{Cramer, MollerTrumbore, PreparedTriangle, Projection, Triangle, Watertight};
 use isect::{ErrorBound, InputError, Measured, Plane, Ray, Scalar, Shape, Sphere};
@@ -250,6 +252,53 @@ fn capsules<S: Float>(seed: u64, bound: ErrorBound) {
     tally.finish();
 }
 
+/// Oriented boxes at the corners: turned at random, the half extents a corner size. Those
+/// whose bounding box leaves the domain (`try_new` refuses them) are queried too, built
+/// unchecked: their hits may lie out of the type's range, where they must miss.
+fn oriented_boxes<S: Float>(seed: u64, bound: ErrorBound) {
+    let d = domain::<S>();
+    let mut rng = Rng::new(seed);
+    let mut tally = Tally::new::<S>("oriented_box", "Corners", bound).allow_band(0.5);
+    let size = |rng: &mut Rng| match rng.next_u64() % 3 {
+        0 => d,
+        1 => 1.0,
+        _ => rng.range(1.0, d),
+    };
+    let mut checked = 0;
+    for _ in 0..CORNER_CASES {
+        let h = [0; 3].map(|_| size(&mut rng));
+        let quarter = rng.chance(0.3);
+        let axes = rotation(&mut rng, quarter).map(vec::<S>);
+        let center = vec(corner_vec(&mut rng, d));
+        let half = vec(h);
+        let b = match OrientedBox::try_new(center, axes, half) {
+            Ok(b) => {
+                checked += 1;
+                b
+            }
+            Err(InputError::OutOfDomain) => OrientedBox::new(center, axes, half),
+            Err(e) => panic!("{e} for {center:?} {axes:?} {half:?}"),
+        };
+        let local = [0, 1, 2].map(|i| h[i] * rng.range(-1.2, 1.2));
+        let aim = (0..3).fold(exact(b.center), |p, i| add(p, scale(exact(axes[i]), local[i])));
+        let case = corner_ray::<S>(&mut rng, aim, d);
+        let outcome = ray_oriented_box(
+            &case.query(),
+            exact(b.center),
+            b.axes.map(exact),
+            exact(b.half_extents),
+        );
+        let closest = b.closest_hit(&case.ray, case.interval);
+        let any = b.any_hit(&case.ray, case.interval);
+        let describe = || format!("{b:?} {:?}", case.ray);
+        tally
+            .check(&case, closest, any, &outcome, Measures::Cuboid, &describe)
+            .unwrap_or_else(|e| panic!("{e}"));
+    }
+    assert!(checked > CORNER_CASES / 40, "{checked} boxes accepted by try_new");
+    tally.finish();
+}
+
 fn triangles<S: Float, K: TriangleKernel<S>>(seed: u64) {
     triangles_within::<S, K>(seed, K::ERROR_BOUND, domain::<S>());
 }
@@ -293,6 +342,7 @@ fn q16_corners() {
     discs::<Q16>(99, Disc::<Q16>::ERROR_BOUND);
     cylinders::<Q16>(100, Cylinder::<Q16>::ERROR_BOUND);
     capsules::<Q16>(200, Capsule::<Q16>::ERROR_BOUND);
+    oriented_boxes::<Q16>(201, OrientedBox::<Q16>::ERROR_BOUND);
     triangles::<Q16, MollerTrumbore>(93);
     triangles::<Q16, Cramer>(94);
     triangles::<Q16, Projection>(95);
@@ -308,6 +358,7 @@ fn q24_corners() {
     discs::<Q24>(109, Disc::<Q24>::ERROR_BOUND);
     cylinders::<Q24>(110, Cylinder::<Q24>::ERROR_BOUND);
     capsules::<Q24>(210, Capsule::<Q24>::ERROR_BOUND);
+    oriented_boxes::<Q24>(211, OrientedBox::<Q24>::ERROR_BOUND);
     triangles::<Q24, MollerTrumbore>(103);
     triangles::<Q24, Cramer>(104);
     triangles::<Q24, Projection>(105);
