@@ -1,6 +1,6 @@
 //! The demo scene, shared by the host renderer and the firmware: two spheres, a floor, a
-//! triangle-mesh pyramid, a box, a disc, a cylinder, a capsule and a light, as `static`s in each
-//! numeric type.
+//! triangle-mesh pyramid, a box, a disc, a cylinder, a capsule, a turned box and a light, as
+//! `static`s in each numeric type.
 //!
 //! `demo_scene!(module, Type, convert, scale)` defines `module::SCENE`, `module::LIGHT` and
 //! `module::EYE`, where `convert` is a `const fn(f64) -> Type` and the scene is `scale` times its
@@ -15,6 +15,7 @@ macro_rules! demo_scene {
             use isect::cuboid::Cuboid;
             use isect::cylinder::Cylinder;
             use isect::disc::Disc;
+            use isect::oriented_box::OrientedBox;
             use isect::scene::{Mesh, Object, Scene};
             use isect::{Axis, Plane, Sphere, Vec3};
 
@@ -45,6 +46,22 @@ macro_rules! demo_scene {
                     Err(_) => panic!("bad pyramid index"),
                 };
 
+            /// A unit vector (not scaled with the scene).
+            const fn unit(x: f64, y: f64, z: f64) -> Vec3<$t> {
+                Vec3::new($c(x), $c(y), $c(z))
+            }
+
+            /// A small block on the floor at the front right, turned 35° about the vertical.
+            static BLOCK: OrientedBox<$t> = OrientedBox::new(
+                v(1.4, 0.2, -1.6),
+                [
+                    unit(0.819_152_044_288_992, 0.0, -0.573_576_436_351_046),
+                    unit(0.0, 1.0, 0.0),
+                    unit(0.573_576_436_351_046, 0.0, 0.819_152_044_288_992),
+                ],
+                v(0.25, 0.2, 0.2),
+            );
+
             /// The scene.
             pub static SCENE: Scene<'static, $t> = Scene::new(&[
                 Object::Plane(Plane::new(v(0.0, 1.0, 0.0), $c(0.0))),
@@ -72,6 +89,7 @@ macro_rules! demo_scene {
                     $c(0.35 * $scale),
                     $c(0.22 * $scale),
                 )),
+                Object::OrientedBox(&BLOCK),
             ]);
 
             /// The point light.

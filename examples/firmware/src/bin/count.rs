@@ -26,6 +26,7 @@ use isect::cuboid::Cuboid;
 use isect::cylinder::Cylinder;
 use isect::disc::Disc;
 use isect::fixed_point::{Q16, Q24};
+use isect::oriented_box::OrientedBox;
 use isect::scene::Mesh;
 use isect::triangle::{
     Cramer, MollerTrumbore, PreparedTriangle, Projection, Triangle, TriangleBatch, Watertight,
@@ -140,6 +141,22 @@ where
     for (case, r) in [("hit", ray(0.1, 0.05, -1.0)), ("miss", ray(0.5, 0.5, -1.0))] {
         measure(k, "capsule", case, || pill.closest_hit(&r, i));
         measure(k, "capsule-any", case, || pill.any_hit(&r, i));
+    }
+
+    // A unit-half-extent box about (0, 0, −5) turned 30° about y: the hit is on its front face.
+    let (cos, sin) = (0.866_025_403_784_438_6, 0.5);
+    let turned = black_box(OrientedBox::new(
+        S::v(0.0, 0.0, -5.0),
+        [
+            S::v(cos, 0.0, -sin),
+            S::v(0.0, 1.0, 0.0),
+            S::v(sin, 0.0, cos),
+        ],
+        S::v(1.0, 1.0, 1.0),
+    ));
+    for (case, r) in [("hit", ray(0.1, 0.05, -1.0)), ("miss", ray(0.5, 0.5, -1.0))] {
+        measure(k, "oriented-box", case, || turned.closest_hit(&r, i));
+        measure(k, "oriented-box-any", case, || turned.any_hit(&r, i));
     }
 
     let plane = black_box(Plane::new(S::v(0.0, 1.0, 0.0), S::from_f64(1.0)));

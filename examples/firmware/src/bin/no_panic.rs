@@ -28,6 +28,7 @@ use isect::cylinder::Cylinder;
 use isect::disc::Disc;
 use isect::fixed_point::Q16;
 use isect::implicit::{Implicit, Search};
+use isect::oriented_box::OrientedBox;
 use isect::scene::{Mesh, Object, Scene};
 use isect::triangle::{
     Cramer, MollerTrumbore, PreparedTriangle, Projection, RayBatch, Triangle, TriangleBatch,
@@ -79,6 +80,10 @@ fn exercise<S: Scalar>(
     let capsule = Capsule::new(v(x), Axis::ALL[black_box(2) % 3], x, x);
     count(capsule.closest_hit(&ray, interval).is_some());
     count(capsule.any_hit(&ray, interval));
+    let turned = OrientedBox::new(v(x), [v(x), v(x), v(x)], v(x));
+    count(turned.closest_hit(&ray, interval).is_some());
+    count(turned.closest_hit_face(&ray, interval).is_some());
+    count(turned.any_hit(&ray, interval));
     count(tri.closest_hit(&ray, interval).is_some());
     count(tri.any_hit(&ray, interval));
     count(
@@ -151,6 +156,7 @@ fn exercise<S: Scalar>(
             Object::Disc(disc),
             Object::Cylinder(cylinder),
             Object::Capsule(capsule),
+            Object::OrientedBox(&turned),
             Object::Triangle(tri),
             Object::PreparedTriangle(&prepared),
             Object::Mesh(mesh),
@@ -191,6 +197,7 @@ fn exercise<S: Scalar>(
     count(Disc::try_new(v(x), v(x), x).is_ok());
     count(Cylinder::try_new(v(x), Axis::Z, x, x).is_ok());
     count(Capsule::try_new(v(x), Axis::Z, x, x).is_ok());
+    count(OrientedBox::try_new(v(x), [v(x), v(x), v(x)], v(x)).is_ok());
     count(Triangle::try_new(v(x), v(x), v(x)).is_ok());
     count(
         Implicit::try_new(

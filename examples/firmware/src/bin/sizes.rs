@@ -56,6 +56,11 @@ fn query(x: S) -> bool {
         let c = isect::capsule::Capsule::new(v(x), isect::Axis::ALL[black_box(1) % 3], x, x);
         hit |= black_box(c.closest_hit(&ray, i)).is_some();
     }
+    #[cfg(feature = "kernel-oriented-box")]
+    {
+        let b = isect::oriented_box::OrientedBox::new(v(x), [v(x), v(x), v(x)], v(x));
+        hit |= black_box(b.closest_hit(&ray, i)).is_some();
+    }
     #[cfg(feature = "kernel-cramer")]
     {
         let t = isect::triangle::Triangle::new(v(x), v(x), v(x));
