@@ -280,7 +280,9 @@ fn oriented_boxes<S: Float>(seed: u64, bound: ErrorBound) {
             Err(e) => panic!("{e} for {center:?} {axes:?} {half:?}"),
         };
         let local = [0, 1, 2].map(|i| h[i] * rng.range(-1.2, 1.2));
-        let aim = (0..3).fold(exact(b.center), |p, i| add(p, scale(exact(axes[i]), local[i])));
+        let aim = (0..3).fold(exact(b.center), |p, i| {
+            add(p, scale(exact(axes[i]), local[i]))
+        });
         let case = corner_ray::<S>(&mut rng, aim, d);
         let outcome = ray_oriented_box(
             &case.query(),
@@ -295,7 +297,10 @@ fn oriented_boxes<S: Float>(seed: u64, bound: ErrorBound) {
             .check(&case, closest, any, &outcome, Measures::Cuboid, &describe)
             .unwrap_or_else(|e| panic!("{e}"));
     }
-    assert!(checked > CORNER_CASES / 40, "{checked} boxes accepted by try_new");
+    assert!(
+        checked > CORNER_CASES / 40,
+        "{checked} boxes accepted by try_new"
+    );
     tally.finish();
 }
 

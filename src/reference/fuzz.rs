@@ -18,8 +18,8 @@
 
 use super::check::{Answer, Checked, Measures, check, hit_invariants};
 use super::{
-    Outcome, Query, ray_box, ray_capsule, ray_cuboid, ray_cylinder, ray_disc, ray_plane,
-    ray_sphere, ray_triangle,
+    Outcome, Query, ray_box, ray_capsule, ray_cuboid, ray_cylinder, ray_disc, ray_oriented_box,
+    ray_plane, ray_sphere, ray_triangle,
 };
 use crate::aabb::{Aabb, SlabRay};
 use crate::bound::{ErrorBound, Measured};
@@ -30,6 +30,7 @@ use crate::disc::Disc;
 use crate::hit::Hit;
 use crate::implicit::{Implicit, Search};
 use crate::interval::Interval;
+use crate::oriented_box::OrientedBox;
 use crate::plane::Plane;
 use crate::ray::Ray;
 use crate::scene::{Object, Scene};
@@ -58,6 +59,8 @@ pub const TARGETS: &[&str] = &[
     "cylinder_f64",
     "capsule_f32",
     "capsule_f64",
+    "oriented_box_f32",
+    "oriented_box_f64",
     "triangle_cramer",
     "triangle_moller_trumbore",
     "triangle_projection",
@@ -99,6 +102,8 @@ pub fn run(target: &str, data: &[u8]) -> Result<(), String> {
         "cylinder_f64" => decode(u).map_or(Ok(()), cylinder_case::<f64>),
         "capsule_f32" => decode(u).map_or(Ok(()), capsule_case::<f32>),
         "capsule_f64" => decode(u).map_or(Ok(()), capsule_case::<f64>),
+        "oriented_box_f32" => decode(u).map_or(Ok(()), oriented_box_case::<f32>),
+        "oriented_box_f64" => decode(u).map_or(Ok(()), oriented_box_case::<f64>),
         "triangle_cramer" => decode(u).map_or(Ok(()), triangle_case::<f32, Cramer>),
         "triangle_moller_trumbore" => {
             decode(u).map_or(Ok(()), triangle_case::<f32, MollerTrumbore>)
@@ -419,6 +424,110 @@ where
     )
 }
 
+/// The rotation by `angle` radians about `axis`'s direction (Rodrigues' formula), its rows
+/// normalised in `f64` and rounded to `S`: axes as orthonormal as the type holds, from any
+/// bits; the identity for a zero or non-finite axis or angle.
+fn rotation<S: Checked>(axis: Vec3<S>, angle: S) -> [Vec3<S>; 3] {
+    let a = exact(axis);
+    let big = a.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    let angle: f64 = angle.into();
+    let identity = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+    let rows = if big > 0.0 && big.is_finite() && angle.is_finite() {
+        let a = a.map(|x| x / big);
+        let n = (a[0] * a[0] + a[1] * a[1] + a[2] * a[2]).sqrt();
+        let u = a.map(|x| x / n);
+        let (sin, cos) = angle.rem_euclid(core::f64::consts::TAU).sin_cos();
+        let skew = [[0.0, -u[2], u[1]], [u[2], 0.0, -u[0]], [-u[1], u[0], 0.0]];
+        core::array::from_fn(|i| {
+            let row: [f64; 3] = core::array::from_fn(|j| {
+                identity[i][j] * cos + skew[i][j] * sin + (1.0 - cos) * u[i] * u[j]
+            });
+            let n = (row[0] * row[0] + row[1] * row[1] + row[2] * row[2]).sqrt();
+            row.map(|x| x / n)
+        })
+    } else {
+        identity
+    };
+    rows.map(|r| Vec3::new(S::from_f64(r[0]), S::from_f64(r[1]), S::from_f64(r[2])))
+}
+
+/// The oracle on an oriented box, its axes as they are.
+fn oriented_box_outcome<S: Checked>(
+    b: &OrientedBox<S>,
+    ray: &Ray<S>,
+    interval: Interval<S>,
+) -> Outcome {
+    ray_oriented_box(
+        &Query::from((*ray, interval)),
+        exact(b.center),
+        b.axes.map(exact),
+        exact(b.half_extents),
+    )
+}
+
+/// An oriented box two ways: turned by the rotation its first axis and an angle (its second
+/// axis's `x`) make, judged as every shape is; and with its arbitrary axes as they are (a
+/// parallelepiped, whose normals need not be unit), where a hit must still be right, the two
+/// queries agree and a hit's fields are finite and its `t` in the interval.
+fn oriented_box_case<S: Fuzzed>(
+    (raw, ray, interval): (OrientedBox<S>, Ray<S>, Interval<S>),
+) -> Result<(), String>
+where
+    OrientedBox<S>: Measured<S>,
+{
+    let b = OrientedBox {
+        axes: rotation(raw.axes[0], raw.axes[1].x),
+        ..raw
+    };
+    let mut values = ray_values(&ray, interval);
+    values.extend(exact(b.center));
+    values.extend(exact(b.half_extents));
+    values.extend(b.axes.iter().flat_map(|&a| exact(a)));
+    let answer = (b.closest_hit(&ray, interval), b.any_hit(&ray, interval));
+    judge(
+        &ray,
+        interval,
+        answer,
+        &oriented_box_outcome(&b, &ray, interval),
+        Measures::Cuboid,
+        OrientedBox::<S>::ERROR_BOUND,
+        in_domain::<S>(&values),
+        OrientedBox::<S>::NAME,
+    )
+    .map_err(|e| format!("{e} on {b:?}"))?;
+    let (closest, any) = (raw.closest_hit(&ray, interval), raw.any_hit(&ray, interval));
+    if any != closest.is_some() {
+        return Err(format!(
+            "oriented_box: any_hit = {any} against {closest:?} on {raw:?} {ray:?} {interval:?}"
+        ));
+    }
+    let Some(hit) = closest else {
+        return Ok(());
+    };
+    if !(hit.t.is_finite()
+        && hit.point.is_finite()
+        && hit.normal.is_finite()
+        && interval.contains(hit.t))
+    {
+        return Err(format!(
+            "oriented_box: an invalid hit {hit:?} on {raw:?} {ray:?} {interval:?}"
+        ));
+    }
+    let outcome = oriented_box_outcome(&raw, &ray, interval);
+    let mut values = ray_values(&ray, interval);
+    values.extend(exact(raw.center));
+    values.extend(exact(raw.half_extents));
+    values.extend(raw.axes.iter().flat_map(|&a| exact(a)));
+    let band = OrientedBox::<S>::ERROR_BOUND.band;
+    if in_domain::<S>(&values).hits && outcome.hit.is_none() && outcome.margin >= band {
+        return Err(format!(
+            "oriented_box: a hit where the oracle says a miss {:.1e} from any boundary: {raw:?} {ray:?} {interval:?} {hit:?}",
+            outcome.margin
+        ));
+    }
+    Ok(())
+}
+
 fn triangle_outcome<S: Checked>(
     t: &Triangle<S>,
     ray: &Ray<S>,
@@ -550,6 +659,7 @@ where
     Disc<S>: Measured<S>,
     Cylinder<S>: Measured<S>,
     Capsule<S>: Measured<S>,
+    OrientedBox<S>: Measured<S>,
 {
     let Some((s, p, t, ray, interval)) =
         decode::<(Sphere<S>, Plane<S>, Triangle<S>, Ray<S>, Interval<S>)>(u)
@@ -579,8 +689,12 @@ where
     // The capsule of the same parts.
     let capsule = Capsule::new(s.center, axis, p.offset.abs(), s.radius);
     fixed_capsule(&capsule, &ray, interval)?;
+    // The triangle's box about the sphere's centre, turned about the plane's normal.
+    let extent = t.bounding_box().max - t.bounding_box().min;
+    let turned = OrientedBox::new(s.center, rotation(p.normal, p.offset), extent);
+    fixed_oriented_box(&turned, &ray, interval)?;
     let prepared = PreparedTriangle::from(t);
-    let kernels: [(&str, Option<Hit<S>>, bool); 11] = [
+    let kernels: [(&str, Option<Hit<S>>, bool); 12] = [
         (
             "sphere",
             s.closest_hit(&ray, interval),
@@ -635,6 +749,11 @@ where
             "capsule",
             capsule.closest_hit(&ray, interval),
             capsule.any_hit(&ray, interval),
+        ),
+        (
+            "oriented_box",
+            turned.closest_hit(&ray, interval),
+            turned.any_hit(&ray, interval),
         ),
     ];
     for (name, closest, any) in kernels {
@@ -757,6 +876,24 @@ where
         || capsule_outcome(c, ray, interval),
         measures,
     )
+}
+
+/// The fixed-point oriented box against the oracle inside the domain (its centre, axes, half
+/// extents and ray; a point out of range is a miss, which the check allows).
+fn fixed_oriented_box<S: Checked>(
+    b: &OrientedBox<S>,
+    ray: &Ray<S>,
+    interval: Interval<S>,
+) -> Result<(), String>
+where
+    OrientedBox<S>: Measured<S>,
+{
+    let axes = b.axes.iter().all(|a| a.in_domain());
+    if !(b.center.in_domain() & b.half_extents.in_domain() & axes & ray.admitted(interval)) {
+        return Ok(());
+    }
+    let outcome = || oriented_box_outcome(b, ray, interval);
+    fixed_shape(b, ray, interval, outcome, Measures::Cuboid)
 }
 
 /// A small scene of arbitrary spheres, planes, triangles, boxes, discs and cylinders.
