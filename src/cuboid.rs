@@ -578,13 +578,9 @@ impl<S: Scalar> Cuboid<S> {
         let behind = |gap: S::E1, speed: S::E1| gap * two > speed * step;
         let (o, d) = (ray.origin.exact(), ray.direction.exact());
         let (lo, hi) = (self.min.exact() - o, self.max.exact() - o);
-        let slabs = Axis::ALL.map(|axis| (lo[axis], hi[axis], d[axis]));
-        let [entry, exit] = exact_bounds(slabs, interval.min >= S::ZERO, behind)?;
+        let [entry, exit] = exact_bounds([lo, hi, d], interval.min >= S::ZERO, behind)?;
         let one = S::ONE.exact();
-        first_within(
-            [entry, exit].map(|(num, speed, face)| (num * one, speed * one, face)),
-            interval,
-        )
+        first_within([entry, exit], interval, |x| x * one)
     }
 }
 
@@ -592,7 +588,7 @@ impl<S: Scalar> Cuboid<S> {
 /// quotient), and its face.
 type End<N> = (N, N, Face);
 
-/// The exact slab test on three axes' `(min − O, max − O, D)`, in any degree `N` whose
+/// The exact slab test on `[min − O, max − O, D]`, in any degree `N` whose
 /// products `P` are exact: the entry (the latest near end) and the exit (the earliest far
 /// end), or `None` for a miss (the ray outside a slab it is parallel to, `t_in > t_out`, the
 /// zero direction, or, if `ahead` (the interval starts at `t ≥ 0`), a slab the origin is
@@ -601,7 +597,7 @@ type End<N> = (N, N, Face);
 /// (degree two, its local frame's values).
 #[inline(always)]
 pub(crate) fn exact_bounds<N, P>(
-    slabs: [(N, N, N); 3],
+    [lo, hi, d]: [Vec3<N>; 3],
     ahead: bool,
     behind: impl Fn(N, N) -> bool,
 ) -> Option<[End<N>; 2]>
@@ -613,7 +609,8 @@ where
     let mut entry: Option<End<N>> = None;
     let mut exit: Option<End<N>> = None;
     let mut inside = true;
-    for (axis, (lo, hi, d)) in Axis::ALL.into_iter().zip(slabs) {
+    for axis in Axis::ALL {
+        let (lo, hi, d) = (lo[axis], hi[axis], d[axis]);
         if ahead
             && ((lo > zero && !(d > zero) && behind(lo, -d))
                 || (hi < zero && !(d < zero) && behind(-hi, d)))
@@ -649,11 +646,13 @@ where
 
 /// The first of an exact test's entry and exit whose `t = num/speed` lies in the interval.
 #[inline(always)]
-pub(crate) fn first_within<S: Scalar>(
-    [entry, exit]: [End<S::E2>; 2],
+pub(crate) fn first_within<S: Scalar, N: Copy>(
+    [entry, exit]: [End<N>; 2],
     interval: Interval<S>,
+    lift: impl Fn(N) -> S::E2,
 ) -> Option<Crossing<S>> {
-    for ((num, den, face), front_face) in [(entry, true), (exit, false)] {
+    for ((num, speed, face), front_face) in [(entry, true), (exit, false)] {
+        let (num, den) = (lift(num), lift(speed));
         if S::ratio_within2(num, den, interval) {
             return Some(Crossing {
                 t: S::ZERO,

@@ -25,11 +25,10 @@
 //! # Exit order
 //!
 //! 1. Fixed point: any input outside [`Scalar::DOMAIN`] or an invalid interval end: miss.
-//!    Floats: a product `a_ij·(O − C)_j` or `a_ij·D_j` that lost digits to underflow (both
-//!    factors non-zero, the product below [`MIN_POSITIVE`](crate::Exact::MIN_POSITIVE)), or
-//!    a local value not finite: miss. When all fifteen factors lie in the moderate range
-//!    ([`Exact::moderate`], or zero) one test admits the query; only other queries check the
-//!    products one by one.
+//!    Floats: `O − C` or `D` non-zero with every component below `2⁸` times
+//!    [`MIN_POSITIVE`](crate::Exact::MIN_POSITIVE), or an axis with every component below
+//!    `1/16` (where a product's underflow could outweigh the rounding): miss, before any
+//!    division. The local ray is formed (18 products) in the same step.
 //! 2. An interval from `t ≥ 0` and the local origin outside a slab with the local direction
 //!    not towards it: miss, before any division (fixed point: by more than the rounding of
 //!    `t = 0`).
@@ -67,10 +66,11 @@
 //!
 //! # Domain
 //!
-//! Floats: finite centre, axes, half extents, origin and direction; each product
-//! `a_ij·(O − C)_j`, `a_ij·D_j` zero from a zero factor or at least `MIN_POSITIVE` in magnitude,
-//! the local origin and direction finite, and then the [box's](crate::cuboid) domain for the
-//! local ray on `[−h, h]`; a finite `O + tD`. Outside it the query is a miss, never a wrong or
+//! Floats: finite centre, axes, half extents, origin and direction; `O − C` and `D` each zero
+//! or with a component of at least `2⁸·MIN_POSITIVE` (about `3.0e-36` in `f32`, `5.7e-306` in
+//! `f64`), each axis with a component of at least `1/16` (a unit axis has one of at least
+//! `1/√3`), the local origin and direction finite, and then the [box's](crate::cuboid) domain
+//! for the local ray on `[−h, h]`; a finite `O + tD`. Outside it the query is a miss, never a wrong or
 //! non-finite hit: `tests/extreme.rs` checks 10⁶ `f32` cases across the whole exponent range
 //! and 10⁶ `f64` cases scaled across it, with no wrong hit and no wrong miss inside the domain.
 //! Fixed point: centre, axes, half extents, origin and direction within [`Scalar::DOMAIN`], the
@@ -83,7 +83,7 @@ use crate::error::{InputError, vec_in_domain};
 use crate::hit::Hit;
 use crate::interval::Interval;
 use crate::ray::Ray;
-use crate::scalar::{Exact, Scalar};
+use crate::scalar::Scalar;
 use crate::shape::Shape;
 use crate::vec3::{Axis, Vec3};
 
@@ -254,8 +254,13 @@ impl<S: Scalar> OrientedBox<S> {
         ray.at(crossing.t).is_finite().then_some(crossing)
     }
 
-    /// Floats (step 1): the ray in the box's frame, `None` where a product lost its digits or
-    /// a local value is not finite.
+    /// Floats (step 1): the ray in the box's frame, `None` where a product's underflow could
+    /// matter against the query's length scale: `O − C` and `D` each zero or with a component
+    /// of at least `2⁸·MIN_POSITIVE`, and each axis with one of at least `1/16`. Then every
+    /// local value is within its three-term dot product's rounding (a few `ε` of
+    /// `|a_i|·|O − C|` or `|a_i|·|D|`) plus three half units of the least subnormal, below
+    /// `ε/8` of those. A local value that overflowed is not finite, which the box's steps
+    /// reject.
     #[inline(always)]
     fn local_ray(&self, ray: &Ray<S>) -> Option<Ray<S>> {
         let f = ray.origin - self.center;
@@ -265,32 +270,20 @@ impl<S: Scalar> OrientedBox<S> {
             Vec3::new(x.dot(f), y.dot(f), z.dot(f)),
             Vec3::new(x.dot(d), y.dot(d), z.dot(d)),
         );
-        // Zero, or within the moderate range where a product of two is normal and finite
-        // and a sum of three finite.
-        let tame = |v: Vec3<S>| {
-            let one = |x: S| (x == S::ZERO) | S::moderate(x, x, x);
-            one(v.x) & one(v.y) & one(v.z)
+        // One compare a component (a `NaN` is not large), no branch between them.
+        let large = |v: Vec3<S>, floor: S| {
+            let at_least = |c: S| u8::from(c.abs() >= floor);
+            (at_least(v.x) | at_least(v.y) | at_least(v.z)) != 0
         };
-        if tame(f) & tame(d) & tame(x) & tame(y) & tame(z) {
-            return Some(local);
-        }
-        self.products_kept(f, d, local).then_some(local)
-    }
-
-    /// Floats, a query with a factor outside the moderate range: every product zero from a
-    /// zero factor or at least `MIN_POSITIVE`, every local value finite.
-    #[inline(never)]
-    fn products_kept(&self, f: Vec3<S>, d: Vec3<S>, local: Ray<S>) -> bool {
-        let kept = |a: S, b: S| {
-            let p = a * b;
-            (a == S::ZERO) | (b == S::ZERO) | !(p.abs() < S::MIN_POSITIVE)
-        };
-        let all_kept = |a: Vec3<S>, b: Vec3<S>| kept(a.x, b.x) & kept(a.y, b.y) & kept(a.z, b.z);
-        let (o, l) = (local.origin, local.direction);
-        let finite = Exact::all_finite(o.x, o.y, o.z) & Exact::all_finite(l.x, l.y, l.z);
-        self.axes
-            .iter()
-            .fold(finite, |ok, &a| ok & all_kept(a, f) & all_kept(a, d))
+        let zero = |v: Vec3<S>| (v.x == S::ZERO) & (v.y == S::ZERO) & (v.z == S::ZERO);
+        let scale = S::MIN_POSITIVE * S::from_int(1 << 8);
+        let unit = S::ONE / S::from_int(16);
+        let resolved = (zero(f) | large(f, scale))
+            & (zero(d) | large(d, scale))
+            & large(x, unit)
+            & large(y, unit)
+            & large(z, unit);
+        resolved.then_some(local)
     }
 
     /// Fixed point: the local frame's values exact in degree two, the slabs decided by the box
@@ -311,17 +304,19 @@ impl<S: Scalar> OrientedBox<S> {
         let d = ray.direction.exact();
         let one = S::ONE.exact();
         let h = self.half_extents.exact();
-        let slab = |axis: Vec3<S>, half: S::E1| {
+        let local = |axis: Vec3<S>| -> (S::E2, S::E2) {
             let a = axis.exact();
-            let (o, half): (S::E2, S::E2) = (a.dot(f), half * one);
-            (-half - o, half - o, a.dot(d))
+            (a.dot(f), a.dot(d))
         };
-        let slabs = [slab(x, h.x), slab(y, h.y), slab(z, h.z)];
+        let ((ox, dx), (oy, dy), (oz, dz)) = (local(x), local(y), local(z));
+        let (o, d) = (Vec3::new(ox, oy, oz), Vec3::new(dx, dy, dz));
+        let half = Vec3::new(h.x * one, h.y * one, h.z * one);
+        let slabs = [-half - o, half - o, d];
         // As the box's step 2: past `t = 0` by more than its rounding, `2·gap > speed·step`.
         let (two, step) = (S::from_int(2).exact(), S::MIN_POSITIVE.exact());
         let behind = |gap: S::E2, speed: S::E2| gap * two > speed * step;
         let ends = exact_bounds(slabs, interval.min >= S::ZERO, behind)?;
-        let crossing = first_within(ends, interval)?;
+        let crossing = first_within(ends, interval, |x| x)?;
         let sure = S::lands_in_range2(crossing.num, crossing.den, ray.direction.exact());
         (sure || self.hit(ray, &crossing).is_some()).then_some(crossing)
     }
@@ -509,24 +504,37 @@ mod tests {
         }
     }
 
-    /// A product that underflows is outside the domain, a miss; the same turned box scaled
-    /// by powers of two, where the products keep their digits, still hits right.
+    /// Offsets and directions too small against the least subnormal are outside the domain, a
+    /// miss; just inside it, and with a subnormal direction component whose products
+    /// underflow, the turned box still hits right.
     #[test]
     fn extreme_scales_miss_or_hit_right() {
-        let tiny = 2f64.powi(-1000);
+        let tiny = 2f64.powi(-1010);
         let b = OrientedBox::new(Vec3::ZERO, DIAMOND.axes, Vec3::new(tiny, tiny, tiny));
-        // Down the z axis, (0, 0, 1): every product exact or zero from a zero factor, hit.
-        let r = Ray::new(
-            Vec3::new(0.0, 0.0, 3.0 * tiny),
-            Vec3::new(0.0, 0.0, -2f64.powi(-30)),
-        );
+        let down = Vec3::new(0.0, 0.0, -2f64.powi(-30));
+        let r = Ray::new(Vec3::new(0.0, 0.0, 3.0 * tiny), down);
         let hit = query(&b, &r, Interval::FORWARD).unwrap();
         assert_eq!(hit.t, 2.0 * tiny * 2f64.powi(30));
-        // A subnormal direction component: its products with the turned axes underflow, a
-        // miss (outside the domain).
+        // A subnormal direction component makes a local one subnormal: its inverse overflows,
+        // outside the box's domain, a miss.
         let sub = f64::MIN_POSITIVE / 8.0;
-        let tilted = Ray::new(r.origin, Vec3::new(sub, 0.0, -2f64.powi(-30)));
+        let tilted = Ray::new(r.origin, Vec3::new(sub, 0.0, down.z));
         assert_eq!(query(&b, &tilted, Interval::FORWARD), None);
+        // Axes with subnormal components: their products with a small direction component
+        // underflow, lost in the rounding of the others; the unit cube is still hit right.
+        let axes = [
+            Vec3::new(1.0, sub, 0.0),
+            Vec3::new(-sub, 1.0, 0.0),
+            Vec3::new(0.0, 0.0, 1.0),
+        ];
+        let cube = OrientedBox::new(Vec3::ZERO, axes, Vec3::new(0.5, 0.5, 0.5));
+        let r = Ray::new(Vec3::new(-3.0, 0.25, 0.1), Vec3::new(1.0, 1e-10, 0.0));
+        assert_eq!(query(&cube, &r, Interval::FORWARD).map(|h| h.t), Some(2.5));
+        // Scaled down to 2^−1016, the offset from the centre is below 2⁸·MIN_POSITIVE: a miss.
+        let small = 2f64.powi(-1016);
+        let b = OrientedBox::new(Vec3::ZERO, DIAMOND.axes, Vec3::new(small, small, small));
+        let r = Ray::new(Vec3::new(0.0, 0.0, 3.0 * small), down);
+        assert_eq!(query(&b, &r, Interval::FORWARD), None);
         // The diamond scaled by 2^±900, the direction by 2^∓100.
         for k in [-900, 900] {
             let s = 2f64.powi(k);

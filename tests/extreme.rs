@@ -433,19 +433,26 @@ fn capsule_domain(lim: &Limits, o: [f64; 3], d: [f64; 3], cap: CylinderParts, t:
         && lim.root(t, o, d)
 }
 
-/// The oriented box's float domain: `f = O − C` finite, every product `a_ij·f_j` and
-/// `a_ij·D_j` zero or normal and finite, and the box's domain for the ray in its frame on
-/// `[−h, h]`.
+/// The oriented box's float domain: `f = O − C` and `D` each zero or with a component of at
+/// least `2⁸·MIN_POSITIVE` (here `2⁹`, a factor of two from it), each axis with a component
+/// of at least `1/16`, every product `a_ij·f_j`, `a_ij·D_j` finite, and the box's domain for
+/// the ray in its frame on `[−h, h]`.
 fn oriented_domain(lim: &Limits, o: [f64; 3], d: [f64; 3], obb: OrientedParts, t: f64) -> bool {
     let (c, axes, h) = obb;
     let f = sub(o, c);
-    let products = |a: [f64; 3], x: [f64; 3], degree| {
-        (0..3).all(|j| lim.kept(a[j] * x[j], degree) && lim.finite(a[j] * x[j], degree))
+    let big = |v: [f64; 3]| v.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    let resolved = |v: [f64; 3], degree| {
+        v == [0.0; 3] || lim.exponent(big(v), degree) >= lim.min_positive.log2() + 9.0
     };
+    let products =
+        |a: [f64; 3], x: [f64; 3], degree| (0..3).all(|j| lim.finite(a[j] * x[j], degree));
     let local_o = axes.map(|a| dot(a, f));
     let local_d = axes.map(|a| dot(a, d));
     let ends = [h.map(|x| -x), h];
     lim.all_finite(f, L)
+        && resolved(f, L)
+        && resolved(d, (0, 1, 0))
+        && axes.iter().all(|&a| big(a) >= 1.0 / 8.0)
         && axes
             .iter()
             .all(|&a| products(a, f, L) && products(a, d, (0, 1, 0)))
