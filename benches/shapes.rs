@@ -1,12 +1,13 @@
-//! Speed of the sphere, plane, box, disc, cylinder and capsule kernels in every numeric type:
-//! nanoseconds per test.
+//! Speed of the sphere, plane, box, disc, cylinder, capsule and oriented box kernels in every
+//! numeric type: nanoseconds per test.
 //!
 //! ```text
 //! cargo bench --bench shapes
 //! ```
 //!
 //! 4,096 (ray, shape) pairs per workload: *hits* (rays aimed inside the sphere, the box, the
-//! disc, the cylinder or the capsule, or at a point of the plane in front of them) and *misses* (rays aimed at random points
+//! disc, the cylinder, the capsule or the turned box, or at a point of the plane in front of
+//! them) and *misses* (rays aimed at random points
 //! of a region around the shape, or away from the plane), unit-length directions so that the
 //! fixed-point types see the same scenes. Each figure is the best of 7 timed runs of at least 20 ms.
 
@@ -17,11 +18,12 @@ mod tables;
 #[path = "support/timing.rs"]
 mod timing;
 
-use common::{Float, Rng, add, norm, scale, sub, vec};
+use common::{Float, Rng, add, norm, rotation, scale, sub, vec};
 use isect::capsule::Capsule;
 use isect::cuboid::Cuboid;
 use isect::cylinder::Cylinder;
 use isect::disc::Disc;
+use isect::oriented_box::OrientedBox;
 use isect::{Axis, Interval, Plane, Ray, Shape, Sphere};
 use std::hint::black_box;
 
@@ -147,6 +149,21 @@ fn bench<S: Float>(figures: &mut Vec<Figure>) {
             })
             .collect();
         pass(figures, "capsule", workload, &capsules);
+        // Boxes as above, turned at random about their centres, the targets turned with them.
+        let turned: Vec<(OrientedBox<S>, Ray<S>)> = (0..PAIRS)
+            .map(|_| {
+                let c = rng.in_cube(10.0);
+                let h = [0; 3].map(|_| rng.range(0.5, 3.0));
+                let rows = rotation(&mut rng, false);
+                let o = add(c, scale(rng.unit_vector(), rng.range(8.0, 30.0)));
+                let local = [0, 1, 2].map(|k| h[k] * rng.range(-0.9, 0.9));
+                let inside = (0..3).fold([0.0; 3], |p, k| add(p, scale(rows[k], local[k])));
+                let target = add(c, if aim { inside } else { rng.in_cube(12.0) });
+                let ray = Ray::new(vec(o), vec(unit(sub(target, o))));
+                (OrientedBox::new(vec(c), rows.map(vec), vec(h)), ray)
+            })
+            .collect();
+        pass(figures, "oriented box", workload, &turned);
     }
 }
 
@@ -185,7 +202,15 @@ fn table(figures: &[Figure]) -> String {
     let mut table = String::from(
         "| shape, workload | f32 closest / any | f64 closest / any | Q16.16 closest / any | Q24.8 closest / any |\n|---|---|---|---|---|\n",
     );
-    for shape in ["sphere", "plane", "box", "disc", "cylinder", "capsule"] {
+    for shape in [
+        "sphere",
+        "plane",
+        "box",
+        "disc",
+        "cylinder",
+        "capsule",
+        "oriented box",
+    ] {
         for workload in ["hits", "misses"] {
             table += &format!("| {shape}, {workload} |");
             for ty in ["f32", "f64", "q16", "q24"] {

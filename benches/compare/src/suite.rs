@@ -9,14 +9,16 @@ use crate::{Row, timing};
 use isect::capsule::Capsule;
 use isect::cuboid::Cuboid;
 use isect::cylinder::Cylinder;
+use isect::oriented_box::OrientedBox;
 use isect::reference::{
-    Query, ray_capsule, ray_cuboid, ray_cylinder, ray_plane, ray_sphere, ray_triangle,
+    Query, ray_capsule, ray_cuboid, ray_cylinder, ray_oriented_box, ray_plane, ray_sphere,
+    ray_triangle,
 };
 use isect::triangle::{
     Cramer, MollerTrumbore, PreparedTriangle, Projection, Triangle, Watertight, WatertightRay,
 };
 use isect::{Axis, Interval, Plane, Ray, Shape, Sphere, Vec3};
-use parry::math::Vector;
+use parry::math::{Pose, Vector};
 use parry::query::{Ray as PRay, RayCast};
 use parry::shape::{
     Ball, Capsule as PCapsule, Cuboid as PCuboid, Cylinder as PCylinder, HalfSpace,
@@ -326,6 +328,64 @@ pub fn run(ty: &str) -> Vec<Row> {
             b.intersects_local_ray(r, MAX)
         });
         table.add("any", "isect", &boxes, |(b, r)| b.any_hit(r, INTERVAL));
+        table.time(&mut rows);
+
+        // The same boxes turned about their centres by a random rotation (axis-angle, up to
+        // π), the rays turned with them: parry3d's cuboid under a pose (its query turns the
+        // ray into the box's frame), isect's oriented box with the rotation's columns as axes.
+        let turned: Vec<(Pose, Vec3<S>, Ray<S>)> = cases
+            .iter()
+            .map(|&(c, h, ray)| {
+                let axis = rng.v(1.0);
+                let angle = rng.range(0.0, std::f64::consts::PI as S);
+                let pose = Pose::new(p(c), p(axis) * (angle / axis.length().max(1e-6)));
+                let local = |v: Vec3<S>| pose.rotation * p(v);
+                let back = |v: Vector| Vec3::new(v.x, v.y, v.z);
+                let (o, d) = (ray.origin - c, ray.direction);
+                (pose, h, Ray::new(c + back(local(o)), back(local(d))))
+            })
+            .collect();
+        let oriented: Vec<(OrientedBox<S>, Ray<S>)> = cases
+            .iter()
+            .zip(&turned)
+            .map(|(&(c, h, _), &(pose, _, ray))| {
+                let axis = |v: Vector| {
+                    let w = pose.rotation * v;
+                    Vec3::new(w.x, w.y, w.z)
+                };
+                let axes = [axis(Vector::X), axis(Vector::Y), axis(Vector::Z)];
+                (OrientedBox::new(c, axes, h), ray)
+            })
+            .collect();
+        let parry_turned: Vec<(PCuboid, Pose, PRay)> = turned
+            .iter()
+            .map(|&(pose, h, ray)| {
+                (
+                    PCuboid::new(p(h)),
+                    pose,
+                    PRay::new(p(ray.origin), p(ray.direction)),
+                )
+            })
+            .collect();
+        let truth = oriented
+            .iter()
+            .map(|(b, ray)| {
+                let o =
+                    ray_oriented_box(&query(ray), e(b.center), b.axes.map(e), e(b.half_extents));
+                (o.margin >= BAND).then_some(o.hit.is_some())
+            })
+            .collect();
+        let mut table = Table::new(label("oriented box"), truth);
+        table.add("closest", "parry3d", &parry_turned, |(b, pose, r)| {
+            b.cast_ray_and_get_normal(pose, r, MAX, true).is_some()
+        });
+        table.add("closest", "isect", &oriented, |(b, r)| {
+            b.closest_hit(r, INTERVAL).is_some()
+        });
+        table.add("any", "parry3d", &parry_turned, |(b, pose, r)| {
+            b.intersects_ray(pose, r, MAX)
+        });
+        table.add("any", "isect", &oriented, |(b, r)| b.any_hit(r, INTERVAL));
         table.time(&mut rows);
 
         // Upright cylinders (parry3d's are along y) of half-height and radius 0.5 to 3, rays
