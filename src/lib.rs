@@ -190,6 +190,7 @@ mod hit;
 pub mod implicit;
 pub mod interop;
 mod interval;
+pub mod parametric;
 mod ray;
 mod shape;
 #[cfg(all(test, feature = "libm"))] // the tests compare with floats
