@@ -439,7 +439,7 @@ impl<S: Scalar> Parametric<S> {
         while len > 0 && budget > 0 {
             len -= 1;
             let Some(&piece) = stack.get(len) else {
-                return None;
+                break;
             };
             budget -= 1;
             let Some(b) = self.piece_box(piece.centre, piece.half) else {
