@@ -181,6 +181,7 @@ fn per_object<S: Float>(
         Object::PreparedTriangle(t) => t.closest_hit(ray, i).map(|h| (h, None)),
         Object::Mesh(m) => m.closest_hit_indexed(ray, i).map(|(h, k)| (h, Some(k))),
         Object::Implicit(f) => f.closest_hit(ray, i).map(|h| (h, None)),
+        Object::Parametric(p) => p.closest_hit(ray, i).map(|h| (h, None)),
         Object::Custom(c) => c.closest_hit(ray, i).map(|h| (h, None)),
         _ => unreachable!("a kind of object this test does not know"),
     }
@@ -581,4 +582,85 @@ fn scene_bvh_answers_as_the_scene() {
     large_scene::<f32>(261);
     large_scene::<f64>(262);
     large_scene::<isect::fixed_point::Q16>(263);
+}
+
+/// Parametric spheres by their angles among analytic ones, in a scene and in its BVH (which
+/// culls them on the boxes their slope gives): both report the nearest object's hit.
+#[test]
+fn parametric_surfaces_in_a_scene_and_its_bvh() {
+    use isect::bvh::{Node, SceneBvh};
+    use isect::parametric::{Parametric, Subdivision};
+    use std::f64::consts::PI;
+    fn ball(u: f64, v: f64) -> Vec3<f64> {
+        let c = Vec3::new(0.0, 0.0, -4.0);
+        c + Vec3::new(u.sin() * v.cos(), u.sin() * v.sin(), u.cos()) * 0.75
+    }
+    fn far_ball(u: f64, v: f64) -> Vec3<f64> {
+        ball(u, v) + Vec3::new(1.5, 0.5, -3.0)
+    }
+    let search = Subdivision {
+        levels: 10,
+        boxes: 1000,
+        newton: 10,
+        tolerance: 1e-12,
+    };
+    let angles = [Interval::new(0.0, PI), Interval::new(0.0, 2.0 * PI)];
+    let near = Parametric::new(ball, angles, [0.75, 0.75], search, 1e-7);
+    let far = Parametric::new(far_ball, angles, [0.75, 0.75], search, 1e-7);
+    let objects = [
+        Object::Sphere(Sphere::new(Vec3::new(-1.0, 0.25, -6.0), 0.5)),
+        Object::Parametric(&near),
+        Object::Parametric(&far),
+        Object::Sphere(Sphere::new(Vec3::new(1.0, -1.0, -5.0), 0.5)),
+    ];
+    let scene = Scene::new(&objects);
+    let mut nodes = vec![Node::EMPTY; SceneBvh::<f64>::nodes_needed(objects.len())];
+    let mut order = vec![0u32; objects.len()];
+    let bvh = SceneBvh::build(scene, &mut nodes, &mut order).unwrap();
+    let analytic = [
+        Sphere::new(Vec3::new(-1.0, 0.25, -6.0), 0.5),
+        Sphere::new(Vec3::new(0.0, 0.0, -4.0), 0.75),
+        Sphere::new(Vec3::new(1.5, 0.5, -7.0), 0.75),
+        Sphere::new(Vec3::new(1.0, -1.0, -5.0), 0.5),
+    ];
+    let mut rng = Rng::new(405);
+    let (mut hits, mut parametric) = (0, 0);
+    for _ in 0..2000 {
+        let target = Vec3::new(rng.range(-2.0, 2.5), rng.range(-1.5, 1.5), -5.0);
+        let ray = Ray::through(Vec3::new(0.0, 0.0, 2.0), target);
+        let nearest = analytic
+            .iter()
+            .enumerate()
+            .filter_map(|(k, s)| s.closest_hit(&ray, Interval::FORWARD).map(|h| (k, h)))
+            .min_by(|a, b| a.1.t.total_cmp(&b.1.t));
+        // Grazing rays are where Newton's method may lose a root: left out.
+        let grazing = nearest.is_some_and(|(_, h)| {
+            h.normal.dot(ray.direction).abs() < 0.05 * ray.direction.length()
+        });
+        if grazing {
+            continue;
+        }
+        for got in [
+            scene.closest_hit(&ray, Interval::FORWARD),
+            bvh.closest_hit(&ray, Interval::FORWARD),
+        ] {
+            match (got, nearest) {
+                (Some(g), Some((k, h))) => {
+                    assert_eq!(g.object, k, "{ray:?}");
+                    assert!(
+                        (g.hit.t - h.t).abs() <= 1e-9,
+                        "{ray:?}: {} against {}",
+                        g.hit.t,
+                        h.t
+                    );
+                }
+                (None, None) => {}
+                (g, r) => panic!("{ray:?}: {g:?} against {r:?}"),
+            }
+        }
+        assert_eq!(bvh.any_hit(&ray, Interval::FORWARD), nearest.is_some());
+        hits += usize::from(nearest.is_some());
+        parametric += usize::from(nearest.is_some_and(|(k, _)| k == 1 || k == 2));
+    }
+    assert!(hits > 500 && parametric > 300, "{hits} {parametric}");
 }
