@@ -62,15 +62,21 @@
 //!
 //! # Error bound
 //!
-//! A hit's residual is within the tolerance (above). Measured by `tests/parametric.rs`
-//! against the analytic sphere ([`reference::ray_sphere`](crate::reference::ray_sphere)) on
-//! a sphere parametrised by its angles: the README's accuracy table, from that test's output.
+//! A hit's residual is within the tolerance (above); its `t` error is the tolerance's. Measured
+//! by `tests/parametric.rs` against the analytic sphere
+//! ([`reference::ray_sphere`](crate::reference::ray_sphere)) on a sphere parametrised by its
+//! angles, in f32, f64 and Q16: no root missed, none on another root than the first, every
+//! hit within the tolerance (the figures: the README's *Parametric surfaces*).
 //!
 //! # Domain
 //!
-//! Any input: outside a domain where `X` and the products of the Newton step stay finite, a
-//! query misses (every non-finite step ends Newton's method), never a wrong or non-finite
-//! hit. `tests/extreme.rs` checks rays across the whole exponent and bit range.
+//! Any input never panics and never yields a wrong or non-finite hit. Roots are found where
+//! the type holds `t` and rounds `O + tD` and `X` by less than the tolerance, and where
+//! Newton's system is not singular: floats scale each vector of a Newton step by a power of two
+//! (exactly), so the step neither overflows nor underflows at any scale; fixed point forms its
+//! numerators exactly. Fixed point's parameters have its step too: give them ranges of as many
+//! steps as the surface is wide. `tests/parametric.rs` checks rays of any bit pattern against
+//! spheres of radius `10^±30` (f32) and `10^±300` (f64), and across Q16's range.
 
 use crate::aabb::{Aabb, SlabRay};
 use crate::error::{InputError, in_domain};
@@ -331,7 +337,7 @@ impl<S: Scalar> Parametric<S> {
 
     fn normal_at(&self, u: S, v: S) -> Option<Vec3<S>> {
         let [xu, xv] = self.partials_at(u, v);
-        S::unit2(xu.exact().cross(xv.exact()))
+        S::unit2(unit_scaled(xu).0.cross(unit_scaled(xv).0))
     }
 
     /// The box holding the piece of centre `c` and half-sizes `half`, with the tolerance: a
@@ -354,7 +360,11 @@ impl<S: Scalar> Parametric<S> {
         let [pu, pv] = self.params;
         let (o, d) = (ray.origin, ray.direction);
         let x = (self.surface)(u, v);
-        let mut t = (x - o).dot(d) / d.dot(d);
+        // By the direction scaled to about one (floats), so that |D|² neither overflows nor
+        // underflows.
+        let k = S::unit_exponent(&[d.x, d.y, d.z]);
+        let unit = d.map(|c| c.scale_pow2(k));
+        let mut t = ((x - o).dot(unit) / unit.dot(unit)).scale_pow2(k);
         let tolerance = self.search.tolerance;
         for step in 0..=self.search.newton {
             if !t.is_finite() {
@@ -378,11 +388,13 @@ impl<S: Scalar> Parametric<S> {
             if step == self.search.newton {
                 return None;
             }
-            // The numerators and determinant exactly (fixed point: in 96 bits), one rounding
-            // per quotient: rounded products of a small residual and a short partial
-            // derivative would vanish near a pole or a fold.
+            // Each vector scaled by a power of two to about one (floats; exact), then the
+            // numerators and determinant exactly (fixed point: in 96 bits), one rounding per
+            // quotient: products of a residual and a partial derivative would overflow or
+            // underflow at extreme scales, and vanish near a pole or a fold if rounded.
             let [xu, xv] = self.partials_at(u, v);
-            let (de, fe, xu, xv) = (d.exact(), f.exact(), xu.exact(), xv.exact());
+            let ((de, kd), (fe, kf)) = (unit_scaled(d), unit_scaled(f));
+            let ((xu, ku), (xv, kv)) = (unit_scaled(xu), unit_scaled(xv));
             let n = xu.cross(xv);
             let det = S::dot21(n, de);
             let flip = det < Exact::ZERO;
@@ -391,10 +403,11 @@ impl<S: Scalar> Parametric<S> {
                 return None;
             }
             let inverse = S::inverse3(det);
-            let quotient = |num: S::E3| S::ratio3_by(num.negate_if(flip), det, inverse);
-            let dt = -quotient(S::dot21(n, fe));
-            let du = quotient(S::dot21(fe.cross(xv), de));
-            let dv = quotient(S::dot21(xu.cross(fe), de));
+            let quotient =
+                |num: S::E3, k: i32| S::ratio3_by(num.negate_if(flip), det, inverse).scale_pow2(k);
+            let dt = -quotient(S::dot21(n, fe), kd - kf);
+            let du = quotient(S::dot21(fe.cross(xv), de), ku - kf);
+            let dv = quotient(S::dot21(xu.cross(fe), de), kv - kf);
             t = t + dt;
             u = (u + du).max(pu.min).min(pu.max);
             v = (v + dv).max(pv.min).min(pv.max);
@@ -486,6 +499,14 @@ impl<S: Scalar> Parametric<S> {
         }
         best
     }
+}
+
+/// `v` scaled by the power of two `2^k` that brings its largest component to about one
+/// (floats; fixed point: `v` itself), exactly, and `k`.
+#[inline]
+fn unit_scaled<S: Scalar>(v: Vec3<S>) -> (Vec3<S::E1>, i32) {
+    let k = S::unit_exponent(&[v.x, v.y, v.z]);
+    (v.map(|x| x.scale_pow2(k)).exact(), k)
 }
 
 /// A root Newton's method accepted.

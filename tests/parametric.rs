@@ -225,3 +225,140 @@ tests! {
     q16_inside: Q16, Inside, 522;
     q16_grazing: Q16, Grazing, 523;
 }
+
+/// The sphere of radius `10^E` by its angles.
+fn ball_at<S: Float, const E: i32>(u: S, v: S) -> Vec3<S> {
+    let (u, v): (f64, f64) = (u.into(), v.into());
+    let r = 10f64.powi(E);
+    vec(scale([u.sin() * v.cos(), u.sin() * v.sin(), u.cos()], r))
+}
+
+/// A value of the type from 64 random bits: mostly any bit pattern (`NaN`, infinities,
+/// subnormals, every exponent), sometimes a friendly value at the surface's scale.
+fn wild<S: Float>(rng: &mut Rng, scale: f64) -> f64 {
+    match rng.next_u64() % 4 {
+        0 if S::NAME == "f32" => f64::from(f32::from_bits(rng.next_u64() as u32)),
+        0 => f64::from_bits(rng.next_u64()),
+        1 => 0.0,
+        _ => rng.range(-3.0, 3.0) * scale,
+    }
+}
+
+/// Rays across the whole exponent and bit range against spheres from `10^-E` to `10^E`: no
+/// panic, `any_hit` agreeing, and every hit within its tolerance of the surface, so on the
+/// sphere.
+fn extreme<S: Float>(seed: u64, exponents: [i32; 3], surfaces: [fn(S, S) -> Vec3<S>; 3]) {
+    let mut rng = Rng::new(seed);
+    let eps = S::EPSILON;
+    let (mut hits, mut missed) = ([0usize; 3], [0usize; 3]);
+    let cases = 300_000;
+    for i in 0..cases {
+        let k = i % 3;
+        let r = 10f64.powi(exponents[k]);
+        let tol = r * 1e3 * eps;
+        let search = Subdivision {
+            levels: 8,
+            boxes: 300,
+            newton: 8,
+            tolerance: S::round(tol),
+        };
+        let angles = [
+            Interval::new(S::round(0.0), S::round(PI)),
+            Interval::new(S::round(0.0), S::round(2.0 * PI)),
+        ];
+        let slope = S::round(r);
+        let surface = Parametric::new(surfaces[k], angles, [slope, slope], search, S::round(1e-3));
+        let mut v3 = |s: f64| {
+            [
+                wild::<S>(&mut rng, s),
+                wild::<S>(&mut rng, s),
+                wild::<S>(&mut rng, s),
+            ]
+        };
+        let origin = v3(r);
+        let direction = v3(1.0);
+        let (t_min, t_max) = match rng.next_u64() % 4 {
+            0 => (wild::<S>(&mut rng, 1.0), wild::<S>(&mut rng, 10.0)),
+            _ => (0.0, f64::INFINITY),
+        };
+        let case = Case::<S>::new(origin, direction, t_min, t_max);
+        let q = case.query();
+        let closest = surface.closest_hit_uv(&case.ray, case.interval);
+        assert_eq!(surface.any_hit(&case.ray, case.interval), closest.is_some());
+        let Some((hit, [u, v])) = closest else {
+            let outcome = ray_sphere(&q, [0.0; 3], S::round(r).into());
+            if outcome.hit.is_some() && outcome.margin > 1e-3 {
+                missed[k] += 1;
+            }
+            continue;
+        };
+        hits[k] += 1;
+        let describe = || format!("{:?} {:?} r {r:e}", case.ray, case.interval);
+        let t: f64 = hit.t.into();
+        assert!(t >= q.t_min && t <= q.t_max, "{}", describe());
+        assert!(
+            exact(hit.point)
+                .iter()
+                .chain(&exact(hit.normal))
+                .all(|x| x.is_finite())
+        );
+        assert!(
+            (norm(exact(hit.normal)) - 1.0).abs() < 1e-4,
+            "{}",
+            describe()
+        );
+        let point = exact(case.ray.at(hit.t));
+        let x = exact(surfaces[k](u, v));
+        let residual = sub(point, x).iter().fold(0f64, |m, c| m.max(c.abs()));
+        let rounding = 4.0 * eps * (norm(q.origin) + t.abs() * norm(q.direction) + r);
+        assert!(
+            residual <= tol + rounding,
+            "residual {residual:e} {}",
+            describe()
+        );
+        let off = (norm(scale(point, 1.0 / r)) - 1.0).abs() * r;
+        assert!(
+            off <= 2.0 * (tol + rounding) + 4.0 * eps * r,
+            "off {off:e} {}",
+            describe()
+        );
+    }
+    println!(
+        "parametric sphere extreme {}: {cases} rays, hits at radius 1e{} / 1e{} / 1e{}: {:?}, \
+         every one within its tolerance of the sphere; missed where the oracle's margin \
+         exceeds 10⁻³: {:?}",
+        S::NAME,
+        exponents[0],
+        exponents[1],
+        exponents[2],
+        hits,
+        missed
+    );
+}
+
+#[test]
+fn f32_at_every_scale() {
+    extreme::<f32>(
+        541,
+        [-30, 0, 30],
+        [ball_at::<f32, -30>, ball_at::<f32, 0>, ball_at::<f32, 30>],
+    );
+}
+
+#[test]
+fn f64_at_every_scale() {
+    extreme::<f64>(
+        542,
+        [-300, 0, 300],
+        [ball_at::<f64, -300>, ball_at::<f64, 0>, ball_at::<f64, 300>],
+    );
+}
+
+#[test]
+fn q16_across_the_bit_range() {
+    extreme::<Q16>(
+        543,
+        [0, 1, 3],
+        [ball_at::<Q16, 0>, ball_at::<Q16, 1>, ball_at::<Q16, 3>],
+    );
+}
