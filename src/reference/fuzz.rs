@@ -31,6 +31,7 @@ use crate::hit::Hit;
 use crate::implicit::{Implicit, Search};
 use crate::interval::Interval;
 use crate::oriented_box::OrientedBox;
+use crate::parametric::{Parametric, Subdivision};
 use crate::plane::Plane;
 use crate::ray::Ray;
 use crate::scene::{Object, Scene};
@@ -71,6 +72,8 @@ pub const TARGETS: &[&str] = &[
     "scene_closest_hit",
     "scene_any_hit",
     "implicit",
+    "parametric_f32",
+    "parametric_f64",
     "triangle_batch",
     "aabb_f32",
     "aabb_f64",
@@ -115,6 +118,8 @@ pub fn run(target: &str, data: &[u8]) -> Result<(), String> {
         "fixed_q24" => fixed::<crate::fixed_point::Q24>(u),
         "scene_closest_hit" | "scene_any_hit" => decode(u).map_or(Ok(()), scene_case),
         "implicit" => decode(u).map_or(Ok(()), implicit_case),
+        "parametric_f32" => decode(u).map_or(Ok(()), parametric_case::<f32>),
+        "parametric_f64" => decode(u).map_or(Ok(()), parametric_case::<f64>),
         "triangle_batch" => decode(u).map_or(Ok(()), batch_case),
         "aabb_f32" => decode(u).map_or(Ok(()), box_case::<f32>),
         "aabb_f64" => decode(u).map_or(Ok(()), box_case::<f64>),
@@ -988,6 +993,81 @@ fn implicit_case(
                 "implicit: hit {off:e} off the surface: {hit:?} for {ray:?} {interval:?}, reach {reach}, {steps} steps"
             ));
         }
+    }
+    Ok(())
+}
+
+/// The parametric search's surfaces: a unit sphere by its angles, a ring torus and a bumpy
+/// sheet (polynomial, evaluated in the type itself).
+fn parametric_surface<S: Checked>(kind: u8) -> fn(S, S) -> Vec3<S> {
+    fn round<S: Checked>(p: [f64; 3]) -> Vec3<S> {
+        Vec3::new(S::from_f64(p[0]), S::from_f64(p[1]), S::from_f64(p[2]))
+    }
+    fn ball<S: Checked>(u: S, v: S) -> Vec3<S> {
+        let (u, v): (f64, f64) = (u.into(), v.into());
+        round([u.sin() * v.cos(), u.sin() * v.sin(), u.cos()])
+    }
+    fn torus<S: Checked>(u: S, v: S) -> Vec3<S> {
+        let (u, v): (f64, f64) = (u.into(), v.into());
+        let ring = 1.0 + 0.25 * v.cos();
+        round([ring * u.cos(), ring * u.sin(), 0.25 * v.sin()])
+    }
+    fn sheet<S: Checked>(u: S, v: S) -> Vec3<S> {
+        let quarter = S::from_f64(0.25);
+        Vec3::new(u, v, quarter * u * v - u * u * quarter)
+    }
+    match kind % 3 {
+        0 => ball::<S>,
+        1 => torus::<S>,
+        _ => sheet::<S>,
+    }
+}
+
+/// A parametric surface of the input's rectangle, slope and search (true or not): the two
+/// queries agree, a hit's fields are finite with its `t` in the interval and its `(u, v)` in
+/// the rectangle, and its residual `|O + tD − X(u, v)|` within the tolerance (up to the
+/// rounding of that difference), whatever the input.
+#[allow(clippy::type_complexity)]
+fn parametric_case<S: Checked>(
+    (kind, params, slope, (levels, boxes, newton, tolerance), (ray, interval)): (
+        u8,
+        [Interval<S>; 2],
+        [S; 2],
+        (u8, u16, u8, S),
+        (Ray<S>, Interval<S>),
+    ),
+) -> Result<(), String> {
+    let search = Subdivision {
+        levels: u32::from(levels % 32),
+        boxes: u32::from(boxes % 2048),
+        newton: u32::from(newton % 32),
+        tolerance,
+    };
+    let x = parametric_surface::<S>(kind);
+    let surface = Parametric::new(x, params, slope, search, S::from_f64(1e-4));
+    let closest = surface.closest_hit_uv(&ray, interval);
+    if surface.any_hit(&ray, interval) != closest.is_some() {
+        return Err("parametric: any_hit disagrees with closest_hit".into());
+    }
+    let Some((hit, [u, v])) = closest else {
+        return Ok(());
+    };
+    hit_invariants(interval, &hit).map_err(|e| format!("parametric: {e}"))?;
+    let inside = |p: Interval<S>, x: S| p.min <= x && x <= p.max;
+    if !(inside(params[0], u) && inside(params[1], v)) {
+        return Err(format!("parametric: ({u:?}, {v:?}) outside {params:?}"));
+    }
+    let (point, at) = (exact(ray.at(hit.t)), exact(x(u, v)));
+    // The kernel's difference is rounded once in the type.
+    let residual = (0..3).fold(0f64, |m, i| {
+        let rounding = S::EPSILON * point[i].abs().max(at[i].abs());
+        m.max((point[i] - at[i]).abs() - rounding)
+    });
+    let tolerance: f64 = tolerance.into();
+    if !(residual <= tolerance) {
+        return Err(format!(
+            "parametric: residual {residual:e} above the tolerance {tolerance:e}: {hit:?} at ({u:?}, {v:?}) for {ray:?} {interval:?}"
+        ));
     }
     Ok(())
 }
