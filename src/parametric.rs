@@ -44,13 +44,15 @@
 //!
 //! # Work
 //!
-//! Bounded: at most [`boxes`](Subdivision::boxes) pieces are tested per query, each
-//! evaluating `X` once; each piece at the deepest level runs at most `newton` steps, each one
-//! evaluation of `X` and one of its partial derivatives (four of `X` by differences), plus one
-//! evaluation to check the last step; the normal one more of the partials. When the budget
-//! runs out, the nearest root found so far is the answer. `any_hit` stops at the first root
-//! found; it finds one exactly when `closest_hit` does, since both visit the pieces in the same
-//! order until then.
+//! Bounded: at most [`boxes`](Subdivision::boxes) pieces are made per query, each evaluating
+//! `X` once at its centre for its box (tested when the piece is made, and again against the
+//! shrunk interval, without `X`, when its turn comes). Each piece at the deepest level runs
+//! at most `newton` Newton steps, each one evaluation of `X` and one of its partial
+//! derivatives (four of `X` by differences), plus one for the normal of a root. When the
+//! budget runs out, the nearest root found so far is the answer. `any_hit` stops at the first
+//! root found; it finds one exactly when `closest_hit` does, since both visit the pieces in
+//! the same order until then. The stack holds one pending piece per level
+//! ([`MAX_LEVELS`] + 1 pieces of four scalars, a point and a level: 800 bytes in `f32`).
 //!
 //! # Exit order
 //!
@@ -340,13 +342,27 @@ impl<S: Scalar> Parametric<S> {
         S::unit2(unit_scaled(xu).0.cross(unit_scaled(xv).0))
     }
 
-    /// The box holding the piece of centre `c` and half-sizes `half`, with the tolerance: a
-    /// root (within the tolerance) on that piece lies in it.
-    fn piece_box(&self, centre: [S; 2], half: [S; 2]) -> Option<Aabb<S>> {
-        let c = (self.surface)(centre[0], centre[1]);
-        let reach = self.slope[0] * half[0] + self.slope[1] * half[1] + self.search.tolerance;
-        let b = Aabb::new(c - Vec3::splat(reach), c + Vec3::splat(reach));
-        (b.min.is_finite() && b.max.is_finite() && reach.is_finite()).then_some(b)
+    /// The piece of centre `centre` and half-sizes `half`, with `X` at its centre; `None` if
+    /// its box is not finite.
+    fn piece(&self, centre: [S; 2], half: [S; 2], level: u32) -> Option<Piece<S>> {
+        let x = (self.surface)(centre[0], centre[1]);
+        let piece = Piece {
+            centre,
+            half,
+            level,
+            x,
+        };
+        let b = self.bounds(&piece);
+        (b.min.is_finite() && b.max.is_finite()).then_some(piece)
+    }
+
+    /// The box that holds `piece` by the slope, widened by the tolerance: a root (within the
+    /// tolerance) on the piece lies in it.
+    #[inline]
+    fn bounds(&self, piece: &Piece<S>) -> Aabb<S> {
+        let [su, sv] = self.slope;
+        let reach = su * piece.half[0] + sv * piece.half[1] + self.search.tolerance;
+        Aabb::new(piece.x - Vec3::splat(reach), piece.x + Vec3::splat(reach))
     }
 
     /// Newton's method from `(u, v)` and the `t` nearest to `X(u, v)` on the ray: the root,
@@ -356,10 +372,11 @@ impl<S: Scalar> Parametric<S> {
         ray: &Ray<S>,
         interval: Interval<S>,
         [mut u, mut v]: [S; 2],
+        x: Vec3<S>,
     ) -> Option<Root<S>> {
         let [pu, pv] = self.params;
         let (o, d) = (ray.origin, ray.direction);
-        let x = (self.surface)(u, v);
+        let mut x = x;
         // By the direction scaled to about one (floats), so that |D|² neither overflows nor
         // underflows.
         let k = S::unit_exponent(&[d.x, d.y, d.z]);
@@ -370,7 +387,7 @@ impl<S: Scalar> Parametric<S> {
             if !t.is_finite() {
                 return None;
             }
-            let f = ray.at(t) - (self.surface)(u, v);
+            let f = ray.at(t) - x;
             if !f.is_finite() {
                 return None;
             }
@@ -411,6 +428,7 @@ impl<S: Scalar> Parametric<S> {
             t = t + dt;
             u = (u + du).max(pu.min).min(pu.max);
             v = (v + dv).max(pv.min).min(pv.max);
+            x = (self.surface)(u, v);
         }
         None
     }
@@ -438,31 +456,27 @@ impl<S: Scalar> Parametric<S> {
         let mut window = interval;
         let mut best: Option<Root<S>> = None;
         let mut budget = self.search.boxes;
-        // A piece: its centre, half-sizes and level.
-        let whole = Piece {
-            centre: [
-                pu.min + (pu.max - pu.min) / two,
-                pv.min + (pv.max - pv.min) / two,
-            ],
-            half: [(pu.max - pu.min) / two, (pv.max - pv.min) / two],
-            level: 0,
-        };
+        let centre = [
+            pu.min + (pu.max - pu.min) / two,
+            pv.min + (pv.max - pv.min) / two,
+        ];
+        let half = [(pu.max - pu.min) / two, (pv.max - pv.min) / two];
+        // Each piece on the stack keeps X at its centre; its box is tested when it is made and
+        // again, without evaluating X, against the window as it is when popped.
+        budget = budget.checked_sub(1)?;
+        let whole = self.piece(centre, half, 0)?;
         let mut stack = [whole; MAX_LEVELS as usize + 1];
         let mut len = 1;
-        while len > 0 && budget > 0 {
+        while len > 0 {
             len -= 1;
             let Some(&piece) = stack.get(len) else {
                 break;
             };
-            budget -= 1;
-            let Some(b) = self.piece_box(piece.centre, piece.half) else {
-                continue;
-            };
-            if !b.hits(&slab, window) {
+            if !self.bounds(&piece).hits(&slab, window) {
                 continue;
             }
             if piece.level >= levels {
-                if let Some(root) = self.newton(ray, window, piece.centre) {
+                if let Some(root) = self.newton(ray, window, piece.centre, piece.x) {
                     if first {
                         return Some(root);
                     }
@@ -471,26 +485,30 @@ impl<S: Scalar> Parametric<S> {
                 }
                 continue;
             }
+            if budget < 2 {
+                break;
+            }
+            budget -= 2;
             // Halve the parameter whose half spans more of the box.
             let k = usize::from(self.slope[1] * piece.half[1] > self.slope[0] * piece.half[0]);
-            let mut children = [piece; 2];
-            let quarter = piece.half[k] / two;
-            for (child, sign) in children.iter_mut().zip([false, true]) {
-                child.half[k] = quarter;
-                child.centre[k] = if sign {
-                    piece.centre[k] + quarter
-                } else {
-                    piece.centre[k] - quarter
-                };
-                child.level = piece.level + 1;
-            }
+            let mut half = piece.half;
+            half[k] = half[k] / two;
+            let (mut low, mut high) = (piece.centre, piece.centre);
+            low[k] = low[k] - half[k];
+            high[k] = high[k] + half[k];
+            let level = piece.level + 1;
+            let mut children = [self.piece(low, half, level), self.piece(high, half, level)];
             // Nearer along the ray first: pushed last.
-            let along = |p: &Piece<S>| ((self.surface)(p.centre[0], p.centre[1]) - o).dot(d);
-            let (a, b) = (along(&children[0]), along(&children[1]));
-            if a < b {
-                children.swap(0, 1);
+            let along = |p: &Option<Piece<S>>| p.map(|p| (p.x - o).dot(d));
+            if let (Some(a), Some(b)) = (along(&children[0]), along(&children[1])) {
+                if a < b {
+                    children.swap(0, 1);
+                }
             }
-            for child in children {
+            for child in children.into_iter().flatten() {
+                if !self.bounds(&child).hits(&slab, window) {
+                    continue;
+                }
                 if let Some(slot) = stack.get_mut(len) {
                     *slot = child;
                     len += 1;
@@ -517,12 +535,13 @@ struct Root<S> {
     normal: Vec3<S>,
 }
 
-/// A piece of the parameter rectangle.
+/// A piece of the parameter rectangle, with `X` at its centre.
 #[derive(Clone, Copy)]
 struct Piece<S> {
     centre: [S; 2],
     half: [S; 2],
     level: u32,
+    x: Vec3<S>,
 }
 
 impl<S: Scalar> Shape<S> for Parametric<S> {
@@ -545,8 +564,8 @@ impl<S: Scalar> Shape<S> for Parametric<S> {
             pv.min + (pv.max - pv.min) / two,
         ];
         let half = [(pu.max - pu.min) / two, (pv.max - pv.min) / two];
-        match self.piece_box(centre, half) {
-            Some(b) => b.rounded_outward(),
+        match self.piece(centre, half, 0) {
+            Some(p) => self.bounds(&p).rounded_outward(),
             None => Aabb::everything(),
         }
     }
