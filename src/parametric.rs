@@ -124,7 +124,28 @@ pub type Partials<S> = fn(S, S) -> [Vec3<S>; 2];
 /// each ray.
 ///
 /// `X` and its optional partial derivatives are plain function pointers, so a parametric
-/// surface is `Copy` and can sit in a `static` scene.
+/// surface is `Copy` and `Sync`, and can sit in a `static` scene as
+/// [`Object::Custom`](crate::scene::Object::Custom), which costs a scene's flash nothing
+/// unless it holds one:
+///
+/// ```
+/// use isect::parametric::{Parametric, Subdivision};
+/// use isect::scene::{Object, Scene};
+/// use isect::{Interval, Ray, Vec3};
+///
+/// // The square [-1, 1]² at z = -3.
+/// fn square(u: f32, v: f32) -> Vec3<f32> {
+///     Vec3::new(u, v, -3.0)
+/// }
+/// const SEARCH: Subdivision<f32> = Subdivision { levels: 4, boxes: 50, newton: 4, tolerance: 1e-5 };
+/// const SIDE: Interval<f32> = Interval::new(-1.0, 1.0);
+/// static SHEET: Parametric<f32> = Parametric::new(square, [SIDE, SIDE], [1.0, 1.0], SEARCH, 1e-3);
+/// static SCENE: Scene<'static, f32> = Scene::new(&[Object::Custom(&SHEET)]);
+/// let ray = Ray::new(Vec3::new(0.5, 0.0, 0.0), Vec3::new(0.0, 0.0, -1.0));
+/// assert!((SCENE.closest_hit(&ray, Interval::FORWARD).unwrap().hit.t - 3.0).abs() < 1e-5);
+/// ```
+///
+/// A sphere by its angles:
 ///
 /// ```
 /// use isect::parametric::{Parametric, Subdivision};

@@ -181,7 +181,6 @@ fn per_object<S: Float>(
         Object::PreparedTriangle(t) => t.closest_hit(ray, i).map(|h| (h, None)),
         Object::Mesh(m) => m.closest_hit_indexed(ray, i).map(|(h, k)| (h, Some(k))),
         Object::Implicit(f) => f.closest_hit(ray, i).map(|h| (h, None)),
-        Object::Parametric(p) => p.closest_hit(ray, i).map(|h| (h, None)),
         Object::Custom(c) => c.closest_hit(ray, i).map(|h| (h, None)),
         _ => unreachable!("a kind of object this test does not know"),
     }
@@ -584,8 +583,8 @@ fn scene_bvh_answers_as_the_scene() {
     large_scene::<isect::fixed_point::Q16>(263);
 }
 
-/// Parametric spheres by their angles among analytic ones, in a scene and in its BVH (which
-/// culls them on the boxes their slope gives): both report the nearest object's hit.
+/// Parametric spheres by their angles among analytic ones, in a scene (as `Object::Custom`)
+/// and in its BVH (which culls them on the boxes their slope gives): both report the nearest object's hit.
 #[test]
 fn parametric_surfaces_in_a_scene_and_its_bvh() {
     use isect::bvh::{Node, SceneBvh};
@@ -609,8 +608,8 @@ fn parametric_surfaces_in_a_scene_and_its_bvh() {
     let far = Parametric::new(far_ball, angles, [0.75, 0.75], search, 1e-7);
     let objects = [
         Object::Sphere(Sphere::new(Vec3::new(-1.0, 0.25, -6.0), 0.5)),
-        Object::Parametric(&near),
-        Object::Parametric(&far),
+        Object::Custom(&near),
+        Object::Custom(&far),
         Object::Sphere(Sphere::new(Vec3::new(1.0, -1.0, -5.0), 0.5)),
     ];
     let scene = Scene::new(&objects);

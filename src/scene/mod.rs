@@ -68,7 +68,6 @@ use crate::hit::Hit;
 use crate::implicit::Implicit;
 use crate::interval::Interval;
 use crate::oriented_box::OrientedBox;
-use crate::parametric::Parametric;
 use crate::plane::Plane;
 use crate::ray::Ray;
 use crate::scalar::Scalar;
@@ -130,27 +129,10 @@ pub enum Object<'a, S: Scalar> {
     Mesh(Mesh<'a, S>),
     /// An implicit surface.
     Implicit(Implicit<S>),
-    /// A [`Parametric`] surface, borrowed: its rectangle, slope and search make it 11 scalars
-    /// and two function pointers.
-    ///
-    /// ```
-    /// use isect::parametric::{Parametric, Subdivision};
-    /// use isect::scene::{Object, Scene};
-    /// use isect::{Interval, Ray, Vec3};
-    ///
-    /// // The square [-1, 1]² at z = -3.
-    /// fn square(u: f32, v: f32) -> Vec3<f32> {
-    ///     Vec3::new(u, v, -3.0)
-    /// }
-    /// const SEARCH: Subdivision<f32> = Subdivision { levels: 4, boxes: 50, newton: 4, tolerance: 1e-5 };
-    /// const SIDE: Interval<f32> = Interval::new(-1.0, 1.0);
-    /// static SHEET: Parametric<f32> = Parametric::new(square, [SIDE, SIDE], [1.0, 1.0], SEARCH, 1e-3);
-    /// static SCENE: Scene<'static, f32> = Scene::new(&[Object::Parametric(&SHEET)]);
-    /// let ray = Ray::new(Vec3::new(0.5, 0.0, 0.0), Vec3::new(0.0, 0.0, -1.0));
-    /// assert!((SCENE.closest_hit(&ray, Interval::FORWARD).unwrap().hit.t - 3.0).abs() < 1e-5);
-    /// ```
-    Parametric(&'a Parametric<S>),
     /// A shape of your own, borrowed. `Sync`, so that a scene holding it can be a `static`.
+    /// Also the way to put a [`Parametric`](crate::parametric::Parametric) surface in a scene:
+    /// a variant of its own would link the search into every scene, used or not (the README's
+    /// flash table).
     ///
     /// ```
     /// use isect::scene::{Object, Scene};
@@ -195,7 +177,6 @@ impl<S: Scalar> fmt::Debug for Object<'_, S> {
             Object::PreparedTriangle(t) => f.debug_tuple("PreparedTriangle").field(t).finish(),
             Object::Mesh(m) => f.debug_tuple("Mesh").field(m).finish(),
             Object::Implicit(i) => f.debug_tuple("Implicit").field(i).finish(),
-            Object::Parametric(p) => f.debug_tuple("Parametric").field(p).finish(),
             Object::Custom(_) => f.write_str("Custom(..)"),
         }
     }
@@ -217,7 +198,6 @@ impl<S: Scalar + defmt::Format> defmt::Format for Object<'_, S> {
             Object::PreparedTriangle(t) => defmt::write!(f, "PreparedTriangle({})", t),
             Object::Mesh(m) => defmt::write!(f, "Mesh({})", m),
             Object::Implicit(i) => defmt::write!(f, "Implicit({})", i),
-            Object::Parametric(p) => defmt::write!(f, "Parametric({})", p),
             Object::Custom(_) => defmt::write!(f, "Custom(..)"),
         }
     }
@@ -246,7 +226,6 @@ impl<S: Scalar> Object<'_, S> {
                 .closest_hit_indexed(ray, interval)
                 .map(|(h, i)| (h, Some(i))),
             Object::Implicit(f) => plain(f.closest_hit(ray, interval)),
-            Object::Parametric(p) => plain(p.closest_hit(ray, interval)),
             Object::Custom(c) => plain(c.closest_hit(ray, interval)),
         }
     }
@@ -274,7 +253,6 @@ impl<S: Scalar> Object<'_, S> {
             Object::PreparedTriangle(t) => t.bounding_box(),
             Object::Mesh(m) => m.bounding_box(),
             Object::Implicit(f) => f.bounding_box(),
-            Object::Parametric(p) => p.bounding_box(),
             Object::Custom(c) => c.bounding_box(),
         }
     }
@@ -294,7 +272,6 @@ impl<S: Scalar> Object<'_, S> {
             Object::PreparedTriangle(t) => t.any_hit(ray, interval),
             Object::Mesh(m) => m.any_hit(ray, interval),
             Object::Implicit(f) => f.any_hit(ray, interval),
-            Object::Parametric(p) => p.any_hit(ray, interval),
             Object::Custom(c) => c.any_hit(ray, interval),
         }
     }
