@@ -27,6 +27,7 @@ use isect::cylinder::Cylinder;
 use isect::disc::Disc;
 use isect::fixed_point::{Q16, Q24};
 use isect::oriented_box::OrientedBox;
+use isect::parametric::{Parametric, Subdivision};
 use isect::scene::Mesh;
 use isect::triangle::{
     Cramer, MollerTrumbore, PreparedTriangle, Projection, Triangle, TriangleBatch, Watertight,
@@ -54,9 +55,13 @@ fn measure<T>(kind: &str, name: &str, case: &str, test: impl FnOnce() -> T) {
     measure2(kind, (name, ""), case, test);
 }
 
-/// The name of a type in the test names.
+/// The name of a type in the test names, and the constants of the parametric saddle.
 trait Make: Scalar {
     const KIND: &'static str;
+    const EIGHTH: Self;
+    const DEPTH: Self;
+    /// The saddle's search tolerance: a few roundings of its coordinates.
+    const TOLERANCE: Self;
     fn v(x: f64, y: f64, z: f64) -> Vec3<Self> {
         Vec3::new(Self::from_f64(x), Self::from_f64(y), Self::from_f64(z))
     }
@@ -64,14 +69,36 @@ trait Make: Scalar {
 
 impl Make for f32 {
     const KIND: &'static str = "f32";
+    const EIGHTH: Self = 0.125;
+    const DEPTH: Self = -5.0;
+    const TOLERANCE: Self = 1e-5;
 }
 
 impl Make for Q16 {
     const KIND: &'static str = "q16";
+    const EIGHTH: Self = isect::q16!(0.125);
+    const DEPTH: Self = isect::q16!(-5.0);
+    const TOLERANCE: Self = isect::q16!(4.0 / 65536.0);
 }
 
 impl Make for Q24 {
     const KIND: &'static str = "q24";
+    const EIGHTH: Self = isect::q24!(0.125);
+    const DEPTH: Self = isect::q24!(-5.0);
+    const TOLERANCE: Self = isect::q24!(4.0 / 256.0);
+}
+
+/// The parametric test's surface: the saddle `z = −5 + (u² − v²)/8` over `[−1, 1]²`.
+fn saddle<S: Make>(u: S, v: S) -> Vec3<S> {
+    Vec3::new(u, v, S::DEPTH + S::EIGHTH * (u * u - v * v))
+}
+
+fn saddle_partials<S: Make>(u: S, v: S) -> [Vec3<S>; 2] {
+    let quarter = S::EIGHTH + S::EIGHTH;
+    [
+        Vec3::new(S::ONE, S::ZERO, quarter * u),
+        Vec3::new(S::ZERO, S::ONE, -(quarter * v)),
+    ]
 }
 
 fn suite<S: Make>()
@@ -157,6 +184,30 @@ where
     for (case, r) in [("hit", ray(0.1, 0.05, -1.0)), ("miss", ray(0.5, 0.5, -1.0))] {
         measure(k, "oriented-box", case, || turned.closest_hit(&r, i));
         measure(k, "oriented-box-any", case, || turned.any_hit(&r, i));
+    }
+
+    // The saddle in front of the rays, 6 levels, at most 64 boxes, 8 Newton steps, exact
+    // partial derivatives: the hit is near (0.5, 0.25); the miss passes beside the rectangle.
+    let search = Subdivision {
+        levels: 6,
+        boxes: 64,
+        newton: 8,
+        tolerance: S::TOLERANCE,
+    };
+    let side = Interval::new(-S::ONE, S::ONE);
+    let saddle = black_box(
+        Parametric::new(
+            saddle::<S>,
+            [side, side],
+            [S::ONE, S::ONE],
+            search,
+            S::TOLERANCE,
+        )
+        .with_partials(saddle_partials::<S>),
+    );
+    for (case, r) in [("hit", ray(0.1, 0.05, -1.0)), ("miss", ray(0.5, 0.5, -1.0))] {
+        measure(k, "parametric", case, || saddle.closest_hit(&r, i));
+        measure(k, "parametric-any", case, || saddle.any_hit(&r, i));
     }
 
     let plane = black_box(Plane::new(S::v(0.0, 1.0, 0.0), S::from_f64(1.0)));

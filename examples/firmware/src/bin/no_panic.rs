@@ -29,6 +29,7 @@ use isect::disc::Disc;
 use isect::fixed_point::Q16;
 use isect::implicit::{Implicit, Search};
 use isect::oriented_box::OrientedBox;
+use isect::parametric::{Parametric, Subdivision};
 use isect::scene::{Mesh, Object, Scene};
 use isect::triangle::{
     Cramer, MollerTrumbore, PreparedTriangle, Projection, RayBatch, Triangle, TriangleBatch,
@@ -48,6 +49,11 @@ fn ball_f32(p: Vec3<f32>) -> f32 {
 #[cfg(not(feature = "no-panic-f32-only"))]
 fn ball_q16(p: Vec3<Q16>) -> Q16 {
     p.length_squared() - Q16::ONE
+}
+
+/// A saddle, as a parametric surface, in each type.
+fn saddle<S: Scalar>(u: S, v: S) -> Vec3<S> {
+    Vec3::new(u, v, u * v)
 }
 
 fn exercise<S: Scalar>(
@@ -149,6 +155,19 @@ fn exercise<S: Scalar>(
         );
         count(implicit.closest_hit(&ray, interval).is_some());
         count(implicit.any_hit(&ray, interval));
+        let search = Subdivision {
+            levels: black_box(30),
+            boxes: black_box(64),
+            newton: black_box(8),
+            tolerance: x,
+        };
+        let patch = Parametric::new(saddle, [Interval::new(x, x); 2], [x, x], search, x);
+        count(patch.closest_hit_uv(&ray, interval).is_some());
+        count(patch.any_hit(&ray, interval));
+        count(patch.bounding_box().contains(v(x)));
+        let patch_checked =
+            Parametric::try_new(saddle, [Interval::new(x, x); 2], [x, x], search, x);
+        count(patch_checked.is_ok());
         let objects = [
             Object::Sphere(sphere),
             Object::Plane(plane),
@@ -161,13 +180,16 @@ fn exercise<S: Scalar>(
             Object::PreparedTriangle(&prepared),
             Object::Mesh(mesh),
             Object::Implicit(implicit),
+            Object::Custom(&patch),
         ];
         let scene = Scene::new(&objects);
         count(scene.closest_hit(&ray, interval).is_some());
         count(scene.any_hit(&ray, interval));
-        let mut nodes = [Node::EMPTY; 15];
-        let mut order = [0u32; 8];
-        let nodes = nodes.get_mut(..black_box(15)).unwrap_or(&mut []);
+        // Enough for every object (earlier, too few: the build failed, so the traversal was not
+        // linked into the proof).
+        let mut nodes = [Node::EMPTY; SceneBvh::<f32>::nodes_needed(12)];
+        let mut order = [0u32; 12];
+        let nodes = nodes.get_mut(..black_box(23)).unwrap_or(&mut []);
         if let Ok(tree) = SceneBvh::build(scene, nodes, &mut order) {
             count(tree.closest_hit(&ray, interval).is_some());
             count(tree.any_hit(&ray, interval));

@@ -61,6 +61,22 @@ fn query(x: S) -> bool {
         let b = isect::oriented_box::OrientedBox::new(v(x), [v(x), v(x), v(x)], v(x));
         hit |= black_box(b.closest_hit(&ray, i)).is_some();
     }
+    #[cfg(feature = "kernel-parametric")]
+    {
+        use isect::parametric::{Parametric, Subdivision};
+        // A saddle, polynomial: the surface's own cost is a few multiplications.
+        fn saddle(u: S, v: S) -> Vec3<S> {
+            Vec3::new(u, v, u * v)
+        }
+        let search = Subdivision {
+            levels: black_box(6),
+            boxes: black_box(64),
+            newton: black_box(8),
+            tolerance: x,
+        };
+        let p = Parametric::new(saddle, [Interval::new(x, x); 2], [x, x], search, x);
+        hit |= black_box(p.closest_hit(&ray, i)).is_some();
+    }
     #[cfg(feature = "kernel-cramer")]
     {
         let t = isect::triangle::Triangle::new(v(x), v(x), v(x));
