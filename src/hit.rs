@@ -42,7 +42,8 @@ impl<S: Scalar> Hit<S> {
     /// the BVH, with triangles that are not slivers: the triangle kernels' `t` bound is
     /// relative to their edges times the triangle's condition `κ` (one over the sine of the
     /// angle at `v0`), which the offset covers while `κ·(|e1| + |e2|)` stays within `reach`.
-    /// An implicit surface's hit carries the error of its root finding instead.
+    /// An implicit surface's hit carries the error of its root finding instead, and a
+    /// parametric surface's its tolerance: offset such a hit by more than that yourself.
     /// `tests/spawn.rs` spawns 10⁶ rays per type from meshes and spheres at scales across the
     /// type's range, none of which re-hits its primitive. The surface is the hit's face: on
     /// an edge (a box's, a cylinder's rim), whose other face has another normal, the moved
