@@ -17,7 +17,9 @@
 //! A piece at the deepest level is refined by Newton's method on the three equations
 //! `F(t, u, v) = O + tD − X(u, v) = 0`, from its centre and the `t` nearest to it on the ray,
 //! each step solving the system of Jacobian `[D, −X_u, −X_v]` by Cramer's rule
-//! (determinant `D·(X_u × X_v)`) with `(u, v)` kept in the rectangle. An iterate counts as a
+//! (determinant `D·(X_u × X_v)`), a step longer than the piece in `u` or `v` cut to it (near a
+//! fold or for a grazing ray the system is nearly singular, and a full step would leap to a
+//! root far away, often a farther one), with `(u, v)` kept in the rectangle. An iterate counts as a
 //! hit when its residual is within the [`tolerance`](Subdivision::tolerance) in every
 //! coordinate, its `(u, v)` in the rectangle and its `t` in the interval; the interval then
 //! shrinks to it, and the search goes on where a nearer hit can still be.
@@ -347,14 +349,9 @@ impl<S: Scalar> Parametric<S> {
             return partials(u, v);
         }
         let [pu, pv] = self.params;
-        let h = self.h;
-        // Central where the rectangle allows, one-sided at its edges: X may not be defined
-        // outside it.
-        let (u0, u1) = ((u - h).max(pu.min), (u + h).min(pu.max));
-        let (v0, v1) = ((v - h).max(pv.min), (v + h).min(pv.max));
         let x = self.surface;
-        let du = (x(u1, v) - x(u0, v)) * (S::ONE / (u1 - u0));
-        let dv = (x(u, v1) - x(u, v0)) * (S::ONE / (v1 - v0));
+        let du = derivative(|s| x(s, v), u, pu, self.h);
+        let dv = derivative(|s| x(u, s), v, pv, self.h);
         [du, dv]
     }
 
@@ -394,6 +391,7 @@ impl<S: Scalar> Parametric<S> {
         interval: Interval<S>,
         [mut u, mut v]: [S; 2],
         x: Vec3<S>,
+        reach: [S; 2],
     ) -> Option<Root<S>> {
         let [pu, pv] = self.params;
         let (o, d) = (ray.origin, ray.direction);
@@ -443,9 +441,17 @@ impl<S: Scalar> Parametric<S> {
             let inverse = S::inverse3(det);
             let quotient =
                 |num: S::E3, k: i32| S::ratio3_by(num.negate_if(flip), det, inverse).scale_pow2(k);
-            let dt = -quotient(S::dot21(n, fe), kd - kf);
-            let du = quotient(S::dot21(fe.cross(xv), de), ku - kf);
-            let dv = quotient(S::dot21(xu.cross(fe), de), kv - kf);
+            let mut dt = -quotient(S::dot21(n, fe), kd - kf);
+            let mut du = quotient(S::dot21(fe.cross(xv), de), ku - kf);
+            let mut dv = quotient(S::dot21(xu.cross(fe), de), kv - kf);
+            // A step longer than the piece in a parameter is cut to it, the others with it:
+            // near a fold or a grazing ray the system is nearly singular, and a full step
+            // would jump to a root far from this piece (a farther one on the ray, often).
+            let cut = |d: S, r: S| if d.abs() > r { r / d.abs() } else { S::ONE };
+            let shorten = cut(du, reach[0]).min(cut(dv, reach[1]));
+            if shorten < S::ONE {
+                (dt, du, dv) = (dt * shorten, du * shorten, dv * shorten);
+            }
             t = t + dt;
             u = (u + du).max(pu.min).min(pu.max);
             v = (v + dv).max(pv.min).min(pv.max);
@@ -497,7 +503,13 @@ impl<S: Scalar> Parametric<S> {
                 continue;
             }
             if piece.level >= levels {
-                if let Some(root) = self.newton(ray, window, piece.centre, piece.x) {
+                if let Some(root) = self.newton(
+                    ray,
+                    window,
+                    piece.centre,
+                    piece.x,
+                    [piece.half[0] + piece.half[0], piece.half[1] + piece.half[1]],
+                ) {
                     if first {
                         return Some(root);
                     }
@@ -537,6 +549,24 @@ impl<S: Scalar> Parametric<S> {
             }
         }
         best
+    }
+}
+
+/// The derivative of `g` at `at` by differences of step `h` within `range` (`g` may not be
+/// defined outside it): central where the range allows, else one-sided on three points, both
+/// of second order; over the whole range if it is narrower than two steps.
+fn derivative<S: Scalar>(g: impl Fn(S) -> Vec3<S>, at: S, range: Interval<S>, h: S) -> Vec3<S> {
+    let two_h = h + h;
+    let inverse = S::ONE / two_h;
+    let (three, four) = (S::from_int(3), S::from_int(4));
+    if at - h >= range.min && at + h <= range.max {
+        (g(at + h) - g(at - h)) * inverse
+    } else if at + two_h <= range.max && at >= range.min {
+        (g(at + h) * four - g(at) * three - g(at + two_h)) * inverse
+    } else if at - two_h >= range.min && at <= range.max {
+        (g(at) * three - g(at - h) * four + g(at - two_h)) * inverse
+    } else {
+        (g(range.max) - g(range.min)) * (S::ONE / (range.max - range.min))
     }
 }
 
