@@ -9,7 +9,7 @@
 mod common;
 
 use common::*;
-use isect::fixed_point::Q16;
+use isect::fixed_point::{Q16, Q24};
 use isect::parametric::{Parametric, Subdivision};
 use isect::reference::ray_sphere;
 use isect::{Interval, Shape, Vec3};
@@ -20,10 +20,10 @@ use std::f64::consts::PI;
 /// settings below. Measured: none missed at any margin (each run prints the widest).
 const BAND: f64 = 1e-4;
 
-/// The sphere `|X| = UNIT` (the type's unit scene scale) by its angles, evaluated in `f64` and rounded to the type: `X` as
+/// The sphere `|X| = UNIT` (the type's unit scene scale) by its angles (see [`angles`]), evaluated in `f64` and rounded to the type: `X` as
 /// accurate as the type holds it.
 fn ball<S: Float>(u: S, v: S) -> Vec3<S> {
-    let (u, v): (f64, f64) = (u.into(), v.into());
+    let (u, v) = angles::<S>(u, v);
     vec(scale(
         [u.sin() * v.cos(), u.sin() * v.sin(), u.cos()],
         S::UNIT,
@@ -31,14 +31,20 @@ fn ball<S: Float>(u: S, v: S) -> Vec3<S> {
 }
 
 fn ball_partials<S: Float>(u: S, v: S) -> [Vec3<S>; 2] {
-    let (u, v): (f64, f64) = (u.into(), v.into());
+    let (u, v) = angles::<S>(u, v);
+    // d/du of UNIT·f(u/UNIT) is f′.
     [
-        vec(scale(
-            [u.cos() * v.cos(), u.cos() * v.sin(), -u.sin()],
-            S::UNIT,
-        )),
-        vec(scale([-u.sin() * v.sin(), u.sin() * v.cos(), 0.0], S::UNIT)),
+        vec([u.cos() * v.cos(), u.cos() * v.sin(), -u.sin()]),
+        vec([-u.sin() * v.sin(), u.sin() * v.cos(), 0.0]),
     ]
+}
+
+/// The angles of parameters `(u, v)`: the parameters run over `UNIT` times the angles' ranges,
+/// so that a coarse fixed-point type (`Q24`, step 1/256) has as many steps across them as the
+/// sphere of radius `UNIT` has across itself, as the module's docs advise.
+fn angles<S: Float>(u: S, v: S) -> (f64, f64) {
+    let (u, v): (f64, f64) = (u.into(), v.into());
+    (u / S::UNIT, v / S::UNIT)
 }
 
 /// The tolerance per type: a few times what rounding `O + tD` and `X` leaves at `|O| ≤ 10`.
@@ -57,13 +63,13 @@ fn surface<S: Float>(exact_partials: bool) -> Parametric<S> {
         newton: 10,
         tolerance: S::round(tolerance::<S>()),
     };
-    let angles = [
-        Interval::new(S::round(0.0), S::round(PI)),
-        Interval::new(S::round(0.0), S::round(2.0 * PI)),
+    let params = [
+        Interval::new(S::round(0.0), S::round(PI * S::UNIT)),
+        Interval::new(S::round(0.0), S::round(2.0 * PI * S::UNIT)),
     ];
-    let one = S::round(S::UNIT);
-    let h = S::round(if S::NAME == "f64" { 1e-7 } else { 1e-3 });
-    let s = Parametric::new(ball::<S>, angles, [one, one], search, h);
+    let one = S::round(1.0);
+    let h = S::round(S::UNIT * if S::NAME == "f64" { 1e-7 } else { 1e-3 });
+    let s = Parametric::new(ball::<S>, params, [one, one], search, h);
     if exact_partials {
         s.with_partials(ball_partials::<S>)
     } else {
@@ -158,16 +164,32 @@ fn run<S: Float>(dist: Distribution, seed: u64) {
             (Some(r), Some((hit, _))) => {
                 let t: f64 = hit.t.into();
                 let cos = dot(r.normal, q.direction).abs() / norm(q.direction);
-                let err = (t - r.t).abs() * norm(q.direction) * cos / scale_l;
-                if err > 1e-3 {
+                // Relative to the query's length for floats, in the scene's units for fixed
+                // point (whose step is absolute), as the crate's error bounds are.
+                let along = (t - r.t).abs() * norm(q.direction) * cos;
+                if along / scale_l > 1e-3 {
                     // Another root than the first.
                     other_root += 1;
                     widest_other = widest_other.max(outcome.margin);
-                    assert!(outcome.margin < BAND, "other root {} {}", r.t, describe());
+                    if std::env::var("SHOW").is_ok() {
+                        println!(
+                            "other root {} got {t} margin {} L {} {}",
+                            r.t,
+                            outcome.margin,
+                            outcome.scale,
+                            describe()
+                        );
+                    } else {
+                        assert!(outcome.margin < BAND, "other root {} {}", r.t, describe());
+                    }
                     continue;
                 }
                 agreed += 1;
-                max_t = max_t.max(err);
+                max_t = max_t.max(if S::EXACT_HITS {
+                    along
+                } else {
+                    along / scale_l
+                });
                 let normal_error = norm(sub(exact(hit.normal), r.normal)) / outcome.condition;
                 if i % 2 == 0 {
                     max_normal = max_normal.max(normal_error);
@@ -224,6 +246,9 @@ tests! {
     q16_outside: Q16, Outside, 521;
     q16_inside: Q16, Inside, 522;
     q16_grazing: Q16, Grazing, 523;
+    q24_outside: Q24, Outside, 531;
+    q24_inside: Q24, Inside, 532;
+    q24_grazing: Q24, Grazing, 533;
 }
 
 /// The sphere of radius `10^E` by its angles.
