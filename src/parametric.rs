@@ -348,11 +348,42 @@ impl<S: Scalar> Parametric<S> {
         if let Some(partials) = self.partials {
             return partials(u, v);
         }
-        let [pu, pv] = self.params;
-        let x = self.surface;
-        let du = derivative(|s| x(s, v), u, pu, self.h);
-        let dv = derivative(|s| x(u, s), v, pv, self.h);
+        let (du, dv) = (self.derivative(u, v, 0), self.derivative(u, v, 1));
         [du, dv]
+    }
+
+    /// `∂X/∂u` (`k = 0`) or `∂X/∂v` (`k = 1`) at `(u, v)` by differences of step `h` within
+    /// the rectangle (`X` may not be defined outside it): central where the rectangle allows,
+    /// else one-sided on three points, both of second order; across the whole rectangle if it
+    /// is narrower than two steps. Not inlined: one copy serves both parameters.
+    #[inline(never)]
+    fn derivative(&self, u: S, v: S, k: usize) -> Vec3<S> {
+        let (at, range) = if k == 0 {
+            (u, self.params[0])
+        } else {
+            (v, self.params[1])
+        };
+        let g = |s: S| {
+            if k == 0 {
+                (self.surface)(s, v)
+            } else {
+                (self.surface)(u, s)
+            }
+        };
+        let h = self.h;
+        let (below, above) = (at - h, at + h);
+        if below >= range.min && above <= range.max {
+            return (g(above) - g(below)) * (S::ONE / (h + h));
+        }
+        // Inward: f′ ≈ (4f(a + s) − 3f(a) − f(a + 2s)) / 2s = (3(f₁ − f₀) + f₁ − f₂) / 2s.
+        let s = if above <= range.max { h } else { -h };
+        let (near, far) = (at + s, at + s + s);
+        if !(far >= range.min && far <= range.max && at >= range.min && at <= range.max) {
+            return (g(range.max) - g(range.min)) * (S::ONE / (range.max - range.min));
+        }
+        let (f0, f1, f2) = (g(at), g(near), g(far));
+        let rise = f1 - f0;
+        (rise + rise + rise + (f1 - f2)) * (S::ONE / (s + s))
     }
 
     fn normal_at(&self, u: S, v: S) -> Option<Vec3<S>> {
@@ -549,24 +580,6 @@ impl<S: Scalar> Parametric<S> {
             }
         }
         best
-    }
-}
-
-/// The derivative of `g` at `at` by differences of step `h` within `range` (`g` may not be
-/// defined outside it): central where the range allows, else one-sided on three points, both
-/// of second order; over the whole range if it is narrower than two steps.
-fn derivative<S: Scalar>(g: impl Fn(S) -> Vec3<S>, at: S, range: Interval<S>, h: S) -> Vec3<S> {
-    let two_h = h + h;
-    let inverse = S::ONE / two_h;
-    let (three, four) = (S::from_int(3), S::from_int(4));
-    if at - h >= range.min && at + h <= range.max {
-        (g(at + h) - g(at - h)) * inverse
-    } else if at + two_h <= range.max && at >= range.min {
-        (g(at + h) * four - g(at) * three - g(at + two_h)) * inverse
-    } else if at - two_h >= range.min && at <= range.max {
-        (g(at) * three - g(at - h) * four + g(at - two_h)) * inverse
-    } else {
-        (g(range.max) - g(range.min)) * (S::ONE / (range.max - range.min))
     }
 }
 
