@@ -19,13 +19,14 @@
 //! each step solving the system of Jacobian `[D, −X_u, −X_v]` by Cramer's rule
 //! (determinant `D·(X_u × X_v)`), a step longer than the piece in `u` or `v` cut to it (near a
 //! fold or for a grazing ray the system is nearly singular, and a full step would leap to a
-//! root far away, often a farther one), with `(u, v)` kept in the rectangle. An iterate counts as a
-//! hit when its residual is within the [`tolerance`](Subdivision::tolerance) in every
+//! root far away, often a farther one), with `(u, v)` kept in the rectangle. An iterate counts
+//! as a hit when its residual is within the [`tolerance`](Subdivision::tolerance) in every
 //! coordinate, its `(u, v)` in the rectangle and its `t` in the interval; the interval then
 //! shrinks to it, and the search goes on where a nearer hit can still be.
 //!
-//! The normal is `X_u × X_v` normalised (the partial derivatives given, or central differences
-//! of step `h` in the parameters); `front_face` is `normal · D < 0`. A hit where that cross
+//! The normal is `X_u × X_v` normalised (the partial derivatives given, or differences of step
+//! `h` in the parameters: central, or one-sided on three points at the rectangle's edges, both
+//! of second order); `front_face` is `normal · D < 0`. A hit where that cross
 //! product is zero or not finite (a sphere's pole) has no normal and is reported as a miss.
 //!
 //! # What it guarantees
@@ -50,7 +51,7 @@
 //! `X` once at its centre for its box (tested when the piece is made, and again against the
 //! shrunk interval, without `X`, when its turn comes). Each piece at the deepest level runs
 //! at most `newton` Newton steps, each one evaluation of `X` and one of its partial
-//! derivatives (four of `X` by differences), plus one for the normal of a root. When the
+//! derivatives (four to six of `X` by differences), plus one for the normal of a root. When the
 //! budget runs out, the nearest root found so far is the answer. `any_hit` stops at the first
 //! root found; it finds one exactly when `closest_hit` does, since both visit the pieces in
 //! the same order until then. The stack holds one pending piece per level
@@ -69,7 +70,7 @@
 //! A hit's residual is within the tolerance (above); its `t` error is the tolerance's. Measured
 //! by `tests/parametric.rs` against the analytic sphere
 //! ([`reference::ray_sphere`](crate::reference::ray_sphere)) on a sphere parametrised by its
-//! angles, in f32, f64 and Q16: no root missed, none on another root than the first, every
+//! angles, in f32, f64, Q16 and Q24: no root missed, none on another root than the first, every
 //! hit within the tolerance (the figures: the README's *Parametric surfaces*).
 //!
 //! # Domain
