@@ -200,9 +200,10 @@ pub(crate) enum Passage<S: Scalar> {
     },
 }
 
-/// Where the ray enters or leaves the solid.
+/// Where the ray enters or leaves the solid (this cylinder, or the [cone](crate::cone), whose
+/// side is its quadric's).
 #[derive(Clone, Copy)]
-enum Part<S: Scalar> {
+pub(crate) enum Part<S: Scalar> {
     /// A cap.
     Cap(Cap<S>),
     /// The side: a root of its quadratic.
@@ -212,7 +213,7 @@ enum Part<S: Scalar> {
 impl<S: Scalar> Part<S> {
     /// The parts a passage enters and leaves the cylinder on, or `None` for a miss.
     #[inline(always)]
-    fn of(passage: Passage<S>) -> Option<(Self, Self)> {
+    pub(crate) fn of(passage: Passage<S>) -> Option<(Self, Self)> {
         use Rim::{After, Before, Inside};
         match passage {
             Passage::Level(level) => (level == Level::Within).then_some((Part::Side, Part::Side)),

@@ -96,7 +96,7 @@
 //!
 //! [`scene::Scene`] answers the same two queries over a borrowed slice of objects (spheres,
 //! planes, [boxes](cuboid::Cuboid), [discs](disc::Disc), [cylinders](cylinder::Cylinder),
-//! [capsules](capsule::Capsule), [oriented boxes](oriented_box::OrientedBox), triangles, prepared
+//! [capsules](capsule::Capsule), [cones](cone::Cone), [oriented boxes](oriented_box::OrientedBox), triangles, prepared
 //! triangles, indexed [`scene::Mesh`]es,
 //! [`implicit::Implicit`] surfaces), so that a firmware scene is a `static` in flash, built by `const fn`s and checked
 //! at compile time; [`scene::SceneBuffer`] (feature `heapless`) is filled at run time.
@@ -180,6 +180,7 @@ pub mod aabb;
 mod bound;
 pub mod bvh;
 pub mod capsule;
+pub mod cone;
 pub mod cuboid;
 pub mod cylinder;
 pub mod disc;

@@ -564,6 +564,45 @@ pub trait Scalar: Arithmetic + Send + Sync {
         c: Self::E2,
     ) -> Option<Self::E4>;
 
+    /// Whether a [cone](crate::cone)'s quarter discriminant is not negative: `|x|² ≥ z²`,
+    /// `x` and `z` of degree three (its discriminant is `height²·(|x|² − z²)`, of degree
+    /// eight). Floats scale `x` and `z` by a power of two to about one first, so that their
+    /// squares neither underflow nor overflow; fixed point decides exactly, in 64-bit words
+    /// unless the squares' leading 62 bits leave it open.
+    ///
+    /// ```
+    /// use isect::{Scalar, Vec3};
+    ///
+    /// assert!(f32::cone_covers(Vec3::new(3.0, 4.0, 0.0), 5.0));
+    /// assert!(!f32::cone_covers(Vec3::new(3e-30, 4e-30, 0.0), 5.000001e-30));
+    /// ```
+    fn cone_covers(x: Vec3<Self::E3>, z: Self::E3) -> bool;
+
+    /// A root of a [cone](crate::cone)'s quadratic `a t² + 2b t + c` (`quadratic = [a, b, c]`,
+    /// any sign of `a`), its quarter discriminant `height²·(|x|² − z²)` (clamped at zero): the
+    /// entry, where `a t + b = −√disc`, or with `exit` the exit (`+√disc`), from whichever of
+    /// `q/a` and `c/q`, `q = −(b + sign(b)·√disc)`, does not cancel. Floats round it once per
+    /// step; fixed point rounds it to the nearest step from a square root of 31 significant
+    /// bits. `None` where it is not finite (not representable).
+    ///
+    /// ```
+    /// use isect::{Scalar, Vec3};
+    ///
+    /// // t² − 3t + 2 (roots 1 and 2): b = −1.5, disc = 0.25 = 1²·(0.5² − 0²).
+    /// let x = Vec3::new(0.5f32, 0.0, 0.0);
+    /// assert_eq!(f32::cone_root(x, 0.0, 1.0, [1.0, -1.5, 2.0], false), Some(1.0));
+    /// assert_eq!(f32::cone_root(x, 0.0, 1.0, [1.0, -1.5, 2.0], true), Some(2.0));
+    /// // −t² + 3t − 2: the same roots, the exit now the smaller one.
+    /// assert_eq!(f32::cone_root(x, 0.0, 1.0, [-1.0, 1.5, -2.0], true), Some(1.0));
+    /// ```
+    fn cone_root(
+        x: Vec3<Self::E3>,
+        z: Self::E3,
+        height: Self::E1,
+        quadratic: [Self::E4; 3],
+        exit: bool,
+    ) -> Option<Self>;
+
     /// Which roots of `a t² + 2b t + c` (`a > 0`, real roots) lie in `interval`, decided
     /// without forming them: `[entry, exit]`, the exit only where the entry is not (`false`
     /// where it is), or with `exit_only` the exit alone, whatever the entry (as the
@@ -1334,6 +1373,34 @@ macro_rules! impl_float {
                 let disc = ar2 - f.cross(d).length_squared();
                 let ok = disc >= 0.0 && Exact::is_finite(disc) && Exact::is_finite(c);
                 ok.then_some(disc)
+            }
+
+            #[inline]
+            fn cone_covers(x: Vec3<Self>, z: Self) -> bool {
+                let k = Self::unit_exponent(&[x.x, x.y, x.z, z]);
+                let (x, z) = (x.map(|v| v.scale_pow2(k)), z.scale_pow2(k));
+                x.length_squared() >= z * z
+            }
+
+            #[inline]
+            fn cone_root(
+                x: Vec3<Self>,
+                z: Self,
+                height: Self,
+                [a, b, c]: [Self; 3],
+                exit: bool,
+            ) -> Option<Self> {
+                let k = Self::unit_exponent(&[x.x, x.y, x.z, z]);
+                let (x, z) = (x.map(|v| v.scale_pow2(k)), z.scale_pow2(k));
+                let disc = x.length_squared() - z * z;
+                let disc = if disc > 0.0 { disc } else { 0.0 };
+                let root = height * Arithmetic::sqrt(disc).scale_pow2(-k);
+                let q = if b >= 0.0 { -(b + root) } else { root - b };
+                if q == 0.0 {
+                    return (a != 0.0).then_some(0.0);
+                }
+                let t = if (b >= 0.0) != exit { q / a } else { c / q };
+                Exact::is_finite(t).then_some(t)
             }
 
             #[inline]

@@ -765,6 +765,127 @@ pub(crate) fn scaled_root(b: i64, disc: i128) -> (i128, u32) {
     (if b >= 0 { -(b + root) } else { root - b }, k)
 }
 
+/// `x₀² + x₁² + x₂² ≥ z²`, exactly, for `|xᵢ|, |z| < 2⁹⁶` (a cone's discriminant, of degree
+/// six, is `|x|² − z²`): first on the values cut to 62 bits, which decides unless the cut
+/// squares' bounds overlap, then in 256 bits (pairs of `u128`), on that path only.
+#[inline]
+pub(crate) fn squares_cover(x: [i128; 3], z: i128) -> bool {
+    let largest =
+        x[0].unsigned_abs() | x[1].unsigned_abs() | x[2].unsigned_abs() | z.unsigned_abs();
+    let s = bits(largest).saturating_sub(62);
+    let cut = |v: i128| (v.unsigned_abs() >> s) as i64;
+    let square = |v: i64| mul_64(v, v);
+    let (below, z_cut) = (x.map(cut), cut(z));
+    let low = square(below[0]) + square(below[1]) + square(below[2]);
+    if s == 0 {
+        return low >= square(z_cut);
+    }
+    // The values lie in [cut, cut + 1)·2^s.
+    let high = square(below[0] + 1) + square(below[1] + 1) + square(below[2] + 1);
+    if low >= square(z_cut + 1) {
+        return true;
+    }
+    if high <= square(z_cut) {
+        return false;
+    }
+    squares_excess(x, z).is_some()
+}
+
+/// `v²` as `(high, low)` 128-bit words, for `v < 2⁹⁶`.
+#[inline]
+fn square_wide(v: u128) -> (u128, u128) {
+    let (high, low) = ((v >> 64) as u64, v as u64);
+    let low2 = u128::from(low) * u128::from(low);
+    // Below 2⁹⁷.
+    let cross = (u128::from(high) * u128::from(low)) << 1;
+    let (sum, carry) = low2.overflowing_add(cross << 64);
+    (
+        u128::from(high) * u128::from(high) + (cross >> 64) + u128::from(carry),
+        sum,
+    )
+}
+
+/// `|x|² − z²` in 256 bits, `(high, low)`, or `None` where it is negative, for
+/// `|xᵢ|, |z| < 2⁹⁶`.
+#[inline]
+fn squares_excess(x: [i128; 3], z: i128) -> Option<(u128, u128)> {
+    let [a, b, c] = x.map(|v| square_wide(v.unsigned_abs()));
+    let (low, carry_ab) = a.1.overflowing_add(b.1);
+    let (low, carry_c) = low.overflowing_add(c.1);
+    let high = a.0 + b.0 + c.0 + u128::from(carry_ab) + u128::from(carry_c);
+    let z2 = square_wide(z.unsigned_abs());
+    if (high, low) < z2 {
+        return None;
+    }
+    let (low, borrow) = low.overflowing_sub(z2.1);
+    Some((high - z2.0 - u128::from(borrow), low))
+}
+
+/// `√x` for a 256-bit `x = (high, low)` below 2¹⁹²: `(r, k)` with `r·2^k` within
+/// `2⁻⁶¹·√x` of it, `r < 2⁶³`. The top 126 bits (an even shift `2k`), their root to 31 bits
+/// ([`isqrt_128`]) and one Newton–Raphson step, which squares its relative error.
+#[inline]
+fn sqrt_wide((high, low): (u128, u128)) -> (u64, u32) {
+    let size = if high != 0 {
+        128 + bits(high)
+    } else {
+        bits(low)
+    };
+    let k = size.saturating_sub(126).div_ceil(2);
+    let top = match 2 * k {
+        0 => low,
+        s if s < 128 => (low >> s) | (high << (128 - s)),
+        s => high >> (s - 128),
+    };
+    if top == 0 {
+        return (0, 0);
+    }
+    let (r, j) = isqrt_128(top);
+    let r = u128::from(r) << j;
+    // (r + top/r)/2 from r within 2⁻³⁰ of √top: within 2⁻⁶¹ (and below 2⁶³).
+    let next = (r + top.checked_div(r).unwrap_or(0)) >> 1;
+    (next.min(u128::from(u64::MAX >> 1)) as u64, k)
+}
+
+/// A root of a cone's quadratic `a t² + 2b t + c` with `frac` fractional bits, rounded to the
+/// nearest step: the entry (where `a t + b = −√disc`) or with `exit` the exit (`+√disc`),
+/// `disc = b² − ac = height²·(|x|² − z²)` (zero where that is negative). `|x|² − z²` is formed
+/// exactly in 256 bits and its root within `2⁻⁶¹` of itself ([`sqrt_wide`]); the root is
+/// `q/a` or `c/q`, `q = −(b + sign(b)·√disc)`, whichever does not cancel, divided on the
+/// divisor's 93 leading bits: within `0.5 + 2⁻³¹` steps of the exact root. `None` where it is
+/// not below 2³¹ steps. `|xᵢ|, |z| < 2⁹⁶`, `0 ≤ height < 2³¹`, `|a|, |b|, |c| < 2¹²³` and
+/// `height·√(|x|² − z²) < 2¹²³`.
+#[inline]
+pub(crate) fn cone_root(
+    x: [i128; 3],
+    z: i128,
+    height: i32,
+    [a, b, c]: [i128; 3],
+    exit: bool,
+    frac: u32,
+) -> Option<i32> {
+    let (root, k) = sqrt_wide(squares_excess(x, z).unwrap_or((0, 0)));
+    let root = mul_64(i64::from(height), root as i64) << k;
+    let q = if b >= 0 { -(b + root) } else { root - b };
+    if q == 0 {
+        // b = 0 and a double root: t = 0 (a = 0 too: no root).
+        return (a != 0).then_some(0);
+    }
+    let (num, den) = if (b >= 0) != exit { (q, a) } else { (c, q) };
+    let (num, den) = if den < 0 { (-num, -den) } else { (num, den) };
+    // Both cut so that the divisor is below 2⁹⁴ and the dividend below 2^(124 − frac): a
+    // quotient below 2³¹ keeps the divisor's 93 leading bits.
+    let shift = (bits(den as u128).saturating_sub(94))
+        .max((bits(num.unsigned_abs()) + frac).saturating_sub(124));
+    let den = den >> shift;
+    if den <= 0 {
+        return None;
+    }
+    let magnitude = (num.unsigned_abs() >> shift) as i128;
+    let num = if num < 0 { -magnitude } else { magnitude };
+    div_round_by(num, den, frac, Reciprocal::new(den as u128))
+}
+
 /// `√x` to 31 significant bits: `(r, k)` with `r · 2^k ≤ √x < (r + 1) · 2^k`, `r < 2³²`.
 #[inline]
 pub(crate) fn isqrt_128(x: u128) -> (u32, u32) {

@@ -631,6 +631,23 @@ macro_rules! fixed_scalar {
             }
 
             #[inline]
+            fn cone_covers(x: Vec3<Cubic<$frac>>, z: Cubic<$frac>) -> bool {
+                integer::squares_cover([x.x.0, x.y.0, x.z.0], z.0)
+            }
+
+            #[inline]
+            fn cone_root(
+                x: Vec3<Cubic<$frac>>,
+                z: Cubic<$frac>,
+                height: Linear<$frac>,
+                [a, b, c]: [Quartic<$frac>; 3],
+                exit: bool,
+            ) -> Option<Self> {
+                let t = integer::cone_root([x.x.0, x.y.0, x.z.0], z.0, height.0, [a.0, b.0, c.0], exit, $frac)?;
+                Some(Self::from_bits(t))
+            }
+
+            #[inline]
             fn roots_within(
                 a: Quadratic<$frac>,
                 b: Quadratic<$frac>,

@@ -125,6 +125,12 @@ pub enum Measures {
         /// The sphere's radius.
         radius: f64,
     },
+    /// A surface whose normal turns with its point at a local radius that may be far below the
+    /// shape's size (a [cone](crate::cone::Cone) near its apex): a fixed-point normal errs by
+    /// its point's step over that radius at the hit's incidence, so its error is weighed by
+    /// `k / (k + 1)`, `k = scale / condition` from the oracle's [`Outcome`] (`r·cos θ` at a
+    /// local radius `r`).
+    Curved,
     /// A plane.
     Plane,
     /// A box ([`Cuboid`](crate::cuboid::Cuboid), or an
@@ -558,6 +564,10 @@ fn errors<S: Checked>(
     let (t, normal) = if S::FIXED {
         let weight = match shape {
             Measures::Sphere { radius: r } => r / (r + 1.0),
+            Measures::Curved => {
+                let k = outcome.scale / outcome.condition;
+                k / (k + 1.0)
+            }
             _ => 1.0,
         };
         ((t - reference.t).abs(), normal_diff * weight)

@@ -698,6 +698,296 @@ pub fn ray_cylinder(
     }
 }
 
+/// The first hit of `query` on the solid cone of `center`, axis `axis` (0, 1, 2 for x, y, z),
+/// `half_height` and `radius`: apex at `center + half_height·e_axis`, a base of `radius` at
+/// `center − half_height·e_axis`.
+///
+/// The double cone `H²|f' + tD'|² = r²a(t)²` (`f = O − C`, `'` dropping the axial component,
+/// `H = 2h`, `a(t) = h − f_k − tD_k` the depth below the apex) by the full quadratic formula:
+/// inside it over `[t₁, t₂]` (a leading coefficient `A > 0`), outside it (`A < 0`: both
+/// nappes) or from one root on (`A = 0`); each of those pieces cut to the slab `0 ≤ a ≤ H`
+/// by division, and the cone crossed over the piece that is left (the upper nappe lies
+/// outside the slab). Entered on the part of the later start, left on the part of the earlier
+/// end. Margin, relative to `L = |O − C| + r + h`: the ray's distance from grazing the side,
+/// `|r·|u| − H·|w|| / (2(r + H)·|D|)` (`u = a(0)·D' + D_k·f'`, `w = (f' × D')_k`: the
+/// discriminant is `H²(r²|u|² − H²w²)`); a ray parallel to the base against the slab; the
+/// gaps between each end of the crossing and the other part's (the rim, the apex) and
+/// between entry and exit, each weighted by the speeds along the ray of the two ends; and the
+/// entry and exit against the interval's ends.
+///
+/// ```
+/// use isect::reference::{Query, ray_cone};
+///
+/// let query = Query { origin: [0.0, -5.0, 0.25], direction: [0.0, 1.0, 0.0], t_min: 0.0, t_max: f64::INFINITY };
+/// let hit = ray_cone(&query, [0.0; 3], 1, 1.0, 0.5).hit.unwrap();
+/// assert_eq!((hit.t, hit.normal), (4.0, [0.0, -1.0, 0.0]));
+/// // Straight down onto the apex: a boundary.
+/// let apex = Query { origin: [0.0, 5.0, 0.0], direction: [0.0, -1.0, 0.0], ..query };
+/// assert_eq!(ray_cone(&apex, [0.0; 3], 1, 1.0, 0.5).margin, 0.0);
+/// ```
+#[must_use]
+pub fn ray_cone(
+    query: &Query,
+    center: [f64; 3],
+    axis: usize,
+    half_height: f64,
+    radius: f64,
+) -> Outcome {
+    if !axial_valid(query, center, axis, half_height, radius) || !(half_height > 0.0) {
+        return INVALID;
+    }
+    // The discriminant is of degree eight: solved with lengths and the direction scaled by
+    // powers of two (exactly) to about one, so that no intermediate leaves `f64`'s range.
+    let pow2 = |x: f64| 2f64.powi(x.log2().floor() as i32);
+    let big = |v: [f64; 3]| v.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    let lengths = pow2(
+        big(query.origin)
+            .max(big(center))
+            .max(half_height)
+            .max(radius),
+    );
+    let speed = pow2(big(query.direction));
+    let (to_t, from_t) = (lengths / speed, speed / lengths);
+    let scaled = Query {
+        origin: query.origin.map(|x| x / lengths),
+        direction: query.direction.map(|x| x / speed),
+        t_min: query.t_min * from_t,
+        t_max: query.t_max * from_t,
+    };
+    let mut outcome = ray_cone_scaled(
+        &scaled,
+        center.map(|x| x / lengths),
+        axis,
+        half_height / lengths,
+        radius / lengths,
+    );
+    if let Some(hit) = &mut outcome.hit {
+        hit.t *= to_t;
+        hit.point = hit.point.map(|x| x * lengths);
+    }
+    outcome.scale *= lengths;
+    outcome.end_gap *= to_t;
+    outcome
+}
+
+/// [`ray_cone`] on a query scaled to about one.
+fn ray_cone_scaled(
+    query: &Query,
+    center: [f64; 3],
+    axis: usize,
+    half_height: f64,
+    radius: f64,
+) -> Outcome {
+    let (o, d) = (v(query.origin), v(query.direction));
+    let f = sub(o, v(center));
+    let (r, h) = (Dd::from(radius), Dd::from(half_height));
+    let height = h + h;
+    let length = norm(f) + r + h;
+    let (mut fp, mut dp) = (f, d);
+    fp[axis] = Dd::ZERO;
+    dp[axis] = Dd::ZERO;
+    let (y, e) = (h - f[axis], -d[axis]);
+    let (h2, r2) = (height * height, r * r);
+    let a = h2 * dot(dp, dp) - r2 * e * e;
+    let b = h2 * dot(fp, dp) - r2 * y * e;
+    let c = h2 * dot(fp, fp) - r2 * y * y;
+    let relative = |x: Dd| (x.abs() / length).to_f64();
+    let miss = |margin: f64| Outcome {
+        hit: None,
+        margin,
+        scale: length.to_f64(),
+        condition: (length / r).to_f64(),
+        invalid: false,
+        end_gap: f64::INFINITY,
+    };
+    let u = sub(scale(dp, y), scale(fp, e));
+    let w = cross(fp, dp)[axis];
+    let speed = norm(d);
+    let mut margin =
+        relative((r * norm(u) - height * w.abs()) / (Dd::from(2.0) * (r + height) * speed));
+    // An end of a piece: its `t` (`None`: unbounded), its speed along the ray and what it is
+    // on: the side, the base or the apex.
+    #[derive(Clone, Copy, PartialEq)]
+    enum On {
+        Side,
+        Base,
+        Apex,
+    }
+    #[derive(Clone, Copy)]
+    struct End {
+        t: Option<Dd>,
+        speed: Dd,
+        on: On,
+    }
+    const OPEN: End = End {
+        t: None,
+        speed: Dd::ZERO,
+        on: On::Side,
+    };
+    let disc = b * b - a * c;
+    // The side's pieces, each an interval of `t` inside the double cone.
+    let side_end = |t: Dd| {
+        // The speed at which the ray crosses the side: `|Q'(t)| / |∇Q|`.
+        let q = add(fp, scale(dp, t));
+        let depth = y + t * e;
+        let mut gradient = scale(q, h2);
+        gradient[axis] = r2 * depth;
+        End {
+            t: Some(t),
+            speed: (Dd::from(2.0) * (a * t + b)).abs() / (Dd::from(2.0) * norm(gradient)),
+            on: On::Side,
+        }
+    };
+    let mut pieces: [Option<(End, End)>; 2] = [None, None];
+    if a.is_zero() {
+        if b.is_zero() {
+            if c <= Dd::ZERO {
+                pieces[0] = Some((OPEN, OPEN));
+            }
+        } else {
+            let t = -c / (Dd::from(2.0) * b);
+            pieces[0] = Some(if b > Dd::ZERO {
+                (OPEN, side_end(t))
+            } else {
+                (side_end(t), OPEN)
+            });
+        }
+    } else if disc >= Dd::ZERO {
+        let root = disc.sqrt();
+        let (t1, t2) = ((-b - root) / a, (-b + root) / a);
+        let (lo, hi) = if t1 < t2 { (t1, t2) } else { (t2, t1) };
+        if a > Dd::ZERO {
+            pieces[0] = Some((side_end(lo), side_end(hi)));
+        } else {
+            pieces[0] = Some((OPEN, side_end(lo)));
+            pieces[1] = Some((side_end(hi), OPEN));
+        }
+    } else if a < Dd::ZERO {
+        // Outside the double cone nowhere: the whole line is inside it.
+        pieces[0] = Some((OPEN, OPEN));
+    }
+    // The slab `0 ≤ a(t) ≤ H`.
+    let (slab_in, slab_out) = if e.is_zero() {
+        margin = margin.min(relative(h - f[axis].abs()));
+        if f[axis].abs() > h {
+            return miss(margin);
+        }
+        (
+            End {
+                on: On::Base,
+                ..OPEN
+            },
+            End {
+                on: On::Base,
+                ..OPEN
+            },
+        )
+    } else {
+        // a(t) = 0 at the apex, H at the base.
+        let (apex, base) = (-y / e, (height - y) / e);
+        let end = |t: Dd, on: On| End {
+            t: Some(t),
+            speed: e.abs(),
+            on,
+        };
+        if apex < base {
+            (end(apex, On::Apex), end(base, On::Base))
+        } else {
+            (end(base, On::Base), end(apex, On::Apex))
+        }
+    };
+    let gap = |x: End, y: End| match (x.t, y.t) {
+        (Some(tx), Some(ty)) => {
+            ((tx - ty).abs() * x.speed * y.speed / (length * (x.speed + y.speed))).to_f64()
+        }
+        _ => f64::INFINITY,
+    };
+    let later = |x: End, y: End| match (x.t, y.t) {
+        (Some(tx), Some(ty)) if ty > tx => y,
+        (None, Some(_)) => y,
+        _ => x,
+    };
+    let earlier = |x: End, y: End| match (x.t, y.t) {
+        (Some(tx), Some(ty)) if ty < tx => y,
+        (None, Some(_)) => y,
+        _ => x,
+    };
+    let mut crossing = None;
+    for (side_in, side_out) in pieces.into_iter().flatten() {
+        margin = margin
+            .min(gap(side_in, slab_in))
+            .min(gap(side_out, slab_out));
+        let (entry, exit) = (later(side_in, slab_in), earlier(side_out, slab_out));
+        margin = margin.min(gap(entry, exit));
+        if let (Some(t_in), Some(t_out)) = (entry.t, exit.t) {
+            if t_in <= t_out {
+                crossing = Some((entry, exit, t_in, t_out));
+            }
+        }
+    }
+    let Some((entry, exit, t_in, t_out)) = crossing else {
+        return miss(margin);
+    };
+    for end in [entry, exit] {
+        margin = margin.min(end_margin(
+            query,
+            &[end.t.unwrap_or(Dd::ZERO)],
+            end.speed,
+            length,
+        ));
+    }
+    let pick = if in_interval(query, t_in) {
+        Some((entry, t_in, true))
+    } else if in_interval(query, t_out) {
+        Some((exit, t_out, false))
+    } else {
+        None
+    };
+    let hit = pick.map(|(end, t, front_face)| {
+        let mut point = out(add(o, scale(d, t)));
+        let mut normal = [0.0; 3];
+        let mut condition = 1.0;
+        match end.on {
+            On::Base => {
+                point[axis] = (Dd::from(center[axis]) - h).to_f64();
+                normal[axis] = -1.0;
+            }
+            On::Apex => {
+                point[axis] = (Dd::from(center[axis]) + h).to_f64();
+                normal[axis] = 1.0;
+            }
+            On::Side => {
+                let q = add(fp, scale(dp, t));
+                let mut gradient = scale(q, h2);
+                gradient[axis] = r2 * (y + t * e);
+                let n = norm(gradient);
+                normal = out(scale(gradient, Dd::ONE / n));
+                // The normal turns with the point about the axis at the local radius.
+                let cos = (dot(gradient, d) / (n * speed)).abs();
+                condition = (length / (norm(q) * cos)).to_f64();
+            }
+        }
+        (
+            RefHit {
+                t: t.to_f64(),
+                point,
+                normal,
+                front_face,
+                barycentric: None,
+            },
+            condition,
+        )
+    });
+    Outcome {
+        hit: hit.map(|(h, _)| h),
+        margin,
+        scale: length.to_f64(),
+        condition: hit.map_or((length / r).to_f64(), |(_, k)| k),
+        invalid: false,
+        end_gap: end_gap(query, &[t_in, t_out]),
+    }
+}
+
 /// The first hit of `query` on the capsule of `center`, axis `axis` (0, 1, 2 for x, y, z),
 /// `half_length` and `radius`: the points within `radius` of the segment
 /// `center ± half_length·e_axis`.

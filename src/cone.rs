@@ -1,0 +1,571 @@
+//! Ray–cone intersection: a solid capped cone whose axis is along x, y or z.
+//!
+//! # Method
+//!
+//! The cone of centre `C`, axis `k`, half-height `h` and radius `r` has its apex at
+//! `C + h·e_k` and its base, a disc of radius `r`, at `C − h·e_k` (parry3d's `Cone`). With
+//! `f = O − C`, `'` dropping the axial component, `H = 2h` and `a(t) = h − f_k − t·D_k` the
+//! depth below the apex, the solid is where `H·|f' + tD'| ≤ r·a(t)` and `0 ≤ a(t) ≤ H`: the
+//! double cone `Q(t) = H²|f' + tD'|² − r²a(t)² ≤ 0` within the slab between the apex's plane
+//! and the base's, which keeps only the lower nappe. `Q(t) = A t² + 2B t + C` (of degree four
+//! in the inputs) is E. Haines's ray–quadric form ("Essential Ray Tracing Algorithms", in
+//! A. Glassner (ed.), *An Introduction to Ray Tracing*, 1989, §2.5); its discriminant,
+//! expanded as the sphere's is by Lagrange's identity (Haines, Günther and Akenine-Möller,
+//! *Ray Tracing Gems*, 2019, ch. 7), is
+//!
+//! `B² − AC = H²·(r²·|y·D' − e·f'|² − H²·(f' × D')_k²)`, with `y = h − f_k`, `e = −D_k`,
+//!
+//! a difference of two squares of values of degree three that does not cancel until the ray
+//! grazes the cone.
+//!
+//! As for the [cylinder](crate::cylinder), whose steps this follows, the quadric's interval and
+//! the slab's are never compared as numbers: the slab's ends are decided on their own
+//! crossings. The base's crossing is inside the rim (the disc's test), the apex's only
+//! through the apex itself; a crossing outside is before the quadric's interval if `Q` falls
+//! there (the ray moves in) and after it otherwise. Unlike the cylinder's, the quadric's
+//! leading coefficient `A` takes either sign (a ray steeper than the cone's side meets both
+//! nappes), so the roots are labelled by the slope, not by order: the entry is where
+//! `A t + B = −√disc`, the exit where `A t + B = +√disc`, each formed as `q/A` or `C/q`,
+//! `q = −(B + sign(B)·√disc)`, whichever does not cancel (*Numerical Recipes* §5.6).
+//!
+//! The surface is the closed side and base: the entry in the interval is a front-face hit,
+//! else the exit a back-face hit (from an origin inside). The side's normal is the quadric's
+//! gradient `(H²·(P − C)', r²·a)` normalised, the base's `−e_k` exactly, with the hit's axial
+//! coordinate the base's own; at the apex (the only point a ray can enter there) the normal
+//! is `+e_k`.
+//!
+//! # Exit order
+//!
+//! 1. Radius or half-height not positive (or `NaN`), fixed point: any input outside
+//!    [`Scalar::DOMAIN`]: miss.
+//! 2. Floats: the cylinder's step 2 (the query rescaled by powers of two where its fourth
+//!    powers would leave the moderate range).
+//! 3. The slab left before `t = 0` on an interval from `t ≥ 0`, or a ray parallel to the base
+//!    outside the slab: miss. No square root, no division.
+//! 4. Each end's crossing against its rim and, outside it, `Q`'s slope there: which part the
+//!    entry and exit are on, or a miss. Floats divide once per end here; fixed point does not.
+//! 5. Where both are on the side, a negative discriminant (the sign of `|x|² − z²`, exact in
+//!    fixed point: [`Scalar::cone_covers`]): miss, with no square root and no division.
+//! 6. The entry in the interval, else the exit: the base's `t` (fixed point: decided exactly
+//!    on the quotient rounded to the step, [`Scalar::ratio_within2`]), or the side's root
+//!    ([`Scalar::cone_root`], a square root and a division) checked against the interval.
+//! 7. `closest_hit` only: the normal (the side's needs a square root).
+//!
+//! # Error bound
+//!
+//! Measured by `tests/cone.rs` against [`reference::ray_cone`](crate::reference::ray_cone) on
+//! 500,000 cases per type (uniform, aimed at the rim, the silhouette, the apex or the base's
+//! plane and moved off it down to the type's precision, origins inside or on the surface,
+//! rays along or across the axis, scaled by 10^±6 (f32) or 10^±60 (f64); 400,000 unscaled
+//! for the fixed-point types), in the units of [`ErrorBound`](crate::ErrorBound) (ε the type's
+//! machine epsilon, a step the fixed-point type's; the normal's error weighed by `r / (r + 1)`
+//! in fixed point, as the sphere's):
+//!
+//! | type | band | t | normal |
+//! |------|------|---|--------|
+//! | f32 | 16ε | 8ε | 4ε |
+//! | f64 | 16ε | 8ε | 4ε |
+//! | Q16, Q24 | 2 steps | 2 steps | 4 steps |
+//!
+//! These are the bounds the tests hold the kernel to (its [`Measured`](crate::Measured)
+//! implementation, below); the widest errors measured are in the README's accuracy table,
+//! which `.ci/accuracy-table` writes from that test's output. Fixed point decides exactly
+//! which parts the ray meets (the rims, the slopes and the discriminant's sign: degree six,
+//! the only test of the crate past 128 bits, in 256 only where 62-bit cuts leave it open) and
+//! the base's `t` on its quotient rounded to the step, but the side's root comes from a square
+//! root of 31 significant bits: a side root within a step or two of an interval's end is
+//! the band.
+//!
+//! # Domain
+//!
+//! Floats: finite centre, half-height, radius, origin and direction, with `f = O − C` and the
+//! base's and apex's planes `C_k ± h` finite, at any scale down to the subnormals (step 2),
+//! and a hit `t` that is normal or zero with a finite point. Outside it the query is a miss,
+//! never a wrong or non-finite hit: `tests/extreme.rs` checks 10⁶ `f32` cases across the
+//! whole exponent range and 10⁶ `f64` cases scaled across it. Fixed point: centre,
+//! half-height, radius, origin and direction within [`Scalar::DOMAIN`], the interval's ends
+//! valid.
+
+use crate::aabb::Aabb;
+use crate::cuboid::Face;
+use crate::cylinder::{Cap, Cylinder, Level, Part, Passage, Rim};
+use crate::error::InputError;
+use crate::hit::Hit;
+use crate::interval::Interval;
+use crate::ray::Ray;
+use crate::scalar::{Exact, Scalar};
+use crate::shape::Shape;
+use crate::vec3::{Axis, Vec3};
+
+/// A solid cone with a flat base, its axis along x, y or z: apex at `center + half_height`
+/// along the axis, base of `radius` at `center − half_height`, as parry3d's `Cone`.
+///
+/// A radius or half-height that is not positive is never hit.
+///
+/// ```
+/// use isect::cone::Cone;
+/// use isect::{Axis, Interval, Ray, Shape, Vec3};
+///
+/// // A traffic cone on the floor: base radius 0.5 at y = 0, apex at y = 2.
+/// static MARKER: Cone<f32> = Cone::new(Vec3::new(0.0, 1.0, 0.0), Axis::Y, 1.0, 0.5);
+///
+/// // Level with the middle, where the radius is 0.25.
+/// let ray = Ray::new(Vec3::new(-5.0, 1.0, 0.0), Vec3::new(1.0, 0.0, 0.0));
+/// let side = MARKER.closest_hit(&ray, Interval::FORWARD).unwrap();
+/// assert_eq!(side.t, 4.75);
+/// assert!(side.normal.x < 0.0 && side.normal.y > 0.0); // out and up
+///
+/// // From below, onto the base.
+/// let up = Ray::new(Vec3::new(0.25, -3.0, 0.0), Vec3::new(0.0, 1.0, 0.0));
+/// let base = MARKER.closest_hit(&up, Interval::FORWARD).unwrap();
+/// assert_eq!((base.t, base.normal), (3.0, Vec3::new(0.0, -1.0, 0.0)));
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "arbitrary", derive(arbitrary::Arbitrary))]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub struct Cone<S> {
+    /// The centre: the middle of the axis between the base and the apex.
+    pub center: Vec3<S>,
+    /// The axis the cone stands along, apex on its positive side.
+    pub axis: Axis,
+    /// Half the distance from the base to the apex.
+    pub half_height: S,
+    /// The base's radius.
+    pub radius: S,
+}
+
+// The measured error bounds ([`Measured`](crate::Measured)): `[band, t, normal, weights]` in
+// units of the type's ε or step.
+crate::bound::measured!(shape Cone, "cone",
+    f32: [16.0, 1e9, 1e9, 0.0], f64: [16.0, 1e9, 1e9, 0.0], Q16: [1e-6, 1e9, 1e9, 0.0], Q24: [1e-6, 1e9, 1e9, 0.0]);
+
+impl<S> Cone<S> {
+    /// The cone of `center`, `axis`, `half_height` and `radius`.
+    ///
+    /// ```
+    /// use isect::cone::Cone;
+    /// use isect::{Axis, Vec3};
+    ///
+    /// const SPIKE: Cone<f32> = Cone::new(Vec3::new(0.0, 0.0, 1.0), Axis::Z, 1.0, 0.1);
+    /// assert_eq!(SPIKE.axis, Axis::Z);
+    /// ```
+    #[inline]
+    pub const fn new(center: Vec3<S>, axis: Axis, half_height: S, radius: S) -> Self {
+        Self {
+            center,
+            axis,
+            half_height,
+            radius,
+        }
+    }
+}
+
+/// Where the ray enters or leaves the cone, found in the frame of the query that found it
+/// (step 2 may have scaled it): the base's crossing `num/den` or the apex, or the side at `t`
+/// with the quadric's gradient there (not normalised).
+enum Crossing<S: Scalar> {
+    End {
+        num: S::E1,
+        den: S::E1,
+        t: S,
+        apex: bool,
+        front_face: bool,
+    },
+    Side {
+        t: S,
+        gradient: Vec3<S::E3>,
+        front_face: bool,
+    },
+}
+
+impl<S: Scalar> Crossing<S> {
+    /// Floats: the crossing's `t`.
+    #[inline(always)]
+    fn t(&self) -> S {
+        match self {
+            Crossing::End { t, .. } | Crossing::Side { t, .. } => *t,
+        }
+    }
+
+    /// Floats: the crossing with its `t` replaced.
+    #[inline(always)]
+    fn with_t(mut self, new: S) -> Self {
+        match &mut self {
+            Crossing::End { t, .. } | Crossing::Side { t, .. } => *t = new,
+        }
+        self
+    }
+}
+
+/// `v` without its component on `axis`.
+#[inline(always)]
+fn flat<T: Exact>(mut v: Vec3<T>, axis: Axis) -> Vec3<T> {
+    v[axis] = T::ZERO;
+    v
+}
+
+impl<S: Scalar> Cone<S> {
+    /// The cone, checked: finite values within [`Scalar::DOMAIN`], a positive radius and a
+    /// positive half-height.
+    ///
+    /// ```
+    /// use isect::cone::Cone;
+    /// use isect::{Axis, InputError, Vec3};
+    ///
+    /// assert!(Cone::try_new(Vec3::ZERO, Axis::Z, 1.0f32, 1.0).is_ok());
+    /// assert_eq!(Cone::try_new(Vec3::ZERO, Axis::Z, 1.0f32, 0.0), Err(InputError::NonPositiveRadius));
+    /// assert_eq!(Cone::try_new(Vec3::ZERO, Axis::Z, 0.0f32, 1.0), Err(InputError::Empty));
+    /// ```
+    pub fn try_new(
+        center: Vec3<S>,
+        axis: Axis,
+        half_height: S,
+        radius: S,
+    ) -> Result<Self, InputError> {
+        let cylinder = Cylinder::try_new(center, axis, half_height, radius)?;
+        if !(half_height > S::ZERO) {
+            return Err(InputError::Empty);
+        }
+        Ok(Self::new(cylinder.center, axis, half_height, radius))
+    }
+
+    /// The cylinder of the same centre, axis, half-height and radius: the cone's bounding
+    /// solid, whose admission, scaling and box the cone shares.
+    #[inline(always)]
+    fn hull(&self) -> Cylinder<S> {
+        Cylinder::new(self.center, self.axis, self.half_height, self.radius)
+    }
+
+    /// Steps 3 and 4: how the ray passes the slab's ends and the side, or `None` for a miss.
+    /// The near and far [`Cap`]s are the slab's ends along the ray, `top` the apex's.
+    #[inline(never)]
+    fn passage(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<Passage<S>> {
+        let zero = S::E1::ZERO;
+        let axis = self.axis;
+        let f = ray.origin.exact() - self.center.exact();
+        let d = ray.direction.exact();
+        let (h, r) = (self.half_height.exact(), self.radius.exact());
+        let (fk, dk) = (f[axis], d[axis]);
+        if dk == zero {
+            return (-h <= fk && fk <= h).then_some(Passage::Level(Level::Within));
+        }
+        let down = dk < zero;
+        let (z, den) = if down { (-fk, -dk) } else { (fk, dk) };
+        let (near, far) = (-h - z, h - z);
+        let (two, step) = (S::from_int(2).exact(), S::MIN_POSITIVE.exact());
+        if interval.min >= S::ZERO && far < zero && -far * two > den * step {
+            return None;
+        }
+        let (fp, dp) = (flat(f, axis), flat(d, axis));
+        let (height, r2) = (h + h, r * r);
+        // At a crossing `s = num/den` the flat offset `f' + sD'` is `w/den`,
+        // `w = f'·den + D'·num`: fixed point multiplies it out (exact, no division), floats
+        // divide for `s` (multiplied out, a tiny `den` would take every term into the
+        // subnormals).
+        let (rim, unit): (S::E2, S::E1) = if S::EXACT_HITS {
+            (r * den, den)
+        } else {
+            (S::E2::from(r), S::ONE.exact())
+        };
+        let e = -dk;
+        // The crossing, whether it is inside its rim, and the sign of `Q`'s slope there
+        // (`den·Q'/2`, up to a positive factor): at the base `H·(D'·w) − r²·e·den`, at the
+        // apex `D'·w`.
+        let end = |num: S::E1, apex: bool| {
+            let cap = Cap {
+                num,
+                den,
+                top: apex,
+            };
+            let along = if S::EXACT_HITS {
+                num
+            } else {
+                let t = S::ratio2(S::E2::from(num), S::E2::from(den));
+                if !t.is_finite() {
+                    // Beyond the range (never in an interval): outside the rim, before the
+                    // side (`num < 0`) or after it.
+                    return (cap, false, S::E4::from(S::E3::from(S::E2::from(num))));
+                }
+                t.exact()
+            };
+            let w: Vec3<S::E2> = fp.scale(unit) + dp.scale(along);
+            let radial: S::E3 = w.dot(dp);
+            if apex {
+                let inside = w == Vec3::splat(S::E2::ZERO);
+                (cap, inside, S::E4::from(radial))
+            } else {
+                let inside = w.length_squared::<S::E4>() <= rim * rim;
+                (cap, inside, radial * height - r2 * e * unit)
+            }
+        };
+        let (entry, entry_inside, entry_slope) = end(near, down);
+        let (exit, exit_inside, exit_slope) = end(far, !down);
+        let zero4 = S::E4::ZERO;
+        let near_rim = if entry_inside {
+            Rim::Inside
+        } else if entry_slope < zero4 {
+            Rim::Before
+        } else {
+            Rim::After
+        };
+        let far_rim = if exit_inside {
+            Rim::Inside
+        } else if exit_slope > zero4 {
+            Rim::After
+        } else {
+            Rim::Before
+        };
+        Some(Passage::Across {
+            near: (entry, near_rim),
+            far: (exit, far_rim),
+        })
+    }
+
+    /// The quadric's coefficients `[A, B, C]` and its discriminant's parts `x`, `z`
+    /// (`B² − AC = H²·(|x|² − z²)`), in the query's frame.
+    #[inline(always)]
+    fn quadric(&self, ray: &Ray<S>, shift: S) -> ([S::E4; 3], Vec3<S::E3>, S::E3, S::E1) {
+        let axis = self.axis;
+        let f = if S::EXACT_HITS {
+            ray.origin.exact() - self.center.exact()
+        } else {
+            (ray.origin - self.center + ray.direction * shift).exact()
+        };
+        let d = ray.direction.exact();
+        let (h, r) = (self.half_height.exact(), self.radius.exact());
+        let (fp, dp) = (flat(f, axis), flat(d, axis));
+        let (y, e) = (h - f[axis], -d[axis]);
+        let height = h + h;
+        let (h2, r2): (S::E2, S::E2) = (height * height, r * r);
+        let a = h2 * dp.length_squared::<S::E2>() - r2 * (e * e);
+        let b = h2 * fp.dot::<S::E1, S::E2>(dp) - r2 * (y * e);
+        let c = h2 * fp.length_squared::<S::E2>() - r2 * (y * y);
+        // `u = y·D' − e·f'` and `(f' × D')_k` cancel where the ray passes near the apex's
+        // line or the axis: each component a 2 × 2 determinant with its sign exact
+        // ([`Scalar::cross_resolved`]).
+        let zero = S::E1::ZERO;
+        let mut u = Vec3::splat(S::E2::ZERO);
+        for i in Axis::ALL {
+            if i != axis {
+                let pair = S::cross_resolved(Vec3::new(y, e, zero), Vec3::new(f[i], d[i], zero));
+                u[i] = pair.z;
+            }
+        }
+        let x = u.map(|v| v * r);
+        let z = S::cross_resolved(fp, dp)[axis] * height;
+        ([a, b, c], x, z, height)
+    }
+
+    /// The first crossing in the interval (steps 1 to 6).
+    #[inline(always)]
+    fn crossing(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<Crossing<S>> {
+        let hull = self.hull();
+        if !hull.admitted(ray, interval) || !(self.half_height > S::ZERO) {
+            return None;
+        }
+        if !hull.moderate(ray) {
+            return self.rescaled(ray, interval);
+        }
+        self.first(ray, interval)
+    }
+
+    /// Steps 3 to 6 in the query's frame.
+    #[inline(always)]
+    fn first(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<Crossing<S>> {
+        let passage = self.passage(ray, interval)?;
+        let both_sides = matches!(
+            passage,
+            Passage::Level(_)
+                | Passage::Across {
+                    near: (_, Rim::Before),
+                    far: (_, Rim::After)
+                }
+        );
+        let (entry, exit) = Part::of(passage)?;
+        // Floats solve the side from the ray's point nearest the centre, `t₀ = −f·D/|D|²`: from
+        // a far origin, `A`, `B` and `C` are large terms that cancel (most where the ray runs
+        // near a side line through the apex), while the rounding of the moved origin is
+        // that of `f` itself. Fixed point's are exact.
+        let shift = if S::EXACT_HITS {
+            S::ZERO
+        } else {
+            let f = ray.origin - self.center;
+            -f.dot::<S, S>(ray.direction) / ray.direction.length_squared::<S>()
+        };
+        let quadric = self.quadric(ray, shift);
+        if both_sides && !S::cone_covers(quadric.1, quadric.2) {
+            return None;
+        }
+        let side = |exit: bool| self.side_root(ray, interval, &quadric, shift, exit);
+        let end = |part: Part<S>, front_face: bool| {
+            let Part::Cap(Cap { num, den, top }) = part else {
+                return None;
+            };
+            let t = self.end_within(ray, interval, num, den, top)?;
+            Some(Crossing::End {
+                num,
+                den,
+                t,
+                apex: top,
+                front_face,
+            })
+        };
+        match (entry, exit) {
+            (Part::Side, Part::Side) => side(false).or_else(|| side(true)),
+            (Part::Side, exit) => side(false).or_else(|| end(exit, false)),
+            (entry, Part::Side) => end(entry, true).or_else(|| side(true)),
+            (entry, exit) => end(entry, true).or_else(|| end(exit, false)),
+        }
+    }
+
+    /// The side's entry (or `exit`) root if it is in the interval, with the gradient there.
+    #[inline(always)]
+    fn side_root(
+        &self,
+        ray: &Ray<S>,
+        interval: Interval<S>,
+        (quadratic, x, z, height): &([S::E4; 3], Vec3<S::E3>, S::E3, S::E1),
+        shift: S,
+        exit: bool,
+    ) -> Option<Crossing<S>> {
+        let from_shift = S::cone_root(*x, *z, *height, *quadratic, exit)?;
+        let t = if S::EXACT_HITS {
+            from_shift
+        } else {
+            shift + from_shift
+        };
+        // The quotient kept its digits; the sum with the shift is normal or zero.
+        let resolved = S::EXACT_HITS
+            || (S::quotient_resolved(from_shift, quadratic[2] == S::E4::ZERO)
+                && S::quotient_resolved(t, true));
+        if !(resolved && interval.contains(t)) {
+            return None;
+        }
+        // The offset from the centre at the hit, from the point as reported (floats: before
+        // rounding to it).
+        let p: Vec3<S::E1> = if S::EXACT_HITS {
+            ray.at_exact(t).exact() - self.center.exact()
+        } else {
+            let q = ray.origin - self.center + ray.direction * shift + ray.direction * from_shift;
+            if !(q.is_finite() && ray.at(t).is_finite()) {
+                return None;
+            }
+            q.exact()
+        };
+        let axis = self.axis;
+        let (h, r) = (self.half_height.exact(), self.radius.exact());
+        let h2: S::E2 = (h + h) * (h + h);
+        let mut gradient = flat(p, axis).map(|v| h2 * v);
+        gradient[axis] = r * r * (h - p[axis]);
+        Some(Crossing::Side {
+            t,
+            gradient,
+            front_face: !exit,
+        })
+    }
+
+    /// Whether an end's crossing `num/den` is in the interval: fixed point exactly on the
+    /// quotient rounded to the step, without dividing (`Some(0)`: `closest_hit` divides);
+    /// floats on the rounded quotient, normal or zero, with a finite point and plane.
+    #[inline(always)]
+    fn end_within(
+        &self,
+        ray: &Ray<S>,
+        interval: Interval<S>,
+        num: S::E1,
+        den: S::E1,
+        apex: bool,
+    ) -> Option<S> {
+        let (num2, den2) = (S::E2::from(num), S::E2::from(den));
+        if S::EXACT_HITS {
+            return S::ratio_within2(num2, den2, interval).then_some(S::ZERO);
+        }
+        let t = S::ratio2(num2, den2);
+        let ok = interval.contains(t)
+            && S::quotient_resolved(t, num == S::E1::ZERO)
+            && ray.at(t).is_finite()
+            && self.plane(apex).is_finite();
+        ok.then_some(t)
+    }
+
+    /// The axial coordinate of the apex or the base.
+    #[inline(always)]
+    fn plane(&self, apex: bool) -> S {
+        let (c, h) = (self.center[self.axis], self.half_height);
+        if apex { c + h } else { c - h }
+    }
+
+    /// Step 2's query solved in the frame [`Cylinder::scaled`] puts it, `t` scaled back and
+    /// checked against the interval.
+    #[cold]
+    #[inline(never)]
+    fn rescaled(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<Crossing<S>> {
+        let (near, scaled, wide, k) = self.hull().scaled(ray, interval)?;
+        let near = Cone::new(near.center, near.axis, near.half_height, near.radius);
+        let found = near.first(&scaled, wide)?;
+        let scaled_t = found.t();
+        let crossing = found.with_t(scaled_t.scale_pow2(-k));
+        let t = crossing.t();
+        let sure = S::quotient_resolved(t, scaled_t == S::ZERO);
+        let on_end = match crossing {
+            Crossing::End { apex, .. } => self.plane(apex).is_finite(),
+            Crossing::Side { .. } => true,
+        };
+        (sure && on_end && interval.contains(t) && t.is_finite() && ray.at(t).is_finite())
+            .then_some(crossing)
+    }
+}
+
+impl<S: Scalar> Shape<S> for Cone<S> {
+    #[inline]
+    fn closest_hit(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<Hit<S>> {
+        match self.crossing(ray, interval)? {
+            Crossing::End {
+                num,
+                den,
+                t,
+                apex,
+                front_face,
+            } => {
+                let t = if S::EXACT_HITS {
+                    S::ratio2(S::E2::from(num), S::E2::from(den))
+                } else {
+                    t
+                };
+                let mut point = ray.at_exact(t);
+                point[self.axis] = self.plane(apex);
+                Some(Hit {
+                    t,
+                    point,
+                    normal: Face::new(self.axis, apex).normal(),
+                    front_face,
+                    barycentric: None,
+                })
+            }
+            Crossing::Side {
+                t,
+                gradient,
+                front_face,
+            } => Some(Hit {
+                t,
+                point: ray.at_exact(t),
+                // Zero only at the apex (a fixed-point point rounded onto it): the apex's.
+                normal: S::unit3(gradient).unwrap_or(Face::new(self.axis, true).normal()),
+                front_face,
+                barycentric: None,
+            }),
+        }
+    }
+
+    #[inline]
+    fn any_hit(&self, ray: &Ray<S>, interval: Interval<S>) -> bool {
+        self.crossing(ray, interval).is_some()
+    }
+
+    /// The [cylinder](crate::cylinder)'s box: `center ± radius` across the axis and
+    /// `center ± half_height` along it, rounded outward.
+    #[inline]
+    fn bounding_box(&self) -> Aabb<S> {
+        self.hull().bounding_box()
+    }
+}
