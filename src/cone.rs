@@ -137,7 +137,7 @@ pub struct Cone<S> {
 // The measured error bounds ([`Measured`](crate::Measured)): `[band, t, normal, weights]` in
 // units of the type's ε or step.
 crate::bound::measured!(shape Cone, "cone",
-    f32: [16.0, 1e9, 1e9, 0.0], f64: [16.0, 1e9, 1e9, 0.0], Q16: [1e-6, 1e9, 1e9, 0.0], Q24: [1e-6, 1e9, 1e9, 0.0]);
+    f32: [16.0, 12.0, 6.0, 0.0], f64: [16.0, 8.0, 4.0, 0.0], Q16: [1e-6, 1.0, 2.0, 0.0], Q24: [1e-6, 1.0, 2.0, 0.0]);
 
 impl<S> Cone<S> {
     /// The cone of `center`, `axis`, `half_height` and `radius`.
@@ -162,7 +162,8 @@ impl<S> Cone<S> {
 
 /// Where the ray enters or leaves the cone, found in the frame of the query that found it
 /// (step 2 may have scaled it): the base's crossing `num/den` or the apex, or the side at `t`
-/// with the quadric's gradient there (not normalised).
+/// with the offset from the centre there (its axial component the depth below the apex) and
+/// the weights `H²`, `r²` that make it the quadric's gradient.
 enum Crossing<S: Scalar> {
     End {
         num: S::E1,
@@ -173,7 +174,8 @@ enum Crossing<S: Scalar> {
     },
     Side {
         t: S,
-        gradient: Vec3<S::E3>,
+        offset: Vec3<S::E3>,
+        weights: Vec3<S::E2>,
         front_face: bool,
     },
 }
@@ -195,6 +197,15 @@ impl<S: Scalar> Crossing<S> {
         }
         self
     }
+}
+
+/// The side's quadratic `A t² + 2B t + C` (`coefficients`) and its discriminant's parts,
+/// `B² − AC = H²·(|x|² − z²)`, `height = H`.
+struct Quadric<S: Scalar> {
+    coefficients: [S::E4; 3],
+    x: Vec3<S::E3>,
+    z: S::E3,
+    height: S::E1,
 }
 
 /// `v` without its component on `axis`.
@@ -321,10 +332,10 @@ impl<S: Scalar> Cone<S> {
         })
     }
 
-    /// The quadric's coefficients `[A, B, C]` and its discriminant's parts `x`, `z`
-    /// (`B² − AC = H²·(|x|² − z²)`), in the query's frame.
+    /// The side's [`Quadric`] for the ray moved to `t = shift` (floats; fixed point's is not
+    /// moved), in the query's frame.
     #[inline(always)]
-    fn quadric(&self, ray: &Ray<S>, shift: S) -> ([S::E4; 3], Vec3<S::E3>, S::E3, S::E1) {
+    fn quadric(&self, ray: &Ray<S>, shift: S) -> Quadric<S> {
         let axis = self.axis;
         let f = if S::EXACT_HITS {
             ray.origin.exact() - self.center.exact()
@@ -353,7 +364,12 @@ impl<S: Scalar> Cone<S> {
         }
         let x = u.map(|v| v * r);
         let z = S::cross_resolved(fp, dp)[axis] * height;
-        ([a, b, c], x, z, height)
+        Quadric {
+            coefficients: [a, b, c],
+            x,
+            z,
+            height,
+        }
     }
 
     /// The first crossing in the interval (steps 1 to 6).
@@ -393,7 +409,7 @@ impl<S: Scalar> Cone<S> {
             -f.dot::<S, S>(ray.direction) / ray.direction.length_squared::<S>()
         };
         let quadric = self.quadric(ray, shift);
-        if both_sides && !S::cone_covers(quadric.1, quadric.2) {
+        if both_sides && !S::cone_covers(quadric.x, quadric.z) {
             return None;
         }
         let side = |exit: bool| self.side_root(ray, interval, &quadric, shift, exit);
@@ -424,11 +440,13 @@ impl<S: Scalar> Cone<S> {
         &self,
         ray: &Ray<S>,
         interval: Interval<S>,
-        (quadratic, x, z, height): &([S::E4; 3], Vec3<S::E3>, S::E3, S::E1),
+        quadric: &Quadric<S>,
         shift: S,
         exit: bool,
     ) -> Option<Crossing<S>> {
-        let from_shift = S::cone_root(*x, *z, *height, *quadratic, exit)?;
+        let quadratic = quadric.coefficients;
+        let (from_shift, fine) =
+            S::cone_root(quadric.x, quadric.z, quadric.height, quadratic, exit)?;
         let t = if S::EXACT_HITS {
             from_shift
         } else {
@@ -441,25 +459,30 @@ impl<S: Scalar> Cone<S> {
         if !(resolved && interval.contains(t)) {
             return None;
         }
-        // The offset from the centre at the hit, from the point as reported (floats: before
-        // rounding to it).
-        let p: Vec3<S::E1> = if S::EXACT_HITS {
-            ray.at_exact(t).exact() - self.center.exact()
+        // The offset from the centre at the hit: fixed point's at the root kept to `E2`'s
+        // precision (from the point rounded to the step, a hit near the apex would have a
+        // normal of no use), floats' from the moved origin.
+        let axis = self.axis;
+        let (h, r) = (self.half_height.exact(), self.radius.exact());
+        let mut offset: Vec3<S::E3> = if S::EXACT_HITS {
+            let f = ray.origin.exact() - self.center.exact();
+            let lifted: Vec3<S::E3> = f.lift::<S::E2>().lift();
+            lifted + ray.direction.exact().map(|d| fine * d)
         } else {
             let q = ray.origin - self.center + ray.direction * shift + ray.direction * from_shift;
             if !(q.is_finite() && ray.at(t).is_finite()) {
                 return None;
             }
-            q.exact()
+            q.exact().lift::<S::E2>().lift()
         };
-        let axis = self.axis;
-        let (h, r) = (self.half_height.exact(), self.radius.exact());
-        let h2: S::E2 = (h + h) * (h + h);
-        let mut gradient = flat(p, axis).map(|v| h2 * v);
-        gradient[axis] = r * r * (h - p[axis]);
+        offset[axis] = S::E3::from(S::E2::from(h)) - offset[axis];
+        let height = h + h;
+        let mut weights = Vec3::splat(height * height);
+        weights[axis] = r * r;
         Some(Crossing::Side {
             t,
-            gradient,
+            offset,
+            weights,
             front_face: !exit,
         })
     }
@@ -544,13 +567,15 @@ impl<S: Scalar> Shape<S> for Cone<S> {
             }
             Crossing::Side {
                 t,
-                gradient,
+                offset,
+                weights,
                 front_face,
             } => Some(Hit {
                 t,
                 point: ray.at_exact(t),
-                // Zero only at the apex (a fixed-point point rounded onto it): the apex's.
-                normal: S::unit3(gradient).unwrap_or(Face::new(self.axis, true).normal()),
+                // Zero only at the apex itself: the apex's.
+                normal: S::unit_weighted3(offset, weights)
+                    .unwrap_or(Face::new(self.axis, true).normal()),
                 front_face,
                 barycentric: None,
             }),
@@ -567,5 +592,252 @@ impl<S: Scalar> Shape<S> for Cone<S> {
     #[inline]
     fn bounding_box(&self) -> Aabb<S> {
         self.hull().bounding_box()
+    }
+}
+
+#[cfg(all(test, feature = "libm"))] // the tests compare with floats
+mod tests {
+    use super::*;
+    use crate::testing::{axial_shape_rejects_bad_input, query, ray, t_normal_face};
+
+    /// Apex at z = 1, base of radius 1 at z = −1: the radius at height `z` is `(1 − z)/2`.
+    const PEAK: Cone<f64> = Cone::new(Vec3::new(0.0, 0.0, 0.0), Axis::Z, 1.0, 1.0);
+
+    /// `(across·a + along·b)/|…|` as an array, for the side's normals.
+    fn tilted(k: usize, a: f64, b: f64) -> Vec3<f64> {
+        let mut n = [0.0; 3];
+        n[(k + 1) % 3] = a;
+        n[k] = b;
+        Vec3::from(n) * (1.0 / (a * a + b * b).sqrt())
+    }
+
+    fn close(a: Vec3<f64>, b: Vec3<f64>) -> bool {
+        (a - b).max_abs() < 1e-15
+    }
+
+    /// The same cone along each axis: the apex, the base and the side, from outside and from
+    /// inside.
+    #[test]
+    fn apex_base_and_side_on_every_axis_from_outside_and_inside() {
+        for (k, axis) in Axis::ALL.into_iter().enumerate() {
+            let cone = Cone::new(Vec3::ZERO, axis, 1.0, 1.0);
+            let along = |v: f64| {
+                let mut a = [0.0; 3];
+                a[k] = v;
+                a
+            };
+            let across = |v: f64| {
+                let mut a = [0.0; 3];
+                a[(k + 1) % 3] = v;
+                a
+            };
+            let at = |o: [f64; 3], d: [f64; 3]| query(&cone, &ray(o, d), Interval::FORWARD);
+            // Down the axis onto the apex, up it onto the base.
+            let apex = at(along(5.0), along(-2.0)).unwrap();
+            assert_eq!(
+                (apex.t, apex.normal, apex.front_face),
+                (2.0, Vec3::from(along(1.0)), true)
+            );
+            assert_eq!(apex.point, Vec3::from(along(1.0)));
+            let base = at(along(-5.0), along(1.0)).unwrap();
+            assert_eq!(
+                (base.t, base.normal, base.front_face),
+                (4.0, Vec3::from(along(-1.0)), true)
+            );
+            // Level with the centre, where the radius is 0.5: the gradient (H²·ρ, r²·a) is
+            // (−2, 1) there.
+            let side = at(across(-3.0), across(1.0)).unwrap();
+            assert_eq!((side.t, side.front_face), (2.5, true));
+            assert!(
+                close(side.normal, tilted(k, -2.0, 1.0)),
+                "{:?}",
+                side.normal
+            );
+            // From inside, a quarter below the centre (radius 0.75): the exit, from behind.
+            let mut o = along(-0.5);
+            o[(k + 1) % 3] = 0.0;
+            let exit = at(o, across(0.5)).unwrap();
+            assert_eq!((exit.t, exit.front_face), (1.5, false));
+            assert!(close(exit.normal, tilted(k, 2.0, 1.0)), "{:?}", exit.normal);
+            // Up the axis from inside: out through the apex.
+            let up = at([0.0; 3], along(0.25)).unwrap();
+            assert_eq!(
+                (up.t, up.normal, up.front_face),
+                (4.0, Vec3::from(along(1.0)), false)
+            );
+        }
+    }
+
+    #[test]
+    fn rim_apex_and_the_upper_nappe() {
+        // Down the side's extension: it touches the solid at the rim only.
+        let rim = ray([1.0, 0.0, 5.0], [0.0, 0.0, -1.0]);
+        let hit = query(&PEAK, &rim, Interval::FORWARD).unwrap();
+        assert_eq!((hit.t, hit.point), (6.0, Vec3::new(1.0, 0.0, -1.0)));
+        let past = ray([1.0 + 1e-15, 0.0, 5.0], [0.0, 0.0, -1.0]);
+        assert_eq!(query(&PEAK, &past, Interval::FORWARD), None);
+        // Along a side line from above the apex: the upper nappe is no part of the solid, so
+        // the ray meets it at the apex and runs down its surface to the rim.
+        let line = ray([-1.0, 0.0, 5.0], [0.5, 0.0, -2.0]);
+        let hit = query(&PEAK, &line, Interval::FORWARD).unwrap();
+        assert_eq!((hit.t, hit.point.z), (2.0, 1.0));
+        // Beside the apex, on the upper nappe's side: a miss, though the double cone is hit.
+        let beside = ray([-1.0, 0.0, 4.0], [1.0, 0.0, 0.0]);
+        assert_eq!(query(&PEAK, &beside, Interval::FORWARD), None);
+        // Level with the base plane, within the rim: entered at the rim circle.
+        let level = ray([-3.0, 0.0, -1.0], [1.0, 0.0, 0.0]);
+        assert_eq!(query(&PEAK, &level, Interval::FORWARD).unwrap().t, 2.0);
+        let below = ray([-3.0, 0.0, -1.0 - 1e-15], [1.0, 0.0, 0.0]);
+        assert_eq!(query(&PEAK, &below, Interval::FORWARD), None);
+        // Steeper than the side, from below the base, beside the axis: in through the base,
+        // out through the side.
+        let steep = ray([0.5, 0.0, -3.0], [0.0, 0.0, 1.0]);
+        let hit = query(&PEAK, &steep, Interval::FORWARD).unwrap();
+        assert_eq!((hit.t, hit.normal), (2.0, Vec3::new(0.0, 0.0, -1.0)));
+        let out = query(&PEAK, &steep, Interval::new(2.5, 9.0)).unwrap();
+        assert_eq!((out.t, out.front_face), (3.0, false));
+    }
+
+    #[test]
+    fn interval_ends_are_inclusive_and_roots_behind_need_a_negative_start() {
+        let r = ray([0.0, 0.0, 5.0], [0.0, 0.0, -1.0]);
+        assert_eq!(
+            t_normal_face(&PEAK, &r, Interval::new(4.0, 4.0)),
+            Some((4.0, [0.0, 0.0, 1.0], true))
+        );
+        assert_eq!(
+            t_normal_face(&PEAK, &r, Interval::new(5.0, 9.0)),
+            Some((6.0, [0.0, 0.0, -1.0], false))
+        );
+        assert_eq!(query(&PEAK, &r, Interval::new(0.0, 3.999)), None);
+        assert_eq!(query(&PEAK, &r, Interval::new(4.001, 5.999)), None);
+        assert_eq!(query(&PEAK, &r, Interval::new(9.0, 0.0)), None);
+        let away = ray([0.0, 0.0, 5.0], [0.0, 0.0, 1.0]);
+        assert_eq!(query(&PEAK, &away, Interval::FORWARD), None);
+        // Behind, the line enters through the base at t = −6.
+        assert_eq!(
+            t_normal_face(&PEAK, &away, Interval::new(-10.0, 0.0)),
+            Some((-6.0, [0.0, 0.0, -1.0], true))
+        );
+    }
+
+    #[test]
+    fn invalid_shapes_and_non_finite_fields_miss() {
+        axial_shape_rejects_bad_input(|c, h, r| Cone::new(c, Axis::Z, h, r));
+        // Height zero: never hit (a disc is a `Disc`).
+        let flat = Cone::new(Vec3::ZERO, Axis::Z, 0.0, 1.0);
+        let r = ray([0.0, 0.0, 5.0], [0.0, 0.0, -1.0]);
+        assert_eq!(query(&flat, &r, Interval::FORWARD), None);
+    }
+
+    /// A query scaled by `2^k` (exactly) out of the moderate range reports `t·2^k`, its point
+    /// scaled and the same normal: the rescaled path gives the moderate path's bits.
+    #[test]
+    fn scaled_queries_give_the_same_bits() {
+        let pow2 = |k: i32| 2f32.powi(k);
+        for (origin, direction) in [
+            ([0.2f32, -0.1, 5.3], [0.05f32, 0.1, -1.0]),
+            ([-3.0, 0.3, -0.2], [1.0, 0.01, 0.02]),
+            ([0.1, 0.2, -0.3], [0.3, -0.7, 0.2]),
+            ([0.1, 0.2, -4.0], [0.0, 0.0, 1.0]),
+        ] {
+            let at = |k: i32, m: i32| {
+                let cone = Cone::new(
+                    Vec3::new(0.0f32, 0.0, 0.0),
+                    Axis::Z,
+                    pow2(k),
+                    pow2(k) * 0.75,
+                );
+                let ray = Ray::new(
+                    Vec3::from(origin) * pow2(k),
+                    Vec3::from(direction) * pow2(m),
+                );
+                cone.closest_hit(&ray, Interval::FORWARD).unwrap()
+            };
+            let unscaled = at(0, 0);
+            for (k, m) in [
+                (-100, 0),
+                (-40, 3),
+                (40, -20),
+                (100, 10),
+                (-120, -20),
+                (60, 60),
+            ] {
+                let hit = at(k, m);
+                assert_eq!(hit.t, unscaled.t * pow2(k - m), "k = {k}, m = {m}");
+                assert_eq!(hit.point, unscaled.point * pow2(k), "k = {k}");
+                assert_eq!(
+                    (hit.normal, hit.front_face),
+                    (unscaled.normal, unscaled.front_face)
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn far_cones_and_huge_coordinates_miss_rather_than_overflow() {
+        let huge = Cone::new(Vec3::new(0.0f32, 0.0, 3e38), Axis::Z, 1e38, 1e38);
+        let r = Ray::new(Vec3::new(0.0, 0.0, -3e38), Vec3::new(0.0, 0.0, 1.0));
+        assert_eq!(query(&huge, &r, Interval::FORWARD), None);
+        // An apex whose plane is beyond the range is never hit; the base below it is.
+        let tall = Cone::new(Vec3::new(0.0f32, 0.0, 3e38), Axis::Z, 1e38, 1.0);
+        let up = Ray::new(Vec3::new(0.0, 0.0, 3.4e38), Vec3::new(0.0, 0.0, 1.0));
+        assert_eq!(query(&tall, &up, Interval::FORWARD), None);
+        let down = Ray::new(Vec3::new(0.0, 0.0, 3.4e38), Vec3::new(0.0, 0.0, -1.0));
+        let exit = query(&tall, &down, Interval::FORWARD).unwrap();
+        assert_eq!((exit.point.z, exit.front_face), (3e38f32 - 1e38, false));
+        // A far ray along a side line, whose quadratic's terms all cancel: still the hit the
+        // nearby one has, moved.
+        let cone = Cone::new(Vec3::new(0.0f32, 0.0, 0.0), Axis::Z, 1.0, 1.0);
+        let near = Ray::new(Vec3::new(-1.0, 0.0, 1.0), Vec3::new(0.5, 0.0, -1.0));
+        let far = Ray::new(
+            Vec3::new(-1.0 - 5e3, 0.0, 1.0 + 1e4),
+            Vec3::new(0.5, 0.0, -1.0),
+        );
+        let (a, b) = (
+            query(&cone, &near, Interval::FORWARD).unwrap(),
+            query(&cone, &far, Interval::FORWARD).unwrap(),
+        );
+        assert!((a.point - b.point).max_abs() < 2e-3, "{a:?} {b:?}");
+    }
+
+    #[test]
+    fn bounding_box_holds_the_cone() {
+        let c = Cone::new(Vec3::new(1.0f32, 2.0, 3.0), Axis::Y, 4.0, 0.5);
+        let b = c.bounding_box();
+        assert!(b.min.x <= 0.5 && b.max.x >= 1.5 && b.min.y <= -2.0 && b.max.y >= 6.0);
+        assert!(b.min.z <= 2.5 && b.max.z >= 3.5 && b.max.y < 6.01);
+    }
+
+    /// Q16 rays onto the rim exactly or a step outside it, through the apex or a step beside
+    /// it: decided exactly.
+    #[cfg(feature = "fixed")]
+    #[test]
+    fn fixed_point_decides_the_rim_and_the_apex_exactly() {
+        use crate::fixed_point::Q16;
+        let q = Q16::from_int;
+        let step = Q16::from_bits(1);
+        let peak = Cone::new(Vec3::new(q(0), q(0), q(0)), Axis::Z, q(1), q(1));
+        let down = |x: Q16| Ray::new(Vec3::new(x, q(0), q(5)), Vec3::new(q(0), q(0), -q(1)));
+        let hit = peak.closest_hit(&down(q(1)), Interval::FORWARD).unwrap();
+        assert_eq!((hit.t, hit.point), (q(6), Vec3::new(q(1), q(0), -q(1))));
+        assert!(!peak.any_hit(&down(q(1) + step), Interval::FORWARD));
+        assert!(
+            peak.closest_hit(&down(q(1) + step), Interval::FORWARD)
+                .is_none()
+        );
+        // Straight down onto the apex, and a step beside it: the side just below the apex.
+        let apex = peak.closest_hit(&down(q(0)), Interval::FORWARD).unwrap();
+        assert_eq!((apex.t, apex.normal), (q(4), Vec3::new(q(0), q(0), q(1))));
+        let beside = peak.closest_hit(&down(step), Interval::FORWARD).unwrap();
+        assert!(beside.t > q(4) && beside.normal.x > q(0));
+        // Level with the base's plane, from outside: entered on the rim circle.
+        let level = Ray::new(Vec3::new(-q(3), q(0), -q(1)), Vec3::new(q(1), q(0), q(0)));
+        assert_eq!(peak.closest_hit(&level, Interval::FORWARD).unwrap().t, q(2));
+        let below = Ray::new(
+            Vec3::new(-q(3), q(0), -q(1) - step),
+            Vec3::new(q(1), q(0), q(0)),
+        );
+        assert!(!peak.any_hit(&below, Interval::FORWARD));
     }
 }

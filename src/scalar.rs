@@ -583,17 +583,18 @@ pub trait Scalar: Arithmetic + Send + Sync {
     /// entry, where `a t + b = −√disc`, or with `exit` the exit (`+√disc`), from whichever of
     /// `q/a` and `c/q`, `q = −(b + sign(b)·√disc)`, does not cancel. Floats round it once per
     /// step; fixed point rounds it to the nearest step from a square root of 31 significant
-    /// bits. `None` where it is not finite (not representable).
+    /// bits, and reports it again to [`Scalar::E2`]'s precision for the hit's normal (floats:
+    /// the same value twice). `None` where it is not finite (not representable).
     ///
     /// ```
     /// use isect::{Scalar, Vec3};
     ///
     /// // t² − 3t + 2 (roots 1 and 2): b = −1.5, disc = 0.25 = 1²·(0.5² − 0²).
     /// let x = Vec3::new(0.5f32, 0.0, 0.0);
-    /// assert_eq!(f32::cone_root(x, 0.0, 1.0, [1.0, -1.5, 2.0], false), Some(1.0));
-    /// assert_eq!(f32::cone_root(x, 0.0, 1.0, [1.0, -1.5, 2.0], true), Some(2.0));
+    /// assert_eq!(f32::cone_root(x, 0.0, 1.0, [1.0, -1.5, 2.0], false), Some((1.0, 1.0)));
+    /// assert_eq!(f32::cone_root(x, 0.0, 1.0, [1.0, -1.5, 2.0], true), Some((2.0, 2.0)));
     /// // −t² + 3t − 2: the same roots, the exit now the smaller one.
-    /// assert_eq!(f32::cone_root(x, 0.0, 1.0, [-1.0, 1.5, -2.0], true), Some(1.0));
+    /// assert_eq!(f32::cone_root(x, 0.0, 1.0, [-1.0, 1.5, -2.0], true), Some((1.0, 1.0)));
     /// ```
     fn cone_root(
         x: Vec3<Self::E3>,
@@ -601,7 +602,19 @@ pub trait Scalar: Arithmetic + Send + Sync {
         height: Self::E1,
         quadratic: [Self::E4; 3],
         exit: bool,
-    ) -> Option<Self>;
+    ) -> Option<(Self, Self::E2)>;
+
+    /// The unit vector along `(vᵢ·wᵢ)` (a [cone](crate::cone)'s gradient: its offset and depth
+    /// at the hit, weighed by `H²` and `r²`), `None` for zero. Fixed point cuts the weights
+    /// by one shift to 31 bits first, which turns the vector by less than 2⁻³⁰.
+    ///
+    /// ```
+    /// use isect::{Scalar, Vec3};
+    ///
+    /// let n = f32::unit_weighted3(Vec3::new(3.0, 0.0, 2.0), Vec3::new(1.0, 1.0, 2.0)).unwrap();
+    /// assert_eq!(n, Vec3::new(0.6, 0.0, 0.8));
+    /// ```
+    fn unit_weighted3(v: Vec3<Self::E3>, w: Vec3<Self::E2>) -> Option<Vec3<Self>>;
 
     /// Which roots of `a t² + 2b t + c` (`a > 0`, real roots) lie in `interval`, decided
     /// without forming them: `[entry, exit]`, the exit only where the entry is not (`false`
@@ -1389,7 +1402,7 @@ macro_rules! impl_float {
                 height: Self,
                 [a, b, c]: [Self; 3],
                 exit: bool,
-            ) -> Option<Self> {
+            ) -> Option<(Self, Self)> {
                 let k = Self::unit_exponent(&[x.x, x.y, x.z, z]);
                 let (x, z) = (x.map(|v| v.scale_pow2(k)), z.scale_pow2(k));
                 let disc = x.length_squared() - z * z;
@@ -1397,10 +1410,15 @@ macro_rules! impl_float {
                 let root = height * Arithmetic::sqrt(disc).scale_pow2(-k);
                 let q = if b >= 0.0 { -(b + root) } else { root - b };
                 if q == 0.0 {
-                    return (a != 0.0).then_some(0.0);
+                    return (a != 0.0).then_some((0.0, 0.0));
                 }
                 let t = if (b >= 0.0) != exit { q / a } else { c / q };
-                Exact::is_finite(t).then_some(t)
+                Exact::is_finite(t).then_some((t, t))
+            }
+
+            #[inline]
+            fn unit_weighted3(v: Vec3<Self>, w: Vec3<Self>) -> Option<Vec3<Self>> {
+                Vec3::new(v.x * w.x, v.y * w.y, v.z * w.z).try_normalize()
             }
 
             #[inline]

@@ -852,8 +852,9 @@ fn sqrt_wide((high, low): (u128, u128)) -> (u64, u32) {
 /// `disc = b² − ac = height²·(|x|² − z²)` (zero where that is negative). `|x|² − z²` is formed
 /// exactly in 256 bits and its root within `2⁻⁶¹` of itself ([`sqrt_wide`]); the root is
 /// `q/a` or `c/q`, `q = −(b + sign(b)·√disc)`, whichever does not cancel, divided on the
-/// divisor's 93 leading bits: within `0.5 + 2⁻³¹` steps of the exact root. `None` where it is
-/// not below 2³¹ steps. `|xᵢ|, |z| < 2⁹⁶`, `0 ≤ height < 2³¹`, `|a|, |b|, |c| < 2¹²³` and
+/// divisor's 93 leading bits: within `0.5 + 2⁻³¹` steps of the exact root, and again with
+/// `2·frac` fractional bits (within two units of their last place) for the hit's normal.
+/// `None` where it is not below 2³¹ steps. `|xᵢ|, |z| < 2⁹⁶`, `0 ≤ height < 2³¹`, `|a|, |b|, |c| < 2¹²³` and
 /// `height·√(|x|² − z²) < 2¹²³`.
 #[inline]
 pub(crate) fn cone_root(
@@ -863,13 +864,13 @@ pub(crate) fn cone_root(
     [a, b, c]: [i128; 3],
     exit: bool,
     frac: u32,
-) -> Option<i32> {
+) -> Option<(i32, i64)> {
     let (root, k) = sqrt_wide(squares_excess(x, z).unwrap_or((0, 0)));
     let root = mul_64(i64::from(height), root as i64) << k;
     let q = if b >= 0 { -(b + root) } else { root - b };
     if q == 0 {
         // b = 0 and a double root: t = 0 (a = 0 too: no root).
-        return (a != 0).then_some(0);
+        return (a != 0).then_some((0, 0));
     }
     let (num, den) = if (b >= 0) != exit { (q, a) } else { (c, q) };
     let (num, den) = if den < 0 { (-num, -den) } else { (num, den) };
@@ -883,7 +884,23 @@ pub(crate) fn cone_root(
     }
     let magnitude = (num.unsigned_abs() >> shift) as i128;
     let num = if num < 0 { -magnitude } else { magnitude };
-    div_round_by(num, den, frac, Reciprocal::new(den as u128))
+    let inverse = Reciprocal::new(den as u128);
+    Some((
+        div_round_by(num, den, frac, inverse)?,
+        div_round_fine_by(num, den, frac, inverse)?,
+    ))
+}
+
+/// The unit vector along `(vᵢ·wᵢ)` with `frac` fractional bits (a cone's gradient, `v` the
+/// offset and depth at the hit, `w` the weights `H²` and `r²`): the weights cut by one shift
+/// to 31 bits, which turns the vector by less than 2⁻³⁰, then [`unit`]. `|vᵢ| < 2⁹⁵`,
+/// `0 ≤ wᵢ < 2⁶³`.
+#[inline]
+pub(crate) fn unit_weighted(v: [i128; 3], w: [i64; 3], frac: u32) -> Option<[i32; 3]> {
+    let largest = w[0].unsigned_abs() | w[1].unsigned_abs() | w[2].unsigned_abs();
+    let s = bits(u128::from(largest)).saturating_sub(31);
+    let product = |k: usize| mul_128_32(v[k], (w[k] >> s) as i32);
+    unit([product(0), product(1), product(2)], frac)
 }
 
 /// `√x` to 31 significant bits: `(r, k)` with `r · 2^k ≤ √x < (r + 1) · 2^k`, `r < 2³²`.

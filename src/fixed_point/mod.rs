@@ -642,9 +642,15 @@ macro_rules! fixed_scalar {
                 height: Linear<$frac>,
                 [a, b, c]: [Quartic<$frac>; 3],
                 exit: bool,
-            ) -> Option<Self> {
-                let t = integer::cone_root([x.x.0, x.y.0, x.z.0], z.0, height.0, [a.0, b.0, c.0], exit, $frac)?;
-                Some(Self::from_bits(t))
+            ) -> Option<(Self, Quadratic<$frac>)> {
+                let (t, fine) = integer::cone_root([x.x.0, x.y.0, x.z.0], z.0, height.0, [a.0, b.0, c.0], exit, $frac)?;
+                Some((Self::from_bits(t), Quadratic(fine)))
+            }
+
+            #[inline]
+            fn unit_weighted3(v: Vec3<Cubic<$frac>>, w: Vec3<Quadratic<$frac>>) -> Option<Vec3<Self>> {
+                let [x, y, z] = integer::unit_weighted([v.x.0, v.y.0, v.z.0], [w.x.0, w.y.0, w.z.0], $frac)?;
+                Some(Vec3::new(Self::from_bits(x), Self::from_bits(y), Self::from_bits(z)))
             }
 
             #[inline]
