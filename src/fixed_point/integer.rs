@@ -1304,4 +1304,61 @@ mod tests {
         assert_eq!(unit([0; 3], 16), None);
         assert_eq!(unit_64([0; 3], 16), None);
     }
+
+    /// `|x|² ≥ z²` on Pythagorean triples scaled to the top of the range, exactly on the
+    /// boundary and a unit either side (where 62-bit cuts cannot decide), and on multiples
+    /// of 2⁴⁰ whose squares an `i128` holds.
+    #[test]
+    fn squares_cover_decides_exactly_at_every_size() {
+        for m in [1i128, 7, 1 << 30, (1 << 60) + 3, (1 << 90) + 12345, (1 << 93) - 1] {
+            let (x, z) = ([3 * m, 4 * m, 0], 5 * m);
+            assert!(squares_cover(x, z), "m = {m}");
+            assert!(squares_cover(x, z - 1), "m = {m}");
+            assert!(!squares_cover(x, z + 1), "m = {m}");
+            assert!(squares_cover([3 * m, -4 * m, 1], -5 * m), "m = {m}");
+            assert!(!squares_cover([3 * m, 4 * m - 1, 0], 5 * m), "m = {m}");
+        }
+        let mut state = 0x9e37_79b9_7f4a_7c15u64;
+        let mut next = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            state
+        };
+        for _ in 0..20_000 {
+            let k = |v: u64| i128::from((v >> 10) as i64 >> 1);
+            let (a, b, c) = (k(next()), k(next()), k(next()));
+            let z = k(next()) / 2 + a;
+            let exact = a * a + b * b + c * c >= z * z;
+            assert_eq!(squares_cover([a << 40, b << 40, c << 40], z << 40), exact);
+            assert_eq!(squares_cover([a, b, c], z), exact);
+        }
+    }
+
+    /// The cone's root: `(t − 1)(t − 2) = t² − 3t + 2` in Q16 (4F = 64 fractional bits) with
+    /// `disc = 1/4 = 1·(x² − z²)`, its negation (the exit the smaller root), and a large
+    /// quadratic against `f64`.
+    #[test]
+    fn cone_root_is_within_half_a_step_and_labels_by_slope() {
+        let one = 1i128 << 64;
+        let (a, b, c) = (one, -3 * one / 2, 2 * one);
+        // x, z of degree three (48 fractional bits): x = 1/2, z = 0; height 1 (16 bits).
+        let (x, z, h) = ([1i128 << 47, 0, 0], 0, 1 << 16);
+        assert_eq!(cone_root(x, z, h, [a, b, c], false, 16), Some((1 << 16, 1 << 32)));
+        assert_eq!(cone_root(x, z, h, [a, b, c], true, 16), Some((2 << 16, 2 << 32)));
+        assert_eq!(cone_root(x, z, h, [-a, -b, -c], true, 16), Some((1 << 16, 1 << 32)));
+        assert_eq!(cone_root(x, z, h, [-a, -b, -c], false, 16), Some((2 << 16, 2 << 32)));
+        // (t − 2⁻¹⁰)(t + 2048): b = 1024 − 2⁻¹¹, c = −2, b² − ac = (1024 + 2⁻¹¹)². The exit,
+        // 2⁻¹⁰, is `c/q` (b > 0): no cancellation.
+        let (b, c) = (1024 * one - (one >> 11), -2 * one);
+        let x = [(1024i128 << 48) + (1 << 37), 0, 0];
+        assert_eq!(cone_root(x, 0, 1 << 16, [one, b, c], true, 16), Some((64, 1 << 22)));
+        assert_eq!(
+            cone_root(x, 0, 1 << 16, [one, b, c], false, 16),
+            Some((-2048 << 16, -2048 << 32))
+        );
+        // A double root at zero, and no root of 0·t² + 0·t + 1.
+        assert_eq!(cone_root([0; 3], 0, 1 << 16, [one, 0, 0], false, 16), Some((0, 0)));
+        assert_eq!(cone_root([0; 3], 0, 1 << 16, [0, 0, one], false, 16), None);
+    }
 }
