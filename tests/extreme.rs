@@ -25,14 +25,15 @@ mod common;
 
 use common::*;
 use isect::capsule::Capsule;
+use isect::cone::Cone;
 use isect::cuboid::Cuboid;
 use isect::cylinder::Cylinder;
 use isect::disc::Disc;
 use isect::oriented_box::OrientedBox;
 use isect::reference::check::band_margin;
 use isect::reference::{
-    Outcome, Query, ray_capsule, ray_cuboid, ray_cylinder, ray_disc, ray_oriented_box, ray_plane,
-    ray_sphere, ray_triangle,
+    Outcome, Query, ray_capsule, ray_cone, ray_cuboid, ray_cylinder, ray_disc, ray_oriented_box,
+    ray_plane, ray_sphere, ray_triangle,
 };
 use isect::triangle::{
     Cramer, MollerTrumbore, PreparedTriangle, Projection, Triangle, TriangleTest, Watertight,
@@ -548,6 +549,23 @@ fn capsule_outcome<S: Float>(q: &Query, cap: &Capsule<S>) -> Outcome {
     )
 }
 
+/// The cone of a case: the cylinder's parts ([`cylinder_of`]), its apex on the top cap's
+/// centre and its base the bottom cap.
+fn cone<S: Float>((c, k, h, r): CylinderParts) -> Cone<S> {
+    Cone::new(vec(c), Axis::ALL[k], S::round(h), S::round(r))
+}
+
+/// The cone's oracle outcome.
+fn cone_outcome<S: Float>(q: &Query, cone: &Cone<S>) -> Outcome {
+    ray_cone(
+        q,
+        exact(cone.center),
+        cone.axis as usize,
+        cone.half_height.into(),
+        cone.radius.into(),
+    )
+}
+
 /// The cylinder's oracle outcome.
 fn cylinder_outcome<S: Float>(q: &Query, cyl: &Cylinder<S>) -> Outcome {
     ray_cylinder(
@@ -682,8 +700,8 @@ fn float_domains(
     disc: ([f64; 3], [f64; 3], f64),
     cyl: CylinderParts,
     obb: OrientedParts,
-    t: [f64; 8],
-) -> [bool; 12] {
+    t: [f64; 9],
+) -> [bool; 13] {
     let tri = triangle_domain(lim, o, d, v, t[2]);
     [
         sphere_domain(lim, o, d, c, r, t[0]),
@@ -698,12 +716,13 @@ fn float_domains(
         cylinder_domain(lim, o, d, cyl, t[5]),
         capsule_domain(lim, o, d, cyl, t[6]),
         oriented_domain(lim, o, d, obb, t[7]),
+        cylinder_domain(lim, o, d, cyl, t[8]),
     ]
 }
 
 /// The oracle's root of each outcome (`NaN` without a hit).
-fn roots(outcomes: &[&Outcome; 12]) -> [f64; 8] {
-    [0, 1, 2, 7, 8, 9, 10, 11].map(|k| outcomes[k].hit.map_or(f64::NAN, |h| h.t))
+fn roots(outcomes: &[&Outcome; 13]) -> [f64; 9] {
+    [0, 1, 2, 7, 8, 9, 10, 11, 12].map(|k| outcomes[k].hit.map_or(f64::NAN, |h| h.t))
 }
 
 struct Kernel {
@@ -742,7 +761,7 @@ fn shape<S: Float, T: Shape<S>>(s: T) -> impl Fn(&Ray<S>, Interval<S>) -> (Optio
 
 /// Each kernel's name and measured bound in type `$t` ([`Measured`]), in one order: the
 /// sphere, the plane, the five triangle tests on `tri`, the box, the disc, the cylinder, the
-/// capsule and the oriented box.
+/// capsule, the oriented box and the cone.
 macro_rules! measured {
     ($t:ty) => {{
         fn of<K: Measured<$t>>() -> (&'static str, ErrorBound) {
@@ -761,18 +780,19 @@ macro_rules! measured {
             of::<Cylinder<$t>>(),
             of::<Capsule<$t>>(),
             of::<OrientedBox<$t>>(),
+            of::<Cone<$t>>(),
         ]
     }};
 }
 
 /// The kernels' names, in [`measured!`]'s order (the same in every type).
-fn kernel_names() -> [&'static str; 12] {
+fn kernel_names() -> [&'static str; 13] {
     measured!(f64).map(|(name, _)| name)
 }
 
 fn kernels_on<S: Float>(
-    (sphere, plane, tri, cuboid, disc, cyl, cap, obb): Shapes<S>,
-) -> [Box<Run<S>>; 12]
+    (sphere, plane, tri, cuboid, disc, cyl, cap, obb, cone): Shapes<S>,
+) -> [Box<Run<S>>; 13]
 where
     PreparedTriangle<S>: From<Triangle<S>>,
 {
@@ -789,19 +809,23 @@ where
         Box::new(shape(cyl)),
         Box::new(shape(cap)),
         Box::new(shape(obb)),
+        Box::new(shape(cone)),
     ]
 }
 
 /// The sphere's, the plane's, the triangle's, the box's, the disc's, the cylinder's, the
-/// capsule's and the oriented box's outcome, one per kernel in [`measured!`]'s order.
-fn per_kernel([sphere, plane, tri, cuboid, disc, cyl, cap, obb]: [&Outcome; 8]) -> [&Outcome; 12] {
+/// capsule's, the oriented box's and the cone's outcome, one per kernel in [`measured!`]'s
+/// order.
+fn per_kernel(
+    [sphere, plane, tri, cuboid, disc, cyl, cap, obb, cone]: [&Outcome; 9],
+) -> [&Outcome; 13] {
     [
-        sphere, plane, tri, tri, tri, tri, tri, cuboid, disc, cyl, cap, obb,
+        sphere, plane, tri, tri, tri, tri, tri, cuboid, disc, cyl, cap, obb, cone,
     ]
 }
 
-/// One case's shapes: a sphere, a plane, a triangle, a box, a disc, a cylinder, a capsule and
-/// an oriented box.
+/// One case's shapes: a sphere, a plane, a triangle, a box, a disc, a cylinder, a capsule, an
+/// oriented box and a cone.
 type Shapes<S> = (
     Sphere<S>,
     Plane<S>,
@@ -811,6 +835,7 @@ type Shapes<S> = (
     Cylinder<S>,
     Capsule<S>,
     OrientedBox<S>,
+    Cone<S>,
 );
 
 /// The disc's oracle outcome.
@@ -835,7 +860,7 @@ fn cuboid_of(points: &[[f64; 3]; 3]) -> [[f64; 3]; 2] {
 /// A drawn case's shapes in type `S`: the sphere about the first point; the plane through it,
 /// its normal towards the second point; the triangle of the three points; the box the first
 /// two span; the disc in the plane, with the sphere's centre and radius; the cylinder and the
-/// capsule of [`cylinder_of`]; the oriented box of [`oriented_of`].
+/// capsule of [`cylinder_of`]; the oriented box of [`oriented_of`]; the cone in the cylinder.
 fn shapes_of<S: Float>(raw: &Raw) -> Shapes<S> {
     let sphere = Sphere::new(vec::<S>(raw.points[0]), S::round(raw.length));
     let normal: Vec3<S> = vec(sub(raw.points[1], raw.points[0]));
@@ -850,12 +875,13 @@ fn shapes_of<S: Float>(raw: &Raw) -> Shapes<S> {
         cylinder::<S>(cylinder_of(&raw.points, raw.length)),
         capsule::<S>(cylinder_of(&raw.points, raw.length)),
         oriented::<S>(oriented_of(&raw.points)),
+        cone::<S>(cylinder_of(&raw.points, raw.length)),
     )
 }
 
 /// The oracle's outcome for each of a case's shapes.
-fn outcomes_of<S: Float>(q: &Query, shapes: &Shapes<S>) -> [Outcome; 8] {
-    let (sphere, plane, tri, cuboid, disc, cyl, cap, obb) = shapes;
+fn outcomes_of<S: Float>(q: &Query, shapes: &Shapes<S>) -> [Outcome; 9] {
+    let (sphere, plane, tri, cuboid, disc, cyl, cap, obb, cone) = shapes;
     [
         ray_sphere(q, exact(sphere.center), sphere.radius.into()),
         ray_plane(q, exact(plane.normal), plane.offset.into()),
@@ -865,6 +891,7 @@ fn outcomes_of<S: Float>(q: &Query, shapes: &Shapes<S>) -> [Outcome; 8] {
         cylinder_outcome(q, cyl),
         capsule_outcome(q, cap),
         oriented_outcome(q, obb),
+        cone_outcome(q, cone),
     ]
 }
 
@@ -874,8 +901,8 @@ fn tally_case<S: Float>(
     slot: usize,
     case: &Case<S>,
     shapes: Shapes<S>,
-    outcomes: [&Outcome; 12],
-    domains: [bool; 12],
+    outcomes: [&Outcome; 13],
+    domains: [bool; 13],
 ) where
     PreparedTriangle<S>: From<Triangle<S>>,
 {
@@ -911,8 +938,8 @@ struct Surface {
 
 /// The surfaces of a case's shapes, one per kernel in [`measured!`]'s order: a triangle's is
 /// its plane (the point's distance from it; its edges are the weights' concern).
-fn surfaces<S: Float>(shapes: &Shapes<S>) -> [Surface; 12] {
-    let (sphere, plane, tri, cuboid, disc, cyl, cap, obb) = shapes;
+fn surfaces<S: Float>(shapes: &Shapes<S>) -> [Surface; 13] {
+    let (sphere, plane, tri, cuboid, disc, cyl, cap, obb, cone) = shapes;
     let big = |v: [f64; 3]| v.iter().fold(0.0f64, |m, x| m.max(x.abs()));
     let (c, r): ([f64; 3], f64) = (exact(sphere.center), sphere.radius.into());
     let sphere = Surface {
@@ -1038,7 +1065,37 @@ fn surfaces<S: Float>(shapes: &Shapes<S>) -> [Surface; 12] {
         cylinder,
         capsule,
         oriented,
+        cone_surface(cone),
     ]
+}
+
+/// A cone's surface for [`off_surface`]: in the half-plane of the axis and the point, the
+/// distance from the side (apex to rim) or the base (rim to axis), whichever is nearer.
+fn cone_surface<S: Float>(cone: &Cone<S>) -> Surface {
+    let big = |v: [f64; 3]| v.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    let (k, c): (usize, [f64; 3]) = (cone.axis as usize, exact(cone.center));
+    let (h, r): (f64, f64) = (cone.half_height.into(), cone.radius.into());
+    // The distance from (x, y) to the segment from a to b.
+    let segment = |(x, y): (f64, f64), (ax, ay): (f64, f64), (bx, by): (f64, f64)| {
+        let (ex, ey) = (bx - ax, by - ay);
+        let s = (((x - ax) * ex + (y - ay) * ey) / (ex * ex + ey * ey)).clamp(0.0, 1.0);
+        length([x - ax - s * ex, y - ay - s * ey, 0.0])
+    };
+    Surface {
+        distance: Box::new(move |p| {
+            let rel = sub(p, c);
+            let z = rel[k];
+            let mut across = rel;
+            across[k] = 0.0;
+            // In units of the cone's size: its squares would underflow or overflow.
+            let size = h + r;
+            let (x, y, hs, rs) = (length(across) / size, z / size, h / size, r / size);
+            let side = segment((x, y), (0.0, hs), (rs, -hs));
+            size * side.min(segment((x, y), (0.0, -hs), (rs, -hs)))
+        }),
+        reach: big(c) + h + r,
+        condition: 1.0,
+    }
 }
 
 /// `|v|`, scaled by its largest component first: `f64` squares of `f32` or scaled `f64` values
@@ -1075,7 +1132,7 @@ fn off_surface<S: Float>(case: &Case<S>, hit: &Hit<S>, surface: &Surface) -> Opt
 }
 
 /// A tally per kernel, each with its band for the type (in [`measured!`]'s order).
-fn tallies(bounds: [(&'static str, ErrorBound); 12]) -> Vec<Kernel> {
+fn tallies(bounds: [(&'static str, ErrorBound); 13]) -> Vec<Kernel> {
     bounds
         .into_iter()
         .map(|(name, bound)| Kernel {
@@ -1097,7 +1154,7 @@ fn run_all(seed: u64, cases: usize) -> Vec<Kernel> {
         let shapes = shapes_of::<f32>(&raw);
         let each = outcomes_of(&q, &shapes);
         let outcomes = per_kernel(each.each_ref());
-        let (sphere, plane, tri, cuboid, disc, cyl, cap, obb) = shapes;
+        let (sphere, plane, tri, cuboid, disc, cyl, cap, obb, cone) = shapes;
         let domains = float_domains(
             &Limits::of::<f32>(),
             exact(case.ray.origin),
@@ -1120,7 +1177,7 @@ fn run_all(seed: u64, cases: usize) -> Vec<Kernel> {
             ),
             roots(&outcomes),
         );
-        let shapes = (sphere, plane, tri, cuboid, disc, cyl, cap, obb);
+        let shapes = (sphere, plane, tri, cuboid, disc, cyl, cap, obb, cone);
         tally_case(&mut kernels, k % 3, &case, shapes, outcomes, domains);
     }
     kernels
@@ -1208,6 +1265,8 @@ fn f64_scaled_across_the_exponent_range() {
         };
         let obb = oriented::<f64>((obb_c, unit_obb.1, obb_h));
         let obb_out = ray_oriented_box(&q, unit_obb.0, unit_obb.1, unit_obb.2);
+        let cone = cone::<f64>(cylinder_of(&points, radius));
+        let cone_out = ray_cone(&q, unit_cyl.0, unit_cyl.1, unit_cyl.2, unit_cyl.3);
         let outcomes = per_kernel([
             &sphere_out,
             &plane_out,
@@ -1217,6 +1276,7 @@ fn f64_scaled_across_the_exponent_range() {
             &cyl_out,
             &cap_out,
             &obb_out,
+            &cone_out,
         ]);
         // The domains from the unit case, its quantities scaled by the case's exponents.
         let limits = Limits {
@@ -1240,7 +1300,7 @@ fn f64_scaled_across_the_exponent_range() {
             &mut kernels,
             0,
             &case,
-            (sphere, plane, tri, cuboid, disc, cyl, cap, obb),
+            (sphere, plane, tri, cuboid, disc, cyl, cap, obb, cone),
             outcomes,
             domains,
         );
@@ -1284,7 +1344,7 @@ fn draw_fixed<S: Float>(rng: &mut Rng, family: Family) -> Raw {
 /// same counts and assertions as for `f32`.
 fn fixed_across_the_bit_range<S: Float>(
     seed: u64,
-    bounds: [(&'static str, ErrorBound); 12],
+    bounds: [(&'static str, ErrorBound); 13],
 ) -> Vec<Kernel>
 where
     PreparedTriangle<S>: From<Triangle<S>>,
@@ -1299,7 +1359,7 @@ where
         let shapes = shapes_of::<S>(&raw);
         let each = outcomes_of(&q, &shapes);
         let outcomes = per_kernel(each.each_ref());
-        let (sphere, plane, tri, cuboid, disc, cyl, cap, obb) = shapes;
+        let (sphere, plane, tri, cuboid, disc, cyl, cap, obb, cone) = shapes;
         let normal = plane.normal;
         // The fixed-point domain: coordinates, direction and radius within `DOMAIN`, the
         // plane's coefficients and the interval valid.
@@ -1339,12 +1399,14 @@ where
             && inside(end(false));
         let obb_in =
             inside(obb.center) && inside(obb.half_extents) && obb.axes.into_iter().all(inside);
+        // The cone has the cylinder's parts.
+        let cone_in = cyl_in;
         let domains = [
             sphere_in, plane_in, tri_in, tri_in, tri_in, tri_in, tri_in, cuboid_in, disc_in,
-            cyl_in, cap_in, obb_in,
+            cyl_in, cap_in, obb_in, cone_in,
         ]
         .map(|d| d && ray_in);
-        let shapes = (sphere, plane, tri, cuboid, disc, cyl, cap, obb);
+        let shapes = (sphere, plane, tri, cuboid, disc, cyl, cap, obb, cone);
         tally_case(&mut kernels, k % 3, &case, shapes, outcomes, domains);
     }
     kernels
@@ -1397,7 +1459,7 @@ fn report(type_name: &str, kernels: &[Kernel]) -> usize {
 }
 
 /// Runs [`fixed_across_the_bit_range`] and asserts as the `f32` test does.
-fn fixed_test<S: Float>(seed: u64, bounds: [(&'static str, ErrorBound); 12])
+fn fixed_test<S: Float>(seed: u64, bounds: [(&'static str, ErrorBound); 13])
 where
     PreparedTriangle<S>: From<Triangle<S>>,
 {
@@ -1467,6 +1529,7 @@ fn requery_at_ordinary_scales() {
                 cylinder(parts),
                 capsule(parts),
                 oriented(oriented_of(&raw.points.map(s3))),
+                cone(parts),
             ));
             for (slot, run) in out.iter_mut().zip(runs) {
                 if let Some(hit) = run(&case.ray, case.interval).0 {

@@ -1310,7 +1310,14 @@ mod tests {
     /// of 2⁴⁰ whose squares an `i128` holds.
     #[test]
     fn squares_cover_decides_exactly_at_every_size() {
-        for m in [1i128, 7, 1 << 30, (1 << 60) + 3, (1 << 90) + 12345, (1 << 93) - 1] {
+        for m in [
+            1i128,
+            7,
+            1 << 30,
+            (1 << 60) + 3,
+            (1 << 90) + 12345,
+            (1 << 93) - 1,
+        ] {
             let (x, z) = ([3 * m, 4 * m, 0], 5 * m);
             assert!(squares_cover(x, z), "m = {m}");
             assert!(squares_cover(x, z - 1), "m = {m}");
@@ -1344,21 +1351,39 @@ mod tests {
         let (a, b, c) = (one, -3 * one / 2, 2 * one);
         // x, z of degree three (48 fractional bits): x = 1/2, z = 0; height 1 (16 bits).
         let (x, z, h) = ([1i128 << 47, 0, 0], 0, 1 << 16);
-        assert_eq!(cone_root(x, z, h, [a, b, c], false, 16), Some((1 << 16, 1 << 32)));
-        assert_eq!(cone_root(x, z, h, [a, b, c], true, 16), Some((2 << 16, 2 << 32)));
-        assert_eq!(cone_root(x, z, h, [-a, -b, -c], true, 16), Some((1 << 16, 1 << 32)));
-        assert_eq!(cone_root(x, z, h, [-a, -b, -c], false, 16), Some((2 << 16, 2 << 32)));
+        assert_eq!(
+            cone_root(x, z, h, [a, b, c], false, 16),
+            Some((1 << 16, 1 << 32))
+        );
+        assert_eq!(
+            cone_root(x, z, h, [a, b, c], true, 16),
+            Some((2 << 16, 2 << 32))
+        );
+        assert_eq!(
+            cone_root(x, z, h, [-a, -b, -c], true, 16),
+            Some((1 << 16, 1 << 32))
+        );
+        assert_eq!(
+            cone_root(x, z, h, [-a, -b, -c], false, 16),
+            Some((2 << 16, 2 << 32))
+        );
         // (t − 2⁻¹⁰)(t + 2048): b = 1024 − 2⁻¹¹, c = −2, b² − ac = (1024 + 2⁻¹¹)². The exit,
         // 2⁻¹⁰, is `c/q` (b > 0): no cancellation.
         let (b, c) = (1024 * one - (one >> 11), -2 * one);
         let x = [(1024i128 << 48) + (1 << 37), 0, 0];
-        assert_eq!(cone_root(x, 0, 1 << 16, [one, b, c], true, 16), Some((64, 1 << 22)));
+        assert_eq!(
+            cone_root(x, 0, 1 << 16, [one, b, c], true, 16),
+            Some((64, 1 << 22))
+        );
         assert_eq!(
             cone_root(x, 0, 1 << 16, [one, b, c], false, 16),
             Some((-2048 << 16, -2048 << 32))
         );
         // A double root at zero, and no root of 0·t² + 0·t + 1.
-        assert_eq!(cone_root([0; 3], 0, 1 << 16, [one, 0, 0], false, 16), Some((0, 0)));
+        assert_eq!(
+            cone_root([0; 3], 0, 1 << 16, [one, 0, 0], false, 16),
+            Some((0, 0))
+        );
         assert_eq!(cone_root([0; 3], 0, 1 << 16, [0, 0, one], false, 16), None);
     }
 }

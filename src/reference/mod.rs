@@ -787,7 +787,12 @@ fn ray_cone_scaled(
     fp[axis] = Dd::ZERO;
     dp[axis] = Dd::ZERO;
     let (y, e) = (h - f[axis], -d[axis]);
-    let (h2, r2) = (height * height, r * r);
+    // The quadric divided by `m²`, `m` the power of two nearest `max(H, r)` (exactly): its
+    // coefficients of the lengths' size, so that the discriminant (of degree eight) neither
+    // underflows nor overflows for a cone far smaller or larger than its distance.
+    let m = Dd::from(2f64.powi((2.0 * half_height).max(radius).log2().floor() as i32));
+    let (hq, rq) = (height / m, r / m);
+    let (h2, r2) = (hq * hq, rq * rq);
     let a = h2 * dot(dp, dp) - r2 * e * e;
     let b = h2 * dot(fp, dp) - r2 * y * e;
     let c = h2 * dot(fp, fp) - r2 * y * y;
@@ -803,8 +808,7 @@ fn ray_cone_scaled(
     let u = sub(scale(dp, y), scale(fp, e));
     let w = cross(fp, dp)[axis];
     let speed = norm(d);
-    let mut margin =
-        relative((r * norm(u) - height * w.abs()) / (Dd::from(2.0) * (r + height) * speed));
+    let mut margin = relative((rq * norm(u) - hq * w.abs()) / (Dd::from(2.0) * (rq + hq) * speed));
     // An end of a piece: its `t` (`None`: unbounded), its speed along the ray and what it is
     // on: the side, the base or the apex.
     #[derive(Clone, Copy, PartialEq)]
