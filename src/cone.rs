@@ -162,8 +162,9 @@ impl<S> Cone<S> {
 
 /// Where the ray enters or leaves the cone, found in the frame of the query that found it
 /// (step 2 may have scaled it): the base's crossing `num/den` or the apex, or the side at `t`
-/// with the offset from the centre there (its axial component the depth below the apex) and
-/// the weights `H²`, `r²` that make it the quadric's gradient.
+/// with what [`Scalar::cone_normal`] takes there: the offset `from` which the side was solved
+/// (floats moved it along the ray), the direction, the root's quotient from it and the cone
+/// of that frame.
 enum Crossing<S: Scalar> {
     End {
         num: S::E1,
@@ -174,8 +175,10 @@ enum Crossing<S: Scalar> {
     },
     Side {
         t: S,
-        offset: Vec3<S::E3>,
-        weights: Vec3<S::E2>,
+        from: Vec3<S::E1>,
+        along: Vec3<S::E1>,
+        root: [S::E4; 2],
+        frame: Cone<S>,
         front_face: bool,
     },
 }
@@ -202,6 +205,8 @@ impl<S: Scalar> Crossing<S> {
 /// The side's quadratic `A t² + 2B t + C` (`coefficients`) and its discriminant's parts,
 /// `B² − AC = H²·(|x|² − z²)`, `height = H`.
 struct Quadric<S: Scalar> {
+    /// The offset from the centre the ray is solved from (floats: moved along the ray).
+    from: Vec3<S::E1>,
     coefficients: [S::E4; 3],
     x: Vec3<S::E3>,
     z: S::E3,
@@ -365,6 +370,7 @@ impl<S: Scalar> Cone<S> {
         let x = u.map(|v| v * r);
         let z = S::cross_resolved(fp, dp)[axis] * height;
         Quadric {
+            from: f,
             coefficients: [a, b, c],
             x,
             z,
@@ -445,7 +451,7 @@ impl<S: Scalar> Cone<S> {
         exit: bool,
     ) -> Option<Crossing<S>> {
         let quadratic = quadric.coefficients;
-        let (from_shift, fine) =
+        let (from_shift, root) =
             S::cone_root(quadric.x, quadric.z, quadric.height, quadratic, exit)?;
         let t = if S::EXACT_HITS {
             from_shift
@@ -456,33 +462,16 @@ impl<S: Scalar> Cone<S> {
         let resolved = S::EXACT_HITS
             || (S::quotient_resolved(from_shift, quadratic[2] == S::E4::ZERO)
                 && S::quotient_resolved(t, true));
-        if !(resolved && interval.contains(t)) {
+        let finite = S::EXACT_HITS || ray.at(t).is_finite();
+        if !(resolved && finite && interval.contains(t)) {
             return None;
         }
-        // The offset from the centre at the hit: fixed point's at the root kept to `E2`'s
-        // precision (from the point rounded to the step, a hit near the apex would have a
-        // normal of no use), floats' from the moved origin.
-        let axis = self.axis;
-        let (h, r) = (self.half_height.exact(), self.radius.exact());
-        let mut offset: Vec3<S::E3> = if S::EXACT_HITS {
-            let f = ray.origin.exact() - self.center.exact();
-            let lifted: Vec3<S::E3> = f.lift::<S::E2>().lift();
-            lifted + ray.direction.exact().map(|d| fine * d)
-        } else {
-            let q = ray.origin - self.center + ray.direction * shift + ray.direction * from_shift;
-            if !(q.is_finite() && ray.at(t).is_finite()) {
-                return None;
-            }
-            q.exact().lift::<S::E2>().lift()
-        };
-        offset[axis] = S::E3::from(S::E2::from(h)) - offset[axis];
-        let height = h + h;
-        let mut weights = Vec3::splat(height * height);
-        weights[axis] = r * r;
         Some(Crossing::Side {
             t,
-            offset,
-            weights,
+            from: quadric.from,
+            along: ray.direction.exact(),
+            root,
+            frame: *self,
             front_face: !exit,
         })
     }
@@ -567,15 +556,20 @@ impl<S: Scalar> Shape<S> for Cone<S> {
             }
             Crossing::Side {
                 t,
-                offset,
-                weights,
+                from,
+                along,
+                root,
+                frame,
                 front_face,
             } => Some(Hit {
                 t,
                 point: ray.at_exact(t),
-                // Zero only at the apex itself: the apex's.
-                normal: S::unit_weighted3(offset, weights)
-                    .unwrap_or(Face::new(self.axis, true).normal()),
+                // `None` only at the apex itself: the apex's.
+                normal: {
+                    let shape = (frame.half_height.exact(), frame.radius.exact());
+                    S::cone_normal(from, along, self.axis, shape, root)
+                        .unwrap_or(Face::new(self.axis, true).normal())
+                },
                 front_face,
                 barycentric: None,
             }),

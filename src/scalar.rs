@@ -28,7 +28,7 @@
 //! bounded degree for fixed point.
 
 use crate::interval::Interval;
-use crate::vec3::Vec3;
+use crate::vec3::{Axis, Vec3};
 use core::fmt::Debug;
 use core::ops::{Add, Div, Mul, Neg, Sub};
 
@@ -583,38 +583,51 @@ pub trait Scalar: Arithmetic + Send + Sync {
     /// entry, where `a t + b = −√disc`, or with `exit` the exit (`+√disc`), from whichever of
     /// `q/a` and `c/q`, `q = −(b + sign(b)·√disc)`, does not cancel. Floats round it once per
     /// step; fixed point rounds it to the nearest step from a square root of 31 significant
-    /// bits, and reports it again to [`Scalar::E2`]'s precision for the hit's normal (floats:
-    /// the same value twice). `None` where it is not finite (not representable).
+    /// bits, and reports it with the quotient it came from, `[num, den]` (`den > 0`; floats:
+    /// `[t, 1]`), for [`Scalar::cone_normal`]. `None` where it is not finite (not
+    /// representable).
     ///
     /// ```
     /// use isect::{Scalar, Vec3};
     ///
     /// // t² − 3t + 2 (roots 1 and 2): b = −1.5, disc = 0.25 = 1²·(0.5² − 0²).
     /// let x = Vec3::new(0.5f32, 0.0, 0.0);
-    /// assert_eq!(f32::cone_root(x, 0.0, 1.0, [1.0, -1.5, 2.0], false), Some((1.0, 1.0)));
-    /// assert_eq!(f32::cone_root(x, 0.0, 1.0, [1.0, -1.5, 2.0], true), Some((2.0, 2.0)));
+    /// let t = |quadratic, exit| f32::cone_root(x, 0.0, 1.0, quadratic, exit).map(|r| r.0);
+    /// assert_eq!((t([1.0, -1.5, 2.0], false), t([1.0, -1.5, 2.0], true)), (Some(1.0), Some(2.0)));
     /// // −t² + 3t − 2: the same roots, the exit now the smaller one.
-    /// assert_eq!(f32::cone_root(x, 0.0, 1.0, [-1.0, 1.5, -2.0], true), Some((1.0, 1.0)));
+    /// assert_eq!(t([-1.0, 1.5, -2.0], true), Some(1.0));
     /// ```
+    #[allow(clippy::type_complexity)]
     fn cone_root(
         x: Vec3<Self::E3>,
         z: Self::E3,
         height: Self::E1,
         quadratic: [Self::E4; 3],
         exit: bool,
-    ) -> Option<(Self, Self::E2)>;
+    ) -> Option<(Self, [Self::E4; 2])>;
 
-    /// The unit vector along `(vᵢ·wᵢ)` (a [cone](crate::cone)'s gradient: its offset and depth
-    /// at the hit, weighed by `H²` and `r²`), `None` for zero. Fixed point cuts the weights
-    /// by one shift to 31 bits first, which turns the vector by less than 2⁻³⁰.
+    /// The unit normal of a [cone](crate::cone)'s side (apex at `h` along `axis`, base radius
+    /// `r` at `−h`) where the ray from `f = O − C` along `d` meets it at `t = num/den`, from
+    /// [`Scalar::cone_root`]: the quadric's gradient `(H²·(f' + t·d'), r²·a)`, `a` the depth
+    /// below the apex, normalised. Fixed point forms it exactly from the quotient (cut to 62
+    /// bits), not from the hit point rounded to the step, which near the apex or along a long
+    /// direction leaves no digit of the normal; `None` at the apex itself.
     ///
     /// ```
-    /// use isect::{Scalar, Vec3};
+    /// use isect::{Axis, Scalar, Vec3};
     ///
-    /// let n = f32::unit_weighted3(Vec3::new(3.0, 0.0, 2.0), Vec3::new(1.0, 1.0, 2.0)).unwrap();
-    /// assert_eq!(n, Vec3::new(0.6, 0.0, 0.8));
+    /// // Apex at z = 1, base radius 1 at z = −1, from x = −3 along x: t = 2.5, at ρ = 0.5.
+    /// let (f, d) = (Vec3::new(-3.0f32, 0.0, 0.0), Vec3::new(1.0, 0.0, 0.0));
+    /// let n = f32::cone_normal(f, d, Axis::Z, (1.0, 1.0), [2.5, 1.0]).unwrap();
+    /// assert!((n - Vec3::new(-2.0, 0.0, 1.0) * (1.0 / 5f32.sqrt())).max_abs() < 1e-6);
     /// ```
-    fn unit_weighted3(v: Vec3<Self::E3>, w: Vec3<Self::E2>) -> Option<Vec3<Self>>;
+    fn cone_normal(
+        f: Vec3<Self::E1>,
+        d: Vec3<Self::E1>,
+        axis: Axis,
+        half_height_radius: (Self::E1, Self::E1),
+        root: [Self::E4; 2],
+    ) -> Option<Vec3<Self>>;
 
     /// Which roots of `a t² + 2b t + c` (`a > 0`, real roots) lie in `interval`, decided
     /// without forming them: `[entry, exit]`, the exit only where the entry is not (`false`
@@ -1402,7 +1415,7 @@ macro_rules! impl_float {
                 height: Self,
                 [a, b, c]: [Self; 3],
                 exit: bool,
-            ) -> Option<(Self, Self)> {
+            ) -> Option<(Self, [Self; 2])> {
                 let k = Self::unit_exponent(&[x.x, x.y, x.z, z]);
                 let (x, z) = (x.map(|v| v.scale_pow2(k)), z.scale_pow2(k));
                 let disc = x.length_squared() - z * z;
@@ -1410,15 +1423,24 @@ macro_rules! impl_float {
                 let root = height * Arithmetic::sqrt(disc).scale_pow2(-k);
                 let q = if b >= 0.0 { -(b + root) } else { root - b };
                 if q == 0.0 {
-                    return (a != 0.0).then_some((0.0, 0.0));
+                    return (a != 0.0).then_some((0.0, [0.0, 1.0]));
                 }
                 let t = if (b >= 0.0) != exit { q / a } else { c / q };
-                Exact::is_finite(t).then_some((t, t))
+                Exact::is_finite(t).then_some((t, [t, 1.0]))
             }
 
             #[inline]
-            fn unit_weighted3(v: Vec3<Self>, w: Vec3<Self>) -> Option<Vec3<Self>> {
-                Vec3::new(v.x * w.x, v.y * w.y, v.z * w.z).try_normalize()
+            fn cone_normal(
+                f: Vec3<Self>,
+                d: Vec3<Self>,
+                axis: Axis,
+                (h, r): (Self, Self),
+                [t, _]: [Self; 2],
+            ) -> Option<Vec3<Self>> {
+                let height = h + h;
+                let mut gradient = (f + d * t) * (height * height);
+                gradient[axis] = r * r * (h - (f[axis] + d[axis] * t));
+                gradient.try_normalize()
             }
 
             #[inline]

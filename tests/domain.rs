@@ -8,14 +8,15 @@ mod common;
 
 use common::*;
 use isect::capsule::Capsule;
+use isect::cone::Cone;
 use isect::cuboid::Cuboid;
 use isect::cylinder::Cylinder;
 use isect::disc::Disc;
 use isect::fixed_point::{Q16, Q24};
 use isect::oriented_box::OrientedBox;
 use isect::reference::{
-    ray_capsule, ray_cuboid, ray_cylinder, ray_disc, ray_oriented_box, ray_plane, ray_sphere,
-    ray_triangle,
+    ray_capsule, ray_cone, ray_cuboid, ray_cylinder, ray_disc, ray_oriented_box, ray_plane,
+    ray_sphere, ray_triangle,
 };
 use isect::triangle::{Cramer, MollerTrumbore, PreparedTriangle, Projection, Triangle, Watertight};
 use isect::{ErrorBound, InputError, Measured, Plane, Ray, Scalar, Shape, Sphere};
@@ -207,6 +208,45 @@ fn cylinders<S: Float>(seed: u64, bound: ErrorBound) {
     tally.finish();
 }
 
+fn cones<S: Float>(seed: u64, bound: ErrorBound) {
+    let d = domain::<S>();
+    let mut rng = Rng::new(seed);
+    let mut tally = Tally::new::<S>("cone", "Corners", bound).allow_band(0.5);
+    let size = |rng: &mut Rng| match rng.next_u64() % 3 {
+        0 => d,
+        1 => 1.0,
+        _ => rng.range(1.0, d),
+    };
+    for _ in 0..CORNER_CASES {
+        let (h, r) = (size(&mut rng), size(&mut rng));
+        let axis = isect::Axis::ALL[(rng.next_u64() % 3) as usize];
+        let center = corner_vec(&mut rng, d);
+        let Ok(cone) = Cone::try_new(vec(center), axis, S::round(h), S::round(r)) else {
+            continue;
+        };
+        let aim = add(
+            exact(cone.center),
+            [0; 3].map(|_| r.max(h) * rng.range(-1.2, 1.2)),
+        );
+        let case = corner_ray::<S>(&mut rng, aim, d);
+        let outcome = ray_cone(
+            &case.query(),
+            exact(cone.center),
+            axis as usize,
+            cone.half_height.into(),
+            cone.radius.into(),
+        );
+        let closest = cone.closest_hit(&case.ray, case.interval);
+        let any = cone.any_hit(&case.ray, case.interval);
+        let describe = || format!("{cone:?} {:?}", case.ray);
+        let measures = Measures::Curved;
+        tally
+            .check(&case, closest, any, &outcome, measures, &describe)
+            .unwrap_or_else(|e| panic!("{e}"));
+    }
+    tally.finish();
+}
+
 fn capsules<S: Float>(seed: u64, bound: ErrorBound) {
     let d = domain::<S>();
     let mut rng = Rng::new(seed);
@@ -346,6 +386,7 @@ fn q16_corners() {
     cuboids::<Q16>(98, Cuboid::<Q16>::ERROR_BOUND);
     discs::<Q16>(99, Disc::<Q16>::ERROR_BOUND);
     cylinders::<Q16>(100, Cylinder::<Q16>::ERROR_BOUND);
+    cones::<Q16>(202, Cone::<Q16>::ERROR_BOUND);
     capsules::<Q16>(200, Capsule::<Q16>::ERROR_BOUND);
     oriented_boxes::<Q16>(201, OrientedBox::<Q16>::ERROR_BOUND);
     triangles::<Q16, MollerTrumbore>(93);
@@ -362,6 +403,7 @@ fn q24_corners() {
     cuboids::<Q24>(108, Cuboid::<Q24>::ERROR_BOUND);
     discs::<Q24>(109, Disc::<Q24>::ERROR_BOUND);
     cylinders::<Q24>(110, Cylinder::<Q24>::ERROR_BOUND);
+    cones::<Q24>(212, Cone::<Q24>::ERROR_BOUND);
     capsules::<Q24>(210, Capsule::<Q24>::ERROR_BOUND);
     oriented_boxes::<Q24>(211, OrientedBox::<Q24>::ERROR_BOUND);
     triangles::<Q24, MollerTrumbore>(103);

@@ -852,9 +852,9 @@ fn sqrt_wide((high, low): (u128, u128)) -> (u64, u32) {
 /// `disc = b² − ac = height²·(|x|² − z²)` (zero where that is negative). `|x|² − z²` is formed
 /// exactly in 256 bits and its root within `2⁻⁶¹` of itself ([`sqrt_wide`]); the root is
 /// `q/a` or `c/q`, `q = −(b + sign(b)·√disc)`, whichever does not cancel, divided on the
-/// divisor's 93 leading bits: within `0.5 + 2⁻³¹` steps of the exact root, and again with
-/// `2·frac` fractional bits (within two units of their last place) for the hit's normal.
-/// `None` where it is not below 2³¹ steps. `|xᵢ|, |z| < 2⁹⁶`, `0 ≤ height < 2³¹`, `|a|, |b|, |c| < 2¹²³` and
+/// divisor's 93 leading bits: within `0.5 + 2⁻³¹` steps of the exact root, reported with that
+/// quotient `(num, den)`, `den > 0`, for the hit's normal ([`cone_normal`]). `None` where it
+/// is not below 2³¹ steps. `|xᵢ|, |z| < 2⁹⁶`, `0 ≤ height < 2³¹`, `|a|, |b|, |c| < 2¹²³` and
 /// `height·√(|x|² − z²) < 2¹²³`.
 #[inline]
 pub(crate) fn cone_root(
@@ -864,13 +864,13 @@ pub(crate) fn cone_root(
     [a, b, c]: [i128; 3],
     exit: bool,
     frac: u32,
-) -> Option<(i32, i64)> {
+) -> Option<(i32, i128, i128)> {
     let (root, k) = sqrt_wide(squares_excess(x, z).unwrap_or((0, 0)));
     let root = mul_64(i64::from(height), root as i64) << k;
     let q = if b >= 0 { -(b + root) } else { root - b };
     if q == 0 {
         // b = 0 and a double root: t = 0 (a = 0 too: no root).
-        return (a != 0).then_some((0, 0));
+        return (a != 0).then_some((0, 0, 1));
     }
     let (num, den) = if (b >= 0) != exit { (q, a) } else { (c, q) };
     let (num, den) = if den < 0 { (-num, -den) } else { (num, den) };
@@ -884,11 +884,44 @@ pub(crate) fn cone_root(
     }
     let magnitude = (num.unsigned_abs() >> shift) as i128;
     let num = if num < 0 { -magnitude } else { magnitude };
-    let inverse = Reciprocal::new(den as u128);
-    Some((
-        div_round_by(num, den, frac, inverse)?,
-        div_round_fine_by(num, den, frac, inverse)?,
-    ))
+    let t = div_round_by(num, den, frac, Reciprocal::new(den as u128))?;
+    Some((t, num, den))
+}
+
+/// The unit normal of a cone's side at the root `t = num/den` (`den > 0`) of the ray from
+/// `f = O − C` along `d`, with `frac` fractional bits: the gradient `(H²·(f' + t·d'), r²·a)`,
+/// `a = h − f_k − t·d_k` the depth below the apex, formed as `(H²·(f'·den + d'·num),
+/// r²·(a·den))` from `num` and `den` cut to 62 bits (which moves the point along the ray by
+/// `2⁻⁶¹` of `t`): exact where the point rounded to the step would leave no digit of a normal
+/// near the apex or along a long direction. `None` at the apex itself.
+#[inline]
+pub(crate) fn cone_normal(
+    f: [i32; 3],
+    d: [i32; 3],
+    axis: usize,
+    (h, r): (i32, i32),
+    (num, den): (i128, i128),
+    frac: u32,
+) -> Option<[i32; 3]> {
+    let shift = bits(num.unsigned_abs() | den.unsigned_abs()).saturating_sub(62);
+    let magnitude = (num.unsigned_abs() >> shift) as i64;
+    let num = if num < 0 { -magnitude } else { magnitude };
+    let den = (den >> shift) as i64;
+    let mut v = [0; 3].map(|_| 0i128);
+    for k in 0..3 {
+        let along = mul_64_32(num, d[k]);
+        v[k] = if k == axis {
+            mul_64_32(den, h - f[k]) - along
+        } else {
+            mul_64_32(den, f[k]) + along
+        };
+    }
+    let height = i64::from(h) << 1;
+    let mut w = [height * height; 3];
+    if axis < 3 {
+        w[axis] = mul_32(r, r);
+    }
+    unit_weighted(v, w, frac)
 }
 
 /// The unit vector along `(vᵢ·wᵢ)` with `frac` fractional bits (a cone's gradient, `v` the
@@ -1343,47 +1376,54 @@ mod tests {
     }
 
     /// The cone's root: `(t − 1)(t − 2) = t² − 3t + 2` in Q16 (4F = 64 fractional bits) with
-    /// `disc = 1/4 = 1·(x² − z²)`, its negation (the exit the smaller root), and a large
-    /// quadratic against `f64`.
+    /// `disc = 1/4 = 1·(x² − z²)`, its negation (the exit the smaller root), one whose exit
+    /// is `c/q`, and the normal from the quotient where the rounded point would lose it.
     #[test]
     fn cone_root_is_within_half_a_step_and_labels_by_slope() {
         let one = 1i128 << 64;
         let (a, b, c) = (one, -3 * one / 2, 2 * one);
         // x, z of degree three (48 fractional bits): x = 1/2, z = 0; height 1 (16 bits).
         let (x, z, h) = ([1i128 << 47, 0, 0], 0, 1 << 16);
-        assert_eq!(
-            cone_root(x, z, h, [a, b, c], false, 16),
-            Some((1 << 16, 1 << 32))
-        );
-        assert_eq!(
-            cone_root(x, z, h, [a, b, c], true, 16),
-            Some((2 << 16, 2 << 32))
-        );
-        assert_eq!(
-            cone_root(x, z, h, [-a, -b, -c], true, 16),
-            Some((1 << 16, 1 << 32))
-        );
-        assert_eq!(
-            cone_root(x, z, h, [-a, -b, -c], false, 16),
-            Some((2 << 16, 2 << 32))
-        );
+        let t = |quadratic, exit| cone_root(x, z, h, quadratic, exit, 16).map(|r| r.0);
+        assert_eq!(t([a, b, c], false), Some(1 << 16));
+        assert_eq!(t([a, b, c], true), Some(2 << 16));
+        assert_eq!(t([-a, -b, -c], true), Some(1 << 16));
+        assert_eq!(t([-a, -b, -c], false), Some(2 << 16));
         // (t − 2⁻¹⁰)(t + 2048): b = 1024 − 2⁻¹¹, c = −2, b² − ac = (1024 + 2⁻¹¹)². The exit,
         // 2⁻¹⁰, is `c/q` (b > 0): no cancellation.
         let (b, c) = (1024 * one - (one >> 11), -2 * one);
         let x = [(1024i128 << 48) + (1 << 37), 0, 0];
-        assert_eq!(
-            cone_root(x, 0, 1 << 16, [one, b, c], true, 16),
-            Some((64, 1 << 22))
-        );
-        assert_eq!(
-            cone_root(x, 0, 1 << 16, [one, b, c], false, 16),
-            Some((-2048 << 16, -2048 << 32))
-        );
+        let t = |exit| cone_root(x, 0, 1 << 16, [one, b, c], exit, 16).map(|r| r.0);
+        assert_eq!((t(true), t(false)), (Some(64), Some(-2048 << 16)));
         // A double root at zero, and no root of 0·t² + 0·t + 1.
-        assert_eq!(
-            cone_root([0; 3], 0, 1 << 16, [one, 0, 0], false, 16),
-            Some((0, 0))
-        );
+        let double = cone_root([0; 3], 0, 1 << 16, [one, 0, 0], false, 16);
+        assert_eq!(double, Some((0, 0, 1)));
         assert_eq!(cone_root([0; 3], 0, 1 << 16, [0, 0, one], false, 16), None);
+    }
+
+    /// The normal at `t = num/den` on the cone of apex z = 1, base radius 1 at z = −1 (Q16):
+    /// level with the centre, `(−2, 0, 1)/√5`; a step off the axis straight down, two steps
+    /// below the apex, `(2, 0, 1)/√5` (from the point rounded to the step near the apex, a
+    /// normal would keep no digit); at the apex itself, none.
+    #[test]
+    fn cone_normal_comes_from_the_quotient() {
+        let q = |x: i32| x << 16;
+        let unit = |x: f64, z: f64| [x, 0.0, z].map(|v| (v / 5f64.sqrt() * 65536.0).round() as i32);
+        let (f, d) = ([q(-3), 0, 0], [q(1), 0, 0]);
+        assert_eq!(
+            cone_normal(f, d, 2, (q(1), q(1)), (5, 2), 16),
+            Some(unit(-2.0, 1.0))
+        );
+        let (f, d) = ([1, 0, q(5)], [0, 0, -q(1)]);
+        let root = (i128::from(q(4) + 2), 1 << 16);
+        assert_eq!(
+            cone_normal(f, d, 2, (q(1), q(1)), root, 16),
+            Some(unit(2.0, 1.0))
+        );
+        let apex = ([0, 0, q(5)], d);
+        assert_eq!(
+            cone_normal(apex.0, apex.1, 2, (q(1), q(1)), (4, 1), 16),
+            None
+        );
     }
 }

@@ -94,7 +94,7 @@ pub use exact::{Cubic, Linear, Quadratic, Quartic};
 
 use crate::interval::Interval;
 use crate::scalar::{Arithmetic, Exact, Scalar};
-use crate::vec3::Vec3;
+use crate::vec3::{Axis, Vec3};
 use core::cmp::Ordering;
 use core::fmt;
 use core::ops::{Add, Div, Mul, Neg, Sub};
@@ -642,14 +642,20 @@ macro_rules! fixed_scalar {
                 height: Linear<$frac>,
                 [a, b, c]: [Quartic<$frac>; 3],
                 exit: bool,
-            ) -> Option<(Self, Quadratic<$frac>)> {
-                let (t, fine) = integer::cone_root([x.x.0, x.y.0, x.z.0], z.0, height.0, [a.0, b.0, c.0], exit, $frac)?;
-                Some((Self::from_bits(t), Quadratic(fine)))
+            ) -> Option<(Self, [Quartic<$frac>; 2])> {
+                let (t, num, den) = integer::cone_root([x.x.0, x.y.0, x.z.0], z.0, height.0, [a.0, b.0, c.0], exit, $frac)?;
+                Some((Self::from_bits(t), [Quartic(num), Quartic(den)]))
             }
 
             #[inline]
-            fn unit_weighted3(v: Vec3<Cubic<$frac>>, w: Vec3<Quadratic<$frac>>) -> Option<Vec3<Self>> {
-                let [x, y, z] = integer::unit_weighted([v.x.0, v.y.0, v.z.0], [w.x.0, w.y.0, w.z.0], $frac)?;
+            fn cone_normal(
+                f: Vec3<Linear<$frac>>,
+                d: Vec3<Linear<$frac>>,
+                axis: Axis,
+                (h, r): (Linear<$frac>, Linear<$frac>),
+                [num, den]: [Quartic<$frac>; 2],
+            ) -> Option<Vec3<Self>> {
+                let [x, y, z] = integer::cone_normal([f.x.0, f.y.0, f.z.0], [d.x.0, d.y.0, d.z.0], axis as usize, (h.0, r.0), (num.0, den.0), $frac)?;
                 Some(Vec3::new(Self::from_bits(x), Self::from_bits(y), Self::from_bits(z)))
             }
 
