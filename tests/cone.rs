@@ -22,6 +22,9 @@ enum Distribution {
     Axes,
     /// Uniform cases scaled by a random power of ten.
     Scaled,
+    /// Small cones (down to a few fixed-point steps) and short directions (down to a few
+    /// steps a unit of `t`): the side's roots of few digits.
+    Short,
 }
 
 fn generate<S: Float>(rng: &mut Rng, dist: Distribution) -> (Cone<S>, Case<S>) {
@@ -33,7 +36,7 @@ fn generate<S: Float>(rng: &mut Rng, dist: Distribution) -> (Cone<S>, Case<S>) {
     let r = rng.log_range(0.05, 5.0);
     let size = h + r;
     let (origin, aim) = match dist {
-        Uniform | Scaled | Axes => {
+        Uniform | Scaled | Axes | Short => {
             let o = add(c, rng.in_cube(30.0));
             let aim = if rng.chance(0.6) {
                 let z = h * rng.range(-1.3, 1.3);
@@ -44,6 +47,9 @@ fn generate<S: Float>(rng: &mut Rng, dist: Distribution) -> (Cone<S>, Case<S>) {
             };
             if matches!(dist, Scaled) {
                 scale_by *= 10f64.powf(rng.range(-S::SCALE_EXPONENT, S::SCALE_EXPONENT));
+            }
+            if matches!(dist, Short) {
+                scale_by *= 10f64.powf(-rng.range(0.0, 2.5));
             }
             (o, aim)
         }
@@ -113,6 +119,11 @@ fn generate<S: Float>(rng: &mut Rng, dist: Distribution) -> (Cone<S>, Case<S>) {
     };
     let s = |a: [f64; 3]| scale(a, scale_by);
     let (mut direction, t_aim) = S::aim(rng, sub(aim, origin), scale_by);
+    if matches!(dist, Distribution::Short) {
+        // Down to eight steps a unit of `t` (a direction of about unit length before).
+        let most = (0.5 / (8.0 * S::EPSILON)).log10().min(3.5);
+        direction = scale(direction, 10f64.powf(-rng.range(0.0, most)));
+    }
     let mut origin = s(origin);
     if matches!(dist, Axes) {
         let pick = rng.next_u64() % 3;
@@ -192,17 +203,21 @@ shape_tests! {
     f32_inside: f32, Inside, 323;
     f32_axes: f32, Axes, 324;
     f32_scaled: f32, Scaled, 325;
+    f32_short: f32, Short, 326;
     f64_uniform: f64, Uniform, 331;
     f64_edges: f64, Edges, 332;
     f64_inside: f64, Inside, 333;
     f64_axes: f64, Axes, 334;
     f64_scaled: f64, Scaled, 335;
+    f64_short: f64, Short, 336;
     q16_uniform: Q16, Uniform, 341;
     q16_edges: Q16, Edges, 342;
     q16_inside: Q16, Inside, 343;
     q16_axes: Q16, Axes, 344;
+    q16_short: Q16, Short, 345;
     q24_uniform: Q24, Uniform, 351;
     q24_edges: Q24, Edges, 352;
     q24_inside: Q24, Inside, 353;
     q24_axes: Q24, Axes, 354;
+    q24_short: Q24, Short, 355;
 }

@@ -822,24 +822,32 @@ fn squares_excess(x: [i128; 3], z: i128) -> Option<(u128, u128)> {
 }
 
 /// `√x` for a 256-bit `x = (high, low)` below 2¹⁹²: `(r, k)` with `r·2^k` within
-/// `2⁻⁶¹·√x` of it, `r < 2⁶³`. The top 126 bits (an even shift `2k`), their root to 31 bits
-/// ([`isqrt_128`]) and one Newton–Raphson step, which squares its relative error.
+/// `2⁻⁶¹·√x` of it, `r < 2⁶³` (`(0, 0)` for zero). `x` shifted by an even amount `−2k`
+/// into `[2¹²⁴, 2¹²⁶)`, its root to 31 bits ([`isqrt_128`]) and one Newton–Raphson step,
+/// which squares its relative error.
 #[inline]
-fn sqrt_wide((high, low): (u128, u128)) -> (u64, u32) {
+fn sqrt_wide((high, low): (u128, u128)) -> (u64, i32) {
     let size = if high != 0 {
         128 + bits(high)
     } else {
         bits(low)
     };
-    let k = size.saturating_sub(126).div_ceil(2);
-    let top = match 2 * k {
-        0 => low,
-        s if s < 128 => (low >> s) | (high << (128 - s)),
-        s => high >> (s - 128),
-    };
-    if top == 0 {
+    if size == 0 {
         return (0, 0);
     }
+    let (top, k) = if size > 126 {
+        let k = (size - 126).div_ceil(2);
+        let s = 2 * k;
+        let top = if s < 128 {
+            (low >> s) | (high << (128 - s))
+        } else {
+            high >> (s - 128)
+        };
+        (top, k as i32)
+    } else {
+        let j = (126 - size) / 2;
+        (low << (2 * j), -(j as i32))
+    };
     let (r, j) = isqrt_128(top);
     let r = u128::from(r) << j;
     // (r + top/r)/2 from r within 2⁻³⁰ of √top: within 2⁻⁶¹ (and below 2⁶³).
@@ -866,7 +874,18 @@ pub(crate) fn cone_root(
     frac: u32,
 ) -> Option<(i32, i128, i128)> {
     let (root, k) = sqrt_wide(squares_excess(x, z).unwrap_or((0, 0)));
-    let root = mul_64(i64::from(height), root as i64) << k;
+    // `height·root·2^k` is `√disc` in the coefficients' units. All four are scaled by one
+    // power of two to 122 bits, so that a small root keeps its fraction: the quotients
+    // `q/a` and `c/q` do not change.
+    let root = mul_64(i64::from(height), root as i64);
+    let largest = a.unsigned_abs() | b.unsigned_abs() | c.unsigned_abs();
+    let size = (bits(largest) as i32).max(bits(root as u128) as i32 + k);
+    let extra = (122 - size).max(0);
+    let root = match k + extra {
+        s if s >= 0 => root << s,
+        s => root >> (-s).min(127),
+    };
+    let (a, b, c) = (a << extra, b << extra, c << extra);
     let q = if b >= 0 { -(b + root) } else { root - b };
     if q == 0 {
         // b = 0 and a double root: t = 0 (a = 0 too: no root).

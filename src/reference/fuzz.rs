@@ -18,12 +18,13 @@
 
 use super::check::{Answer, Checked, Measures, check, hit_invariants};
 use super::{
-    Outcome, Query, ray_box, ray_capsule, ray_cuboid, ray_cylinder, ray_disc, ray_oriented_box,
-    ray_plane, ray_sphere, ray_triangle,
+    Outcome, Query, ray_box, ray_capsule, ray_cone, ray_cuboid, ray_cylinder, ray_disc,
+    ray_oriented_box, ray_plane, ray_sphere, ray_triangle,
 };
 use crate::aabb::{Aabb, SlabRay};
 use crate::bound::{ErrorBound, Measured};
 use crate::capsule::Capsule;
+use crate::cone::Cone;
 use crate::cuboid::Cuboid;
 use crate::cylinder::Cylinder;
 use crate::disc::Disc;
@@ -60,6 +61,8 @@ pub const TARGETS: &[&str] = &[
     "cylinder_f64",
     "capsule_f32",
     "capsule_f64",
+    "cone_f32",
+    "cone_f64",
     "oriented_box_f32",
     "oriented_box_f64",
     "triangle_cramer",
@@ -104,6 +107,8 @@ pub fn run(target: &str, data: &[u8]) -> Result<(), String> {
         "cylinder_f32" => decode(u).map_or(Ok(()), cylinder_case::<f32>),
         "cylinder_f64" => decode(u).map_or(Ok(()), cylinder_case::<f64>),
         "capsule_f32" => decode(u).map_or(Ok(()), capsule_case::<f32>),
+        "cone_f32" => decode(u).map_or(Ok(()), cone_case::<f32>),
+        "cone_f64" => decode(u).map_or(Ok(()), cone_case::<f64>),
         "capsule_f64" => decode(u).map_or(Ok(()), capsule_case::<f64>),
         "oriented_box_f32" => decode(u).map_or(Ok(()), oriented_box_case::<f32>),
         "oriented_box_f64" => decode(u).map_or(Ok(()), oriented_box_case::<f64>),
@@ -371,7 +376,32 @@ where
     )
 }
 
-/// A shape along an axis (the cylinder, the capsule) of centre, half-height and radius `parts`
+/// The oracle on a cone.
+fn cone_outcome<S: Checked>(c: &Cone<S>, ray: &Ray<S>, interval: Interval<S>) -> Outcome {
+    ray_cone(
+        &Query::from((*ray, interval)),
+        exact(c.center),
+        c.axis as usize,
+        c.half_height.into(),
+        c.radius.into(),
+    )
+}
+
+fn cone_case<S: Fuzzed>((c, ray, interval): (Cone<S>, Ray<S>, Interval<S>)) -> Result<(), String>
+where
+    Cone<S>: Measured<S>,
+{
+    let outcome = cone_outcome(&c, &ray, interval);
+    axial_case(
+        &c,
+        (c.center, c.half_height, c.radius),
+        &outcome,
+        ray,
+        interval,
+    )
+}
+
+/// A shape along an axis (the cylinder, the capsule, the cone) of centre, half-height and radius `parts`
 /// against the oracle's `outcome`: the float targets' shared check.
 fn axial_case<S: Fuzzed, K: Shape<S> + Measured<S> + core::fmt::Debug>(
     shape: &K,
@@ -665,6 +695,7 @@ where
     Cylinder<S>: Measured<S>,
     Capsule<S>: Measured<S>,
     OrientedBox<S>: Measured<S>,
+    Cone<S>: Measured<S>,
 {
     let Some((s, p, t, ray, interval)) =
         decode::<(Sphere<S>, Plane<S>, Triangle<S>, Ray<S>, Interval<S>)>(u)
@@ -694,12 +725,15 @@ where
     // The capsule of the same parts.
     let capsule = Capsule::new(s.center, axis, p.offset.abs(), s.radius);
     fixed_capsule(&capsule, &ray, interval)?;
+    // The cone in that cylinder.
+    let cone = Cone::new(s.center, axis, p.offset.abs(), s.radius);
+    fixed_cone(&cone, &ray, interval)?;
     // The triangle's box about the sphere's centre, turned about the plane's normal.
     let extent = t.bounding_box().max - t.bounding_box().min;
     let turned = OrientedBox::new(s.center, rotation(p.normal, p.offset), extent);
     fixed_oriented_box(&turned, &ray, interval)?;
     let prepared = PreparedTriangle::from(t);
-    let kernels: [(&str, Option<Hit<S>>, bool); 12] = [
+    let kernels: [(&str, Option<Hit<S>>, bool); 13] = [
         (
             "sphere",
             s.closest_hit(&ray, interval),
@@ -759,6 +793,11 @@ where
             "oriented_box",
             turned.closest_hit(&ray, interval),
             turned.any_hit(&ray, interval),
+        ),
+        (
+            "cone",
+            cone.closest_hit(&ray, interval),
+            cone.any_hit(&ray, interval),
         ),
     ];
     for (name, closest, any) in kernels {
@@ -854,6 +893,20 @@ where
         || cylinder_outcome(c, ray, interval),
         measures,
     )
+}
+
+/// The fixed-point cone against the oracle inside the domain (its centre, half-height, radius
+/// and ray), its normal weighed by the local radius and incidence ([`Measures::Curved`]).
+fn fixed_cone<S: Checked>(c: &Cone<S>, ray: &Ray<S>, interval: Interval<S>) -> Result<(), String>
+where
+    Cone<S>: Measured<S>,
+{
+    let sizes = c.radius.in_domain() & c.half_height.in_domain();
+    if !(c.center.in_domain() & sizes & ray.admitted(interval)) {
+        return Ok(());
+    }
+    let outcome = || cone_outcome(c, ray, interval);
+    fixed_shape(c, ray, interval, outcome, Measures::Curved)
 }
 
 /// The fixed-point capsule against the oracle inside the domain (its centre, half-length,
