@@ -7,13 +7,14 @@ mod common;
 use common::*;
 use isect::bvh::{Node, SceneBvh};
 use isect::capsule::Capsule;
+use isect::cone::Cone;
 use isect::cuboid::Cuboid;
 use isect::cylinder::Cylinder;
 use isect::disc::Disc;
 use isect::oriented_box::OrientedBox;
 use isect::reference::{
-    Outcome, Query, ray_capsule, ray_cuboid, ray_cylinder, ray_disc, ray_oriented_box, ray_plane,
-    ray_sphere, ray_triangle,
+    Outcome, Query, ray_capsule, ray_cone, ray_cuboid, ray_cylinder, ray_disc, ray_oriented_box,
+    ray_plane, ray_sphere, ray_triangle,
 };
 use isect::scene::{Mesh, Object, Scene};
 use isect::triangle::{PreparedTriangle, Triangle};
@@ -75,7 +76,7 @@ where
         boxes: Vec::new(),
     };
     for _ in 0..n {
-        let kind = rng.next_u64() % 10;
+        let kind = rng.next_u64() % 11;
         let c = rng.in_cube(10.0);
         let object = match kind {
             0 => Object::Sphere(Sphere::new(vec(c), S::round(rng.range(0.3, 3.0)))),
@@ -111,6 +112,12 @@ where
                 S::round(rng.range(0.3, 3.0)),
             )),
             8 => Object::Capsule(Capsule::new(
+                vec(c),
+                Axis::ALL[(rng.next_u64() % 3) as usize],
+                S::round(rng.range(0.1, 2.0)),
+                S::round(rng.range(0.3, 3.0)),
+            )),
+            10 => Object::Cone(Cone::new(
                 vec(c),
                 Axis::ALL[(rng.next_u64() % 3) as usize],
                 S::round(rng.range(0.1, 2.0)),
@@ -176,6 +183,7 @@ fn per_object<S: Float>(
         Object::Disc(d) => d.closest_hit(ray, i).map(|h| (h, None)),
         Object::Cylinder(c) => c.closest_hit(ray, i).map(|h| (h, None)),
         Object::Capsule(c) => c.closest_hit(ray, i).map(|h| (h, None)),
+        Object::Cone(c) => c.closest_hit(ray, i).map(|h| (h, None)),
         Object::OrientedBox(b) => b.closest_hit(ray, i).map(|h| (h, None)),
         Object::Triangle(t) => t.closest_hit(ray, i).map(|h| (h, None)),
         Object::PreparedTriangle(t) => t.closest_hit(ray, i).map(|h| (h, None)),
@@ -229,6 +237,15 @@ fn reference<S: Float>(o: &Object<'_, S>, source: Option<Triangle<S>>, q: &Query
                 exact(c.center),
                 c.axis as usize,
                 c.half_length.into(),
+                c.radius.into(),
+            )]
+        }
+        Object::Cone(c) => {
+            vec![ray_cone(
+                q,
+                exact(c.center),
+                c.axis as usize,
+                c.half_height.into(),
                 c.radius.into(),
             )]
         }

@@ -1,11 +1,11 @@
 //! `Hit::spawn`: a secondary ray from a hit never hits the primitive it leaves at the spawn
 //! point, in every type and at every scale.
 //!
-//! Primary rays hit a closed mesh (through its BVH), a sphere, a box, a disc, a cylinder or a
-//! capsule, at scene scales across the type's range; each hit spawns rays in random directions
+//! Primary rays hit a closed mesh (through its BVH), a sphere, a box, a disc, a cylinder, a
+//! capsule, an oriented box or a cone, at scene scales across the type's range; each hit spawns rays in random directions
 //! on both sides of the surface and in grazing ones. A spawned ray must miss its own triangle
 //! (in the watertight test, as the BVH runs it, and in the default Cramer test); from a
-//! sphere, a box, a cylinder or a capsule, it must miss it going out and hit its far side going
+//! sphere, a box, a cylinder, a capsule, an oriented box or a cone, it must miss it going out and hit its far side going
 //! in; from a disc, miss it either way. The same rays started at the hit point itself, the
 //! naive spawn, re-hit often: the test can fail.
 
@@ -19,13 +19,15 @@ use common::meshes::icosphere;
 use common::*;
 use isect::bvh::{Bvh, Node};
 use isect::capsule::Capsule;
+use isect::cone::Cone;
 use isect::cuboid::Cuboid;
 use isect::cylinder::Cylinder;
 use isect::disc::Disc;
 use isect::oriented_box::OrientedBox;
 use isect::reference::check::band_margin;
 use isect::reference::{
-    Outcome, Query, ray_capsule, ray_cuboid, ray_cylinder, ray_disc, ray_oriented_box, ray_sphere,
+    Outcome, Query, ray_capsule, ray_cone, ray_cuboid, ray_cylinder, ray_disc, ray_oriented_box,
+    ray_sphere,
 };
 use isect::scene::Mesh;
 use isect::triangle::WatertightRay;
@@ -35,7 +37,7 @@ use isect::{Axis, Interval, Ray, Shape, Sphere, Vec3};
 const HITS: usize = 500_000;
 
 /// The solids (and the disc) rays are spawned from, `HITS / 10` hits of each.
-const SOLIDS: [&str; 5] = ["box", "disc", "cylinder", "capsule", "oriented box"];
+const SOLIDS: [&str; 6] = ["box", "disc", "cylinder", "capsule", "oriented box", "cone"];
 
 #[derive(Default)]
 struct Tally {
@@ -43,7 +45,8 @@ struct Tally {
     rehits: usize,
     naive_rehits: usize,
     far_side_missed: usize,
-    /// Hits left out for lying on a cylinder's rim or an oriented box's edge.
+    /// Hits left out for lying on a cylinder's or a cone's rim, a cone's apex or an oriented
+    /// box's edge.
     on_rims: usize,
 }
 
@@ -219,8 +222,8 @@ fn spawn_from_spheres<S: Float>(rng: &mut Rng, tally: &mut Tally) {
     }
 }
 
-/// Rays spawned from boxes, discs, cylinders, capsules and oriented boxes (`HITS / 10` hits of
-/// each): a re-hit
+/// Rays spawned from boxes, discs, cylinders, capsules, oriented boxes and cones (`HITS / 10`
+/// hits of each): a re-hit
 /// is one much nearer than the oracle's first hit of the spawned ray; a solid's far side must
 /// be hit going in steeply.
 fn spawn_from_solids_and_discs<S: Float>(rng: &mut Rng, tally: &mut Tally) {
@@ -250,6 +253,12 @@ fn spawn_from_solids_and_discs<S: Float>(rng: &mut Rng, tally: &mut Tally) {
                 S::round(half[0]),
                 S::round(half[1]),
             );
+            let cone = Cone::new(
+                vec::<S>(centre),
+                Axis::ALL[axis],
+                S::round(half[0]),
+                S::round(half[1]),
+            );
             let rows = if kind == "oriented box" {
                 rotation(rng, false)
             } else {
@@ -261,6 +270,7 @@ fn spawn_from_solids_and_discs<S: Float>(rng: &mut Rng, tally: &mut Tally) {
                 "oriented box" => (&turned, turned.bounding_box().reach()),
                 "disc" => (&disc, disc.bounding_box().reach()),
                 "cylinder" => (&cylinder, cylinder.bounding_box().reach()),
+                "cone" => (&cone, cone.bounding_box().reach()),
                 _ => (&capsule, capsule.bounding_box().reach()),
             };
             let oracle = |q: &Query| -> Outcome {
@@ -284,6 +294,13 @@ fn spawn_from_solids_and_discs<S: Float>(rng: &mut Rng, tally: &mut Tally) {
                         axis,
                         cylinder.half_height.into(),
                         cylinder.radius.into(),
+                    ),
+                    "cone" => ray_cone(
+                        q,
+                        exact(cone.center),
+                        axis,
+                        cone.half_height.into(),
+                        cone.radius.into(),
                     ),
                     _ => ray_capsule(
                         q,
@@ -328,6 +345,23 @@ fn spawn_from_solids_and_discs<S: Float>(rng: &mut Rng, tally: &mut Tally) {
                 let (r, h): (f64, f64) = (cylinder.radius.into(), cylinder.half_height.into());
                 let near = 2.0 * S::spawn_offset(reach, ray.direction.max_abs()).to_f64();
                 if ((rho - r).powi(2) + (p[axis].abs() - h).powi(2)).sqrt() < near {
+                    tally.on_rims += 1;
+                    continue;
+                }
+            }
+            // Likewise a cone's rim and its apex.
+            if kind == "cone" {
+                let p = sub(exact(hit.point), exact(cone.center));
+                let rho = (0..3)
+                    .filter(|&i| i != axis)
+                    .map(|i| p[i] * p[i])
+                    .sum::<f64>()
+                    .sqrt();
+                let (r, h): (f64, f64) = (cone.radius.into(), cone.half_height.into());
+                let near = 2.0 * S::spawn_offset(reach, ray.direction.max_abs()).to_f64();
+                let rim = ((rho - r).powi(2) + (p[axis] + h).powi(2)).sqrt();
+                let apex = (rho.powi(2) + (p[axis] - h).powi(2)).sqrt();
+                if rim.min(apex) < near {
                     tally.on_rims += 1;
                     continue;
                 }
@@ -390,7 +424,7 @@ fn spawn<S: Float>(seed: u64) {
     spawn_from_spheres::<S>(&mut rng, &mut tally);
     spawn_from_solids_and_discs::<S>(&mut rng, &mut tally);
     println!(
-        "{}: {} rays spawned from {} hits: {} re-hit their primitive ({} started at the hit point itself did); {} missed the far side of a sphere, a box, a cylinder, a capsule or an oriented box; {} hits on a cylinder's rim or an oriented box's edge left out",
+        "{}: {} rays spawned from {} hits: {} re-hit their primitive ({} started at the hit point itself did); {} missed the far side of a sphere, a box, a cylinder, a capsule, an oriented box or a cone; {} hits on a cylinder's or a cone's rim, a cone's apex or an oriented box's edge left out",
         S::NAME,
         tally.spawned,
         HITS + SOLIDS.len() * HITS / 10,
