@@ -12,6 +12,7 @@ macro_rules! demo_scene {
             #[allow(unused_imports)]
             use super::*;
             use isect::capsule::Capsule;
+            use isect::cone::Cone;
             use isect::cuboid::Cuboid;
             use isect::cylinder::Cylinder;
             use isect::disc::Disc;
@@ -90,6 +91,13 @@ macro_rules! demo_scene {
                     $c(0.22 * $scale),
                 )),
                 Object::OrientedBox(&BLOCK),
+                // A marker cone standing on the floor at the front left.
+                Object::Cone(Cone::new(
+                    v(-1.8, 0.35, -1.9),
+                    Axis::Y,
+                    $c(0.35 * $scale),
+                    $c(0.25 * $scale),
+                )),
             ]);
 
             /// The point light.

@@ -33,8 +33,8 @@ const HEIGHT: usize = 32;
 
 /// The host's checksums of the same frames, from
 /// `cargo run --release --example render -- --type f32|q16 --width 64 --height 32 --checksum`.
-const EXPECTED_F32: u32 = 0xd14c_c5a1;
-const EXPECTED_Q16: u32 = 0x110c_a1f8;
+const EXPECTED_F32: u32 = 0x37d6_2fa8;
+const EXPECTED_Q16: u32 = 0x9dce_71d5;
 
 type Primary<S> = fn(usize, usize, usize, usize, f64) -> Ray<S>;
 

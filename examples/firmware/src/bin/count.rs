@@ -22,6 +22,7 @@ use cortex_m_semihosting::{debug, hprintln};
 use isect::aabb::{Aabb, SlabRay};
 use isect::bvh::{Bvh, Node};
 use isect::capsule::Capsule;
+use isect::cone::Cone;
 use isect::cuboid::Cuboid;
 use isect::cylinder::Cylinder;
 use isect::disc::Disc;
@@ -168,6 +169,19 @@ where
     for (case, r) in [("hit", ray(0.1, 0.05, -1.0)), ("miss", ray(0.5, 0.5, -1.0))] {
         measure(k, "capsule", case, || pill.closest_hit(&r, i));
         measure(k, "capsule-any", case, || pill.any_hit(&r, i));
+    }
+
+    // An upright cone about (0, 0, −5), apex at y = 1, base radius 1 at y = −1: the hit is on
+    // its side (radius about 0.48 at the ray's height).
+    let peak = black_box(Cone::new(
+        S::v(0.0, 0.0, -5.0),
+        Axis::Y,
+        S::from_f64(1.0),
+        S::from_f64(1.0),
+    ));
+    for (case, r) in [("hit", ray(0.1, 0.05, -1.0)), ("miss", ray(0.5, 0.5, -1.0))] {
+        measure(k, "cone", case, || peak.closest_hit(&r, i));
+        measure(k, "cone-any", case, || peak.any_hit(&r, i));
     }
 
     // A unit-half-extent box about (0, 0, −5) turned 30° about y: the hit is on its front face.

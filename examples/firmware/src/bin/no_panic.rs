@@ -23,6 +23,7 @@ use cortex_m_rt::entry;
 use isect::aabb::{Aabb, SlabRay};
 use isect::bvh::{Bvh, Node, SceneBvh};
 use isect::capsule::Capsule;
+use isect::cone::Cone;
 use isect::cuboid::Cuboid;
 use isect::cylinder::Cylinder;
 use isect::disc::Disc;
@@ -86,6 +87,9 @@ fn exercise<S: Scalar>(
     let capsule = Capsule::new(v(x), Axis::ALL[black_box(2) % 3], x, x);
     count(capsule.closest_hit(&ray, interval).is_some());
     count(capsule.any_hit(&ray, interval));
+    let cone = Cone::new(v(x), Axis::ALL[black_box(2) % 3], x, x);
+    count(cone.closest_hit(&ray, interval).is_some());
+    count(cone.any_hit(&ray, interval));
     let turned = OrientedBox::new(v(x), [v(x), v(x), v(x)], v(x));
     count(turned.closest_hit(&ray, interval).is_some());
     count(turned.closest_hit_face(&ray, interval).is_some());
@@ -175,6 +179,7 @@ fn exercise<S: Scalar>(
             Object::Disc(disc),
             Object::Cylinder(cylinder),
             Object::Capsule(capsule),
+            Object::Cone(cone),
             Object::OrientedBox(&turned),
             Object::Triangle(tri),
             Object::PreparedTriangle(&prepared),
@@ -187,9 +192,9 @@ fn exercise<S: Scalar>(
         count(scene.any_hit(&ray, interval));
         // Enough for every object (earlier, too few: the build failed, so the traversal was not
         // linked into the proof).
-        let mut nodes = [Node::EMPTY; SceneBvh::<f32>::nodes_needed(12)];
-        let mut order = [0u32; 12];
-        let nodes = nodes.get_mut(..black_box(23)).unwrap_or(&mut []);
+        let mut nodes = [Node::EMPTY; SceneBvh::<f32>::nodes_needed(13)];
+        let mut order = [0u32; 13];
+        let nodes = nodes.get_mut(..black_box(25)).unwrap_or(&mut []);
         if let Ok(tree) = SceneBvh::build(scene, nodes, &mut order) {
             count(tree.closest_hit(&ray, interval).is_some());
             count(tree.any_hit(&ray, interval));
@@ -219,6 +224,7 @@ fn exercise<S: Scalar>(
     count(Disc::try_new(v(x), v(x), x).is_ok());
     count(Cylinder::try_new(v(x), Axis::Z, x, x).is_ok());
     count(Capsule::try_new(v(x), Axis::Z, x, x).is_ok());
+    count(Cone::try_new(v(x), Axis::Z, x, x).is_ok());
     count(OrientedBox::try_new(v(x), [v(x), v(x), v(x)], v(x)).is_ok());
     count(Triangle::try_new(v(x), v(x), v(x)).is_ok());
     count(
