@@ -1,4 +1,4 @@
-//! Speed of the sphere, plane, box, disc, cylinder, capsule and oriented box kernels in every
+//! Speed of the sphere, plane, box, disc, cylinder, capsule, cone and oriented box kernels in every
 //! numeric type: nanoseconds per test.
 //!
 //! ```text
@@ -6,7 +6,7 @@
 //! ```
 //!
 //! 4,096 (ray, shape) pairs per workload: *hits* (rays aimed inside the sphere, the box, the
-//! disc, the cylinder, the capsule or the turned box, or at a point of the plane in front of
+//! disc, the cylinder, the capsule, the cone or the turned box, or at a point of the plane in front of
 //! them) and *misses* (rays aimed at random points
 //! of a region around the shape, or away from the plane), unit-length directions so that the
 //! fixed-point types see the same scenes. Each figure is the best of 7 timed runs of at least 20 ms.
@@ -21,6 +21,7 @@ mod timing;
 use common::{Float, Rng, add, norm, rotation, scale, sub, vec};
 use isect::capsule::Capsule;
 use isect::cuboid::Cuboid;
+use isect::cone::Cone;
 use isect::cylinder::Cylinder;
 use isect::disc::Disc;
 use isect::oriented_box::OrientedBox;
@@ -149,6 +150,26 @@ fn bench<S: Float>(figures: &mut Vec<Figure>) {
             })
             .collect();
         pass(figures, "capsule", workload, &capsules);
+        // The same sizes as cones, apex up the axis: the cylinder's targets within 0.9 of the
+        // cone's radius at their height.
+        let cones: Vec<(Cone<S>, Ray<S>)> = (0..PAIRS)
+            .map(|_| {
+                let c = rng.in_cube(10.0);
+                let k = (rng.next_u64() % 3) as usize;
+                let (h, r) = (rng.range(0.5, 3.0), rng.range(0.5, 3.0));
+                let o = add(c, scale(rng.unit_vector(), rng.range(8.0, 30.0)));
+                let mut axis = [0.0; 3];
+                axis[k] = 1.0;
+                let across = common::perpendicular(&mut rng, axis);
+                let z = h * rng.range(-0.9, 0.9);
+                let mut inside = scale(across, 0.9 * r * (h - z) / (2.0 * h) * rng.unit());
+                inside[k] = z;
+                let target = add(c, if aim { inside } else { rng.in_cube(12.0) });
+                let ray = Ray::new(vec(o), vec(unit(sub(target, o))));
+                (Cone::new(vec(c), Axis::ALL[k], S::round(h), S::round(r)), ray)
+            })
+            .collect();
+        pass(figures, "cone", workload, &cones);
         // Boxes as above, turned at random about their centres, the targets turned with them.
         let turned: Vec<(OrientedBox<S>, Ray<S>)> = (0..PAIRS)
             .map(|_| {
@@ -209,6 +230,7 @@ fn table(figures: &[Figure]) -> String {
         "disc",
         "cylinder",
         "capsule",
+        "cone",
         "oriented box",
     ] {
         for workload in ["hits", "misses"] {

@@ -28,11 +28,18 @@
 //! `A t + B = −√disc`, the exit where `A t + B = +√disc`, each formed as `q/A` or `C/q`,
 //! `q = −(B + sign(B)·√disc)`, whichever does not cancel (*Numerical Recipes* §5.6).
 //!
+//! Floats solve the quadratic from the ray's point nearest the centre, `t₀ = −f·D/|D|²`,
+//! rather than from the origin: from a far origin `A`, `B` and `C` are large terms that cancel
+//! (most where the ray runs near a side line through the apex, a hundredfold in the tests),
+//! while moving the origin rounds only as `f` itself does. Fixed point forms them exactly.
+//!
 //! The surface is the closed side and base: the entry in the interval is a front-face hit,
 //! else the exit a back-face hit (from an origin inside). The side's normal is the quadric's
-//! gradient `(H²·(P − C)', r²·a)` normalised, the base's `−e_k` exactly, with the hit's axial
-//! coordinate the base's own; at the apex (the only point a ray can enter there) the normal
-//! is `+e_k`.
+//! gradient `(H²·(P − C)', r²·a)` normalised, fixed point's from the root's quotient, not from
+//! the point rounded to the step (which near the apex or along a long direction would leave
+//! no digit of it: [`Scalar::cone_normal`]); the base's is `−e_k` exactly, with the hit's
+//! axial coordinate the base's own. At the apex (the only point a ray can enter there) the
+//! normal is `+e_k`. A cone of height zero is never hit (it is a [disc](crate::disc)).
 //!
 //! # Exit order
 //!
@@ -48,33 +55,38 @@
 //!    fixed point: [`Scalar::cone_covers`]): miss, with no square root and no division.
 //! 6. The entry in the interval, else the exit: the base's `t` (fixed point: decided exactly
 //!    on the quotient rounded to the step, [`Scalar::ratio_within2`]), or the side's root
-//!    ([`Scalar::cone_root`], a square root and a division) checked against the interval.
-//! 7. `closest_hit` only: the normal (the side's needs a square root).
+//!    ([`Scalar::cone_root`]: a square root and a division, in fixed point on 256-bit words
+//!    for the discriminant) checked against the interval. Unlike the cylinder's, fixed
+//!    point's `any_hit` takes that square root and division too.
+//! 7. `closest_hit` only: the normal (the side's needs an inverse square root).
 //!
 //! # Error bound
 //!
 //! Measured by `tests/cone.rs` against [`reference::ray_cone`](crate::reference::ray_cone) on
-//! 500,000 cases per type (uniform, aimed at the rim, the silhouette, the apex or the base's
-//! plane and moved off it down to the type's precision, origins inside or on the surface,
-//! rays along or across the axis, scaled by 10^±6 (f32) or 10^±60 (f64); 400,000 unscaled
-//! for the fixed-point types), in the units of [`ErrorBound`](crate::ErrorBound) (ε the type's
-//! machine epsilon, a step the fixed-point type's; the normal's error weighed by `r / (r + 1)`
-//! in fixed point, as the sphere's):
+//! 600,000 cases per float type (uniform, aimed at the rim, the silhouette, the apex or the
+//! base's plane and moved off it down to the type's precision, origins inside or on the
+//! surface, rays along or across the axis or along a side line, small cones and short
+//! directions, and uniform cases scaled by 10^±6 (f32) or 10^±60 (f64)); 500,000 unscaled
+//! for the fixed-point types, and 100,000 at the corners of their domains
+//! (`tests/domain.rs`), in the units of [`ErrorBound`](crate::ErrorBound) (ε the type's
+//! machine epsilon, a step the fixed-point type's; the normal's error weighed in fixed point
+//! by `k/(k + 1)`, `k` the local radius times the cosine of incidence,
+//! [`Measures::Curved`](crate::reference::check::Measures::Curved)):
 //!
 //! | type | band | t | normal |
 //! |------|------|---|--------|
-//! | f32 | 16ε | 8ε | 4ε |
+//! | f32 | 16ε | 12ε | 6ε |
 //! | f64 | 16ε | 8ε | 4ε |
-//! | Q16, Q24 | 2 steps | 2 steps | 4 steps |
+//! | Q16, Q24 | 10⁻⁶ steps | 1 step | 2 steps |
 //!
 //! These are the bounds the tests hold the kernel to (its [`Measured`](crate::Measured)
 //! implementation, below); the widest errors measured are in the README's accuracy table,
 //! which `.ci/accuracy-table` writes from that test's output. Fixed point decides exactly
-//! which parts the ray meets (the rims, the slopes and the discriminant's sign: degree six,
-//! the only test of the crate past 128 bits, in 256 only where 62-bit cuts leave it open) and
-//! the base's `t` on its quotient rounded to the step, but the side's root comes from a square
-//! root of 31 significant bits: a side root within a step or two of an interval's end is
-//! the band.
+//! which parts the ray meets: the rims, the slopes and the discriminant's sign (of degree
+//! six: the crate's only test past 128 bits, in 256-bit words only where the 62-bit cuts of
+//! [`Scalar::cone_covers`] leave it open). The side's root is the exact one within
+//! `0.5 + 2⁻³¹` steps (the square root of the exact discriminant to 61 bits, a division on
+//! 93), and the interval is decided on that rounded value, as the reported `t`.
 //!
 //! # Domain
 //!
@@ -82,9 +94,10 @@
 //! base's and apex's planes `C_k ± h` finite, at any scale down to the subnormals (step 2),
 //! and a hit `t` that is normal or zero with a finite point. Outside it the query is a miss,
 //! never a wrong or non-finite hit: `tests/extreme.rs` checks 10⁶ `f32` cases across the
-//! whole exponent range and 10⁶ `f64` cases scaled across it. Fixed point: centre,
-//! half-height, radius, origin and direction within [`Scalar::DOMAIN`], the interval's ends
-//! valid.
+//! whole exponent range and 10⁶ `f64` cases scaled across it, with no wrong hit and no wrong
+//! miss inside the domain. Fixed point: centre, half-height, radius, origin and direction
+//! within [`Scalar::DOMAIN`], the interval's ends valid; none there either, over 10⁶ cases per
+//! type across the whole bit range.
 
 use crate::aabb::Aabb;
 use crate::cuboid::Face;
@@ -356,19 +369,9 @@ impl<S: Scalar> Cone<S> {
         let a = h2 * dp.length_squared::<S::E2>() - r2 * (e * e);
         let b = h2 * fp.dot::<S::E1, S::E2>(dp) - r2 * (y * e);
         let c = h2 * fp.length_squared::<S::E2>() - r2 * (y * y);
-        // `u = y·D' − e·f'` and `(f' × D')_k` cancel where the ray passes near the apex's
-        // line or the axis: each component a 2 × 2 determinant with its sign exact
-        // ([`Scalar::cross_resolved`]).
-        let zero = S::E1::ZERO;
-        let mut u = Vec3::splat(S::E2::ZERO);
-        for i in Axis::ALL {
-            if i != axis {
-                let pair = S::cross_resolved(Vec3::new(y, e, zero), Vec3::new(f[i], d[i], zero));
-                u[i] = pair.z;
-            }
-        }
+        let u: Vec3<S::E2> = dp.scale(y) - fp.scale(e);
         let x = u.map(|v| v * r);
-        let z = S::cross_resolved(fp, dp)[axis] * height;
+        let z = fp.cross::<S::E2>(dp)[axis] * height;
         Quadric {
             from: f,
             coefficients: [a, b, c],

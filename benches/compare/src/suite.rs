@@ -8,10 +8,11 @@ use super::{S, parry};
 use crate::{Row, timing};
 use isect::capsule::Capsule;
 use isect::cuboid::Cuboid;
+use isect::cone::Cone;
 use isect::cylinder::Cylinder;
 use isect::oriented_box::OrientedBox;
 use isect::reference::{
-    Query, ray_capsule, ray_cuboid, ray_cylinder, ray_oriented_box, ray_plane, ray_sphere,
+    Query, ray_capsule, ray_cone, ray_cuboid, ray_cylinder, ray_oriented_box, ray_plane, ray_sphere,
     ray_triangle,
 };
 use isect::triangle::{
@@ -21,7 +22,7 @@ use isect::{Axis, Interval, Plane, Ray, Shape, Sphere, Vec3};
 use parry::math::{Pose, Vector};
 use parry::query::{Ray as PRay, RayCast};
 use parry::shape::{
-    Ball, Capsule as PCapsule, Cuboid as PCuboid, Cylinder as PCylinder, HalfSpace,
+    Ball, Capsule as PCapsule, Cone as PCone, Cuboid as PCuboid, Cylinder as PCylinder, HalfSpace,
     Triangle as PTriangle,
 };
 use std::hint::black_box;
@@ -487,6 +488,68 @@ pub fn run(ty: &str) -> Vec<Row> {
             c.intersects_local_ray(r, MAX)
         });
         table.add("any", "isect", &pills, |(c, r)| c.any_hit(r, INTERVAL));
+        table.time(&mut rows);
+
+        // Upright cones (parry3d's along y, apex up) of the cylinders' sizes, rays aimed inside
+        // them for hits: within 0.9 of the radius at the target's height.
+        let cases: Vec<(Vec3<S>, S, S, Ray<S>)> = (0..PAIRS)
+            .map(|_| {
+                let c = rng.v(10.0);
+                let (h, r) = (rng.range(0.5, 3.0), rng.range(0.5, 3.0));
+                let o = c + rng.v(20.0) * 1.5;
+                let target = if aim {
+                    let (x, z) = loop {
+                        let (x, z) = (rng.range(-0.9, 0.9), rng.range(-0.9, 0.9));
+                        if x * x + z * z <= 0.81 {
+                            break (x, z);
+                        }
+                    };
+                    let y = h * rng.range(-0.9, 0.9);
+                    let w = r * (h - y) / (h + h);
+                    c + Vec3::new(w * x, y, w * z)
+                } else {
+                    c + rng.v(12.0)
+                };
+                (c, h, r, Ray::new(o, target - o))
+            })
+            .collect();
+        let markers: Vec<(Cone<S>, Ray<S>)> = cases
+            .iter()
+            .map(|&(c, h, r, ray)| (Cone::new(c, Axis::Y, h, r), ray))
+            .collect();
+        let parry_markers: Vec<(PCone, PRay)> = cases
+            .iter()
+            .map(|&(c, h, r, ray)| {
+                (
+                    PCone::new(h, r),
+                    PRay::new(p(ray.origin - c), p(ray.direction)),
+                )
+            })
+            .collect();
+        let truth = markers
+            .iter()
+            .map(|(c, ray)| {
+                let o = ray_cone(
+                    &query(ray),
+                    e(c.center),
+                    1,
+                    c.half_height.into(),
+                    c.radius.into(),
+                );
+                (o.margin >= BAND).then_some(o.hit.is_some())
+            })
+            .collect();
+        let mut table = Table::new(label("cone"), truth);
+        table.add("closest", "parry3d", &parry_markers, |(c, r)| {
+            c.cast_local_ray_and_get_normal(r, MAX, true).is_some()
+        });
+        table.add("closest", "isect", &markers, |(c, r)| {
+            c.closest_hit(r, INTERVAL).is_some()
+        });
+        table.add("any", "parry3d", &parry_markers, |(c, r)| {
+            c.intersects_local_ray(r, MAX)
+        });
+        table.add("any", "isect", &markers, |(c, r)| c.any_hit(r, INTERVAL));
         table.time(&mut rows);
 
         // Triangles, each ray through a point of its plane, inside the triangle for hits.
