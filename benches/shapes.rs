@@ -20,8 +20,8 @@ mod timing;
 
 use common::{Float, Rng, add, norm, rotation, scale, sub, vec};
 use isect::capsule::Capsule;
-use isect::cuboid::Cuboid;
 use isect::cone::Cone;
+use isect::cuboid::Cuboid;
 use isect::cylinder::Cylinder;
 use isect::disc::Disc;
 use isect::oriented_box::OrientedBox;
@@ -166,7 +166,10 @@ fn bench<S: Float>(figures: &mut Vec<Figure>) {
                 inside[k] = z;
                 let target = add(c, if aim { inside } else { rng.in_cube(12.0) });
                 let ray = Ray::new(vec(o), vec(unit(sub(target, o))));
-                (Cone::new(vec(c), Axis::ALL[k], S::round(h), S::round(r)), ray)
+                (
+                    Cone::new(vec(c), Axis::ALL[k], S::round(h), S::round(r)),
+                    ray,
+                )
             })
             .collect();
         pass(figures, "cone", workload, &cones);

@@ -394,8 +394,9 @@ impl<S: Scalar> Cone<S> {
         self.first(ray, interval)
     }
 
-    /// Steps 3 to 6 in the query's frame.
-    #[inline(always)]
+    /// Steps 3 to 6 in the query's frame. Out of line: `closest_hit`, `any_hit` and the
+    /// rescaled path share it (in a scene, both queries are linked).
+    #[inline(never)]
     fn first(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<Crossing<S>> {
         let passage = self.passage(ray, interval)?;
         let both_sides = matches!(
@@ -443,8 +444,9 @@ impl<S: Scalar> Cone<S> {
         }
     }
 
-    /// The side's entry (or `exit`) root if it is in the interval, with the gradient there.
-    #[inline(always)]
+    /// The side's entry (or `exit`) root if it is in the interval, with what its normal takes.
+    /// Out of line: [`Cone::first`] asks for it from four places.
+    #[inline(never)]
     fn side_root(
         &self,
         ray: &Ray<S>,

@@ -59,6 +59,7 @@ struct Built<S: Float> {
     prepared: Vec<PreparedTriangle<S>>,
     /// The oriented boxes the objects borrow.
     boxes: Vec<OrientedBox<S>>,
+    cones: Vec<Cone<S>>,
 }
 
 fn random_scene<S: Float>(rng: &mut Rng) -> Built<S>
@@ -74,6 +75,7 @@ where
         sources: Vec::new(),
         prepared: Vec::new(),
         boxes: Vec::new(),
+        cones: Vec::new(),
     };
     for _ in 0..n {
         let kind = rng.next_u64() % 11;
@@ -117,12 +119,17 @@ where
                 S::round(rng.range(0.1, 2.0)),
                 S::round(rng.range(0.3, 3.0)),
             )),
-            10 => Object::Cone(Cone::new(
-                vec(c),
-                Axis::ALL[(rng.next_u64() % 3) as usize],
-                S::round(rng.range(0.1, 2.0)),
-                S::round(rng.range(0.3, 3.0)),
-            )),
+            10 => {
+                built.cones.push(Cone::new(
+                    vec(c),
+                    Axis::ALL[(rng.next_u64() % 3) as usize],
+                    S::round(rng.range(0.1, 2.0)),
+                    S::round(rng.range(0.3, 3.0)),
+                ));
+                // A placeholder: cones are borrowed (as `Object::Custom`) once the storage
+                // stops moving.
+                Object::Sphere(Sphere::new(vec(c), S::ZERO))
+            }
             9 => {
                 let half = [0; 3].map(|_| rng.range(0.1, 2.0));
                 let quarter = rng.chance(0.2);
@@ -151,6 +158,7 @@ impl<S: Float> Built<S> {
         let mut meshes = self.vertices.iter().zip(&self.indices);
         let mut prepared = self.prepared.iter();
         let mut boxes = self.boxes.iter();
+        let mut cones = self.cones.iter();
         self.kinds
             .iter()
             .zip(&self.plain)
@@ -158,6 +166,7 @@ impl<S: Float> Built<S> {
             .map(|(k, (&kind, object))| match (kind, object) {
                 (3, _) => Object::PreparedTriangle(prepared.next().unwrap()),
                 (9, _) => Object::OrientedBox(boxes.next().unwrap()),
+                (10, _) => Object::Custom(cones.next().unwrap()),
                 (4, _) => {
                     let (v, f) = meshes.next().unwrap();
                     Object::Mesh(Mesh::try_new(v, f).unwrap())
@@ -183,7 +192,6 @@ fn per_object<S: Float>(
         Object::Disc(d) => d.closest_hit(ray, i).map(|h| (h, None)),
         Object::Cylinder(c) => c.closest_hit(ray, i).map(|h| (h, None)),
         Object::Capsule(c) => c.closest_hit(ray, i).map(|h| (h, None)),
-        Object::Cone(c) => c.closest_hit(ray, i).map(|h| (h, None)),
         Object::OrientedBox(b) => b.closest_hit(ray, i).map(|h| (h, None)),
         Object::Triangle(t) => t.closest_hit(ray, i).map(|h| (h, None)),
         Object::PreparedTriangle(t) => t.closest_hit(ray, i).map(|h| (h, None)),
@@ -237,15 +245,6 @@ fn reference<S: Float>(o: &Object<'_, S>, source: Option<Triangle<S>>, q: &Query
                 exact(c.center),
                 c.axis as usize,
                 c.half_length.into(),
-                c.radius.into(),
-            )]
-        }
-        Object::Cone(c) => {
-            vec![ray_cone(
-                q,
-                exact(c.center),
-                c.axis as usize,
-                c.half_height.into(),
                 c.radius.into(),
             )]
         }
@@ -324,16 +323,22 @@ where
             let mut ts: Vec<(f64, usize, f64)> = Vec::new();
             let mut unclear = false;
             let mut sources = built.sources.iter();
+            let mut cones = built.cones.iter();
             for (k, o) in objects.iter().enumerate() {
                 let source =
                     matches!(o, Object::PreparedTriangle(_)).then(|| *sources.next().unwrap());
-                // A custom object is the sphere it was made from.
-                let o = if matches!(o, Object::Custom(_)) {
-                    &built.plain[k]
+                // A custom object is the sphere it was made from, or a cone.
+                let outcomes = if built.kinds[k] == 10 {
+                    let c = cones.next().unwrap();
+                    let (center, axis) = (exact(c.center), c.axis as usize);
+                    let (h, r) = (c.half_height.into(), c.radius.into());
+                    vec![ray_cone(&q, center, axis, h, r)]
+                } else if matches!(o, Object::Custom(_)) {
+                    reference(&built.plain[k], source, &q)
                 } else {
-                    o
+                    reference(o, source, &q)
                 };
-                for out in reference(o, source, &q) {
+                for out in outcomes {
                     unclear |= out.margin.is_nan() || out.margin < band;
                     if let Some(hit) = out.hit {
                         // A kernel's `t` errs by its bound times `L / (|D|·cos θ)`, and the

@@ -63,6 +63,14 @@ macro_rules! demo_scene {
                 v(0.25, 0.2, 0.2),
             );
 
+            /// A marker cone (a shape of its own in the scene: `Object::Custom`).
+            static MARKER: Cone<$t> = Cone::new(
+                v(-1.8, 0.35, -1.9),
+                Axis::Y,
+                $c(0.35 * $scale),
+                $c(0.25 * $scale),
+            );
+
             /// The scene.
             pub static SCENE: Scene<'static, $t> = Scene::new(&[
                 Object::Plane(Plane::new(v(0.0, 1.0, 0.0), $c(0.0))),
@@ -92,12 +100,7 @@ macro_rules! demo_scene {
                 )),
                 Object::OrientedBox(&BLOCK),
                 // A marker cone standing on the floor at the front left.
-                Object::Cone(Cone::new(
-                    v(-1.8, 0.35, -1.9),
-                    Axis::Y,
-                    $c(0.35 * $scale),
-                    $c(0.25 * $scale),
-                )),
+                Object::Custom(&MARKER),
             ]);
 
             /// The point light.

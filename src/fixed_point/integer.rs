@@ -807,7 +807,7 @@ fn square_wide(v: u128) -> (u128, u128) {
 
 /// `|x|² − z²` in 256 bits, `(high, low)`, or `None` where it is negative, for
 /// `|xᵢ|, |z| < 2⁹⁶`.
-#[inline]
+#[inline(never)]
 fn squares_excess(x: [i128; 3], z: i128) -> Option<(u128, u128)> {
     let [a, b, c] = x.map(|v| square_wide(v.unsigned_abs()));
     let (low, carry_ab) = a.1.overflowing_add(b.1);
@@ -864,7 +864,7 @@ fn sqrt_wide((high, low): (u128, u128)) -> (u64, i32) {
 /// quotient `(num, den)`, `den > 0`, for the hit's normal ([`cone_normal`]). `None` where it
 /// is not below 2³¹ steps. `|xᵢ|, |z| < 2⁹⁶`, `0 ≤ height < 2³¹`, `|a|, |b|, |c| < 2¹²³` and
 /// `height·√(|x|² − z²) < 2¹²³`.
-#[inline]
+#[inline(never)]
 pub(crate) fn cone_root(
     x: [i128; 3],
     z: i128,
@@ -913,7 +913,7 @@ pub(crate) fn cone_root(
 /// r²·(a·den))` from `num` and `den` cut to 62 bits (which moves the point along the ray by
 /// `2⁻⁶¹` of `t`): exact where the point rounded to the step would leave no digit of a normal
 /// near the apex or along a long direction. `None` at the apex itself.
-#[inline]
+#[inline(never)]
 pub(crate) fn cone_normal(
     f: [i32; 3],
     d: [i32; 3],

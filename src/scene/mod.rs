@@ -61,7 +61,6 @@ pub use mesh::{IndexOutOfRange, Mesh};
 
 use crate::aabb::Aabb;
 use crate::capsule::Capsule;
-use crate::cone::Cone;
 use crate::cuboid::Cuboid;
 use crate::cylinder::Cylinder;
 use crate::disc::Disc;
@@ -106,8 +105,6 @@ pub enum Object<'a, S: Scalar> {
     Cylinder(Cylinder<S>),
     /// A capsule (along x, y or z).
     Capsule(Capsule<S>),
-    /// A cone (along x, y or z).
-    Cone(Cone<S>),
     /// An [`OrientedBox`], borrowed: its axes make it 15 scalars (60 bytes in `f32`), and
     /// every `Object` is as large as its largest kind (48 bytes in `f32` without it).
     ///
@@ -133,9 +130,11 @@ pub enum Object<'a, S: Scalar> {
     /// An implicit surface.
     Implicit(Implicit<S>),
     /// A shape of your own, borrowed. `Sync`, so that a scene holding it can be a `static`.
-    /// Also the way to put a [`Parametric`](crate::parametric::Parametric) surface in a scene:
-    /// a variant of its own would link the search into every scene, used or not (the README's
-    /// flash table).
+    /// Also the way to put a [`Parametric`](crate::parametric::Parametric) surface or a
+    /// [`Cone`](crate::cone::Cone) in a scene: a variant of its own would link its kernel into
+    /// every scene, used or not (a cone's added 7.8 KB to a Cortex-M0 `f32` scene and 20.6 KB
+    /// to a Q16.16 one: its discriminant's 256-bit arithmetic; the README's flash table has
+    /// the kernel's own size).
     ///
     /// ```
     /// use isect::scene::{Object, Scene};
@@ -175,7 +174,6 @@ impl<S: Scalar> fmt::Debug for Object<'_, S> {
             Object::Disc(d) => f.debug_tuple("Disc").field(d).finish(),
             Object::Cylinder(c) => f.debug_tuple("Cylinder").field(c).finish(),
             Object::Capsule(c) => f.debug_tuple("Capsule").field(c).finish(),
-            Object::Cone(c) => f.debug_tuple("Cone").field(c).finish(),
             Object::OrientedBox(b) => f.debug_tuple("OrientedBox").field(b).finish(),
             Object::Triangle(t) => f.debug_tuple("Triangle").field(t).finish(),
             Object::PreparedTriangle(t) => f.debug_tuple("PreparedTriangle").field(t).finish(),
@@ -197,7 +195,6 @@ impl<S: Scalar + defmt::Format> defmt::Format for Object<'_, S> {
             Object::Disc(d) => defmt::write!(f, "Disc({})", d),
             Object::Cylinder(c) => defmt::write!(f, "Cylinder({})", c),
             Object::Capsule(c) => defmt::write!(f, "Capsule({})", c),
-            Object::Cone(c) => defmt::write!(f, "Cone({})", c),
             Object::OrientedBox(b) => defmt::write!(f, "OrientedBox({})", b),
             Object::Triangle(t) => defmt::write!(f, "Triangle({})", t),
             Object::PreparedTriangle(t) => defmt::write!(f, "PreparedTriangle({})", t),
@@ -224,7 +221,6 @@ impl<S: Scalar> Object<'_, S> {
             Object::Disc(d) => plain(d.closest_hit(ray, interval)),
             Object::Cylinder(c) => plain(c.closest_hit(ray, interval)),
             Object::Capsule(c) => plain(c.closest_hit(ray, interval)),
-            Object::Cone(c) => plain(c.closest_hit(ray, interval)),
             Object::OrientedBox(b) => plain(b.closest_hit(ray, interval)),
             Object::Triangle(t) => plain(t.closest_hit(ray, interval)),
             Object::PreparedTriangle(t) => plain(t.closest_hit(ray, interval)),
@@ -254,7 +250,6 @@ impl<S: Scalar> Object<'_, S> {
             Object::Disc(d) => d.bounding_box(),
             Object::Cylinder(c) => c.bounding_box(),
             Object::Capsule(c) => c.bounding_box(),
-            Object::Cone(c) => c.bounding_box(),
             Object::OrientedBox(b) => b.bounding_box(),
             Object::Triangle(t) => t.bounding_box(),
             Object::PreparedTriangle(t) => t.bounding_box(),
@@ -274,7 +269,6 @@ impl<S: Scalar> Object<'_, S> {
             Object::Disc(d) => d.any_hit(ray, interval),
             Object::Cylinder(c) => c.any_hit(ray, interval),
             Object::Capsule(c) => c.any_hit(ray, interval),
-            Object::Cone(c) => c.any_hit(ray, interval),
             Object::OrientedBox(b) => b.any_hit(ray, interval),
             Object::Triangle(t) => t.any_hit(ray, interval),
             Object::PreparedTriangle(t) => t.any_hit(ray, interval),

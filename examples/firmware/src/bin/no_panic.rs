@@ -179,7 +179,7 @@ fn exercise<S: Scalar>(
             Object::Disc(disc),
             Object::Cylinder(cylinder),
             Object::Capsule(capsule),
-            Object::Cone(cone),
+            Object::Custom(&cone),
             Object::OrientedBox(&turned),
             Object::Triangle(tri),
             Object::PreparedTriangle(&prepared),
