@@ -7,13 +7,13 @@
 use super::{S, parry};
 use crate::{Row, timing};
 use isect::capsule::Capsule;
-use isect::cuboid::Cuboid;
 use isect::cone::Cone;
+use isect::cuboid::Cuboid;
 use isect::cylinder::Cylinder;
 use isect::oriented_box::OrientedBox;
 use isect::reference::{
-    Query, ray_capsule, ray_cone, ray_cuboid, ray_cylinder, ray_oriented_box, ray_plane, ray_sphere,
-    ray_triangle,
+    Query, ray_capsule, ray_cone, ray_cuboid, ray_cylinder, ray_oriented_box, ray_plane,
+    ray_sphere, ray_triangle,
 };
 use isect::triangle::{
     Cramer, MollerTrumbore, PreparedTriangle, Projection, Triangle, Watertight, WatertightRay,
