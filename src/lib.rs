@@ -96,9 +96,10 @@
 //!
 //! [`scene::Scene`] answers the same two queries over a borrowed slice of objects (spheres,
 //! planes, [boxes](cuboid::Cuboid), [discs](disc::Disc), [cylinders](cylinder::Cylinder),
-//! [capsules](capsule::Capsule), [cones](cone::Cone), [oriented boxes](oriented_box::OrientedBox), triangles, prepared
+//! [capsules](capsule::Capsule), [oriented boxes](oriented_box::OrientedBox), triangles, prepared
 //! triangles, indexed [`scene::Mesh`]es,
-//! [`implicit::Implicit`] surfaces), so that a firmware scene is a `static` in flash, built by `const fn`s and checked
+//! [`implicit::Implicit`] surfaces, and shapes of your own, [cones](cone::Cone) and
+//! [parametric surfaces](parametric::Parametric) among them, as [`scene::Object::Custom`]), so that a firmware scene is a `static` in flash, built by `const fn`s and checked
 //! at compile time; [`scene::SceneBuffer`] (feature `heapless`) is filled at run time.
 //!
 //! ```
