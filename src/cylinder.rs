@@ -282,7 +282,7 @@ impl<S: Scalar> Crossing<S> {
 
 /// `v` without its component on `axis` (by selects: no branch on the axis).
 #[inline(always)]
-fn flat<T: Exact>(v: Vec3<T>, axis: Axis) -> Vec3<T> {
+pub(crate) fn flat<T: Exact>(v: Vec3<T>, axis: Axis) -> Vec3<T> {
     let keep = |on: Axis, x: T| if on == axis { T::ZERO } else { x };
     Vec3::new(keep(Axis::X, v.x), keep(Axis::Y, v.y), keep(Axis::Z, v.z))
 }
@@ -701,7 +701,7 @@ impl<S: Scalar> Shape<S> for Cylinder<S> {
 #[cfg(all(test, feature = "libm"))] // the tests compare with floats
 mod tests {
     use super::*;
-    use crate::testing::{axial_shape_rejects_bad_input, query, ray, t_normal_face};
+    use crate::testing::{self, axial_shape_rejects_bad_input, query, ray, t_normal_face};
 
     /// Radius 1, from z = −1 to z = 1.
     const CAN: Cylinder<f64> = Cylinder::new(Vec3::new(0.0, 0.0, 0.0), Axis::Z, 1.0, 1.0);
@@ -850,43 +850,15 @@ mod tests {
     /// scaled and the same normal: the rescaled path gives the moderate path's bits.
     #[test]
     fn scaled_queries_give_the_same_bits() {
-        let pow2 = |k: i32| 2f32.powi(k);
-        for (origin, direction) in [
+        let rays = [
             ([0.2f32, -0.1, 5.3], [0.05f32, 0.1, -1.0]),
             ([-3.0, 0.3, 0.2], [1.0, 0.01, 0.02]),
             ([0.1, 0.2, 0.3], [0.3, -0.7, 0.2]),
-        ] {
-            let at = |k: i32, m: i32| {
-                let can = Cylinder::new(
-                    Vec3::new(0.0f32, 0.0, 0.0),
-                    Axis::Z,
-                    pow2(k),
-                    pow2(k) * 0.75,
-                );
-                let ray = Ray::new(
-                    Vec3::from(origin) * pow2(k),
-                    Vec3::from(direction) * pow2(m),
-                );
-                can.closest_hit(&ray, Interval::FORWARD).unwrap()
-            };
-            let unscaled = at(0, 0);
-            for (k, m) in [
-                (-100, 0),
-                (-40, 3),
-                (40, -20),
-                (100, 10),
-                (-120, -20),
-                (60, 60),
-            ] {
-                let hit = at(k, m);
-                assert_eq!(hit.t, unscaled.t * pow2(k - m), "k = {k}, m = {m}");
-                assert_eq!(hit.point, unscaled.point * pow2(k), "k = {k}");
-                assert_eq!(
-                    (hit.normal, hit.front_face),
-                    (unscaled.normal, unscaled.front_face)
-                );
-            }
-        }
+        ];
+        testing::scaled_queries_give_the_same_bits(
+            |h, r| Cylinder::new(Vec3::new(0.0f32, 0.0, 0.0), Axis::Z, h, r),
+            &rays,
+        );
     }
 
     #[test]

@@ -121,3 +121,41 @@ pub fn axial_shape_rejects_bad_input<K: Shape<f64>>(make: impl Fn(Vec3<f64>, f64
     }
     assert_eq!(query(&valid, &ray([0.0, 0.0, 5.0], [0.0; 3]), all), None);
 }
+
+/// An axial shape (`make(h, r)`: half-height `h`, radius `r`, about the origin along z) and
+/// each of `rays` scaled by `2^k` in length and `2^m` in direction (exactly), out of the
+/// moderate range and back: `t·2^(k−m)`, the point times `2^k` and the same normal, bit for bit
+/// (the rescaled path gives the moderate path's answer).
+pub fn scaled_queries_give_the_same_bits<K: Shape<f32>>(
+    make: impl Fn(f32, f32) -> K,
+    rays: &[([f32; 3], [f32; 3])],
+) {
+    let pow2 = |k: i32| 2f32.powi(k);
+    for &(origin, direction) in rays {
+        let at = |k: i32, m: i32| {
+            let shape = make(pow2(k), pow2(k) * 0.75);
+            let ray = Ray::new(
+                Vec3::from(origin) * pow2(k),
+                Vec3::from(direction) * pow2(m),
+            );
+            shape.closest_hit(&ray, Interval::FORWARD).unwrap()
+        };
+        let unscaled = at(0, 0);
+        for (k, m) in [
+            (-100, 0),
+            (-40, 3),
+            (40, -20),
+            (100, 10),
+            (-120, -20),
+            (60, 60),
+        ] {
+            let hit = at(k, m);
+            assert_eq!(hit.t, unscaled.t * pow2(k - m), "k = {k}, m = {m}");
+            assert_eq!(hit.point, unscaled.point * pow2(k), "k = {k}");
+            assert_eq!(
+                (hit.normal, hit.front_face),
+                (unscaled.normal, unscaled.front_face)
+            );
+        }
+    }
+}

@@ -479,6 +479,84 @@ pub fn ray_disc(query: &Query, center: [f64; 3], normal: [f64; 3], radius: f64) 
     }
 }
 
+/// What an end of a solid's crossing is on: the side, or a cap (the top one, on the axis's
+/// positive side, if `top`; a cone's apex is its top cap, of radius zero).
+#[derive(Clone, Copy, PartialEq)]
+enum On {
+    Side,
+    Cap { top: bool },
+}
+
+/// An end of a crossing of an axial solid (the cylinder, the cone): its `t` (`None`:
+/// unbounded), its speed along the ray and what it is on.
+#[derive(Clone, Copy)]
+struct End {
+    t: Option<Dd>,
+    speed: Dd,
+    on: On,
+}
+
+impl End {
+    /// The side's end of an unbounded interval.
+    const OPEN: End = End {
+        t: None,
+        speed: Dd::ZERO,
+        on: On::Side,
+    };
+
+    /// The gap in `t` to `other`, weighed by both ends' speeds, relative to `length`: where
+    /// the part entered (left) changes.
+    fn gap(self, other: End, length: Dd) -> f64 {
+        match (self.t, other.t) {
+            (Some(a), Some(b)) => ((a - b).abs() * self.speed * other.speed
+                / (length * (self.speed + other.speed)))
+                .to_f64(),
+            _ => f64::INFINITY,
+        }
+    }
+
+    /// The later of two starts (an unbounded one is the earliest).
+    fn later(self, other: End) -> End {
+        match (self.t, other.t) {
+            (Some(a), Some(b)) if b > a => other,
+            (None, Some(_)) => other,
+            _ => self,
+        }
+    }
+
+    /// The earlier of two ends (an unbounded one is the latest).
+    fn earlier(self, other: End) -> End {
+        match (self.t, other.t) {
+            (Some(a), Some(b)) if b < a => other,
+            (None, Some(_)) => other,
+            _ => self,
+        }
+    }
+}
+
+/// The crossing `[t_in, t_out]` from `entry` to `exit` against the interval: the entry if it
+/// is in it (a front-face hit), else the exit; `margin` lowered to both ends' distances from
+/// the interval's ends.
+fn first_end(
+    query: &Query,
+    (entry, exit): (End, End),
+    (t_in, t_out): (Dd, Dd),
+    length: Dd,
+    margin: &mut f64,
+) -> Option<(End, Dd, bool)> {
+    for end in [entry, exit] {
+        let t = [end.t.unwrap_or(Dd::ZERO)];
+        *margin = margin.min(end_margin(query, &t, end.speed, length));
+    }
+    if in_interval(query, t_in) {
+        Some((entry, t_in, true))
+    } else if in_interval(query, t_out) {
+        Some((exit, t_out, false))
+    } else {
+        None
+    }
+}
+
 /// Whether a query on a shape along an axis (a cylinder, a capsule) is valid: finite values,
 /// a positive radius, a half-height of at least zero, a non-zero direction, interval ends that
 /// are not `NaN` and an axis index below 3.
@@ -544,24 +622,6 @@ pub fn ray_cylinder(
         invalid: false,
         end_gap: f64::INFINITY,
     };
-    // An end of the crossing: its `t` (`None`: unbounded), its speed along the ray and
-    // whether it is on a cap (the top one if `top`).
-    #[derive(Clone, Copy)]
-    struct End {
-        t: Option<Dd>,
-        speed: Dd,
-        cap: bool,
-        top: bool,
-    }
-    impl End {
-        /// The end of an unbounded interval.
-        const OPEN: End = End {
-            t: None,
-            speed: Dd::ZERO,
-            cap: false,
-            top: false,
-        };
-    }
     let mut margin;
     let (side_in, side_out) = if a.is_zero() {
         margin = relative(norm(fp) - r);
@@ -588,8 +648,7 @@ pub fn ray_cylinder(
         let end = |t: Dd| End {
             t: Some(t),
             speed,
-            cap: false,
-            top: false,
+            on: On::Side,
         };
         (end((-b - root) / a), end((-b + root) / a))
     };
@@ -599,7 +658,7 @@ pub fn ray_cylinder(
             return miss(margin);
         }
         let open = End {
-            cap: true,
+            on: On::Cap { top: false },
             ..End::OPEN
         };
         (open, open)
@@ -609,8 +668,7 @@ pub fn ray_cylinder(
         let end = |t: Dd, top: bool| End {
             t: Some(t),
             speed: dk.abs(),
-            cap: true,
-            top,
+            on: On::Cap { top },
         };
         if down {
             (end(high, true), end(low, false))
@@ -618,27 +676,11 @@ pub fn ray_cylinder(
             (end(low, false), end(high, true))
         }
     };
-    let gap = |x: End, y: End| match (x.t, y.t) {
-        (Some(tx), Some(ty)) => {
-            ((tx - ty).abs() * x.speed * y.speed / (length * (x.speed + y.speed))).to_f64()
-        }
-        _ => f64::INFINITY,
-    };
     margin = margin
-        .min(gap(side_in, slab_in))
-        .min(gap(side_out, slab_out));
-    let later = |x: End, y: End| match (x.t, y.t) {
-        (Some(tx), Some(ty)) if ty > tx => y,
-        (None, Some(_)) => y,
-        _ => x,
-    };
-    let earlier = |x: End, y: End| match (x.t, y.t) {
-        (Some(tx), Some(ty)) if ty < tx => y,
-        (None, Some(_)) => y,
-        _ => x,
-    };
-    let (entry, exit) = (later(side_in, slab_in), earlier(side_out, slab_out));
-    margin = margin.min(gap(entry, exit));
+        .min(side_in.gap(slab_in, length))
+        .min(side_out.gap(slab_out, length));
+    let (entry, exit) = (side_in.later(slab_in), side_out.earlier(slab_out));
+    margin = margin.min(entry.gap(exit, length));
     let (Some(t_in), Some(t_out)) = (entry.t, exit.t) else {
         // Only where `|D'|²` underflowed in a direction parallel to the caps: beyond the
         // oracle's range.
@@ -647,28 +689,14 @@ pub fn ray_cylinder(
     if t_in > t_out {
         return miss(margin);
     }
-    for end in [entry, exit] {
-        margin = margin.min(end_margin(
-            query,
-            &[end.t.unwrap_or(Dd::ZERO)],
-            end.speed,
-            length,
-        ));
-    }
-    let pick = if in_interval(query, t_in) {
-        Some((entry, t_in, true))
-    } else if in_interval(query, t_out) {
-        Some((exit, t_out, false))
-    } else {
-        None
-    };
+    let pick = first_end(query, (entry, exit), (t_in, t_out), length, &mut margin);
     let hit = pick.map(|(end, t, front_face)| {
         let mut point = out(add(o, scale(d, t)));
         let mut normal = [0.0; 3];
-        if end.cap {
-            let offset = if end.top { h } else { -h };
+        if let On::Cap { top } = end.on {
+            let offset = if top { h } else { -h };
             point[axis] = (Dd::from(center[axis]) + offset).to_f64();
-            normal[axis] = if end.top { 1.0 } else { -1.0 };
+            normal[axis] = if top { 1.0 } else { -1.0 };
         } else {
             let radial = add(fp, scale(dp, t));
             normal = out(scale(radial, Dd::ONE / norm(radial)));
@@ -681,7 +709,7 @@ pub fn ray_cylinder(
                 front_face,
                 barycentric: None,
             },
-            if end.cap {
+            if end.on != On::Side {
                 1.0
             } else {
                 (length / (r * end.speed / a.sqrt())).to_f64()
@@ -809,25 +837,8 @@ fn ray_cone_scaled(
     let w = cross(fp, dp)[axis];
     let speed = norm(d);
     let mut margin = relative((rq * norm(u) - hq * w.abs()) / (Dd::from(2.0) * (rq + hq) * speed));
-    // An end of a piece: its `t` (`None`: unbounded), its speed along the ray and what it is
-    // on: the side, the base or the apex.
-    #[derive(Clone, Copy, PartialEq)]
-    enum On {
-        Side,
-        Base,
-        Apex,
-    }
-    #[derive(Clone, Copy)]
-    struct End {
-        t: Option<Dd>,
-        speed: Dd,
-        on: On,
-    }
-    const OPEN: End = End {
-        t: None,
-        speed: Dd::ZERO,
-        on: On::Side,
-    };
+    // The base is the bottom cap, the apex the top one.
+    let (base, apex, open) = (On::Cap { top: false }, On::Cap { top: true }, End::OPEN);
     let disc = b * b - a * c;
     // The side's pieces, each an interval of `t` inside the double cone.
     let side_end = |t: Dd| {
@@ -846,14 +857,14 @@ fn ray_cone_scaled(
     if a.is_zero() {
         if b.is_zero() {
             if c <= Dd::ZERO {
-                pieces[0] = Some((OPEN, OPEN));
+                pieces[0] = Some((open, open));
             }
         } else {
             let t = -c / (Dd::from(2.0) * b);
             pieces[0] = Some(if b > Dd::ZERO {
-                (OPEN, side_end(t))
+                (open, side_end(t))
             } else {
-                (side_end(t), OPEN)
+                (side_end(t), open)
             });
         }
     } else if disc >= Dd::ZERO {
@@ -863,12 +874,12 @@ fn ray_cone_scaled(
         if a > Dd::ZERO {
             pieces[0] = Some((side_end(lo), side_end(hi)));
         } else {
-            pieces[0] = Some((OPEN, side_end(lo)));
-            pieces[1] = Some((side_end(hi), OPEN));
+            pieces[0] = Some((open, side_end(lo)));
+            pieces[1] = Some((side_end(hi), open));
         }
     } else if a < Dd::ZERO {
         // Outside the double cone nowhere: the whole line is inside it.
-        pieces[0] = Some((OPEN, OPEN));
+        pieces[0] = Some((open, open));
     }
     // The slab `0 ≤ a(t) ≤ H`.
     let (slab_in, slab_out) = if e.is_zero() {
@@ -876,53 +887,29 @@ fn ray_cone_scaled(
         if f[axis].abs() > h {
             return miss(margin);
         }
-        (
-            End {
-                on: On::Base,
-                ..OPEN
-            },
-            End {
-                on: On::Base,
-                ..OPEN
-            },
-        )
+        let open = End { on: base, ..open };
+        (open, open)
     } else {
         // a(t) = 0 at the apex, H at the base.
-        let (apex, base) = (-y / e, (height - y) / e);
+        let (at_apex, at_base) = (-y / e, (height - y) / e);
         let end = |t: Dd, on: On| End {
             t: Some(t),
             speed: e.abs(),
             on,
         };
-        if apex < base {
-            (end(apex, On::Apex), end(base, On::Base))
+        if at_apex < at_base {
+            (end(at_apex, apex), end(at_base, base))
         } else {
-            (end(base, On::Base), end(apex, On::Apex))
+            (end(at_base, base), end(at_apex, apex))
         }
-    };
-    let gap = |x: End, y: End| match (x.t, y.t) {
-        (Some(tx), Some(ty)) => {
-            ((tx - ty).abs() * x.speed * y.speed / (length * (x.speed + y.speed))).to_f64()
-        }
-        _ => f64::INFINITY,
-    };
-    let later = |x: End, y: End| match (x.t, y.t) {
-        (Some(tx), Some(ty)) if ty > tx => y,
-        (None, Some(_)) => y,
-        _ => x,
-    };
-    let earlier = |x: End, y: End| match (x.t, y.t) {
-        (Some(tx), Some(ty)) if ty < tx => y,
-        (None, Some(_)) => y,
-        _ => x,
     };
     let mut crossing = None;
     for (side_in, side_out) in pieces.into_iter().flatten() {
         margin = margin
-            .min(gap(side_in, slab_in))
-            .min(gap(side_out, slab_out));
-        let (entry, exit) = (later(side_in, slab_in), earlier(side_out, slab_out));
-        margin = margin.min(gap(entry, exit));
+            .min(side_in.gap(slab_in, length))
+            .min(side_out.gap(slab_out, length));
+        let (entry, exit) = (side_in.later(slab_in), side_out.earlier(slab_out));
+        margin = margin.min(entry.gap(exit, length));
         if let (Some(t_in), Some(t_out)) = (entry.t, exit.t) {
             if t_in <= t_out {
                 crossing = Some((entry, exit, t_in, t_out));
@@ -932,33 +919,16 @@ fn ray_cone_scaled(
     let Some((entry, exit, t_in, t_out)) = crossing else {
         return miss(margin);
     };
-    for end in [entry, exit] {
-        margin = margin.min(end_margin(
-            query,
-            &[end.t.unwrap_or(Dd::ZERO)],
-            end.speed,
-            length,
-        ));
-    }
-    let pick = if in_interval(query, t_in) {
-        Some((entry, t_in, true))
-    } else if in_interval(query, t_out) {
-        Some((exit, t_out, false))
-    } else {
-        None
-    };
+    let pick = first_end(query, (entry, exit), (t_in, t_out), length, &mut margin);
     let hit = pick.map(|(end, t, front_face)| {
         let mut point = out(add(o, scale(d, t)));
         let mut normal = [0.0; 3];
         let mut condition = 1.0;
         match end.on {
-            On::Base => {
-                point[axis] = (Dd::from(center[axis]) - h).to_f64();
-                normal[axis] = -1.0;
-            }
-            On::Apex => {
-                point[axis] = (Dd::from(center[axis]) + h).to_f64();
-                normal[axis] = 1.0;
+            On::Cap { top } => {
+                let offset = if top { h } else { -h };
+                point[axis] = (Dd::from(center[axis]) + offset).to_f64();
+                normal[axis] = if top { 1.0 } else { -1.0 };
             }
             On::Side => {
                 let q = add(fp, scale(dp, t));

@@ -132,9 +132,7 @@ pub enum Object<'a, S: Scalar> {
     /// A shape of your own, borrowed. `Sync`, so that a scene holding it can be a `static`.
     /// Also the way to put a [`Parametric`](crate::parametric::Parametric) surface or a
     /// [`Cone`](crate::cone::Cone) in a scene: a variant of its own would link its kernel into
-    /// every scene, used or not (a cone's added 7.8 KB to a Cortex-M0 `f32` scene and 20.6 KB
-    /// to a Q16.16 one: its discriminant's 256-bit arithmetic; the README's flash table has
-    /// the kernel's own size).
+    /// every scene, used or not (the README's flash section measures what each would add).
     ///
     /// ```
     /// use isect::scene::{Object, Scene};
