@@ -98,7 +98,8 @@
 //! planes, [boxes](cuboid::Cuboid), [discs](disc::Disc), [cylinders](cylinder::Cylinder),
 //! [capsules](capsule::Capsule), [oriented boxes](oriented_box::OrientedBox), triangles, prepared
 //! triangles, indexed [`scene::Mesh`]es,
-//! [`implicit::Implicit`] surfaces, and shapes of your own, [cones](cone::Cone) and
+//! [`implicit::Implicit`] surfaces, and shapes of your own, [cones](cone::Cone),
+//! [bilinear patches](bilinear::BilinearPatch) and
 //! [parametric surfaces](parametric::Parametric) among them, as [`scene::Object::Custom`]), so that a firmware scene is a `static` in flash, built by `const fn`s and checked
 //! at compile time; [`scene::SceneBuffer`] (feature `heapless`) is filled at run time.
 //!
@@ -178,6 +179,8 @@
 extern crate std;
 
 pub mod aabb;
+#[cfg(feature = "libm")] // floats only
+pub mod bilinear;
 mod bound;
 pub mod bvh;
 pub mod capsule;

@@ -258,6 +258,24 @@ fn in_interval(q: &Query, t: Dd) -> bool {
     above_min && below_max
 }
 
+/// The largest power of two at most `x` (positive and finite), subnormal ones included:
+/// `2^e` as two factors, since `powi` forms `2^−1024` and below as the reciprocal of an
+/// overflow (zero).
+fn power_of_two_below(x: f64) -> f64 {
+    let e = x.log2().floor() as i32;
+    2f64.powi(e / 2) * 2f64.powi(e - e / 2)
+}
+
+/// `x · 2^k` for any `k`, in factors of at most `2^±1000` (each a normal power).
+fn times_pow2(mut x: f64, mut k: i32) -> f64 {
+    while k != 0 {
+        let step = k.clamp(-1000, 1000);
+        x *= 2f64.powi(step);
+        k -= step;
+    }
+    x
+}
+
 const INVALID: Outcome = Outcome {
     hit: None,
     margin: f64::INFINITY,
@@ -766,21 +784,22 @@ pub fn ray_cone(
     }
     // The discriminant is of degree eight: solved with lengths and the direction scaled by
     // powers of two (exactly) to about one, so that no intermediate leaves `f64`'s range.
-    let pow2 = |x: f64| 2f64.powi(x.log2().floor() as i32);
     let big = |v: [f64; 3]| v.iter().fold(0.0f64, |m, x| m.max(x.abs()));
-    let lengths = pow2(
+    let lengths = power_of_two_below(
         big(query.origin)
             .max(big(center))
             .max(half_height)
             .max(radius),
     );
-    let speed = pow2(big(query.direction));
-    let (to_t, from_t) = (lengths / speed, speed / lengths);
+    let speed = power_of_two_below(big(query.direction));
+    // `t` scales by `speed / lengths`: by its exponent, as for the bilinear patch.
+    let k = (speed.log2() - lengths.log2()) as i32;
+    let (to_t, from_t) = (|t: f64| times_pow2(t, -k), |t: f64| times_pow2(t, k));
     let scaled = Query {
         origin: query.origin.map(|x| x / lengths),
         direction: query.direction.map(|x| x / speed),
-        t_min: query.t_min * from_t,
-        t_max: query.t_max * from_t,
+        t_min: from_t(query.t_min),
+        t_max: from_t(query.t_max),
     };
     let mut outcome = ray_cone_scaled(
         &scaled,
@@ -790,11 +809,11 @@ pub fn ray_cone(
         radius / lengths,
     );
     if let Some(hit) = &mut outcome.hit {
-        hit.t *= to_t;
+        hit.t = to_t(hit.t);
         hit.point = hit.point.map(|x| x * lengths);
     }
     outcome.scale *= lengths;
-    outcome.end_gap *= to_t;
+    outcome.end_gap = to_t(outcome.end_gap);
     outcome
 }
 
@@ -818,7 +837,7 @@ fn ray_cone_scaled(
     // The quadric divided by `m²`, `m` the power of two nearest `max(H, r)` (exactly): its
     // coefficients of the lengths' size, so that the discriminant (of degree eight) neither
     // underflows nor overflows for a cone far smaller or larger than its distance.
-    let m = Dd::from(2f64.powi((2.0 * half_height).max(radius).log2().floor() as i32));
+    let m = Dd::from(power_of_two_below((2.0 * half_height).max(radius)));
     let (hq, rq) = (height / m, r / m);
     let (h2, r2) = (hq * hq, rq * rq);
     let a = h2 * dot(dp, dp) - r2 * e * e;
@@ -959,6 +978,264 @@ fn ray_cone_scaled(
         condition: hit.map_or((length / r).to_f64(), |(_, k)| k),
         invalid: false,
         end_gap: end_gap(query, &[t_in, t_out]),
+    }
+}
+
+/// The first hit of `query` on the bilinear patch of `corners` `[p00, p10, p01, p11]`.
+///
+/// The algebraic elimination (S. D. Ramsey, K. Potter and C. Hansen, "Ray Bilinear Patch
+/// Intersections", *Journal of Graphics Tools* 9(3), 2004), not the kernel's geometric one:
+/// `E(u, v) = P(u, v) − O` is parallel to `D`, so its components along two directions across
+/// `D` vanish, two bilinear equations whose difference (weighed to cancel `uv`) is linear; the
+/// other is then a quadratic in one parameter, solved by the full quadratic formula (where
+/// neither equation has a `uv` term, as for a parallelogram, the two are linear and solved by
+/// Cramer's rule), `t` from `E·D/|D|²`. The query is scaled by powers of two to about one
+/// first, as for [`ray_cone`].
+///
+/// Margin, relative to `L = |P₀₀ − O| + the edges' lengths`: each root's distance from the
+/// patch's edges along the surface, times the cosine of incidence and the sine of the angle
+/// between `∂P/∂u` and `∂P/∂v` there (a skewed patch's parameters, and so the test against its
+/// edges, are that much more sensitive); the ray's nearness to tangency (where two hits merge
+/// at a silhouette, or the ray lies in the surface along a ruling): the discriminant of the
+/// kernel's quadratic in `u` against its terms, where its double root is near the patch;
+/// the gap between the roots along the ray; and the roots against the interval's ends.
+///
+/// ```
+/// use isect::reference::{Query, ray_bilinear};
+///
+/// let query = Query { origin: [0.25, 0.5, 2.0], direction: [0.0, 0.0, -1.0], t_min: 0.0, t_max: f64::INFINITY };
+/// let square = [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [1.0, 1.0, 0.0]];
+/// let hit = ray_bilinear(&query, square).hit.unwrap();
+/// assert_eq!((hit.t, hit.normal), (2.0, [0.0, 0.0, 1.0]));
+/// // Straight down onto an edge: a boundary.
+/// let edge = Query { origin: [1.0, 0.5, 2.0], ..query };
+/// assert_eq!(ray_bilinear(&edge, square).margin, 0.0);
+/// ```
+#[must_use]
+pub fn ray_bilinear(query: &Query, corners: [[f64; 3]; 4]) -> Outcome {
+    let ends_valid = !query.t_min.is_nan() && !query.t_max.is_nan();
+    if !finite(&[query.origin, query.direction], &[])
+        || !finite(&corners, &[])
+        || !ends_valid
+        || query.direction == [0.0; 3]
+    {
+        return INVALID;
+    }
+    let big = |v: [f64; 3]| v.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    let lengths = power_of_two_below(
+        corners
+            .iter()
+            .fold(big(query.origin), |m, c| m.max(big(*c))),
+    );
+    let speed = power_of_two_below(big(query.direction));
+    if lengths == 0.0 {
+        // Every corner and the origin at zero: a point, on every boundary.
+        return ray_bilinear_scaled(query, corners);
+    }
+    // `t` scales by `speed / lengths`, which alone may leave `f64`'s range: by its exponent,
+    // in steps that stay inside it (an end beyond the range becomes infinite, on its side).
+    let k = (speed.log2() - lengths.log2()) as i32;
+    let (to_t, from_t) = (|t: f64| times_pow2(t, -k), |t: f64| times_pow2(t, k));
+    let scaled = Query {
+        origin: query.origin.map(|x| x / lengths),
+        direction: query.direction.map(|x| x / speed),
+        t_min: from_t(query.t_min),
+        t_max: from_t(query.t_max),
+    };
+    let mut outcome = ray_bilinear_scaled(&scaled, corners.map(|c| c.map(|x| x / lengths)));
+    if let Some(hit) = &mut outcome.hit {
+        hit.t = to_t(hit.t);
+        hit.point = hit.point.map(|x| x * lengths);
+    }
+    outcome.scale *= lengths;
+    outcome.end_gap = to_t(outcome.end_gap);
+    outcome
+}
+
+/// [`ray_bilinear`] on a query scaled to about one.
+fn ray_bilinear_scaled(query: &Query, corners: [[f64; 3]; 4]) -> Outcome {
+    let (o, d) = (v(query.origin), v(query.direction));
+    let [p00, p10, p01, p11] = corners.map(v);
+    let a = add(sub(p11, p10), sub(p00, p01));
+    let (b, c, e) = (sub(p10, p00), sub(p01, p00), sub(p00, o));
+    let spread = norm(b) + norm(c) + norm(sub(p11, p10)) + norm(sub(p11, p01));
+    let length = norm(e) + spread;
+    let miss = |margin: f64| Outcome {
+        hit: None,
+        margin,
+        scale: length.to_f64(),
+        condition: 1.0,
+        invalid: false,
+        end_gap: f64::INFINITY,
+    };
+    if spread.is_zero() {
+        // A point: every ray passes on a boundary.
+        return miss(0.0);
+    }
+    // The ray's nearness to tangency: Reshetov's quadratic in u (the kernel's) has a double
+    // root where the ray touches the surface or lies in it along a ruling. Its discriminant
+    // against the coefficients' terms (each of the size |D|·L·spread) falls linearly with
+    // the ray's distance from tangency, where the gap between two roots falls only as its
+    // square root. Counted where the double root is near the patch.
+    let tangency = {
+        let (q10, e11, w) = (add(e, b), sub(p11, p10), sub(p01, p11));
+        let ra = dot(cross(e, d), c);
+        let rc = dot(cross(b, w), d);
+        let rb = dot(cross(q10, d), e11) - ra - rc;
+        let disc = rb * rb - Dd::from(4.0) * ra * rc;
+        let terms = norm(d) * length * spread * (ra.abs() + rb.abs() + rc.abs());
+        let vertex = if rc.is_zero() {
+            None
+        } else {
+            Some((-rb / (Dd::from(2.0) * rc)).to_f64())
+        };
+        match vertex {
+            Some(u) if (-0.25..=1.25).contains(&u) && !terms.is_zero() => {
+                (disc.abs() / terms).to_f64()
+            }
+            _ => f64::INFINITY,
+        }
+    };
+    // Two directions across D: D × e_k for the axis k where D is smallest, and D × that.
+    let k = (0..3).fold(0, |k, i| {
+        if query.direction[i].abs() < query.direction[k].abs() {
+            i
+        } else {
+            k
+        }
+    });
+    let mut axis = [Dd::ZERO; 3];
+    axis[k] = Dd::ONE;
+    let n1 = cross(d, axis);
+    let n2 = cross(d, n1);
+    // E(u, v)·n = (a·n) uv + (b·n) u + (c·n) v + e·n = 0 for n = n1, n2.
+    let coefficients = |n: V| [dot(a, n), dot(b, n), dot(c, n), dot(e, n)];
+    let ([a1, b1, c1, d1], [a2, b2, c2, d2]) = (coefficients(n1), coefficients(n2));
+    let mut roots: [Option<(Dd, Dd)>; 2] = [None, None];
+    if a1.is_zero() && a2.is_zero() {
+        // Both linear: Cramer's rule; a singular system is a ray in a plane of the rulings.
+        let det = b1 * c2 - b2 * c1;
+        if det.is_zero() {
+            return miss(0.0);
+        }
+        roots[0] = Some(((c1 * d2 - c2 * d1) / det, (b2 * d1 - b1 * d2) / det));
+    } else {
+        // a1·eq2 − a2·eq1: lu·u + lv·v + l0 = 0.
+        let (lu, lv, l0) = (a1 * b2 - a2 * b1, a1 * c2 - a2 * c1, a1 * d2 - a2 * d1);
+        let (eq_a, eq_b, eq_c, eq_d) = if a1.abs() >= a2.abs() {
+            (a1, b1, c1, d1)
+        } else {
+            (a2, b2, c2, d2)
+        };
+        if lu.is_zero() && lv.is_zero() {
+            // The two equations are one: the ray lies in a plane of the rulings, a boundary.
+            return miss(0.0);
+        }
+        // One parameter as a line in the other (the better conditioned way), then the
+        // quadratic: w = alpha·s + beta, with (s, w) = (u, v) if solve_v else (v, u).
+        let solve_v = lv.abs() >= lu.abs();
+        let (alpha, beta) = if solve_v {
+            (-lu / lv, -l0 / lv)
+        } else {
+            (-lv / lu, -l0 / lu)
+        };
+        let (qa, qb, qc) = if solve_v {
+            (
+                eq_a * alpha,
+                eq_a * beta + eq_b + eq_c * alpha,
+                eq_c * beta + eq_d,
+            )
+        } else {
+            (
+                eq_a * alpha,
+                eq_a * beta + eq_c + eq_b * alpha,
+                eq_b * beta + eq_d,
+            )
+        };
+        let pair = |s: Dd| {
+            let w = alpha * s + beta;
+            if solve_v { (s, w) } else { (w, s) }
+        };
+        if qa.is_zero() {
+            if !qb.is_zero() {
+                roots[0] = Some(pair(-qc / qb));
+            }
+        } else {
+            let disc = qb * qb - Dd::from(4.0) * qa * qc;
+            if disc < Dd::ZERO {
+                return miss(tangency);
+            }
+            let root = disc.sqrt();
+            let two = Dd::from(2.0);
+            roots = [
+                Some(pair((-qb - root) / (two * qa))),
+                Some(pair((-qb + root) / (two * qa))),
+            ];
+        }
+    }
+    let speed = norm(d);
+    let mut margin = tangency;
+    let mut best: Option<(Dd, V, f64)> = None;
+    let mut ts = [Dd::ZERO; 2];
+    let mut count = 0;
+    for (u, w) in roots.into_iter().flatten() {
+        let one = Dd::ONE;
+        let point = add(add(add(e, scale(b, u)), scale(c, w)), scale(a, u * w));
+        let t = dot(point, d) / (speed * speed);
+        let (pu, pv) = (add(b, scale(a, w)), add(c, scale(a, u)));
+        let normal = cross(pu, pv);
+        let nn = norm(normal);
+        let (cos, sin) = if nn.is_zero() {
+            (Dd::ZERO, Dd::ZERO)
+        } else {
+            (
+                (dot(normal, d) / (nn * speed)).abs(),
+                nn / (norm(pu) * norm(pv)),
+            )
+        };
+        let edge_u = (if u < one - u { u } else { one - u }).abs() * norm(pu);
+        let edge_v = (if w < one - w { w } else { one - w }).abs() * norm(pv);
+        let edge = if edge_u < edge_v { edge_u } else { edge_v };
+        margin = margin.min((edge * cos * sin / length).to_f64());
+        let inside = Dd::ZERO <= u && u <= one && Dd::ZERO <= w && w <= one;
+        if inside {
+            margin = margin.min(end_margin(query, &[t], speed * cos, length));
+            ts[count] = t;
+            count += 1;
+            if in_interval(query, t) && best.is_none_or(|(bt, ..)| t < bt) {
+                // The normal turns with (u, v) by |a| over |∂P/∂u||∂P/∂v| per unit of
+                // distance along the surface, where the parameters' error lies.
+                let turn = norm(a) / (norm(pu) * norm(pv));
+                best = Some((t, normal, (sin / (Dd::ONE + spread * turn)).to_f64()));
+            }
+        }
+    }
+    if count == 2 {
+        margin = margin.min(((ts[0] - ts[1]).abs() * speed / length).to_f64());
+    }
+    let end_gap = end_gap(query, &ts[..count]);
+    let Some((t, normal, sin_over_turn)) = best else {
+        return Outcome {
+            end_gap,
+            ..miss(margin)
+        };
+    };
+    let unit = scale(normal, Dd::ONE / norm(normal));
+    let hit = RefHit {
+        t: t.to_f64(),
+        point: out(add(o, scale(d, t))),
+        normal: out(unit),
+        front_face: dot(normal, d) < Dd::ZERO,
+        barycentric: None,
+    };
+    let cos = (dot(unit, d) / speed).abs().to_f64();
+    Outcome {
+        hit: Some(hit),
+        margin,
+        scale: length.to_f64(),
+        condition: (length.to_f64() / (spread.to_f64() * cos * sin_over_turn)).max(1.0),
+        invalid: false,
+        end_gap,
     }
 }
 
