@@ -115,6 +115,7 @@ const MODERATE: i32 = 16;
 /// assert!(square.any_hit(&ray, Interval::FORWARD));
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "arbitrary", derive(arbitrary::Arbitrary))]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct BilinearPatch<S> {
     /// The corner at `(u, v) = (0, 0)`.

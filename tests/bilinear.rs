@@ -235,11 +235,11 @@ patch_tests! {
 /// `2^b` (`a`, `b` over the type's exponent range, subnormals included), some components
 /// replaced by values of any exponent (mixed), or all of them (wild). Counted: hits whose
 /// point is not the patch's at their own `(u, v)` (none allowed), wrong hits and misses
-/// against the oracle outside the band, and the misses inside the domain (the
-/// oracle's root, its `t·D` and its point normal or zero and finite by a factor of sixteen:
-/// none allowed in the scaled family), `closest_hit`/`any_hit` disagreements and hits at `T`
-/// that `[T, T]` misses (none allowed). The oracle's verdicts are figures only where exponents
-/// far apart (mixed, wild) leave its degree-six algebra unresolved in 106 bits.
+/// against the oracle outside the band and the misses inside the domain (the oracle's root
+/// normal, its `t·D` and its point finite by a factor of sixteen; in the scaled family none
+/// of either allowed), `closest_hit`/`any_hit` disagreements and hits at `T` that `[T, T]`
+/// misses (none allowed). The oracle's verdicts are figures only where exponents far apart
+/// (mixed, wild) leave its degree-six algebra unresolved in 106 bits.
 mod extreme {
     use super::*;
     use isect::reference::check::band_margin;
@@ -341,8 +341,10 @@ mod extreme {
         t.abs() >= 2.0 * min && fits(t) && (0..3).all(|i| fits(d[i] * t) && fits(o[i] + d[i] * t))
     }
 
-    /// Whether a hit is a root: the ray's point at `t` within the rounding of the case's
-    /// largest coordinate (times 64) of the patch's point at the hit's own `(u, v)`, in `[0, 1]²`.
+    /// Whether a hit is a root: the patch's point at the hit's own `(u, v)`, in `[0, 1]²`, lies
+    /// on the ray within 64ε of the case's largest coordinate and `|t·D|` across it, and within
+    /// that over the cosine of incidence along it (where a grazing hit's `t` is not
+    /// determined).
     fn on_patch<S: Float>(
         p: &[[f64; 3]; 4],
         case: &Case<S>,
@@ -351,18 +353,18 @@ mod extreme {
         let [u, w]: [f64; 2] = uv.map(Into::into);
         let (o, d) = (exact(case.ray.origin), exact(case.ray.direction));
         let t: f64 = hit.t.into();
-        let big = p
-            .iter()
-            .chain([&o])
-            .flatten()
-            .fold(0.0f64, |m, x| m.max(x.abs()));
-        let travel = d.iter().fold(0.0f64, |m, x| m.max((x * t).abs()));
-        let ray_point = add(o, scale(d, t));
+        let big = |v: &[f64]| v.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        let reach = big(&[p.concat(), o.to_vec()].concat()) + big(&d) * t.abs();
+        let off = sub(at(p, u, w), add(o, scale(d, t)));
+        // The unit direction, formed without squaring components of any exponent.
+        let unit = d.map(|x| x / big(&d));
+        let unit = scale(unit, 1.0 / norm(unit));
+        let along = dot(off, unit);
+        let across = big(&sub(off, scale(unit, along)));
+        let cos = dot(exact(hit.normal), unit).abs();
+        let allowed = 64.0 * S::EPSILON * reach;
         let inside = (0.0..=1.0).contains(&u) && (0.0..=1.0).contains(&w);
-        let off = sub(at(p, u, w), ray_point)
-            .iter()
-            .fold(0.0f64, |m, x| m.max(x.abs()));
-        inside && off <= 64.0 * S::EPSILON * (big + travel)
+        inside && across <= allowed && along.abs() * cos <= allowed
     }
 
     fn run<S: Float>(seed: u64, exponents: (i32, i32), limits: (f64, f64))
@@ -444,11 +446,17 @@ mod extreme {
             );
             n.first.truncate(3);
             n.examples.truncate(2);
-            println!("  oracle's misses: {:#?}", n.examples);
+            if !n.examples.is_empty() {
+                println!("  the oracle's misses, first two: {:#?}", n.examples);
+            }
             // In the mixed and wild families, exponents far apart leave both the oracle's
             // algebra (106 bits) and the kernel's coefficients unresolved: their wrong misses
             // and the oracle's misses are figures, not failures. A hit off the patch always is.
-            let strict = if mix == 0.0 { n.misses_in_domain } else { 0 };
+            let strict = if mix == 0.0 {
+                n.misses_in_domain + n.wrong_hits
+            } else {
+                0
+            };
             let failures = n.off_patch + strict + n.disagreements + n.requery_failures;
             assert_eq!(failures, 0, "{family}: {:#?}", n.first);
         }
@@ -463,5 +471,198 @@ mod extreme {
     #[test]
     fn f64_across_its_exponent_range() {
         run::<f64>(442, (-1074, 1023), (f64::MIN_POSITIVE, f64::MAX));
+    }
+}
+
+/// Quad meshes: height fields of `SIDE × SIDE` twisted patches against the oracle's nearest
+/// hit over their patches, and rays aimed exactly at the edges and vertices the patches share.
+mod quads {
+    use super::*;
+    use isect::reference::{Outcome, Query};
+    use isect::scene::QuadMesh;
+    use isect::{Interval, Ray, Shape, Vec3};
+
+    const SIDE: usize = 4;
+
+    /// The quads of a `SIDE × SIDE` grid over vertices numbered row by row.
+    fn quads() -> Vec<[u16; 4]> {
+        let w = SIDE as u16 + 1;
+        let mut q = Vec::new();
+        for j in 0..SIDE as u16 {
+            for i in 0..SIDE as u16 {
+                let a = j * w + i;
+                q.push([a, a + 1, a + w + 1, a + w]);
+            }
+        }
+        q
+    }
+
+    /// A height field over `[0, SIDE]²` scaled by `size` around `c`, heights up to `relief`
+    /// of a cell.
+    fn grid(rng: &mut Rng, c: [f64; 3], size: f64, relief: f64) -> Vec<[f64; 3]> {
+        let mut v = Vec::new();
+        for j in 0..=SIDE {
+            for i in 0..=SIDE {
+                let z = rng.range(-relief, relief);
+                v.push(add(c, scale([i as f64, j as f64, z], size)));
+            }
+        }
+        v
+    }
+
+    /// A [`grid`] of random centre, cell size and relief, in the tested type.
+    fn random_grid<S: Float>(rng: &mut Rng) -> ([f64; 3], f64, Vec<Vec3<S>>) {
+        let size = rng.log_range(0.05, 2.0);
+        let c = rng.in_cube(10.0);
+        let relief = rng.range(0.0, 1.5);
+        let vertices = grid(rng, c, size, relief).into_iter().map(vec).collect();
+        (c, size, vertices)
+    }
+
+    /// The nearest of the patches' outcomes, with the smallest of their margins (each as a
+    /// distance, over the reported outcome's scale).
+    fn nearest(query: &Query, patches: &[[[f64; 3]; 4]]) -> Outcome {
+        let outcomes: Vec<Outcome> = patches.iter().map(|p| ray_bilinear(query, *p)).collect();
+        let t = |o: &Outcome| o.hit.map_or(f64::INFINITY, |h| h.t);
+        let pick = outcomes
+            .iter()
+            .filter(|o| o.hit.is_some())
+            .min_by(|a, b| t(a).total_cmp(&t(b)))
+            .or_else(|| {
+                outcomes
+                    .iter()
+                    .min_by(|a, b| (a.margin * a.scale).total_cmp(&(b.margin * b.scale)))
+            })
+            .copied()
+            .unwrap();
+        let closest = outcomes
+            .iter()
+            .fold(f64::INFINITY, |m, o| m.min(o.margin * o.scale));
+        let gap = outcomes.iter().fold(f64::INFINITY, |m, o| m.min(o.end_gap));
+        Outcome {
+            margin: closest / pick.scale,
+            end_gap: gap,
+            ..pick
+        }
+    }
+
+    fn corners_of(v: &[[f64; 3]], q: [u16; 4]) -> [[f64; 3]; 4] {
+        let p = |k: u16| v[usize::from(k)];
+        [p(q[0]), p(q[1]), p(q[3]), p(q[2])]
+    }
+
+    fn run<S: Float>(seed: u64)
+    where
+        for<'a> QuadMesh<'a, S>: Shape<S>,
+        BilinearPatch<S>: Measured<S>,
+    {
+        let bound = <BilinearPatch<S> as Measured<S>>::ERROR_BOUND;
+        let mut rng = Rng::new(seed);
+        let mut tally = Tally::new::<S>("bilinear", "QuadMesh", bound).allow_band(0.3);
+        let indices = quads();
+        for _ in 0..CASES / 5 {
+            let (c, size, vertices) = random_grid::<S>(&mut rng);
+            let exact_v: Vec<[f64; 3]> = vertices.iter().map(|&p| exact(p)).collect();
+            let mesh = QuadMesh::try_new(&vertices, &indices).unwrap();
+            let patches: Vec<_> = indices.iter().map(|&q| corners_of(&exact_v, q)).collect();
+            let n = SIDE as f64;
+            let target = add(
+                c,
+                scale(
+                    [rng.range(-0.2, n + 0.2), rng.range(-0.2, n + 0.2), 0.0],
+                    size,
+                ),
+            );
+            let origin = add(
+                target,
+                scale(rng.unit_vector(), size * rng.range(2.0, 30.0)),
+            );
+            let (direction, t_aim) = S::aim(&mut rng, sub(target, origin), 1.0);
+            let (t_min, t_max) = interval_near(&mut rng, t_aim);
+            let case = Case::<S>::new(origin, direction, t_min, t_max);
+            let outcome = nearest(&case.query(), &patches);
+            let closest = mesh.closest_hit(&case.ray, case.interval);
+            let any = mesh.any_hit(&case.ray, case.interval);
+            let describe = || format!("{:?} {:?}", case.query(), exact_v);
+            if let Err(e) = tally.check(&case, closest, any, &outcome, Measures::Curved, &describe)
+            {
+                panic!("{e}");
+            }
+        }
+        tally.finish();
+    }
+
+    #[test]
+    fn f32_quad_meshes() {
+        run::<f32>(451);
+    }
+
+    #[test]
+    fn f64_quad_meshes() {
+        run::<f64>(452);
+    }
+
+    /// Rays from above aimed exactly (in the tested type) at points on the grid's interior
+    /// edges and at its interior vertices: the surface is a height field over its square, so a
+    /// ray that finds no quad has leaked through it.
+    fn leaks<S: Float>(seed: u64)
+    where
+        for<'a> QuadMesh<'a, S>: Shape<S>,
+    {
+        let mut rng = Rng::new(seed);
+        let indices = quads();
+        let (mut rays, mut leaked) = (0, 0);
+        for _ in 0..CASES / 10 {
+            let (_, size, vertices) = random_grid::<S>(&mut rng);
+            let mesh = QuadMesh::try_new(&vertices, &indices).unwrap();
+            let w = SIDE + 1;
+            let at = |i: usize, j: usize| exact(vertices[j * w + i]);
+            for _ in 0..5 {
+                // An interior vertex, or a point on an interior edge (the edge is straight).
+                let (i, j) = (
+                    1 + rng.next_u64() as usize % (SIDE - 1),
+                    1 + rng.next_u64() as usize % (SIDE - 1),
+                );
+                let target = match rng.next_u64() % 3 {
+                    0 => at(i, j),
+                    1 => {
+                        let s = rng.unit();
+                        add(scale(at(i, j), 1.0 - s), scale(at(i, j + 1), s))
+                    }
+                    _ => {
+                        let s = rng.unit();
+                        add(scale(at(i, j), 1.0 - s), scale(at(i + 1, j), s))
+                    }
+                };
+                let target = exact(vec::<S>(target));
+                let above = add(
+                    target,
+                    scale(
+                        add(rng.in_cube(0.5), [0.0, 0.0, 1.0]),
+                        size * rng.range(3.0, 30.0),
+                    ),
+                );
+                let ray = Ray::new(vec::<S>(above), vec::<S>(sub(target, above)));
+                rays += 1;
+                if !mesh.any_hit(&ray, Interval::FORWARD) {
+                    leaked += 1;
+                }
+            }
+        }
+        println!(
+            "{} total bilinear_quads    rays {rays:>8}  leaks {leaked} ({:.3}%)",
+            S::NAME,
+            100.0 * leaked as f64 / rays as f64
+        );
+    }
+
+    #[test]
+    fn leaks_f32() {
+        leaks::<f32>(453);
+    }
+
+    #[test]
+    fn leaks_f64() {
+        leaks::<f64>(454);
     }
 }

@@ -5,6 +5,7 @@
 mod common;
 
 use common::*;
+use isect::bilinear::BilinearPatch;
 use isect::bvh::{Node, SceneBvh};
 use isect::capsule::Capsule;
 use isect::cone::Cone;
@@ -13,8 +14,8 @@ use isect::cylinder::Cylinder;
 use isect::disc::Disc;
 use isect::oriented_box::OrientedBox;
 use isect::reference::{
-    Outcome, Query, ray_capsule, ray_cone, ray_cuboid, ray_cylinder, ray_disc, ray_oriented_box,
-    ray_plane, ray_sphere, ray_triangle,
+    Outcome, Query, ray_bilinear, ray_capsule, ray_cone, ray_cuboid, ray_cylinder, ray_disc,
+    ray_oriented_box, ray_plane, ray_sphere, ray_triangle,
 };
 use isect::scene::{Mesh, Object, Scene};
 use isect::triangle::{PreparedTriangle, Triangle};
@@ -60,6 +61,7 @@ struct Built<S: Float> {
     /// The oriented boxes the objects borrow.
     boxes: Vec<OrientedBox<S>>,
     cones: Vec<Cone<S>>,
+    patches: Vec<BilinearPatch<S>>,
 }
 
 fn random_scene<S: Float>(rng: &mut Rng) -> Built<S>
@@ -76,9 +78,10 @@ where
         prepared: Vec::new(),
         boxes: Vec::new(),
         cones: Vec::new(),
+        patches: Vec::new(),
     };
     for _ in 0..n {
-        let kind = rng.next_u64() % 11;
+        let kind = rng.next_u64() % 12;
         let c = rng.in_cube(10.0);
         let object = match kind {
             0 => Object::Sphere(Sphere::new(vec(c), S::round(rng.range(0.3, 3.0)))),
@@ -130,6 +133,14 @@ where
                 // stops moving.
                 Object::Sphere(Sphere::new(vec(c), S::ZERO))
             }
+            11 => {
+                let corner = |rng: &mut Rng| vec(add(c, rng.in_cube(2.0)));
+                let [p00, p10, p01, p11] = [0; 4].map(|_| corner(rng));
+                built.patches.push(BilinearPatch::new(p00, p10, p01, p11));
+                // A placeholder: patches are borrowed (as `Object::Custom`) once the storage
+                // stops moving.
+                Object::Sphere(Sphere::new(vec(c), S::ZERO))
+            }
             9 => {
                 let half = [0; 3].map(|_| rng.range(0.1, 2.0));
                 let quarter = rng.chance(0.2);
@@ -152,13 +163,17 @@ where
     built
 }
 
-impl<S: Float> Built<S> {
+impl<S: Float> Built<S>
+where
+    BilinearPatch<S>: Shape<S>,
+{
     /// The objects, meshes included, borrowing this storage.
     fn objects(&self) -> Vec<Object<'_, S>> {
         let mut meshes = self.vertices.iter().zip(&self.indices);
         let mut prepared = self.prepared.iter();
         let mut boxes = self.boxes.iter();
         let mut cones = self.cones.iter();
+        let mut patches = self.patches.iter();
         self.kinds
             .iter()
             .zip(&self.plain)
@@ -167,6 +182,7 @@ impl<S: Float> Built<S> {
                 (3, _) => Object::PreparedTriangle(prepared.next().unwrap()),
                 (9, _) => Object::OrientedBox(boxes.next().unwrap()),
                 (10, _) => Object::Custom(cones.next().unwrap()),
+                (11, _) => Object::Custom(patches.next().unwrap()),
                 (4, _) => {
                     let (v, f) = meshes.next().unwrap();
                     Object::Mesh(Mesh::try_new(v, f).unwrap())
@@ -267,6 +283,7 @@ fn reference<S: Float>(o: &Object<'_, S>, source: Option<Triangle<S>>, q: &Query
 fn random_scenes<S: Float>(seed: u64, band: f64)
 where
     PreparedTriangle<S>: From<Triangle<S>>,
+    BilinearPatch<S>: Shape<S>,
 {
     let mut rng = Rng::new(seed);
     let (mut checked, mut ambiguous, mut hits, mut tests_run, mut tests_cut) = (0, 0, 0, 0, 0);
@@ -324,15 +341,19 @@ where
             let mut unclear = false;
             let mut sources = built.sources.iter();
             let mut cones = built.cones.iter();
+            let mut patches = built.patches.iter();
             for (k, o) in objects.iter().enumerate() {
                 let source =
                     matches!(o, Object::PreparedTriangle(_)).then(|| *sources.next().unwrap());
-                // A custom object is the sphere it was made from, or a cone.
+                // A custom object is the sphere it was made from, a cone or a patch.
                 let outcomes = if built.kinds[k] == 10 {
                     let c = cones.next().unwrap();
                     let (center, axis) = (exact(c.center), c.axis as usize);
                     let (h, r) = (c.half_height.into(), c.radius.into());
                     vec![ray_cone(&q, center, axis, h, r)]
+                } else if built.kinds[k] == 11 {
+                    let p = patches.next().unwrap();
+                    vec![ray_bilinear(&q, [p.p00, p.p10, p.p01, p.p11].map(exact))]
                 } else if matches!(o, Object::Custom(_)) {
                     reference(&built.plain[k], source, &q)
                 } else {

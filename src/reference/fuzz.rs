@@ -18,10 +18,11 @@
 
 use super::check::{Answer, Checked, Measures, check, hit_invariants};
 use super::{
-    Outcome, Query, ray_box, ray_capsule, ray_cone, ray_cuboid, ray_cylinder, ray_disc,
-    ray_oriented_box, ray_plane, ray_sphere, ray_triangle,
+    Outcome, Query, ray_bilinear, ray_box, ray_capsule, ray_cone, ray_cuboid, ray_cylinder,
+    ray_disc, ray_oriented_box, ray_plane, ray_sphere, ray_triangle,
 };
 use crate::aabb::{Aabb, SlabRay};
+use crate::bilinear::BilinearPatch;
 use crate::bound::{ErrorBound, Measured};
 use crate::capsule::Capsule;
 use crate::cone::Cone;
@@ -63,6 +64,8 @@ pub const TARGETS: &[&str] = &[
     "capsule_f64",
     "cone_f32",
     "cone_f64",
+    "bilinear_f32",
+    "bilinear_f64",
     "oriented_box_f32",
     "oriented_box_f64",
     "triangle_cramer",
@@ -109,6 +112,8 @@ pub fn run(target: &str, data: &[u8]) -> Result<(), String> {
         "capsule_f32" => decode(u).map_or(Ok(()), capsule_case::<f32>),
         "cone_f32" => decode(u).map_or(Ok(()), cone_case::<f32>),
         "cone_f64" => decode(u).map_or(Ok(()), cone_case::<f64>),
+        "bilinear_f32" => decode(u).map_or(Ok(()), bilinear_case::<f32>),
+        "bilinear_f64" => decode(u).map_or(Ok(()), bilinear_case::<f64>),
         "capsule_f64" => decode(u).map_or(Ok(()), capsule_case::<f64>),
         "oriented_box_f32" => decode(u).map_or(Ok(()), oriented_box_case::<f32>),
         "oriented_box_f64" => decode(u).map_or(Ok(()), oriented_box_case::<f64>),
@@ -145,16 +150,22 @@ fn decode<'a, T: Arbitrary<'a>>(u: Unstructured<'a>) -> Option<T> {
 trait Fuzzed: Checked {
     const EXPONENT: i32;
     const HIT_EXPONENT: i32;
+    /// The [bilinear patch](crate::bilinear)'s domain for both parts: its oracle's
+    /// elimination is of degree six, and double-double resolves it only where the inputs'
+    /// exponents lie this close together.
+    const PATCH_EXPONENT: i32;
 }
 
 impl Fuzzed for f32 {
     const EXPONENT: i32 = 24;
     const HIT_EXPONENT: i32 = 160;
+    const PATCH_EXPONENT: i32 = 12;
 }
 
 impl Fuzzed for f64 {
     const EXPONENT: i32 = 200;
     const HIT_EXPONENT: i32 = 230;
+    const PATCH_EXPONENT: i32 = 12;
 }
 
 fn exact<S: Checked>(v: Vec3<S>) -> [f64; 3] {
@@ -399,6 +410,92 @@ where
         ray,
         interval,
     )
+}
+
+/// `closest_hit_uv` of the float patches, for [`bilinear_case`].
+trait WithUv<S> {
+    fn hit_uv(&self, ray: &Ray<S>, interval: Interval<S>) -> Option<(Hit<S>, [S; 2])>;
+}
+
+impl WithUv<f32> for BilinearPatch<f32> {
+    fn hit_uv(&self, ray: &Ray<f32>, interval: Interval<f32>) -> Option<(Hit<f32>, [f32; 2])> {
+        self.closest_hit_uv(ray, interval)
+    }
+}
+
+impl WithUv<f64> for BilinearPatch<f64> {
+    fn hit_uv(&self, ray: &Ray<f64>, interval: Interval<f64>) -> Option<(Hit<f64>, [f64; 2])> {
+        self.closest_hit_uv(ray, interval)
+    }
+}
+
+/// A bilinear patch: every hit's point is the patch's at the `(u, v)` it reports (across the
+/// ray within 64ε of the case's largest coordinate and `|t·D|`, along it within that over the
+/// cosine of incidence), whatever the oracle says; inside
+/// [`Fuzzed::PATCH_EXPONENT`], the oracle's check.
+fn bilinear_case<S: Fuzzed>(
+    (p, ray, interval): (BilinearPatch<S>, Ray<S>, Interval<S>),
+) -> Result<(), String>
+where
+    BilinearPatch<S>: Shape<S> + Measured<S> + WithUv<S>,
+{
+    let corners = [p.p00, p.p10, p.p01, p.p11].map(exact);
+    let outcome = ray_bilinear(&Query::from((ray, interval)), corners);
+    let with_uv = p.hit_uv(&ray, interval);
+    if let Some((hit, [u, v])) = with_uv {
+        let (u, v, t): (f64, f64, f64) = (u.into(), v.into(), hit.t.into());
+        let lerp = |a: [f64; 3], b: [f64; 3], s: f64| [0, 1, 2].map(|i| a[i] + (b[i] - a[i]) * s);
+        let on = lerp(
+            lerp(corners[0], corners[1], u),
+            lerp(corners[2], corners[3], u),
+            v,
+        );
+        let (o, d) = (exact(ray.origin), exact(ray.direction));
+        let big = |v: &[f64]| v.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        let reach = big(&[corners.concat(), o.to_vec()].concat()) + big(&d) * t.abs();
+        // Across the ray within rounding; along it within rounding over the cosine of
+        // incidence (a grazing hit's position along the ray is not determined).
+        let off = [0, 1, 2].map(|i| on[i] - o[i] - d[i] * t);
+        // The unit direction, formed without squaring components of any exponent.
+        let unit = d.map(|x| x / big(&d));
+        let length = unit.iter().map(|x| x * x).sum::<f64>().sqrt();
+        let unit = unit.map(|x| x / length);
+        let along = (0..3).map(|i| off[i] * unit[i]).sum::<f64>();
+        let across = big(&[0, 1, 2].map(|i| off[i] - along * unit[i]));
+        let n = exact(hit.normal);
+        let cos = (0..3).map(|i| n[i] * unit[i]).sum::<f64>().abs();
+        let allowed = 64.0 * S::EPSILON * reach;
+        let inside = (0.0..=1.0).contains(&u) && (0.0..=1.0).contains(&v);
+        if !(inside && across <= allowed && along.abs() * cos <= allowed) {
+            let off = big(&off);
+            return Err(format!(
+                "bilinear: a hit {off:e} off the patch at (u, v) = ({u}, {v}): {ray:?} {interval:?} {p:?}"
+            ));
+        }
+    }
+    let mut values = ray_values(&ray, interval);
+    values.extend(corners.concat());
+    let within = in_domain::<S>(&values);
+    let close = values.iter().all(|&x| {
+        let k = S::PATCH_EXPONENT;
+        x == 0.0 || (2f64.powi(-k)..=2f64.powi(k)).contains(&x.abs())
+    });
+    let domain = Domain {
+        differential: within.differential && close,
+        hits: close,
+    };
+    let answer = (with_uv.map(|(hit, _)| hit), p.any_hit(&ray, interval));
+    judge(
+        &ray,
+        interval,
+        answer,
+        &outcome,
+        Measures::Curved,
+        BilinearPatch::<S>::ERROR_BOUND,
+        domain,
+        BilinearPatch::<S>::NAME,
+    )
+    .map_err(|e| format!("{e} on {p:?}"))
 }
 
 /// A shape along an axis (the cylinder, the capsule, the cone) of centre, half-height and radius `parts`

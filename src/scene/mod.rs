@@ -54,10 +54,14 @@
 #[cfg(feature = "heapless")]
 mod buffer;
 pub(crate) mod mesh;
+#[cfg(feature = "libm")] // floats only
+mod quads;
 
 #[cfg(feature = "heapless")]
 pub use buffer::SceneBuffer;
 pub use mesh::{IndexOutOfRange, Mesh};
+#[cfg(feature = "libm")]
+pub use quads::{QuadIndexOutOfRange, QuadMesh};
 
 use crate::aabb::Aabb;
 use crate::capsule::Capsule;
