@@ -1,5 +1,6 @@
 //! Speed of the sphere, plane, box, disc, cylinder, capsule, cone and oriented box kernels in every
-//! numeric type: nanoseconds per test.
+//! numeric type, and of the bilinear patch in the floats beside the same quad as two triangles:
+//! nanoseconds per test.
 //!
 //! ```text
 //! cargo bench --bench shapes
@@ -19,13 +20,15 @@ mod tables;
 mod timing;
 
 use common::{Float, Rng, add, norm, rotation, scale, sub, vec};
+use isect::bilinear::BilinearPatch;
 use isect::capsule::Capsule;
 use isect::cone::Cone;
 use isect::cuboid::Cuboid;
 use isect::cylinder::Cylinder;
 use isect::disc::Disc;
 use isect::oriented_box::OrientedBox;
-use isect::{Axis, Interval, Plane, Ray, Shape, Sphere};
+use isect::scene::Mesh;
+use isect::{Axis, Interval, Plane, Ray, Shape, Sphere, Vec3};
 use std::hint::black_box;
 
 const PAIRS: usize = 4096;
@@ -191,6 +194,56 @@ fn bench<S: Float>(figures: &mut Vec<Figure>) {
     }
 }
 
+/// The bilinear patch (floats only): twisted quads of the boxes' sizes, rays aimed at a point
+/// of the patch or anywhere around it, and the same four corners as a two-triangle mesh on the
+/// watertight test, the peer a user without patches reaches for.
+fn bench_patches<S: Float>(figures: &mut Vec<Figure>)
+where
+    BilinearPatch<S>: Shape<S>,
+{
+    for (workload, aim) in [("hits", true), ("misses", false)] {
+        let mut rng = Rng::new(if aim { 13 } else { 14 });
+        let quads: Vec<([Vec3<S>; 4], Ray<S>)> = (0..PAIRS)
+            .map(|_| {
+                let c = rng.in_cube(10.0);
+                let size = rng.range(1.0, 6.0);
+                let (s1, s2) = (
+                    rng.unit_vector(),
+                    common::perpendicular(&mut rng, [0.0, 0.0, 1.0]),
+                );
+                let corner = |a: f64, b: f64, rng: &mut Rng| {
+                    let lift = scale(rng.unit_vector(), 0.3 * size * rng.unit());
+                    add(add(c, scale(s1, a * size)), add(scale(s2, b * size), lift))
+                };
+                let p = [
+                    corner(-0.5, -0.5, &mut rng),
+                    corner(0.5, -0.5, &mut rng),
+                    corner(-0.5, 0.5, &mut rng),
+                    corner(0.5, 0.5, &mut rng),
+                ];
+                let (u, w) = (rng.range(0.1, 0.9), rng.range(0.1, 0.9));
+                let lerp = |a: [f64; 3], b: [f64; 3], t: f64| add(scale(a, 1.0 - t), scale(b, t));
+                let on = lerp(lerp(p[0], p[1], u), lerp(p[2], p[3], u), w);
+                let o = add(c, scale(rng.unit_vector(), rng.range(8.0, 30.0)));
+                let target = if aim { on } else { add(c, rng.in_cube(12.0)) };
+                (p.map(vec), Ray::new(vec(o), vec(unit(sub(target, o)))))
+            })
+            .collect();
+        let patches: Vec<(BilinearPatch<S>, Ray<S>)> = quads
+            .iter()
+            .map(|&([p00, p10, p01, p11], ray)| (BilinearPatch::new(p00, p10, p01, p11), ray))
+            .collect();
+        pass(figures, "bilinear patch", workload, &patches);
+        // Around the border p00, p10, p11, p01, as the quad mesh has it.
+        const FACES: [[u16; 3]; 2] = [[0, 1, 3], [0, 3, 2]];
+        let meshes: Vec<(Mesh<'_, S>, Ray<S>)> = quads
+            .iter()
+            .map(|(corners, ray)| (Mesh::new(corners, &FACES), *ray))
+            .collect();
+        pass(figures, "two triangles", workload, &meshes);
+    }
+}
+
 /// Times `closest_hit` and `any_hit` over the pairs.
 fn pass<S: Float, T: Shape<S>>(
     figures: &mut Vec<Figure>,
@@ -235,12 +288,19 @@ fn table(figures: &[Figure]) -> String {
         "capsule",
         "cone",
         "oriented box",
+        "bilinear patch",
+        "two triangles",
     ] {
         for workload in ["hits", "misses"] {
             table += &format!("| {shape}, {workload} |");
             for ty in ["f32", "f64", "q16", "q24"] {
                 let closest = ns(ty, shape, workload, "closest_hit");
                 let any = ns(ty, shape, workload, "any_hit");
+                if closest.is_nan() {
+                    // A float-only kernel.
+                    table += " — |";
+                    continue;
+                }
                 table += &format!(" {} / {} |", tables::ns(closest), tables::ns(any));
             }
             table += "\n";
@@ -253,6 +313,8 @@ fn main() {
     let mut figures = Vec::new();
     bench::<f32>(&mut figures);
     bench::<f64>(&mut figures);
+    bench_patches::<f32>(&mut figures);
+    bench_patches::<f64>(&mut figures);
     bench::<isect::fixed_point::Q16>(&mut figures);
     bench::<isect::fixed_point::Q24>(&mut figures);
     tables::keep(

@@ -19,7 +19,11 @@
 //! ratio. A root is then confirmed on the differences themselves: the ray's distance from the
 //! ruling at `u`, `|pa·n|/|n|`, within 64ε of `|pa| + |pb|`. The coefficients are triple
 //! products whose terms may cancel to nothing (corners of exponents far apart), and a root
-//! of what is left does not lie on the patch.
+//! of what is left does not lie on the patch. A root that fails by no more than its own
+//! uncertainty, `δu = ε·T/|f'(u)|` (`T` the terms' size) up to `1/64` (a near-double root,
+//! or a ray at a small angle to the rulings), is refined by two Newton steps on `f` formed
+//! from the differences and confirmed again, if they moved it by at most `4δu`; the fuzz
+//! target found the case (a wrong miss at a margin of `2·10⁻³`).
 //!
 //! Reshetov's steps assume moderate inputs: the coefficients are of degree three and the
 //! discriminant of degree six in lengths, so that in `f32` they overflow from lengths of about
@@ -42,9 +46,11 @@
 //!    the vertex's position and the discriminant: miss, before any square root or division.
 //! 4. Each root (one square root, then a division per root) outside `[0, 1]`: skipped.
 //! 5. `v` outside `[0, 1]` (compared before dividing), `|n|²` or `t`'s numerator not normal,
-//!    the ray's distance from the ruling beyond its rounding, `t` outside the interval or not
-//!    representable, its point not finite, a zero normal: skipped. `any_hit` stops at the
-//!    first root that passes, `closest_hit` keeps the nearer and normalises its normal.
+//!    the ray's distance from the ruling beyond its rounding (then, within the root's
+//!    uncertainty, the Newton refinement: a division for `δu`, two more per step), `t`
+//!    outside the interval or not representable, its point not finite, a zero normal:
+//!    skipped. `any_hit` stops at the first root that passes, `closest_hit` keeps the nearer
+//!    and normalises its normal.
 //!
 //! # Error bound
 //!
@@ -215,6 +221,50 @@ impl<S: Scalar> Differences<S> {
     }
 }
 
+/// The ray against the ruling at `u` (in `[0, 1]`): `pb`, `|n|²`, `t`'s and `v`'s numerators
+/// (`n = D × pb`), where `|n|²` and `t`'s numerator are normal (or that zero), `v` in
+/// `[0, 1]` and the ray's distance from the ruling, `|pa·n|/|n|`, within `tolerance` of
+/// `|pa| + |pb|`.
+struct Ruling<S> {
+    u: S,
+    pb: Vec3<S>,
+    det: S,
+    tn: S,
+    vn: S,
+}
+
+fn ruling<S: Scalar>(x: &Differences<S>, d: Vec3<S>, u: S, tolerance: S) -> Option<Ruling<S>> {
+    let zero = S::ZERO;
+    if !(zero <= u && u <= S::ONE) {
+        return None;
+    }
+    let pa = x.q00 + x.e10 * u;
+    let pb = x.e00 + (x.e11 - x.e00) * u;
+    let n = d.cross::<S>(pb);
+    let det: S = n.length_squared();
+    let m = n.cross::<S>(pa);
+    let (tn, vn): (S, S) = (m.dot(pb), m.dot(d));
+    // Underflow comes only of a ruling that short against the lengths: the band's boundary.
+    let resolved = det.is_positive_normal() && (tn == zero || tn.abs().is_positive_normal());
+    // The distance from the differences themselves: a root of coefficients that cancelled to
+    // nothing (from exponents far apart) whose ruling the ray does not meet is not a hit.
+    let gap: S = pa.dot(n);
+    let reach = tolerance * (pa.max_abs() + pb.max_abs());
+    let meets = gap * gap <= reach * reach * det;
+    (resolved && zero <= vn && vn <= det && meets).then_some(Ruling { u, pb, det, tn, vn })
+}
+
+/// One Newton step on `f(u) = pa·(D × pb)` from `u`, formed from the differences (`u` again
+/// where the step is not finite).
+fn newton<S: Scalar>(x: &Differences<S>, d: Vec3<S>, u: S) -> S {
+    let twist = x.e11 - x.e00;
+    let (pa, pb) = (x.q00 + x.e10 * u, x.e00 + twist * u);
+    let across = d.cross::<S>(pb);
+    let slope: S = x.e10.dot::<S, S>(across) + pa.dot(d.cross::<S>(twist));
+    let step = pa.dot::<S, S>(across) / slope;
+    if step.is_finite() { u - step } else { u }
+}
+
 /// The power of two that brings the vectors' largest component to about one.
 fn exponent<S: Scalar>(vectors: &[Vec3<S>]) -> i32 {
     let mut big = S::ZERO;
@@ -232,7 +282,7 @@ impl<S: Scalar> BilinearPatch<S> {
         ray: &Ray<S>,
         interval: Interval<S>,
         any: bool,
-        tolerance: S,
+        tolerance: [S; 2],
     ) -> Option<Root<S>> {
         let corners = [self.p00, self.p10, self.p01, self.p11];
         let (origin, mut d) = (ray.origin, ray.direction);
@@ -291,7 +341,7 @@ impl<S: Scalar> BilinearPatch<S> {
         d: Vec3<S>,
         (ray, interval): (&Ray<S>, Interval<S>),
         any: bool,
-        (kt, tolerance): (i32, S),
+        (kt, [tolerance, epsilon]): (i32, [S; 2]),
     ) -> Option<Root<S>> {
         let (zero, one) = (S::ZERO, S::ONE);
         let qn: Vec3<S> = x.e10.cross(x.w);
@@ -317,33 +367,37 @@ impl<S: Scalar> BilinearPatch<S> {
             let q = -(b + if b < zero { -root } else { root }) / S::from_int(2);
             [Some(q / c), (q != zero).then(|| a / q)]
         };
+        // How uncertain a root of the coefficients is, δu = ε·T/|f'(u)|: T bounds the terms the
+        // coefficients are formed from, so their rounding.
+        let terms = d.max_abs()
+            * (x.q00.max_abs() * x.e00.max_abs()
+                + x.q10.max_abs() * x.e11.max_abs()
+                + x.e10.max_abs() * x.w.max_abs());
         let mut best: Option<Root<S>> = None;
         for u in roots.into_iter().flatten() {
             if !(zero <= u && u <= one) {
                 continue;
             }
-            let pa = x.q00 + x.e10 * u;
-            let pb = x.e00 + (x.e11 - x.e00) * u;
-            let n = d.cross::<S>(pb);
-            let det: S = n.length_squared();
-            let m = n.cross::<S>(pa);
-            let (tn, vn): (S, S) = (m.dot(pb), m.dot(d));
-            // |n|² and t's numerator normal (or that zero): underflow only comes of a ruling
-            // that short against the lengths, a case on the band's boundary.
-            let resolved =
-                det.is_positive_normal() && (tn == zero || tn.abs().is_positive_normal());
-            if !(resolved && zero <= vn && vn <= det) {
+            let Some(Ruling { u, pb, det, tn, vn }) = ruling(x, d, u, tolerance).or_else(|| {
+                // The ray missed the ruling at u by more than its rounding. If that is
+                // within the root's uncertainty (a near-double root, or a ray at a small
+                // angle to the rulings), two Newton steps on f itself, from the
+                // differences, settle it; a root they move by more than its uncertainty
+                // (of coefficients that cancelled to nothing) is not one.
+                let uncertainty = epsilon * terms / ((c + c) * u + b).abs();
+                if !(uncertainty <= S::from_int(1) / S::from_int(64)) {
+                    return None;
+                }
+                let refined = newton(x, d, newton(x, d, u));
+                let moved = (refined - u).abs() <= S::from_int(4) * uncertainty;
+                if moved {
+                    ruling(x, d, refined, tolerance)
+                } else {
+                    None
+                }
+            }) else {
                 continue;
-            }
-            // The ray's distance from the ruling at u, |pa·n|/|n|, from the differences
-            // themselves, within their rounding: a root of coefficients that cancelled to
-            // nothing (from exponents far apart) whose ruling the ray does not meet is not a
-            // hit.
-            let gap: S = pa.dot(n);
-            let reach = tolerance * (pa.max_abs() + pb.max_abs());
-            if !(gap * gap <= reach * reach * det) {
-                continue;
-            }
+            };
             let scaled = tn / det;
             let t = if kt == 0 {
                 scaled
@@ -392,8 +446,8 @@ macro_rules! float_patch {
     ($($t:ty),*) => {$(
         impl BilinearPatch<$t> {
             /// How far a root's ruling may pass from the ray, relative to the lengths it is
-            /// formed from.
-            const TOLERANCE: $t = 64.0 * <$t>::EPSILON;
+            /// formed from (`64ε`), and the rounding of one operation (`ε`).
+            const TOLERANCE: [$t; 2] = [64.0 * <$t>::EPSILON, <$t>::EPSILON];
 
             /// The first hit in the interval with its `(u, v)`.
             ///

@@ -99,7 +99,7 @@
 //! [capsules](capsule::Capsule), [oriented boxes](oriented_box::OrientedBox), triangles, prepared
 //! triangles, indexed [`scene::Mesh`]es,
 //! [`implicit::Implicit`] surfaces, and shapes of your own, [cones](cone::Cone),
-//! [bilinear patches](bilinear::BilinearPatch) and
+//! [bilinear patches](bilinear::BilinearPatch), [quad meshes](scene::QuadMesh) and
 //! [parametric surfaces](parametric::Parametric) among them, as [`scene::Object::Custom`]), so that a firmware scene is a `static` in flash, built by `const fn`s and checked
 //! at compile time; [`scene::SceneBuffer`] (feature `heapless`) is filled at run time.
 //!

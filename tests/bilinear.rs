@@ -234,7 +234,7 @@ patch_tests! {
 /// none): a unit-scale case near a patch with its lengths scaled by `2^a` and its direction by
 /// `2^b` (`a`, `b` over the type's exponent range, subnormals included), some components
 /// replaced by values of any exponent (mixed), or all of them (wild). Counted: hits whose
-/// point is not the patch's at their own `(u, v)` (none allowed), wrong hits and misses
+/// `(u, v)` names no point of the patch on the ray's line (none allowed), wrong hits and misses
 /// against the oracle outside the band and the misses inside the domain (the oracle's root
 /// normal, its `t·D` and its point finite by a factor of sixteen; in the scaled family none
 /// of either allowed), `closest_hit`/`any_hit` disagreements and hits at `T` that `[T, T]`
@@ -342,9 +342,9 @@ mod extreme {
     }
 
     /// Whether a hit is a root: the patch's point at the hit's own `(u, v)`, in `[0, 1]²`, lies
-    /// on the ray within 64ε of the case's largest coordinate and `|t·D|` across it, and within
-    /// that over the cosine of incidence along it (where a grazing hit's `t` is not
-    /// determined).
+    /// on the ray's line within 64ε of the case's largest coordinate and `|t·D|` (along the
+    /// line, `t`'s error is the oracle's to judge: near a corner or along a side of a spike it
+    /// is not determined).
     fn on_patch<S: Float>(
         p: &[[f64; 3]; 4],
         case: &Case<S>,
@@ -359,12 +359,9 @@ mod extreme {
         // The unit direction, formed without squaring components of any exponent.
         let unit = d.map(|x| x / big(&d));
         let unit = scale(unit, 1.0 / norm(unit));
-        let along = dot(off, unit);
-        let across = big(&sub(off, scale(unit, along)));
-        let cos = dot(exact(hit.normal), unit).abs();
-        let allowed = 64.0 * S::EPSILON * reach;
+        let across = big(&sub(off, scale(unit, dot(off, unit))));
         let inside = (0.0..=1.0).contains(&u) && (0.0..=1.0).contains(&w);
-        inside && across <= allowed && along.abs() * cos <= allowed
+        inside && across <= 64.0 * S::EPSILON * reach
     }
 
     fn run<S: Float>(seed: u64, exponents: (i32, i32), limits: (f64, f64))

@@ -429,9 +429,8 @@ impl WithUv<f64> for BilinearPatch<f64> {
     }
 }
 
-/// A bilinear patch: every hit's point is the patch's at the `(u, v)` it reports (across the
-/// ray within 64ε of the case's largest coordinate and `|t·D|`, along it within that over the
-/// cosine of incidence), whatever the oracle says; inside
+/// A bilinear patch: every hit's `(u, v)` names a point of the patch on the ray's line (within
+/// 64ε of the case's largest coordinate and `|t·D|`), whatever the oracle says; inside
 /// [`Fuzzed::PATCH_EXPONENT`], the oracle's check.
 fn bilinear_case<S: Fuzzed>(
     (p, ray, interval): (BilinearPatch<S>, Ray<S>, Interval<S>),
@@ -453,8 +452,8 @@ where
         let (o, d) = (exact(ray.origin), exact(ray.direction));
         let big = |v: &[f64]| v.iter().fold(0.0f64, |m, x| m.max(x.abs()));
         let reach = big(&[corners.concat(), o.to_vec()].concat()) + big(&d) * t.abs();
-        // Across the ray within rounding; along it within rounding over the cosine of
-        // incidence (a grazing hit's position along the ray is not determined).
+        // On the ray's line within rounding (along the line, `t`'s error is the oracle's to
+        // judge: near a corner or along a side of a spike it is not determined).
         let off = [0, 1, 2].map(|i| on[i] - o[i] - d[i] * t);
         // The unit direction, formed without squaring components of any exponent.
         let unit = d.map(|x| x / big(&d));
@@ -462,11 +461,9 @@ where
         let unit = unit.map(|x| x / length);
         let along = (0..3).map(|i| off[i] * unit[i]).sum::<f64>();
         let across = big(&[0, 1, 2].map(|i| off[i] - along * unit[i]));
-        let n = exact(hit.normal);
-        let cos = (0..3).map(|i| n[i] * unit[i]).sum::<f64>().abs();
         let allowed = 64.0 * S::EPSILON * reach;
         let inside = (0.0..=1.0).contains(&u) && (0.0..=1.0).contains(&v);
-        if !(inside && across <= allowed && along.abs() * cos <= allowed) {
+        if !(inside && across <= allowed) {
             let off = big(&off);
             return Err(format!(
                 "bilinear: a hit {off:e} off the patch at (u, v) = ({u}, {v}): {ray:?} {interval:?} {p:?}"

@@ -258,12 +258,20 @@ fn in_interval(q: &Query, t: Dd) -> bool {
     above_min && below_max
 }
 
-/// The largest power of two at most `x` (positive and finite), subnormal ones included:
-/// `2^e` as two factors, since `powi` forms `2^−1024` and below as the reciprocal of an
-/// overflow (zero).
+/// The largest power of two at most `x` (positive and finite; zero for zero), subnormal ones
+/// included: `x` with its significand's bits below the leading one cleared (`log2` can round
+/// up to the next power, and `powi` forms `2^−1024` and below as the reciprocal of an
+/// overflow).
 fn power_of_two_below(x: f64) -> f64 {
-    let e = x.log2().floor() as i32;
-    2f64.powi(e / 2) * 2f64.powi(e - e / 2)
+    let bits = x.to_bits();
+    if bits == 0 {
+        0.0
+    } else if bits >> 52 == 0 {
+        // Subnormal: its leading bit alone.
+        f64::from_bits(1 << (63 - bits.leading_zeros()))
+    } else {
+        f64::from_bits(bits & (0x7ff << 52))
+    }
 }
 
 /// `x · 2^k` for any `k`, in factors of at most `2^±1000` (each a normal power).
@@ -998,7 +1006,9 @@ fn ray_cone_scaled(
 /// edges, are that much more sensitive); the ray's nearness to tangency (where two hits merge
 /// at a silhouette, or the ray lies in the surface along a ruling): the discriminant of the
 /// kernel's quadratic in `u` against its terms, where its double root is near the patch;
-/// the gap between the roots along the ray; and the roots against the interval's ends.
+/// the gap between the roots along the ray; the ray's distance from a collapsed side (two
+/// neighbouring corners the same point: a singular point, where the roots form a curve),
+/// squared; and the roots against the interval's ends.
 ///
 /// ```
 /// use isect::reference::{Query, ray_bilinear};
@@ -1060,9 +1070,21 @@ fn ray_bilinear_scaled(query: &Query, corners: [[f64; 3]; 4]) -> Outcome {
     let (b, c, e) = (sub(p10, p00), sub(p01, p00), sub(p00, o));
     let spread = norm(b) + norm(c) + norm(sub(p11, p10)) + norm(sub(p11, p01));
     let length = norm(e) + spread;
+    // A collapsed side (two neighbouring corners the same point) is a singular point of the
+    // surface, where the elimination's roots degenerate into a curve: a ray through it lies on
+    // a boundary. Near it the coefficients' sensitivity grows as one over the ray's distance
+    // `ρ` from it, so a decision is sure only from `ρ/L` above about `√ε`: the margin is
+    // `(ρ/L)²`.
+    let mut singular = f64::INFINITY;
+    for [a, b] in [[p00, p10], [p10, p11], [p11, p01], [p01, p00]] {
+        if sub(a, b).iter().all(|x| x.is_zero()) {
+            let away = (norm(cross(sub(a, o), d)) / norm(d) / length).to_f64();
+            singular = singular.min(away * away);
+        }
+    }
     let miss = |margin: f64| Outcome {
         hit: None,
-        margin,
+        margin: margin.min(singular),
         scale: length.to_f64(),
         condition: 1.0,
         invalid: false,
@@ -1174,7 +1196,7 @@ fn ray_bilinear_scaled(query: &Query, corners: [[f64; 3]; 4]) -> Outcome {
         }
     }
     let speed = norm(d);
-    let mut margin = tangency;
+    let mut margin = tangency.min(singular);
     let mut best: Option<(Dd, V, f64)> = None;
     let mut ts = [Dd::ZERO; 2];
     let mut count = 0;
@@ -1938,6 +1960,19 @@ mod tests {
             t_min: 0.0,
             t_max: f64::INFINITY,
         }
+    }
+
+    #[test]
+    fn powers_of_two_at_every_exponent() {
+        assert_eq!(power_of_two_below(6.0), 4.0);
+        assert_eq!(power_of_two_below(f64::MAX), 2f64.powi(1023));
+        assert_eq!(power_of_two_below(7e-309), f64::MIN_POSITIVE / 4.0);
+        assert_eq!(power_of_two_below(5e-324), 5e-324);
+        assert_eq!(power_of_two_below(0.0), 0.0);
+        assert_eq!(times_pow2(1.0, -1076), 0.0);
+        assert_eq!(times_pow2(3.0, -1075), 2.0 * 5e-324);
+        assert_eq!(times_pow2(2f64.powi(-1000), 2000), 2f64.powi(1000));
+        assert_eq!(times_pow2(1.5, 1500), f64::INFINITY);
     }
 
     #[test]

@@ -21,6 +21,7 @@
 use core::hint::black_box;
 use cortex_m_rt::entry;
 use isect::aabb::{Aabb, SlabRay};
+use isect::bilinear::BilinearPatch;
 use isect::bvh::{Bvh, Node, SceneBvh};
 use isect::capsule::Capsule;
 use isect::cone::Cone;
@@ -31,7 +32,7 @@ use isect::fixed_point::Q16;
 use isect::implicit::{Implicit, Search};
 use isect::oriented_box::OrientedBox;
 use isect::parametric::{Parametric, Subdivision};
-use isect::scene::{Mesh, Object, Scene};
+use isect::scene::{Mesh, Object, QuadMesh, Scene};
 use isect::triangle::{
     Cramer, MollerTrumbore, PreparedTriangle, Projection, RayBatch, Triangle, TriangleBatch,
     Watertight, WatertightRay,
@@ -242,6 +243,41 @@ fn exercise<S: Scalar>(
     hits
 }
 
+/// The bilinear patch and quad meshes, which have no fixed-point version: alone, in a quad
+/// mesh (checked and unchecked indices) and in a scene with its BVH.
+#[cfg(not(feature = "no-panic-q16-only"))]
+fn exercise_bilinear(x: f32) -> usize {
+    let mut hits = 0;
+    let mut count = |hit: bool| hits += usize::from(hit);
+    let ray = Ray::new(v(x), v(x));
+    let interval = Interval::new(black_box(x), black_box(f32::INFINITY));
+    let patch = BilinearPatch::new(v(x), v(x), v(x), v(x));
+    count(patch.closest_hit_uv(&ray, interval).is_some());
+    count(patch.any_hit(&ray, interval));
+    count(patch.bounding_box().contains(v(x)));
+    let vertices = [v(x), v(x), v(x), v(x)];
+    let quads = [[0u16, 1, 2, 3], [black_box(0), black_box(9), 1, 2]];
+    let unchecked = QuadMesh::new(&vertices, &quads);
+    count(unchecked.closest_hit_indexed(&ray, interval).is_some());
+    count(unchecked.patch(black_box(1)).is_some());
+    let first = quads.get(..black_box(1)).unwrap_or(&[]);
+    if let Ok(mesh) = QuadMesh::try_new(&vertices, first) {
+        count(mesh.closest_hit_indexed(&ray, interval).is_some());
+        count(mesh.any_hit(&ray, interval));
+        let objects = [Object::Custom(&patch), Object::Custom(&mesh)];
+        let scene = Scene::new(&objects);
+        count(scene.closest_hit(&ray, interval).is_some());
+        count(scene.any_hit(&ray, interval));
+        let mut nodes = [Node::EMPTY; SceneBvh::<f32>::nodes_needed(2)];
+        let mut order = [0u32; 2];
+        if let Ok(tree) = SceneBvh::build(scene, &mut nodes, &mut order) {
+            count(tree.closest_hit(&ray, interval).is_some());
+            count(tree.any_hit(&ray, interval));
+        }
+    }
+    hits
+}
+
 #[entry]
 fn main() -> ! {
     #[cfg(not(feature = "no-panic-q16-only"))]
@@ -250,6 +286,7 @@ fn main() -> ! {
         let vertices_f32 = [v(f), v(f), v(f)];
         let prepared_f32 = PreparedTriangle::new(v(f), v(f), v(f));
         black_box(exercise(f, ball_f32, &vertices_f32, prepared_f32));
+        black_box(exercise_bilinear(f));
     }
     #[cfg(not(feature = "no-panic-f32-only"))]
     {
