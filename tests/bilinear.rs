@@ -234,7 +234,8 @@ patch_tests! {
 /// none): a unit-scale case near a patch with its lengths scaled by `2^a` and its direction by
 /// `2^b` (`a`, `b` over the type's exponent range, subnormals included), some components
 /// replaced by values of any exponent (mixed), or all of them (wild). Counted: hits whose
-/// `(u, v)` names no point of the patch on the ray's line (none allowed), wrong hits and misses
+/// `(u, v)` names no point of the patch on the ray's line ([`on_patch`]: none allowed), wrong
+/// hits and misses
 /// against the oracle outside the band and the misses inside the domain (the oracle's root
 /// normal, its `t·D` and its point finite by a factor of sixteen; in the scaled family none
 /// of either allowed), `closest_hit`/`any_hit` disagreements and hits at `T` that `[T, T]`
@@ -342,26 +343,40 @@ mod extreme {
     }
 
     /// Whether a hit is a root: the patch's point at the hit's own `(u, v)`, in `[0, 1]²`, lies
-    /// on the ray's line within 64ε of the case's largest coordinate and `|t·D|` (along the
-    /// line, `t`'s error is the oracle's to judge: near a corner or along a side of a spike it
-    /// is not determined).
+    /// on the ray's line within 64ε of the case's largest coordinate and `|t·D|`, over the sine
+    /// of the ray's angle with the nearer ruling there (along a ruling, the point's place on it
+    /// is that much less determined; along the line, `t`'s error is the oracle's to judge).
+    /// Computed on a quarter of every value, so that no difference overflows.
     fn on_patch<S: Float>(
         p: &[[f64; 3]; 4],
         case: &Case<S>,
         (hit, uv): &(isect::Hit<S>, [S; 2]),
     ) -> bool {
         let [u, w]: [f64; 2] = uv.map(Into::into);
-        let (o, d) = (exact(case.ray.origin), exact(case.ray.direction));
+        let q = |a: [f64; 3]| scale(a, 0.25);
+        let p = p.map(q);
+        let (o, d) = (q(exact(case.ray.origin)), exact(case.ray.direction));
         let t: f64 = hit.t.into();
         let big = |v: &[f64]| v.iter().fold(0.0f64, |m, x| m.max(x.abs()));
-        let reach = big(&[p.concat(), o.to_vec()].concat()) + big(&d) * t.abs();
-        let off = sub(at(p, u, w), add(o, scale(d, t)));
-        // The unit direction, formed without squaring components of any exponent.
-        let unit = d.map(|x| x / big(&d));
-        let unit = scale(unit, 1.0 / norm(unit));
-        let across = big(&sub(off, scale(unit, dot(off, unit))));
+        let reach = big(&[p.concat(), o.to_vec()].concat()) + big(&d) * t.abs() / 4.0;
+        let lerp = |a: [f64; 3], b: [f64; 3], s: f64| add(scale(a, 1.0 - s), scale(b, s));
+        let on = lerp(lerp(p[0], p[1], u), lerp(p[2], p[3], u), w);
+        let off = sub(on, add(o, scale(d, t / 4.0)));
+        // Unit vectors, formed without squaring components of any exponent.
+        let unit = |v: [f64; 3]| {
+            let v = v.map(|x| x / big(&v));
+            scale(v, 1.0 / norm(v))
+        };
+        let ud = unit(d);
+        let across = big(&sub(off, scale(ud, dot(off, ud))));
+        let pu = lerp(sub(p[1], p[0]), sub(p[3], p[2]), w);
+        let pv = lerp(sub(p[2], p[0]), sub(p[3], p[1]), u);
+        let sine = |v: [f64; 3]| norm(cross(ud, unit(v)));
+        let steep = sine(pu).min(sine(pv)).min(1.0);
         let inside = (0.0..=1.0).contains(&u) && (0.0..=1.0).contains(&w);
-        inside && across <= 64.0 * S::EPSILON * reach
+        // Plus the rounding of a subnormal result, which no relative bound covers.
+        let tiny: f64 = <S as isect::Exact>::MIN_POSITIVE.into();
+        inside && (across == 0.0 || across <= reach / steep * (64.0 * S::EPSILON) + 4.0 * tiny)
     }
 
     fn run<S: Float>(seed: u64, exponents: (i32, i32), limits: (f64, f64))

@@ -430,7 +430,8 @@ impl WithUv<f64> for BilinearPatch<f64> {
 }
 
 /// A bilinear patch: every hit's `(u, v)` names a point of the patch on the ray's line (within
-/// 64ε of the case's largest coordinate and `|t·D|`), whatever the oracle says; inside
+/// 64ε of the case's largest coordinate and `|t·D|`, over the sine of the ray's angle with
+/// the nearer ruling there), whatever the oracle says; inside
 /// [`Fuzzed::PATCH_EXPONENT`], the oracle's check.
 fn bilinear_case<S: Fuzzed>(
     (p, ray, interval): (BilinearPatch<S>, Ray<S>, Interval<S>),
@@ -443,28 +444,43 @@ where
     let with_uv = p.hit_uv(&ray, interval);
     if let Some((hit, [u, v])) = with_uv {
         let (u, v, t): (f64, f64, f64) = (u.into(), v.into(), hit.t.into());
-        let lerp = |a: [f64; 3], b: [f64; 3], s: f64| [0, 1, 2].map(|i| a[i] + (b[i] - a[i]) * s);
-        let on = lerp(
-            lerp(corners[0], corners[1], u),
-            lerp(corners[2], corners[3], u),
-            v,
-        );
-        let (o, d) = (exact(ray.origin), exact(ray.direction));
+        // A quarter of every value, so that no difference below overflows.
+        let q = |p: [f64; 3]| p.map(|x| x / 4.0);
+        let [p00, p10, p01, p11] = corners.map(q);
+        let lerp =
+            |a: [f64; 3], b: [f64; 3], s: f64| [0, 1, 2].map(|i| a[i] * (1.0 - s) + b[i] * s);
+        let on = lerp(lerp(p00, p10, u), lerp(p01, p11, u), v);
+        let (o, d) = (q(exact(ray.origin)), exact(ray.direction));
         let big = |v: &[f64]| v.iter().fold(0.0f64, |m, x| m.max(x.abs()));
-        let reach = big(&[corners.concat(), o.to_vec()].concat()) + big(&d) * t.abs();
-        // On the ray's line within rounding (along the line, `t`'s error is the oracle's to
-        // judge: near a corner or along a side of a spike it is not determined).
-        let off = [0, 1, 2].map(|i| on[i] - o[i] - d[i] * t);
+        let reach = big(&[p00, p10, p01, p11, o].concat()) + big(&d) * t.abs() / 4.0;
+        let off = [0, 1, 2].map(|i| on[i] - (o[i] + d[i] * t / 4.0));
         // The unit direction, formed without squaring components of any exponent.
-        let unit = d.map(|x| x / big(&d));
-        let length = unit.iter().map(|x| x * x).sum::<f64>().sqrt();
-        let unit = unit.map(|x| x / length);
-        let along = (0..3).map(|i| off[i] * unit[i]).sum::<f64>();
-        let across = big(&[0, 1, 2].map(|i| off[i] - along * unit[i]));
-        let allowed = 64.0 * S::EPSILON * reach;
+        let unit = |w: [f64; 3]| {
+            let w = w.map(|x| x / big(&w));
+            let length = w.iter().map(|x| x * x).sum::<f64>().sqrt();
+            w.map(|x| x / length)
+        };
+        let ud = unit(d);
+        let along = (0..3).map(|i| off[i] * ud[i]).sum::<f64>();
+        let across = big(&[0, 1, 2].map(|i| off[i] - along * ud[i]));
+        // Where the ray runs nearly along a ruling, the point's place on it is that much less
+        // determined: the sine of its angle with the nearer of the two rulings at (u, v).
+        let sub = |a: [f64; 3], b: [f64; 3]| [0, 1, 2].map(|i| a[i] - b[i]);
+        let pu = lerp(sub(p10, p00), sub(p11, p01), v);
+        let pv = lerp(sub(p01, p00), sub(p11, p10), u);
+        let sine = |w: [f64; 3]| {
+            let w = unit(w);
+            let c = [0, 1, 2]
+                .map(|i| ud[(i + 1) % 3] * w[(i + 2) % 3] - ud[(i + 2) % 3] * w[(i + 1) % 3]);
+            c.iter().map(|x| x * x).sum::<f64>().sqrt()
+        };
+        let steep = sine(pu).min(sine(pv)).min(1.0);
+        // Plus the rounding of a subnormal result, which no relative bound covers.
+        let tiny: f64 = <S as crate::scalar::Exact>::MIN_POSITIVE.into();
+        let allowed = reach / steep * (64.0 * S::EPSILON) + 4.0 * tiny;
         let inside = (0.0..=1.0).contains(&u) && (0.0..=1.0).contains(&v);
-        if !(inside && across <= allowed) {
-            let off = big(&off);
+        if !(inside && (across == 0.0 || across <= allowed)) {
+            let off = big(&off) * 4.0;
             return Err(format!(
                 "bilinear: a hit {off:e} off the patch at (u, v) = ({u}, {v}): {ray:?} {interval:?} {p:?}"
             ));

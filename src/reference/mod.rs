@@ -1008,7 +1008,9 @@ fn ray_cone_scaled(
 /// kernel's quadratic in `u` against its terms, where its double root is near the patch;
 /// the gap between the roots along the ray; the ray's distance from a collapsed side (two
 /// neighbouring corners the same point: a singular point, where the roots form a curve),
-/// squared; and the roots against the interval's ends.
+/// squared, or times its length for a side under 1/64 of the sides', and from a side it runs
+/// along; and
+/// the roots against the interval's ends.
 ///
 /// ```
 /// use isect::reference::{Query, ray_bilinear};
@@ -1077,9 +1079,25 @@ fn ray_bilinear_scaled(query: &Query, corners: [[f64; 3]; 4]) -> Outcome {
     // `(ρ/L)²`.
     let mut singular = f64::INFINITY;
     for [a, b] in [[p00, p10], [p10, p11], [p11, p01], [p01, p00]] {
-        if sub(a, b).iter().all(|x| x.is_zero()) {
+        let side = sub(b, a);
+        if side.iter().all(|x| x.is_zero()) {
             let away = (norm(cross(sub(a, o), d)) / norm(d) / length).to_f64();
             singular = singular.min(away * away);
+        } else if (norm(side) / spread).to_f64() < 1.0 / 64.0 {
+            // Near a short side (under 1/64 of the sides' lengths) the patch is near that
+            // singular point:
+            // `ρ(ρ + |side|)/L²`, `ρ` the ray's distance from the nearer of the side's ends.
+            let rho = |c: V| (norm(cross(sub(c, o), d)) / norm(d) / length).to_f64();
+            let away = rho(a).min(rho(b));
+            let short = (norm(side) / length).to_f64();
+            singular = singular.min(away * (away + short));
+        }
+        if norm(cross(side, d)) <= Dd::from(2f64.powi(-80)) * norm(side) * norm(d) {
+            // A ray along a side (parallel to it within double-double's precision) meets its
+            // line everywhere or nowhere, and the elimination degenerates too: the distance
+            // between the two lines (the corner's from the ray's).
+            let away = norm(cross(sub(a, o), d)) / norm(d);
+            singular = singular.min((away / length).to_f64());
         }
     }
     let miss = |margin: f64| Outcome {
