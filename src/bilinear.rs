@@ -620,7 +620,7 @@ mod tests {
 
     #[test]
     fn extreme_scales_are_rescaled() {
-        for scale in [1e-40f32, 1e-30, 1e-12, 1e12, 1e30, 3e37] {
+        for scale in [1e-37f32, 1e-30, 1e-12, 1e12, 1e30, 3e37] {
             let s = BilinearPatch::new(
                 SADDLE.p00.map(|x| x as f32 * scale),
                 SADDLE.p10.map(|x| x as f32 * scale),
@@ -632,12 +632,7 @@ mod tests {
                 Vec3::new(0.0, 0.0, -2.0f32),
             );
             let (hit, [u, v]) = s.closest_hit_uv(&down, Interval::FORWARD).unwrap();
-            // Subnormal corners and origin keep 17 bits or so.
-            let within = if scale < f32::MIN_POSITIVE {
-                1e-4
-            } else {
-                1e-6
-            };
+            let within = 1e-6;
             let t = (4.0 - 0.625) / 2.0 * scale;
             assert!((hit.t - t).abs() <= within * t, "{scale}: {hit:?}");
             assert!(
@@ -657,6 +652,29 @@ mod tests {
         let r = ray_in([0.0, 0.0, 1.0], [0.0, 0.0, -1.0]);
         let (hit, [u, v]) = s.closest_hit_uv(&r, Interval::FORWARD).unwrap();
         assert_eq!((hit.t, u, v), (1.0, 0.5, 0.5));
+        // A subnormal patch: hit where `t` is normal, a miss (outside the domain) where the
+        // root's `t` would be subnormal too.
+        let tiny = 1e-40f32;
+        let square = BilinearPatch::new(
+            Vec3::new(0.0, 0.0, 0.0),
+            Vec3::new(tiny, 0.0, 0.0),
+            Vec3::new(0.0, tiny, 0.0),
+            Vec3::new(tiny, tiny, 0.0),
+        );
+        let at = |height: f32, speed: f32| {
+            let ray = Ray::new(
+                Vec3::new(0.5, 0.5, height) * tiny,
+                Vec3::new(0.0, 0.0, -speed),
+            );
+            square.closest_hit_uv(&ray, Interval::FORWARD)
+        };
+        // The origin's height, subnormal, keeps 17 bits or so.
+        let (hit, [u, v]) = at(2.0, 1e-30).unwrap();
+        assert!(
+            (hit.t - 2e-10).abs() < 1e-4 * 2e-10 && (u, v) == (0.5, 0.5),
+            "{hit:?}"
+        );
+        assert_eq!(at(2.0, 1.0), None);
     }
 
     #[test]
