@@ -203,16 +203,8 @@ where
     );
 }
 
-macro_rules! patch_tests {
-    ($($name:ident: $t:ty, $dist:ident, $seed:expr;)*) => {$(
-        #[test]
-        fn $name() {
-            run::<$t>(Distribution::$dist, $seed, <BilinearPatch<$t> as Measured<$t>>::ERROR_BOUND);
-        }
-    )*};
-}
-
-patch_tests! {
+shape_tests! {
+    BilinearPatch;
     f32_uniform: f32, Uniform, 421;
     f32_edges: f32, Edges, 422;
     f32_planar: f32, Planar, 423;

@@ -274,6 +274,31 @@ fn power_of_two_below(x: f64) -> f64 {
     }
 }
 
+/// `solve` on `query` with its lengths divided by `lengths` and its direction by the power of
+/// two below its largest component (both exact), its outcome scaled back. `t` scales by
+/// `speed / lengths`, which alone may leave `f64`'s range: by its exponent, in steps that stay
+/// inside it (an end beyond the range becomes infinite, on its side).
+fn rescaled(query: &Query, lengths: f64, solve: impl FnOnce(&Query) -> Outcome) -> Outcome {
+    let big = query.direction.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    let speed = power_of_two_below(big);
+    let k = (speed.log2() - lengths.log2()) as i32;
+    let (to_t, from_t) = (|t: f64| times_pow2(t, -k), |t: f64| times_pow2(t, k));
+    let scaled = Query {
+        origin: query.origin.map(|x| x / lengths),
+        direction: query.direction.map(|x| x / speed),
+        t_min: from_t(query.t_min),
+        t_max: from_t(query.t_max),
+    };
+    let mut outcome = solve(&scaled);
+    if let Some(hit) = &mut outcome.hit {
+        hit.t = to_t(hit.t);
+        hit.point = hit.point.map(|x| x * lengths);
+    }
+    outcome.scale *= lengths;
+    outcome.end_gap = to_t(outcome.end_gap);
+    outcome
+}
+
 /// `x · 2^k` for any `k`, in factors of at most `2^±1000` (each a normal power).
 fn times_pow2(mut x: f64, mut k: i32) -> f64 {
     while k != 0 {
@@ -799,30 +824,15 @@ pub fn ray_cone(
             .max(half_height)
             .max(radius),
     );
-    let speed = power_of_two_below(big(query.direction));
-    // `t` scales by `speed / lengths`: by its exponent, as for the bilinear patch.
-    let k = (speed.log2() - lengths.log2()) as i32;
-    let (to_t, from_t) = (|t: f64| times_pow2(t, -k), |t: f64| times_pow2(t, k));
-    let scaled = Query {
-        origin: query.origin.map(|x| x / lengths),
-        direction: query.direction.map(|x| x / speed),
-        t_min: from_t(query.t_min),
-        t_max: from_t(query.t_max),
-    };
-    let mut outcome = ray_cone_scaled(
-        &scaled,
-        center.map(|x| x / lengths),
-        axis,
-        half_height / lengths,
-        radius / lengths,
-    );
-    if let Some(hit) = &mut outcome.hit {
-        hit.t = to_t(hit.t);
-        hit.point = hit.point.map(|x| x * lengths);
-    }
-    outcome.scale *= lengths;
-    outcome.end_gap = to_t(outcome.end_gap);
-    outcome
+    rescaled(query, lengths, |scaled| {
+        ray_cone_scaled(
+            scaled,
+            center.map(|x| x / lengths),
+            axis,
+            half_height / lengths,
+            radius / lengths,
+        )
+    })
 }
 
 /// [`ray_cone`] on a query scaled to about one.
@@ -1039,29 +1049,13 @@ pub fn ray_bilinear(query: &Query, corners: [[f64; 3]; 4]) -> Outcome {
             .iter()
             .fold(big(query.origin), |m, c| m.max(big(*c))),
     );
-    let speed = power_of_two_below(big(query.direction));
     if lengths == 0.0 {
         // Every corner and the origin at zero: a point, on every boundary.
         return ray_bilinear_scaled(query, corners);
     }
-    // `t` scales by `speed / lengths`, which alone may leave `f64`'s range: by its exponent,
-    // in steps that stay inside it (an end beyond the range becomes infinite, on its side).
-    let k = (speed.log2() - lengths.log2()) as i32;
-    let (to_t, from_t) = (|t: f64| times_pow2(t, -k), |t: f64| times_pow2(t, k));
-    let scaled = Query {
-        origin: query.origin.map(|x| x / lengths),
-        direction: query.direction.map(|x| x / speed),
-        t_min: from_t(query.t_min),
-        t_max: from_t(query.t_max),
-    };
-    let mut outcome = ray_bilinear_scaled(&scaled, corners.map(|c| c.map(|x| x / lengths)));
-    if let Some(hit) = &mut outcome.hit {
-        hit.t = to_t(hit.t);
-        hit.point = hit.point.map(|x| x * lengths);
-    }
-    outcome.scale *= lengths;
-    outcome.end_gap = to_t(outcome.end_gap);
-    outcome
+    rescaled(query, lengths, |scaled| {
+        ray_bilinear_scaled(scaled, corners.map(|c| c.map(|x| x / lengths)))
+    })
 }
 
 /// [`ray_bilinear`] on a query scaled to about one.
