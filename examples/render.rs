@@ -28,10 +28,10 @@ use isect::fixed_point::{Q16, Q24};
 use shade::{ascii, c32, c64, checksum, cq16, cq24, shade};
 use std::time::Instant;
 
-demo_scene!(scene_f32, f32, c32, 1.0, bilinear);
-demo_scene!(scene_f64, f64, c64, 1.0, bilinear);
-demo_scene!(scene_q16, Q16, cq16, 1.0, triangles);
-demo_scene!(scene_q24, Q24, cq24, 64.0, triangles);
+demo_scene!(scene_f32, f32, c32, 1.0);
+demo_scene!(scene_f64, f64, c64, 1.0);
+demo_scene!(scene_q16, Q16, cq16, 1.0);
+demo_scene!(scene_q24, Q24, cq24, 64.0);
 
 struct Frame {
     width: usize,

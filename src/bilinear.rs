@@ -1,4 +1,4 @@
-//! Ray–bilinear patch intersection: four corners, not necessarily coplanar (f32 and f64).
+//! Ray–bilinear patch intersection: four corners, not necessarily coplanar.
 //!
 //! # Method
 //!
@@ -32,6 +32,21 @@
 //! differences (the corners relative to the origin and the sides) to about one, and the
 //! direction to about one; `t` is scaled back once.
 //!
+//! Fixed point forms the coefficients exactly (values of degree three, below 2⁹⁴ in units of
+//! their last place) and decides on them exactly: the discriminant's sign as the
+//! [cone](crate::cone)'s, `b² − 4ac = b² + (a − c)² − (a + c)²` a difference of squares of
+//! degree three ([`Scalar::cone_covers`]), and which root lies in `[0, 1]` from the signs of
+//! `g = sign(c)·f` and `g'` at both ends (the smaller root is at or after `0` where
+//! `g(0) ≥ 0` and `g'(0) ≤ 0`, the larger where `g(0) ≤ 0` or `g'(0) ≤ 0`, and likewise
+//! before `1`), so that no root is formed to be rejected. A root is the cone's
+//! ([`Scalar::cone_root`], on `[2c, b, 2a]`: a square root of the exact discriminant to 61
+//! bits, a division on 93) carried to 60 fractional bits, not rounded to the step, which in
+//! `u` would move the hit by up to half the patch's size in steps (2⁻¹⁶ of a patch 2¹⁶ steps
+//! across). `pa` and `pb` are formed exactly at that `u` and cut to 61 bits (a move of at most
+//! 2⁻³⁰ steps), their cross products to 62; `v` is decided on those before dividing, and `t`,
+//! rounded to the nearest step, on the interval, as the cone's. Two roots whose `t` round to
+//! the same step are ordered on the quotients they were rounded from.
+//!
 //! The normal is `∂P/∂u × ∂P/∂v` normalised: a patch whose corners `p00, p10, p11, p01` run
 //! counter-clockwise seen from above faces up; `front_face` is `normal · D < 0`. A root where
 //! that cross product vanishes (a degenerate patch's collapsed edge) is not a hit. `(u, v)`
@@ -52,6 +67,19 @@
 //!    skipped. `any_hit` stops at the first root that passes, `closest_hit` keeps the nearer
 //!    and normalises its normal.
 //!
+//! Fixed point:
+//!
+//! 1. A corner, the origin or the direction outside [`Scalar::DOMAIN`], a zero direction or
+//!    an `INVALID` interval end: miss (one OR of per-value masks).
+//! 2. The choice of rulings, on the two cross products cut to 30 bits.
+//! 3. Step 3 on the exact coefficients, the discriminant's sign in 64-bit words unless their
+//!    62-bit cuts leave it open (then 256 bits): miss, with no square root and no division.
+//! 4. Each root outside `[0, 1]`, decided exactly on the signs at the ends: skipped, before
+//!    it is formed.
+//! 5. The root (a 256-bit discriminant, its square root, two divisions), then the floats'
+//!    step 5 without their rounding checks: `v` outside `[0, 1]` (before dividing), `t`
+//!    outside the interval (rounded, after the second division), a zero normal: skipped.
+//!
 //! # Error bound
 //!
 //! Measured by `tests/bilinear.rs` against
@@ -61,12 +89,20 @@
 //! strongly twisted patches with rays near their silhouette or from the surface, slivers and
 //! collapsed edges, rays aimed at the edges and corners and moved off them down to the type's
 //! precision, rays along the rulings, and uniform cases scaled by `10^±6` (f32) or `10^±60`
-//! (f64). In the units of [`ErrorBound`](crate::ErrorBound) (`ε` the type's machine epsilon):
+//! (f64); the fixed-point types on the unscaled 600,000 and on 100,000 at the corners of their
+//! domains (`tests/domain.rs`). In the units of [`ErrorBound`](crate::ErrorBound) (`ε` the
+//! type's machine epsilon, a step the fixed-point type's):
 //!
 //! | type | band | t | normal |
 //! |------|------|---|--------|
 //! | f32 | 16ε | 4ε | 6ε |
 //! | f64 | 16ε | 16ε | 16ε |
+//! | Q16, Q24 | 10⁻⁶ steps | 1 step | 2 steps |
+//!
+//! Fixed point decides exactly whether a root exists and whether it lies in `[0, 1]`; `v` is
+//! decided on the root to 60 bits, which moves its ruling by no more than 2⁻²⁷ steps (the
+//! band of 10⁻⁶ steps holds that a hundredfold; the tests found no disagreement in it), and
+//! the interval on `t` rounded to the nearest step, as it is reported.
 //!
 //! The measured figures are in the README's accuracy table. The band holds the cases the
 //! oracle finds near a boundary: a root near an edge of the patch (its distance along the
@@ -83,24 +119,45 @@
 //! with components of any exponent mixed in, where the oracle's 106 bits no longer resolve
 //! every case: there no hit lies off the patch, and the wrong misses are counted.
 //!
-//! # Fixed point
-//!
-//! Not provided: `f` is of degree three and its discriminant of degree six, and deciding `v`
-//! and `t` exactly on an irrational root takes far more than 128 bits, while the type's step
-//! in `u` (2⁻¹⁶ in Q16, 2⁻⁸ in Q24) would put a hit point many steps off a patch of a few
-//! units. Fixed-point scenes take quads as two [triangles](crate::Triangle).
+//! Fixed point: corners, origin and direction within [`Scalar::DOMAIN`], the interval's ends
+//! valid. There nothing overflows (differences below 2³⁰ in units of the last place, the
+//! twist below 2³¹, the coefficients below 2⁹⁴, `pa` and `pb` at the root below 2⁹¹, their
+//! products cut before they are multiplied), which `tests/domain.rs` checks at the corners of
+//! both domains in debug and release builds.
 
 use crate::aabb::Aabb;
-use crate::hit::Hit;
-use crate::interval::Interval;
-use crate::ray::Ray;
-use crate::scalar::{Arithmetic, Scalar};
-use crate::shape::Shape;
+use crate::scalar::Scalar;
 use crate::vec3::Vec3;
 
-/// The largest `|k|` of a power-of-two scale left undone: within `2^±16`, the coefficients,
-/// the discriminant and `|n|²` neither overflow nor underflow in `f32`.
-const MODERATE: i32 = 16;
+/// [`Shape`](crate::Shape) for the patch in type `$t`: `closest_hit` from `closest_hit_uv`,
+/// `any_hit` the kernel's `$any` (`self`, ray and interval), the box its corners'.
+macro_rules! patch_shape {
+    ($t:ty, |$patch:ident, $ray:ident, $interval:ident| $any:expr) => {
+        impl Shape<$t> for BilinearPatch<$t> {
+            #[inline]
+            fn closest_hit(&self, ray: &Ray<$t>, interval: Interval<$t>) -> Option<Hit<$t>> {
+                self.closest_hit_uv(ray, interval).map(|(hit, _)| hit)
+            }
+
+            #[inline]
+            fn any_hit(&self, $ray: &Ray<$t>, $interval: Interval<$t>) -> bool {
+                let $patch = self;
+                $any
+            }
+
+            /// The corners' box, rounded outward: the patch lies in their convex hull.
+            #[inline]
+            fn bounding_box(&self) -> Aabb<$t> {
+                self.corner_box()
+            }
+        }
+    };
+}
+
+#[cfg(feature = "fixed")]
+mod fixed;
+#[cfg(feature = "libm")]
+mod float;
 
 /// A bilinear patch: four corners, not necessarily coplanar.
 ///
@@ -135,9 +192,9 @@ pub struct BilinearPatch<S> {
 }
 
 // The measured error bounds ([`Measured`](crate::Measured)): `[band, t, normal, weights]` in
-// units of ε.
-crate::bound::measured!(@one BilinearPatch<f32>, f32, "bilinear", f32::EPSILON as f64, [16.0, 4.0, 6.0, 0.0]);
-crate::bound::measured!(@one BilinearPatch<f64>, f64, "bilinear", f64::EPSILON, [16.0, 16.0, 16.0, 0.0]);
+// units of the type's ε or step.
+crate::bound::measured!(shape BilinearPatch, "bilinear",
+    f32: [16.0, 4.0, 6.0, 0.0], f64: [16.0, 16.0, 16.0, 0.0], Q16: [1e-6, 1.0, 2.0, 0.0], Q24: [1e-6, 1.0, 2.0, 0.0]);
 
 impl<S> BilinearPatch<S> {
     /// The patch of the corners at `(u, v) = (0, 0)`, `(1, 0)`, `(0, 1)` and `(1, 1)`.
@@ -158,13 +215,6 @@ impl<S> BilinearPatch<S> {
     pub const fn new(p00: Vec3<S>, p10: Vec3<S>, p01: Vec3<S>, p11: Vec3<S>) -> Self {
         Self { p00, p10, p01, p11 }
     }
-}
-
-/// A root that passed every test: `t`, `(u, v)` and the unnormalised normal.
-struct Root<S> {
-    t: S,
-    uv: [S; 2],
-    normal: Vec3<S>,
 }
 
 /// The differences Reshetov's steps work on: the corners `p00`, `p10` relative to the origin,
@@ -192,10 +242,6 @@ impl<S: Scalar> Differences<S> {
         }
     }
 
-    fn all(&self) -> [Vec3<S>; 6] {
-        [self.q00, self.q10, self.e10, self.e11, self.e00, self.w]
-    }
-
     /// The differences of the patch with `u` and `v` swapped (`p10` and `p01` exchanged).
     fn transposed(self) -> Self {
         Self {
@@ -207,228 +253,9 @@ impl<S: Scalar> Differences<S> {
             w: -self.e11,
         }
     }
-
-    fn scaled(self, k: i32) -> Self {
-        let s = |v: Vec3<S>| v.map(|x| x.scale_pow2(k));
-        Self {
-            q00: s(self.q00),
-            q10: s(self.q10),
-            e10: s(self.e10),
-            e11: s(self.e11),
-            e00: s(self.e00),
-            w: s(self.w),
-        }
-    }
-}
-
-/// The ray against the ruling at `u` (in `[0, 1]`): `pb`, `|n|²`, `t`'s and `v`'s numerators
-/// (`n = D × pb`), where `|n|²` and `t`'s numerator are normal (or that zero), `v` in
-/// `[0, 1]` and the ray's distance from the ruling, `|pa·n|/|n|`, within `tolerance` of
-/// `|pa| + |pb|`.
-struct Ruling<S> {
-    u: S,
-    pb: Vec3<S>,
-    det: S,
-    tn: S,
-    vn: S,
-}
-
-fn ruling<S: Scalar>(x: &Differences<S>, d: Vec3<S>, u: S, tolerance: S) -> Option<Ruling<S>> {
-    let zero = S::ZERO;
-    if !(zero <= u && u <= S::ONE) {
-        return None;
-    }
-    let pa = x.q00 + x.e10 * u;
-    let pb = x.e00 + (x.e11 - x.e00) * u;
-    let n = d.cross::<S>(pb);
-    let det: S = n.length_squared();
-    let m = n.cross::<S>(pa);
-    let (tn, vn): (S, S) = (m.dot(pb), m.dot(d));
-    // Underflow comes only of a ruling that short against the lengths: the band's boundary.
-    let resolved = det.is_positive_normal() && (tn == zero || tn.abs().is_positive_normal());
-    // The distance from the differences themselves: a root of coefficients that cancelled to
-    // nothing (from exponents far apart) whose ruling the ray does not meet is not a hit.
-    let gap: S = pa.dot(n);
-    let reach = tolerance * (pa.max_abs() + pb.max_abs());
-    let meets = gap * gap <= reach * reach * det;
-    (resolved && zero <= vn && vn <= det && meets).then_some(Ruling { u, pb, det, tn, vn })
-}
-
-/// One Newton step on `f(u) = pa·(D × pb)` from `u`, formed from the differences (`u` again
-/// where the step is not finite).
-fn newton<S: Scalar>(x: &Differences<S>, d: Vec3<S>, u: S) -> S {
-    let twist = x.e11 - x.e00;
-    let (pa, pb) = (x.q00 + x.e10 * u, x.e00 + twist * u);
-    let across = d.cross::<S>(pb);
-    let slope: S = x.e10.dot::<S, S>(across) + pa.dot(d.cross::<S>(twist));
-    let step = pa.dot::<S, S>(across) / slope;
-    if step.is_finite() { u - step } else { u }
-}
-
-/// The power of two that brings the vectors' largest component to about one.
-fn exponent<S: Scalar>(vectors: &[Vec3<S>]) -> i32 {
-    let mut big = S::ZERO;
-    for v in vectors {
-        big = big.max(v.max_abs());
-    }
-    S::unit_exponent(&[big])
 }
 
 impl<S: Scalar> BilinearPatch<S> {
-    /// Reshetov's steps: the nearest root in the interval with `(u, v)` in `[0, 1]²` (with
-    /// `any`, the first one found).
-    fn solve(
-        &self,
-        ray: &Ray<S>,
-        interval: Interval<S>,
-        any: bool,
-        tolerance: [S; 2],
-    ) -> Option<Root<S>> {
-        let corners = [self.p00, self.p10, self.p01, self.p11];
-        let (origin, mut d) = (ray.origin, ray.direction);
-        let finite = corners.iter().all(|c| c.is_finite()) && origin.is_finite();
-        if !(finite && d.is_finite() && d.max_abs() > S::ZERO) {
-            return None;
-        }
-        // Rescaling: `t` of the scaled query times 2^(kd − k) is the query's.
-        let mut k = 0;
-        let mut x = Differences::of(corners, origin);
-        if !x.all().iter().all(|v| v.is_finite()) {
-            // A difference of finite values overflowed: halve the scene first.
-            k = exponent(&[corners[0], corners[1], corners[2], corners[3], origin]);
-            let at = |p: Vec3<S>| p.map(|c| c.scale_pow2(k));
-            x = Differences::of(corners.map(at), at(origin));
-        }
-        let kx = exponent(&x.all());
-        if kx.abs() > MODERATE {
-            x = x.scaled(kx);
-            k += kx;
-        }
-        let mut kd = exponent(&[d]);
-        if kd.abs() > MODERATE {
-            d = d.map(|c| c.scale_pow2(kd));
-        } else {
-            kd = 0;
-        }
-        // The rulings the ray is intersected with are those of the family that runs less
-        // parallel to it, by the sum of each family's two sides: a ray along a ruling meets
-        // its line nowhere definite (and a sliver's short rulings would cost its aspect ratio).
-        let along_v = d.cross::<S>(x.e00 + x.e11).length_squared::<S>();
-        let along_u = d.cross::<S>(x.e10 - x.w).length_squared::<S>();
-        if !(along_u > along_v) {
-            return self.roots(&x, d, (ray, interval), any, (kd - k, tolerance));
-        }
-        let root = self.roots(
-            &x.transposed(),
-            d,
-            (ray, interval),
-            any,
-            (kd - k, tolerance),
-        )?;
-        let [u, v] = root.uv;
-        Some(Root {
-            uv: [v, u],
-            normal: -root.normal,
-            ..root
-        })
-    }
-
-    /// Steps 3 to 5 on the (scaled) differences; `t` is scaled by `2^kt` before the interval
-    /// test, and its point on the (unscaled) ray must be finite.
-    fn roots(
-        &self,
-        x: &Differences<S>,
-        d: Vec3<S>,
-        (ray, interval): (&Ray<S>, Interval<S>),
-        any: bool,
-        (kt, [tolerance, epsilon]): (i32, [S; 2]),
-    ) -> Option<Root<S>> {
-        let (zero, one) = (S::ZERO, S::ONE);
-        let qn: Vec3<S> = x.e10.cross(x.w);
-        let a: S = x.q00.cross::<S>(d).dot(x.e00);
-        let c: S = qn.dot(d);
-        let b: S = x.q10.cross::<S>(d).dot(x.e11) - a - c;
-        // Step 3: a root in [0, 1] where f changes sign over it, or both roots are inside,
-        // where f keeps a's sign at both ends: the parabola opens away from a's side and its
-        // vertex −b/2c lies within (with a real root).
-        let end = a + b + c;
-        let disc = b * b - S::from_int(4) * a * c;
-        let same_sign = (a > zero && end > zero) || (a < zero && end < zero);
-        let straddles = !same_sign;
-        let (bs, cs) = if a > zero { (-b, c) } else { (b, -c) };
-        let dips = cs > zero && bs > zero && bs < cs + cs;
-        if !(disc >= zero && (straddles || dips)) {
-            return None;
-        }
-        let roots = if c == zero {
-            [(b != zero).then(|| -a / b), None]
-        } else {
-            let root = Arithmetic::sqrt(disc);
-            let q = -(b + if b < zero { -root } else { root }) / S::from_int(2);
-            [Some(q / c), (q != zero).then(|| a / q)]
-        };
-        // How uncertain a root of the coefficients is, δu = ε·T/|f'(u)|: T bounds the terms the
-        // coefficients are formed from, so their rounding.
-        let terms = d.max_abs()
-            * (x.q00.max_abs() * x.e00.max_abs()
-                + x.q10.max_abs() * x.e11.max_abs()
-                + x.e10.max_abs() * x.w.max_abs());
-        let mut best: Option<Root<S>> = None;
-        for u in roots.into_iter().flatten() {
-            if !(zero <= u && u <= one) {
-                continue;
-            }
-            let Some(Ruling { u, pb, det, tn, vn }) = ruling(x, d, u, tolerance).or_else(|| {
-                // The ray missed the ruling at u by more than its rounding. If that is
-                // within the root's uncertainty (a near-double root, or a ray at a small
-                // angle to the rulings), two Newton steps on f itself, from the
-                // differences, settle it; a root they move by more than its uncertainty
-                // (of coefficients that cancelled to nothing) is not one.
-                let uncertainty = epsilon * terms / ((c + c) * u + b).abs();
-                if !(uncertainty <= S::from_int(1) / S::from_int(64)) {
-                    return None;
-                }
-                let refined = newton(x, d, newton(x, d, u));
-                let moved = (refined - u).abs() <= S::from_int(4) * uncertainty;
-                if moved {
-                    ruling(x, d, refined, tolerance)
-                } else {
-                    None
-                }
-            }) else {
-                continue;
-            };
-            let scaled = tn / det;
-            let t = if kt == 0 {
-                scaled
-            } else {
-                scaled.scale_pow2(kt)
-            };
-            // A `t` that underflowed or overflowed is not the root's: outside the domain.
-            let representable = scaled == zero || t.abs().is_positive_normal();
-            let nearer = best.as_ref().is_none_or(|r| t < r.t);
-            if !(representable && interval.contains(t) && nearer && ray.at(t).is_finite()) {
-                continue;
-            }
-            let v = (vn / det).min(one);
-            // ∂P/∂u = lerp(p10 − p00, p11 − p01, v), ∂P/∂v = pb.
-            let pu = x.e10 * (one - v) - x.w * v;
-            let normal = pu.cross::<S>(pb);
-            if !(normal.is_finite() && normal.max_abs() > zero) {
-                continue;
-            }
-            best = Some(Root {
-                t,
-                uv: [u, v],
-                normal,
-            });
-            if any {
-                break;
-            }
-        }
-        best
-    }
-
     /// The corners' box, rounded outward: the patch lies in their convex hull.
     fn corner_box(&self) -> Aabb<S> {
         let corners = [self.p10, self.p01, self.p11];
@@ -441,75 +268,12 @@ impl<S: Scalar> BilinearPatch<S> {
     }
 }
 
-/// The float kernels: `closest_hit_uv` and [`Shape`].
-macro_rules! float_patch {
-    ($($t:ty),*) => {$(
-        impl BilinearPatch<$t> {
-            /// How far a root's ruling may pass from the ray, relative to the lengths it is
-            /// formed from (`64ε`), and the rounding of one operation (`ε`).
-            const TOLERANCE: [$t; 2] = [64.0 * <$t>::EPSILON, <$t>::EPSILON];
-
-            /// The first hit in the interval with its `(u, v)`.
-            ///
-            /// ```
-            /// use isect::bilinear::BilinearPatch;
-            /// use isect::{Interval, Ray, Vec3};
-            ///
-            /// let saddle = BilinearPatch::new(
-            ///     Vec3::new(0.0f64, 0.0, 0.0),
-            ///     Vec3::new(1.0, 0.0, 1.0),
-            ///     Vec3::new(0.0, 1.0, 1.0),
-            ///     Vec3::new(1.0, 1.0, 0.0),
-            /// );
-            /// // Down through the middle, where z = 1/2.
-            /// let ray = Ray::new(Vec3::new(0.5, 0.5, 3.0), Vec3::new(0.0, 0.0, -1.0));
-            /// let (hit, uv) = saddle.closest_hit_uv(&ray, Interval::FORWARD).unwrap();
-            /// assert_eq!((hit.t, uv), (2.5, [0.5, 0.5]));
-            /// ```
-            #[must_use]
-            pub fn closest_hit_uv(
-                &self,
-                ray: &Ray<$t>,
-                interval: Interval<$t>,
-            ) -> Option<(Hit<$t>, [$t; 2])> {
-                let root = self.solve(ray, interval, false, Self::TOLERANCE)?;
-                let normal = root.normal.try_normalize()?;
-                let hit = Hit {
-                    t: root.t,
-                    point: ray.at(root.t),
-                    normal,
-                    front_face: normal.dot::<$t, $t>(ray.direction) < 0.0,
-                    barycentric: None,
-                };
-                Some((hit, root.uv))
-            }
-        }
-
-        impl Shape<$t> for BilinearPatch<$t> {
-            #[inline]
-            fn closest_hit(&self, ray: &Ray<$t>, interval: Interval<$t>) -> Option<Hit<$t>> {
-                self.closest_hit_uv(ray, interval).map(|(hit, _)| hit)
-            }
-
-            #[inline]
-            fn any_hit(&self, ray: &Ray<$t>, interval: Interval<$t>) -> bool {
-                self.solve(ray, interval, true, Self::TOLERANCE).is_some()
-            }
-
-            /// The corners' box, rounded outward: the patch lies in their convex hull.
-            #[inline]
-            fn bounding_box(&self) -> Aabb<$t> {
-                self.corner_box()
-            }
-        }
-    )*};
-}
-
-float_patch!(f32, f64);
-
-#[cfg(test)]
+#[cfg(all(test, feature = "libm"))] // the tests compare with floats
 mod tests {
     use super::*;
+    use crate::interval::Interval;
+    use crate::ray::Ray;
+    use crate::shape::Shape;
     use crate::testing::{query, ray};
 
     fn ray_in<S: Scalar>(o: [f64; 3], d: [f64; 3]) -> Ray<S> {
@@ -675,6 +439,94 @@ mod tests {
             "{hit:?}"
         );
         assert_eq!(at(2.0, 1.0), None);
+    }
+
+    /// Q16: the saddle's point, `(u, v)` and normal; a square's edges, on them (a hit) and a
+    /// step outside (a miss), across both families; bad input.
+    #[cfg(feature = "fixed")]
+    #[test]
+    fn fixed_point_saddle_edges_and_domain() {
+        use crate::fixed_point::Q16;
+        let q = |x: f64| Q16::from_f64(x).unwrap();
+        let patch = |p: BilinearPatch<f64>| {
+            let v = |c: Vec3<f64>| c.map(q);
+            BilinearPatch::new(v(p.p00), v(p.p10), v(p.p01), v(p.p11))
+        };
+        let saddle = patch(SADDLE);
+        let down = Ray::new(
+            Vec3::new(q(0.25), q(0.75), q(4.0)),
+            Vec3::new(q(0.0), q(0.0), q(-2.0)),
+        );
+        let (hit, uv) = saddle.closest_hit_uv(&down, Interval::FORWARD).unwrap();
+        assert_eq!((hit.t, uv), (q((4.0 - 0.625) / 2.0), [q(0.25), q(0.75)]));
+        assert_eq!(hit.point, Vec3::new(q(0.25), q(0.75), q(0.625)));
+        let n = Vec3::new(0.5, -0.5, 1.0) * (1.0 / 1.5f64.sqrt());
+        assert!(
+            (hit.normal.map(Q16::to_f64) - n).max_abs() < 2e-5,
+            "{hit:?}"
+        );
+        assert!(hit.front_face && saddle.any_hit(&down, Interval::FORWARD));
+        let up = Ray::new(
+            Vec3::new(q(0.25), q(0.75), q(-4.0)),
+            Vec3::new(q(0.0), q(0.0), q(1.0)),
+        );
+        assert!(
+            !saddle
+                .closest_hit(&up, Interval::FORWARD)
+                .unwrap()
+                .front_face
+        );
+        // Two roots along the diagonal at height 0.32: u = 0.2 (t = 1.2) and 0.8 (t = 1.8).
+        let along = Ray::new(
+            Vec3::new(q(-1.0), q(-1.0), q(0.32)),
+            Vec3::new(q(1.0), q(1.0), q(0.0)),
+        );
+        let first = saddle.closest_hit(&along, Interval::FORWARD).unwrap();
+        assert!((first.t.to_f64() - 1.2).abs() < 2e-5, "{first:?}");
+        let later = Interval::new(q(1.5), q(10.0));
+        let second = saddle.closest_hit(&along, later).unwrap();
+        assert!((second.t.to_f64() - 1.8).abs() < 2e-5, "{second:?}");
+        // A square's edges and corners, exactly on them and a step outside.
+        let square = patch(square(0.0));
+        let step = 1.0 / 65536.0;
+        for (x, y, hits) in [
+            (1.0, 0.5, true),
+            (0.0, 0.0, true),
+            (1.0, 1.0, true),
+            (0.5, 1.0, true),
+            (1.0 + step, 0.5, false),
+            (0.5, -step, false),
+            (-step, 0.3, false),
+            (0.7, 1.0 + step, false),
+        ] {
+            for d in [[0.0, 0.0, -1.0], [0.25, -0.5, -1.0], [-3.0, 0.0, -1.0]] {
+                let from = Vec3::new(x - d[0], y - d[1], 1.0);
+                let r = Ray::new(from.map(q), Vec3::new(d[0], d[1], d[2]).map(q));
+                let hit = square.closest_hit(&r, Interval::FORWARD);
+                assert_eq!(hit.is_some(), hits, "{x} {y} {d:?}");
+                assert_eq!(square.any_hit(&r, Interval::FORWARD), hits);
+                if let Some(hit) = hit {
+                    assert_eq!((hit.t, hit.point), (q(1.0), Vec3::new(q(x), q(y), q(0.0))));
+                }
+            }
+        }
+        // Outside the domain, a zero direction, an invalid interval: misses.
+        let far = BilinearPatch {
+            p11: Vec3::new(q(9000.0), q(1.0), q(0.0)),
+            ..square
+        };
+        let mid = Ray::new(
+            Vec3::new(q(0.5), q(0.5), q(1.0)),
+            Vec3::new(q(0.0), q(0.0), q(-1.0)),
+        );
+        assert!(
+            far.closest_hit(&mid, Interval::FORWARD).is_none()
+                && !far.any_hit(&mid, Interval::FORWARD)
+        );
+        let still = Ray::new(mid.origin, Vec3::new(q(0.0), q(0.0), q(0.0)));
+        assert!(square.closest_hit(&still, Interval::FORWARD).is_none());
+        let invalid = Interval::new(Q16::INVALID, q(2.0));
+        assert!(!square.any_hit(&mid, invalid));
     }
 
     #[test]

@@ -179,7 +179,7 @@
 extern crate std;
 
 pub mod aabb;
-#[cfg(feature = "libm")] // floats only
+#[cfg(any(feature = "libm", feature = "fixed"))]
 pub mod bilinear;
 mod bound;
 pub mod bvh;

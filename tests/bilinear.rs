@@ -4,6 +4,7 @@ mod common;
 
 use common::*;
 use isect::bilinear::BilinearPatch;
+use isect::fixed_point::{Q16, Q24};
 use isect::reference::ray_bilinear;
 use isect::{ErrorBound, Measured};
 
@@ -219,6 +220,18 @@ shape_tests! {
     f64_slivers: f64, Slivers, 435;
     f64_rulings: f64, Rulings, 436;
     f64_scaled: f64, Scaled, 437;
+    q16_uniform: Q16, Uniform, 441;
+    q16_edges: Q16, Edges, 442;
+    q16_planar: Q16, Planar, 443;
+    q16_twisted: Q16, Twisted, 444;
+    q16_slivers: Q16, Slivers, 445;
+    q16_rulings: Q16, Rulings, 446;
+    q24_uniform: Q24, Uniform, 451;
+    q24_edges: Q24, Edges, 452;
+    q24_planar: Q24, Planar, 453;
+    q24_twisted: Q24, Twisted, 454;
+    q24_slivers: Q24, Slivers, 455;
+    q24_rulings: Q24, Rulings, 456;
 }
 
 /// Adversarial cases across the whole exponent range, as `tests/extreme.rs` runs the other
@@ -259,7 +272,7 @@ mod extreme {
             }
         )*};
     }
-    with_uv!(f32, f64);
+    with_uv!(f32, f64, Q16, Q24);
 
     #[derive(Default, Debug)]
     struct Count {
@@ -371,8 +384,25 @@ mod extreme {
         inside && (across == 0.0 || across <= reach / steep * (64.0 * S::EPSILON) + 4.0 * tiny)
     }
 
-    fn run<S: Float>(seed: u64, exponents: (i32, i32), limits: (f64, f64))
-    where
+    /// Whether a case lies inside a fixed-point type's domain: corners, origin and direction
+    /// within `DOMAIN`, the interval's ends valid.
+    fn in_fixed_domain<S: Float>(p: &[[f64; 3]; 4], case: &Case<S>) -> bool {
+        let d: f64 = S::DOMAIN.into();
+        let (o, dir) = (exact(case.ray.origin), exact(case.ray.direction));
+        let ends: [f64; 2] = [case.interval.min.into(), case.interval.max.into()];
+        let inside = p.iter().chain([&o, &dir]).flatten().all(|x| x.abs() <= d);
+        inside && ends.iter().all(|x| !x.is_nan())
+    }
+
+    /// The families on `S`, with the wrong misses counted against `domain` (the oracle's
+    /// root, the case); `strict`: the mixed and wild families are held to the scaled one's
+    /// rule too.
+    fn run<S: Float>(
+        seed: u64,
+        exponents: (i32, i32),
+        domain: impl Fn(f64, &[[f64; 3]; 4], &Case<S>) -> bool,
+        strict_everywhere: bool,
+    ) where
         BilinearPatch<S>: Shape<S> + Measured<S> + WithUv<S>,
     {
         let band = <BilinearPatch<S> as Measured<S>>::ERROR_BOUND.band;
@@ -427,7 +457,7 @@ mod extreme {
                     }
                     (None, Some(r)) => {
                         n.wrong_misses += 1;
-                        if in_domain(r.t, &case, limits) {
+                        if domain(r.t, &p, &case) {
                             n.misses_in_domain += 1;
                             n.first
                                 .push(format!("wrong miss, t = {:e}: {}", r.t, describe()));
@@ -456,7 +486,7 @@ mod extreme {
             // In the mixed and wild families, exponents far apart leave both the oracle's
             // algebra (106 bits) and the kernel's coefficients unresolved: their wrong misses
             // and the oracle's misses are figures, not failures. A hit off the patch always is.
-            let strict = if mix == 0.0 {
+            let strict = if mix == 0.0 || strict_everywhere {
                 n.misses_in_domain + n.wrong_hits
             } else {
                 0
@@ -469,12 +499,26 @@ mod extreme {
     #[test]
     fn f32_across_its_exponent_range() {
         let limits = (f64::from(f32::MIN_POSITIVE), f64::from(f32::MAX));
-        run::<f32>(441, (-149, 127), limits);
+        run::<f32>(441, (-149, 127), |t, _, c| in_domain(t, c, limits), false);
     }
 
     #[test]
     fn f64_across_its_exponent_range() {
-        run::<f64>(442, (-1074, 1023), (f64::MIN_POSITIVE, f64::MAX));
+        let limits = (f64::MIN_POSITIVE, f64::MAX);
+        run::<f64>(442, (-1074, 1023), |t, _, c| in_domain(t, c, limits), false);
+    }
+
+    /// The fixed-point types over every bit length they hold, from one step to the range
+    /// (beyond the domain, where a query is a miss): every family held to the scaled one's
+    /// rule, as the oracle resolves values of 32 bits.
+    #[test]
+    fn q16_across_its_bit_range() {
+        run::<Q16>(443, (-16, 14), |_, p, c| in_fixed_domain(p, c), true);
+    }
+
+    #[test]
+    fn q24_across_its_bit_range() {
+        run::<Q24>(444, (-8, 22), |_, p, c| in_fixed_domain(p, c), true);
     }
 }
 
@@ -482,6 +526,7 @@ mod extreme {
 /// hit over their patches, and rays aimed exactly at the edges and vertices the patches share.
 mod quads {
     use super::*;
+    use isect::reference::check::Checked;
     use isect::reference::{Outcome, Query};
     use isect::scene::QuadMesh;
     use isect::{Interval, Ray, Shape, Vec3};
@@ -525,7 +570,7 @@ mod quads {
 
     /// The nearest of the patches' outcomes, with the smallest of their margins (each as a
     /// distance, over the reported outcome's scale).
-    fn nearest(query: &Query, patches: &[[[f64; 3]; 4]]) -> Outcome {
+    fn nearest<S: Float>(query: &Query, patches: &[[[f64; 3]; 4]]) -> Outcome {
         let outcomes: Vec<Outcome> = patches.iter().map(|p| ray_bilinear(query, *p)).collect();
         let t = |o: &Outcome| o.hit.map_or(f64::INFINITY, |h| h.t);
         let pick = outcomes
@@ -539,9 +584,20 @@ mod quads {
             })
             .copied()
             .unwrap();
-        let closest = outcomes
+        let mut closest = outcomes
             .iter()
             .fold(f64::INFINITY, |m, o| m.min(o.margin * o.scale));
+        // Two quads crossed at nearly the same `t` (a ray grazing a ridge between them) are
+        // two roots near each other, as the oracle counts them within one patch: their
+        // distance apart along the ray; in fixed point, where the mesh compares `t` rounded
+        // to the step, either is right if they are less than a step apart.
+        let mut ts: Vec<f64> = outcomes.iter().filter_map(|o| o.hit.map(|h| h.t)).collect();
+        ts.sort_by(f64::total_cmp);
+        if let [first, second, ..] = ts[..] {
+            let tie = <S as Checked>::FIXED && second - first < S::EPSILON;
+            let apart = if tie { 0.0 } else { second - first };
+            closest = closest.min(apart * norm(query.direction));
+        }
         let gap = outcomes.iter().fold(f64::INFINITY, |m, o| m.min(o.end_gap));
         Outcome {
             margin: closest / pick.scale,
@@ -584,7 +640,7 @@ mod quads {
             let (direction, t_aim) = S::aim(&mut rng, sub(target, origin), 1.0);
             let (t_min, t_max) = interval_near(&mut rng, t_aim);
             let case = Case::<S>::new(origin, direction, t_min, t_max);
-            let outcome = nearest(&case.query(), &patches);
+            let outcome = nearest::<S>(&case.query(), &patches);
             let closest = mesh.closest_hit(&case.ray, case.interval);
             let any = mesh.any_hit(&case.ray, case.interval);
             let describe = || format!("{:?} {:?}", case.query(), exact_v);
@@ -604,6 +660,16 @@ mod quads {
     #[test]
     fn f64_quad_meshes() {
         run::<f64>(452);
+    }
+
+    #[test]
+    fn q16_quad_meshes() {
+        run::<Q16>(455);
+    }
+
+    #[test]
+    fn q24_quad_meshes() {
+        run::<Q24>(456);
     }
 
     /// Rays from above aimed exactly (in the tested type) at points on the grid's interior
@@ -668,5 +734,15 @@ mod quads {
     #[test]
     fn leaks_f64() {
         leaks::<f64>(454);
+    }
+
+    #[test]
+    fn leaks_q16() {
+        leaks::<Q16>(457);
+    }
+
+    #[test]
+    fn leaks_q24() {
+        leaks::<Q24>(458);
     }
 }

@@ -7,6 +7,7 @@
 mod common;
 
 use common::*;
+use isect::bilinear::BilinearPatch;
 use isect::capsule::Capsule;
 use isect::cone::Cone;
 use isect::cuboid::Cuboid;
@@ -15,8 +16,8 @@ use isect::disc::Disc;
 use isect::fixed_point::{Q16, Q24};
 use isect::oriented_box::OrientedBox;
 use isect::reference::{
-    ray_capsule, ray_cone, ray_cuboid, ray_cylinder, ray_disc, ray_oriented_box, ray_plane,
-    ray_sphere, ray_triangle,
+    ray_bilinear, ray_capsule, ray_cone, ray_cuboid, ray_cylinder, ray_disc, ray_oriented_box,
+    ray_plane, ray_sphere, ray_triangle,
 };
 use isect::triangle::{Cramer, MollerTrumbore, PreparedTriangle, Projection, Triangle, Watertight};
 use isect::{ErrorBound, InputError, Measured, Plane, Ray, Scalar, Shape, Sphere};
@@ -247,6 +248,42 @@ fn cones<S: Float>(seed: u64, bound: ErrorBound) {
     tally.finish();
 }
 
+/// Patches of four domain corners (or one corner and sides of up to the domain's size), rays
+/// from a corner at a point of the patch or near it.
+fn patches<S: Float>(seed: u64, bound: ErrorBound)
+where
+    BilinearPatch<S>: Shape<S>,
+{
+    let d = domain::<S>();
+    let mut rng = Rng::new(seed);
+    let mut tally = Tally::new::<S>("bilinear", "Corners", bound).allow_band(0.5);
+    for _ in 0..CORNER_CASES {
+        let p = if rng.chance(0.5) {
+            [0; 4].map(|_| corner_vec(&mut rng, d))
+        } else {
+            let p00 = corner_vec(&mut rng, d);
+            let clamp = |v: [f64; 3]| v.map(|x| x.clamp(-d, d));
+            let near =
+                |rng: &mut Rng| clamp(add(p00, scale(rng.unit_vector(), rng.log_range(1.0, d))));
+            [p00, near(&mut rng), near(&mut rng), near(&mut rng)]
+        };
+        let p = p.map(|c| exact::<S>(vec(c)));
+        let patch = BilinearPatch::new(vec(p[0]), vec(p[1]), vec(p[2]), vec(p[3]));
+        let (u, w) = (rng.range(-0.2, 1.2), rng.range(-0.2, 1.2));
+        let lerp = |a: [f64; 3], b: [f64; 3], s: f64| add(scale(a, 1.0 - s), scale(b, s));
+        let aim = lerp(lerp(p[0], p[1], u), lerp(p[2], p[3], u), w);
+        let case = corner_ray::<S>(&mut rng, aim, d);
+        let outcome = ray_bilinear(&case.query(), p);
+        let closest = patch.closest_hit(&case.ray, case.interval);
+        let any = patch.any_hit(&case.ray, case.interval);
+        let describe = || format!("{patch:?} {:?}", case.ray);
+        tally
+            .check(&case, closest, any, &outcome, Measures::Curved, &describe)
+            .unwrap_or_else(|e| panic!("{e}"));
+    }
+    tally.finish();
+}
+
 fn capsules<S: Float>(seed: u64, bound: ErrorBound) {
     let d = domain::<S>();
     let mut rng = Rng::new(seed);
@@ -387,6 +424,7 @@ fn q16_corners() {
     discs::<Q16>(99, Disc::<Q16>::ERROR_BOUND);
     cylinders::<Q16>(100, Cylinder::<Q16>::ERROR_BOUND);
     cones::<Q16>(202, Cone::<Q16>::ERROR_BOUND);
+    patches::<Q16>(203, BilinearPatch::<Q16>::ERROR_BOUND);
     capsules::<Q16>(200, Capsule::<Q16>::ERROR_BOUND);
     oriented_boxes::<Q16>(201, OrientedBox::<Q16>::ERROR_BOUND);
     triangles::<Q16, MollerTrumbore>(93);
@@ -404,6 +442,7 @@ fn q24_corners() {
     discs::<Q24>(109, Disc::<Q24>::ERROR_BOUND);
     cylinders::<Q24>(110, Cylinder::<Q24>::ERROR_BOUND);
     cones::<Q24>(212, Cone::<Q24>::ERROR_BOUND);
+    patches::<Q24>(213, BilinearPatch::<Q24>::ERROR_BOUND);
     capsules::<Q24>(210, Capsule::<Q24>::ERROR_BOUND);
     oriented_boxes::<Q24>(211, OrientedBox::<Q24>::ERROR_BOUND);
     triangles::<Q24, MollerTrumbore>(103);

@@ -2,30 +2,12 @@
 //! triangle-mesh pyramid, a box, a disc, a cylinder, a capsule, a turned box, a cone, a
 //! twisted wall and a light, as `static`s in each numeric type.
 //!
-//! `demo_scene!(module, Type, convert, scale, wall)` defines `module::SCENE`, `module::LIGHT`
-//! and `module::EYE`, where `convert` is a `const fn(f64) -> Type`, the scene is `scale` times
-//! its unit size (a coarse fixed-point format wants a larger scene; `t` does not change) and
-//! `wall` is `bilinear` (the wall a bilinear patch: floats) or `triangles` (the same four
-//! corners as two triangles: fixed point, which has no bilinear patch).
-
-/// The wall's object: its four corners (`p00, p10, p11, p01`, around) as a bilinear patch or
-/// as two triangles.
-macro_rules! demo_wall {
-    (bilinear, $t:ty, $corners:expr) => {{
-        static WALL: isect::bilinear::BilinearPatch<$t> = {
-            let [p00, p10, p11, p01] = $corners;
-            isect::bilinear::BilinearPatch::new(p00, p10, p01, p11)
-        };
-        Object::Custom(&WALL)
-    }};
-    (triangles, $t:ty, $corners:expr) => {{
-        static CORNERS: [Vec3<$t>; 4] = $corners;
-        Object::Mesh(Mesh::new(&CORNERS, &[[0, 1, 2], [0, 2, 3]]))
-    }};
-}
+//! `demo_scene!(module, Type, convert, scale)` defines `module::SCENE`, `module::LIGHT` and
+//! `module::EYE`, where `convert` is a `const fn(f64) -> Type` and the scene is `scale` times
+//! its unit size (a coarse fixed-point format wants a larger scene; `t` does not change).
 
 macro_rules! demo_scene {
-    ($module:ident, $t:ty, $c:expr, $scale:expr, $wall:ident) => {
+    ($module:ident, $t:ty, $c:expr, $scale:expr) => {
         pub mod $module {
             #[allow(unused_imports)]
             use super::*;
@@ -89,6 +71,15 @@ macro_rules! demo_scene {
                 $c(0.25 * $scale),
             );
 
+            /// A twisted wall: its corners `p00, p10, p01, p11` (the quad around them runs
+            /// `p00, p10, p11, p01`).
+            static WALL: isect::bilinear::BilinearPatch<$t> = isect::bilinear::BilinearPatch::new(
+                v(0.9, 0.0, -6.0),
+                v(3.6, 0.0, -6.9),
+                v(0.9, 2.1, -7.2),
+                v(3.6, 2.1, -5.7),
+            );
+
             /// The scene.
             pub static SCENE: Scene<'static, $t> = Scene::new(&[
                 Object::Plane(Plane::new(v(0.0, 1.0, 0.0), $c(0.0))),
@@ -120,16 +111,7 @@ macro_rules! demo_scene {
                 // A marker cone standing on the floor at the front left.
                 Object::Custom(&MARKER),
                 // A twisted wall at the back right, behind the crate.
-                demo_wall!(
-                    $wall,
-                    $t,
-                    [
-                        v(0.9, 0.0, -6.0),
-                        v(3.6, 0.0, -6.9),
-                        v(3.6, 2.1, -5.7),
-                        v(0.9, 2.1, -7.2),
-                    ]
-                ),
+                Object::Custom(&WALL),
             ]);
 
             /// The point light.

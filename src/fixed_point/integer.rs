@@ -395,7 +395,7 @@ pub(crate) fn within(v: [i128; 3], r: i128) -> bool {
 
 /// Number of significant bits of `x` (0 for 0), by halving: a Cortex-M0 has no count of
 /// leading zeros, and the library's is a call per 32-bit word.
-fn bits(x: u128) -> u32 {
+pub(crate) fn bits(x: u128) -> u32 {
     let (word, base) = if x >> 64 != 0 {
         ((x >> 64) as u64, 64)
     } else {

@@ -806,6 +806,7 @@ where
     Capsule<S>: Measured<S>,
     OrientedBox<S>: Measured<S>,
     Cone<S>: Measured<S>,
+    BilinearPatch<S>: Shape<S> + Measured<S>,
 {
     let Some((s, p, t, ray, interval)) =
         decode::<(Sphere<S>, Plane<S>, Triangle<S>, Ray<S>, Interval<S>)>(u)
@@ -842,8 +843,11 @@ where
     let extent = t.bounding_box().max - t.bounding_box().min;
     let turned = OrientedBox::new(s.center, rotation(p.normal, p.offset), extent);
     fixed_oriented_box(&turned, &ray, interval)?;
+    // The patch of the triangle's corners and the sphere's centre (twisted unless coplanar).
+    let patch = BilinearPatch::new(t.v0, t.v1, t.v2, s.center);
+    fixed_patch(&patch, &ray, interval)?;
     let prepared = PreparedTriangle::from(t);
-    let kernels: [(&str, Option<Hit<S>>, bool); 13] = [
+    let kernels: [(&str, Option<Hit<S>>, bool); 14] = [
         (
             "sphere",
             s.closest_hit(&ray, interval),
@@ -908,6 +912,11 @@ where
             "cone",
             cone.closest_hit(&ray, interval),
             cone.any_hit(&ray, interval),
+        ),
+        (
+            "bilinear",
+            patch.closest_hit(&ray, interval),
+            patch.any_hit(&ray, interval),
         ),
     ];
     for (name, closest, any) in kernels {
@@ -1017,6 +1026,23 @@ where
     }
     let outcome = || cone_outcome(c, ray, interval);
     fixed_shape(c, ray, interval, outcome, Measures::Curved)
+}
+
+/// The fixed-point patch against the oracle inside the domain (its corners and ray).
+fn fixed_patch<S: Checked>(
+    p: &BilinearPatch<S>,
+    ray: &Ray<S>,
+    interval: Interval<S>,
+) -> Result<(), String>
+where
+    BilinearPatch<S>: Shape<S> + Measured<S>,
+{
+    let corners = [p.p00, p.p10, p.p01, p.p11];
+    if !(corners.iter().all(|c| c.in_domain()) & ray.admitted(interval)) {
+        return Ok(());
+    }
+    let outcome = || ray_bilinear(&Query::from((*ray, interval)), corners.map(exact));
+    fixed_shape(p, ray, interval, outcome, Measures::Curved)
 }
 
 /// The fixed-point capsule against the oracle inside the domain (its centre, half-length,

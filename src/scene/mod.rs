@@ -54,13 +54,13 @@
 #[cfg(feature = "heapless")]
 mod buffer;
 pub(crate) mod mesh;
-#[cfg(feature = "libm")] // floats only
+#[cfg(any(feature = "libm", feature = "fixed"))]
 mod quads;
 
 #[cfg(feature = "heapless")]
 pub use buffer::SceneBuffer;
 pub use mesh::{IndexOutOfRange, Mesh};
-#[cfg(feature = "libm")]
+#[cfg(any(feature = "libm", feature = "fixed"))]
 pub use quads::{QuadIndexOutOfRange, QuadMesh};
 
 use crate::aabb::Aabb;

@@ -1,5 +1,5 @@
 //! Indexed quad meshes over borrowed, `static`-able slices: each quad a
-//! [bilinear patch](crate::bilinear) (f32 and f64).
+//! [bilinear patch](crate::bilinear).
 
 use crate::aabb::Aabb;
 use crate::bilinear::BilinearPatch;
@@ -163,8 +163,8 @@ impl<S: Scalar> QuadMesh<'_, S> {
     }
 }
 
-/// The float meshes: `closest_hit_indexed` and [`Shape`].
-macro_rules! float_quads {
+/// The meshes of every scalar type: `closest_hit_indexed` and [`Shape`].
+macro_rules! quads {
     ($($t:ty),*) => {$(
         impl QuadMesh<'_, $t> {
             /// The closest hit in `interval`, the index of the quad it is on and its `(u, v)`
@@ -219,9 +219,12 @@ macro_rules! float_quads {
     )*};
 }
 
-float_quads!(f32, f64);
+#[cfg(feature = "libm")]
+quads!(f32, f64);
+#[cfg(feature = "fixed")]
+quads!(crate::fixed_point::Q16, crate::fixed_point::Q24);
 
-#[cfg(test)]
+#[cfg(all(test, feature = "libm"))]
 mod tests {
     use super::*;
     use crate::testing::{query, ray};

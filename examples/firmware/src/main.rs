@@ -25,8 +25,8 @@ use isect::scene::Scene;
 use isect::{Ray, Scalar, Vec3};
 use shade::{ascii, c32, checksum, cq16, shade};
 
-demo_scene!(scene_f32, f32, c32, 1.0, bilinear);
-demo_scene!(scene_q16, Q16, cq16, 1.0, triangles);
+demo_scene!(scene_f32, f32, c32, 1.0);
+demo_scene!(scene_q16, Q16, cq16, 1.0);
 
 const WIDTH: usize = 64;
 const HEIGHT: usize = 32;
@@ -34,7 +34,7 @@ const HEIGHT: usize = 32;
 /// The host's checksums of the same frames, from
 /// `cargo run --release --example render -- --type f32|q16 --width 64 --height 32 --checksum`.
 const EXPECTED_F32: u32 = 0xf677_0860;
-const EXPECTED_Q16: u32 = 0xa407_5af2;
+const EXPECTED_Q16: u32 = 0xc418_8b60;
 
 type Primary<S> = fn(usize, usize, usize, usize, f64) -> Ray<S>;
 
