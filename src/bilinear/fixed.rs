@@ -5,7 +5,7 @@
 use super::{BilinearPatch, Differences};
 use crate::aabb::Aabb;
 use crate::fixed_point::integer::{
-    Reciprocal, bits, cone_root, div_round_by, div_round_fine_by, dot_64_32, mul_32, mul_64,
+    Reciprocal, bits, cone_quotient, div_round_by, div_round_fine_by, dot_64_32, mul_32, mul_64,
     mul_64_32, squares_cover, unit,
 };
 use crate::fixed_point::{Q16, Q24};
@@ -85,6 +85,13 @@ impl Root {
     }
 }
 
+/// `[f(a₀, b₀), f(a₁, b₁), f(a₂, b₂)]`, spelled out (an index the optimiser cannot see
+/// through would leave a bounds check, a panic path, behind).
+#[inline(always)]
+fn zip<A: Copy, B: Copy, T>(a: [A; 3], b: [B; 3], f: impl Fn(A, B) -> T) -> [T; 3] {
+    [f(a[0], b[0]), f(a[1], b[1]), f(a[2], b[2])]
+}
+
 /// `a × b` for `|aᵢ|, |bᵢ| < 2³¹` with `|a × b|` below 2⁶³ (the callers' bounds).
 #[inline]
 fn cross_32(a: Raw, b: Raw) -> [i64; 3] {
@@ -125,15 +132,15 @@ fn dot_62(a: [i64; 3], b: [i64; 3]) -> i128 {
 }
 
 /// `round(num · 2^e / den)` for `den > 0`, if below 2³¹ in magnitude: `num` and `den` cut
-/// to 93 bits first (a relative error below 2⁻⁹²).
+/// to 57 bits first (a relative error below 2⁻⁵⁶; the divisor then takes 64-bit words).
 #[inline]
 fn quotient_pow2(num: i128, den: i128, e: i32) -> Option<i32> {
     if num == 0 {
         return Some(0);
     }
     let (i, j) = (
-        bits(num.unsigned_abs()).saturating_sub(93),
-        bits(den as u128).saturating_sub(93),
+        bits(num.unsigned_abs()).saturating_sub(57),
+        bits(den as u128).saturating_sub(57),
     );
     let (num, den, e) = (num >> i, den >> j, e + i as i32 - j as i32);
     let (size_num, size_den) = (bits(num.unsigned_abs()) as i32, bits(den as u128) as i32);
@@ -145,9 +152,9 @@ fn quotient_pow2(num: i128, den: i128, e: i32) -> Option<i32> {
         }
         (num, den, e as u32)
     } else {
-        // The divisor takes what it can of the negative power (up to 94 bits), the dividend
-        // the rest, rounded.
-        let j = (-e).min(94 - size_den);
+        // The divisor takes what it can of the negative power (up to 58 bits, for 64-bit
+        // words), the dividend the rest, rounded.
+        let j = (-e).min(58 - size_den);
         let r = -e - j;
         let num = if r == 0 {
             num
@@ -171,10 +178,12 @@ fn quotient_pow2(num: i128, den: i128, e: i32) -> Option<i32> {
 #[inline(never)]
 fn ruling(x: &Sides, d: Raw, u: i64, (min, max): (i32, i32), frac: u32) -> Option<Root> {
     let at = |base: Raw, slope: Raw| -> [i128; 3] {
-        core::array::from_fn(|k| (i128::from(base[k]) << ROOT) + mul_64_32(u, slope[k]))
+        zip(base, slope, |b, s| {
+            (i128::from(b) << ROOT) + mul_64_32(u, s)
+        })
     };
     // Below 2³¹: the twist is a sum of four corners.
-    let twist: Raw = core::array::from_fn(|k| x.e11[k] - x.e00[k]);
+    let twist: Raw = zip(x.e11, x.e00, |a, b| a - b);
     // pa·2^60 below 2⁹¹, pb·2^60 below 3·2⁹⁰; both times 2^(60 − sab) after the cut.
     let (exact_a, exact_b) = (at(x.q00, x.e10), at(x.e00, twist));
     let mut largest = 0;
@@ -202,7 +211,7 @@ fn ruling(x: &Sides, d: Raw, u: i64, (min, max): (i32, i32), frac: u32) -> Optio
         return None;
     }
     // ∂P/∂u = lerp(p10 − p00, p11 − p01, v) = e10·(1 − v) − w·v, ∂P/∂v = pb.
-    let pu: [i64; 3] = core::array::from_fn(|k| mul_32(x.e10[k], ONE - v) - mul_32(x.w[k], v));
+    let pu = zip(x.e10, x.w, |e, w| mul_32(e, ONE - v) - mul_32(w, v));
     let normal = cross_64(pu, pb);
     let u = ((u + (1 << (ROOT - FINE - 1))) >> (ROOT - FINE)) as i32;
     (normal != [0; 3]).then_some(Root {
@@ -234,7 +243,7 @@ fn roots(x: &Sides, d: Raw, interval: (i32, i32), any: bool, frac: u32) -> Optio
     // r₁ ≤ 1 ⟺ g(1) ≤ 0 ∨ g'(1) ≥ 0, r₂ ≤ 1 ⟺ g(1) ≥ 0 ∧ g'(1) ≥ 0), `(exit, in)` each: the
     // cone's root labels (the exit where f' = +√disc).
     let candidates = if c == 0 {
-        // f = b u + a: the root −a/b (b = 0 leaves none; cone_root returns none).
+        // f = b u + a: the root −a/b (b = 0 leaves none, and no quotient).
         let sign = |v: i128| v.signum();
         let within = (a == 0 || sign(a) != sign(b)) && (end == 0 || sign(end) == sign(b));
         [(b > 0, within && b != 0), (false, false)]
@@ -253,13 +262,18 @@ fn roots(x: &Sides, d: Raw, interval: (i32, i32), any: bool, frac: u32) -> Optio
         if !within {
             continue;
         }
-        // f = ½(2c u² + 2·(b/2)·2 u ...): the cone's a t² + 2B t + C with [2c, b, 2a], whose
-        // quarter discriminant b² − 4ac is |x|² − z² for x = (b, a − c, 0), z = a + c.
-        let Some((_, num, den)) = cone_root([b, a - c, 0], a + c, 1, [c + c, b, a + a], exit, FINE)
-        else {
+        // 2f = 2c u² + 2b u + 2a is the cone's A u² + 2B u + C with [A, B, C] = [2c, b, 2a],
+        // whose quarter discriminant b² − 4ac is |x|² − z² for x = (b, a − c, 0), z = a + c.
+        let quadratic = [c + c, b, a + a];
+        let Some((num, den)) = cone_quotient([b, a - c, 0], a + c, 1, quadratic, exit, FINE) else {
             continue;
         };
-        // u = num/den to 60 fractional bits (within two units of the last).
+        // u = num/den to 60 fractional bits (within two units of the last), both cut to 58
+        // bits (a relative error below 2⁻⁵⁷) for 64-bit words.
+        let s = bits(den as u128)
+            .max(bits(num.unsigned_abs()))
+            .saturating_sub(58);
+        let (num, den) = (num >> s, den >> s);
         let Some(u) = div_round_fine_by(num, den, ROOT / 2, Reciprocal::new(den as u128)) else {
             continue;
         };
@@ -304,7 +318,7 @@ macro_rules! fixed_patch {
                 // the cross products cut to 30 bits: only a choice).
                 let sum = |a: Vec3<$t>, b: Vec3<$t>| -> Raw {
                     let (a, b) = (raw(a), raw(b));
-                    core::array::from_fn(|k| a[k] + b[k])
+                    zip(a, b, |a, b| a + b)
                 };
                 let along_v = cross_32(d, sum(x.e00, x.e11));
                 let along_u = cross_32(d, sum(x.e10, -x.w));

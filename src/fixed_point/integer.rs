@@ -849,10 +849,18 @@ fn sqrt_wide((high, low): (u128, u128)) -> (u64, i32) {
         (low << (2 * j), -(j as i32))
     };
     let (r, j) = isqrt_128(top);
-    let r = u128::from(r) << j;
-    // (r + top/r)/2 from r within 2⁻³⁰ of √top: within 2⁻⁶¹ (and below 2⁶³).
-    let next = (r + top.checked_div(r).unwrap_or(0)) >> 1;
-    (next.min(u128::from(u64::MAX >> 1)) as u64, k)
+    // (r0 + top/r0)/2 from r0 = r·2^j within 2⁻³⁰ of √top: within 2⁻⁶¹ (and below 2⁶³). As
+    // r0 ≤ √top, it is r0 + ⌊e/(2r0)⌋ with e = top − r0² ≥ 0 exactly, a quotient below 2³²
+    // but at the very top of the range: multiplications by a reciprocal (the library's
+    // 128-bit division is a long routine on a 32-bit core), that division only where not.
+    let r0 = u128::from(r) << j;
+    let e = top - (u128::from(mul_u32(r, r)) << (2 * j));
+    let twice = r0 << 1;
+    let step = match floor_div(e, twice, Reciprocal::new(twice)) {
+        Some((c, _)) => u128::from(c),
+        None => e.checked_div(twice).unwrap_or(0),
+    };
+    ((r0 + step).min(u128::from(u64::MAX >> 1)) as u64, k)
 }
 
 /// A root of a cone's quadratic `a t² + 2b t + c` with `frac` fractional bits, rounded to the
@@ -869,10 +877,27 @@ pub(crate) fn cone_root(
     x: [i128; 3],
     z: i128,
     height: i32,
-    [a, b, c]: [i128; 3],
+    quadratic: [i128; 3],
     exit: bool,
     frac: u32,
 ) -> Option<(i32, i128, i128)> {
+    let (num, den) = cone_quotient(x, z, height, quadratic, exit, frac)?;
+    let t = div_round_by(num, den, frac, Reciprocal::new(den as u128))?;
+    Some((t, num, den))
+}
+
+/// [`cone_root`]'s quotient `(num, den)` before it is divided: `den > 0`, cut so that the
+/// divisor is below 2⁹⁴ and the dividend below 2^(124 − frac) (`(0, 1)` for the double root
+/// at zero).
+#[inline(never)]
+pub(crate) fn cone_quotient(
+    x: [i128; 3],
+    z: i128,
+    height: i32,
+    [a, b, c]: [i128; 3],
+    exit: bool,
+    frac: u32,
+) -> Option<(i128, i128)> {
     let (root, k) = sqrt_wide(squares_excess(x, z).unwrap_or((0, 0)));
     // `height·root·2^k` is `√disc` in the coefficients' units. All four are scaled by one
     // power of two to 122 bits, so that a small root keeps its fraction: the quotients
@@ -889,7 +914,7 @@ pub(crate) fn cone_root(
     let q = if b >= 0 { -(b + root) } else { root - b };
     if q == 0 {
         // b = 0 and a double root: t = 0 (a = 0 too: no root).
-        return (a != 0).then_some((0, 0, 1));
+        return (a != 0).then_some((0, 1));
     }
     let (num, den) = if (b >= 0) != exit { (q, a) } else { (c, q) };
     let (num, den) = if den < 0 { (-num, -den) } else { (num, den) };
@@ -902,9 +927,7 @@ pub(crate) fn cone_root(
         return None;
     }
     let magnitude = (num.unsigned_abs() >> shift) as i128;
-    let num = if num < 0 { -magnitude } else { magnitude };
-    let t = div_round_by(num, den, frac, Reciprocal::new(den as u128))?;
-    Some((t, num, den))
+    Some((if num < 0 { -magnitude } else { magnitude }, den))
 }
 
 /// The unit normal of a cone's side at the root `t = num/den` (`den > 0`) of the ray from
@@ -1395,6 +1418,54 @@ mod tests {
     }
 
     /// The cone's root: `(t − 1)(t − 2) = t² − 3t + 2` in Q16 (4F = 64 fractional bits) with
+    /// The 256-bit square root's Newton step by reciprocal is the division's, bit for bit, over
+    /// arguments of every size (and it is within 2⁻⁶¹ of the root).
+    #[test]
+    fn sqrt_wide_steps_as_the_division_would() {
+        let mut next = stream(0x9e37_79b9_7f4a_7c15);
+        for _ in 0..200_000 {
+            let size = (next() % 192) as u32 + 1;
+            let (a, b) = (
+                u128::from(next()) << 64 | u128::from(next()),
+                u128::from(next()),
+            );
+            let (high, low) = match size {
+                0..=128 => (0, a >> (128 - size)),
+                _ => (
+                    (a >> (256 - size)) | 1 << (size - 129),
+                    b << 64 | u128::from(next()),
+                ),
+            };
+            if (high, low) == (0, 0) {
+                continue;
+            }
+            let (root, k) = sqrt_wide((high, low));
+            // The old step: (r0 + top/r0)/2 with the library's division.
+            let total = if high != 0 {
+                128 + bits(high)
+            } else {
+                bits(low)
+            };
+            let top = if total > 126 {
+                let s = 2 * (total - 126).div_ceil(2);
+                if s < 128 {
+                    (low >> s) | (high << (128 - s))
+                } else {
+                    high >> (s - 128)
+                }
+            } else {
+                low << (2 * ((126 - total) / 2))
+            };
+            let (r, j) = isqrt_128(top);
+            let r0 = u128::from(r) << j;
+            let old = ((r0 + top / r0) >> 1).min(u128::from(u64::MAX >> 1)) as u64;
+            assert_eq!(root, old, "{high:x} {low:x}");
+            let exact = ((high as f64) * 2f64.powi(128) + low as f64).sqrt();
+            let got = root as f64 * 2f64.powi(k);
+            assert!((got - exact).abs() <= 1e-15 * exact, "{high:x} {low:x}");
+        }
+    }
+
     /// `disc = 1/4 = 1·(x² − z²)`, its negation (the exit the smaller root), one whose exit
     /// is `c/q`, and the normal from the quotient where the rounded point would lose it.
     #[test]

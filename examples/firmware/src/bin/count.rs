@@ -106,6 +106,7 @@ fn saddle_partials<S: Make>(u: S, v: S) -> [Vec3<S>; 2] {
 fn suite<S: Make>()
 where
     PreparedTriangle<S>: From<Triangle<S>>,
+    BilinearPatch<S>: Shape<S>,
 {
     let k = S::KIND;
     let i = black_box(Interval::FORWARD);
@@ -183,6 +184,19 @@ where
     for (case, r) in [("hit", ray(0.1, 0.05, -1.0)), ("miss", ray(0.5, 0.5, -1.0))] {
         measure(k, "cone", case, || peak.closest_hit(&r, i));
         measure(k, "cone-any", case, || peak.any_hit(&r, i));
+    }
+
+    // A twisted square about (0, 0, −5), its corners 1/2 in front of and behind that plane: the
+    // hit near its middle, the miss beside it.
+    let twisted = black_box(BilinearPatch::new(
+        S::v(-1.0, -1.0, -5.0),
+        S::v(1.0, -1.0, -5.5),
+        S::v(-1.0, 1.0, -4.5),
+        S::v(1.0, 1.0, -5.0),
+    ));
+    for (case, r) in [("hit", ray(0.1, 0.05, -1.0)), ("miss", ray(0.5, 0.5, -1.0))] {
+        measure(k, "bilinear", case, || twisted.closest_hit(&r, i));
+        measure(k, "bilinear-any", case, || twisted.any_hit(&r, i));
     }
 
     // A unit-half-extent box about (0, 0, −5) turned 30° about y: the hit is on its front face.
@@ -290,24 +304,6 @@ where
     }
 }
 
-/// The bilinear patch, which has no fixed-point version: a twisted square about (0, 0, −5),
-/// its corners 1/2 in front of and behind that plane, against the suite's rays (the hit near
-/// its middle, the miss beside it).
-fn bilinear_f32() {
-    let i = black_box(Interval::FORWARD);
-    let ray = |x, y, z| black_box(Ray::new(Vec3::ZERO, Vec3::new(x, y, z)));
-    let twisted = black_box(BilinearPatch::new(
-        Vec3::new(-1.0f32, -1.0, -5.0),
-        Vec3::new(1.0, -1.0, -5.5),
-        Vec3::new(-1.0, 1.0, -4.5),
-        Vec3::new(1.0, 1.0, -5.0),
-    ));
-    for (case, r) in [("hit", ray(0.1, 0.05, -1.0)), ("miss", ray(0.5, 0.5, -1.0))] {
-        measure("f32", "bilinear", case, || twisted.closest_hit(&r, i));
-        measure("f32", "bilinear-any", case, || twisted.any_hit(&r, i));
-    }
-}
-
 /// [`measure`] for a test name with a suffix (the skewed triangle's).
 #[inline(never)]
 fn measure2<T>(kind: &str, (test, suffix): (&str, &str), case: &str, run: impl FnOnce() -> T) {
@@ -356,7 +352,6 @@ fn main() -> ! {
     #[cfg(not(feature = "count-knot-only"))]
     {
         suite::<f32>();
-        bilinear_f32();
         suite::<Q16>();
     }
     #[cfg(not(feature = "count-kernels-only"))]

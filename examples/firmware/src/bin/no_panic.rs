@@ -243,40 +243,48 @@ fn exercise<S: Scalar>(
     hits
 }
 
-/// The bilinear patch and quad meshes, which have no fixed-point version: alone, in a quad
-/// mesh (checked and unchecked indices) and in a scene with its BVH.
-#[cfg(not(feature = "no-panic-q16-only"))]
-fn exercise_bilinear(x: f32) -> usize {
-    let mut hits = 0;
-    let mut count = |hit: bool| hits += usize::from(hit);
-    let ray = Ray::new(v(x), v(x));
-    let interval = Interval::new(black_box(x), black_box(f32::INFINITY));
-    let patch = BilinearPatch::new(v(x), v(x), v(x), v(x));
-    count(patch.closest_hit_uv(&ray, interval).is_some());
-    count(patch.any_hit(&ray, interval));
-    count(patch.bounding_box().contains(v(x)));
-    let vertices = [v(x), v(x), v(x), v(x)];
-    let quads = [[0u16, 1, 2, 3], [black_box(0), black_box(9), 1, 2]];
-    let unchecked = QuadMesh::new(&vertices, &quads);
-    count(unchecked.closest_hit_indexed(&ray, interval).is_some());
-    count(unchecked.patch(black_box(1)).is_some());
-    let first = quads.get(..black_box(1)).unwrap_or(&[]);
-    if let Ok(mesh) = QuadMesh::try_new(&vertices, first) {
-        count(mesh.closest_hit_indexed(&ray, interval).is_some());
-        count(mesh.any_hit(&ray, interval));
-        let objects = [Object::Custom(&patch), Object::Custom(&mesh)];
-        let scene = Scene::new(&objects);
-        count(scene.closest_hit(&ray, interval).is_some());
-        count(scene.any_hit(&ray, interval));
-        let mut nodes = [Node::EMPTY; SceneBvh::<f32>::nodes_needed(2)];
-        let mut order = [0u32; 2];
-        if let Ok(tree) = SceneBvh::build(scene, &mut nodes, &mut order) {
-            count(tree.closest_hit(&ray, interval).is_some());
-            count(tree.any_hit(&ray, interval));
+/// The bilinear patch and quad meshes in type `$t`: alone, in a quad mesh (checked and
+/// unchecked indices) and in a scene with its BVH (`closest_hit_uv` and
+/// `closest_hit_indexed` are each type's own, so a function per type).
+macro_rules! exercise_bilinear {
+    ($name:ident, $t:ty, $skip:literal) => {
+        #[cfg(not(feature = $skip))]
+        fn $name(x: $t) -> usize {
+            let mut hits = 0;
+            let mut count = |hit: bool| hits += usize::from(hit);
+            let ray = Ray::new(v(x), v(x));
+            let interval = Interval::new(black_box(x), black_box(<$t as Arithmetic>::INFINITY));
+            let patch = BilinearPatch::new(v(x), v(x), v(x), v(x));
+            count(patch.closest_hit_uv(&ray, interval).is_some());
+            count(patch.any_hit(&ray, interval));
+            count(patch.bounding_box().contains(v(x)));
+            let vertices = [v(x), v(x), v(x), v(x)];
+            let quads = [[0u16, 1, 2, 3], [black_box(0), black_box(9), 1, 2]];
+            let unchecked = QuadMesh::new(&vertices, &quads);
+            count(unchecked.closest_hit_indexed(&ray, interval).is_some());
+            count(unchecked.patch(black_box(1)).is_some());
+            let first = quads.get(..black_box(1)).unwrap_or(&[]);
+            if let Ok(mesh) = QuadMesh::try_new(&vertices, first) {
+                count(mesh.closest_hit_indexed(&ray, interval).is_some());
+                count(mesh.any_hit(&ray, interval));
+                let objects = [Object::Custom(&patch), Object::Custom(&mesh)];
+                let scene = Scene::new(&objects);
+                count(scene.closest_hit(&ray, interval).is_some());
+                count(scene.any_hit(&ray, interval));
+                let mut nodes = [Node::EMPTY; SceneBvh::<$t>::nodes_needed(2)];
+                let mut order = [0u32; 2];
+                if let Ok(tree) = SceneBvh::build(scene, &mut nodes, &mut order) {
+                    count(tree.closest_hit(&ray, interval).is_some());
+                    count(tree.any_hit(&ray, interval));
+                }
+            }
+            hits
         }
-    }
-    hits
+    };
 }
+
+exercise_bilinear!(exercise_bilinear_f32, f32, "no-panic-q16-only");
+exercise_bilinear!(exercise_bilinear_q16, Q16, "no-panic-f32-only");
 
 #[entry]
 fn main() -> ! {
@@ -286,7 +294,7 @@ fn main() -> ! {
         let vertices_f32 = [v(f), v(f), v(f)];
         let prepared_f32 = PreparedTriangle::new(v(f), v(f), v(f));
         black_box(exercise(f, ball_f32, &vertices_f32, prepared_f32));
-        black_box(exercise_bilinear(f));
+        black_box(exercise_bilinear_f32(f));
     }
     #[cfg(not(feature = "no-panic-f32-only"))]
     {
@@ -296,6 +304,7 @@ fn main() -> ! {
         let conversions = usize::from(Q16::from_f64(black_box(0.25)).is_some())
             + usize::from(Q16::from_f32(black_box(0.5)).is_some());
         black_box(exercise(q, ball_q16, &vertices_q16, prepared_q16));
+        black_box(exercise_bilinear_q16(q));
         black_box(conversions);
     }
     loop {

@@ -61,7 +61,7 @@ fn query(x: S) -> bool {
         let c = isect::cone::Cone::new(v(x), isect::Axis::ALL[black_box(1) % 3], x, x);
         hit |= black_box(c.closest_hit(&ray, i)).is_some();
     }
-    #[cfg(all(feature = "kernel-bilinear", feature = "type-f32"))]
+    #[cfg(feature = "kernel-bilinear")]
     {
         let p = isect::bilinear::BilinearPatch::new(v(x), v(x), v(x), v(x));
         hit |= black_box(p.closest_hit(&ray, i)).is_some();
