@@ -297,7 +297,7 @@ fn table(figures: &[Figure]) -> String {
                 let closest = ns(ty, shape, workload, "closest_hit");
                 let any = ns(ty, shape, workload, "any_hit");
                 if closest.is_nan() {
-                    // A float-only kernel.
+                    // A kernel not measured in the type.
                     table += " — |";
                     continue;
                 }
@@ -317,6 +317,8 @@ fn main() {
     bench_patches::<f64>(&mut figures);
     bench::<isect::fixed_point::Q16>(&mut figures);
     bench::<isect::fixed_point::Q24>(&mut figures);
+    bench_patches::<isect::fixed_point::Q16>(&mut figures);
+    bench_patches::<isect::fixed_point::Q24>(&mut figures);
     tables::keep(
         "--md",
         "cargo bench --bench shapes -- --md benches/shapes.md",

@@ -76,9 +76,9 @@
 //!    62-bit cuts leave it open (then 256 bits): miss, with no square root and no division.
 //! 4. Each root outside `[0, 1]`, decided exactly on the signs at the ends: skipped, before
 //!    it is formed.
-//! 5. The root (a 256-bit discriminant, its square root, two divisions), then the floats'
+//! 5. The root (a 256-bit discriminant, its square root, a division), then the floats'
 //!    step 5 without their rounding checks: `v` outside `[0, 1]` (before dividing), `t`
-//!    outside the interval (rounded, after the second division), a zero normal: skipped.
+//!    outside the interval (rounded, after the third division), a zero normal: skipped.
 //!
 //! # Error bound
 //!

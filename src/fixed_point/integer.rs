@@ -850,15 +850,18 @@ fn sqrt_wide((high, low): (u128, u128)) -> (u64, i32) {
     };
     let (r, j) = isqrt_128(top);
     // (r0 + top/r0)/2 from r0 = r·2^j within 2⁻³⁰ of √top: within 2⁻⁶¹ (and below 2⁶³). As
-    // r0 ≤ √top, it is r0 + ⌊e/(2r0)⌋ with e = top − r0² ≥ 0 exactly, a quotient below 2³²
-    // but at the very top of the range: multiplications by a reciprocal (the library's
-    // 128-bit division is a long routine on a 32-bit core), that division only where not.
+    // r0 ≤ √top, it is r0 + ⌊e/(2r0)⌋ with e = top − r0² ≥ 0 exactly, a quotient below
+    // 2³² + 2: by a reciprocal (the library's 128-bit division is a long routine on a 32-bit
+    // core), in two parts where it is 2³² or more.
     let r0 = u128::from(r) << j;
     let e = top - (u128::from(mul_u32(r, r)) << (2 * j));
-    let twice = r0 << 1;
-    let step = match floor_div(e, twice, Reciprocal::new(twice)) {
+    let (twice, inverse) = (r0 << 1, Reciprocal::new(r0 << 1));
+    let step = match floor_div(e, twice, inverse) {
         Some((c, _)) => u128::from(c),
-        None => e.checked_div(twice).unwrap_or(0),
+        None => {
+            let rest = floor_div(e - (twice << 32), twice, inverse).map_or(0, |(c, _)| c);
+            (1 << 32) + u128::from(rest)
+        }
     };
     ((r0 + step).min(u128::from(u64::MAX >> 1)) as u64, k)
 }
@@ -1423,14 +1426,16 @@ mod tests {
     #[test]
     fn sqrt_wide_steps_as_the_division_would() {
         let mut next = stream(0x9e37_79b9_7f4a_7c15);
-        for _ in 0..200_000 {
+        for case in 0..200_000 {
             let size = (next() % 192) as u32 + 1;
             let (a, b) = (
                 u128::from(next()) << 64 | u128::from(next()),
                 u128::from(next()),
             );
-            let (high, low) = match size {
-                0..=128 => (0, a >> (128 - size)),
+            let (high, low) = match (case, size) {
+                // Just below (r + 1)²·2⁶⁴ for r = 2³¹ − 1, whose step is 2³² or more.
+                (0, _) => (0, (1 << 126) - 1),
+                (_, 0..=128) => (0, a >> (128 - size)),
                 _ => (
                     (a >> (256 - size)) | 1 << (size - 129),
                     b << 64 | u128::from(next()),

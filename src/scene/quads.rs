@@ -35,8 +35,9 @@ impl core::error::Error for QuadIndexOutOfRange {}
 ///
 /// Each quad is tested on its own: unlike a triangle [`Mesh`](crate::scene::Mesh) on the
 /// watertight test, a ray aimed exactly at an edge two quads share may find neither (each
-/// patch solves its own quadratic, so the shared edge is not one computation);
-/// `tests/bilinear.rs` counts how often.
+/// patch solves its own quadratic, so the shared edge is not one computation; in fixed point,
+/// whose decisions in `u` are exact, far more rarely); `tests/bilinear.rs` counts how often.
+/// In fixed point, two quads crossed within one step of `t` are a tie (the earlier quad).
 ///
 /// ```
 /// use isect::scene::QuadMesh;
