@@ -38,11 +38,11 @@
 //! degree three ([`Scalar::cone_covers`]), and which root lies in `[0, 1]` from the signs of
 //! `g = sign(c)·f` and `g'` at both ends (the smaller root is at or after `0` where
 //! `g(0) ≥ 0` and `g'(0) ≤ 0`, the larger where `g(0) ≤ 0` or `g'(0) ≤ 0`, and likewise
-//! before `1`), so that no root is formed to be rejected. A root is the cone's
-//! ([`Scalar::cone_root`], on `[2c, b, 2a]`: a square root of the exact discriminant to 61
-//! bits, a division on 93) carried to 60 fractional bits, not rounded to the step, which in
-//! `u` would move the hit by up to half the patch's size in steps (2⁻¹⁶ of a patch 2¹⁶ steps
-//! across). `pa` and `pb` are formed exactly at that `u` and cut to 61 bits (a move of at most
+//! before `1`), so that no root is formed to be rejected. A root is the cone's quotient (as
+//! [`Scalar::cone_root`] forms it, on `[2c, b, 2a]`: a square root of the exact discriminant
+//! to 61 bits) carried to 60 fractional bits by a division on 58-bit cuts, not rounded to the
+//! step: a step in `u` is 2⁻¹⁶ (Q16) or 2⁻⁸ (Q24) of the patch, which would put a hit on a
+//! patch of a few units many steps off it. `pa` and `pb` are formed exactly at that `u` and cut to 61 bits (a move of at most
 //! 2⁻³⁰ steps), their cross products to 62; `v` is decided on those before dividing, and `t`,
 //! rounded to the nearest step, on the interval, as the cone's. Two roots whose `t` round to
 //! the same step are ordered on the quotients they were rounded from.

@@ -1,5 +1,5 @@
 //! The fixed-point patch: Reshetov's quadratic with exact coefficients, its roots' place in
-//! `[0, 1]` decided exactly, `v` and `t` from the root kept to 30 fractional bits. See the
+//! `[0, 1]` decided exactly, `v` and `t` from the root carried to 60 fractional bits. See the
 //! [module](super) documentation.
 
 use super::{BilinearPatch, Differences};
