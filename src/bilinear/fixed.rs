@@ -294,8 +294,8 @@ fn roots(x: &Sides, d: Raw, interval: (i32, i32), any: bool, frac: u32) -> Optio
 macro_rules! fixed_patch {
     ($($t:ident: $frac:expr),*) => {$(
         impl BilinearPatch<$t> {
-            /// The first hit in the interval with its `(u, v)` (rounded to the step), or the
-            /// first found (`any`), unnormalised.
+            /// The nearest root in the interval (with `any`, the first found): its `(u, v)` in
+            /// [`FINE`] units and its normal unnormalised.
             fn fixed_solve(&self, ray: &Ray<$t>, interval: Interval<$t>, any: bool) -> Option<Root> {
                 let corners = [self.p00, self.p10, self.p01, self.p11];
                 let outside = corners.iter().fold(ray.outside(interval), |m, c| m | c.outside_domain());
